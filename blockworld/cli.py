@@ -1,0 +1,159 @@
+"""`bwplan`: the command line. Thin: parse options, call the library, print."""
+from __future__ import annotations
+
+import json
+import sys
+import traceback
+
+import click
+
+from .errors import BwplanError, ExitCode, InputError
+
+EXIT_CODES = """\b
+Exit codes:
+  0   solved (or the plan is valid)
+  1   internal error (a bug: please report it)
+  2   usage error (bad option, unknown planner or heuristic)
+  3   input error (syntax, semantic or physical-state error in a file)
+  10  proven unsolvable (or the plan is invalid)
+  11  stopped by a limit (--timeout, --max-expansions, --max-memory)
+  130 interrupted (Ctrl-C)"""
+
+STATUS_EXIT = {"solved": ExitCode.SOLVED, "unsolvable": ExitCode.UNSOLVABLE,
+               "timeout": ExitCode.LIMIT, "limit": ExitCode.LIMIT}
+
+
+class _Group(click.Group):
+    """Maps every library error to its exit code, in one place."""
+
+    def invoke(self, ctx):
+        debug = "--debug" in sys.argv
+        try:
+            return super().invoke(ctx)
+        except BwplanError as err:
+            click.echo(f"bwplan: error: {err}", err=True)
+            if isinstance(err, InputError) and err.context:
+                click.echo(err.context, err=True)
+            ctx.exit(err.exit_code)
+        except KeyboardInterrupt:
+            click.echo("bwplan: interrupted", err=True)
+            ctx.exit(ExitCode.INTERRUPTED)
+        except (click.exceptions.Exit, click.ClickException, click.exceptions.Abort):
+            raise
+        except Exception as err:  # a bug: say so briefly, the traceback only with --debug
+            if debug:
+                traceback.print_exc()
+            click.echo(f"bwplan: internal error: {type(err).__name__}: {err}\n"
+                       "This is a bug in bwplan; please report it with the input and the "
+                       "command (run again with --debug for the traceback).", err=True)
+            ctx.exit(ExitCode.INTERNAL)
+
+
+@click.group(cls=_Group, epilog=EXIT_CODES,
+             context_settings={"help_option_names": ["-h", "--help"]})
+@click.option("--debug", is_flag=True, help="Show the traceback of internal errors.")
+@click.version_option(package_name="bwplan")
+def main(debug: bool) -> None:
+    """bwplan: optimal blocks-world plans for human-robot collaborative assembly.
+
+    \b
+    Examples:
+      bwplan run problems/paper-example.pddl
+      bwplan run problems/experiment.pddl --json
+      bwplan run problems/experiment.pddl --plan-file sas_plan
+      bwplan validate problems/paper-example.pddl sas_plan
+    """
+
+
+def _vector_text(values) -> str:
+    return "(" + ",".join("*" if v is None else str(int(v)) for v in values) + ")"
+
+
+def _states_json(task) -> dict:
+    world = task.world
+    b0, p0 = world.vectors(task.initial)
+    bg, pg = task.goal.vectors(world)
+    return {"initial": {"B": [int(v) for v in b0], "P": [int(v) for v in p0]},
+            "goal": {"B": bg, "P": pg}}
+
+
+@main.command(epilog=EXIT_CODES)
+@click.argument("problem", type=click.Path(dir_okay=False))
+@click.option("--domain", "domain_path", type=click.Path(dir_okay=False),
+              help="Domain file (default: domain.pddl beside the problem, else the built-in blockworld).")
+@click.option("--planner", default="astar", show_default=True, help="Planner name (see `bwplan planners`).")
+@click.option("--heuristic", default="paper", show_default=True,
+              help="Heuristic name: 'paper' is eq. 7 as written (admissible); 'paper-printed' is "
+                   "eq. 7 without its 1/2, as the paper prints it (overestimates, plans may not be optimal).")
+@click.option("--weight", type=float, default=None, help="Weight W for --planner wastar.")
+@click.option("--json", "as_json", is_flag=True, help="Print one JSON object instead of text.")
+@click.option("--plan-file", type=click.Path(dir_okay=False), help="Write the plan as a sas_plan file.")
+@click.option("--max-expansions", type=click.IntRange(min=1), help="Stop after N expansions (status limit).")
+@click.option("--timeout", type=click.FloatRange(min=0, min_open=True), help="Stop after SECONDS (status timeout).")
+@click.option("--max-memory", type=click.FloatRange(min=1), help="Stop when the process uses MB of memory.")
+def run(problem, domain_path, planner, heuristic, weight, as_json, plan_file, max_expansions,
+        timeout, max_memory):
+    """Plan for PROBLEM and print the plan.
+
+    \b
+    Examples:
+      bwplan run problems/paper-example.pddl
+      bwplan run problems/experiment.pddl --json --plan-file sas_plan
+      bwplan run problems/large.pddl --timeout 10 --max-expansions 100000
+    """
+    from .output import write_atomic
+    from .search import Limits
+    from .solve import load_task, solve
+
+    task = load_task(problem, domain_path)
+    options = {} if weight is None else {"weight": weight}
+    limits = Limits(max_expansions, timeout, max_memory)
+    result = solve(task, planner, heuristic, limits, **options)
+    if plan_file and result.plan is not None:
+        write_atomic(plan_file, result.plan.to_sas())
+    if as_json:
+        payload = {"status": result.status, "planner": result.planner, "heuristic": result.heuristic,
+                   "plan": [list(s.args) for s in result.plan.steps] if result.plan else [],
+                   "length": result.length, "expanded": result.expanded,
+                   "generated": result.generated, "seconds": round(result.seconds, 6)}
+        if task.world is not None:
+            payload.update(_states_json(task))
+        if result.reason:
+            payload["reason"] = result.reason
+        click.echo(json.dumps(payload))
+    else:
+        _print_run(task, result)
+    sys.exit(STATUS_EXIT[result.status])
+
+
+def _print_run(task, result) -> None:
+    if task.world is not None:
+        states = _states_json(task)
+        click.echo(f"initial  B = {_vector_text(states['initial']['B'])}  P = {_vector_text(states['initial']['P'])}")
+        click.echo(f"goal     B = {_vector_text(states['goal']['B'])}  P = {_vector_text(states['goal']['P'])}"
+                   + ("   (* = left open)" if None in states["goal"]["B"] + states["goal"]["P"] else ""))
+    heuristic = f", heuristic {result.heuristic}" if result.heuristic else ""
+    if result.status == "solved":
+        click.echo(f"plan ({result.length} moves, planner {result.planner}{heuristic}):")
+        for number, step in enumerate(result.plan.paper_notation(), 1):
+            click.echo(f"  {number:>3}. {step}")
+    elif result.status == "unsolvable":
+        click.echo("no plan: the goal cannot be reached from the initial state (search space exhausted)")
+    else:
+        click.echo(f"stopped ({result.status}): {result.reason}")
+    click.echo(f"expanded {result.expanded}, generated {result.generated}, {result.seconds:.3f} s")
+
+
+@main.command(epilog=EXIT_CODES)
+@click.argument("problem", type=click.Path(dir_okay=False))
+@click.argument("planfile", type=click.Path(dir_okay=False))
+@click.option("--domain", "domain_path", type=click.Path(dir_okay=False), help="Domain file.")
+def validate(problem, planfile, domain_path):
+    """Check that PLANFILE solves PROBLEM: valid, or the first failing step and why."""
+    from .plan import read_plan, validate as check
+    from .solve import load_task
+
+    task = load_task(problem, domain_path)
+    verdict = check(task.domain, task.problem, read_plan(planfile))
+    click.echo(verdict.message)
+    sys.exit(ExitCode.SOLVED if verdict.valid else ExitCode.UNSOLVABLE)

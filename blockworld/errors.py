@@ -1,0 +1,63 @@
+"""One error hierarchy for the library; the CLI maps it to exit codes in one place."""
+from __future__ import annotations
+
+
+class ExitCode:
+    """Process exit codes of `bwplan` (documented in the README and `bwplan --help`)."""
+    SOLVED = 0          # solved, or the plan is valid
+    INTERNAL = 1        # a bug in bwplan: please report it
+    USAGE = 2           # bad command line (click's own code for usage errors)
+    INPUT = 3           # syntax, semantic or physical-state error in an input file
+    UNSOLVABLE = 10     # proven unsolvable, or the plan is invalid
+    LIMIT = 11          # search stopped by --timeout, --max-expansions or --max-memory
+    INTERRUPTED = 130   # Ctrl-C
+
+
+class BwplanError(Exception):
+    """Base class of every error bwplan reports to the user."""
+    exit_code = ExitCode.INTERNAL
+
+
+class UsageError(BwplanError):
+    """A request the library cannot honour as asked (unknown planner, unsupported problem)."""
+    exit_code = ExitCode.USAGE
+
+
+class InputError(BwplanError):
+    """Something wrong in an input file, with its position where there is one."""
+    exit_code = ExitCode.INPUT
+
+    def __init__(self, message: str, source: str = "", line: int = 0, column: int = 0,
+                 context: str = ""):
+        super().__init__(message)
+        self.message = message
+        self.source = source
+        self.line = line
+        self.column = column
+        self.context = context  # the offending source line and a caret, when known
+
+    @property
+    def location(self) -> str:
+        if self.line:
+            return f"{self.source}:{self.line}:{self.column}"
+        return self.source
+
+    def __str__(self) -> str:
+        where = self.location
+        return f"{where}: {self.message}" if where else self.message
+
+
+class ParseError(InputError):
+    """The text is not well-formed PDDL (or plan file) syntax."""
+
+
+class SemanticError(InputError):
+    """Well-formed, but names, types, arities or requirements do not fit."""
+
+
+class StateError(InputError):
+    """The initial state is not a physical configuration, or the goal cannot be one."""
+
+
+class DomainShapeError(UsageError):
+    """A vector planner was given a domain that is not the blockworld shape."""

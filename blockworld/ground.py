@@ -1,0 +1,158 @@
+"""Checked model -> World, initial State and Goal, with the physical-state checks.
+
+The initial state must be a physical configuration: every block on exactly one support, at
+most one block directly on any location, no cycles, every tower standing on a place, and
+`free` facts consistent with `above` facts. When the init has no `free` fact at all, the
+free facts are derived (a location is free when nothing is on it); when it has any, they
+must be exactly the derived ones, because a PDDL planner would believe them.
+"""
+from __future__ import annotations
+
+import functools
+from dataclasses import dataclass
+from importlib import resources
+
+from .errors import StateError
+from .pddl.check import TypeTable, check_domain, check_problem
+from .pddl.model import Atom, Domain, Pos, Problem, conjuncts
+from .pddl.syntax import parse_pddl
+from .world import OPEN, Goal, State, World
+
+
+@functools.lru_cache(maxsize=1)
+def builtin_domain_text() -> str:
+    return resources.files("blockworld").joinpath("data/blockworld.pddl").read_text()
+
+
+@functools.lru_cache(maxsize=1)
+def builtin_domain() -> Domain:
+    return parse_pddl(builtin_domain_text(), "<blockworld domain>")
+
+
+def shape_mismatch(domain: Domain) -> str | None:
+    """Why the vector planners cannot take this domain, or None when they can."""
+    reference = builtin_domain()
+    if domain.predicates != reference.predicates or domain.actions != reference.actions:
+        return (f"domain '{domain.name}' is not the blockworld shape (predicates free, above, "
+                "has-colour and the action move of domain/blockworld.pddl)")
+    types = {t.name: t.type for t in domain.types}
+    if any(types.get(t.name) != t.type for t in reference.types):
+        return f"domain '{domain.name}' does not declare the blockworld types"
+    return None
+
+
+@dataclass(frozen=True)
+class Task:
+    """A checked problem, and its vector form when the domain has the blockworld shape."""
+    domain: Domain
+    problem: Problem
+    world: World | None
+    initial: State | None
+    goal: Goal | None
+    shape_error: str | None = None
+
+    @property
+    def source(self) -> str:
+        return self.problem.source
+
+
+def _error(problem: Problem, pos: Pos, message: str) -> StateError:
+    return StateError(message, problem.source, pos.line, pos.column)
+
+
+def _at(atom: Atom) -> str:
+    return f"{atom} at {atom.pos}"
+
+
+def _place_entries(problem: Problem, world: World, above: list[Atom], what: str) -> list[int]:
+    """S(x) entries from `above` facts, rejecting two supports or two blocks on one spot."""
+    entries = [OPEN] * (world.n + world.m)
+    support_fact: dict[str, Atom] = {}
+    on_fact: dict[str, Atom] = {}
+    for atom in above:
+        lower, block = atom.args
+        if lower == block:
+            raise _error(problem, atom.pos, f"{what}: block '{block}' cannot be on itself: {atom}")
+        if block in support_fact:
+            raise _error(problem, atom.pos, f"{what}: block '{block}' is on two supports: "
+                         f"{_at(support_fact[block])} and {atom}")
+        if lower in on_fact:
+            raise _error(problem, atom.pos, f"{what}: two blocks directly on '{lower}': "
+                         f"{_at(on_fact[lower])} and {atom}")
+        support_fact[block], on_fact[lower] = atom, atom
+        entries[world.index(lower)] = world.index(block) + 1
+    # Every chain of supports must end at a place (or, in a partial goal, at an open end).
+    for block, atom in support_fact.items():
+        seen, current = [block], atom.args[0]
+        while current in support_fact:
+            if current in seen:
+                cycle = sorted(seen[seen.index(current):], key=world.index)
+                raise _error(problem, support_fact[current].pos,
+                             f"{what}: blocks {', '.join(cycle)} stand on each other in a cycle")
+            seen.append(current)
+            current = support_fact[current].args[0]
+    return entries
+
+
+def _initial_state(problem: Problem, world: World) -> State:
+    above = [a for a in problem.init if a.predicate == "above"]
+    free = [a for a in problem.init if a.predicate == "free"]
+    entries = _place_entries(problem, world, above, "initial state")
+    supported = {a.args[1] for a in above}
+    for block in world.blocks:
+        if block not in supported:
+            raise _error(problem, problem.pos,
+                         f"initial state: block '{block}' stands on nothing (no (above ? {block}) fact)")
+    entries = [0 if v == OPEN else v for v in entries]
+    if free:
+        stated = {a.args[0]: a for a in free}
+        for name, atom in stated.items():
+            if entries[world.index(name)]:
+                below = world.blocks[entries[world.index(name)] - 1]
+                raise _error(problem, atom.pos, f"initial state: {atom} contradicts (above {name} {below})")
+        for location, block in enumerate(entries):
+            name = world.locations[location]
+            if block == 0 and name not in stated:
+                raise _error(problem, problem.pos, f"initial state: nothing is on '{name}', "
+                             f"but (free {name}) is missing (give every free fact, or none)")
+    return world.encode(entries)
+
+
+def _goal(problem: Problem, world: World) -> Goal:
+    parts = conjuncts(problem.goal)
+    for part in parts:
+        if not isinstance(part, Atom):
+            raise _error(problem, part.pos, "vector planners take goals that are conjunctions of "
+                         "(above ...) and (free ...) facts; use a up: planner for this goal")
+    above = [a for a in parts if a.predicate == "above"]
+    entries = _place_entries(problem, world, above, "goal")
+    for atom in parts:
+        if atom.predicate == "free":
+            location = world.index(atom.args[0])
+            if entries[location] not in (OPEN, 0):
+                on = world.blocks[entries[location] - 1]
+                raise _error(problem, atom.pos, f"goal: {atom} contradicts (above {atom.args[0]} {on})")
+            entries[location] = 0
+        elif atom.predicate == "has-colour" and atom not in problem.init:
+            raise _error(problem, atom.pos, f"goal: colours do not change, and {atom} is not in the init")
+    # Every block placed: then every other location is free (each block is in one spot).
+    if len(above) == world.n:
+        entries = [0 if v == OPEN else v for v in entries]
+    return Goal(tuple(entries))
+
+
+def ground(domain: Domain, problem: Problem, types: TypeTable | None = None) -> Task:
+    """Check the model, and build the vectors when the domain has the blockworld shape."""
+    types = types or check_domain(domain)
+    check_problem(problem, domain, types)
+    mismatch = shape_mismatch(domain)
+    if mismatch:
+        return Task(domain, problem, None, None, None, mismatch)
+    objects = list(domain.constants) + list(problem.objects)
+    blocks = tuple(o.name for o in objects if types.is_subtype(o.type, "block"))
+    places = tuple(o.name for o in objects if types.is_subtype(o.type, "place"))
+    colour_of = {a.args[0]: a.args[1] for a in problem.init if a.predicate == "has-colour"}
+    world = World(blocks, places, tuple(colour_of.get(b) for b in blocks))
+    return Task(domain, problem, world, _initial_state(problem, world), _goal(problem, world))
+
+

@@ -1,0 +1,250 @@
+"""Parse PDDL text into the model in one pass: a lark LALR parser with an inline Transformer.
+
+The transformer runs as the parser reduces, so no parse tree is kept and deep nesting costs
+no recursion. Syntax errors become `ParseError` with FILE:LINE:COL, the line and a caret.
+"""
+from __future__ import annotations
+
+import dataclasses
+import functools
+from importlib import resources
+from pathlib import Path
+
+from lark import Lark, Token, Transformer, v_args
+from lark.exceptions import UnexpectedCharacters, UnexpectedEOF, UnexpectedInput, UnexpectedToken
+
+from ..errors import InputError, ParseError
+from .model import (Action, And, Atom, Domain, Equals, Not, PlanStep, Pos, Predicate, Problem,
+                    Requirement, TypedName)
+
+
+def _pos(token: Token) -> Pos:
+    return Pos(token.line, token.column)
+
+
+@v_args(inline=True)
+class _Builder(Transformer):
+
+    @staticmethod
+    def _error(message: str, token: Token) -> InputError:
+        # The source is filled in by _parse: one parser (and builder) serves every file.
+        return ParseError(message, "", token.line, token.column)
+
+    # ------------------------------------------------------------ typed lists
+    def typed_list(self, *items):
+        result, pending, dash = [], [], None
+        for item in items:
+            if isinstance(item, Token) and item.type == "DASH":
+                dash = item
+            elif isinstance(item, tuple):  # the type after a dash
+                if not pending:
+                    raise self._error(f"'- {item[0]}' follows no name", dash)
+                result.extend(TypedName(t.lower(), item[0], _pos(t)) for t in pending)
+                pending = []
+            else:
+                pending.append(item)
+        result.extend(TypedName(t.lower(), "object", _pos(t)) for t in pending)
+        return tuple(result)
+
+    def type_spec(self, name):
+        return name.lower(), name
+
+    def either_type(self, *names):
+        # `(either a b)` is kept as its canonical text; the checker resolves it.
+        return "(either " + " ".join(n.lower() for n in names) + ")", names[0]
+
+    # ------------------------------------------------------------ domain
+    def requirements(self, *reqs):
+        return ("requirements", tuple(Requirement(r.lower(), _pos(r)) for r in reqs))
+
+    def types(self, names):
+        return ("types", names)
+
+    def constants(self, names):
+        return ("constants", names)
+
+    def predicate_decl(self, name, params):
+        return Predicate(name.lower(), params, _pos(name))
+
+    def predicates(self, *decls):
+        return ("predicates", decls)
+
+    def parameters(self, params):
+        return ("parameters", params)
+
+    def precondition(self, formula):
+        return ("precondition", formula)
+
+    def effect(self, formula):
+        return ("effect", formula)
+
+    def action(self, name, *parts):
+        fields = {"parameters": (), "precondition": And(()), "effect": And(())}
+        for kind, value in parts:
+            fields[kind] = value
+        return ("action", Action(name.lower(), pos=_pos(name), **fields))
+
+    def domain(self, name, *sections):
+        collected = {"requirements": [], "types": [], "constants": [], "predicates": [],
+                     "action": []}
+        for kind, value in sections:
+            if kind == "action":
+                collected["action"].append(value)
+            else:
+                collected[kind].extend(value)
+        return Domain(name.lower(), tuple(collected["requirements"]), tuple(collected["types"]),
+                      tuple(collected["constants"]), tuple(collected["predicates"]),
+                      tuple(collected["action"]), _pos(name))
+
+    # ------------------------------------------------------------ problem
+    def problem_domain(self, name):
+        return ("domain", (name.lower(), _pos(name)))
+
+    def objects(self, names):
+        return ("objects", names)
+
+    def init(self, *atoms):
+        return ("init", atoms)
+
+    def goal(self, formula):
+        return ("goal", formula)
+
+    def problem(self, name, *sections):
+        collected = {"requirements": [], "objects": [], "init": [], "goal": [], "domain": []}
+        for kind, value in sections:
+            if kind in ("goal", "domain"):
+                collected[kind].append(value)
+            else:
+                collected[kind].extend(value)
+        if not collected["domain"]:
+            raise self._error("problem has no (:domain ...) section", name)
+        if not collected["goal"]:
+            raise self._error("problem has no (:goal ...) section", name)
+        domain_name, domain_pos = collected["domain"][0]
+        return Problem(name.lower(), domain_name, tuple(collected["requirements"]),
+                       tuple(collected["objects"]), tuple(collected["init"]),
+                       collected["goal"][0], _pos(name), domain_pos)
+
+    # ------------------------------------------------------------ formulas
+    def atom(self, name, *terms):
+        return Atom(name.lower(), tuple(t.lower() for t in terms), _pos(name),
+                    tuple(_pos(t) for t in terms))
+
+    def conjunction(self, *parts):
+        # Nested conjunctions are flattened here, so deep (and (and ...)) stays shallow.
+        flat = []
+        for part in parts:
+            flat.extend(part.parts if isinstance(part, And) else (part,))
+        pos = flat[0].pos if flat else Pos(0, 0)
+        return And(tuple(flat), pos)
+
+    def negation(self, keyword, formula):
+        return Not(formula, _pos(keyword))
+
+    def equality(self, sign, left, right):
+        return Equals(left.lower(), right.lower(), _pos(sign), (_pos(left), _pos(right)))
+
+    # ------------------------------------------------------------ plans
+    def plan_step(self, name, *args):
+        return PlanStep(name.lower(), tuple(a.lower() for a in args), _pos(name))
+
+    def plan(self, *steps):
+        return steps
+
+
+_GRAMMAR = resources.files(__package__).joinpath("grammar.lark").read_text()
+
+# Shown instead of lark's terminal names in "expected ..." messages.
+_TERMINAL_TEXT = {"LPAR": "'('", "RPAR": "')'", "NAME": "a name", "VARIABLE": "a ?variable",
+                  "REQUIREMENT": "a :requirement", "DASH": "'-'", "NOT": "'not'", "EQUALS": "'='",
+                  "$END": "end of file"}
+
+
+@functools.lru_cache(maxsize=None)
+def _parser(start: str) -> Lark:
+    return Lark(_GRAMMAR, parser="lalr", start=start, maybe_placeholders=False,
+                transformer=_Builder())
+
+
+def _describe(terminals) -> str:
+    names = []
+    for t in sorted(terminals):
+        if t in _TERMINAL_TEXT:
+            names.append(_TERMINAL_TEXT[t])
+            continue
+        try:
+            pattern = _parser("start").get_terminal(t).pattern
+        except KeyError:  # lark's own end marker
+            names.append("end of file")
+            continue
+        names.append(f"'{pattern.value}'" if pattern.type == "str" else t)
+    names = sorted(set(names))
+    return names[0] if len(names) == 1 else "one of " + ", ".join(names)
+
+
+def _context(text: str, line: int, column: int) -> str:
+    lines = text.splitlines()
+    if not 1 <= line <= len(lines):
+        return ""
+    shown = lines[line - 1].expandtabs(1)
+    return f"{shown}\n{' ' * (column - 1)}^"
+
+
+def _syntax_error(err: UnexpectedInput, text: str, source: str) -> ParseError:
+    if isinstance(err, UnexpectedEOF):
+        lines = text.splitlines() or [""]
+        line, column = len(lines), len(lines[-1]) + 1
+        message = f"unexpected end of file, expected {_describe(err.expected)}"
+    elif isinstance(err, UnexpectedToken):
+        line, column = err.line, err.column
+        found = "end of file" if err.token.type == "$END" else repr(str(err.token))
+        if err.token.type == "$END":
+            lines = text.splitlines() or [""]
+            line, column = len(lines), len(lines[-1]) + 1
+        message = f"unexpected {found}, expected {_describe(err.expected)}"
+    else:
+        assert isinstance(err, UnexpectedCharacters)
+        line, column = err.line, err.column
+        char = text[err.pos_in_stream]
+        message = f"unexpected character {char!r}"
+    return ParseError(message, source, line, column, _context(text, line, column))
+
+
+def _parse(text: str, source: str, start: str):
+    try:
+        result = _parser(start).parse(text)
+    except UnexpectedInput as err:
+        raise _syntax_error(err, text, source) from None
+    except InputError as err:
+        err.source = source
+        err.context = _context(text, err.line, err.column)
+        raise
+    if isinstance(result, (Domain, Problem)):
+        result = dataclasses.replace(result, source=source)
+    return result
+
+
+def parse_pddl(text: str, source: str = "<string>") -> Domain | Problem:
+    """Parse a domain or a problem, whichever the text defines."""
+    return _parse(text, source, "start")
+
+
+def parse_plan(text: str, source: str = "<string>") -> tuple[PlanStep, ...]:
+    """Parse a plan file: one `(action arg ...)` a line; `;` comments (such as the cost line)."""
+    return _parse(text, source, "plan")
+
+
+def read_text(path: str | Path) -> str:
+    """Read an input file as UTF-8, turning OS and encoding failures into InputError."""
+    path = Path(path)
+    try:
+        data = path.read_bytes()
+    except OSError as err:
+        raise InputError(f"cannot read file: {err.strerror}", str(path)) from None
+    try:
+        return data.decode("utf-8")
+    except UnicodeDecodeError as err:
+        line = data[:err.start].count(b"\n") + 1
+        column = err.start - (data.rfind(b"\n", 0, err.start) + 1) + 1
+        raise InputError(f"invalid UTF-8 byte 0x{data[err.start]:02x}", str(path), line,
+                         column) from None

@@ -1,0 +1,110 @@
+"""Plans: the sas_plan file format, and a validator independent of the vector code.
+
+The validator reads the domain's action schemas and applies them to sets of ground facts,
+as the PDDL semantics says: it shares nothing with the S(x) search it checks.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from .pddl.check import TypeTable
+from .pddl.model import And, Atom, Domain, Equals, Formula, Not, PlanStep, Problem
+from .pddl.syntax import parse_plan, read_text
+from .world import Move, World
+
+
+@dataclass(frozen=True)
+class Plan:
+    steps: tuple[PlanStep, ...]
+
+    @property
+    def cost(self) -> int:
+        return len(self.steps)
+
+    @classmethod
+    def from_moves(cls, world: World, moves: tuple[Move, ...]) -> "Plan":
+        return cls(tuple(PlanStep("move", world.move_names(m)) for m in moves))
+
+    def paper_notation(self) -> list[str]:
+        """`MOVE(b3,b2,p2)` for each step, as the paper writes them."""
+        return [f"{s.action.upper()}({','.join(s.args)})" for s in self.steps]
+
+    def to_sas(self) -> str:
+        lines = [str(step) for step in self.steps]
+        lines.append(f"; cost = {self.cost} (unit cost)")
+        return "\n".join(lines) + "\n"
+
+
+def read_plan(path: str) -> Plan:
+    return Plan(parse_plan(read_text(path), str(path)))
+
+
+@dataclass(frozen=True)
+class Validation:
+    valid: bool
+    message: str
+    failed_step: int | None = None  # 1-based
+
+
+Fact = tuple[str, ...]
+
+
+def _holds(formula: Formula, facts: set[Fact], bind: dict[str, str]) -> Formula | None:
+    """None when the formula holds, else the first part of it that does not."""
+    if isinstance(formula, And):
+        for part in formula.parts:
+            failed = _holds(part, facts, bind)
+            if failed is not None:
+                return failed
+        return None
+    if isinstance(formula, Not):
+        return formula if _holds(formula.formula, facts, bind) is None else None
+    if isinstance(formula, Equals):
+        return None if bind.get(formula.left, formula.left) == bind.get(formula.right, formula.right) else formula
+    return None if _ground(formula, bind) in facts else formula
+
+
+def _ground(atom: Atom, bind: dict[str, str]) -> Fact:
+    return (atom.predicate, *(bind.get(a, a) for a in atom.args))
+
+
+def _show(formula: Formula, bind: dict[str, str]) -> str:
+    if isinstance(formula, Not):
+        return f"(not {_show(formula.formula, bind)})"
+    if isinstance(formula, Equals):
+        return f"(= {bind.get(formula.left, formula.left)} {bind.get(formula.right, formula.right)})"
+    return "(" + " ".join(_ground(formula, bind)) + ")"
+
+
+def validate(domain: Domain, problem: Problem, plan: Plan) -> Validation:
+    """Apply the plan step by step; say the first step that fails and why."""
+    types = TypeTable(domain)
+    object_type = {o.name: o.type for o in (*domain.constants, *problem.objects)}
+    actions = {a.name: a for a in domain.actions}
+    facts: set[Fact] = {_ground(a, {}) for a in problem.init}
+    for number, step in enumerate(plan.steps, 1):
+        where = f"step {number} {step}"
+        action = actions.get(step.action)
+        if action is None:
+            return Validation(False, f"{where}: the domain has no action '{step.action}'", number)
+        if len(step.args) != len(action.parameters):
+            return Validation(False, f"{where}: '{step.action}' takes {len(action.parameters)} "
+                              f"arguments, {len(step.args)} given", number)
+        for arg, param in zip(step.args, action.parameters):
+            if arg not in object_type:
+                return Validation(False, f"{where}: unknown object '{arg}'", number)
+            if not types.is_subtype(object_type[arg], param.type):
+                return Validation(False, f"{where}: '{arg}' is a {object_type[arg]}, "
+                                  f"{param.name} must be a {param.type}", number)
+        bind = {p.name: a for p, a in zip(action.parameters, step.args)}
+        failed = _holds(action.precondition, facts, bind)
+        if failed is not None:
+            return Validation(False, f"{where}: precondition {_show(failed, bind)} is false", number)
+        effects = action.effect.parts if isinstance(action.effect, And) else (action.effect,)
+        deletes = {_ground(e.formula, bind) for e in effects if isinstance(e, Not)}
+        adds = {_ground(e, bind) for e in effects if isinstance(e, Atom)}
+        facts = (facts - deletes) | adds
+    failed = _holds(problem.goal, facts, {})
+    if failed is not None:
+        return Validation(False, f"after {plan.cost} steps the goal {_show(failed, {})} is not reached")
+    return Validation(True, f"plan valid: {plan.cost} steps reach the goal")

@@ -1,0 +1,73 @@
+"""The built-in vector planners. Each declares what it is; `solve` checks support first.
+
+They are registered in the `bwplan.planners` entry-point group like any plugin.
+"""
+from __future__ import annotations
+
+import abc
+from dataclasses import dataclass
+
+from .ground import Task
+from .heuristics import HeuristicFn
+from .search import Limits, SearchObserver, SearchResult, best_first, breadth_first
+
+
+@dataclass(frozen=True)
+class VectorPlanner(abc.ABC):
+    """A planner over the paper's S(x) vectors: it takes only the blockworld domain shape."""
+    name: str
+    description: str
+    optimal: bool
+    complete: bool
+    uses_heuristic: bool
+
+    def supports(self, task: Task) -> str | None:
+        """None when the planner can take the task, else the reason it cannot."""
+        return task.shape_error
+
+    @abc.abstractmethod
+    def solve(self, task: Task, heuristic: HeuristicFn | None, limits: Limits,
+              observer: SearchObserver | None = None, **options) -> SearchResult:
+        """Search; `options` carries planner-specific settings such as `weight`."""
+
+
+class _BestFirst(VectorPlanner):
+    @abc.abstractmethod
+    def priority(self, **options):
+        """The key `(g, h) -> tuple` the open list is ordered by."""
+
+    def solve(self, task, heuristic, limits, observer=None, **options):
+        return best_first(task.world, task.initial, task.goal, heuristic,
+                          self.priority(**options), limits, observer)
+
+
+class AStar(_BestFirst):
+    def priority(self, **options):
+        return lambda g, h: (g + h, h)
+
+
+class WeightedAStar(_BestFirst):
+    def priority(self, weight: float = 2.0, **options):
+        return lambda g, h: (g + weight * h, h)
+
+
+class UniformCost(_BestFirst):
+    def priority(self, **options):
+        return lambda g, h: (g,)
+
+
+class GreedyBestFirst(_BestFirst):
+    def priority(self, **options):
+        return lambda g, h: (h, g)
+
+
+class BreadthFirst(VectorPlanner):
+    def solve(self, task, heuristic, limits, observer=None, **options):
+        return breadth_first(task.world, task.initial, task.goal, limits, observer)
+
+
+ASTAR = AStar("astar", "A* with f = g + h (the paper's planner)", True, True, True)
+WASTAR = WeightedAStar("wastar", "weighted A*, f = g + W*h (--weight, default 2)", False, True, True)
+UCS = UniformCost("ucs", "uniform-cost search (Dijkstra), f = g", True, True, False)
+GBFS = GreedyBestFirst("gbfs", "greedy best-first search, f = h", False, True, True)
+BFS = BreadthFirst("bfs", "breadth-first search, goal test on generation", True, True, False)

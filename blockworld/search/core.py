@@ -1,0 +1,185 @@
+"""One best-first engine (A*, UCS, GBFS, weighted A*) and breadth-first search.
+
+Node ids are generation numbers: the root is 0, the k-th generated successor is k. An
+observer, when given, hears of every generated node (duplicates included, flagged), every
+expansion and the solution; without one the loop pays a single `is None` test per event.
+
+Tie-breaking (A*): lowest f, then lowest h (prefer nodes nearer the goal), then the node
+generated first. Duplicate detection keeps the best g per state; a state reached again with
+a lower g is reopened, so heuristics that are admissible but not consistent stay optimal.
+"""
+from __future__ import annotations
+
+import heapq
+import os
+import time
+from collections import deque
+from dataclasses import dataclass, field
+from typing import Callable, Protocol
+
+from ..world import Goal, Move, State, World
+
+Heuristic = Callable[[State], float]
+Priority = Callable[[int, float], tuple]
+
+_CHECK_EVERY = 64  # expansions between clock and memory checks
+
+
+@dataclass(frozen=True)
+class Limits:
+    max_expansions: int | None = None
+    timeout: float | None = None        # seconds
+    max_memory_mb: float | None = None  # resident set size of the whole process
+
+
+@dataclass
+class SearchResult:
+    status: str                       # solved | unsolvable | timeout | limit
+    plan: tuple[Move, ...] | None
+    expanded: int = 0
+    generated: int = 0
+    seconds: float = 0.0
+    stored: int = 0                   # distinct states kept
+    reason: str = ""                  # what stopped it, for timeout and limit
+    extra: dict = field(default_factory=dict)
+
+
+class SearchObserver(Protocol):
+    def generated(self, node: int, parent: int | None, move: Move | None, state: State,
+                  g: int, h: float, duplicate: bool) -> None: ...
+    def expanded(self, node: int, order: int) -> None: ...
+    def solved(self, path: list[int]) -> None: ...
+
+
+def _rss_mb() -> float:
+    try:
+        with open("/proc/self/statm") as statm:
+            return int(statm.read().split()[1]) * os.sysconf("SC_PAGE_SIZE") / 2**20
+    except OSError:
+        return 0.0
+
+
+class _Guard:
+    """Checks the limits every few expansions; says why the search must stop, if it must."""
+
+    def __init__(self, limits: Limits):
+        self.limits = limits
+        self.start = time.perf_counter()
+        self.deadline = self.start + limits.timeout if limits.timeout is not None else None
+
+    def check(self, expanded: int) -> tuple[str, str] | None:
+        limits = self.limits
+        if limits.max_expansions is not None and expanded >= limits.max_expansions:
+            return "limit", f"reached --max-expansions {limits.max_expansions}"
+        if expanded % _CHECK_EVERY:
+            return None
+        if self.deadline is not None and time.perf_counter() >= self.deadline:
+            return "timeout", f"reached --timeout {limits.timeout:g} s"
+        if limits.max_memory_mb is not None and _rss_mb() >= limits.max_memory_mb:
+            return "limit", f"reached --max-memory {limits.max_memory_mb:g} MB"
+        return None
+
+    def elapsed(self) -> float:
+        return time.perf_counter() - self.start
+
+
+def _path(parents: dict[State, tuple[State, Move] | None], state: State) -> tuple[Move, ...]:
+    moves = []
+    while parents[state] is not None:
+        state, move = parents[state]
+        moves.append(move)
+    return tuple(reversed(moves))
+
+
+def best_first(world: World, initial: State, goal: Goal, heuristic: Heuristic,
+               priority: Priority, limits: Limits = Limits(),
+               observer: SearchObserver | None = None) -> SearchResult:
+    """Expand states in order of `priority(g, h)`; goal test on expansion."""
+    guard = _Guard(limits)
+    h0 = heuristic(initial)
+    best_g: dict[State, int] = {initial: 0}
+    parents: dict[State, tuple[State, Move] | None] = {initial: None}
+    node_path: dict[State, int] = {initial: 0}  # node id that holds a state's best path
+    closed: set[State] = set()
+    heap = [(*priority(0, h0), 0, 0, initial)]
+    generated = expanded = 0
+    if observer is not None:
+        observer.generated(0, None, None, initial, 0, h0, False)
+    while heap:
+        *_, node, g, state = heapq.heappop(heap)
+        if state in closed or g > best_g[state]:
+            continue  # a stale entry: this state was reached more cheaply since
+        if goal.satisfied_by(world, state):
+            plan = _path(parents, state)
+            if observer is not None:
+                observer.solved(_node_ids(parents, node_path, state))
+            return SearchResult("solved", plan, expanded, generated, guard.elapsed(), len(best_g))
+        stop = guard.check(expanded)
+        if stop:
+            return SearchResult(stop[0], None, expanded, generated, guard.elapsed(), len(best_g), stop[1])
+        closed.add(state)
+        expanded += 1
+        if observer is not None:
+            observer.expanded(node, expanded)
+        child_g = g + 1
+        for move, child in world.successors(state):
+            generated += 1
+            known = best_g.get(child)
+            duplicate = known is not None and known <= child_g
+            h = heuristic(child) if not duplicate or observer is not None else 0.0
+            if observer is not None:
+                observer.generated(generated, node, move, child, child_g, h, duplicate)
+            if duplicate:
+                continue
+            best_g[child] = child_g
+            parents[child] = (state, move)
+            node_path[child] = generated
+            closed.discard(child)
+            heapq.heappush(heap, (*priority(child_g, h), generated, child_g, child))
+    return SearchResult("unsolvable", None, expanded, generated, guard.elapsed(), len(best_g))
+
+
+def _node_ids(parents, node_path, state) -> list[int]:
+    ids = [node_path[state]]
+    while parents[state] is not None:
+        state = parents[state][0]
+        ids.append(node_path[state])
+    return ids[::-1]
+
+
+def breadth_first(world: World, initial: State, goal: Goal, limits: Limits = Limits(),
+                  observer: SearchObserver | None = None) -> SearchResult:
+    """Breadth-first search with the goal test on generation: optimal for unit costs."""
+    guard = _Guard(limits)
+    parents: dict[State, tuple[State, Move] | None] = {initial: None}
+    node_path = {initial: 0}
+    if observer is not None:
+        observer.generated(0, None, None, initial, 0, 0.0, False)
+    if goal.satisfied_by(world, initial):
+        return SearchResult("solved", (), 0, 0, guard.elapsed(), 1)
+    queue = deque([(initial, 0, 0)])
+    generated = expanded = 0
+    while queue:
+        state, node, g = queue.popleft()
+        stop = guard.check(expanded)
+        if stop:
+            return SearchResult(stop[0], None, expanded, generated, guard.elapsed(), len(parents), stop[1])
+        expanded += 1
+        if observer is not None:
+            observer.expanded(node, expanded)
+        for move, child in world.successors(state):
+            generated += 1
+            duplicate = child in parents
+            if observer is not None:
+                observer.generated(generated, node, move, child, g + 1, 0.0, duplicate)
+            if duplicate:
+                continue
+            parents[child] = (state, move)
+            node_path[child] = generated
+            if goal.satisfied_by(world, child):
+                if observer is not None:
+                    observer.solved(_node_ids(parents, node_path, child))
+                return SearchResult("solved", _path(parents, child), expanded, generated,
+                                    guard.elapsed(), len(parents))
+            queue.append((child, generated, g + 1))
+    return SearchResult("unsolvable", None, expanded, generated, guard.elapsed(), len(parents))

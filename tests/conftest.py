@@ -1,0 +1,25 @@
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parent.parent
+PROBLEMS = ROOT / "problems"
+DOMAIN = ROOT / "domain" / "blockworld.pddl"
+
+
+def run_cli(*args, cwd=None):
+    """Run `bwplan` as a user would, in a fresh process."""
+    return subprocess.run([sys.executable, "-m", "blockworld", *map(str, args)],
+                          capture_output=True, text=True, cwd=cwd)
+
+
+@pytest.fixture
+def write(tmp_path):
+    """Write text to a file under tmp_path and return its path."""
+    def _write(name: str, text: str) -> Path:
+        path = tmp_path / name
+        path.write_text(text)
+        return path
+    return _write

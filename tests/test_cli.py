@@ -1,0 +1,73 @@
+"""`bwplan run` and `bwplan validate` as a user calls them: output, files, exit codes."""
+import json
+
+from conftest import PROBLEMS, run_cli
+
+
+def test_run_prints_vectors_plan_and_statistics():
+    out = run_cli("run", PROBLEMS / "paper-example.pddl")
+    assert out.returncode == 0, out.stderr
+    assert "initial  B = (0,3,0)  P = (1,0,2,0)" in out.stdout
+    assert "goal     B = (0,0,1)  P = (0,3,2,0)" in out.stdout
+    assert "1. MOVE(b3,b2,p2)" in out.stdout and "2. MOVE(b1,p1,b3)" in out.stdout
+    assert "expanded 3, generated 18" in out.stdout
+
+
+def test_json_output():
+    out = run_cli("run", PROBLEMS / "partial-goal.pddl", "--json")
+    data = json.loads(out.stdout)
+    assert data["status"] == "solved" and data["length"] == 3
+    assert data["planner"] == "astar" and data["heuristic"] == "paper"
+    assert data["initial"] == {"B": [2, 3, 0], "P": [1, 0, 0]}
+    assert data["goal"] == {"B": [None, None, 1], "P": [None, 2, None]}
+    assert all(len(step) == 3 for step in data["plan"])
+    assert {"expanded", "generated", "seconds"} <= data.keys()
+
+
+def test_plan_file_round_trips_through_validate(tmp_path):
+    plan = tmp_path / "sas_plan"
+    out = run_cli("run", PROBLEMS / "paper-example.pddl", "--plan-file", plan)
+    assert out.returncode == 0
+    assert plan.read_text() == "(move b3 b2 p2)\n(move b1 p1 b3)\n; cost = 2 (unit cost)\n"
+    check = run_cli("validate", PROBLEMS / "paper-example.pddl", plan)
+    assert (check.returncode, check.stdout.strip()) == (0, "plan valid: 2 steps reach the goal")
+
+
+def test_invalid_plan_exit_code(tmp_path):
+    plan = tmp_path / "bad_plan"
+    plan.write_text("(move b1 p1 b3)\n(move b1 b3 p2)\n")
+    check = run_cli("validate", PROBLEMS / "paper-example.pddl", plan)
+    assert check.returncode == 10
+    assert "after 2 steps the goal" in check.stdout
+
+
+def test_unsolvable_and_limit_exit_codes():
+    unsolvable = run_cli("run", PROBLEMS / "unsolvable.pddl", "--json")
+    assert unsolvable.returncode == 10
+    data = json.loads(unsolvable.stdout)
+    assert (data["status"], data["plan"], data["length"]) == ("unsolvable", [], None)
+    limited = run_cli("run", PROBLEMS / "larger.pddl", "--heuristic", "blind", "--max-expansions", "5", "--json")
+    assert limited.returncode == 11
+    assert json.loads(limited.stdout)["status"] == "limit"
+
+
+def test_input_error_is_one_positioned_line_without_traceback(write):
+    path = write("bad.pddl", "(define (problem p)\n  (:domain blockworld)\n  (:objects b1 - block\n")
+    out = run_cli("run", path)
+    assert out.returncode == 3
+    first = out.stderr.splitlines()[0]
+    assert first.startswith(f"bwplan: error: {path}:3:23: unexpected end of file")
+    assert "Traceback" not in out.stderr
+
+
+def test_usage_errors_exit_2():
+    out = run_cli("run", PROBLEMS / "paper-example.pddl", "--planner", "nope")
+    assert out.returncode == 2
+    assert "unknown planner 'nope'" in out.stderr and "astar" in out.stderr
+    assert run_cli("run", PROBLEMS / "paper-example.pddl", "--max-expansions", "0").returncode == 2
+
+
+def test_help_documents_exit_codes_and_examples():
+    out = run_cli("run", "--help")
+    assert "Exit codes:" in out.stdout and "11  stopped by a limit" in out.stdout
+    assert "bwplan run problems/paper-example.pddl" in out.stdout

@@ -71,9 +71,9 @@ def _vector_text(values) -> str:
 
 def _states_json(task) -> dict:
     world = task.world
-    b0, p0 = world.vectors(task.initial)
+    entries = list(world.decode(task.initial))  # not world.vectors: numpy is slow to import
     bg, pg = task.goal.vectors(world)
-    return {"initial": {"B": [int(v) for v in b0], "P": [int(v) for v in p0]},
+    return {"initial": {"B": entries[:world.n], "P": entries[world.n:]},
             "goal": {"B": bg, "P": pg}}
 
 

@@ -11,8 +11,6 @@ from array import array
 from dataclasses import dataclass
 from typing import Iterator
 
-import numpy as np
-
 State = bytes
 # A move as location indices: (block's own location index, from, to).
 Move = tuple[int, int, int]
@@ -63,8 +61,10 @@ class World:
     def decode(self, state: State) -> array:
         return array(self.typecode, state)
 
-    def vectors(self, state: State) -> tuple[np.ndarray, np.ndarray]:
+    def vectors(self, state: State) -> tuple["np.ndarray", "np.ndarray"]:
         """The paper's (B, P) for a state, as numpy integer arrays."""
+        import numpy as np  # only output and observers need it; keeps start-up fast
+
         values = np.frombuffer(state, dtype=np.uint8 if self.typecode == "B" else np.uint16)
         values = values.astype(np.int64)
         return values[:self.n], values[self.n:]

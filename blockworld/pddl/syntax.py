@@ -162,8 +162,9 @@ _TERMINAL_TEXT = {"LPAR": "'('", "RPAR": "')'", "NAME": "a name", "VARIABLE": "a
 
 @functools.lru_cache(maxsize=None)
 def _parser(start: str) -> Lark:
+    # cache=True keeps the LALR tables in the temp dir: building them is most of start-up.
     return Lark(_GRAMMAR, parser="lalr", start=start, maybe_placeholders=False,
-                transformer=_Builder())
+                transformer=_Builder(), cache=True)
 
 
 def _describe(terminals) -> str:

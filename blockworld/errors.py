@@ -43,8 +43,10 @@ class InputError(BwplanError):
         return self.source
 
     def __str__(self) -> str:
+        # One readable line even when the message quotes a name millions of characters long.
+        message = self.message if len(self.message) <= 400 else self.message[:397] + "..."
         where = self.location
-        return f"{where}: {self.message}" if where else self.message
+        return f"{where}: {message}" if where else message
 
 
 class ParseError(InputError):

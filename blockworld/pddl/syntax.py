@@ -14,6 +14,7 @@ from lark import Lark, Token, Transformer, v_args
 from lark.exceptions import UnexpectedCharacters, UnexpectedEOF, UnexpectedInput, UnexpectedToken
 
 from ..errors import InputError, ParseError
+from .bounds import MAX_INPUT_BYTES, check_nesting, context_line, end_position, shown
 from .model import (Action, And, Atom, Domain, Equals, Not, PlanStep, Pos, Predicate, Problem,
                     Requirement, TypedName)
 
@@ -183,42 +184,33 @@ def _describe(terminals) -> str:
     return names[0] if len(names) == 1 else "one of " + ", ".join(names)
 
 
-def _context(text: str, line: int, column: int) -> str:
-    lines = text.splitlines()
-    if not 1 <= line <= len(lines):
-        return ""
-    shown = lines[line - 1].expandtabs(1)
-    return f"{shown}\n{' ' * (column - 1)}^"
-
-
 def _syntax_error(err: UnexpectedInput, text: str, source: str) -> ParseError:
     if isinstance(err, UnexpectedEOF):
-        lines = text.splitlines() or [""]
-        line, column = len(lines), len(lines[-1]) + 1
+        line, column = end_position(text)
         message = f"unexpected end of file, expected {_describe(err.expected)}"
     elif isinstance(err, UnexpectedToken):
         line, column = err.line, err.column
-        found = "end of file" if err.token.type == "$END" else repr(str(err.token))
+        found = "end of file" if err.token.type == "$END" else repr(shown(str(err.token)))
         if err.token.type == "$END":
-            lines = text.splitlines() or [""]
-            line, column = len(lines), len(lines[-1]) + 1
+            line, column = end_position(text)
         message = f"unexpected {found}, expected {_describe(err.expected)}"
     else:
         assert isinstance(err, UnexpectedCharacters)
         line, column = err.line, err.column
         char = text[err.pos_in_stream]
         message = f"unexpected character {char!r}"
-    return ParseError(message, source, line, column, _context(text, line, column))
+    return ParseError(message, source, line, column, context_line(text, line, column))
 
 
 def _parse(text: str, source: str, start: str):
+    check_nesting(text, source)
     try:
         result = _parser(start).parse(text)
     except UnexpectedInput as err:
         raise _syntax_error(err, text, source) from None
     except InputError as err:
         err.source = source
-        err.context = _context(text, err.line, err.column)
+        err.context = context_line(text, err.line, err.column)
         raise
     if isinstance(result, (Domain, Problem)):
         result = dataclasses.replace(result, source=source)
@@ -239,9 +231,13 @@ def read_text(path: str | Path) -> str:
     """Read an input file as UTF-8, turning OS and encoding failures into InputError."""
     path = Path(path)
     try:
-        data = path.read_bytes()
+        with path.open("rb") as handle:  # read no more than the limit, whatever the file is
+            data = handle.read(MAX_INPUT_BYTES + 1)
     except OSError as err:
         raise InputError(f"cannot read file: {err.strerror}", str(path)) from None
+    if len(data) > MAX_INPUT_BYTES:
+        raise InputError(f"file is larger than {MAX_INPUT_BYTES // 2**20} MB, the most bwplan "
+                         "reads (is it the right file?)", str(path))
     try:
         return data.decode("utf-8")
     except UnicodeDecodeError as err:

@@ -141,7 +141,8 @@ def _print_run(task, result) -> None:
         click.echo("no plan: the goal cannot be reached from the initial state (search space exhausted)")
     else:
         click.echo(f"stopped ({result.status}): {result.reason}")
-    click.echo(f"expanded {result.expanded}, generated {result.generated}, {result.seconds:.3f} s")
+    counts = ["?" if n is None else n for n in (result.expanded, result.generated)]
+    click.echo(f"expanded {counts[0]}, generated {counts[1]}, {result.seconds:.3f} s")
 
 
 @main.command(epilog=EXIT_CODES)
@@ -150,10 +151,10 @@ def _print_run(task, result) -> None:
 @click.option("--domain", "domain_path", type=click.Path(dir_okay=False), help="Domain file.")
 def validate(problem, planfile, domain_path):
     """Check that PLANFILE solves PROBLEM: valid, or the first failing step and why."""
-    from .plan import read_plan, validate as check
+    from .plan import read_plan, validate_task
     from .solve import load_task
 
     task = load_task(problem, domain_path)
-    verdict = check(task.domain, task.problem, read_plan(planfile))
+    verdict = validate_task(task, read_plan(planfile))
     click.echo(verdict.message)
     sys.exit(ExitCode.SOLVED if verdict.valid else ExitCode.UNSOLVABLE)

@@ -76,12 +76,22 @@ def _show(formula: Formula, bind: dict[str, str]) -> str:
     return "(" + " ".join(_ground(formula, bind)) + ")"
 
 
-def validate(domain: Domain, problem: Problem, plan: Plan) -> Validation:
-    """Apply the plan step by step; say the first step that fails and why."""
+def validate_task(task, plan: Plan) -> Validation:
+    """`validate` on a loaded Task, with the free facts bwplan derived when the file has none."""
+    initial = {_ground(a, {}) for a in task.problem.init}
+    if task.world is not None:
+        initial |= task.world.facts(task.initial)
+    return validate(task.domain, task.problem, plan, initial)
+
+
+def validate(domain: Domain, problem: Problem, plan: Plan,
+             initial: set[Fact] | None = None) -> Validation:
+    """Apply the plan step by step from `initial` (default: the problem's init facts);
+    say the first step that fails and why."""
     types = TypeTable(domain)
     object_type = {o.name: o.type for o in (*domain.constants, *problem.objects)}
     actions = {a.name: a for a in domain.actions}
-    facts: set[Fact] = {_ground(a, {}) for a in problem.init}
+    facts: set[Fact] = initial if initial is not None else {_ground(a, {}) for a in problem.init}
     for number, step in enumerate(plan.steps, 1):
         where = f"step {number} {step}"
         action = actions.get(step.action)

@@ -6,10 +6,28 @@ from __future__ import annotations
 
 import abc
 from dataclasses import dataclass
+from typing import Protocol
 
 from .ground import Task
 from .heuristics import HeuristicFn
 from .search import Limits, SearchObserver, SearchResult, best_first, breadth_first
+
+
+class Planner(Protocol):
+    """What every registered planner declares and does (built-in or plugin)."""
+    name: str
+    description: str
+    optimal: bool          # returns shortest plans
+    complete: bool         # finds a plan whenever one exists, and proves unsolvable otherwise
+    uses_heuristic: bool   # takes --heuristic
+    problems: str          # which problems it takes, in words (`supports` decides)
+
+    def supports(self, task: Task) -> str | None:
+        """None when the planner can take the task, else the reason it cannot."""
+
+    def solve(self, task: Task, heuristic: HeuristicFn | None, limits: Limits,
+              observer: SearchObserver | None = None, **options) -> SearchResult:
+        """Plan; `SearchResult.plan` is a tuple of moves or a `Plan`; counts may be None."""
 
 
 @dataclass(frozen=True)
@@ -20,6 +38,7 @@ class VectorPlanner(abc.ABC):
     optimal: bool
     complete: bool
     uses_heuristic: bool
+    problems = "blockworld-shape domains (the S(x) vectors); goals of above/free facts"
 
     def supports(self, task: Task) -> str | None:
         """None when the planner can take the task, else the reason it cannot."""

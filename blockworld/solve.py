@@ -49,8 +49,8 @@ class Result:
     planner: str
     heuristic: str | None
     plan: Plan | None
-    expanded: int
-    generated: int
+    expanded: int | None   # None when the planner does not report it (some plugins)
+    generated: int | None
     seconds: float
     reason: str = ""
     extra: dict = field(default_factory=dict)

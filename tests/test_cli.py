@@ -71,3 +71,11 @@ def test_help_documents_exit_codes_and_examples():
     out = run_cli("run", "--help")
     assert "Exit codes:" in out.stdout and "11  stopped by a limit" in out.stdout
     assert "bwplan run problems/paper-example.pddl" in out.stdout
+
+
+def test_validate_uses_the_free_facts_bwplan_derives(write, tmp_path):
+    text = (PROBLEMS / "paper-example.pddl").read_text()
+    problem = write("p.pddl", text.replace("(free b1) (free b3) (free p2) (free p4)", ""))
+    plan = write("sas_plan", "(move b3 b2 p2)\n(move b1 p1 b3)\n")
+    check = run_cli("validate", problem, plan)
+    assert (check.returncode, check.stdout.strip()) == (0, "plan valid: 2 steps reach the goal")

@@ -7,7 +7,8 @@ import traceback
 
 import click
 
-from .errors import BwplanError, ExitCode, InputError
+from .errors import BwplanError, ExitCode, InputError, UsageError
+from .tree import TABLE_FORMATS, TreeRecorder, check_path, export, format_table, table_rows
 
 EXIT_CODES = """\b
 Exit codes:
@@ -91,8 +92,16 @@ def _states_json(task) -> dict:
 @click.option("--max-expansions", type=click.IntRange(min=1), help="Stop after N expansions (status limit).")
 @click.option("--timeout", type=click.FloatRange(min=0, min_open=True), help="Stop after SECONDS (status timeout).")
 @click.option("--max-memory", type=click.FloatRange(min=1), help="Stop when the process uses MB of memory.")
+@click.option("--tree", "tree_file", type=click.Path(dir_okay=False),
+              help="Write the search tree to FILE; the extension picks the format: .graphml, .gexf, "
+                   ".json (node-link), .dot, or a Fig. 3-like picture .svg / .png.")
+@click.option("--tree-depth", type=click.IntRange(min=0), help="Levels below the root kept in the tree file (default: all).")
+@click.option("--table", "show_table", is_flag=True, help="Print Table I: the root and its children, with g, h, f.")
+@click.option("--table-depth", type=click.IntRange(min=0), default=1, show_default=True,
+              help="Levels below the root shown by --table.")
+@click.option("--table-format", type=click.Choice(TABLE_FORMATS), default="text", show_default=True)
 def run(problem, domain_path, planner, heuristic, weight, as_json, plan_file, max_expansions,
-        timeout, max_memory):
+        timeout, max_memory, tree_file, tree_depth, show_table, table_depth, table_format):
     """Plan for PROBLEM and print the plan.
 
     \b
@@ -102,13 +111,16 @@ def run(problem, domain_path, planner, heuristic, weight, as_json, plan_file, ma
       bwplan run problems/large.pddl --timeout 10 --max-expansions 100000
     """
     from .output import write_atomic
-    from .search import Limits
-    from .solve import load_task, solve
 
-    task = load_task(problem, domain_path)
-    options = {} if weight is None else {"weight": weight}
-    limits = Limits(max_expansions, timeout, max_memory)
-    result = solve(task, planner, heuristic, limits, **options)
+    if show_table and as_json:
+        raise UsageError("--table prints text; it cannot be combined with --json")
+    if tree_file:
+        check_path(tree_file)
+    task, result, recorder = _search(problem, domain_path, planner, heuristic, weight,
+                                     (max_expansions, timeout, max_memory),
+                                     record=bool(tree_file or show_table))
+    if tree_file:
+        export(recorder.graph(tree_depth), tree_file)
     if plan_file and result.plan is not None:
         write_atomic(plan_file, result.plan.to_sas())
     if as_json:
@@ -123,7 +135,54 @@ def run(problem, domain_path, planner, heuristic, weight, as_json, plan_file, ma
         click.echo(json.dumps(payload))
     else:
         _print_run(task, result)
+    if show_table:
+        click.echo(format_table(table_rows(recorder.graph(table_depth), table_depth), table_format), nl=False)
     sys.exit(STATUS_EXIT[result.status])
+
+
+def _search(problem, domain_path, planner, heuristic, weight, limits, record: bool):
+    """Load and solve; with `record`, a TreeRecorder observes the search (else none: no cost)."""
+    from .search import Limits
+    from .solve import load_task, solve
+
+    task = load_task(problem, domain_path)
+    recorder = None
+    if record:
+        if task.world is None:
+            raise UsageError("the search tree and Table I need a problem in the blockworld domain")
+        recorder = TreeRecorder(task.world)
+    options = {} if weight is None else {"weight": weight}
+    result = solve(task, planner, heuristic, Limits(*limits), observer=recorder, **options)
+    if recorder is not None and not recorder.nodes:
+        raise UsageError(f"planner '{planner}' does not report its search tree")
+    return task, result, recorder
+
+
+@main.command(epilog=EXIT_CODES)
+@click.argument("problem", type=click.Path(dir_okay=False))
+@click.argument("file", type=click.Path(dir_okay=False))
+def tree(problem, file, domain_path, planner, heuristic, weight, max_expansions, timeout,
+         max_memory, tree_depth):
+    """Search PROBLEM and write its search tree to FILE (format by extension); no plan printed.
+
+    \b
+    Examples:
+      bwplan tree problems/paper-example.pddl tree.png
+      bwplan tree problems/experiment.pddl tree.graphml --tree-depth 2
+    """
+    check_path(file)
+    _, result, recorder = _search(problem, domain_path, planner, heuristic, weight,
+                                  (max_expansions, timeout, max_memory), record=True)
+    graph = recorder.graph(tree_depth)
+    export(graph, file)
+    click.echo(f"search {result.status}: wrote {graph.number_of_nodes()} nodes to {file}")
+    sys.exit(STATUS_EXIT[result.status])
+
+
+# `tree` takes the same search options as `run`, defined once there.
+tree.params.extend(p for p in run.params if p.name in {
+    "domain_path", "planner", "heuristic", "weight", "max_expansions", "timeout", "max_memory",
+    "tree_depth"})
 
 
 def _print_run(task, result) -> None:

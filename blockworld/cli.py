@@ -217,3 +217,31 @@ def validate(problem, planfile, domain_path):
     verdict = validate_task(task, read_plan(planfile))
     click.echo(verdict.message)
     sys.exit(ExitCode.SOLVED if verdict.valid else ExitCode.UNSOLVABLE)
+
+
+@main.command("import-ipc", epilog=EXIT_CODES)
+@click.argument("file", type=click.Path(dir_okay=False))
+@click.option("--places", type=click.IntRange(min=1), help="Number of places (default: one per block).")
+@click.option("-o", "--output", type=click.Path(dir_okay=False), help="Write here instead of stdout.")
+def import_ipc(file, places, output):
+    """Convert an IPC 4-operator blocks problem FILE into the blockworld domain.
+
+    Goal (on x y) becomes (above y x), (clear x) becomes (free x); (ontable x) is left
+    open, with a warning. With one place per block the optimal number of moves is half the
+    4-operator optimum.
+
+    \b
+    Examples:
+      bwplan import-ipc probBLOCKS-4-0.pddl -o blocks-4-0.pddl
+      bwplan import-ipc probBLOCKS-9-0.pddl --places 5
+    """
+    from .ipc import convert_file
+    from .output import write_atomic
+
+    conversion = convert_file(file, places)
+    for warning in conversion.warnings:
+        click.echo(f"bwplan: warning: {warning}", err=True)
+    if output:
+        write_atomic(output, conversion.text)
+    else:
+        click.echo(conversion.text, nl=False)

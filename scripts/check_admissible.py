@@ -1,0 +1,52 @@
+"""Exhaustive admissibility check: h(s) <= h*(s) on every reachable state of small random problems."""
+import sys
+from collections import deque
+
+from blockworld.generate import generate
+from blockworld.ground import ground, builtin_domain
+from blockworld.pddl.check import check_domain
+from blockworld.pddl.syntax import parse_pddl
+from blockworld.registry import HEURISTICS
+
+
+def task_for(blocks, places, seed, partial):
+    domain = builtin_domain()
+    return ground(domain, parse_pddl(generate(blocks, places, seed, partial)), check_domain(domain))
+
+
+def true_distances(task):
+    world, goal = task.world, task.goal
+    seen, queue = {task.initial}, deque([task.initial])
+    while queue:
+        s = queue.popleft()
+        for _, c in world.successors(s):
+            if c not in seen:
+                seen.add(c)
+                queue.append(c)
+    dist = {s: 0 for s in seen if goal.satisfied_by(world, s)}
+    queue = deque(dist)
+    while queue:  # moves are reversible, so distances to the goal set are a BFS from it
+        s = queue.popleft()
+        for _, c in world.successors(s):
+            if c not in dist:
+                dist[c] = dist[s] + 1
+                queue.append(c)
+    return dist
+
+
+if __name__ == "__main__":
+    names = sys.argv[1:] or ["in-position", "st"]
+    worst = {}
+    for blocks in range(2, 7):
+        for places in range(1, 4):
+            for seed in range(4):
+                for partial in (False, True):
+                    task = task_for(blocks, places, seed, partial)
+                    dist = true_distances(task)
+                    for name in names:
+                        h = HEURISTICS.get(name).make(task.world, task.goal)
+                        for s, d in dist.items():
+                            v = h(s)
+                            assert v <= d, (name, blocks, places, seed, partial, s, v, d)
+                            worst.setdefault(name, []).append(v / d if d else 1.0)
+            print(blocks, places, "ok", {k: round(sum(v) / len(v), 3) for k, v in worst.items()}, flush=True)

@@ -85,7 +85,9 @@ def _states_json(task) -> dict:
 @click.option("--planner", default="astar", show_default=True, help="Planner name (see `bwplan planners`).")
 @click.option("--heuristic", default="paper", show_default=True,
               help="Heuristic name: 'paper' is eq. 7 as written (admissible); 'paper-printed' is "
-                   "eq. 7 without its 1/2, as the paper prints it (overestimates, plans may not be optimal).")
+                   "eq. 7 without its 1/2, as the paper prints it (overestimates, plans may not be optimal); "
+                   "'st' is the strongest admissible one (blocks not in position + deadlocks; "
+                   "fastest optimal search).")
 @click.option("--weight", type=float, default=None, help="Weight W for --planner wastar.")
 @click.option("--json", "as_json", is_flag=True, help="Print one JSON object instead of text.")
 @click.option("--plan-file", type=click.Path(dir_okay=False), help="Write the plan as a sas_plan file.")

@@ -66,6 +66,14 @@ def main(debug: bool) -> None:
     """
 
 
+STRICT_HELP = "Make a feature used without its :requirements declared an error, not a warning."
+
+
+def _warn(warnings) -> None:
+    for warning in warnings:
+        click.echo(f"bwplan: warning: {warning}", err=True)
+
+
 def _vector_text(values) -> str:
     return "(" + ",".join("*" if v is None else str(int(v)) for v in values) + ")"
 
@@ -102,8 +110,9 @@ def _states_json(task) -> dict:
 @click.option("--table-depth", type=click.IntRange(min=0), default=1, show_default=True,
               help="Levels below the root shown by --table.")
 @click.option("--table-format", type=click.Choice(TABLE_FORMATS), default="text", show_default=True)
+@click.option("--strict", is_flag=True, help=STRICT_HELP)
 def run(problem, domain_path, planner, heuristic, weight, as_json, plan_file, max_expansions,
-        timeout, max_memory, tree_file, tree_depth, show_table, table_depth, table_format):
+        timeout, max_memory, tree_file, tree_depth, show_table, table_depth, table_format, strict):
     """Plan for PROBLEM and print the plan.
 
     \b
@@ -120,7 +129,7 @@ def run(problem, domain_path, planner, heuristic, weight, as_json, plan_file, ma
         check_path(tree_file)
     task, result, recorder = _search(problem, domain_path, planner, heuristic, weight,
                                      (max_expansions, timeout, max_memory),
-                                     record=bool(tree_file or show_table))
+                                     record=bool(tree_file or show_table), strict=strict)
     if tree_file:
         export(recorder.graph(tree_depth), tree_file)
     if plan_file and result.plan is not None:
@@ -142,12 +151,14 @@ def run(problem, domain_path, planner, heuristic, weight, as_json, plan_file, ma
     sys.exit(STATUS_EXIT[result.status])
 
 
-def _search(problem, domain_path, planner, heuristic, weight, limits, record: bool):
+def _search(problem, domain_path, planner, heuristic, weight, limits, record: bool,
+            strict: bool = False):
     """Load and solve; with `record`, a TreeRecorder observes the search (else none: no cost)."""
     from .search import Limits
     from .solve import load_task, solve
 
-    task = load_task(problem, domain_path)
+    task = load_task(problem, domain_path, strict)
+    _warn(task.warnings)
     recorder = None
     if record:
         if task.world is None:
@@ -210,12 +221,14 @@ def _print_run(task, result) -> None:
 @click.argument("problem", type=click.Path(dir_okay=False))
 @click.argument("planfile", type=click.Path(dir_okay=False))
 @click.option("--domain", "domain_path", type=click.Path(dir_okay=False), help="Domain file.")
-def validate(problem, planfile, domain_path):
+@click.option("--strict", is_flag=True, help=STRICT_HELP)
+def validate(problem, planfile, domain_path, strict):
     """Check that PLANFILE solves PROBLEM: valid, or the first failing step and why."""
     from .plan import read_plan, validate_task
     from .solve import load_task
 
-    task = load_task(problem, domain_path)
+    task = load_task(problem, domain_path, strict)
+    _warn(task.warnings)
     verdict = validate_task(task, read_plan(planfile))
     click.echo(verdict.message)
     sys.exit(ExitCode.SOLVED if verdict.valid else ExitCode.UNSOLVABLE)
@@ -247,3 +260,34 @@ def import_ipc(file, places, output):
         write_atomic(output, conversion.text)
     else:
         click.echo(conversion.text, nl=False)
+
+
+@main.command(epilog=EXIT_CODES)
+@click.argument("file", type=click.Path(dir_okay=False))
+@click.option("--in-place", is_flag=True, help="Rewrite FILE (through a temporary file) instead of printing.")
+@click.option("--domain", "domain_path", type=click.Path(dir_okay=False),
+              help="Domain of a problem FILE (found as `bwplan run` finds it by default).")
+@click.option("--strict", is_flag=True, help=STRICT_HELP)
+def fmt(file, in_place, domain_path, strict):
+    """Print FILE, a domain or a problem, as canonical PDDL (checked first).
+
+    \b
+    Sections in a fixed order, two-space indentation, lower case, one declaration or fact a
+    line; comments are kept, each before the section or action it was in or before.
+
+    \b
+    Examples:
+      bwplan fmt problems/paper-example.pddl
+      bwplan fmt domain/blockworld.pddl --in-place
+    """
+    from .output import write_atomic
+    from .pddl.write import write_pddl
+    from .solve import read_checked
+
+    model, warnings = read_checked(file, domain_path, strict)
+    _warn(warnings)
+    text = write_pddl(model)
+    if in_place:
+        write_atomic(file, text)
+    else:
+        click.echo(text, nl=False)

@@ -13,7 +13,7 @@ from dataclasses import dataclass
 from importlib import resources
 
 from .errors import StateError
-from .pddl.check import TypeTable, check_domain, check_problem
+from .pddl.check import InputWarning, TypeTable, check_domain, check_problem
 from .pddl.model import Atom, Domain, Pos, Problem, conjuncts
 from .pddl.syntax import parse_pddl
 from .world import OPEN, Goal, State, World
@@ -50,6 +50,7 @@ class Task:
     initial: State | None
     goal: Goal | None
     shape_error: str | None = None
+    warnings: tuple[InputWarning, ...] = ()  # accepted, but a stricter reader would not
 
     @property
     def source(self) -> str:
@@ -141,18 +142,23 @@ def _goal(problem: Problem, world: World) -> Goal:
     return Goal(tuple(entries))
 
 
-def ground(domain: Domain, problem: Problem, types: TypeTable | None = None) -> Task:
-    """Check the model, and build the vectors when the domain has the blockworld shape."""
-    types = types or check_domain(domain)
-    check_problem(problem, domain, types)
+def ground(domain: Domain, problem: Problem, types: TypeTable | None = None,
+           strict: bool = False, warnings: list[InputWarning] | None = None) -> Task:
+    """Check the model, and build the vectors when the domain has the blockworld shape.
+
+    Undeclared requirements are errors with `strict`, else warnings kept on the Task."""
+    warnings = [] if warnings is None else warnings
+    types = types or check_domain(domain, strict, warnings)
+    check_problem(problem, domain, types, strict, warnings)
     mismatch = shape_mismatch(domain)
     if mismatch:
-        return Task(domain, problem, None, None, None, mismatch)
+        return Task(domain, problem, None, None, None, mismatch, tuple(warnings))
     objects = list(domain.constants) + list(problem.objects)
     blocks = tuple(o.name for o in objects if types.is_subtype(o.type, "block"))
     places = tuple(o.name for o in objects if types.is_subtype(o.type, "place"))
     colour_of = {a.args[0]: a.args[1] for a in problem.init if a.predicate == "has-colour"}
     world = World(blocks, places, tuple(colour_of.get(b) for b in blocks))
-    return Task(domain, problem, world, _initial_state(problem, world), _goal(problem, world))
+    return Task(domain, problem, world, _initial_state(problem, world), _goal(problem, world),
+                warnings=tuple(warnings))
 
 

@@ -4,9 +4,9 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from .errors import InputError, UsageError
+from .errors import BwplanError, InputError, UsageError
 from .ground import Task, builtin_domain, ground
-from .pddl.check import check_domain
+from .pddl.check import InputWarning, check_domain, check_problem
 from .pddl.model import Domain, Problem
 from .pddl.syntax import parse_pddl, read_text
 from .plan import Plan
@@ -14,7 +14,7 @@ from .registry import HEURISTICS, PLANNERS
 from .search import Limits, SearchObserver
 
 
-def _read_model(path: str | Path, kind: type):
+def _read_model(path: str | Path, kind: type = object):
     model = parse_pddl(read_text(path), str(path))
     if not isinstance(model, kind):
         found = "a domain" if isinstance(model, Domain) else "a problem"
@@ -37,10 +37,38 @@ def find_domain(problem_path: str | Path, problem: Problem, domain_path: str | P
                      problem.domain_pos.line, problem.domain_pos.column)
 
 
-def load_task(problem_path: str | Path, domain_path: str | Path | None = None) -> Task:
+def load_task(problem_path: str | Path, domain_path: str | Path | None = None,
+              strict: bool = False) -> Task:
+    """Read, check and ground; `strict` makes an undeclared requirement an error."""
     problem = _read_model(problem_path, Problem)
     domain = find_domain(problem_path, problem, domain_path)
-    return ground(domain, problem, check_domain(domain))
+    warnings = []
+    return ground(domain, problem, check_domain(domain, strict, warnings), strict, warnings)
+
+
+def read_checked(path: str | Path, domain_path: str | Path | None = None, strict: bool = False
+                 ) -> tuple[Domain | Problem, list[InputWarning]]:
+    """A domain or problem file, checked (a problem against its domain, found as `run` does)."""
+    model = _read_model(path)
+    warnings: list[InputWarning] = []
+    if isinstance(model, Domain):
+        check_domain(model, strict, warnings)
+    else:
+        domain = find_domain(path, model, domain_path)
+        check_problem(model, domain, check_domain(domain, strict, warnings), strict, warnings)
+    return model, warnings
+
+
+def planners_for(task: Task) -> list[str]:
+    """The installed planners that can take the task (plugins that fail to load are left out)."""
+    able = []
+    for name in PLANNERS.names():
+        try:
+            if PLANNERS.get(name).supports(task) is None:
+                able.append(name)
+        except BwplanError:
+            continue
+    return able
 
 
 @dataclass
@@ -66,7 +94,11 @@ def solve(task: Task, planner: str = "astar", heuristic: str = "paper",
     engine = PLANNERS.get(planner)
     reason = engine.supports(task)
     if reason:
-        raise UsageError(f"planner '{planner}' cannot take this problem: {reason}")
+        able = planners_for(task)
+        hint = (f"planners that can: {', '.join(able)}" if able else
+                "no installed planner can; the up: planners (unified-planning) take any "
+                "STRIPS or ADL domain: pip install -e plugins/bwplan-up")
+        raise UsageError(f"planner '{planner}' cannot take this problem: {reason}; {hint}")
     heuristic_fn, heuristic_name = None, None
     if engine.uses_heuristic:
         info = HEURISTICS.get(heuristic)

@@ -90,10 +90,15 @@ def test_semantic_errors_at_their_position(old, new, line, column, message):
     assert (err.line, err.column) == (line, column)
 
 
-def test_requirement_used_but_not_declared():
-    text = builtin_domain_text().replace(" :negative-preconditions", "")
+def test_requirement_used_but_not_declared_warns_or_fails_with_strict():
+    domain = parse_pddl(builtin_domain_text().replace(" :negative-preconditions", ""), "d.pddl")
+    warnings = []
+    check_domain(domain, warnings=warnings)
+    (warning,) = warnings
+    assert "needs requirement :negative-preconditions" in warning.message
+    assert (warning.line, warning.column) == (14, 59)
     with pytest.raises(SemanticError) as caught:
-        check_domain(parse_pddl(text, "d.pddl"))
+        check_domain(domain, strict=True)
     assert "needs requirement :negative-preconditions" in caught.value.message
     assert (caught.value.line, caught.value.column) == (14, 59)
 

@@ -64,13 +64,103 @@ class And:
     pos: Pos = _pos()
 
 
-Formula = Union[Atom, Equals, Not, And]
+@dataclass(frozen=True)
+class Or:
+    parts: tuple["Formula", ...]
+    pos: Pos = _pos()
+
+
+@dataclass(frozen=True)
+class Imply:
+    condition: "Formula"
+    consequence: "Formula"
+    pos: Pos = _pos()
+
+
+@dataclass(frozen=True)
+class Exists:
+    variables: tuple["TypedName", ...]
+    formula: "Formula"
+    pos: Pos = _pos()
+
+
+@dataclass(frozen=True)
+class Forall:
+    """A universal condition, or (in an effect) an effect for every binding."""
+    variables: tuple["TypedName", ...]
+    formula: "Formula"
+    pos: Pos = _pos()
+
+
+@dataclass(frozen=True)
+class When:
+    condition: "Formula"
+    effect: "Formula"
+    pos: Pos = _pos()
+
+
+@dataclass(frozen=True)
+class FunctionTerm:
+    """`(f a b)`: a numeric function applied to terms (`total-cost` takes none)."""
+    name: str
+    args: tuple[str, ...] = ()
+    pos: Pos = _pos()
+    arg_pos: tuple[Pos, ...] = field(default=(), compare=False, repr=False)
+
+    def __str__(self) -> str:
+        return f"({' '.join((self.name, *self.args))})"
+
+
+Number = Union[int, float]
+Expression = Union[Number, FunctionTerm]
+
+
+@dataclass(frozen=True)
+class Increase:
+    """`(increase (total-cost) N)` or `(increase (total-cost) (fluent args))`."""
+    function: FunctionTerm
+    value: Expression
+    pos: Pos = _pos()
+
+
+Formula = Union[Atom, Equals, Not, And, Or, Imply, Exists, Forall, When, Increase]
+
+
+@dataclass(frozen=True)
+class NumericFact:
+    """`(= (f args) N)` in a problem's :init."""
+    function: FunctionTerm
+    value: Number
+    pos: Pos = _pos()
+
+
+@dataclass(frozen=True)
+class Metric:
+    direction: str  # "minimize" or "maximize"
+    expression: Expression
+    pos: Pos = _pos()
 
 
 @dataclass(frozen=True)
 class Predicate:
     name: str
     parameters: tuple[TypedName, ...]
+    pos: Pos = _pos()
+
+
+@dataclass(frozen=True)
+class Function:
+    name: str
+    parameters: tuple[TypedName, ...]
+    type: str = "number"
+    pos: Pos = _pos()
+
+
+@dataclass(frozen=True)
+class Derived:
+    """`(:derived (p ?x) formula)`: p holds exactly where the formula does."""
+    predicate: Predicate
+    formula: Formula
     pos: Pos = _pos()
 
 
@@ -99,6 +189,8 @@ class Domain:
     actions: tuple[Action, ...]
     pos: Pos = _pos()
     source: str = field(default="<domain>", compare=False)
+    functions: tuple[Function, ...] = ()
+    derived: tuple[Derived, ...] = ()
 
 
 @dataclass(frozen=True)
@@ -112,6 +204,8 @@ class Problem:
     pos: Pos = _pos()
     domain_pos: Pos = _pos()
     source: str = field(default="<problem>", compare=False)
+    numeric_init: tuple[NumericFact, ...] = ()
+    metric: Metric | None = None
 
 
 @dataclass(frozen=True)

@@ -15,12 +15,17 @@ from lark.exceptions import UnexpectedCharacters, UnexpectedEOF, UnexpectedInput
 
 from ..errors import InputError, ParseError
 from .bounds import MAX_INPUT_BYTES, check_nesting, context_line, end_position, shown
-from .model import (Action, And, Atom, Domain, Equals, Not, PlanStep, Pos, Predicate, Problem,
-                    Requirement, TypedName)
+from .model import (Action, And, Atom, Derived, Domain, Equals, Exists, Forall, Function,
+                    FunctionTerm, Imply, Increase, Metric, Not, NumericFact, Or, PlanStep, Pos,
+                    Predicate, Problem, Requirement, TypedName, When)
 
 
 def _pos(token: Token) -> Pos:
     return Pos(token.line, token.column)
+
+
+def _number(token: Token) -> int | float:
+    return float(token) if "." in token else int(token)
 
 
 @v_args(inline=True)
@@ -70,6 +75,25 @@ class _Builder(Transformer):
     def predicates(self, *decls):
         return ("predicates", decls)
 
+    def functions(self, keyword, *items):
+        # Read flat like a typed list: `(f ?x) (g) - number`; an untyped function is numeric.
+        result, pending, dash = [], [], keyword
+        for item in items:
+            if isinstance(item, Token):
+                dash = item
+            elif isinstance(item, tuple):
+                if not pending:
+                    raise self._error(f"'- {item[0]}' follows no function", dash)
+                result.extend(Function(p.name, p.parameters, item[0], p.pos) for p in pending)
+                pending = []
+            else:
+                pending.append(item)
+        result.extend(Function(p.name, p.parameters, "number", p.pos) for p in pending)
+        return ("functions", tuple(result))
+
+    def derived(self, keyword, predicate, formula):
+        return ("derived", (Derived(predicate, formula, _pos(keyword)),))
+
     def parameters(self, params):
         return ("parameters", params)
 
@@ -87,7 +111,7 @@ class _Builder(Transformer):
 
     def domain(self, name, *sections):
         collected = {"requirements": [], "types": [], "constants": [], "predicates": [],
-                     "action": []}
+                     "action": [], "functions": [], "derived": []}
         for kind, value in sections:
             if kind == "action":
                 collected["action"].append(value)
@@ -95,7 +119,8 @@ class _Builder(Transformer):
                 collected[kind].extend(value)
         return Domain(name.lower(), tuple(collected["requirements"]), tuple(collected["types"]),
                       tuple(collected["constants"]), tuple(collected["predicates"]),
-                      tuple(collected["action"]), _pos(name))
+                      tuple(collected["action"]), _pos(name),
+                      functions=tuple(collected["functions"]), derived=tuple(collected["derived"]))
 
     # ------------------------------------------------------------ problem
     def problem_domain(self, name):
@@ -104,16 +129,23 @@ class _Builder(Transformer):
     def objects(self, names):
         return ("objects", names)
 
-    def init(self, *atoms):
-        return ("init", atoms)
+    def init(self, *elements):
+        return ("init", elements)
+
+    def numeric_fact(self, sign, function, value):
+        return NumericFact(function, _number(value), _pos(sign))
 
     def goal(self, formula):
         return ("goal", formula)
 
+    def metric(self, direction, expression):
+        return ("metric", Metric(direction.lower(), expression, _pos(direction)))
+
     def problem(self, name, *sections):
-        collected = {"requirements": [], "objects": [], "init": [], "goal": [], "domain": []}
+        collected = {"requirements": [], "objects": [], "init": [], "goal": [], "domain": [],
+                     "metric": []}
         for kind, value in sections:
-            if kind in ("goal", "domain"):
+            if kind in ("goal", "domain", "metric"):
                 collected[kind].append(value)
             else:
                 collected[kind].extend(value)
@@ -122,25 +154,55 @@ class _Builder(Transformer):
         if not collected["goal"]:
             raise self._error("problem has no (:goal ...) section", name)
         domain_name, domain_pos = collected["domain"][0]
+        init = collected["init"]
         return Problem(name.lower(), domain_name, tuple(collected["requirements"]),
-                       tuple(collected["objects"]), tuple(collected["init"]),
-                       collected["goal"][0], _pos(name), domain_pos)
+                       tuple(collected["objects"]), tuple(a for a in init if isinstance(a, Atom)),
+                       collected["goal"][0], _pos(name), domain_pos,
+                       numeric_init=tuple(f for f in init if isinstance(f, NumericFact)),
+                       metric=collected["metric"][0] if collected["metric"] else None)
 
     # ------------------------------------------------------------ formulas
     def atom(self, name, *terms):
         return Atom(name.lower(), tuple(t.lower() for t in terms), _pos(name),
                     tuple(_pos(t) for t in terms))
 
-    def conjunction(self, *parts):
+    def conjunction(self, keyword, *parts):
         # Nested conjunctions are flattened here, so deep (and (and ...)) stays shallow.
         flat = []
         for part in parts:
             flat.extend(part.parts if isinstance(part, And) else (part,))
-        pos = flat[0].pos if flat else Pos(0, 0)
-        return And(tuple(flat), pos)
+        return And(tuple(flat), _pos(keyword))
+
+    def empty(self):
+        return And(())
+
+    def disjunction(self, keyword, *parts):
+        return Or(parts, _pos(keyword))
 
     def negation(self, keyword, formula):
         return Not(formula, _pos(keyword))
+
+    def implication(self, keyword, condition, consequence):
+        return Imply(condition, consequence, _pos(keyword))
+
+    def exists(self, keyword, variables, formula):
+        return Exists(variables, formula, _pos(keyword))
+
+    def forall(self, keyword, variables, formula):
+        return Forall(variables, formula, _pos(keyword))
+
+    def when(self, keyword, condition, effect):
+        return When(condition, effect, _pos(keyword))
+
+    def increase(self, keyword, function, value):
+        return Increase(function, value, _pos(keyword))
+
+    def number(self, token):
+        return _number(token)
+
+    def function_term(self, name, *terms):
+        return FunctionTerm(name.lower(), tuple(t.lower() for t in terms), _pos(name),
+                            tuple(_pos(t) for t in terms))
 
     def equality(self, sign, left, right):
         return Equals(left.lower(), right.lower(), _pos(sign), (_pos(left), _pos(right)))
@@ -157,7 +219,8 @@ _GRAMMAR = resources.files(__package__).joinpath("grammar.lark").read_text()
 
 # Shown instead of lark's terminal names in "expected ..." messages.
 _TERMINAL_TEXT = {"LPAR": "'('", "RPAR": "')'", "NAME": "a name", "VARIABLE": "a ?variable",
-                  "REQUIREMENT": "a :requirement", "DASH": "'-'", "NOT": "'not'", "EQUALS": "'='",
+                  "REQUIREMENT": "a :requirement", "DASH": "'-'", "EQUALS": "'='",
+                  "NUMBER": "a number", "OPTIMIZATION": "'minimize' or 'maximize'",
                   "$END": "end of file"}
 
 

@@ -1,14 +1,15 @@
 """Plans: the sas_plan file format, and a validator independent of the vector code.
 
 The validator reads the domain's action schemas and applies them to sets of ground facts,
-as the PDDL semantics says: it shares nothing with the S(x) search it checks.
+as the PDDL semantics says (`pddl.evaluate`: ADL conditions, conditional and universal
+effects, derived predicates, total-cost): it shares nothing with the S(x) search it checks.
 """
 from __future__ import annotations
 
 from dataclasses import dataclass
 
-from .pddl.check import TypeTable
-from .pddl.model import And, Atom, Domain, Equals, Formula, Not, PlanStep, Problem
+from .pddl.evaluate import Change, Fact, Semantics, Undefined, ground, show
+from .pddl.model import Domain, PlanStep, Problem
 from .pddl.syntax import parse_plan, read_text
 from .world import Move, World
 
@@ -46,39 +47,9 @@ class Validation:
     failed_step: int | None = None  # 1-based
 
 
-Fact = tuple[str, ...]
-
-
-def _holds(formula: Formula, facts: set[Fact], bind: dict[str, str]) -> Formula | None:
-    """None when the formula holds, else the first part of it that does not."""
-    if isinstance(formula, And):
-        for part in formula.parts:
-            failed = _holds(part, facts, bind)
-            if failed is not None:
-                return failed
-        return None
-    if isinstance(formula, Not):
-        return formula if _holds(formula.formula, facts, bind) is None else None
-    if isinstance(formula, Equals):
-        return None if bind.get(formula.left, formula.left) == bind.get(formula.right, formula.right) else formula
-    return None if _ground(formula, bind) in facts else formula
-
-
-def _ground(atom: Atom, bind: dict[str, str]) -> Fact:
-    return (atom.predicate, *(bind.get(a, a) for a in atom.args))
-
-
-def _show(formula: Formula, bind: dict[str, str]) -> str:
-    if isinstance(formula, Not):
-        return f"(not {_show(formula.formula, bind)})"
-    if isinstance(formula, Equals):
-        return f"(= {bind.get(formula.left, formula.left)} {bind.get(formula.right, formula.right)})"
-    return "(" + " ".join(_ground(formula, bind)) + ")"
-
-
 def validate_task(task, plan: Plan) -> Validation:
     """`validate` on a loaded Task, with the free facts bwplan derived when the file has none."""
-    initial = {_ground(a, {}) for a in task.problem.init}
+    initial = {ground(a, {}) for a in task.problem.init}
     if task.world is not None:
         initial |= task.world.facts(task.initial)
     return validate(task.domain, task.problem, plan, initial)
@@ -88,10 +59,12 @@ def validate(domain: Domain, problem: Problem, plan: Plan,
              initial: set[Fact] | None = None) -> Validation:
     """Apply the plan step by step from `initial` (default: the problem's init facts);
     say the first step that fails and why."""
-    types = TypeTable(domain)
-    object_type = {o.name: o.type for o in (*domain.constants, *problem.objects)}
+    semantics = Semantics(domain, problem)
+    object_type = semantics.object_type
+    types = semantics.types
     actions = {a.name: a for a in domain.actions}
-    facts: set[Fact] = initial if initial is not None else {_ground(a, {}) for a in problem.init}
+    facts = initial if initial is not None else {ground(a, {}) for a in problem.init}
+    cost = 0
     for number, step in enumerate(plan.steps, 1):
         where = f"step {number} {step}"
         action = actions.get(step.action)
@@ -107,14 +80,18 @@ def validate(domain: Domain, problem: Problem, plan: Plan,
                 return Validation(False, f"{where}: '{arg}' is a {object_type[arg]}, "
                                   f"{param.name} must be a {param.type}", number)
         bind = {p.name: a for p, a in zip(action.parameters, step.args)}
-        failed = _holds(action.precondition, facts, bind)
+        state = semantics.closure(facts)
+        failed = semantics.holds(action.precondition, state, bind)
         if failed is not None:
-            return Validation(False, f"{where}: precondition {_show(failed, bind)} is false", number)
-        effects = action.effect.parts if isinstance(action.effect, And) else (action.effect,)
-        deletes = {_ground(e.formula, bind) for e in effects if isinstance(e, Not)}
-        adds = {_ground(e, bind) for e in effects if isinstance(e, Atom)}
-        facts = (facts - deletes) | adds
-    failed = _holds(problem.goal, facts, {})
+            return Validation(False, f"{where}: precondition {show(failed, bind)} is false", number)
+        try:
+            change = semantics.change(action.effect, state, bind, Change())
+        except Undefined as err:
+            return Validation(False, f"{where}: {err}", number)
+        facts = (facts - change.deletes) | change.adds
+        cost += change.cost
+    failed = semantics.holds(problem.goal, semantics.closure(facts), {})
     if failed is not None:
-        return Validation(False, f"after {plan.cost} steps the goal {_show(failed, {})} is not reached")
-    return Validation(True, f"plan valid: {plan.cost} steps reach the goal")
+        return Validation(False, f"after {plan.cost} steps the goal {show(failed, {})} is not reached")
+    costs = f", total-cost {cost:g}" if domain.functions else ""
+    return Validation(True, f"plan valid: {plan.cost} steps reach the goal{costs}")

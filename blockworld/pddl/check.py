@@ -286,8 +286,10 @@ def _check_derived(source: str, domain: Domain, checker: _FormulaChecker, consta
 
 
 def _uses_types(domain: Domain):
-    """The first typed declaration of the domain, or None when it uses no types."""
-    declarations = [*domain.types, *domain.constants,
+    """The first type or typed declaration of the domain, or None when it uses no types."""
+    if domain.types:
+        return domain.types[0]
+    declarations = [*domain.constants,
                     *(p for pred in domain.predicates for p in pred.parameters),
                     *(p for f in domain.functions for p in f.parameters),
                     *(p for a in domain.actions for p in a.parameters)]
@@ -303,7 +305,7 @@ def check_domain(domain: Domain, strict: bool = False,
     types = TypeTable(domain)
     typed = _uses_types(domain)
     if typed is not None:
-        requirements.need(":typing", source, typed.pos, "types")
+        requirements.need(":typing", source, typed.pos, "a type")
     _check_unique(source, domain.constants, "constant")
     for c in domain.constants:
         types.require_declared(source, c, "constant")
@@ -342,7 +344,7 @@ def check_problem(problem: Problem, domain: Domain, types: TypeTable | None = No
         types.require_declared(source, obj, "object")
     typed = next((o for o in problem.objects if o.type != "object"), None)
     if typed is not None:
-        requirements.need(":typing", source, typed.pos, "types")
+        requirements.need(":typing", source, typed.pos, "a typed object")
     scope = {c.name: c.type for c in domain.constants} | {o.name: o.type for o in problem.objects}
     checker = _FormulaChecker(domain, types, source, requirements)
     for atom in problem.init:

@@ -189,6 +189,7 @@ class Domain:
     actions: tuple[Action, ...]
     pos: Pos = _pos()
     source: str = field(default="<domain>", compare=False)
+    comments: tuple[tuple[int, str], ...] = field(default=(), compare=False, repr=False)
     functions: tuple[Function, ...] = ()
     derived: tuple[Derived, ...] = ()
 
@@ -204,6 +205,7 @@ class Problem:
     pos: Pos = _pos()
     domain_pos: Pos = _pos()
     source: str = field(default="<problem>", compare=False)
+    comments: tuple[tuple[int, str], ...] = field(default=(), compare=False, repr=False)
     numeric_init: tuple[NumericFact, ...] = ()
     metric: Metric | None = None
 

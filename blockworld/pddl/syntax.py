@@ -276,8 +276,15 @@ def _parse(text: str, source: str, start: str):
         err.context = context_line(text, err.line, err.column)
         raise
     if isinstance(result, (Domain, Problem)):
-        result = dataclasses.replace(result, source=source)
+        result = dataclasses.replace(result, source=source, comments=_comments(text))
     return result
+
+
+def _comments(text: str) -> tuple[tuple[int, str], ...]:
+    """(line, text) of every comment, for the writer. No PDDL token holds a ';', so every
+    ';' starts a comment."""
+    return tuple((number, line[line.index(";"):].rstrip())
+                 for number, line in enumerate(text.split("\n"), 1) if ";" in line)
 
 
 def parse_pddl(text: str, source: str = "<string>") -> Domain | Problem:

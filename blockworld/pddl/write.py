@@ -107,25 +107,48 @@ def _action(action: Action) -> str:
     return "\n".join(lines) + ")"
 
 
-def _requirements(requirements) -> list[str]:
+def _requirements(requirements) -> list[tuple[int, str]]:
     if not requirements:
         return []
-    return ["  (:requirements " + " ".join(r.name for r in requirements) + ")"]
+    return [(requirements[0].pos.line,
+             "  (:requirements " + " ".join(r.name for r in requirements) + ")")]
+
+
+def _first_line(items) -> int:
+    return items[0].pos.line if items else 0
+
+
+def _with_comments(units: list[tuple[int, str]], comments) -> str:
+    """Join the sections; each comment goes before the first section that starts after it
+    (a comment inside a section moves to before the next one), the rest at the end."""
+    pending = list(comments)
+    out: list[str] = []
+    for anchor, text in units:
+        indent = text[:len(text) - len(text.lstrip(" "))]
+        while pending and anchor and pending[0][0] < anchor:
+            out.append(indent + pending.pop(0)[1])
+        out.append(text)
+    out[-1] += ")"
+    out.extend(comment for _, comment in pending)
+    return "\n".join(out) + "\n"
 
 
 def write_domain(domain: Domain) -> str:
-    sections = [f"(define (domain {domain.name})", *_requirements(domain.requirements)]
+    units = [(domain.pos.line, f"(define (domain {domain.name})"),
+             *_requirements(domain.requirements)]
     if domain.types:
-        sections.append(_section(":types", typed_list(domain.types)))
+        units.append((_first_line(domain.types), _section(":types", typed_list(domain.types))))
     if domain.constants:
-        sections.append(_section(":constants", typed_list(domain.constants)))
-    sections.append(_section(":predicates", [_declaration(p) for p in domain.predicates]))
+        units.append((_first_line(domain.constants),
+                      _section(":constants", typed_list(domain.constants))))
+    units.append((_first_line(domain.predicates),
+                  _section(":predicates", [_declaration(p) for p in domain.predicates])))
     if domain.functions:
-        sections.append(_section(":functions", [f"{_declaration(f)} - {f.type}"
-                                                for f in domain.functions]))
-    sections.extend(_derived(rule) for rule in domain.derived)
-    sections.extend(_action(action) for action in domain.actions)
-    return "\n".join(sections) + ")\n"
+        units.append((_first_line(domain.functions), _section(
+            ":functions", [f"{_declaration(f)} - {f.type}" for f in domain.functions])))
+    units.extend((rule.pos.line, _derived(rule)) for rule in domain.derived)
+    units.extend((action.pos.line, _action(action)) for action in domain.actions)
+    return _with_comments(units, domain.comments)
 
 
 def _numeric_fact(fact: NumericFact) -> str:
@@ -133,17 +156,21 @@ def _numeric_fact(fact: NumericFact) -> str:
 
 
 def write_problem(problem: Problem) -> str:
-    sections = [f"(define (problem {problem.name})", f"  (:domain {problem.domain_name})",
-                *_requirements(problem.requirements)]
+    units = [(problem.pos.line, f"(define (problem {problem.name})"),
+             (problem.domain_pos.line, f"  (:domain {problem.domain_name})"),
+             *_requirements(problem.requirements)]
     if problem.objects:
-        sections.append(_section(":objects", typed_list(problem.objects)))
-    sections.append(_section(":init", [*map(str, problem.init),
-                                       *map(_numeric_fact, problem.numeric_init)]))
-    sections.append(f"  (:goal {_formula_lines(problem.goal, 9)})")
+        units.append((_first_line(problem.objects),
+                      _section(":objects", typed_list(problem.objects))))
+    init = [*problem.init, *problem.numeric_init]
+    units.append((min((f.pos.line for f in init), default=0), _section(
+        ":init", [*map(str, problem.init), *map(_numeric_fact, problem.numeric_init)])))
+    units.append((problem.goal.pos.line, f"  (:goal {_formula_lines(problem.goal, 9)})"))
     if problem.metric is not None:
         metric = problem.metric
-        sections.append(f"  (:metric {metric.direction} {_expression(metric.expression)})")
-    return "\n".join(sections) + ")\n"
+        units.append((metric.pos.line,
+                      f"  (:metric {metric.direction} {_expression(metric.expression)})"))
+    return _with_comments(units, problem.comments)
 
 
 def write_pddl(model: Domain | Problem) -> str:

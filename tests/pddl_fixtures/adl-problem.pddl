@@ -1,0 +1,7 @@
+(define (problem carry-one)
+  (:domain briefcase-adl)
+  (:objects office - place book - portable)
+  (:init (road home office) (at book home))
+  (:goal (and (at book office)
+              (exists (?l - place) (visited ?l))
+              (forall (?p - portable) (not (in ?p))))))

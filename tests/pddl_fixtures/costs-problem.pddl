@@ -1,0 +1,8 @@
+(define (problem drive-two)
+  (:domain transport-costs)
+  (:objects a b c - location truck - vehicle)
+  (:init (road a b) (road b c) (at truck a)
+         (= (road-length a b) 7) (= (road-length b c) 2.5)
+         (= (total-cost) 0))
+  (:goal (at truck c))
+  (:metric minimize (total-cost)))

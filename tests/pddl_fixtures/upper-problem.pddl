@@ -1,0 +1,5 @@
+(define (PROBLEM Gripper-One)
+  (:Domain GRIPPER-UPPER)
+  (:OBJECTS Room_A Room-B - ROOM Ball1 - BALL Left - GRIPPER)
+  (:INIT (AT-ROBBY Room_A) (at Ball1 room_a) (FREE left))
+  (:GOAL (AND (CARRY ball1 LEFT))))

@@ -56,12 +56,14 @@ class PositionAnalysis:
         # chain(x) as block bitmasks (bit b-1 for block b) and the place at its bottom, if any.
         self.chain_blocks = [0] * (n + 1)
         self.chain_place = [None] * (n + 1)
+        self.chain_lists: list[list[int]] = [[] for _ in range(n + 1)]
         for block in range(1, n + 1):
             mask, location = 0, target[block]
             while location is not None and location < n and not mask >> location & 1:
                 mask |= 1 << location
                 location = target[location + 1]
             self.chain_blocks[block] = mask
+            self.chain_lists[block] = list(_bits(mask))
             self.chain_place[block] = location if location is not None and location >= n else None
         self._fvs_cache: dict[tuple[int, ...], int] = {}
 
@@ -101,7 +103,7 @@ class PositionAnalysis:
         moving = self.must_move(towers)
         if not moving:
             return 0
-        n = self.world.n
+        n, chain_lists, chain_masks, chain_place = self.world.n, self.chain_lists, self.chain_blocks, self.chain_place
         above = [0] * (n + 1)       # blocks now above block b
         place_tower = [0] * self.world.m
         for p, tower in enumerate(towers):
@@ -110,32 +112,50 @@ class PositionAnalysis:
                 above[block] = mask
                 mask |= 1 << (block - 1)
             place_tower[p] = mask
-        edges = {}
-        for block in _bits(moving):
-            chain = self.chain_blocks[block]
-            out = above[block] | chain
-            for b in _bits(chain):
-                out |= above[b]
-            place = self.chain_place[block]
-            if place is not None:
-                out |= place_tower[place - n]
-            out &= moving
-            if out:
-                edges[block] = out
-        return moving.bit_count() + self._feedback(edges)
+        edges, looped = {}, 0
+        for tower in towers:
+            for block in tower:
+                bit = 1 << (block - 1)
+                if not moving & bit:
+                    continue
+                out = above[block] | chain_masks[block]
+                for b in chain_lists[block]:
+                    out |= above[b]
+                place = chain_place[block]
+                if place is not None:
+                    out |= place_tower[place - n]
+                out &= moving
+                if out & bit:
+                    looped |= bit
+                elif out:
+                    edges[block] = out
+        return moving.bit_count() + looped.bit_count() + self._feedback(edges, looped)
 
-    def _feedback(self, edges: dict[int, int]) -> int:
-        """Minimum feedback vertex set size: the blocks with loops, then per component."""
-        looped = 0
-        for b, out in edges.items():
-            if out >> (b - 1) & 1:
-                looped |= 1 << (b - 1)
-        if looped:
-            edges = {b: out & ~looped for b, out in edges.items() if not looped >> (b - 1) & 1}
-        total = looped.bit_count()
+    def _feedback(self, edges: dict[int, int], looped: int) -> int:
+        """Minimum feedback vertex set without the looped blocks (already counted), summed
+        over the strongly connected components of what can lie on a cycle."""
+        left = 0
+        for b in edges:
+            left |= 1 << (b - 1)
+        left &= ~looped
+        while True:  # drop blocks with no edge out or no edge in: they lie on no cycle
+            reached, keep = 0, 0
+            for b, out in edges.items():
+                if left >> (b - 1) & 1:
+                    out &= left
+                    if out:
+                        reached |= out
+                        keep |= 1 << (b - 1)
+            keep &= reached
+            if keep == left:
+                break
+            left = keep
+        if not left:
+            return 0
+        edges = {b: out & left for b, out in edges.items() if left >> (b - 1) & 1}
+        total = 0
         for component in _cyclic_components(edges):
-            key = tuple(edges[b] & component for b in _bits(component))
-            key = (component, *key)
+            key = (component, *(edges[b] & component for b in _bits(component)))
             size = self._fvs_cache.get(key)
             if size is None:
                 size = _min_feedback(edges, component)

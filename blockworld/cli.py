@@ -111,8 +111,11 @@ def _states_json(task) -> dict:
               help="Levels below the root shown by --table.")
 @click.option("--table-format", type=click.Choice(TABLE_FORMATS), default="text", show_default=True)
 @click.option("--strict", is_flag=True, help=STRICT_HELP)
+@click.option("--quiet", "-q", is_flag=True,
+              help="No progress line (shown on a terminal when a search lasts over a second).")
 def run(problem, domain_path, planner, heuristic, weight, as_json, plan_file, max_expansions,
-        timeout, max_memory, tree_file, tree_depth, show_table, table_depth, table_format, strict):
+        timeout, max_memory, tree_file, tree_depth, show_table, table_depth, table_format, strict,
+        quiet):
     """Plan for PROBLEM and print the plan.
 
     \b
@@ -122,14 +125,16 @@ def run(problem, domain_path, planner, heuristic, weight, as_json, plan_file, ma
       bwplan run problems/large.pddl --timeout 10 --max-expansions 100000
     """
     from .output import write_atomic
+    from .progress import progress_line
 
     if show_table and as_json:
         raise UsageError("--table prints text; it cannot be combined with --json")
     if tree_file:
         check_path(tree_file)
-    task, result, recorder = _search(problem, domain_path, planner, heuristic, weight,
-                                     (max_expansions, timeout, max_memory),
-                                     record=bool(tree_file or show_table), strict=strict)
+    with progress_line(not (quiet or as_json)) as progress:
+        task, result, recorder = _search(problem, domain_path, planner, heuristic, weight,
+                                         (max_expansions, timeout, max_memory, progress),
+                                         record=bool(tree_file or show_table), strict=strict)
     if tree_file:
         export(recorder.graph(tree_depth), tree_file)
     if plan_file and result.plan is not None:

@@ -22,7 +22,8 @@ from ..world import Goal, Move, State, World
 Heuristic = Callable[[State], float]
 Priority = Callable[[int, float], tuple]
 
-_CHECK_EVERY = 64  # expansions between clock and memory checks
+_CHECK_EVERY = 64     # expansions between memory checks (the clock is read every expansion)
+_PROGRESS_EVERY = 0.25  # seconds between progress reports
 
 
 @dataclass(frozen=True)
@@ -30,6 +31,9 @@ class Limits:
     max_expansions: int | None = None
     timeout: float | None = None        # seconds
     max_memory_mb: float | None = None  # resident set size of the whole process
+    # Called as progress(expanded, seconds) every quarter second while the search runs
+    # (a progress display); it rides on the limit checks, so the search loop stays as it is.
+    progress: Callable[[int, float], None] | None = None
 
 
 @dataclass
@@ -66,15 +70,22 @@ class _Guard:
         self.limits = limits
         self.start = time.perf_counter()
         self.deadline = self.start + limits.timeout if limits.timeout is not None else None
+        self.next_report = self.start + _PROGRESS_EVERY
 
     def check(self, expanded: int) -> tuple[str, str] | None:
         limits = self.limits
         if limits.max_expansions is not None and expanded >= limits.max_expansions:
             return "limit", f"reached --max-expansions {limits.max_expansions}"
+        # One clock read an expansion: cheap next to an expansion, and a timeout stays
+        # accurate when single expansions are slow (thousands of children).
+        now = time.perf_counter()
+        if self.deadline is not None and now >= self.deadline:
+            return "timeout", f"reached --timeout {limits.timeout:g} s"
+        if limits.progress is not None and now >= self.next_report:
+            limits.progress(expanded, now - self.start)
+            self.next_report = now + _PROGRESS_EVERY
         if expanded % _CHECK_EVERY:
             return None
-        if self.deadline is not None and time.perf_counter() >= self.deadline:
-            return "timeout", f"reached --timeout {limits.timeout:g} s"
         if limits.max_memory_mb is not None and _rss_mb() >= limits.max_memory_mb:
             return "limit", f"reached --max-memory {limits.max_memory_mb:g} MB"
         return None

@@ -296,3 +296,67 @@ def fmt(file, in_place, domain_path, strict):
         write_atomic(file, text)
     else:
         click.echo(text, nl=False)
+
+
+@main.command(epilog=EXIT_CODES)
+@click.argument("paths", nargs=-1, type=click.Path())
+@click.option("--blocks", type=click.IntRange(min=1), help="Random suite: blocks per problem.")
+@click.option("--places", type=click.IntRange(min=1),
+              help="Random suite: places per problem (default: one per block); --ipc: places to convert to.")
+@click.option("--count", type=click.IntRange(min=1), default=10, show_default=True, help="Random suite: problems.")
+@click.option("--seed", type=int, default=1, show_default=True, help="Random suite: first seed.")
+@click.option("--ipc", "ipc_paths", multiple=True, type=click.Path(),
+              help="IPC 4-operator blocks files or folders, converted (repeatable).")
+@click.option("--planners", default="astar", show_default=True,
+              help="Comma-separated planners, PLANNER or PLANNER/HEURISTIC (astar/st, towers, up:fast-downward-opt).")
+@click.option("--heuristic", help="Heuristic for planners given without one.")
+@click.option("--reference", default="up:fast-downward-opt", show_default=True,
+              help="Planner the others are compared with (run too if not listed); 'none' for no ratios.")
+@click.option("--timeout", type=click.FloatRange(min=0, min_open=True), default=60, show_default=True,
+              help="Seconds per run.")
+@click.option("--jobs", type=click.IntRange(min=1), default=2, show_default=True, help="Runs at a time.")
+@click.option("--executor", type=click.Choice(["local", "dask"]), default="local", show_default=True,
+              help="Local processes, or a dask.distributed cluster (pip install 'bwplan[bench]').")
+@click.option("--scheduler", help="Dask scheduler address (default: a LocalCluster of --jobs workers).")
+@click.option("--out", "out_dir", type=click.Path(file_okay=False), help="Write runs.csv and bench.json here.")
+def bench(paths, blocks, places, count, seed, ipc_paths, planners, heuristic, reference, timeout,
+          jobs, executor, scheduler, out_dir):
+    """Run a suite of problems through planners, each run in its own process, and compare.
+
+    Suites (combine freely): PATHS (blockworld problem files or folders), --blocks with
+    --places/--count/--seed (random), --ipc (IPC-2000 blocks instances, converted; their
+    OPTIMAL.md, when beside them, gives the optimum). Prints a table per run and a summary:
+    medians, and per planner the median ratio of its whole-process time to the reference's.
+
+    \b
+    Examples:
+      bwplan bench --blocks 9 --places 5 --count 10 --planners astar/st
+      bwplan bench --ipc ../shared/benchmarks/ipc2000-blocks --planners astar/st,towers --reference astar/st
+      bwplan bench problems --planners astar,bfs --reference astar --out bench-out
+    """
+    from .bench import folder_suite, ipc_suite, random_suite, run_suite
+    from .bench_report import format_runs, format_summary, summarize, write_outputs
+
+    suite = folder_suite(paths) if paths else []
+    if blocks:
+        suite += random_suite(blocks, places or blocks, count, seed)
+    if ipc_paths:
+        suite += ipc_suite(ipc_paths, places)
+    if not suite:
+        raise UsageError("no problems: give PATHS, --blocks or --ipc")
+    labels = [p.strip() for p in planners.split(",") if p.strip()]
+    if heuristic:
+        labels = [p if "/" in p or p.startswith("up:") or p == "towers" else f"{p}/{heuristic}"
+                  for p in labels]
+    reference = None if reference == "none" else reference
+    if reference is not None and reference not in labels:
+        labels.append(reference)
+    records = run_suite(suite, labels, timeout, jobs, executor, scheduler)
+    summary = summarize(records, labels, reference)
+    click.echo(format_runs(records))
+    click.echo()
+    click.echo(format_summary(summary))
+    if out_dir:
+        config = {"problems": len(suite), "planners": labels, "reference": reference,
+                  "timeout": timeout, "jobs": jobs, "executor": executor}
+        write_outputs(out_dir, records, summary, config)

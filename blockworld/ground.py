@@ -83,15 +83,19 @@ def _place_entries(problem: Problem, world: World, above: list[Atom], what: str)
         support_fact[block], on_fact[lower] = atom, atom
         entries[world.index(lower)] = world.index(block) + 1
     # Every chain of supports must end at a place (or, in a partial goal, at an open end).
+    # Blocks already known to end well are not walked again: linear in the number of blocks.
+    ends_well: set[str] = set()
     for block, atom in support_fact.items():
-        seen, current = [block], atom.args[0]
-        while current in support_fact:
+        seen, current = {block: None}, atom.args[0]  # a dict keeps the walk's order
+        while current in support_fact and current not in ends_well:
             if current in seen:
-                cycle = sorted(seen[seen.index(current):], key=world.index)
+                walk = list(seen)
+                cycle = sorted(walk[walk.index(current):], key=world.index)
                 raise _error(problem, support_fact[current].pos,
                              f"{what}: blocks {', '.join(cycle)} stand on each other in a cycle")
-            seen.append(current)
+            seen[current] = None
             current = support_fact[current].args[0]
+        ends_well.update(seen)
     return entries
 
 

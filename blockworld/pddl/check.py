@@ -118,8 +118,13 @@ class TypeTable:
         return result
 
     def is_subtype(self, actual: str, wanted: str) -> bool:
-        wanted_members = set(self.members(wanted))
-        return all(self.ancestors(a) & wanted_members for a in self.members(actual))
+        # Asked once per argument of every fact: remembered, for problems of 1,000 blocks.
+        known = self.__dict__.setdefault("_subtype", {})
+        if (actual, wanted) not in known:
+            wanted_members = set(self.members(wanted))
+            known[actual, wanted] = all(self.ancestors(a) & wanted_members
+                                        for a in self.members(actual))
+        return known[actual, wanted]
 
     def require_declared(self, source: str, typed: TypedName, what: str) -> None:
         for member in self.members(typed.type):

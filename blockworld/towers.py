@@ -1,0 +1,316 @@
+"""`towers`: a polynomial-time, non-optimal planner for large problems, and its lower bound.
+
+The idea is the classic unstack-stack strategy, adapted to a finite number of places: build
+the goal towers bottom up; a block goes onto its goal support as soon as that support is in
+its final position and clear; blocks in the way go to a free place, else onto another tower.
+
+Why it terminates, and why its plans are valid: a block is *done* when it stands on its goal
+support and that support is a place or a done block. Done blocks are never moved (only
+blocks above a not-done block, or on a support meant for another block, are moved, and
+those are not done). Each round ends by making one more block done, and moves at most the
+blocks above two locations plus one; so a plan has at most n(n+2) moves and the work is
+polynomial. Every not-done goal tower has a lowest not-done block whose support is ready,
+so a round always has a block to place; with three places or more there is always a tower
+to put blocks in the way on (neither the block's nor its target's), so every round finishes.
+When all blocks are done the goal holds. With one or two places the reachable states form a
+path (two stacks keep their joint order), so they are searched exactly.
+
+Partial goals are first completed: goal chains whose bottom the goal leaves open are given a
+support (where they already stand when that is final, else a free place or an open tower
+top), so that chains which must stay clear each get a tower of their own. When there are
+not enough such supports for them, no state satisfies the goal and that is reported.
+"""
+from __future__ import annotations
+
+import time
+
+from .ground import Task
+from .planners import VectorPlanner
+from .search import SearchResult
+from .world import OPEN, Goal, Move, State, World
+
+NONE = -1
+
+
+def _goal_links(world: World, goal: Goal) -> tuple[list, list]:
+    """want[loc]: the block the goal puts on loc, FREE(-2) or None; under[b]: b's goal support."""
+    want = [None if v == OPEN else (v - 1 if v else -2) for v in goal.entries]
+    under = [None] * world.n
+    for location, block in enumerate(want):
+        if block is not None and block >= 0:
+            under[block] = location
+    return want, under
+
+
+def _done_sweep(world: World, entries, accept) -> list[bool]:
+    """done[b] for a state, bottom up each tower; `accept(block, support)` says b is final there."""
+    done = [False] * world.n
+    for place in range(world.n, world.n + world.m):
+        support, block = place, entries[place] - 1
+        while block >= 0 and accept(block, support):
+            done[block] = True
+            support, block = block, entries[block] - 1
+    return done
+
+
+def out_of_position(world: World, state: State, goal: Goal) -> int:
+    """Blocks that must move at least once: an admissible lower bound on the plan length.
+
+    A block is in position when the goal accepts it where it stands (its support is its
+    goal support, or the goal leaves both open) on a support in position or a place. Any
+    other block stands on the wrong thing, on something that must move (so it must move off
+    first), or on a location the goal wants for another block or free.
+    """
+    want, goal_under = _goal_links(world, goal)
+
+    def accept(block, support):
+        return want[support] in (None, block) and goal_under[block] in (None, support)
+    return world.n - sum(_done_sweep(world, world.decode(state), accept))
+
+
+class Unsolvable(Exception):
+    pass
+
+
+def _complete(world: World, entries, want: list, goal_under: list) -> list[int]:
+    """A goal support for every block, consistent with the (partial) goal, or Unsolvable."""
+    n = world.n
+    bottoms = [b for b in range(n) if goal_under[b] is None]
+    top = {}
+    for b in range(n):
+        if goal_under[b] is None or goal_under[b] >= n:  # a chain bottom: walk to its top
+            t = b
+            while want[t] is not None and want[t] >= 0:
+                t = want[t]
+            top[b] = t
+    is_open = {b: want[top[b]] is None for b in top}
+    slots = [p for p in range(n, n + world.m) if want[p] is None]
+    slots += [top[b] for b in top if goal_under[b] is not None and is_open[b]]
+    closed = sum(not is_open[b] for b in bottoms)
+    if closed > len(slots) or (bottoms and not slots):
+        raise Unsolvable(f"the goal leaves {len(bottoms)} towers unsupported, {closed} of them "
+                         f"to stay clear, with {len(slots)} places or open tower tops to stand on")
+    support = list(goal_under)
+    free_slots, remaining = set(slots), {"open": len(bottoms) - closed, "closed": closed}
+
+    def stays(block, below):  # keep a floating chain where it already stands, when final
+        if goal_under[block] is not None:
+            return want[below] in (None, block) and goal_under[block] == below
+        if below not in free_slots:
+            return False
+        kind = "open" if is_open[block] else "closed"
+        if kind == "closed" and len(free_slots) < 2 and remaining["open"] + remaining["closed"] > 1:
+            return False  # its slot is the last one, and other towers still need it
+        free_slots.discard(below)
+        remaining[kind] -= 1
+        support[block] = below
+        if kind == "open":
+            free_slots.add(top[block])
+        return True
+    _done_sweep(world, entries, stays)
+    empty = sorted((s for s in free_slots if s >= n and entries[s] == 0), reverse=True)
+    others = sorted(free_slots.difference(empty), reverse=True)
+    for block in sorted((b for b in bottoms if support[b] is None), key=lambda b: not is_open[b]):
+        support[block] = (empty or others).pop()
+        if is_open[block]:
+            others.append(top[block])
+    return support
+
+
+class _Board:
+    """The current state, with the bookkeeping that keeps each choice O(1): which place
+    each block's tower stands on, each tower's top, the empty places."""
+
+    def __init__(self, world: World, entries, reserved: set[int]):
+        n = self.n = world.n
+        self.on = [v - 1 for v in entries]           # block on each location, or NONE
+        self.under = [NONE] * n
+        self.stack = [NONE] * n                      # the place at the bottom of b's tower
+        self.top = {}                                # place -> its top block, or NONE
+        self.places = range(n, n + world.m)
+        for place in self.places:
+            below, block = place, self.on[place]
+            while block != NONE:
+                self.under[block], self.stack[block] = below, place
+                below, block = block, self.on[block]
+            self.top[place] = below if below < n else NONE
+        self.reserved = reserved
+        self.empty = {True: set(), False: set()}     # empty places, by reserved or not
+        for place in self.places:
+            if self.on[place] == NONE:
+                self.empty[place in reserved].add(place)
+        self.moves: list[Move] = []
+
+    def stack_of(self, location: int) -> int:
+        return location if location >= self.n else self.stack[location]
+
+    def move(self, block: int, target: int) -> None:
+        below, source = self.under[block], self.stack[block]
+        self.on[below], self.on[target] = NONE, block
+        self.top[source] = below if below < self.n else NONE
+        if below >= self.n:
+            self.empty[below in self.reserved].add(below)
+        if target >= self.n:
+            self.empty[target in self.reserved].discard(target)
+        self.under[block], self.stack[block] = target, self.stack_of(target)
+        self.top[self.stack[block]] = block
+        self.moves.append((block, below, target))
+
+
+class _Builder:
+    """Builds the completed goal towers bottom up (see the module docstring)."""
+
+    SAMPLE = 8  # candidates compared when a block must be dug out
+
+    def __init__(self, world: World, entries, support: list[int]):
+        n = self.n = world.n
+        self.support = support
+        self.wanted = [NONE] * (n + world.m)         # the block the goal puts on a location
+        for block, location in enumerate(support):
+            self.wanted[location] = block
+        self.done = _done_sweep(world, entries, lambda b, s: support[b] == s)
+        self.board = _Board(world, entries, {p for p in range(n, n + world.m)
+                                             if self.wanted[p] != NONE and not self.done[self.wanted[p]]})
+        self.candidates = {b for b in range(n) if not self.done[b] and self.ready(support[b])}
+        self.pending = list(self.candidates)         # blocks that may be placeable right now
+
+    def ready(self, location: int) -> bool:
+        return location >= self.n or self.done[location]
+
+    def placeable(self, block: int) -> bool:
+        on = self.board.on
+        return block in self.candidates and on[block] == NONE and on[self.support[block]] == NONE
+
+    def place(self, block: int) -> None:
+        """Move a candidate onto its ready, clear goal support: it is done for good."""
+        below = self.board.under[block]
+        self.board.move(block, self.support[block])
+        self.done[block] = True
+        self.candidates.discard(block)
+        self._uncovered(below)
+        successor = self.wanted[block]
+        if successor != NONE:
+            self.candidates.add(successor)
+            self.pending.append(successor)
+
+    def _uncovered(self, location: int) -> None:
+        self.pending.append(location if location < self.n else NONE)
+        if self.ready(location):
+            self.pending.append(self.wanted[location])
+
+    def store(self, block: int, protect: set[int]) -> None:
+        """Move a block out of the way: onto its goal if it can go there, else a free place
+        (one no goal tower needs first), else the top of a tower outside `protect`."""
+        board = self.board
+        if self.placeable(block) and board.stack_of(self.support[block]) not in protect:
+            return self.place(block)
+        below = board.under[block]
+        target = next((p for p in board.empty[False] if p not in protect), None)
+        if target is None:
+            target = next((p for p in board.empty[True] if p not in protect), None)
+        if target is None:
+            tops = [board.top[p] for p in board.places if p not in protect and board.top[p] != NONE]
+            junk = [t for t in tops if not self.done[t] or self.wanted[t] == NONE]
+            target = (junk or tops)[0]
+        board.move(block, target)
+        self._uncovered(below)
+
+    def clear(self, location: int, protect: set[int]) -> None:
+        board = self.board
+        stack = board.stack_of(location)
+        while board.on[location] != NONE:
+            self.store(board.top[stack], protect)
+
+    def _cost(self, block: int) -> int:
+        on, count = self.board.on, 0
+        for location in (block, self.support[block]):
+            while on[location] != NONE and count < 4 * self.SAMPLE:
+                location, count = on[location], count + 1
+        return count
+
+    def dig(self, block: int) -> None:
+        """Clear the block and its goal support, then place it."""
+        board, target = self.board, self.support[block]
+        protect = {board.stack_of(block), board.stack_of(target)}
+        self.clear(block, protect)
+        if board.stack_of(block) == board.stack_of(target):  # it stands above its own target
+            self.store(block, protect)
+            protect = {board.stack_of(block), board.stack_of(target)}
+        self.clear(target, protect)
+        self.place(block)
+
+    def run(self) -> list[Move]:
+        while self.candidates:
+            while self.pending:
+                block = self.pending.pop()
+                if block != NONE and self.placeable(block):
+                    self.place(block)
+            if self.candidates:
+                sample = [b for _, b in zip(range(self.SAMPLE), self.candidates)]
+                self.dig(min(sample, key=self._cost))
+        return self.board.moves
+
+
+def _two_places(world: World, entries, goal: Goal) -> list[Move]:
+    """One or two places: the reachable states form a path; take the nearest goal state."""
+    if world.m < 2:
+        if goal.satisfied_by(world, world.encode(entries)):
+            return []
+        raise Unsolvable("with one place no block can move, and the initial state is not the goal")
+    board = _Board(world, entries, set())
+    towers = [[], []]
+    for side, place in enumerate(board.places):
+        block = board.on[place]
+        while block != NONE:
+            towers[side].append(block)
+            block = board.on[block]
+    order, start = towers[0] + towers[1][::-1], len(towers[0])
+
+    def state(split):
+        result = [0] * (world.n + 2)
+        for side, tower in enumerate((order[:split], order[split:][::-1])):
+            below = world.n + side
+            for block in tower:
+                result[below], below = block + 1, block
+        return world.encode(result)
+    splits = [k for k in range(world.n + 1) if goal.satisfied_by(world, state(k))]
+    if not splits:
+        raise Unsolvable("with two places the towers keep their joint order, and no split of it "
+                         "is the goal")
+    split = min(splits, key=lambda k: abs(k - start))
+    source, target = (board.places[1], board.places[0]) if split > start else board.places
+    for _ in range(abs(split - start)):
+        destination = board.top[target] if board.top[target] != NONE else target
+        board.move(board.top[source], destination)
+    return board.moves
+
+
+def towers_plan(world: World, initial: State, goal: Goal) -> list[Move]:
+    """A valid plan from `initial` to `goal`, or Unsolvable when no state satisfies the goal
+    (or, with fewer than three places, none is reachable)."""
+    entries = world.decode(initial)
+    if world.m < 3:
+        return _two_places(world, entries, goal)
+    want, goal_under = _goal_links(world, goal)
+    return _Builder(world, entries, _complete(world, entries, want, goal_under)).run()
+
+
+class TowersPlanner(VectorPlanner):
+    """Polynomial time and always a valid plan when there is one; not optimal. Search
+    limits are not needed (it never searches) and are not consulted."""
+
+    def solve(self, task: Task, heuristic=None, limits=None, observer=None, **options):
+        start = time.perf_counter()
+        world = task.world
+        bound = out_of_position(world, task.initial, task.goal)
+        try:
+            plan = tuple(towers_plan(world, task.initial, task.goal))
+        except Unsolvable as reason:
+            return SearchResult("unsolvable", None, seconds=time.perf_counter() - start,
+                                reason=str(reason), extra={"lower_bound": bound})
+        return SearchResult("solved", plan, seconds=time.perf_counter() - start,
+                            extra={"lower_bound": bound})
+
+
+TOWERS = TowersPlanner("towers", "build the goal towers bottom up (polynomial, not optimal)",
+                       optimal=False, complete=True, uses_heuristic=False)

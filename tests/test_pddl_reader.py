@@ -200,3 +200,17 @@ def test_run_names_the_planners_that_take_other_domains():
     assert "planner 'astar' cannot take this problem: domain 'gripper-upper' is not the " \
            "blockworld shape" in out.stderr
     assert "up:" in out.stderr
+
+
+def test_type_listed_twice_is_a_subtype_with_a_warning():
+    domain = load("types-twice-domain.pddl")
+    warnings = []
+    types = check_domain(domain, warnings=warnings)
+    assert types.is_subtype("area", "surface")
+    assert [(w.line, w.column, w.message) for w in warnings] == [
+        (5, 17, "type 'area' is declared twice")]
+    with pytest.raises(SemanticError, match="type 'area' is declared twice"):
+        check_domain(domain, strict=True)
+    clash = read_text(FIXTURES / "types-twice-domain.pddl").replace("area - object", "area - crate")
+    with pytest.raises(SemanticError, match="declared twice, under 'crate' and 'surface'"):
+        check_domain(parse_pddl(clash))

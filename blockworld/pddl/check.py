@@ -8,7 +8,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from ..errors import SemanticError
-from .model import (And, Atom, Derived, Domain, Equals, Exists, Expression, Forall, Formula,
+from .model import (And, Atom, Domain, Equals, Exists, Expression, Forall, Formula,
                     FunctionTerm, Imply, Increase, Not, Or, Pos, Problem, TypedName, When)
 
 KNOWN_REQUIREMENTS = {
@@ -60,8 +60,9 @@ class InputWarning:
 
 
 class Requirements:
-    """The requirements in force, and what to do when a used one is missing: warn (once per
-    requirement and file, at its first use) or, with `strict`, fail at that position."""
+    """The requirements in force, and what to do when a used one is missing (or the file
+    does something else that readers differ on): warn, once per requirement and file at its
+    first use, or with `strict` fail at that position."""
 
     def __init__(self, declared: set[str], strict: bool = False,
                  warnings: list[InputWarning] | None = None):
@@ -71,25 +72,37 @@ class Requirements:
         self._warned: set[tuple[str, str]] = set()
 
     def need(self, requirement: str, source: str, pos: Pos, what: str) -> None:
-        if requirement in self.declared:
-            return
-        message = f"{what} needs requirement {requirement}, which is not declared"
+        if requirement not in self.declared:
+            self.tolerate(source, pos, f"{what} needs requirement {requirement}, which is not "
+                          "declared", requirement)
+
+    def tolerate(self, source: str, pos: Pos, message: str, kind: str = "") -> None:
+        """Warn about something files in the wild do (once per kind and file), or fail."""
         if self.strict:
             raise _fail(source, pos, message)
-        if (source, requirement) not in self._warned:
-            self._warned.add((source, requirement))
+        if (source, kind or message) not in self._warned:
+            self._warned.add((source, kind or message))
             self.warnings.append(InputWarning(message, source, pos.line, pos.column))
 
 
 class TypeTable:
     """The type hierarchy of a domain; `object` is the implicit root."""
 
-    def __init__(self, domain: Domain):
+    def __init__(self, domain: Domain, leniency: "Requirements | None" = None):
         self.parent: dict[str, str] = {"object": "object"}
         source = domain.source
+        leniency = leniency or Requirements(set())
         for t in domain.types:
-            if t.name in self.parent and t.name != "object":
-                raise _fail(source, t.pos, f"type '{t.name}' is declared twice")
+            previous = self.parent.get(t.name)
+            if previous is not None and t.name != "object":
+                # IPC-2006 Storage lists `area - object` and later `area - surface`: a type
+                # given a parent after its first, parentless mention is read as a subtype.
+                if previous not in ("object", t.type):
+                    raise _fail(source, t.pos, f"type '{t.name}' is declared twice, under "
+                                f"'{previous}' and '{t.type}'")
+                leniency.tolerate(source, t.pos, f"type '{t.name}' is declared twice")
+                if t.type == "object":
+                    continue
             self.parent[t.name] = t.type
         for t in domain.types:
             for parent in self.members(t.type):
@@ -307,7 +320,7 @@ def check_domain(domain: Domain, strict: bool = False,
     source = domain.source
     _check_requirements(source, domain.requirements)
     requirements = Requirements(declared_requirements(domain.requirements), strict, warnings)
-    types = TypeTable(domain)
+    types = TypeTable(domain, requirements)
     typed = _uses_types(domain)
     if typed is not None:
         requirements.need(":typing", source, typed.pos, "a type")

@@ -6,11 +6,11 @@ equality, so that a model parsed from two differently formatted files compares e
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Union
+from typing import NamedTuple, Union
 
 
-@dataclass(frozen=True)
-class Pos:
+class Pos(NamedTuple):
+    """LINE:COL of a token (a tuple: the parser makes one per token, and tuples are cheap)."""
     line: int
     column: int
 

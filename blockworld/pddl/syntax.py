@@ -163,8 +163,8 @@ class _Builder(Transformer):
 
     # ------------------------------------------------------------ formulas
     def atom(self, name, *terms):
-        return Atom(name.lower(), tuple(t.lower() for t in terms), _pos(name),
-                    tuple(_pos(t) for t in terms))
+        return Atom(name.lower(), tuple([t.lower() for t in terms]), _pos(name),
+                    tuple([Pos(t.line, t.column) for t in terms]))
 
     def conjunction(self, keyword, *parts):
         # Nested conjunctions are flattened here, so deep (and (and ...)) stays shallow.

@@ -25,7 +25,7 @@ if TYPE_CHECKING:
     from .world import World
 
 ROOT = "pn"
-FORMATS = (".graphml", ".gexf", ".json", ".dot")
+FORMATS = (".graphml", ".gexf", ".json", ".dot", ".svg", ".png")
 TABLE_FORMATS = ("text", "markdown", "csv", "latex")
 TABLE_HEADER = ("Rule", "Node Name", "B", "P", "Parent Node", "g", "h", "f")
 DUPLICATE_NOTE = "* re-generated duplicate: its state was already reached with an equal or lower g"
@@ -67,30 +67,48 @@ class TreeRecorder:
         import networkx as nx
 
         world, on_path = self.world, set(self.path)
-        tree = nx.DiGraph(nodes_recorded=len(self.nodes))
+        tree = nx.DiGraph(nodes_recorded=len(self.nodes), blocks=",".join(world.blocks),
+                          places=",".join(world.places))
         depth: dict[int, int] = {}
+        rules: dict = {}  # move -> (rule, moved block); moves repeat across the tree
+        vectors: dict = {}
+        nodes, edges = [], []
         for node, parent, move, state, g, h, duplicate in self.nodes:
             depth[node] = 0 if parent is None else depth[parent] + 1
             if max_depth is not None and depth[node] > max_depth:
                 continue
-            b, p = world.vectors(state)
-            if move is None:
-                rule = moved = ""
-            else:
-                block, source, target = world.move_names(move)
-                rule, moved = f"Move({block},{source},{target})", block
+            if move not in rules:
+                rules[move] = _rule(world, move)
+            rule, moved = rules[move]
+            if state not in vectors:  # duplicates and reopened states share their vectors
+                b, p = world.vectors(state)
+                vectors[state] = tuple(b.tolist()), tuple(p.tolist())
+            b, p = vectors[state]
             name = node_name(node)
-            tree.add_node(name, rule=rule, B=tuple(int(v) for v in b), P=tuple(int(v) for v in p),
-                          g=int(g), h=float(h), f=float(g + h),
-                          parent="" if parent is None else node_name(parent),
-                          expanded=self.expansions.get(node, 0), on_path=node in on_path,
-                          moved=moved, duplicate=bool(duplicate))
+            parent_name = "" if parent is None else node_name(parent)
+            nodes.append((name, {"rule": rule, "B": b, "P": p,
+                                 "g": int(g), "h": float(h), "f": float(g + h),
+                                 "parent": parent_name, "expanded": self.expansions.get(node, 0),
+                                 "on_path": node in on_path, "moved": moved,
+                                 "duplicate": bool(duplicate)}))
             if parent is not None:
-                tree.add_edge(node_name(parent), name, rule=rule,
-                              on_path=node in on_path and parent in on_path)
+                edges.append((parent_name, name, {"rule": rule,
+                                                  "on_path": node in on_path and parent in on_path}))
+        tree.add_nodes_from(nodes)
+        tree.add_edges_from(edges)
+        if self.path:
+            tree.graph["plan_length"] = len(self.path) - 1
         if max_depth is not None:
             tree.graph["depth_limit"] = max_depth
         return tree
+
+
+def _rule(world: World, move) -> tuple[str, str]:
+    """`Move(b1,p1,b3)` and the moved block's name; empty for the root."""
+    if move is None:
+        return "", ""
+    block, source, target = world.move_names(move)
+    return f"Move({block},{source},{target})", block
 
 
 # ------------------------------------------------------------------ files

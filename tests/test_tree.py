@@ -173,3 +173,42 @@ def test_unknown_tree_format_is_a_usage_error_and_writes_nothing(tmp_path):
     assert out.returncode == 2 and out.stdout == ""
     assert out.stderr.startswith("bwplan: error: cannot write a tree to")
     assert not path.exists()
+
+
+@pytest.mark.parametrize("suffix", [".png", ".svg"])
+def test_pictures_are_written_and_valid(tmp_path, suffix):
+    path = tmp_path / f"fig3{suffix}"
+    if suffix == ".png":  # once through the command line, once through the library
+        out = run_cli("run", PAPER, "--tree", path)
+        assert out.returncode == 0, out.stderr
+    else:
+        export(record(PAPER)[2].graph(), path)
+    data = path.read_bytes()
+    if suffix == ".png":
+        from PIL import Image
+        assert data.startswith(b"\x89PNG\r\n\x1a\n")
+        with Image.open(path) as image:
+            image.verify()
+            assert image.size[0] > 1000 and image.size[1] > 300
+    else:
+        import xml.etree.ElementTree as ET
+        assert ET.fromstring(data).tag == "{http://www.w3.org/2000/svg}svg"
+
+
+def test_a_wide_tree_is_cut_around_the_solution_path():
+    from blockworld.render import ROOT, _children, _notes, _width_units, select
+
+    _, result, recorder = record(PROBLEMS / "experiment.pddl")
+    tree = recorder.graph()
+    kept = select(tree, max_columns=18)
+    assert {n for n, d in tree.nodes(data=True) if d["on_path"]} <= kept
+    assert len(kept) < tree.number_of_nodes()
+    assert _width_units(ROOT, kept, _children(tree)) <= 18
+    assert all(tree.nodes[n]["parent"] in kept for n in kept if n != ROOT)
+    assert any(note.startswith("Too wide to read") for note in _notes(tree, kept))
+    small = record(PAPER)[2].graph()
+    assert select(small, 18) == set(small) and _notes(small, set(small)) == []
+    cut = recorder.graph(max_depth=1)
+    assert _notes(cut, select(cut, 18)) == [
+        f"Cut at depth 1 (--tree-depth): {result.generated + 1 - cut.number_of_nodes()} "
+        "deeper nodes not drawn."]

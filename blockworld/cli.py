@@ -229,12 +229,14 @@ def _print_run(task, result) -> None:
 @click.option("--strict", is_flag=True, help=STRICT_HELP)
 def validate(problem, planfile, domain_path, strict):
     """Check that PLANFILE solves PROBLEM: valid, or the first failing step and why."""
-    from .plan import read_plan, validate_task
+    from .plan import check_steps, read_plan, validate_task
     from .solve import load_task
 
     task = load_task(problem, domain_path, strict)
     _warn(task.warnings)
-    verdict = validate_task(task, read_plan(planfile))
+    plan = read_plan(planfile)
+    check_steps(task.domain, task.problem, plan, planfile)
+    verdict = validate_task(task, plan)
     click.echo(verdict.message)
     sys.exit(ExitCode.SOLVED if verdict.valid else ExitCode.UNSOLVABLE)
 

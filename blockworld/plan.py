@@ -8,6 +8,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+from .errors import SemanticError
 from .pddl.evaluate import Change, Fact, Semantics, Undefined, ground, show
 from .pddl.model import Domain, PlanStep, Problem
 from .pddl.syntax import parse_plan, read_text
@@ -55,30 +56,46 @@ def validate_task(task, plan: Plan) -> Validation:
     return validate(task.domain, task.problem, plan, initial)
 
 
+def _step_error(step: PlanStep, actions: dict, semantics: Semantics) -> str | None:
+    """Why a step is not an action of the domain applied to objects of the right types."""
+    action = actions.get(step.action)
+    if action is None:
+        return f"the domain has no action '{step.action}'"
+    if len(step.args) != len(action.parameters):
+        return f"'{step.action}' takes {len(action.parameters)} arguments, {len(step.args)} given"
+    for arg, param in zip(step.args, action.parameters):
+        if arg not in semantics.object_type:
+            return f"unknown object '{arg}'"
+        if not semantics.types.is_subtype(semantics.object_type[arg], param.type):
+            return f"'{arg}' is a {semantics.object_type[arg]}, {param.name} must be a {param.type}"
+    return None
+
+
+def check_steps(domain: Domain, problem: Problem, plan: Plan, source: str) -> None:
+    """A plan file whose step names no domain action, or wrong objects, is an input error."""
+    semantics = Semantics(domain, problem)
+    actions = {a.name: a for a in domain.actions}
+    for number, step in enumerate(plan.steps, 1):
+        message = _step_error(step, actions, semantics)
+        if message:
+            raise SemanticError(f"step {number} {step}: {message}", source, step.pos.line,
+                                step.pos.column)
+
+
 def validate(domain: Domain, problem: Problem, plan: Plan,
              initial: set[Fact] | None = None) -> Validation:
     """Apply the plan step by step from `initial` (default: the problem's init facts);
     say the first step that fails and why."""
     semantics = Semantics(domain, problem)
-    object_type = semantics.object_type
-    types = semantics.types
     actions = {a.name: a for a in domain.actions}
     facts = initial if initial is not None else {ground(a, {}) for a in problem.init}
     cost = 0
     for number, step in enumerate(plan.steps, 1):
         where = f"step {number} {step}"
-        action = actions.get(step.action)
-        if action is None:
-            return Validation(False, f"{where}: the domain has no action '{step.action}'", number)
-        if len(step.args) != len(action.parameters):
-            return Validation(False, f"{where}: '{step.action}' takes {len(action.parameters)} "
-                              f"arguments, {len(step.args)} given", number)
-        for arg, param in zip(step.args, action.parameters):
-            if arg not in object_type:
-                return Validation(False, f"{where}: unknown object '{arg}'", number)
-            if not types.is_subtype(object_type[arg], param.type):
-                return Validation(False, f"{where}: '{arg}' is a {object_type[arg]}, "
-                                  f"{param.name} must be a {param.type}", number)
+        message = _step_error(step, actions, semantics)
+        if message:
+            return Validation(False, f"{where}: {message}", number)
+        action = actions[step.action]
         bind = {p.name: a for p, a in zip(action.parameters, step.args)}
         state = semantics.closure(facts)
         failed = semantics.holds(action.precondition, state, bind)

@@ -256,7 +256,9 @@ def _syntax_error(err: UnexpectedInput, text: str, source: str) -> ParseError:
         found = "end of file" if err.token.type == "$END" else repr(shown(str(err.token)))
         if err.token.type == "$END":
             line, column = end_position(text)
-        message = f"unexpected {found}, expected {_describe(err.expected)}"
+        # LALR's merged states over-report what was expected; ask the parser what it accepts.
+        expected = (err.interactive_parser.accepts() if err.interactive_parser else None) or err.expected
+        message = f"unexpected {found}, expected {_describe(expected)}"
     else:
         assert isinstance(err, UnexpectedCharacters)
         line, column = err.line, err.column
@@ -308,10 +310,12 @@ def read_text(path: str | Path) -> str:
     if len(data) > MAX_INPUT_BYTES:
         raise InputError(f"file is larger than {MAX_INPUT_BYTES // 2**20} MB, the most bwplan "
                          "reads (is it the right file?)", str(path))
+    data = data.removeprefix(b"\xef\xbb\xbf")  # the byte-order mark some Windows editors write
     try:
         return data.decode("utf-8")
     except UnicodeDecodeError as err:
         line = data[:err.start].count(b"\n") + 1
-        column = err.start - (data.rfind(b"\n", 0, err.start) + 1) + 1
+        line_start = data.rfind(b"\n", 0, err.start) + 1
+        column = len(data[line_start:err.start].decode("utf-8", "replace")) + 1  # in characters
         raise InputError(f"invalid UTF-8 byte 0x{data[err.start]:02x}", str(path), line,
                          column) from None

@@ -1,0 +1,7 @@
+(define (problem towers)
+  (:domain blockworld)
+  (:objects b1 b2 b3 - block p1 p2 p3 - place red -)
+  (:init (above p1 b1) (above b1 b2) (above p2 b3)
+         (free b2) (free b3) (free p3)
+         (has-colour b1 red))
+  (:goal (and (above p1 b3) (above b3 b2))))

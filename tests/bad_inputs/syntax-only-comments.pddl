@@ -1,0 +1,3 @@
+; a problem file that lost its contents
+
+  ; nothing here

@@ -24,9 +24,9 @@ def _ceiling():
 
 
 def run_bad(args, cwd, out_dir):
-    """Run bwplan; for `run`, ask for a plan file in out_dir that must never appear."""
+    """Run bwplan; for `run`, ask for a plan and a tree file in out_dir that must never appear."""
     if args[0] == "run":
-        args = [*args, "--plan-file", str(out_dir / "sas_plan")]
+        args = [*args, "--plan-file", str(out_dir / "sas_plan"), "--tree", str(out_dir / "tree.json")]
     return subprocess.run([sys.executable, "-m", "blockworld", *args], capture_output=True,
                           text=True, cwd=cwd, timeout=120, preexec_fn=_ceiling)
 
@@ -38,7 +38,7 @@ def assert_clean_input_error(out, error, out_dir):
     assert first == f"bwplan: error: {error}"
     # At most the offending line and a caret under it follow the error line.
     assert len(context) in (0, 2) and (not context or context[1].strip() == "^"), out.stderr
-    assert list(out_dir.iterdir()) == []  # no plan file, not even a temporary one
+    assert list(out_dir.iterdir()) == []  # no plan or tree file, not even a temporary one
 
 
 def test_the_corpus_is_large_and_every_file_has_a_case():
@@ -57,7 +57,8 @@ def test_bad_input(case, tmp_path):
 def test_the_valid_base_of_the_corpus_is_valid(tmp_path):
     # Each bad file is one edit away from this one, so the edit is what the error is about.
     out = run_bad(["run", "valid-towers.pddl"], CORPUS, tmp_path)
-    assert out.returncode == 0 and (tmp_path / "sas_plan").is_file()
+    assert out.returncode == 0
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["sas_plan", "tree.json"]
 
 
 HEAD = ("(define (problem deep)\n  (:domain blockworld)\n  (:objects b1 - block p1 - place)\n"

@@ -11,6 +11,7 @@ from typing import Protocol
 from .ground import Task
 from .heuristics import HeuristicFn
 from .search import Limits, SearchObserver, SearchResult, best_first, breadth_first
+from .search.idastar import ida_star
 
 
 class Planner(Protocol):
@@ -56,8 +57,14 @@ class _BestFirst(VectorPlanner):
         """The key `(g, h) -> tuple` the open list is ordered by."""
 
     def solve(self, task, heuristic, limits, observer=None, **options):
+        if heuristic is None:  # planners that take no heuristic (ucs) order by g alone
+            heuristic = _zero
         return best_first(task.world, task.initial, task.goal, heuristic,
                           self.priority(**options), limits, observer)
+
+
+def _zero(state) -> float:
+    return 0.0
 
 
 class AStar(_BestFirst):
@@ -85,8 +92,15 @@ class BreadthFirst(VectorPlanner):
         return breadth_first(task.world, task.initial, task.goal, limits, observer)
 
 
+class IterativeDeepeningAStar(VectorPlanner):
+    def solve(self, task, heuristic, limits, observer=None, **options):
+        return ida_star(task.world, task.initial, task.goal, heuristic, limits, observer)
+
+
 ASTAR = AStar("astar", "A* with f = g + h (the paper's planner)", True, True, True)
 WASTAR = WeightedAStar("wastar", "weighted A*, f = g + W*h (--weight, default 2)", False, True, True)
 UCS = UniformCost("ucs", "uniform-cost search (Dijkstra), f = g", True, True, False)
 GBFS = GreedyBestFirst("gbfs", "greedy best-first search, f = h", False, True, True)
 BFS = BreadthFirst("bfs", "breadth-first search, goal test on generation", True, True, False)
+IDASTAR = IterativeDeepeningAStar("idastar", "IDA*: depth-first A* in rising f bounds, memory "
+                                  "linear in the plan length", True, True, True)

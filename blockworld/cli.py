@@ -362,3 +362,106 @@ def bench(paths, blocks, places, count, seed, ipc_paths, planners, heuristic, re
         config = {"problems": len(suite), "planners": labels, "reference": reference,
                   "timeout": timeout, "jobs": jobs, "executor": executor}
         write_outputs(out_dir, records, summary, config)
+
+
+@main.command(epilog=EXIT_CODES)
+@click.option("--json", "as_json", is_flag=True, help="Print one JSON object instead of tables.")
+def planners(as_json):
+    """List every installed planner and heuristic: what each declares, its distribution, and
+    the error of any plugin that failed to load (the others still work).
+
+    \b
+    Planners declare whether they are optimal (shortest plans, with an admissible heuristic),
+    complete (find a plan whenever one exists, prove unsolvable otherwise), whether they take
+    --heuristic, and which problems they take.
+    """
+    from .catalog import format_listings, heuristic_listings, planner_listings
+
+    found, heuristics = planner_listings(), heuristic_listings()
+    if as_json:
+        click.echo(json.dumps({"planners": [p.as_json() for p in found],
+                               "heuristics": [h.as_json() for h in heuristics]}))
+    else:
+        click.echo(format_listings(found, heuristics))
+
+
+GENERATE_DISTRIBUTION = """\b
+Distribution: each block goes to a uniformly random place, independently, and each
+tower's order is a uniformly random permutation of its blocks (random sequential drops).
+So a state with tower heights k1..kM has probability M^-N / (k1! ... kM!): short, even
+towers are likelier than one tall tower (a uniform draw over states would weigh them
+alike). The goal is a second, independent draw of the same kind; with --partial each goal
+(above ...) fact is kept with probability 1/2 (at least one is kept). Each block gets a
+uniformly random colour of nine. The same arguments always write the same text."""
+
+
+@main.command(epilog=GENERATE_DISTRIBUTION + "\n\n" + EXIT_CODES)
+@click.option("--blocks", "-n", type=click.IntRange(min=1), required=True, help="Number of blocks N.")
+@click.option("--places", "-m", type=click.IntRange(min=1), required=True, help="Number of places M.")
+@click.option("--seed", type=int, default=0, show_default=True, help="Random seed.")
+@click.option("--partial", is_flag=True, help="Keep each goal fact with probability 1/2.")
+@click.option("-o", "--output", type=click.Path(dir_okay=False), help="Write here instead of stdout.")
+def generate(blocks, places, seed, partial, output):
+    """Write a random blockworld problem (see the distribution below).
+
+    \b
+    Examples:
+      bwplan generate --blocks 6 --places 4 --seed 1 -o random.pddl
+      bwplan generate --blocks 9 --places 5 --seed 7 --partial | bwplan run /dev/stdin
+    """
+    from .generate import generate as random_problem
+    from .output import write_atomic
+
+    text = random_problem(blocks, places, seed, partial)
+    if output:
+        write_atomic(output, text)
+    else:
+        click.echo(text, nl=False)
+
+
+@main.command(epilog="""\b
+Exit codes (compare):
+  0   the table is printed and the optimal planners agree
+  1   an optimal planner disagrees with another, or a plan is invalid (a bug somewhere)
+  2   usage error (unknown planner or heuristic)
+  3   input error in the problem or domain file""")
+@click.argument("problem", type=click.Path(dir_okay=False))
+@click.option("--planners", "labels", default="astar,idastar,up:fast-downward-opt", show_default=True,
+              help="Comma-separated PLANNER or PLANNER/HEURISTIC (astar/st, bfs, up:fast-downward).")
+@click.option("--heuristic", default="paper", show_default=True,
+              help="Heuristic for the planners named without one.")
+@click.option("--domain", "domain_path", type=click.Path(dir_okay=False), help="Domain file.")
+@click.option("--timeout", type=click.FloatRange(min=0, min_open=True), help="Seconds per planner.")
+@click.option("--json", "as_json", is_flag=True, help="Print a JSON list of rows instead of a table.")
+def compare(problem, labels, heuristic, domain_path, timeout, as_json):
+    """Solve PROBLEM with several planners; print planner, status, length, expanded, seconds.
+
+    Each plan is checked by bwplan's validator (column valid); planners that are optimal with
+    their heuristic (column optimal) must find the same length. `-` is unknown or not
+    applicable (up: planners report expanded only when the engine logs it). seconds is the
+    planner's own time: the search for bwplan's planners, the engine call (its process start
+    included) for up: planners.
+
+    \b
+    Examples:
+      bwplan compare problems/experiment.pddl
+      bwplan compare problems/larger.pddl --planners astar,astar/st,idastar/in-position,towers
+      bwplan compare problems/paper-example.pddl --planners bfs,ucs,up:fast-downward --json
+    """
+    from .compare import compare as run_all, disagreement, format_table
+    from .search import Limits
+    from .solve import load_task
+
+    task = load_task(problem, domain_path)
+    names = [label.strip() for label in labels.split(",") if label.strip()]
+    if not names:
+        raise UsageError("--planners names no planner")
+    rows = run_all(task, names, heuristic, Limits(timeout=timeout))
+    if as_json:
+        click.echo(json.dumps([row.as_json() for row in rows]))
+    else:
+        click.echo(format_table(rows))
+    problem_found = disagreement(rows)
+    if problem_found:
+        click.echo(f"bwplan: error: {problem_found}", err=True)
+        sys.exit(ExitCode.INTERNAL)

@@ -59,13 +59,24 @@ class Registry:
             self._load(entry)
         return list(self.entries.values())
 
+    def members(self, entry: Entry) -> list[str]:
+        """A family's member names; a family that cannot list them keeps that as its error."""
+        try:
+            return list(entry.loaded.members())
+        except Exception as err:  # a broken plugin is reported, not raised
+            entry.error = f"{type(err).__name__}: {err}"
+            return []
+
     def names(self) -> list[str]:
-        """Every name this registry answers, family members included (loads families)."""
+        """Every name this registry answers, family members included (loads families);
+        plugins that fail to load answer none."""
         result = []
         for entry in self.entries.values():
             loaded = self._load(entry)
+            if entry.error:
+                continue
             if is_family(loaded):
-                result.extend(f"{entry.name}:{member}" for member in loaded.members())
+                result.extend(f"{entry.name}:{member}" for member in self.members(entry))
             else:
                 result.append(entry.name)
         return result
@@ -77,19 +88,20 @@ class Registry:
             known = ", ".join(self.names()) or "none installed"
             raise UsageError(f"unknown {self.kind} '{name}' (known: {known})")
         loaded = self._load(entry)
+        members = self.members(entry) if entry.error is None and is_family(loaded) else None
         if entry.error:
             raise PluginLoadError(f"{self.kind} '{entry.name}' from {entry.distribution} "
                                   f"failed to load: {entry.error}")
         if member:
-            if not is_family(loaded):
+            if members is None:
                 raise UsageError(f"{self.kind} '{family}' takes no ':{member}' suffix")
-            if member not in loaded.members():
-                known = ", ".join(f"{family}:{m}" for m in loaded.members()) or "none installed"
+            if member not in members:
+                known = ", ".join(f"{family}:{m}" for m in members) or "none installed"
                 raise UsageError(f"unknown {self.kind} '{name}' (known: {known})")
             return loaded.resolve(member)
-        if is_family(loaded):
+        if members is not None:
             raise UsageError(f"{self.kind} '{name}' needs a member: one of "
-                             + ", ".join(f"{name}:{m}" for m in loaded.members()))
+                             + ", ".join(f"{name}:{m}" for m in members))
         return loaded
 
 

@@ -69,10 +69,10 @@ class _NothingSupported:
         return False
 
 
-def test_engines_lacking_equality_get_the_problem_grounded():
+def test_engines_lacking_equality_get_the_problem_grounded(monkeypatch):
     task = load_task(PROBLEMS / "partial-goal.pddl")
     planner = PLANNERS.get("up:fast-downward-opt")
-    planner._engine_class = _NoEquality
+    monkeypatch.setattr(planner, "_engine_class", _NoEquality)
     assert planner.supports(task) is None
     problem, compiled = planner.prepare(task)
     assert compiled and not problem.kind.has_equalities()
@@ -82,10 +82,10 @@ def test_engines_lacking_equality_get_the_problem_grounded():
     assert validate_task(task, result.plan).valid
 
 
-def test_unsupported_problems_are_reported_before_solving():
+def test_unsupported_problems_are_reported_before_solving(monkeypatch):
     task = load_task(PROBLEMS / "paper-example.pddl")
     planner = PLANNERS.get("up:fast-downward")
-    planner._engine_class = _NothingSupported
+    monkeypatch.setattr(planner, "_engine_class", _NothingSupported)
     assert "does not support its features even after grounding" in planner.supports(task)
     with pytest.raises(UsageError, match="cannot take this problem"):
         planner.solve(task)

@@ -47,8 +47,8 @@ def _log_text(result) -> str:
 class UPPlanner:
     """One unified-planning engine as a bwplan planner (`up:ENGINE`)."""
     uses_heuristic = False
-    problems = ("any PDDL problem unified-planning reads whose kind the engine supports "
-                "(after grounding, when the engine lacks equality or negative preconditions)")
+    problems = ("PDDL problems unified-planning reads and the engine supports (grounded "
+                "first when the engine lacks equality or negative preconditions)")
 
     def __init__(self, engine: str):
         from unified_planning.engines import OptimalityGuarantee
@@ -151,8 +151,14 @@ class UPFamily:
                 if factory.engine(name).is_oneshot_planner()
                 and not issubclass(factory.engine(name), MetaEngine)]
 
+    def __init__(self):
+        self._planners: dict[str, UPPlanner] = {}
+
     def resolve(self, member: str) -> UPPlanner:
-        return UPPlanner(member)
+        """One planner per engine, so a problem prepared for `supports` is reused by `solve`."""
+        if member not in self._planners:
+            self._planners[member] = UPPlanner(member)
+        return self._planners[member]
 
 
 FAMILY = UPFamily()

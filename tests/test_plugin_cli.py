@@ -1,0 +1,137 @@
+"""`bwplan planners`, `generate` and `compare`; an outside plugin distribution, working and broken."""
+import json
+import os
+import subprocess
+import sys
+
+import pytest
+
+from blockworld.compare import Row, disagreement
+from blockworld.registry import HEURISTICS, PLANNERS
+from blockworld.solve import load_task
+from conftest import PROBLEMS, run_cli
+
+ENTRY_POINTS = """[bwplan.planners]
+broken = bwplan_broken_plugin:PLANNER
+mine = bwplan_good_plugin:PLANNER
+
+[bwplan.heuristics]
+missing = bwplan_no_such_module:HEURISTIC
+"""
+
+
+@pytest.fixture
+def outside_plugins(tmp_path):
+    """A throwaway distribution on PYTHONPATH: one good planner, one that fails to import,
+    one heuristic whose module does not exist. Returns a runner for `bwplan` with it."""
+    info = tmp_path / "bwplan_test_plugins-0.1.dist-info"
+    info.mkdir()
+    (info / "METADATA").write_text("Metadata-Version: 2.1\nName: bwplan-test-plugins\nVersion: 0.1\n")
+    (info / "entry_points.txt").write_text(ENTRY_POINTS)
+    (tmp_path / "bwplan_broken_plugin.py").write_text("raise ImportError('needs libfoo')\n")
+    (tmp_path / "bwplan_good_plugin.py").write_text(
+        "from blockworld.planners import AStar\n"
+        "PLANNER = AStar('mine', 'an outside A*', True, True, True)\n")
+    env = {**os.environ, "PYTHONPATH": os.pathsep.join(filter(None, [str(tmp_path),
+                                                                     os.environ.get("PYTHONPATH")]))}
+
+    def run(*args):
+        return subprocess.run([sys.executable, "-m", "blockworld", *map(str, args)],
+                              capture_output=True, text=True, env=env)
+    return run
+
+
+def test_a_broken_plugin_is_reported_and_the_others_work(outside_plugins):
+    listed = outside_plugins("planners", "--json")
+    assert listed.returncode == 0, listed.stderr
+    data = json.loads(listed.stdout)
+    planners = {p["name"]: p for p in data["planners"]}
+    heuristics = {h["name"]: h for h in data["heuristics"]}
+    assert planners["broken"]["distribution"] == "bwplan-test-plugins"
+    assert planners["broken"]["error"] == "ImportError: needs libfoo"
+    assert heuristics["missing"]["error"].startswith("ModuleNotFoundError")
+    assert planners["mine"]["error"] is None and planners["mine"]["optimal"] is True
+    assert planners["astar"]["distribution"] == "bwplan" and heuristics["paper"]["error"] is None
+
+    text = outside_plugins("planners").stdout
+    assert "failed to load: ImportError: needs libfoo" in text and "an outside A*" in text
+
+    mine = outside_plugins("run", PROBLEMS / "paper-example.pddl", "--planner", "mine", "--json")
+    assert mine.returncode == 0 and json.loads(mine.stdout)["length"] == 2
+    broken = outside_plugins("run", PROBLEMS / "paper-example.pddl", "--planner", "broken")
+    assert broken.returncode == 2
+    assert "planner 'broken' from bwplan-test-plugins failed to load: ImportError" in broken.stderr
+
+
+def test_planners_lists_every_registered_name_with_its_properties():
+    data = json.loads(run_cli("planners", "--json").stdout)
+    planners = {p["name"]: p for p in data["planners"]}
+    assert set(planners) == set(PLANNERS.names())
+    assert {h["name"] for h in data["heuristics"]} == {e.name for e in HEURISTICS.load_all()}
+    for name, listing in planners.items():
+        planner = PLANNERS.get(name)
+        assert (listing["optimal"], listing["complete"], listing["uses_heuristic"]) == (
+            planner.optimal, planner.complete, planner.uses_heuristic)
+        assert listing["problems"] == planner.problems
+    assert planners["up:fast-downward-opt"]["distribution"] == "bwplan-up"
+
+
+def test_generate_is_seeded_and_writes_a_loadable_problem(tmp_path):
+    first = run_cli("generate", "--blocks", "6", "--places", "4", "--seed", "5")
+    again = run_cli("generate", "--blocks", "6", "--places", "4", "--seed", "5")
+    other = run_cli("generate", "--blocks", "6", "--places", "4", "--seed", "6")
+    assert first.returncode == 0 and first.stdout == again.stdout != other.stdout
+    path = tmp_path / "random.pddl"
+    partial = run_cli("generate", "-n", "6", "-m", "4", "--seed", "5", "--partial", "-o", path)
+    assert partial.returncode == 0 and partial.stdout == ""
+    task = load_task(path)
+    assert (task.world.n, task.world.m) == (6, 4)
+    assert any(v is None for v in task.goal.vectors(task.world)[0])
+    assert "M^-N / (k1! ... kM!)" in run_cli("generate", "--help").stdout
+
+
+def test_compare_table_and_json():
+    out = run_cli("compare", PROBLEMS / "experiment.pddl",
+                  "--planners", "astar,idastar/blind,towers,up:fast-downward-opt")
+    assert out.returncode == 0, out.stderr
+    header, *rows = out.stdout.splitlines()
+    assert header.split()[:5] == ["planner", "status", "length", "expanded", "seconds"]
+    assert [row.split()[:3] for row in rows] == [
+        ["astar", "solved", "4"], ["idastar/blind", "solved", "4"], ["towers", "solved", rows[2].split()[2]],
+        ["up:fast-downward-opt", "solved", "4"]]
+    data = json.loads(run_cli("compare", PROBLEMS / "unsolvable.pddl", "--planners", "astar,bfs",
+                              "--json").stdout)
+    assert [(r["planner"], r["status"], r["length"], r["optimal"]) for r in data] == [
+        ("astar", "unsolvable", None, True), ("bfs", "unsolvable", None, True)]
+    assert {"expanded", "generated", "seconds", "valid"} <= data[0].keys()
+
+
+def test_compare_marks_planners_that_cannot_take_the_problem(write):
+    from test_up_bridge import HAND_DOMAIN, HAND_PROBLEM
+
+    write("domain.pddl", HAND_DOMAIN)
+    data = json.loads(run_cli("compare", write("swap.pddl", HAND_PROBLEM), "--planners",
+                              "astar,up:fast-downward-opt", "--json").stdout)
+    assert (data[0]["status"], data[1]["status"], data[1]["length"]) == ("unsupported", "solved", 6)
+    assert "not the blockworld shape" in data[0]["reason"]
+
+
+def test_compare_unknown_names_are_usage_errors():
+    out = run_cli("compare", PROBLEMS / "paper-example.pddl", "--planners", "astar,nope")
+    assert out.returncode == 2 and "unknown planner 'nope'" in out.stderr and "idastar" in out.stderr
+    out = run_cli("compare", PROBLEMS / "paper-example.pddl", "--planners", "astar/nope")
+    assert out.returncode == 2 and "unknown heuristic 'nope'" in out.stderr and "blind" in out.stderr
+
+
+def _row(planner, status, length, optimal=True, valid=True):
+    return Row(planner, status, length, None, None, 0.0, valid if length else None, optimal)
+
+
+def test_disagreements_are_found():
+    assert disagreement([_row("a", "solved", 4), _row("b", "solved", 4), _row("c", "solved", 6, False)]) is None
+    assert disagreement([_row("a", "solved", 4), _row("b", "solved", 5)]) == \
+        "optimal planners disagree: a 4, b 5"
+    assert disagreement([_row("a", "unsolvable", None), _row("b", "solved", 5)]) == \
+        "optimal planners disagree: a unsolvable, b 5"
+    assert disagreement([_row("a", "timeout", None), _row("b", "solved", 5)]) is None
+    assert disagreement([_row("a", "solved", 4, valid=False)]) == "invalid plans from a"

@@ -93,6 +93,20 @@ class _Guard:
     def elapsed(self) -> float:
         return time.perf_counter() - self.start
 
+    def bounded(self, heuristic: Heuristic) -> Heuristic:
+        """`heuristic`, answering inf once the deadline has passed.
+
+        The clock is read between expansions, but one expansion of a large state calls the
+        heuristic for each of its thousands of children; with an expensive heuristic that
+        takes seconds. Past the deadline the rest of the expansion costs no more heuristic
+        calls, and the next check stops the search before any such child is expanded.
+        """
+        deadline = self.deadline
+        if deadline is None:
+            return heuristic
+        clock, inf = time.perf_counter, float("inf")
+        return lambda state: inf if clock() >= deadline else heuristic(state)
+
 
 def _path(parents: dict[State, tuple[State, Move] | None], state: State) -> tuple[Move, ...]:
     moves = []
@@ -107,6 +121,7 @@ def best_first(world: World, initial: State, goal: Goal, heuristic: Heuristic,
                observer: SearchObserver | None = None) -> SearchResult:
     """Expand states in order of `priority(g, h)`; goal test on expansion."""
     guard = _Guard(limits)
+    heuristic = guard.bounded(heuristic)
     h0 = heuristic(initial)
     best_g: dict[State, int] = {initial: 0}
     parents: dict[State, tuple[State, Move] | None] = {initial: None}

@@ -23,7 +23,9 @@ from .core import Heuristic, Limits, SearchObserver, SearchResult, _Guard
 
 def ida_star(world: World, initial: State, goal: Goal, heuristic: Heuristic,
              limits: Limits = Limits(), observer: SearchObserver | None = None) -> SearchResult:
-    search = _DepthFirst(world, goal, heuristic, _Guard(limits), observer)
+    guard = _Guard(limits)
+    heuristic = guard.bounded(heuristic)
+    search = _DepthFirst(world, goal, heuristic, guard, observer)
     threshold = heuristic(initial)
     if observer is not None:
         observer.generated(0, None, None, initial, 0, threshold, False)
@@ -87,6 +89,10 @@ class _DepthFirst:
                 observer.generated(self.generated, node, move, child, g, h, duplicate)
             if duplicate:
                 continue
+            if h == math.inf:  # a dead end, or past --timeout (see _Guard.bounded): which?
+                stop = self.guard.check(self.expanded)
+                if stop:
+                    return self.result(stop[0], None, stop[1], len(frames))
             if g + h > threshold:
                 next_threshold = min(next_threshold, g + h)
                 continue

@@ -2,6 +2,7 @@
 import pytest
 
 from blockworld.errors import UsageError
+from blockworld.generate import generate
 from blockworld.plan import validate_task
 from blockworld.registry import PLANNERS
 from blockworld.search import Limits
@@ -102,3 +103,10 @@ def test_statistics_come_from_the_engine_log():
            "[t=0.02s, 11404 KB] Expanded 6 state(s).\n[t=0.02s, 11404 KB] Generated 89 state(s).\n")
     assert engine_counts(log) == {"expanded": 6, "generated": 89}
     assert engine_counts("solution found") == {"expanded": None, "generated": None}
+
+
+def test_engine_timeout_maps_to_timeout(write):
+    # 22 blocks: far beyond what Fast Downward's optimal configuration solves in a second.
+    task = load_task(write("hard.pddl", generate(22, 6, seed=3)))
+    result = solve(task, "up:fast-downward-opt", limits=Limits(timeout=1))
+    assert (result.status, result.plan, result.reason) == ("timeout", None, "reached --timeout 1 s")

@@ -7,6 +7,9 @@ from __future__ import annotations
 
 import dataclasses
 import functools
+import hashlib
+import os
+import sys
 from importlib import resources
 from pathlib import Path
 
@@ -224,11 +227,30 @@ _TERMINAL_TEXT = {"LPAR": "'('", "RPAR": "')'", "NAME": "a name", "VARIABLE": "a
                   "$END": "end of file"}
 
 
+def _table_cache(start: str) -> str | bool:
+    """Where lark keeps the LALR tables between runs (building them is most of start-up).
+
+    A private folder in the user's cache (mode 0700), never the shared temp dir: lark
+    unpickles the file it finds there, and anyone can plant a file in /tmp. False (no cache)
+    when there is no such folder of this user's.
+    """
+    base = os.environ.get("XDG_CACHE_HOME") or os.path.join(os.path.expanduser("~"), ".cache")
+    folder = os.path.join(base, "bwplan")
+    try:
+        os.makedirs(folder, mode=0o700, exist_ok=True)
+        info = os.stat(folder)
+    except OSError:
+        return False
+    if info.st_uid != os.getuid() or info.st_mode & 0o022:
+        return False
+    digest = hashlib.sha256(_GRAMMAR.encode()).hexdigest()[:16]
+    return os.path.join(folder, f"lark-{start}-{digest}-py{sys.version_info[0]}{sys.version_info[1]}.pickle")
+
+
 @functools.lru_cache(maxsize=None)
 def _parser(start: str) -> Lark:
-    # cache=True keeps the LALR tables in the temp dir: building them is most of start-up.
     return Lark(_GRAMMAR, parser="lalr", start=start, maybe_placeholders=False,
-                transformer=_Builder(), cache=True)
+                transformer=_Builder(), cache=_table_cache(start))
 
 
 def _describe(terminals) -> str:

@@ -1,0 +1,158 @@
+"""Safety of the tool itself: a bug is reported briefly, no input is run as code, plugins come
+only from installed entry points, reading writes nothing, and only named outputs are written.
+"""
+import ast
+import os
+import shutil
+import stat
+import subprocess
+import sys
+from pathlib import Path
+
+from conftest import PROBLEMS, ROOT
+
+PLUGIN = '''
+from dataclasses import dataclass
+
+@dataclass(frozen=True)
+class Boom:
+    name: str = "boom"
+    description: str = "a planner with a bug"
+    optimal: bool = False
+    complete: bool = False
+    uses_heuristic: bool = False
+
+    def supports(self, task):
+        return None
+
+    def solve(self, task, heuristic, limits, observer=None, **options):
+        raise ZeroDivisionError("the bug")
+
+BOOM = Boom()
+'''
+
+
+def _install_buggy_plugin(folder: Path) -> dict:
+    """A distribution on PYTHONPATH registering planner 'boom', whose solve raises."""
+    (folder / "boom_plugin.py").write_text(PLUGIN)
+    info = folder / "boom_plugin-1.0.dist-info"
+    info.mkdir()
+    (info / "METADATA").write_text("Metadata-Version: 2.1\nName: boom-plugin\nVersion: 1.0\n")
+    (info / "entry_points.txt").write_text("[bwplan.planners]\nboom = boom_plugin:BOOM\n")
+    return {**os.environ, "PYTHONPATH": str(folder)}
+
+
+def _bwplan(*args, cwd=None, env=None):
+    return subprocess.run([sys.executable, "-m", "blockworld", *map(str, args)],
+                          capture_output=True, text=True, cwd=cwd, env=env, timeout=120)
+
+
+def test_an_internal_error_asks_for_a_report_and_shows_the_traceback_only_with_debug(tmp_path):
+    env = _install_buggy_plugin(tmp_path)
+    plan = tmp_path / "sas_plan"
+    args = ["run", PROBLEMS / "paper-example.pddl", "--planner", "boom", "--plan-file", plan]
+    out = _bwplan(*args, env=env)
+    assert out.returncode == 1
+    assert out.stderr.splitlines() == [
+        "bwplan: internal error: ZeroDivisionError: the bug",
+        "This is a bug in bwplan; please report it with the input and the command (run again "
+        "with --debug for the traceback)."]
+    debug = _bwplan("--debug", *args, env=env)
+    assert debug.returncode == 1
+    assert debug.stderr.startswith("Traceback (most recent call last):")
+    assert 'boom_plugin.py", line' in debug.stderr and "ZeroDivisionError: the bug" in debug.stderr
+    assert not plan.exists()
+
+
+def test_plugins_load_only_from_installed_entry_points(tmp_path):
+    # A module in the working directory, or a dotted path, is never imported as a planner.
+    (tmp_path / "evil.py").write_text("open('imported', 'w').close()\n")
+    for name in ("evil", "evil:planner", "blockworld.planners:ASTAR", "os.system"):
+        out = _bwplan("run", PROBLEMS / "paper-example.pddl", "--planner", name, cwd=tmp_path)
+        assert out.returncode == 2 and "unknown planner" in out.stderr, out.stderr
+    assert not (tmp_path / "imported").exists()
+
+
+FORBIDDEN_CALLS = {"eval", "exec", "compile", "__import__"}
+FORBIDDEN_MODULES = {"pickle", "marshal", "shelve", "dill", "cloudpickle"}
+
+
+def test_no_input_is_evaluated_as_code():
+    """No eval/exec/compile/__import__ and no unpickling anywhere in bwplan or its plugins."""
+    sources = [*ROOT.joinpath("blockworld").rglob("*.py"), *ROOT.joinpath("plugins").rglob("*.py")]
+    assert len(sources) > 10
+    for source in sources:
+        for node in ast.walk(ast.parse(source.read_text(), str(source))):
+            if isinstance(node, ast.Call) and isinstance(node.func, ast.Name):
+                assert node.func.id not in FORBIDDEN_CALLS, f"{source}:{node.lineno}"
+            if isinstance(node, ast.Import):
+                names = {alias.name.split(".")[0] for alias in node.names}
+            elif isinstance(node, ast.ImportFrom):
+                names = {(node.module or "").split(".")[0]}
+            else:
+                continue
+            assert not names & FORBIDDEN_MODULES, f"{source}:{node.lineno}"
+
+
+def _tree_listing(folder: Path) -> dict:
+    return {str(p.relative_to(folder)): p.stat().st_mtime_ns for p in folder.rglob("*")}
+
+
+def _only_parser_tables(home: Path) -> bool:
+    """HOME holds nothing but lark's tables, in a folder private to the user."""
+    cache = home / ".cache" / "bwplan"
+    written = {str(p.relative_to(home)) for p in home.rglob("*")}
+    tables = {str(p.relative_to(home)) for p in cache.glob("lark-*.pickle")}
+    return (written - tables <= {".cache", ".cache/bwplan"}
+            and (not cache.exists() or stat.S_IMODE(cache.stat().st_mode) == 0o700))
+
+
+def test_reading_a_problem_writes_nothing(tmp_path):
+    """Run and validate on a read-only copy: no file appears anywhere we can see, not in the
+    problem's folder, the working directory, a fresh HOME or a fresh temporary directory --
+    but for lark's parser tables, kept in the user's private cache folder (first run only)."""
+    problems = tmp_path / "problems"
+    shutil.copytree(PROBLEMS, problems)
+    plan = tmp_path / "plans" / "sas_plan"
+    plan.parent.mkdir()
+    plan.write_text("(move b3 b2 p2)\n(move b1 p1 b3)\n")
+    home, temp = tmp_path / "home", tmp_path / "tmp"
+    home.mkdir(), temp.mkdir()
+    for path in [problems, *problems.iterdir(), plan.parent, plan]:
+        path.chmod(path.stat().st_mode & ~(stat.S_IWUSR | stat.S_IWGRP | stat.S_IWOTH))
+    env = {**os.environ, "HOME": str(home), "TMPDIR": str(temp), "XDG_CACHE_HOME": str(home / ".cache")}
+    before = _tree_listing(tmp_path)
+    try:
+        for args in (["run", problems / "paper-example.pddl"],
+                     ["run", problems / "experiment.pddl", "--table"],
+                     ["run", problems / "partial-goal.pddl", "--json"],
+                     ["run", problems / "unsolvable.pddl"],
+                     ["validate", problems / "paper-example.pddl", plan]):
+            out = _bwplan(*args, cwd=problems, env=env)
+            assert out.returncode in (0, 10), out.stderr
+        outside_home = lambda listing: {k: v for k, v in listing.items() if not k.startswith("home")}
+        assert outside_home(_tree_listing(tmp_path)) == outside_home(before)
+        assert _only_parser_tables(home)
+    finally:
+        for path in [problems, *problems.iterdir(), plan.parent]:
+            path.chmod(path.stat().st_mode | stat.S_IWUSR)
+
+
+def test_only_the_named_output_paths_are_written(tmp_path):
+    work, out = tmp_path / "work", tmp_path / "out"
+    work.mkdir(), out.mkdir()
+    env = {**os.environ, "HOME": str(tmp_path / "home"), "TMPDIR": str(work)}
+    result = _bwplan("run", PROBLEMS / "paper-example.pddl", "--plan-file", out / "sas_plan",
+                     "--tree", out / "tree.graphml", cwd=work, env=env)
+    assert result.returncode == 0, result.stderr
+    assert sorted(p.name for p in out.iterdir()) == ["sas_plan", "tree.graphml"]
+    assert list(work.iterdir()) == [] and _only_parser_tables(tmp_path / "home")
+
+
+def test_the_parser_tables_are_never_read_from_the_shared_temp_dir(tmp_path):
+    # lark unpickles its cache file: one planted in /tmp would run as code.
+    env = {**os.environ, "HOME": str(tmp_path / "home"), "XDG_CACHE_HOME": "", "TMPDIR": str(tmp_path)}
+    out = _bwplan("run", PROBLEMS / "paper-example.pddl", env=env)
+    assert out.returncode == 0
+    assert [p.name for p in tmp_path.iterdir()] == ["home"]
+    assert len(list((tmp_path / "home" / ".cache" / "bwplan").glob("lark-start-*.pickle"))) == 1

@@ -95,9 +95,13 @@ def solve(task: Task, planner: str = "astar", heuristic: str = "paper",
     reason = engine.supports(task)
     if reason:
         able = planners_for(task)
-        hint = (f"planners that can: {', '.join(able)}" if able else
-                "no installed planner can; the up: planners (unified-planning) take any "
-                "STRIPS or ADL domain: pip install -e plugins/bwplan-up")
+        if able:
+            hint = f"planners that can: {', '.join(able)}"
+        elif any(name.startswith("up:") for name in PLANNERS.names()):
+            hint = "no installed planner can"
+        else:
+            hint = ("no installed planner can; the up: planners (unified-planning) take most "
+                    "STRIPS and ADL domains: pip install -e plugins/bwplan-up")
         raise UsageError(f"planner '{planner}' cannot take this problem: {reason}; {hint}")
     heuristic_fn, heuristic_name = None, None
     if engine.uses_heuristic:

@@ -56,6 +56,14 @@ def test_canonical_layout():
                        "  (:goal (and (on b a) (not (on a b)))))\n")
 
 
+def test_numbers_keep_their_value():
+    model, written = round_trip("(define (problem p) (:domain d) (:init (= (f) -2) (= (g) 0.25) "
+                                "(= (h) 3.0)) (:goal (and)) (:metric maximize (f)))")
+    assert [fact.value for fact in model.numeric_init] == [-2, 0.25, 3]
+    assert "(= (f) -2)\n    (= (g) 0.25)\n    (= (h) 3))" in written
+    assert written.endswith("(:goal (and))\n  (:metric maximize (f)))\n")
+
+
 def test_object_type_is_written_where_it_matters():
     model, written = round_trip("(define (domain d) (:types a b - object c - a))")
     assert "a b - object\n    c - a)" in written

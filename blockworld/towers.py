@@ -30,6 +30,7 @@ from .search import SearchResult
 from .world import OPEN, Goal, Move, State, World
 
 NONE = -1
+INF = float("inf")
 
 
 def _goal_links(world: World, goal: Goal) -> tuple[list, list]:
@@ -119,13 +120,16 @@ def _complete(world: World, entries, want: list, goal_under: list) -> list[int]:
 
 class _Board:
     """The current state, with the bookkeeping that keeps each choice O(1): which place
-    each block's tower stands on, each tower's top, the empty places."""
+    each block's tower stands on, each tower's top, the empty places, and per tower the
+    running minimum of `urgency(block, below)` from the bottom up (how soon something in
+    the tower is needed)."""
 
-    def __init__(self, world: World, entries, reserved: set[int]):
+    def __init__(self, world: World, entries, reserved: set[int], urgency=lambda block, below: INF):
         n = self.n = world.n
         self.on = [v - 1 for v in entries]           # block on each location, or NONE
         self.under = [NONE] * n
         self.stack = [NONE] * n                      # the place at the bottom of b's tower
+        self.depth = [NONE] * n                      # blocks below b in its tower
         self.top = {}                                # place -> its top block, or NONE
         self.places = range(n, n + world.m)
         for place in self.places:
@@ -134,6 +138,13 @@ class _Board:
                 self.under[block], self.stack[block] = below, place
                 below, block = block, self.on[block]
             self.top[place] = below if below < n else NONE
+        self.urgency = urgency
+        self.soonest = {p: [INF] for p in self.places}
+        for place in self.places:
+            block = self.on[place]
+            while block != NONE:
+                self._push(place, block)
+                block = self.on[block]
         self.reserved = reserved
         self.empty = {True: set(), False: set()}     # empty places, by reserved or not
         for place in self.places:
@@ -144,8 +155,20 @@ class _Board:
     def stack_of(self, location: int) -> int:
         return location if location >= self.n else self.stack[location]
 
+    def above(self, location: int) -> int:
+        """How many blocks stand above a location."""
+        if location >= self.n:
+            return len(self.soonest[location]) - 1
+        return len(self.soonest[self.stack[location]]) - 2 - self.depth[location]
+
+    def _push(self, place: int, block: int) -> None:
+        soonest = self.soonest[place]
+        self.depth[block] = len(soonest) - 1
+        soonest.append(min(soonest[-1], self.urgency(block, self.under[block])))
+
     def move(self, block: int, target: int) -> None:
         below, source = self.under[block], self.stack[block]
+        self.soonest[source].pop()
         self.on[below], self.on[target] = NONE, block
         self.top[source] = below if below < self.n else NONE
         if below >= self.n:
@@ -154,13 +177,14 @@ class _Board:
             self.empty[target in self.reserved].discard(target)
         self.under[block], self.stack[block] = target, self.stack_of(target)
         self.top[self.stack[block]] = block
+        self._push(self.stack[block], block)
         self.moves.append((block, below, target))
 
 
 class _Builder:
     """Builds the completed goal towers bottom up (see the module docstring)."""
 
-    SAMPLE = 8  # candidates compared when a block must be dug out
+    SAMPLE = 32  # candidates compared when a block must be dug out
 
     def __init__(self, world: World, entries, support: list[int]):
         n = self.n = world.n
@@ -169,10 +193,53 @@ class _Builder:
         for block, location in enumerate(support):
             self.wanted[location] = block
         self.done = _done_sweep(world, entries, lambda b, s: support[b] == s)
+        self.level = [NONE] * n                      # height in the goal tower, 0 on a place
+        for block in range(n):
+            self._level(block)
         self.board = _Board(world, entries, {p for p in range(n, n + world.m)
-                                             if self.wanted[p] != NONE and not self.done[self.wanted[p]]})
+                                             if self.wanted[p] != NONE and not self.done[self.wanted[p]]},
+                            self.urgency)
+        self.keys = [INF] * world.m                  # per place: how soon its tower is needed
+        for place in self.board.places:
+            self._rekey(place)
         self.candidates = {b for b in range(n) if not self.done[b] and self.ready(support[b])}
         self.pending = list(self.candidates)         # blocks that may be placeable right now
+
+    def _level(self, block: int) -> int:
+        chain = []
+        while block < self.n and self.level[block] == NONE:
+            chain.append(block)
+            block = self.support[block]
+        level = -1 if block >= self.n else self.level[block]
+        for b in reversed(chain):
+            level += 1
+            self.level[b] = level
+        return level
+
+    def need(self, location: int) -> float:
+        """How soon the goal needs `location` clear: the level of the block meant to go on it
+        next (when it is ready for it), else never."""
+        wanted = self.wanted[location]
+        if wanted == NONE or self.done[wanted] or not self.ready(location):
+            return INF
+        return self.level[wanted]
+
+    def urgency(self, block: int, below: int) -> float:
+        """How soon a block standing on `below` is in the way: when it or the block meant
+        for `below` is needed; never for a done block."""
+        return INF if self.done[block] else min(self.level[block], self.need(below))
+
+    def _rekey(self, place: int) -> None:
+        board = self.board
+        top = board.top[place]
+        self.keys[place - self.n] = min(board.soonest[place][-1],
+                                        self.need(place if top == NONE else top))
+
+    def _move(self, block: int, target: int) -> None:
+        source = self.board.stack[block]
+        self.board.move(block, target)
+        self._rekey(source)
+        self._rekey(self.board.stack[block])
 
     def ready(self, location: int) -> bool:
         return location >= self.n or self.done[location]
@@ -184,7 +251,7 @@ class _Builder:
     def place(self, block: int) -> None:
         """Move a candidate onto its ready, clear goal support: it is done for good."""
         below = self.board.under[block]
-        self.board.move(block, self.support[block])
+        self._move(block, self.support[block])
         self.done[block] = True
         self.candidates.discard(block)
         self._uncovered(below)
@@ -207,13 +274,26 @@ class _Builder:
         below = board.under[block]
         target = next((p for p in board.empty[False] if p not in protect), None)
         if target is None:
-            target = next((p for p in board.empty[True] if p not in protect), None)
-        if target is None:
-            tops = [board.top[p] for p in board.places if p not in protect and board.top[p] != NONE]
-            junk = [t for t in tops if not self.done[t] or self.wanted[t] == NONE]
-            target = (junk or tops)[0]
-        board.move(block, target)
+            target = self._least_harm(block, protect)
+        self._move(block, target)
         self._uncovered(below)
+
+    def _least_harm(self, block: int, protect: set[int]) -> int:
+        """The tower to put a block on when no free place is at hand: one where everything
+        is needed later than the block, the tightest such; else the one needed latest (the
+        rule of thumb for the container relocation problem)."""
+        level, n = self.level[block], self.n
+        tightest = latest = NONE
+        for index, key in enumerate(self.keys):
+            if index + n in protect:
+                continue
+            if key > level and (tightest == NONE or key < self.keys[tightest]):
+                tightest = index
+            if latest == NONE or key > self.keys[latest]:
+                latest = index
+        place = (tightest if tightest != NONE else latest) + n
+        top = self.board.top[place]
+        return place if top == NONE else top
 
     def clear(self, location: int, protect: set[int]) -> None:
         board = self.board
@@ -222,11 +302,7 @@ class _Builder:
             self.store(board.top[stack], protect)
 
     def _cost(self, block: int) -> int:
-        on, count = self.board.on, 0
-        for location in (block, self.support[block]):
-            while on[location] != NONE and count < 4 * self.SAMPLE:
-                location, count = on[location], count + 1
-        return count
+        return self.board.above(block) + self.board.above(self.support[block])
 
     def dig(self, block: int) -> None:
         """Clear the block and its goal support, then place it."""

@@ -7,6 +7,7 @@ made on demand for output and observers.
 """
 from __future__ import annotations
 
+import functools
 from array import array
 from dataclasses import dataclass
 from typing import Iterator
@@ -31,8 +32,9 @@ class World:
     def m(self) -> int:
         return len(self.places)
 
-    @property
+    @functools.cached_property
     def locations(self) -> tuple[str, ...]:
+        # Cached: naming each move of a 1,000-block plan must not rebuild it.
         return self.blocks + self.places
 
     @property

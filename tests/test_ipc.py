@@ -13,8 +13,6 @@ from conftest import IPC_DIR, run_cli
 needs_ipc = pytest.mark.skipif(IPC_DIR is None, reason="IPC-2000 instances not found "
                                "(../shared/benchmarks/ipc2000-blocks or $BWPLAN_IPC_DIR)")
 SMALL = sorted(IPC_DIR.glob("probBLOCKS-[456]-*.pddl")) if IPC_DIR else []
-# 6-2 (10 moves) needs a stronger heuristic than eq. 7 to stay a quick test.
-QUICK = [p for p in SMALL if instance_name(p) != "6-2"]
 
 IPC = """(define (problem tiny) (:domain BLOCKS) (:objects A B C)
 (:INIT (CLEAR A) (ON A B) (ONTABLE B) (CLEAR C) (ONTABLE C) (HANDEMPTY))
@@ -89,10 +87,10 @@ def test_optimal_table_lists_all_35_instances():
 
 
 @needs_ipc
-@pytest.mark.parametrize("path", QUICK, ids=instance_name)
+@pytest.mark.parametrize("path", SMALL, ids=instance_name)
 def test_one_place_per_block_gives_half_the_4_operator_optimum(path):
     task = task_of(convert_file(path).text)
     assert task.world.m == task.world.n
-    result = solve(task)
+    result = solve(task, "astar", "st")  # admissible, so the plan is optimal
     assert result.status == "solved"
     assert 2 * result.length == read_optimal(IPC_DIR / "OPTIMAL.md")[instance_name(path)]

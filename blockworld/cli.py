@@ -106,10 +106,12 @@ def _states_json(task) -> dict:
               help="Write the search tree to FILE; the extension picks the format: .graphml, .gexf, "
                    ".json (node-link), .dot, or a Fig. 3-like picture .svg / .png.")
 @click.option("--tree-depth", type=click.IntRange(min=0), help="Levels below the root kept in the tree file (default: all).")
-@click.option("--table", "show_table", is_flag=True, help="Print Table I: the root and its children, with g, h, f.")
+@click.option("--table", "show_table", is_flag=True, help="Print Table I: the root and its children, with g, h, f (the paper's printed "
+                   "h values need --heuristic paper-printed, which overestimates).")
 @click.option("--table-depth", type=click.IntRange(min=0), default=1, show_default=True,
               help="Levels below the root shown by --table.")
-@click.option("--table-format", type=click.Choice(TABLE_FORMATS), default="text", show_default=True)
+@click.option("--table-format", type=click.Choice(TABLE_FORMATS), default="text", show_default=True,
+              help="How --table is printed.")
 @click.option("--strict", is_flag=True, help=STRICT_HELP)
 @click.option("--quiet", "-q", is_flag=True,
               help="No progress line (shown on a terminal when a search lasts over a second).")
@@ -123,6 +125,8 @@ def run(problem, domain_path, planner, heuristic, weight, as_json, plan_file, ma
       bwplan run problems/paper-example.pddl
       bwplan run problems/experiment.pddl --json --plan-file sas_plan
       bwplan run problems/large.pddl --timeout 10 --max-expansions 100000
+      bwplan run problems/paper-example.pddl --table --heuristic paper-printed
+      bwplan run problems/paper-example.pddl --tree fig3.png --tree-depth 1
     """
     from .output import write_atomic
     from .progress import progress_line

@@ -185,11 +185,16 @@ def export(tree, path: str | Path) -> None:
         write_atomic(path, export_text(tree, suffix))
 
 
-_TYPES = {"g": int, "expanded": int, "h": float, "f": float,
-          "on_path": lambda v: v if isinstance(v, bool) else v == "True",
-          "duplicate": lambda v: v if isinstance(v, bool) else v == "True",
-          "B": lambda v: tuple(v) if isinstance(v, list) else vector_from_text(v),
-          "P": lambda v: tuple(v) if isinstance(v, list) else vector_from_text(v)}
+def _boolean(value) -> bool:
+    return value if isinstance(value, bool) else value == "True"  # DOT holds only text
+
+
+def _vector(value) -> tuple[int, ...]:
+    return tuple(value) if isinstance(value, list) else vector_from_text(value)  # JSON: a list
+
+
+_TYPES = {"g": int, "expanded": int, "h": float, "f": float, "on_path": _boolean,
+          "duplicate": _boolean, "B": _vector, "P": _vector}
 _FORMAT_FIELDS = {"label", "shape", "style", "id"}  # GEXF's and Graphviz's own fields
 
 

@@ -7,6 +7,7 @@ import networkx as nx
 import pytest
 
 from blockworld.generate import generate
+from blockworld.search import Limits
 from blockworld.solve import load_task, solve
 from blockworld.tree import (TreeRecorder, export, format_table, read_tree, table_rows,
                              vector_text)
@@ -26,10 +27,10 @@ TABLE_I = {
 }
 
 
-def record(path, planner="astar", heuristic="paper", **limits):
+def record(path, planner="astar", heuristic="paper", limits=Limits()):
     task = load_task(path)
     recorder = TreeRecorder(task.world)
-    result = solve(task, planner, heuristic, observer=recorder, **limits)
+    result = solve(task, planner, heuristic, limits, observer=recorder)
     return task, result, recorder
 
 
@@ -87,7 +88,18 @@ def test_table_formats_hold_the_same_rows():
     (PROBLEMS / "larger.pddl", "astar", "paper-printed"), (PROBLEMS / "unsolvable.pddl", "astar", "blind")])
 def test_one_node_per_generated_node_plus_the_root(path, planner, heuristic):
     task, result, recorder = record(path, planner, heuristic)
+    check_counts(result, recorder.graph())
+
+
+def test_a_search_stopped_by_a_limit_keeps_its_tree():
+    _, result, recorder = record(PROBLEMS / "larger.pddl", "astar", "blind", Limits(max_expansions=40))
+    assert result.status == "limit"
     tree = recorder.graph()
+    check_counts(result, tree)
+    assert "plan_length" not in tree.graph and not any(d["on_path"] for _, d in tree.nodes(data=True))
+
+
+def check_counts(result, tree):
     assert tree.number_of_nodes() == result.generated + 1
     assert nx.is_arborescence(tree) or tree.number_of_nodes() == 1
     expanded = [d["expanded"] for _, d in tree.nodes(data=True) if d["expanded"]]
@@ -165,6 +177,12 @@ def test_tree_command_exports_with_depth_limit(tmp_path):
     tree = read_tree(path)
     assert sorted(tree) == sorted(["pn"] + [f"n{k}" for k in range(1, 7)])
     assert max(d["g"] for _, d in tree.nodes(data=True)) == 1
+
+
+def test_table_and_json_do_not_mix():
+    out = run_cli("run", PAPER, "--table", "--json")
+    assert out.returncode == 2 and out.stdout == ""
+    assert out.stderr == "bwplan: error: --table prints text; it cannot be combined with --json\n"
 
 
 def test_unknown_tree_format_is_a_usage_error_and_writes_nothing(tmp_path):

@@ -17,7 +17,7 @@ from pathlib import Path
 from .errors import UsageError
 from .generate import generate
 from .ground import Task, builtin_domain, ground
-from .measure import Measured, RunSpec, run
+from .measure import Measured, RunSpec, planner_and_heuristic, run
 from .pddl.model import Problem
 from .pddl.syntax import parse_pddl, read_text
 from .towers import out_of_position
@@ -174,6 +174,24 @@ def _dask(specs, jobs: int, scheduler: str | None):
             yield index[future.key], future.result()
     if cluster is not None:
         cluster.close()
+
+
+def planner_labels(planners: str, heuristic: str | None = None) -> list[str]:
+    """`astar/st,towers` as labels, checked against the registry now rather than failing in
+    every run; `heuristic` goes to the listed planners that take one and name none."""
+    from .registry import HEURISTICS, PLANNERS
+
+    labels = []
+    for label in (p.strip() for p in planners.split(",") if p.strip()):
+        planner, named = planner_and_heuristic(label)
+        takes_one = getattr(PLANNERS.get(planner), "uses_heuristic", False)
+        if named or (heuristic and takes_one):
+            if not takes_one:
+                raise UsageError(f"planner '{planner}' takes no heuristic: {label}")
+            HEURISTICS.get(named or heuristic)
+            label = f"{planner}/{named or heuristic}"
+        labels.append(label)
+    return labels
 
 
 def run_suite(suite: list[BenchProblem], planners: list[str], timeout: float, jobs: int = 2,

@@ -340,7 +340,7 @@ def bench(paths, blocks, places, count, seed, ipc_paths, planners, heuristic, re
       bwplan bench --ipc ../shared/benchmarks/ipc2000-blocks --planners astar/st,towers --reference astar/st
       bwplan bench problems --planners astar,bfs --reference astar --out bench-out
     """
-    from .bench import folder_suite, ipc_suite, random_suite, run_suite
+    from .bench import folder_suite, ipc_suite, planner_labels, random_suite, run_suite
     from .bench_report import format_runs, format_summary, summarize, write_outputs
 
     suite = folder_suite(paths) if paths else []
@@ -350,10 +350,7 @@ def bench(paths, blocks, places, count, seed, ipc_paths, planners, heuristic, re
         suite += ipc_suite(ipc_paths, places)
     if not suite:
         raise UsageError("no problems: give PATHS, --blocks or --ipc")
-    labels = [p.strip() for p in planners.split(",") if p.strip()]
-    if heuristic:
-        labels = [p if "/" in p or p.startswith("up:") or p == "towers" else f"{p}/{heuristic}"
-                  for p in labels]
+    labels = planner_labels(planners, heuristic)
     reference = None if reference == "none" else reference
     if reference is not None and reference not in labels:
         labels.append(reference)

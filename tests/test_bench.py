@@ -5,8 +5,9 @@ import json
 
 import pytest
 
-from blockworld.bench import Progress, Record, ipc_suite, random_suite, run_suite
+from blockworld.bench import Progress, Record, ipc_suite, planner_labels, random_suite, run_suite
 from blockworld.bench_report import summarize
+from blockworld.errors import UsageError
 from blockworld.measure import RunSpec, run
 from conftest import IPC_DIR, PROBLEMS, run_cli
 
@@ -85,3 +86,14 @@ def test_ipc_suite_knows_the_optimum_only_with_one_place_per_block():
     path = IPC_DIR / "probBLOCKS-4-1.pddl"
     assert [p.optimum for p in ipc_suite([path])] == [5]
     assert [p.optimum for p in ipc_suite([path], places=3)] == [None]
+
+
+def test_planner_labels_give_the_heuristic_only_where_it_is_taken():
+    assert planner_labels("astar, bfs,towers,idastar/st", "in-position") == \
+        ["astar/in-position", "bfs", "towers", "idastar/st"]
+    with pytest.raises(UsageError, match="unknown planner 'nosuch'"):
+        planner_labels("astar,nosuch")
+    with pytest.raises(UsageError, match="takes no heuristic"):
+        planner_labels("bfs/st")
+    with pytest.raises(UsageError, match="unknown heuristic 'nosuch'"):
+        planner_labels("astar", "nosuch")

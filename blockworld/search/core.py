@@ -10,7 +10,6 @@ a lower g is reopened, so heuristics that are admissible but not consistent stay
 """
 from __future__ import annotations
 
-import heapq
 import os
 import time
 from collections import deque
@@ -18,6 +17,7 @@ from dataclasses import dataclass, field
 from typing import Callable, Protocol
 
 from ..world import Goal, Move, State, World
+from .store import OpenList, StateTable
 
 Heuristic = Callable[[State], float]
 Priority = Callable[[int, float], tuple]
@@ -108,14 +108,6 @@ class _Guard:
         return lambda state: inf if clock() >= deadline else heuristic(state)
 
 
-def _path(parents: dict[State, tuple[State, Move] | None], state: State) -> tuple[Move, ...]:
-    moves = []
-    while parents[state] is not None:
-        state, move = parents[state]
-        moves.append(move)
-    return tuple(reversed(moves))
-
-
 def best_first(world: World, initial: State, goal: Goal, heuristic: Heuristic,
                priority: Priority, limits: Limits = Limits(),
                observer: SearchObserver | None = None) -> SearchResult:
@@ -123,89 +115,92 @@ def best_first(world: World, initial: State, goal: Goal, heuristic: Heuristic,
     guard = _Guard(limits)
     heuristic = guard.bounded(heuristic)
     h0 = heuristic(initial)
-    best_g: dict[State, int] = {initial: 0}
-    parents: dict[State, tuple[State, Move] | None] = {initial: None}
-    node_path: dict[State, int] = {initial: 0}  # node id that holds a state's best path
-    closed: set[State] = set()
-    heap = [(*priority(0, h0), 0, 0, initial)]
+    table = StateTable(world, initial)
+    root = table.key(initial)
+    table.record(root, 0, None)
+    node_ids = {root: 0} if observer is not None else None  # node holding a state's best path
+    frontier = OpenList()
+    # g joins the key so that a popped entry says which g it was pushed with; for every
+    # built-in priority g follows from the other parts, so the order is unchanged.
+    frontier.push((*priority(0, h0), 0), root)
     generated = expanded = 0
     if observer is not None:
         observer.generated(0, None, None, initial, 0, h0, False)
-    while heap:
-        *_, node, g, state = heapq.heappop(heap)
-        if state in closed or g > best_g[state]:
+    while frontier:
+        (*_, g), key = frontier.pop()
+        if table.is_closed(key) or g > table.g(key):
             continue  # a stale entry: this state was reached more cheaply since
+        state = table.state(key)
         if goal.satisfied_by(world, state):
-            plan = _path(parents, state)
+            plan, keys = table.path(key)
             if observer is not None:
-                observer.solved(_node_ids(parents, node_path, state))
-            return SearchResult("solved", plan, expanded, generated, guard.elapsed(), len(best_g))
+                observer.solved([node_ids[k] for k in keys])
+            return SearchResult("solved", plan, expanded, generated, guard.elapsed(), len(table))
         stop = guard.check(expanded)
         if stop:
-            return SearchResult(stop[0], None, expanded, generated, guard.elapsed(), len(best_g), stop[1])
-        closed.add(state)
+            return SearchResult(stop[0], None, expanded, generated, guard.elapsed(), len(table), stop[1])
+        table.close(key)
         expanded += 1
+        node = node_ids[key] if observer is not None else None
         if observer is not None:
             observer.expanded(node, expanded)
         child_g = g + 1
         for move, child in world.successors(state):
             generated += 1
-            known = best_g.get(child)
+            child_key = table.child_key(key, move)
+            known = table.g(child_key)
             duplicate = known is not None and known <= child_g
             h = heuristic(child) if not duplicate or observer is not None else 0.0
             if observer is not None:
                 observer.generated(generated, node, move, child, child_g, h, duplicate)
             if duplicate:
                 continue
-            best_g[child] = child_g
-            parents[child] = (state, move)
-            node_path[child] = generated
-            closed.discard(child)
-            heapq.heappush(heap, (*priority(child_g, h), generated, child_g, child))
-    return SearchResult("unsolvable", None, expanded, generated, guard.elapsed(), len(best_g))
-
-
-def _node_ids(parents, node_path, state) -> list[int]:
-    ids = [node_path[state]]
-    while parents[state] is not None:
-        state = parents[state][0]
-        ids.append(node_path[state])
-    return ids[::-1]
+            table.record(child_key, child_g, move)  # also reopens it if it was closed
+            if observer is not None:
+                node_ids[child_key] = generated
+            frontier.push((*priority(child_g, h), child_g), child_key)
+    return SearchResult("unsolvable", None, expanded, generated, guard.elapsed(), len(table))
 
 
 def breadth_first(world: World, initial: State, goal: Goal, limits: Limits = Limits(),
                   observer: SearchObserver | None = None) -> SearchResult:
     """Breadth-first search with the goal test on generation: optimal for unit costs."""
     guard = _Guard(limits)
-    parents: dict[State, tuple[State, Move] | None] = {initial: None}
-    node_path = {initial: 0}
+    table = StateTable(world, initial)
+    root = table.key(initial)
+    table.record(root, 0, None)
+    node_ids = {root: 0} if observer is not None else None
     if observer is not None:
         observer.generated(0, None, None, initial, 0, 0.0, False)
     if goal.satisfied_by(world, initial):
         return SearchResult("solved", (), 0, 0, guard.elapsed(), 1)
-    queue = deque([(initial, 0, 0)])
+    queue = deque([root])
     generated = expanded = 0
     while queue:
-        state, node, g = queue.popleft()
+        key = queue.popleft()
         stop = guard.check(expanded)
         if stop:
-            return SearchResult(stop[0], None, expanded, generated, guard.elapsed(), len(parents), stop[1])
+            return SearchResult(stop[0], None, expanded, generated, guard.elapsed(), len(table), stop[1])
         expanded += 1
+        node = node_ids[key] if observer is not None else None
         if observer is not None:
             observer.expanded(node, expanded)
-        for move, child in world.successors(state):
+        child_g = table.g(key) + 1
+        for move, child in world.successors(table.state(key)):
             generated += 1
-            duplicate = child in parents
+            child_key = table.child_key(key, move)
+            duplicate = table.g(child_key) is not None
             if observer is not None:
-                observer.generated(generated, node, move, child, g + 1, 0.0, duplicate)
+                observer.generated(generated, node, move, child, child_g, 0.0, duplicate)
             if duplicate:
                 continue
-            parents[child] = (state, move)
-            node_path[child] = generated
+            table.record(child_key, child_g, move)
+            if observer is not None:
+                node_ids[child_key] = generated
             if goal.satisfied_by(world, child):
+                plan, keys = table.path(child_key)
                 if observer is not None:
-                    observer.solved(_node_ids(parents, node_path, child))
-                return SearchResult("solved", _path(parents, child), expanded, generated,
-                                    guard.elapsed(), len(parents))
-            queue.append((child, generated, g + 1))
-    return SearchResult("unsolvable", None, expanded, generated, guard.elapsed(), len(parents))
+                    observer.solved([node_ids[k] for k in keys])
+                return SearchResult("solved", plan, expanded, generated, guard.elapsed(), len(table))
+            queue.append(child_key)
+    return SearchResult("unsolvable", None, expanded, generated, guard.elapsed(), len(table))

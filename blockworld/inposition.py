@@ -53,18 +53,17 @@ class PositionAnalysis:
             if block > 0:
                 self.has_target[block] = True
                 target[block] = location
-        # chain(x) as block bitmasks (bit b-1 for block b) and the place at its bottom, if any.
+        self.target = target
+        # chain(x) without its place, as a block bitmask (bit b-1 for block b).
         self.chain_blocks = [0] * (n + 1)
-        self.chain_place = [None] * (n + 1)
-        self.chain_lists: list[list[int]] = [[] for _ in range(n + 1)]
         for block in range(1, n + 1):
             mask, location = 0, target[block]
-            while location is not None and location < n and not mask >> location & 1:
+            while location is not None and location < n:
                 mask |= 1 << location
                 location = target[location + 1]
             self.chain_blocks[block] = mask
-            self.chain_lists[block] = list(_bits(mask))
-            self.chain_place[block] = location if location is not None and location >= n else None
+        # Shorter chains first: a block's goal support comes before it.
+        self.goal_order = sorted(range(1, n + 1), key=lambda b: self.chain_blocks[b].bit_count())
         self._fvs_cache: dict[tuple[int, ...], int] = {}
 
     def towers(self, state: State) -> list[list[int]]:
@@ -103,7 +102,7 @@ class PositionAnalysis:
         moving = self.must_move(towers)
         if not moving:
             return 0
-        n, chain_lists, chain_masks, chain_place = self.world.n, self.chain_lists, self.chain_blocks, self.chain_place
+        n, target, chain_masks = self.world.n, self.target, self.chain_blocks
         above = [0] * (n + 1)       # blocks now above block b
         place_tower = [0] * self.world.m
         for p, tower in enumerate(towers):
@@ -112,19 +111,22 @@ class PositionAnalysis:
                 above[block] = mask
                 mask |= 1 << (block - 1)
             place_tower[p] = mask
+        cover = [0] * (n + 1)       # blocks now above some location of chain(b)
+        for block in self.goal_order:
+            location = target[block]
+            if location is None:
+                continue
+            if location < n:
+                cover[block] = above[location + 1] | cover[location + 1]
+            else:
+                cover[block] = place_tower[location - n]
         edges, looped = {}, 0
         for tower in towers:
             for block in tower:
                 bit = 1 << (block - 1)
                 if not moving & bit:
                     continue
-                out = above[block] | chain_masks[block]
-                for b in chain_lists[block]:
-                    out |= above[b]
-                place = chain_place[block]
-                if place is not None:
-                    out |= place_tower[place - n]
-                out &= moving
+                out = (above[block] | chain_masks[block] | cover[block]) & moving
                 if out & bit:
                     looped |= bit
                 elif out:
@@ -202,39 +204,42 @@ def _cyclic_components(edges: dict[int, int]) -> list[int]:
     return result
 
 
-def _shortest_cycle(edges: dict[int, int], within: int) -> list[int] | None:
-    """A shortest cycle inside `within` (breadth-first from each block), or None if acyclic."""
+def _short_cycle(edges: dict[int, int], within: int) -> list[int] | None:
+    """A shortest cycle inside `within`, or None if there is none (fewer branches below)."""
+    for b in _bits(within):  # two-block cycles first: the common deadlock, and cheap to find
+        back = 1 << (b - 1)
+        for c in _bits(edges.get(b, 0) & within):
+            if edges.get(c, 0) & back:
+                return [b, c]
     best = None
-    for start in _bits(within):
-        parent, frontier, depth, found = {start: None}, [start], 0, None
-        while frontier and found is None and (best is None or depth < len(best) - 1):
+    for start in _bits(within):  # breadth-first: the shortest cycle through each block
+        parent, frontier, depth = {start: None}, [start], 1
+        while frontier and (best is None or depth < len(best)):
             nxt = []
             for b in frontier:
                 out = edges.get(b, 0) & within
                 if out >> (start - 1) & 1:
-                    found = b
+                    cycle = [b]
+                    while parent[cycle[-1]] is not None:
+                        cycle.append(parent[cycle[-1]])
+                    best, nxt = cycle, []
                     break
                 for c in _bits(out):
                     if c not in parent:
                         parent[c] = b
                         nxt.append(c)
             frontier, depth = nxt, depth + 1
-        if found is not None:
-            cycle = [found]
-            while parent[cycle[-1]] is not None:
-                cycle.append(parent[cycle[-1]])
-            best = cycle
-            if len(best) == 2:
-                break
+        if best is not None and len(best) == 3:
+            break
     return best
 
 
 def _min_feedback(edges: dict[int, int], within: int, memo: dict | None = None) -> int:
-    """Exact minimum feedback vertex set: some block of a shortest cycle must be removed."""
+    """Exact minimum feedback vertex set: some block of any cycle must be removed."""
     memo = {} if memo is None else memo
     if within in memo:
         return memo[within]
-    cycle = _shortest_cycle(edges, within)
+    cycle = _short_cycle(edges, within)
     if cycle is None:
         result = 0
     else:

@@ -5,10 +5,13 @@ import pytest
 
 from blockworld.generate import generate
 from blockworld.ground import builtin_domain, ground
+from blockworld.ipc import convert_file, instance_name, read_optimal
 from blockworld.pddl.check import check_domain
 from blockworld.pddl.syntax import parse_pddl
+from blockworld.plan import validate
 from blockworld.registry import HEURISTICS
 from blockworld.solve import solve
+from conftest import IPC_DIR
 
 ORDERED = ["paper", "in-position", "st"]  # each dominates the one before
 
@@ -75,3 +78,18 @@ def test_block_above_its_own_goal_chain_must_come_back():
     in_position = HEURISTICS.get("in-position").make(task.world, task.goal)
     assert (in_position(task.initial), st(task.initial)) == (2, 4)
     assert solve(task, "bfs").length == 4
+
+
+IPC_UP_TO_9 = sorted(IPC_DIR.glob("probBLOCKS-[4-9]-*.pddl")) if IPC_DIR else []
+
+
+@pytest.mark.skipif(IPC_DIR is None, reason="IPC-2000 instances not found")
+@pytest.mark.parametrize("path", IPC_UP_TO_9, ids=lambda p: instance_name(p))
+def test_converted_ipc_instances_take_half_the_4_operator_optimum(path):
+    optimum = read_optimal(IPC_DIR / "OPTIMAL.md")[instance_name(path)]
+    task = task_for(convert_file(path).text)
+    st = HEURISTICS.get("st").make(task.world, task.goal)
+    result = solve(task, "astar", "st")
+    assert result.length == optimum // 2
+    assert st(task.initial) <= result.length
+    assert validate(task.domain, task.problem, result.plan).valid

@@ -115,9 +115,14 @@ def _states_json(task) -> dict:
 @click.option("--strict", is_flag=True, help=STRICT_HELP)
 @click.option("--quiet", "-q", is_flag=True,
               help="No progress line (shown on a terminal when a search lasts over a second).")
+@click.option("--assign", "policy", help="Assign the actions to operator and robot with this policy "
+              "(trial1, trial2, human, robot, alternate, fastest, makespan) and print the instructions.")
+@click.option("--cell", "cell_path", type=click.Path(dir_okay=False),
+              help="Cell file (TOML) with durations and constraints (default: Table II's means).")
+@click.option("--gantt", type=click.Path(dir_okay=False), help="Draw the timeline to FILE.png or FILE.svg.")
 def run(problem, domain_path, planner, heuristic, weight, as_json, plan_file, max_expansions,
         timeout, max_memory, tree_file, tree_depth, show_table, table_depth, table_format, strict,
-        quiet):
+        quiet, policy, cell_path, gantt):
     """Plan for PROBLEM and print the plan.
 
     \b
@@ -127,6 +132,7 @@ def run(problem, domain_path, planner, heuristic, weight, as_json, plan_file, ma
       bwplan run problems/large.pddl --timeout 10 --max-expansions 100000
       bwplan run problems/paper-example.pddl --table --heuristic paper-printed
       bwplan run problems/paper-example.pddl --tree fig3.png --tree-depth 1
+      bwplan run problems/experiment.pddl --assign trial1 --gantt trial1.png
     """
     from .output import write_atomic
     from .progress import progress_line
@@ -135,6 +141,9 @@ def run(problem, domain_path, planner, heuristic, weight, as_json, plan_file, ma
         raise UsageError("--table prints text; it cannot be combined with --json")
     if tree_file:
         check_path(tree_file)
+    if (cell_path or gantt) and not policy:
+        raise click.UsageError("--cell and --gantt need --assign POLICY")
+    cell = _cell(cell_path) if policy else None
     with progress_line(not (quiet or as_json)) as progress:
         task, result, recorder = _search(problem, domain_path, planner, heuristic, weight,
                                          (max_expansions, timeout, max_memory, progress),
@@ -143,6 +152,10 @@ def run(problem, domain_path, planner, heuristic, weight, as_json, plan_file, ma
         export(recorder.graph(tree_depth), tree_file)
     if plan_file and result.plan is not None:
         write_atomic(plan_file, result.plan.to_sas())
+    outcome = None
+    if policy and result.plan is not None:
+        from .hrc.report import assign_plan
+        outcome = assign_plan(task, result.plan, policy, cell, gantt)
     if as_json:
         payload = {"status": result.status, "planner": result.planner, "heuristic": result.heuristic,
                    "plan": [list(s.args) for s in result.plan.steps] if result.plan else [],
@@ -152,12 +165,23 @@ def run(problem, domain_path, planner, heuristic, weight, as_json, plan_file, ma
             payload.update(_states_json(task))
         if result.reason:
             payload["reason"] = result.reason
+        if outcome is not None:
+            from .hrc.report import json_fields
+            payload.update(json_fields(outcome))
         click.echo(json.dumps(payload))
     else:
         _print_run(task, result)
+        if outcome is not None:
+            from .hrc.report import text_lines
+            click.echo("\n".join(text_lines(outcome)))
     if show_table:
         click.echo(format_table(table_rows(recorder.graph(table_depth), table_depth), table_format), nl=False)
     sys.exit(STATUS_EXIT[result.status])
+
+
+def _cell(path):
+    from .hrc.report import load_cell
+    return load_cell(path)
 
 
 def _search(problem, domain_path, planner, heuristic, weight, limits, record: bool,
@@ -466,3 +490,42 @@ def compare(problem, labels, heuristic, domain_path, timeout, as_json):
     if problem_found:
         click.echo(f"bwplan: error: {problem_found}", err=True)
         sys.exit(ExitCode.INTERNAL)
+
+
+@main.command(epilog=EXIT_CODES)
+@click.argument("problem", type=click.Path(dir_okay=False))
+@click.option("--domain", "domain_path", type=click.Path(dir_okay=False), help="Domain file.")
+@click.option("--policy", help="Assign with this policy and print the instructions.")
+@click.option("--compare", is_flag=True, help="Every policy side by side: total, makespan, "
+              "operator share, expected time with drops and mistakes.")
+@click.option("--cell", "cell_path", type=click.Path(dir_okay=False), help="Cell file (TOML).")
+@click.option("--json", "as_json", is_flag=True, help="Print one JSON object instead of text.")
+@click.option("--gantt", type=click.Path(dir_okay=False), help="With --policy: draw the timeline to FILE.png|svg.")
+def assign(problem, domain_path, policy, compare, cell_path, as_json, gantt):
+    """Plan for PROBLEM (A*, eq. 7) and assign the actions to the operator and the robot.
+
+    \b
+    Examples:
+      bwplan assign problems/experiment.pddl --compare
+      bwplan assign problems/experiment.pddl --policy makespan --cell cells/constrained.toml
+    """
+    from .hrc import report
+    from .solve import load_task, solve
+
+    if compare == bool(policy):
+        raise click.UsageError("give either --policy NAME or --compare")
+    if gantt and not policy:
+        raise click.UsageError("--gantt needs --policy NAME")
+    task = load_task(problem, domain_path)
+    cell = _cell(cell_path)
+    result = solve(task)
+    if result.plan is None:
+        click.echo(f"no plan ({result.status}): nothing to assign", err=True)
+        sys.exit(STATUS_EXIT[result.status])
+    if compare:
+        rows = report.compare(task, result.plan, cell)
+        click.echo(json.dumps({"cell": cell.source, "length": result.length, "policies": rows}) if as_json
+                   else "\n".join(report.compare_lines(rows, cell)))
+        return
+    outcome = report.assign_plan(task, result.plan, policy, cell, gantt)
+    click.echo(json.dumps(report.json_fields(outcome)) if as_json else "\n".join(report.text_lines(outcome)))

@@ -1,0 +1,193 @@
+"""The assembly cell: its two agents, how long each action takes them, and what they cannot do.
+
+A cell file is TOML (format: `cells/default.toml`, `cells/constrained.toml`). Durations are
+seconds per action kind — `place` (onto an empty place) or `stack` (onto a block) — with
+optional overrides for moving a given block or placing onto a given place (a block override
+wins over a place override, which wins over the kind's time). Drops and mistakes: each
+attempt of an action fails with probability `drop_probability` (costing `drop_penalty`
+seconds before the retry) or `mistake_probability` (`mistake_penalty`); attempts repeat until
+one succeeds, so the expected time is (d + pd*Pd + pm*Pm) / (1 - pd - pm).
+
+The built-in default (`blockworld/data/cell.toml`, a copy of `cells/default.toml`) holds
+Table II's means: operator place 10.5 s, stack 16.3 s; robot place 3.2 s, stack 3.0 s.
+"""
+from __future__ import annotations
+
+import math
+import re
+import tomllib
+from dataclasses import dataclass, field
+from importlib import resources
+from pathlib import Path
+
+from ..errors import InputError
+from ..world import World
+
+AGENTS = ("human", "robot")
+KINDS = ("place", "stack")
+LABELS = {"human": "Operator", "robot": "Robot"}
+_AGENT_KEYS = {"place", "stack", "blocks", "places", "cannot_handle", "cannot_reach",
+               "drop_probability", "drop_penalty", "mistake_probability", "mistake_penalty"}
+_CONSTRAINT_KEYS = {"one_agent_per_tower", "min_operator_share"}
+
+
+@dataclass(frozen=True)
+class Agent:
+    name: str                                   # "human" or "robot"
+    durations: dict[str, float]                 # kind -> seconds
+    block_durations: dict[str, dict[str, float]] = field(default_factory=dict)  # block -> kind -> s
+    place_durations: dict[str, float] = field(default_factory=dict)  # place -> s (place kind)
+    cannot_handle: frozenset[str] = frozenset()  # blocks
+    cannot_reach: frozenset[str] = frozenset()   # places (and every tower standing on them)
+    drop_probability: float = 0.0
+    drop_penalty: float = 0.0
+    mistake_probability: float = 0.0
+    mistake_penalty: float = 0.0
+
+    @property
+    def label(self) -> str:
+        return LABELS[self.name]
+
+    def duration(self, kind: str, block: str, target: str) -> float:
+        """Nominal seconds to move `block` onto `target` (a place when kind is place)."""
+        by_block = self.block_durations.get(block, {})
+        if kind in by_block:
+            return by_block[kind]
+        if kind == "place" and target in self.place_durations:
+            return self.place_durations[target]
+        return self.durations[kind]
+
+    def expected(self, seconds: float) -> float:
+        """Expected seconds with drops and mistakes (geometric number of attempts)."""
+        fail = self.drop_probability + self.mistake_probability
+        penalty = self.drop_probability * self.drop_penalty + self.mistake_probability * self.mistake_penalty
+        return (seconds + penalty) / (1.0 - fail)
+
+
+@dataclass(frozen=True)
+class Cell:
+    source: str
+    agents: dict[str, Agent]
+    one_agent_per_tower: bool = True
+    min_operator_share: float = 0.0
+
+    @property
+    def has_failures(self) -> bool:
+        return any(a.drop_probability or a.mistake_probability for a in self.agents.values())
+
+    def check_names(self, world: World) -> None:
+        """Every block and place the cell names must exist in the problem."""
+        for agent in self.agents.values():
+            named = [("blocks", b, world.blocks) for b in agent.block_durations]
+            named += [("places", p, world.places) for p in agent.place_durations]
+            named += [("cannot_handle", b, world.blocks) for b in sorted(agent.cannot_handle)]
+            named += [("cannot_reach", p, world.places) for p in sorted(agent.cannot_reach)]
+            for key, name, known in named:
+                if name not in known:
+                    what = "block" if known is world.blocks else "place"
+                    raise InputError(f"{agent.name}.{key}: the problem has no {what} '{name}'",
+                                     self.source)
+
+
+def _fail(source: str, key: str, message: str) -> InputError:
+    return InputError(f"{key}: {message}", source)
+
+
+def _seconds(source: str, key: str, value, allow_zero: bool = False) -> float:
+    if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value) \
+            or value < 0 or (value == 0 and not allow_zero):
+        bound = ">= 0" if allow_zero else "> 0"
+        raise _fail(source, key, f"must be a number of seconds {bound}, got {value!r}")
+    return float(value)
+
+
+def _probability(source: str, key: str, value) -> float:
+    if isinstance(value, bool) or not isinstance(value, (int, float)) or not 0 <= value < 1:
+        raise _fail(source, key, f"must be a probability in [0, 1), got {value!r}")
+    return float(value)
+
+
+def _names(source: str, key: str, value) -> frozenset[str]:
+    if not isinstance(value, list) or not all(isinstance(v, str) for v in value):
+        raise _fail(source, key, f"must be a list of names, got {value!r}")
+    return frozenset(value)
+
+
+def _table(source: str, key: str, value, allowed: set[str] | None = None) -> dict:
+    if not isinstance(value, dict):
+        raise _fail(source, key, f"must be a table, got {value!r}")
+    if allowed is not None:
+        for name in value:
+            if name not in allowed:
+                raise _fail(source, f"{key}.{name}", "unknown key (known: " + ", ".join(sorted(allowed)) + ")")
+    return value
+
+
+def _agent(source: str, name: str, data) -> Agent:
+    data = _table(source, name, data, _AGENT_KEYS)
+    for kind in KINDS:
+        if kind not in data:
+            raise _fail(source, f"{name}.{kind}", "missing (seconds for this action kind)")
+    durations = {kind: _seconds(source, f"{name}.{kind}", data[kind]) for kind in KINDS}
+    blocks = {}
+    for block, value in _table(source, f"{name}.blocks", data.get("blocks", {})).items():
+        key = f"{name}.blocks.{block}"
+        if isinstance(value, dict):
+            _table(source, key, value, set(KINDS))
+            blocks[block] = {k: _seconds(source, f"{key}.{k}", v) for k, v in value.items()}
+        else:
+            seconds = _seconds(source, key, value)
+            blocks[block] = {kind: seconds for kind in KINDS}
+    places = {place: _seconds(source, f"{name}.places.{place}", value)
+              for place, value in _table(source, f"{name}.places", data.get("places", {})).items()}
+    numbers = {}
+    for failure in ("drop", "mistake"):
+        p_key, t_key = f"{failure}_probability", f"{failure}_penalty"
+        numbers[p_key] = _probability(source, f"{name}.{p_key}", data.get(p_key, 0.0))
+        numbers[t_key] = _seconds(source, f"{name}.{t_key}", data.get(t_key, 0.0), allow_zero=True)
+    if numbers["drop_probability"] + numbers["mistake_probability"] >= 1:
+        raise _fail(source, f"{name}.mistake_probability",
+                    "drop_probability + mistake_probability must be below 1")
+    return Agent(name, durations, blocks, places,
+                 _names(source, f"{name}.cannot_handle", data.get("cannot_handle", [])),
+                 _names(source, f"{name}.cannot_reach", data.get("cannot_reach", [])), **numbers)
+
+
+def parse_cell(text: str, source: str) -> Cell:
+    """A Cell from TOML text; any error names the source and the key at fault."""
+    try:
+        data = tomllib.loads(text)
+    except tomllib.TOMLDecodeError as err:
+        message = str(err)
+        at = re.search(r"\(at line (\d+), column (\d+)\)", message)
+        if at:
+            message = message[:at.start()].strip()
+            raise InputError(f"TOML syntax: {message}", source, int(at.group(1)), int(at.group(2)))
+        raise InputError(f"TOML syntax: {message}", source)
+    _table(source, "the file", data, {*AGENTS, "constraints"})
+    agents = {}
+    for name in AGENTS:
+        if name not in data:
+            raise _fail(source, name, "missing table (durations of the " + LABELS[name].lower() + ")")
+        agents[name] = _agent(source, name, data[name])
+    constraints = _table(source, "constraints", data.get("constraints", {}), _CONSTRAINT_KEYS)
+    exclusive = constraints.get("one_agent_per_tower", True)
+    if not isinstance(exclusive, bool):
+        raise _fail(source, "constraints.one_agent_per_tower", f"must be true or false, got {exclusive!r}")
+    share = constraints.get("min_operator_share", 0.0)
+    if isinstance(share, bool) or not isinstance(share, (int, float)) or not 0 <= share <= 1:
+        raise _fail(source, "constraints.min_operator_share", f"must be a fraction in [0, 1], got {share!r}")
+    return Cell(source, agents, exclusive, float(share))
+
+
+def read_cell(path: str | Path) -> Cell:
+    try:
+        text = Path(path).read_text(encoding="utf-8")
+    except (OSError, UnicodeDecodeError) as err:
+        raise InputError(f"cannot read cell file: {getattr(err, 'strerror', None) or err}", str(path))
+    return parse_cell(text, str(path))
+
+
+def default_cell() -> Cell:
+    text = resources.files("blockworld").joinpath("data/cell.toml").read_text(encoding="utf-8")
+    return parse_cell(text, "<default cell>")

@@ -1,0 +1,196 @@
+"""The makespan policy: operator and robot in parallel, the moves reordered, as early as possible.
+
+Which orders keep the plan valid? In the S(x) model a move (x, y, z) reads and writes the
+entries of three locations: x (must be free), y (x leaves it) and z (x arrives; must be
+free). Model each location as a unary resource occupied by
+  * every *visit* of a block on it, from the start of the move that brings the block to the
+    end of the move that takes it away (from time 0 for the initial occupant, to the end for
+    the final one), and
+  * every move of the location itself, when it is a block (it must be free then);
+and keep each block's own moves in their plan order (it must be where its next move takes it
+from). A schedule is a valid plan exactly when no resource holds two of these at once: then
+every move finds x on y, x free and z free, and two moves that overlap in time touch no common
+location, so they commute and any serialisation of the schedule is a valid plan. This allows
+every reordering of the plan's moves except ones that change the order of one block's own
+moves (only possible when a block visits a location twice).
+
+Cell constraints: an agent that cannot handle a block is excluded from its moves; when an
+agent cannot reach some place, each move keeps the towers it touches in the plan's order (the
+moves of the blocks it takes from and puts on stay on the same side of it), so the towers an
+action touches do not depend on the order. `one_agent_per_tower` needs no constraint: two
+moves on one tower at once would share its top location, which the resources already forbid
+(the timeline checks it all the same).
+
+Solver: OR-Tools CP-SAT, one worker (reproducible), optimal makespan first, then the least
+total work at that makespan. It proves optimality quickly for plans up to a few dozen moves;
+when the time limit stops it first, the best schedule found is used and reported as not
+proven optimal; if it found none, the greedy schedule below is used (plan order, each move to
+the agent that finishes it first, as early as the resources allow).
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from ..errors import UsageError
+from .actions import Assembly
+from .cell import AGENTS
+
+TIME_LIMIT = 10.0  # seconds per CP-SAT solve
+
+
+@dataclass(frozen=True)
+class Schedule:
+    human: tuple[bool, ...]      # by plan index
+    starts: tuple[int, ...]      # milliseconds, by plan index
+    status: str                  # "optimal", "feasible (time limit)", "greedy"
+
+
+def _structure(assembly: Assembly):
+    """Per block its moves in plan order; per location its visits [arrival, departure]."""
+    entries = assembly.world.decode(assembly.task.initial)
+    arrival = {loc: (None if entries[loc] else "empty") for loc in range(len(entries))}
+    visits: dict[int, list[tuple[int | None, int | None]]] = {loc: [] for loc in arrival}
+    own: dict[int, list[int]] = {loc: [] for loc in arrival}
+    for i, action in enumerate(assembly.actions):
+        x, y, z = action.move
+        own[x].append(i)
+        visits[y].append((arrival[y], i))  # the block leaving y: its visit ends with move i
+        arrival[y] = "empty"
+        arrival[z] = i
+    for loc, start in arrival.items():
+        if start != "empty":
+            visits[loc].append((start, None))  # occupied until the end
+    chains = {x: moves for x, moves in own.items() if len(moves) > 1}
+    return visits, own, chains
+
+
+def _frozen_towers(assembly: Assembly) -> list[tuple[int, int]]:
+    """(before, after) pairs keeping each move's supports where the plan has them."""
+    pairs = []
+    moves_of: dict[int, list[int]] = {}
+    for i, action in enumerate(assembly.actions):
+        moves_of.setdefault(action.move[0], []).append(i)
+    for i, action in enumerate(assembly.actions):
+        for loc in action.move[1:]:
+            for j in moves_of.get(loc, []):
+                pairs.append((j, i) if j < i else (i, j))
+    return pairs
+
+
+def _choices(assembly: Assembly) -> list[list[str]]:
+    result = []
+    for i in range(assembly.n):
+        agents = [a for a in AGENTS if assembly.refusal(i, a) is None]
+        if not agents:
+            assembly.allowed(i)  # raises the explanation
+        result.append(agents)
+    return result
+
+
+def greedy(assembly: Assembly) -> Schedule:
+    """Plan order; each move to the allowed agent that ends it first; starts as early as possible."""
+    visits, own, chains = _structure(assembly)
+    choices = _choices(assembly)
+    touches = [set(a.move) for a in assembly.actions]
+    need = assembly.min_operator_actions
+    if need > sum("human" in c for c in choices):
+        raise _share_error(assembly)
+    free_at = {a: 0 for a in AGENTS}
+    ends: list[int] = []
+    human, starts = [], []
+    for i in range(assembly.n):
+        ready = max([ends[j] for j in range(i) if touches[i] & touches[j]], default=0)
+        options = choices[i]
+        left_human = sum("human" in c for c in choices[i:])
+        if need > 0 and "human" in options and left_human <= need:
+            options = ["human"]
+        agent = min(options, key=lambda a: (max(ready, free_at[a]) + assembly.durations[i][a], a))
+        start = max(ready, free_at[agent])
+        free_at[agent] = start + assembly.durations[i][agent]
+        ends.append(free_at[agent])
+        human.append(agent == "human")
+        starts.append(start)
+        need -= agent == "human"
+    return Schedule(tuple(human), tuple(starts), "greedy")
+
+
+def _share_error(assembly: Assembly) -> UsageError:
+    return UsageError(f"the cell asks the operator to do at least {assembly.min_operator_actions} "
+                      f"of the {assembly.n} actions (min_operator_share "
+                      f"{assembly.cell.min_operator_share:g}), but the operator may do fewer")
+
+
+def optimise(assembly: Assembly, time_limit: float = TIME_LIMIT) -> Schedule:
+    """The least makespan over agents and valid orders (see the module docstring)."""
+    from ortools.sat.python import cp_model
+
+    start_hint = greedy(assembly)
+    n, durations = assembly.n, assembly.durations
+    if n == 0:
+        return Schedule((), (), "optimal")
+    horizon = sum(max(d.values()) for d in durations)
+    model = cp_model.CpModel()
+    is_human = [model.NewBoolVar(f"h{i}") for i in range(n)]
+    start = [model.NewIntVar(0, horizon, f"s{i}") for i in range(n)]
+    end = [model.NewIntVar(0, horizon, f"e{i}") for i in range(n)]
+    choices = _choices(assembly)
+    if assembly.min_operator_actions > sum("human" in c for c in choices):
+        raise _share_error(assembly)
+    span, lanes = [], {a: [] for a in AGENTS}
+    for i, choice in enumerate(choices):
+        d_h, d_r = durations[i]["human"], durations[i]["robot"]
+        size = model.NewIntVarFromDomain(cp_model.Domain.FromValues(sorted({d_h, d_r})), f"d{i}")
+        model.Add(size == d_r + (d_h - d_r) * is_human[i])
+        span.append(model.NewIntervalVar(start[i], size, end[i], f"move{i}"))
+        if len(choice) == 1:
+            model.Add(is_human[i] == (choice[0] == "human"))
+        for agent, present in (("human", is_human[i]), ("robot", is_human[i].Not())):
+            lanes[agent].append(model.NewOptionalFixedSizeIntervalVar(
+                start[i], durations[i][agent], present, f"{agent}{i}"))
+    for lane in lanes.values():
+        model.AddNoOverlap(lane)
+    visits, own, chains = _structure(assembly)
+    for moves in chains.values():
+        for before, after in zip(moves, moves[1:]):
+            model.Add(start[after] >= end[before])
+    for loc, stays in visits.items():
+        intervals = [span[i] for i in own[loc]]
+        for arrive, leave in stays:
+            begin = 0 if arrive is None else start[arrive]
+            finish = horizon if leave is None else end[leave]
+            length = model.NewIntVar(0, horizon, f"stay{loc}_{arrive}_{leave}")
+            intervals.append(model.NewIntervalVar(begin, length, finish, f"visit{loc}_{arrive}_{leave}"))
+        if len(intervals) > 1:
+            model.AddNoOverlap(intervals)
+    if assembly.has_reach_limits:
+        for before, after in _frozen_towers(assembly):
+            model.Add(start[after] >= end[before])
+    if assembly.min_operator_actions:
+        model.Add(sum(is_human) >= assembly.min_operator_actions)
+    makespan = model.NewIntVar(0, horizon, "makespan")
+    model.AddMaxEquality(makespan, end)
+    for i in range(n):
+        model.AddHint(start[i], start_hint.starts[i])
+        model.AddHint(is_human[i], start_hint.human[i])
+    solver = cp_model.CpSolver()
+    solver.parameters.num_workers = 1
+    solver.parameters.max_time_in_seconds = time_limit
+    model.Minimize(makespan)
+    status = solver.Solve(model)
+    if status not in (cp_model.OPTIMAL, cp_model.FEASIBLE):
+        return start_hint
+    proven = status == cp_model.OPTIMAL
+    if proven:  # second pass: the least total work among the optimal schedules
+        best = solver.Value(makespan)
+        model.ClearHints()
+        for i in range(n):
+            model.AddHint(start[i], solver.Value(start[i]))
+            model.AddHint(is_human[i], solver.Value(is_human[i]))
+        model.Add(makespan <= best)
+        model.Minimize(sum(end[i] - start[i] for i in range(n)))
+        again = solver.Solve(model)
+        if again not in (cp_model.OPTIMAL, cp_model.FEASIBLE):
+            raise AssertionError("CP-SAT lost the schedule it had just found")
+    return Schedule(tuple(bool(solver.Value(h)) for h in is_human),
+                    tuple(solver.Value(s) for s in start),
+                    "optimal" if proven else "feasible (time limit)")

@@ -1,0 +1,133 @@
+"""Assigning a solved plan and reporting it: instruction lines, JSON, the policy comparison."""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from ..errors import UsageError
+from ..ground import Task
+from ..plan import Plan
+from ..registry import ASSIGNERS
+from .actions import Assembly, assembly
+from .assign import Assignment
+from .cell import Cell, default_cell, read_cell
+from .instructions import instruction
+from .timeline import Timeline, execute
+
+
+def seconds(ms: float) -> str:
+    """27000 -> '27.0', 3250 -> '3.25'."""
+    text = f"{ms / 1000:.3f}".rstrip("0")
+    return text + "0" if text.endswith(".") else text
+
+
+def load_cell(path: str | None) -> Cell:
+    return default_cell() if path is None else read_cell(path)
+
+
+@dataclass(frozen=True)
+class Outcome:
+    assembly: Assembly
+    assignment: Assignment
+    timeline: Timeline
+
+
+def run_policy(task: Task, plan: Plan, policy: str, cell: Cell) -> Outcome:
+    """Assign the plan with a registered policy and execute it (invariants checked)."""
+    work = assembly(task, plan, cell)
+    assignment = ASSIGNERS.get(policy).assign(work)
+    return Outcome(work, assignment, execute(work, assignment).check())
+
+
+def _how(outcome: Outcome) -> str:
+    if outcome.assignment.starts is None:
+        return "one action after another"
+    status = outcome.assignment.status
+    return "operator and robot in parallel" + (f", {status}" if status else "")
+
+
+def text_lines(outcome: Outcome) -> list[str]:
+    work, timeline = outcome.assembly, outcome.timeline
+    lines = [f"assignment {outcome.assignment.policy} (cell {work.cell.source}): {_how(outcome)}",
+             "  step  agent   start     end  instruction"]
+    for number, entry in enumerate(timeline.entries, 1):
+        lines.append(f"  {number:>4}. {entry.agent:<5} {seconds(entry.start):>7} {seconds(entry.end):>7}"
+                     f"  {instruction(work.world, entry.action, entry.agent)}")
+    lines.append(f"total {seconds(timeline.total)} s")
+    if outcome.assignment.starts is not None:
+        lines.append(f"makespan {seconds(timeline.makespan)} s")
+    if work.cell.has_failures:
+        lines.append(f"expected with drops and mistakes: total {seconds(timeline.expected_total)} s, "
+                     f"makespan {seconds(timeline.expected_makespan)} s")
+    return lines
+
+
+def json_fields(outcome: Outcome) -> dict:
+    work, timeline = outcome.assembly, outcome.timeline
+    steps = [{"step": number, "plan_step": e.action.step, "action": e.action.notation,
+              "agent": e.agent, "kind": e.action.kind,
+              "instruction": instruction(work.world, e.action, e.agent),
+              "start": e.start / 1000, "end": e.end / 1000, "B": list(e.B), "P": list(e.P)}
+             for number, e in enumerate(timeline.entries, 1)]
+    return {"policy": outcome.assignment.policy, "cell": work.cell.source,
+            "schedule": outcome.assignment.status or "by rule",
+            "vector": [[a, h] for a, h in outcome.assignment.vector(work)],
+            "assignment": steps, "total_seconds": timeline.total / 1000,
+            "makespan_seconds": timeline.makespan / 1000,
+            "expected_total_seconds": round(timeline.expected_total) / 1000,
+            "expected_makespan_seconds": round(timeline.expected_makespan) / 1000}
+
+
+PAPER_ORDER = ("trial1", "trial2", "human", "robot", "alternate", "fastest", "makespan")
+
+
+def compare(task: Task, plan: Plan, cell: Cell, policies: list[str] | None = None) -> list[dict]:
+    """One row per policy (the built-ins first, then plugins): its numbers, or why it cannot."""
+    rows = []
+    names = policies or sorted(ASSIGNERS.names(), key=lambda n: (PAPER_ORDER + (n,)).index(n))
+    for name in names:
+        try:
+            outcome = run_policy(task, plan, name, cell)
+        except UsageError as err:
+            rows.append({"policy": name, "error": str(err).removeprefix(
+                f"policy '{name}' cannot honour the cell: ")})
+            continue
+        timeline = outcome.timeline
+        share = sum(outcome.assignment.human) / max(outcome.assembly.n, 1)
+        rows.append({"policy": name, "total_seconds": timeline.total / 1000,
+                     "makespan_seconds": timeline.makespan / 1000, "operator_share": round(share, 3),
+                     "expected_total_seconds": round(timeline.expected_total) / 1000,
+                     "expected_makespan_seconds": round(timeline.expected_makespan) / 1000,
+                     "schedule": outcome.assignment.status or "by rule"})
+    return rows
+
+
+def compare_lines(rows: list[dict], cell: Cell) -> list[str]:
+    lines = [f"cell {cell.source}; seconds; expected = with drops and mistakes",
+             f"  {'policy':<10} {'total':>7} {'makespan':>9} {'operator':>9} {'expected':>9}"
+             f" {'expected':>9}  schedule",
+             f"  {'':<10} {'':>7} {'':>9} {'share':>9} {'total':>9} {'makespan':>9}"]
+    for row in rows:
+        if "error" in row:
+            lines.append(f"  {row['policy']:<10} cannot: {row['error']}")
+            continue
+        lines.append(f"  {row['policy']:<10} {seconds(row['total_seconds'] * 1000):>7}"
+                     f" {seconds(row['makespan_seconds'] * 1000):>9} {row['operator_share']:>9.0%}"
+                     f" {row['expected_total_seconds']:>9.1f} {row['expected_makespan_seconds']:>9.1f}"
+                     f"  {row['schedule']}")
+    return lines
+
+
+def gantt_title(task: Task, outcome: Outcome) -> str:
+    timeline = outcome.timeline
+    return (f"{task.problem.name}: policy {outcome.assignment.policy}, {_how(outcome)}\n"
+            f"total {seconds(timeline.total)} s, makespan {seconds(timeline.makespan)} s")
+
+
+def assign_plan(task: Task, plan: Plan, policy: str, cell: Cell, gantt: str | None = None) -> Outcome:
+    """run_policy, then the Gantt chart when a file is asked for."""
+    outcome = run_policy(task, plan, policy, cell)
+    if gantt:
+        from .gantt import draw
+
+        draw(outcome.timeline, task.world, gantt, gantt_title(task, outcome))
+    return outcome

@@ -1,0 +1,181 @@
+"""Human-robot assignment: Table II, the paper's instruction wording, cell files, the CLI."""
+import json
+
+import pytest
+
+from blockworld.errors import InputError, UsageError
+from blockworld.hrc.actions import assembly
+from blockworld.hrc.cell import default_cell, parse_cell, read_cell
+from blockworld.hrc.instructions import instruction
+from blockworld.hrc.report import assign_plan, compare, run_policy
+from blockworld.solve import load_task, solve
+from conftest import PROBLEMS, ROOT, run_cli
+
+CELLS = ROOT / "cells"
+
+
+@pytest.fixture(scope="module")
+def experiment():
+    task = load_task(PROBLEMS / "experiment.pddl")
+    return task, solve(task).plan
+
+
+def test_table_ii_totals_from_the_default_cell(experiment):
+    task, plan = experiment
+    trial1 = run_policy(task, plan, "trial1", default_cell())
+    trial2 = run_policy(task, plan, "trial2", default_cell())
+    assert (trial1.timeline.total, trial2.timeline.total) == (27000, 39000)
+    assert [e.agent for e in trial1.timeline.entries] == ["human", "robot", "human", "robot"]
+    assert trial1.assignment.vector(trial1.assembly) == [
+        ("MOVE(b6,b3,p4)", True), ("MOVE(b9,b7,b6)", False),
+        ("MOVE(b8,b5,p5)", True), ("MOVE(b7,b4,b5)", False)]
+
+
+def test_default_cell_file_is_the_built_in_one():
+    assert (CELLS / "default.toml").read_text() == (ROOT / "blockworld/data/cell.toml").read_text()
+    built_in, shipped = default_cell(), read_cell(CELLS / "default.toml")
+    assert built_in.agents == shipped.agents
+    assert built_in.agents["human"].durations == {"place": 10.5, "stack": 16.3}
+    assert built_in.agents["robot"].durations == {"place": 3.2, "stack": 3.0}
+
+
+def test_experiment_instructions_use_the_paper_wording(experiment):
+    task, plan = experiment
+    work = assembly(task, plan, default_cell())
+    texts = [instruction(task.world, a, agent) for a, agent in
+             zip(work.actions, ["human", "robot", "robot", "human"])]
+    assert texts == ["Operator, move the green block 6 to place 4",
+                     "Robot stacks the pink block 9 on top of the green block 6",
+                     "Robot, move the cyan block 8 to place 5",
+                     "Operator stacks the grey block 7 on top of the orange block 5"]
+
+
+def test_paper_example_instructions_and_blocks_without_colour(write):
+    task = load_task(PROBLEMS / "paper-example.pddl")
+    work = assembly(task, solve(task).plan, default_cell())
+    assert [instruction(task.world, a, "human") for a in work.actions] == [
+        "Operator, move the red block 3 to place 2",
+        "Operator stacks the green block 1 on top of the red block 3"]
+    text = (PROBLEMS / "paper-example.pddl").read_text()
+    plain = write("plain.pddl", text.replace("(has-colour b1 green) (has-colour b2 cyan) (has-colour b3 red)", ""))
+    task = load_task(plain)
+    work = assembly(task, solve(task).plan, default_cell())
+    assert [instruction(task.world, a, "robot") for a in work.actions] == [
+        "Robot, move block 3 to place 2", "Robot stacks block 1 on top of block 3"]
+
+
+def test_durations_overrides_and_expected_time():
+    cell = read_cell(CELLS / "constrained.toml")
+    human = cell.agents["human"]
+    assert human.duration("stack", "b9", "b6") == 20.0      # block override
+    assert human.duration("place", "b8", "p5") == 12.0      # place override
+    assert human.duration("place", "b6", "p4") == 10.5      # the kind's time
+    # 7 % of attempts fail: (d + 0.02*6 + 0.05*12) / 0.93
+    assert human.expected(10_000) == pytest.approx((10_000 + 0.12 + 0.6) / 0.93)
+    assert cell.min_operator_share == 0.5 and cell.agents["robot"].cannot_handle == {"b8"}
+
+
+def test_constraints_are_honoured_or_refused(experiment):
+    task, plan = experiment
+    cell = read_cell(CELLS / "constrained.toml")
+    rows = {row["policy"]: row for row in compare(task, plan, cell)}
+    assert rows["trial1"]["error"] == "step 1 MOVE(b6,b3,p4): the operator cannot reach p3"
+    assert rows["robot"]["error"] == "step 3 MOVE(b8,b5,p5): the robot cannot handle b8"
+    for name in ("fastest", "makespan"):
+        outcome = run_policy(task, plan, name, cell)
+        agents = {e.action.block: e.agent for e in outcome.timeline.entries}
+        assert agents["b8"] == "human" and agents["b6"] == "robot"
+        assert sum(outcome.assignment.human) >= 2
+    assert rows["makespan"]["makespan_seconds"] <= rows["fastest"]["makespan_seconds"]
+    with pytest.raises(UsageError, match="no agent can do step 3 MOVE"):
+        both = parse_cell((CELLS / "constrained.toml").read_text().replace(
+            'cannot_handle = []', 'cannot_handle = ["b8"]'), "both.toml")
+        run_policy(task, plan, "fastest", both)
+
+
+def test_an_impossible_operator_share_is_refused(experiment):
+    task, plan = experiment
+    text = (CELLS / "constrained.toml").read_text().replace("min_operator_share = 0.5", "min_operator_share = 1.0")
+    cell = parse_cell(text, "all-human.toml")
+    for name in ("fastest", "makespan"):
+        with pytest.raises(UsageError, match="at least 4 of the 4 actions"):
+            run_policy(task, plan, name, cell)
+
+
+@pytest.mark.parametrize("text, message", [
+    ("[human]\nplace = 1\n", "bad.toml: human.stack: missing"),
+    ("[human]\nplace = 1\nstack = -2\n[robot]\nplace = 1\nstack = 1\n",
+     "bad.toml: human.stack: must be a number of seconds > 0, got -2"),
+    ("[human]\nplace = 1\nstack = 2\n[robot]\nplace = 1\nstack = 1\ndrop_probability = 1.5\n",
+     "bad.toml: robot.drop_probability: must be a probability in [0, 1), got 1.5"),
+    ("[human]\nplace = 1\nstack = 2\nspeed = 3\n[robot]\nplace = 1\nstack = 1\n",
+     "bad.toml: human.speed: unknown key"),
+    ("[human]\nplace = 1\nstack = 2\n[human.blocks]\nb1 = { lift = 2 }\n[robot]\nplace = 1\nstack = 1\n",
+     "bad.toml: human.blocks.b1.lift: unknown key"),
+    ("[human]\nplace = 1\nstack = 2\n[robot]\nplace = 1\nstack = 1\n[constraints]\nmin_operator_share = 2\n",
+     "bad.toml: constraints.min_operator_share: must be a fraction in [0, 1], got 2"),
+    ("[human]\nplace = 1\nstack = 2\n[robot]\nplace = 1\nstack = 1\ncannot_reach = \"p1\"\n",
+     "bad.toml: robot.cannot_reach: must be a list of names"),
+    ("[human]\nplace = 1\nstack = \n", "bad.toml:3:9: TOML syntax: Invalid value"),
+    ("[robot]\nplace = 1\nstack = 1\n", "bad.toml: human: missing table"),
+])
+def test_bad_cell_files_name_the_key(text, message):
+    with pytest.raises(InputError) as caught:
+        parse_cell(text, "bad.toml")
+    assert str(caught.value).startswith(message)
+
+
+def test_cell_names_must_exist_in_the_problem(experiment):
+    task, plan = experiment
+    text = (CELLS / "default.toml").read_text().replace("stack = 16.3", "stack = 16.3\ncannot_handle = [\"b12\"]")
+    with pytest.raises(InputError, match="x.toml: human.cannot_handle: the problem has no block 'b12'"):
+        assembly(task, plan, parse_cell(text, "x.toml"))
+
+
+def test_cli_run_assign_prints_instructions_and_total():
+    out = run_cli("run", PROBLEMS / "experiment.pddl", "--assign", "trial1")
+    assert out.returncode == 0, out.stderr
+    assert "     1. human     0.0    10.5  Operator, move the green block 6 to place 4" in out.stdout
+    assert "     4. robot    24.0    27.0  Robot stacks the grey block 7 on top of the orange block 5" in out.stdout
+    assert out.stdout.rstrip().endswith("total 27.0 s")
+    assert run_cli("run", PROBLEMS / "experiment.pddl", "--assign", "trial2").stdout.rstrip().endswith("total 39.0 s")
+
+
+def test_cli_json_assignment(tmp_path):
+    out = run_cli("run", PROBLEMS / "experiment.pddl", "--assign", "makespan", "--json",
+                  "--cell", CELLS / "constrained.toml")
+    data = json.loads(out.stdout)
+    steps = data["assignment"]
+    assert [s["step"] for s in steps] == [1, 2, 3, 4]
+    assert {s["agent"] for s in steps} <= {"human", "robot"} and {s["kind"] for s in steps} == {"place", "stack"}
+    assert all(s["end"] > s["start"] for s in steps)
+    assert data["makespan_seconds"] == max(s["end"] for s in steps) < data["total_seconds"]
+    assert data["expected_total_seconds"] > data["total_seconds"]
+    trial = json.loads(run_cli("run", PROBLEMS / "experiment.pddl", "--assign", "trial2", "--json").stdout)
+    assert trial["total_seconds"] == trial["makespan_seconds"] == 39.0
+
+
+def test_cli_compare_and_errors(write, tmp_path):
+    out = run_cli("assign", PROBLEMS / "experiment.pddl", "--compare")
+    assert out.returncode == 0, out.stderr
+    lines = {line.split()[0]: line.split() for line in out.stdout.splitlines()[3:]}
+    assert lines["trial1"][1:4] == ["27.0", "27.0", "50%"] and lines["trial2"][1] == "39.0"
+    assert list(lines) == ["trial1", "trial2", "human", "robot", "alternate", "fastest", "makespan"]
+    bad = write("bad.toml", "[human]\nplace = 1\nstack = 'slow'\n[robot]\nplace = 1\nstack = 1\n")
+    out = run_cli("run", PROBLEMS / "experiment.pddl", "--assign", "trial1", "--cell", bad)
+    assert out.returncode == 3 and "Traceback" not in out.stderr
+    assert out.stderr.strip() == f"bwplan: error: {bad}: human.stack: must be a number of seconds > 0, got 'slow'"
+    gantt = tmp_path / "chart.pdf"
+    out = run_cli("run", PROBLEMS / "experiment.pddl", "--assign", "trial1", "--gantt", gantt)
+    assert out.returncode == 2 and "must end in .png or .svg" in out.stderr and not gantt.exists()
+    out = run_cli("run", PROBLEMS / "experiment.pddl", "--assign", "nobody")
+    assert out.returncode == 2 and "unknown assigner 'nobody'" in out.stderr
+
+
+def test_gantt_files(experiment, tmp_path):
+    task, plan = experiment
+    for name in ("t.png", "t.svg"):
+        assign_plan(task, plan, "makespan", read_cell(CELLS / "constrained.toml"), str(tmp_path / name))
+    assert (tmp_path / "t.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    svg = (tmp_path / "t.svg").read_text()
+    assert "<svg" in svg and "Operator" in svg and "Robot" in svg

@@ -517,6 +517,7 @@ def assign(problem, domain_path, policy, compare, cell_path, as_json, gantt):
     if gantt and not policy:
         raise click.UsageError("--gantt needs --policy NAME")
     task = load_task(problem, domain_path)
+    _warn(task.warnings)
     cell = _cell(cell_path)
     result = solve(task)
     if result.plan is None:

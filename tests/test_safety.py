@@ -156,3 +156,14 @@ def test_the_parser_tables_are_never_read_from_the_shared_temp_dir(tmp_path):
     assert out.returncode == 0
     assert [p.name for p in tmp_path.iterdir()] == ["home"]
     assert len(list((tmp_path / "home" / ".cache" / "bwplan").glob("lark-start-*.pickle"))) == 1
+
+
+def test_output_files_get_the_ordinary_mode(tmp_path):
+    from blockworld.output import write_atomic
+
+    old = os.umask(0o022)
+    try:
+        write_atomic(tmp_path / "sas_plan", "(move b1 p1 p2)\n")
+    finally:
+        os.umask(old)
+    assert stat.S_IMODE((tmp_path / "sas_plan").stat().st_mode) == 0o644

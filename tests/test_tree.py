@@ -230,3 +230,15 @@ def test_a_wide_tree_is_cut_around_the_solution_path():
     assert _notes(cut, select(cut, 18)) == [
         f"Cut at depth 1 (--tree-depth): {result.generated + 1 - cut.number_of_nodes()} "
         "deeper nodes not drawn."]
+
+
+@pytest.mark.parametrize("planner", ["bfs", "astar"])
+def test_root_is_on_the_solution_path_when_it_is_the_goal(write, planner):
+    task = load_task(write("done.pddl", """(define (problem done) (:domain blockworld)
+      (:objects b1 - block p1 p2 - place)
+      (:init (above p1 b1) (free b1) (free p2))
+      (:goal (above p1 b1)))"""))
+    recorder = TreeRecorder(task.world)
+    result = solve(task, planner, observer=recorder)
+    assert (result.status, result.length) == ("solved", 0)
+    assert recorder.graph().nodes["pn"]["on_path"]

@@ -110,3 +110,10 @@ def test_engine_timeout_maps_to_timeout(write):
     task = load_task(write("hard.pddl", generate(22, 6, seed=3)))
     result = solve(task, "up:fast-downward-opt", limits=Limits(timeout=1))
     assert (result.status, result.plan, result.reason) == ("timeout", None, "reached --timeout 1 s")
+
+
+def test_files_unified_planning_cannot_read_are_unsupported_not_a_crash():
+    fixtures = PROBLEMS.parent / "tests" / "pddl_fixtures"
+    task = load_task(fixtures / "adl-problem.pddl", fixtures / "adl-domain.pddl")
+    with pytest.raises(UsageError, match="unified-planning cannot read it"):
+        solve(task, "up:fast-downward")

@@ -173,6 +173,8 @@ def breadth_first(world: World, initial: State, goal: Goal, limits: Limits = Lim
     if observer is not None:
         observer.generated(0, None, None, initial, 0, 0.0, False)
     if goal.satisfied_by(world, initial):
+        if observer is not None:
+            observer.solved([0])
         return SearchResult("solved", (), 0, 0, guard.elapsed(), 1)
     queue = deque([root])
     generated = expanded = 0

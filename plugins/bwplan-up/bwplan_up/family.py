@@ -70,13 +70,14 @@ class UPPlanner:
         return self._prepared[1]
 
     def _prepare(self, task: Task):
+        from pyparsing.exceptions import ParseBaseException
         from unified_planning.engines import CompilationKind
         from unified_planning.exceptions import UPException
         from unified_planning.shortcuts import Compiler
 
         try:
             problem = up_problem(task)
-        except UPException as err:
+        except (UPException, ParseBaseException) as err:  # UP's reader raises pyparsing's errors
             return f"unified-planning cannot read it: {err}"
         compiled = []
         for kind_name in _COMPILATIONS:

@@ -1,12 +1,12 @@
 """Exhaustive admissibility check: h(s) <= h*(s) on every reachable state of small random problems."""
 import sys
-from collections import deque
 
 from blockworld.generate import generate
 from blockworld.ground import ground, builtin_domain
 from blockworld.pddl.check import check_domain
 from blockworld.pddl.syntax import parse_pddl
 from blockworld.registry import HEURISTICS
+from blockworld.search.exact import distances_to_goal
 
 
 def task_for(blocks, places, seed, partial):
@@ -15,23 +15,7 @@ def task_for(blocks, places, seed, partial):
 
 
 def true_distances(task):
-    world, goal = task.world, task.goal
-    seen, queue = {task.initial}, deque([task.initial])
-    while queue:
-        s = queue.popleft()
-        for _, c in world.successors(s):
-            if c not in seen:
-                seen.add(c)
-                queue.append(c)
-    dist = {s: 0 for s in seen if goal.satisfied_by(world, s)}
-    queue = deque(dist)
-    while queue:  # moves are reversible, so distances to the goal set are a BFS from it
-        s = queue.popleft()
-        for _, c in world.successors(s):
-            if c not in dist:
-                dist[c] = dist[s] + 1
-                queue.append(c)
-    return dist
+    return distances_to_goal(task.world, task.initial, task.goal)
 
 
 if __name__ == "__main__":

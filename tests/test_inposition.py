@@ -1,5 +1,4 @@
 """The in-position and deadlock (st) heuristics: admissible against true optima, equal lengths."""
-from collections import deque
 
 import pytest
 
@@ -10,6 +9,7 @@ from blockworld.pddl.check import check_domain
 from blockworld.pddl.syntax import parse_pddl
 from blockworld.plan import validate
 from blockworld.registry import HEURISTICS
+from blockworld.search.exact import distances_to_goal
 from blockworld.solve import solve
 from conftest import IPC_DIR
 
@@ -21,32 +21,12 @@ def task_for(text):
     return ground(domain, parse_pddl(text), check_domain(domain))
 
 
-def distances_to_goal(task):
-    """True optimum h*(s) for every state that can reach the goal (MOVE is reversible)."""
-    world, goal = task.world, task.goal
-    seen, queue = {task.initial}, deque([task.initial])
-    while queue:
-        for _, child in world.successors(queue.popleft()):
-            if child not in seen:
-                seen.add(child)
-                queue.append(child)
-    dist = {s: 0 for s in seen if goal.satisfied_by(world, s)}
-    queue = deque(dist)
-    while queue:
-        state = queue.popleft()
-        for _, child in world.successors(state):
-            if child not in dist:
-                dist[child] = dist[state] + 1
-                queue.append(child)
-    return dist
-
-
 @pytest.mark.parametrize("blocks,places,seed,partial", [
     (3, 3, 0, False), (4, 3, 1, False), (4, 3, 2, False), (4, 3, 3, True),
     (5, 3, 4, False), (5, 3, 5, True), (3, 4, 6, True)])
 def test_admissible_and_dominating_on_every_reachable_state(blocks, places, seed, partial):
     task = task_for(generate(blocks, places, seed, partial))
-    dist = distances_to_goal(task)
+    dist = distances_to_goal(task.world, task.initial, task.goal)
     assert len(dist) > 1
     hs = [HEURISTICS.get(name).make(task.world, task.goal) for name in ORDERED]
     exact = 0

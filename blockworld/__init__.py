@@ -26,21 +26,21 @@ if TYPE_CHECKING:
                       PlannerInfo, Result, Status, assign, compare, heuristics, load, planners,
                       solve, validate)
     from .errors import BwplanError, InputError, ParseError, SemanticError, StateError, UsageError
-    from .ground import Task
-    from .plan import Plan, Validation
-    from .registry import PluginLoadError
+    from .task.ground import Task
+    from .task.plan import Plan, Validation
+    from .registry.entries import PluginLoadError
 
 # public name -> the module that defines it (imported on first use)
 _HOMES = {
     **dict.fromkeys(("load", "solve", "validate", "compare", "assign", "planners", "heuristics",
                      "Result", "Status", "Comparison", "ComparisonRow", "Assignment",
                      "AssignedStep", "PlannerInfo", "HeuristicInfo"), "api"),
-    "Task": "ground",
-    "Plan": "plan",
-    "Validation": "plan",
+    "Task": "task.ground",
+    "Plan": "task.plan",
+    "Validation": "task.plan",
     **dict.fromkeys(("BwplanError", "UsageError", "InputError", "ParseError", "SemanticError",
                      "StateError"), "errors"),
-    "PluginLoadError": "registry",
+    "PluginLoadError": "registry.entries",
 }
 
 __all__ = ["load", "solve", "validate", "compare", "assign", "planners", "heuristics",

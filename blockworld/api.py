@@ -15,10 +15,10 @@ from .catalog import heuristic_listings, planner_listings
 from .compare import compare as compare_rows
 from .compare import disagreement, format_table
 from .errors import UsageError
-from .ground import Task
+from .task.ground import Task
 from .hrc.report import json_fields, load_cell, run_policy, text_lines
-from .plan import Plan, Validation, check_steps, read_plan, validate_task
-from .registry import DEFAULT_PLANNER
+from .task.plan import Plan, Validation, check_steps, read_plan, validate_task
+from .registry.entries import DEFAULT_PLANNER
 from .search import Limits
 from .solve import load_task
 from .solve import solve as run_planner

@@ -5,7 +5,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
-from .registry import DEFAULT_HEURISTIC, DEFAULT_PLANNER, HEURISTICS, PLANNERS, Entry, is_family
+from .registry.entries import DEFAULT_HEURISTIC, DEFAULT_PLANNER, HEURISTICS, PLANNERS, Entry, is_family
 
 
 @dataclass

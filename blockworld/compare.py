@@ -12,9 +12,9 @@ from __future__ import annotations
 from dataclasses import asdict, dataclass
 
 from .errors import UsageError
-from .ground import Task
-from .plan import validate_task
-from .registry import DEFAULT_HEURISTIC, HEURISTICS, PLANNERS
+from .task.ground import Task
+from .task.plan import validate_task
+from .registry.entries import DEFAULT_HEURISTIC, HEURISTICS, PLANNERS
 from .search import Limits
 from .solve import solve
 

@@ -5,12 +5,12 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from .errors import BwplanError, InputError, UsageError
-from .ground import Task, builtin_domain, ground
+from .task.ground import Task, builtin_domain, ground
 from .pddl.check import InputWarning, check_domain, check_problem
 from .pddl.model import Domain, Problem
 from .pddl.syntax import parse_pddl, read_text
-from .plan import Plan
-from .registry import DEFAULT_HEURISTIC, DEFAULT_PLANNER, HEURISTICS, PLANNERS
+from .task.plan import Plan
+from .registry.entries import DEFAULT_HEURISTIC, DEFAULT_PLANNER, HEURISTICS, PLANNERS
 from .search import Limits, SearchObserver
 
 

@@ -6,9 +6,9 @@ import statistics
 import sys
 
 from blockworld.bench.generate import generate
-from blockworld.ground import builtin_domain, ground
+from blockworld.task.ground import builtin_domain, ground
 from blockworld.pddl.syntax import parse_pddl
-from blockworld.registry import HEURISTICS
+from blockworld.registry.entries import HEURISTICS
 
 # Slaney & Thiebaux's optimal solver (C), as quoted in issue 14: random 100-block problems
 # about 26 ms each; every IPC-2000 instance up to 50 blocks in at most 12 ms.

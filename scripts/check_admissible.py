@@ -2,10 +2,10 @@
 import sys
 
 from blockworld.bench.generate import generate
-from blockworld.ground import ground, builtin_domain
+from blockworld.task.ground import ground, builtin_domain
 from blockworld.pddl.check import check_domain
 from blockworld.pddl.syntax import parse_pddl
-from blockworld.registry import HEURISTICS
+from blockworld.registry.entries import HEURISTICS
 from blockworld.search.exact import distances_to_goal
 
 

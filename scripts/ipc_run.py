@@ -6,7 +6,7 @@ import time
 from pathlib import Path
 
 from blockworld.bench.ipc import convert_file, read_optimal
-from blockworld.ground import builtin_domain, ground
+from blockworld.task.ground import builtin_domain, ground
 from blockworld.pddl.check import check_domain
 from blockworld.pddl.syntax import parse_pddl
 from blockworld.search import Limits

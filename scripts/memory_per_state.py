@@ -7,13 +7,13 @@ import sys
 import time
 
 from blockworld.bench.generate import generate
-from blockworld.ground import builtin_domain, ground
+from blockworld.task.ground import builtin_domain, ground
 from blockworld.pddl.check import check_domain
 from blockworld.pddl.syntax import parse_pddl
 from blockworld.search import Limits
 from blockworld.search.core import _rss_mb
 from blockworld.planners.builtin import ASTAR
-from blockworld.registry import HEURISTICS
+from blockworld.registry.entries import HEURISTICS
 
 blocks, places, seed, expansions = (int(a) for a in sys.argv[1:5])
 heuristic = sys.argv[5] if len(sys.argv) > 5 else "blind"

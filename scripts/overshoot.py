@@ -15,7 +15,7 @@ import time
 from pathlib import Path
 
 from blockworld.bench.generate import generate
-from blockworld.registry import HEURISTICS, PLANNERS, is_family
+from blockworld.registry.entries import HEURISTICS, PLANNERS, is_family
 from blockworld.search import Limits
 from blockworld.solve import load_task, solve
 

@@ -8,7 +8,7 @@ from pathlib import Path
 from hypothesis import strategies as st
 
 from blockworld.errors import InputError
-from blockworld.ground import builtin_domain, ground
+from blockworld.task.ground import builtin_domain, ground
 from blockworld.pddl.check import check_domain
 from blockworld.pddl.model import Domain
 from blockworld.pddl.syntax import parse_pddl, parse_plan

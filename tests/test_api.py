@@ -58,7 +58,7 @@ print(sorted(m for m in sys.modules if m.split('.')[0] in ('blockworld', 'lark',
 import importlib
 for module in ('solve', 'compare', 'planners', 'heuristics', 'cli'):
     importlib.import_module('blockworld.' + module)
-from blockworld.registry import HEURISTICS, PLANNERS
+from blockworld.registry.entries import HEURISTICS, PLANNERS
 PLANNERS.load_all(); HEURISTICS.load_all()
 from blockworld import api
 print(all(getattr(bw, name) is getattr(api, name) for name in ('solve', 'compare', 'planners', 'heuristics')))

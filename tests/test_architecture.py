@@ -77,11 +77,16 @@ def test_nothing_imports_cli():
 @pytest.mark.parametrize("part, forbidden", [
     ("blockworld.search", ("networkx", "matplotlib", "unified_planning", "blockworld.cell",
                            "blockworld.tree", "blockworld.cli", "bwplan_up")),
-    ("blockworld.pddl", ("blockworld.world", "blockworld.ground", "blockworld.plan", "blockworld.search",
+    ("blockworld.pddl", ("blockworld.task", "blockworld.search",
                          "blockworld.heuristics", "blockworld.planners", "blockworld.tree",
                          "blockworld.hrc", "blockworld.cell", "blockworld.bench", "blockworld.cli",
                          "blockworld.solve", "blockworld.registry")),
     ("blockworld.hrc", ("blockworld.cell", "blockworld.cli", "blockworld.bench")),
+    ("blockworld.task", ("blockworld.search", "blockworld.heuristics", "blockworld.planners",
+                         "blockworld.tree", "blockworld.hrc", "blockworld.cell", "blockworld.bench",
+                         "blockworld.cli", "blockworld.registry")),
+    ("blockworld.storage", ("blockworld.task", "blockworld.pddl", "blockworld.search",
+                            "blockworld.hrc", "blockworld.cell", "blockworld.registry")),
     ("blockworld.heuristics", ("blockworld.search", "blockworld.planners", "blockworld.cli",
                                "networkx", "matplotlib")),
 ])

@@ -2,11 +2,11 @@
 import pytest
 
 from blockworld.errors import InputError, ParseError
-from blockworld.ground import builtin_domain
+from blockworld.task.ground import builtin_domain
 from blockworld.pddl.bounds import MAX_INPUT_BYTES, MAX_NESTING, MAX_SHOWN, context_line
 from blockworld.pddl.check import check_problem
 from blockworld.pddl.syntax import parse_pddl, read_text
-from blockworld.plan import Plan, validate
+from blockworld.task.plan import Plan, validate
 
 HEAD = ("(define (problem deep) (:domain blockworld) (:objects b1 - block p1 p2 - place)\n"
         " (:init (above p1 b1))\n (:goal ")

@@ -11,10 +11,10 @@ from blockworld.cell.log import EventLog, read_events
 from blockworld.cell.planning import schedule_for
 from blockworld.cell.robots.base import RobotOptions
 from blockworld.cell.state import task_from
-from blockworld.hrc.cell import default_cell, parse_cell
-from blockworld.plan import Plan, validate_task
+from blockworld.hrc.cellfile import default_cell_file, parse_cell_file
+from blockworld.task.plan import Plan, validate_task
 from blockworld.pddl.model import PlanStep
-from blockworld.registry import ROBOTS
+from blockworld.registry.entries import ROBOTS
 from blockworld.solve import load_task
 
 from cell_helpers import EXPERIMENT
@@ -22,7 +22,7 @@ from cell_helpers import EXPERIMENT
 
 def make(tmp_path, policy="trial1", operator="sim", speed=200.0, cell=None, seed=None, name="run.jsonl"):
     task = load_task(EXPERIMENT)
-    cell = cell or default_cell()
+    cell = cell or default_cell_file()
     settings = Settings(str(EXPERIMENT), sha256_of(EXPERIMENT), policy=policy, operator=operator,
                         speed=speed, seed=seed)
     robot = ROBOTS.get("sim").create(RobotOptions(speed=speed, seed=seed,
@@ -156,9 +156,9 @@ def test_unreachable_after_deviation_fails_the_run(tmp_path, write):
     async def main():
         task = load_task(problem)
         settings = Settings(str(problem), sha256_of(problem), policy="human", operator="screen")
-        executive = Executive(task, default_cell(), settings,
+        executive = Executive(task, default_cell_file(), settings,
                               ROBOTS.get("sim").create(RobotOptions()), EventLog(tmp_path / "two.jsonl"))
-        executive.begin(schedule_for(task, "astar", "paper", "human", default_cell(), 1))
+        executive.begin(schedule_for(task, "astar", "paper", "human", default_cell_file(), 1))
         runner = asyncio.create_task(executive.run())
         await asyncio.sleep(0.05)
         # b1 on p2, b2 on p1: with two places the goal's component is never reached again
@@ -195,7 +195,7 @@ def test_problem_hands_the_step_to_the_robot(tmp_path):
 
 
 def test_problem_pauses_when_the_robot_cannot_take_it(tmp_path):
-    cell = parse_cell("[human]\nplace = 10.5\nstack = 16.3\n[robot]\nplace = 3.2\nstack = 3.0\n"
+    cell = parse_cell_file("[human]\nplace = 10.5\nstack = 16.3\n[robot]\nplace = 3.2\nstack = 3.0\n"
                       "cannot_handle = ['b6']\n", "test.toml")
     async def main():
         executive = make(tmp_path, operator="screen", speed=500, cell=cell)
@@ -213,7 +213,7 @@ def test_problem_pauses_when_the_robot_cannot_take_it(tmp_path):
 
 
 def test_drops_are_logged_and_retried(tmp_path):
-    cell = parse_cell("[human]\nplace = 10.5\nstack = 16.3\n[robot]\nplace = 3.2\nstack = 3.0\n"
+    cell = parse_cell_file("[human]\nplace = 10.5\nstack = 16.3\n[robot]\nplace = 3.2\nstack = 3.0\n"
                       "drop_probability = 0.5\ndrop_penalty = 2.0\n", "drops.toml")
     async def main():
         executive = make(tmp_path, speed=1000, cell=cell, seed=3)
@@ -265,7 +265,7 @@ def test_torn_last_line_is_ignored_with_a_warning_and_resume_goes_on(tmp_path):
     async def resume():
         task = load_task(EXPERIMENT)
         settings = Settings(str(EXPERIMENT), sha256_of(EXPERIMENT), operator="sim", speed=500)
-        executive = Executive(task, default_cell(), settings,
+        executive = Executive(task, default_cell_file(), settings,
                               ROBOTS.get("sim").create(RobotOptions(speed=500)), EventLog(log, resume_at=good))
         executive.replay(events)
         assert executive.schedule.steps[0].status == "done"
@@ -341,8 +341,8 @@ def test_a_robot_stop_pauses_until_a_person_finishes_the_step(tmp_path):
     async def main():
         task = load_task(EXPERIMENT)
         settings = Settings(str(EXPERIMENT), sha256_of(EXPERIMENT), policy="robot", operator="screen", speed=500)
-        executive = Executive(task, default_cell(), settings, StopsOnce(), EventLog(tmp_path / "r.jsonl"))
-        executive.begin(schedule_for(task, "astar", "paper", "robot", default_cell(), 1))
+        executive = Executive(task, default_cell_file(), settings, StopsOnce(), EventLog(tmp_path / "r.jsonl"))
+        executive.begin(schedule_for(task, "astar", "paper", "robot", default_cell_file(), 1))
         runner = asyncio.create_task(executive.run())
         while executive.status != "paused":
             await asyncio.sleep(0.01)

@@ -115,8 +115,8 @@ def test_headless_experiment_exits_0_with_the_timeline(tmp_path):
     assert report.returncode == 0, report.stderr
     assert "total: planned 27.0 s, measured" in report.stdout
     fitted = (tmp_path / "fitted.toml").read_text()
-    from blockworld.hrc.cell import parse_cell
-    cell = parse_cell(fitted, "fitted.toml")
+    from blockworld.hrc.cellfile import parse_cell_file
+    cell = parse_cell_file(fitted, "fitted.toml")
     # measured in cell seconds: never under the plan, over it by the machine's overhead times
     # --speed (a busy machine adds a few), and nowhere near a unit error (100x off)
     assert 10.5 <= cell.agents["human"].durations["place"] < 2 * 10.5

@@ -78,11 +78,11 @@ def test_urscript_without_a_layout_is_a_one_line_input_error():
 def test_urscript_waits_cover_every_operator_step_a_robot_step_depends_on():
     from blockworld.cell.export.urscript import operator_waits
     from blockworld.cell.planning import schedule_for
-    from blockworld.hrc.cell import read_cell
+    from blockworld.hrc.cellfile import read_cell_file
     from blockworld.solve import load_task
 
     task = load_task(EXPERIMENT)
-    cell = read_cell(ROOT / "cells" / "constrained.toml")    # at least half for the operator, in parallel
+    cell = read_cell_file(ROOT / "cells" / "constrained.toml")    # at least half for the operator, in parallel
     schedule = schedule_for(task, "astar", "paper", "makespan", cell, 1)
     agents = [s.agent for s in schedule.steps]
     assert "human" in agents and "robot" in agents

@@ -5,7 +5,7 @@ import pytest
 
 from blockworld.errors import InputError, UsageError
 from blockworld.hrc.actions import assembly
-from blockworld.hrc.cell import default_cell, parse_cell, read_cell
+from blockworld.hrc.cellfile import default_cell_file, parse_cell_file, read_cell_file
 from blockworld.hrc.instructions import instruction
 from blockworld.hrc.report import assign_plan, compare, run_policy
 from blockworld.solve import load_task, solve
@@ -22,8 +22,8 @@ def experiment():
 
 def test_table_ii_totals_from_the_default_cell(experiment):
     task, plan = experiment
-    trial1 = run_policy(task, plan, "trial1", default_cell())
-    trial2 = run_policy(task, plan, "trial2", default_cell())
+    trial1 = run_policy(task, plan, "trial1", default_cell_file())
+    trial2 = run_policy(task, plan, "trial2", default_cell_file())
     assert (trial1.timeline.total, trial2.timeline.total) == (27000, 39000)
     assert [e.agent for e in trial1.timeline.entries] == ["human", "robot", "human", "robot"]
     assert trial1.assignment.vector(trial1.assembly) == [
@@ -32,8 +32,8 @@ def test_table_ii_totals_from_the_default_cell(experiment):
 
 
 def test_default_cell_file_is_the_built_in_one():
-    assert (CELLS / "default.toml").read_text() == (ROOT / "blockworld/data/cell.toml").read_text()
-    built_in, shipped = default_cell(), read_cell(CELLS / "default.toml")
+    assert (CELLS / "default.toml").read_text() == (ROOT / "blockworld/data/default-cell.toml").read_text()
+    built_in, shipped = default_cell_file(), read_cell_file(CELLS / "default.toml")
     assert built_in.agents == shipped.agents
     assert built_in.agents["human"].durations == {"place": 10.5, "stack": 16.3}
     assert built_in.agents["robot"].durations == {"place": 3.2, "stack": 3.0}
@@ -41,7 +41,7 @@ def test_default_cell_file_is_the_built_in_one():
 
 def test_experiment_instructions_use_the_paper_wording(experiment):
     task, plan = experiment
-    work = assembly(task, plan, default_cell())
+    work = assembly(task, plan, default_cell_file())
     texts = [instruction(task.world, a, agent) for a, agent in
              zip(work.actions, ["human", "robot", "robot", "human"])]
     assert texts == ["Operator, move the green block 6 to place 4",
@@ -52,20 +52,20 @@ def test_experiment_instructions_use_the_paper_wording(experiment):
 
 def test_paper_example_instructions_and_blocks_without_colour(write):
     task = load_task(PROBLEMS / "paper-example.pddl")
-    work = assembly(task, solve(task, heuristic="paper").plan, default_cell())
+    work = assembly(task, solve(task, heuristic="paper").plan, default_cell_file())
     assert [instruction(task.world, a, "human") for a in work.actions] == [
         "Operator, move the red block 3 to place 2",
         "Operator stacks the green block 1 on top of the red block 3"]
     text = (PROBLEMS / "paper-example.pddl").read_text()
     plain = write("plain.pddl", text.replace("(has-colour b1 green) (has-colour b2 cyan) (has-colour b3 red)", ""))
     task = load_task(plain)
-    work = assembly(task, solve(task, heuristic="paper").plan, default_cell())
+    work = assembly(task, solve(task, heuristic="paper").plan, default_cell_file())
     assert [instruction(task.world, a, "robot") for a in work.actions] == [
         "Robot, move block 3 to place 2", "Robot stacks block 1 on top of block 3"]
 
 
 def test_durations_overrides_and_expected_time():
-    cell = read_cell(CELLS / "constrained.toml")
+    cell = read_cell_file(CELLS / "constrained.toml")
     human = cell.agents["human"]
     assert human.duration("stack", "b9", "b6") == 20.0      # block override
     assert human.duration("place", "b8", "p5") == 12.0      # place override
@@ -77,7 +77,7 @@ def test_durations_overrides_and_expected_time():
 
 def test_constraints_are_honoured_or_refused(experiment):
     task, plan = experiment
-    cell = read_cell(CELLS / "constrained.toml")
+    cell = read_cell_file(CELLS / "constrained.toml")
     rows = {row["policy"]: row for row in compare(task, plan, cell)}
     assert rows["trial1"]["error"] == "step 1 MOVE(b6,b3,p4): the operator cannot reach p3"
     assert rows["robot"]["error"] == "step 3 MOVE(b8,b5,p5): the robot cannot handle b8"
@@ -88,7 +88,7 @@ def test_constraints_are_honoured_or_refused(experiment):
         assert sum(outcome.assignment.human) >= 2
     assert rows["makespan"]["makespan_seconds"] <= rows["fastest"]["makespan_seconds"]
     with pytest.raises(UsageError, match="no agent can do step 3 MOVE"):
-        both = parse_cell((CELLS / "constrained.toml").read_text().replace(
+        both = parse_cell_file((CELLS / "constrained.toml").read_text().replace(
             'cannot_handle = []', 'cannot_handle = ["b8"]'), "both.toml")
         run_policy(task, plan, "fastest", both)
 
@@ -96,7 +96,7 @@ def test_constraints_are_honoured_or_refused(experiment):
 def test_an_impossible_operator_share_is_refused(experiment):
     task, plan = experiment
     text = (CELLS / "constrained.toml").read_text().replace("min_operator_share = 0.5", "min_operator_share = 1.0")
-    cell = parse_cell(text, "all-human.toml")
+    cell = parse_cell_file(text, "all-human.toml")
     for name in ("fastest", "makespan"):
         with pytest.raises(UsageError, match="at least 4 of the 4 actions"):
             run_policy(task, plan, name, cell)
@@ -121,7 +121,7 @@ def test_an_impossible_operator_share_is_refused(experiment):
 ])
 def test_bad_cell_files_name_the_key(text, message):
     with pytest.raises(InputError) as caught:
-        parse_cell(text, "bad.toml")
+        parse_cell_file(text, "bad.toml")
     assert str(caught.value).startswith(message)
 
 
@@ -129,7 +129,7 @@ def test_cell_names_must_exist_in_the_problem(experiment):
     task, plan = experiment
     text = (CELLS / "default.toml").read_text().replace("stack = 16.3", "stack = 16.3\ncannot_handle = [\"b12\"]")
     with pytest.raises(InputError, match="x.toml: human.cannot_handle: the problem has no block 'b12'"):
-        assembly(task, plan, parse_cell(text, "x.toml"))
+        assembly(task, plan, parse_cell_file(text, "x.toml"))
 
 
 def test_cli_run_assign_prints_instructions_and_total():
@@ -175,7 +175,7 @@ def test_cli_compare_and_errors(write, tmp_path):
 def test_gantt_files(experiment, tmp_path):
     task, plan = experiment
     for name in ("t.png", "t.svg"):
-        assign_plan(task, plan, "makespan", read_cell(CELLS / "constrained.toml"), str(tmp_path / name))
+        assign_plan(task, plan, "makespan", read_cell_file(CELLS / "constrained.toml"), str(tmp_path / name))
     assert (tmp_path / "t.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     svg = (tmp_path / "t.svg").read_text()
     assert "<svg" in svg and "Operator" in svg and "Robot" in svg

@@ -6,7 +6,7 @@ import pytest
 from blockworld.bench.generate import generate
 from blockworld.hrc.actions import assembly
 from blockworld.hrc.assign import Assignment
-from blockworld.hrc.cell import parse_cell
+from blockworld.hrc.cellfile import parse_cell_file
 from blockworld.hrc.report import run_policy
 from blockworld.hrc.timeline import execute
 from blockworld.solve import load_task, solve
@@ -65,7 +65,7 @@ def test_makespan_is_optimal_against_brute_force(write, blocks, places, seed):
     assert 3 <= plan.cost <= 6
     for extra in ("", "\n[constraints]\nmin_operator_share = 0.5\n",
                   "cannot_handle = [\"b1\", \"b3\"]\n"):
-        cell = parse_cell(SPLIT + extra, "split.toml")
+        cell = parse_cell_file(SPLIT + extra, "split.toml")
         outcome = run_policy(task, plan, "makespan", cell)
         assert outcome.assignment.status == "optimal"
         assert outcome.timeline.makespan == brute_force_makespan(assembly(task, plan, cell))
@@ -73,7 +73,7 @@ def test_makespan_is_optimal_against_brute_force(write, blocks, places, seed):
 
 def test_makespan_beats_or_equals_every_sequential_policy(write):
     task, plan = random_task(write, 5, 5, 9)
-    cell = parse_cell(SPLIT, "split.toml")
+    cell = parse_cell_file(SPLIT, "split.toml")
     results = {name: run_policy(task, plan, name, cell).timeline for name in POLICIES}
     best_sequential = min(results[name].total for name in POLICIES if name != "makespan")
     assert results["fastest"].total == best_sequential
@@ -83,7 +83,7 @@ def test_makespan_beats_or_equals_every_sequential_policy(write):
 def test_twelve_moves_are_solved_to_optimality(write):
     task, plan = random_task(write, 10, 6, 2, "gbfs")  # a quick plan, not an optimal one
     assert plan.cost >= 12
-    outcome = run_policy(task, plan, "makespan", parse_cell(SPLIT, "split.toml"))
+    outcome = run_policy(task, plan, "makespan", parse_cell_file(SPLIT, "split.toml"))
     assert outcome.assignment.status == "optimal"
     assert outcome.timeline.makespan < outcome.timeline.total
 
@@ -93,7 +93,7 @@ def test_timeline_invariants_hold_for_every_policy(write, seed):
     task, plan = random_task(write, 6, 4, 100 + seed)
     reach = "cannot_reach = [\"p2\"]\n"
     for cell_text in (SPLIT, SPLIT.replace("stack = 5.5\n", "stack = 5.5\n" + reach)):
-        cell = parse_cell(cell_text, "cell.toml")
+        cell = parse_cell_file(cell_text, "cell.toml")
         for name in POLICIES:
             try:
                 outcome = run_policy(task, plan, name, cell)  # execute(...).check() inside
@@ -109,7 +109,7 @@ def test_timeline_invariants_hold_for_every_policy(write, seed):
 
 def test_the_timeline_reports_broken_schedules(write):
     task, plan = random_task(write, 4, 3, 2)
-    work = assembly(task, plan, parse_cell(SPLIT, "split.toml"))
+    work = assembly(task, plan, parse_cell_file(SPLIT, "split.toml"))
     n = work.n
     together = Assignment("bad", (True,) * n, (0,) * n)
     violations = " ".join(execute(work, together).violations)

@@ -3,12 +3,12 @@
 import pytest
 
 from blockworld.bench.generate import generate
-from blockworld.ground import builtin_domain, ground
+from blockworld.task.ground import builtin_domain, ground
 from blockworld.bench.ipc import convert_file, instance_name, read_optimal
 from blockworld.pddl.check import check_domain
 from blockworld.pddl.syntax import parse_pddl
-from blockworld.plan import validate
-from blockworld.registry import HEURISTICS
+from blockworld.task.plan import validate
+from blockworld.registry.entries import HEURISTICS
 from blockworld.search.exact import distances_to_goal
 from blockworld.solve import solve
 from conftest import IPC_DIR

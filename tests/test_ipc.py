@@ -4,7 +4,7 @@ import re
 import pytest
 
 from blockworld.errors import StateError, UsageError
-from blockworld.ground import builtin_domain, ground
+from blockworld.task.ground import builtin_domain, ground
 from blockworld.bench.ipc import convert, convert_file, instance_name, read_optimal
 from blockworld.pddl.syntax import parse_pddl
 from blockworld.solve import solve

@@ -5,17 +5,17 @@ optimal move, and the search returns the exact optimum."""
 import pytest
 
 from blockworld.bench.generate import generate
-from blockworld.ground import builtin_domain, ground
+from blockworld.task.ground import builtin_domain, ground
 from blockworld.heuristics.deadlocks import PositionAnalysis
 from blockworld.pddl.check import check_domain
 from blockworld.pddl.syntax import parse_pddl
-from blockworld.registry import HEURISTICS
+from blockworld.registry.entries import HEURISTICS
 from blockworld.search import Limits
 from blockworld.search.exact import distances_to_goal
 from blockworld.search.lazy import lazy_astar
 from blockworld.solve import load_task, solve
 from blockworld.tree import TreeRecorder
-from blockworld.world import OPEN
+from blockworld.task.world import OPEN
 from conftest import PROBLEMS
 
 

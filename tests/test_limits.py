@@ -16,8 +16,8 @@ import time
 import pytest
 
 from blockworld.bench.generate import generate
-from blockworld.plan import validate_task
-from blockworld.registry import PLANNERS
+from blockworld.task.plan import validate_task
+from blockworld.registry.entries import PLANNERS
 from blockworld.search import Limits
 from blockworld.search.core import _rss_mb
 from blockworld.solve import load_task, solve
@@ -103,7 +103,7 @@ def test_a_limit_exits_11_with_the_statistics_so_far(option, value, status, hard
 def towers_tasks():
     """Problems `towers` works on for a second or more: 2,000 blocks on 5 places (375,799
     moves), and 4,000 blocks on 2 places (4,001 states of the path examined, O(n) each)."""
-    from blockworld.ground import builtin_domain, ground
+    from blockworld.task.ground import builtin_domain, ground
     from blockworld.pddl.syntax import parse_pddl
 
     return {places: ground(builtin_domain(), parse_pddl(generate(blocks, places, seed=1,

@@ -12,8 +12,8 @@ from blockworld.cell.opcua import Security, TwinServer
 from blockworld.cell.planning import schedule_for
 from blockworld.cell.robots.base import RobotOptions
 from blockworld.errors import UsageError
-from blockworld.hrc.cell import default_cell
-from blockworld.registry import ROBOTS
+from blockworld.hrc.cellfile import default_cell_file
+from blockworld.registry.entries import ROBOTS
 from blockworld.solve import load_task
 
 from conftest import PROBLEMS
@@ -28,7 +28,7 @@ def run(coroutine, timeout=TIMEOUT):
 
 def make_executive(tmp_path, policy="trial1", speed=100.0, problem=EXPERIMENT, robot=None):
     task = load_task(problem)
-    cell = default_cell()
+    cell = default_cell_file()
     settings = Settings(problem, sha256_of(problem), policy=policy, speed=speed)
     robot = robot or ROBOTS.get("sim").create(RobotOptions(speed=speed))
     executive = Executive(task, cell, settings, robot, EventLog(tmp_path / "run.jsonl"))

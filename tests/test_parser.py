@@ -2,7 +2,7 @@
 import pytest
 
 from blockworld.errors import ParseError, SemanticError
-from blockworld.ground import builtin_domain, builtin_domain_text
+from blockworld.task.ground import builtin_domain, builtin_domain_text
 from blockworld.pddl.check import check_domain, check_problem
 from blockworld.pddl.model import And, Atom, Equals, Not
 from blockworld.pddl.syntax import parse_pddl, parse_plan

@@ -10,7 +10,7 @@ from blockworld.pddl.check import check_domain, check_problem
 from blockworld.pddl.model import (And, Atom, Derived, Exists, Forall, Function, FunctionTerm,
                                    Imply, Increase, Metric, Not, NumericFact, Or, When)
 from blockworld.pddl.syntax import parse_pddl, read_text
-from blockworld.plan import Plan, validate
+from blockworld.task.plan import Plan, validate
 from blockworld.pddl.syntax import parse_plan
 from conftest import run_cli
 

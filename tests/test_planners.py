@@ -7,7 +7,7 @@ the length and the others are no shorter. Admissible heuristics never exceed the
 import pytest
 
 from blockworld.bench.generate import generate
-from blockworld.registry import HEURISTICS, PLANNERS
+from blockworld.registry.entries import HEURISTICS, PLANNERS
 from blockworld.solve import load_task, solve
 from conftest import PROBLEMS
 

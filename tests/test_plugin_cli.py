@@ -8,7 +8,7 @@ import sys
 import pytest
 
 from blockworld.compare import Row, disagreement
-from blockworld.registry import HEURISTICS, PLANNERS
+from blockworld.registry.entries import HEURISTICS, PLANNERS
 from blockworld.solve import load_task
 from conftest import PROBLEMS, run_cli
 

@@ -1,7 +1,7 @@
 """The progress line: fed by the limit checks, shown only on a terminal after a second."""
 import io
 
-from blockworld.progress import ProgressLine, progress_line
+from blockworld.cli.progress import ProgressLine, progress_line
 from blockworld.search import Limits, core
 from blockworld.solve import load_task, solve
 from conftest import PROBLEMS, run_cli

@@ -8,10 +8,10 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from blockworld.bench.generate import generate, problem_text
-from blockworld.ground import builtin_domain, ground
+from blockworld.task.ground import builtin_domain, ground
 from blockworld.pddl.syntax import parse_pddl
-from blockworld.plan import validate_task
-from blockworld.registry import PLANNERS
+from blockworld.task.plan import validate_task
+from blockworld.registry.entries import PLANNERS
 from blockworld.search import Limits
 from blockworld.solve import solve
 from pddl_strategies import mutated_files, read_clean, tokens

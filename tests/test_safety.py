@@ -163,7 +163,7 @@ def test_the_parser_tables_are_never_read_from_the_shared_temp_dir(tmp_path):
 
 
 def test_output_files_get_the_ordinary_mode(tmp_path):
-    from blockworld.output import write_atomic
+    from blockworld.storage.files import write_atomic
 
     old = os.umask(0o022)
     try:

@@ -5,7 +5,7 @@ import pytest
 
 from blockworld.bench.generate import generate
 from blockworld.heuristics.paper import make_paper, make_paper_printed
-from blockworld.plan import Plan, validate
+from blockworld.task.plan import Plan, validate
 from blockworld.search import Limits
 from blockworld.solve import load_task, solve
 from conftest import PROBLEMS

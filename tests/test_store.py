@@ -4,7 +4,7 @@ import random
 import pytest
 
 from blockworld.bench.generate import generate
-from blockworld.ground import builtin_domain, ground
+from blockworld.task.ground import builtin_domain, ground
 from blockworld.pddl.check import check_domain
 from blockworld.pddl.syntax import parse_pddl
 from blockworld.search.store import OpenList, StateTable

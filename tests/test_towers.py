@@ -6,12 +6,12 @@ from hypothesis import given, settings, strategies as st
 
 from blockworld.bench.suite import plan_is_valid
 from blockworld.bench.generate import generate
-from blockworld.ground import builtin_domain, ground
+from blockworld.task.ground import builtin_domain, ground
 from blockworld.pddl.syntax import parse_pddl
 from blockworld.search import breadth_first
 from blockworld.solve import solve
 from blockworld.planners.towers import Unsolvable, out_of_position, towers_plan
-from blockworld.world import OPEN, Goal, World
+from blockworld.task.world import OPEN, Goal, World
 
 
 def random_entries(rng, n, m):

@@ -3,8 +3,8 @@ import pytest
 
 from blockworld.errors import UsageError
 from blockworld.bench.generate import generate
-from blockworld.plan import validate_task
-from blockworld.registry import PLANNERS
+from blockworld.task.plan import validate_task
+from blockworld.registry.entries import PLANNERS
 from blockworld.search import Limits
 from blockworld.solve import load_task, solve
 from bwplan_up.convert import domain_text, engine_counts

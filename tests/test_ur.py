@@ -7,12 +7,12 @@ import pytest
 from blockworld.cell.robots.base import Done, Failed, RobotMove, RobotOptions
 from blockworld.cell.robots.ur import UR, parse_host, step_program
 from blockworld.errors import InputError, UsageError
-from blockworld.hrc.cell import parse_cell, read_cell
+from blockworld.hrc.cellfile import parse_cell_file, read_cell_file
 
 from conftest import ROOT
 from ur_standin import StandIn
 
-LAYOUT = read_cell(ROOT / "cells" / "ur3e.toml").layout
+LAYOUT = read_cell_file(ROOT / "cells" / "ur3e.toml").layout
 # The experiment's first move: green b6 from purple b3 (on p3) to the empty place p4.
 FIRST = RobotMove(index=1, block="b6", source="b3", target="p4", pick_place="p3", pick_level=1,
                   drop_place="p4", drop_level=0, seconds=3.2)
@@ -158,7 +158,7 @@ def test_layout_errors_name_file_and_key(line, message):
     text = re.sub(rf"^{line.split()[0]} = .*\n", "", (ROOT / "cells" / "ur3e.toml").read_text(), flags=re.M)
     text = text.replace("[layout]\n", f"[layout]\n{line}\n", 1)
     with pytest.raises(InputError) as err:
-        parse_cell(text, "my.toml")
+        parse_cell_file(text, "my.toml")
     assert str(err.value).startswith("my.toml: " + message)
     assert "\n" not in str(err.value)
 
@@ -166,16 +166,16 @@ def test_layout_errors_name_file_and_key(line, message):
 def test_layout_place_position_must_be_three_numbers():
     text = (ROOT / "cells" / "ur3e.toml").read_text().replace("p5 = [0.30, 0.16, 0.0]", "p5 = [0.3, 0.16]")
     with pytest.raises(InputError, match=r"^my.toml: layout.places.p5: must be a list of 3 numbers"):
-        parse_cell(text, "my.toml")
+        parse_cell_file(text, "my.toml")
     text = (ROOT / "cells" / "ur3e.toml").read_text().replace("block_height = 0.05", "")
     with pytest.raises(InputError, match=r"^my.toml: layout.block_height: missing"):
-        parse_cell(text, "my.toml")
+        parse_cell_file(text, "my.toml")
 
 
 def test_layout_survives_a_cell_file_bwplan_writes():
-    from blockworld.hrc.cell import layout_lines
+    from blockworld.hrc.cellfile import layout_lines
 
     base = (ROOT / "cells" / "default.toml").read_text()
-    again = parse_cell(base + "\n".join(layout_lines(LAYOUT)) + "\n", "fitted.toml")
+    again = parse_cell_file(base + "\n".join(layout_lines(LAYOUT)) + "\n", "fitted.toml")
     assert again.layout == LAYOUT
     assert layout_lines({}) == []

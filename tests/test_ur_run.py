@@ -9,8 +9,8 @@ from blockworld.cell.executive import Executive, Settings, sha256_of
 from blockworld.cell.log import EventLog
 from blockworld.cell.planning import schedule_for
 from blockworld.cell.robots.base import RobotOptions
-from blockworld.hrc.cell import read_cell
-from blockworld.registry import ROBOTS
+from blockworld.hrc.cellfile import read_cell_file
+from blockworld.registry.entries import ROBOTS
 from blockworld.solve import load_task
 
 from conftest import PROBLEMS, ROOT
@@ -30,7 +30,7 @@ STEP4 = [("move", 0.30, -0.16, 0.25), ("move", 0.30, -0.16, 0.15), ("suction", 0
 
 
 def make(tmp_path, standin, operator="sim"):
-    task, cell = load_task(EXPERIMENT), read_cell(UR3E)
+    task, cell = load_task(EXPERIMENT), read_cell_file(UR3E)
     settings = Settings(EXPERIMENT, sha256_of(EXPERIMENT), cell=str(UR3E), robot="ur",
                         operator=operator, speed=100.0)
     robot = ROBOTS.get("ur").create(RobotOptions(speed=100.0, host=standin.host, layout=cell.layout))
@@ -114,7 +114,7 @@ def test_bwplan_execute_robot_ur_robot_host(tmp_path):
     report = subprocess.run([sys.executable, "-m", "blockworld", "report", str(tmp_path / "run.jsonl"),
                              "--fit-cell", str(fitted)], capture_output=True, text=True, timeout=60)
     assert report.returncode == 0, report.stderr
-    assert read_cell(fitted).layout == read_cell(UR3E).layout
+    assert read_cell_file(fitted).layout == read_cell_file(UR3E).layout
 
 
 def test_bwplan_execute_robot_ur_without_a_controller_is_a_usage_error(tmp_path):

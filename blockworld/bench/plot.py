@@ -15,7 +15,7 @@ import math
 from pathlib import Path
 
 from ..errors import UsageError
-from ..output import write_atomic
+from ..storage.files import write_atomic
 from .measure import planner_and_heuristic
 
 FORMATS = {".png": "png", ".svg": "svg"}
@@ -33,7 +33,7 @@ def check_path(path: str | Path) -> str:
 def proven_optimal(label: str) -> bool:
     """Whether a bench label's plans are optimal: an optimal planner with an admissible
     heuristic (its own default when the label names none), or one that takes none."""
-    from ..registry import DEFAULT_HEURISTIC, HEURISTICS, PLANNERS
+    from ..registry.entries import DEFAULT_HEURISTIC, HEURISTICS, PLANNERS
 
     name, heuristic = planner_and_heuristic(label)
     planner = PLANNERS.get(name)

@@ -8,7 +8,7 @@ import statistics
 from dataclasses import asdict, fields
 from pathlib import Path
 
-from ..output import write_atomic
+from ..storage.files import write_atomic
 
 RUN_COLUMNS = [("problem", 24), ("planner", 22), ("status", 10), ("length", 6), ("bound", 5),
                ("optimum", 7), ("expanded", 9), ("generated", 10), ("seconds", 8), ("memory_mb", 9)]

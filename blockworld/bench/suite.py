@@ -16,12 +16,12 @@ from pathlib import Path
 
 from ..errors import UsageError
 from .generate import generate
-from ..ground import Task, builtin_domain, ground
+from ..task.ground import Task, builtin_domain, ground
 from .measure import Measured, RunSpec, planner_and_heuristic, run
 from ..pddl.model import Problem
 from ..pddl.syntax import parse_pddl, read_text
 from ..planners.towers import out_of_position
-from ..world import Goal, State, World
+from ..task.world import Goal, State, World
 
 
 @dataclass(frozen=True)
@@ -179,7 +179,7 @@ def _dask(specs, jobs: int, scheduler: str | None):
 def planner_labels(planners: str, heuristic: str | None = None) -> list[str]:
     """`astar/st,towers` as labels, checked against the registry now rather than failing in
     every run; `heuristic` goes to the listed planners that take one and name none."""
-    from ..registry import HEURISTICS, PLANNERS
+    from ..registry.entries import HEURISTICS, PLANNERS
 
     labels = []
     for label in (p.strip() for p in planners.split(",") if p.strip()):

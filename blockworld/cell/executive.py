@@ -17,11 +17,11 @@ import hashlib
 import time
 from dataclasses import dataclass
 
-from ..ground import Task
-from ..hrc.cell import Cell
+from ..task.ground import Task
+from ..hrc.cellfile import CellFile
 from ..hrc.instructions import instruction
-from ..registry import DEFAULT_HEURISTIC, DEFAULT_PLANNER
-from ..world import State
+from ..registry.entries import DEFAULT_HEURISTIC, DEFAULT_PLANNER
+from ..task.world import State
 from .errors import BadRequest, NotActive, UnknownStep
 from .log import EventLog
 from .planning import Unreachable, replan
@@ -57,7 +57,7 @@ def sha256_of(path: str) -> str:
 
 
 class Executive:
-    def __init__(self, task: Task, cell: Cell, settings: Settings, robot: RobotDriver,
+    def __init__(self, task: Task, cell: CellFile, settings: Settings, robot: RobotDriver,
                  log: EventLog | None = None):
         self.task, self.world, self.cell = task, task.world, cell
         self.settings, self.robot, self.log = settings, robot, log

@@ -3,8 +3,8 @@ planner, heuristic and policy."""
 from __future__ import annotations
 
 from ..errors import BwplanError, ExitCode
-from ..ground import Task
-from ..hrc.cell import Cell
+from ..task.ground import Task
+from ..hrc.cellfile import CellFile
 from ..search import Limits
 from ..solve import solve
 from .schedule import Schedule, plan_schedule
@@ -17,7 +17,7 @@ class Unreachable(BwplanError):
     exit_code = ExitCode.UNSOLVABLE
 
 
-def schedule_for(task: Task, planner: str, heuristic: str, policy: str, cell: Cell, version: int,
+def schedule_for(task: Task, planner: str, heuristic: str, policy: str, cell: CellFile, version: int,
                  timeout: float | None = None) -> Schedule:
     """Plan from the task's initial state and assign; Unreachable when no plan is found."""
     result = solve(task, planner, heuristic, Limits(timeout=timeout))
@@ -28,7 +28,7 @@ def schedule_for(task: Task, planner: str, heuristic: str, policy: str, cell: Ce
     return plan_schedule(task, result.plan, policy, cell, version)
 
 
-def replan(task: Task, planner: str, heuristic: str, policy: str, cell: Cell, version: int) -> Schedule:
+def replan(task: Task, planner: str, heuristic: str, policy: str, cell: CellFile, version: int) -> Schedule:
     """A new schedule from an observed state; any failure to make one ends the run."""
     try:
         return schedule_for(task, planner, heuristic, policy, cell, version, REPLAN_TIMEOUT)

@@ -10,7 +10,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from statistics import mean
 
-from ..hrc.cell import layout_lines
+from ..hrc.cellfile import layout_lines
 from .log import read_events
 
 

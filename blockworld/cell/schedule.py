@@ -10,16 +10,16 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
-from ..ground import Task
+from ..task.ground import Task
 from ..hrc.actions import Action, Assembly, assembly, base
 from ..hrc.assign import Assignment
-from ..hrc.cell import Cell
+from ..hrc.cellfile import CellFile
 from ..hrc.instructions import instruction
 from ..hrc.report import run_policy
 from ..hrc.timeline import Timeline, execute
-from ..plan import Plan
+from ..task.plan import Plan
 from ..pddl.model import PlanStep
-from ..world import State, World
+from ..task.world import State, World
 from .robots.base import RobotMove
 
 
@@ -90,14 +90,14 @@ def _steps(outcome_assembly: Assembly, assignment: Assignment, timeline: Timelin
     return steps
 
 
-def plan_schedule(task: Task, plan: Plan, policy: str, cell: Cell, version: int) -> Schedule:
+def plan_schedule(task: Task, plan: Plan, policy: str, cell: CellFile, version: int) -> Schedule:
     """Assign a fresh plan with the policy (its timeline checked) and make the steps."""
     outcome = run_policy(task, plan, policy, cell)
     return Schedule(version, outcome.assembly, outcome.assignment, outcome.timeline,
                     _steps(outcome.assembly, outcome.assignment, outcome.timeline))
 
 
-def rebuild_schedule(task: Task, record: dict, cell: Cell, version: int) -> Schedule:
+def rebuild_schedule(task: Task, record: dict, cell: CellFile, version: int) -> Schedule:
     """The schedule a log recorded, rebuilt without planning or solving again."""
     plan = Plan(tuple(PlanStep("move", tuple(args)) for args in record["plan"]))
     work = assembly(task, plan, cell)

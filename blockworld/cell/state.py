@@ -9,9 +9,9 @@ from __future__ import annotations
 from dataclasses import replace
 
 from ..errors import StateError
-from ..ground import Task, ground
+from ..task.ground import Task, ground
 from ..pddl.model import Atom
-from ..world import State, World
+from ..task.world import State, World
 from .errors import BadRequest, NotPhysical
 
 

@@ -57,7 +57,7 @@ def assign(problem, domain_path, plan_path, policy, compare, cell_path, as_json,
 
 def _given_plan(task, path):
     """The plan in a sas_plan file; an invalid one ends the command (exit 10) with the reason."""
-    from ..plan import check_steps, read_plan, validate_task
+    from ..task.plan import check_steps, read_plan, validate_task
 
     plan = read_plan(path)
     check_steps(task.domain, task.problem, plan, path)

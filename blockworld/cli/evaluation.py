@@ -7,7 +7,7 @@ import sys
 import click
 
 from ..errors import ExitCode, UsageError
-from ..registry import DEFAULT_HEURISTIC
+from ..registry.entries import DEFAULT_HEURISTIC
 from .group import EXIT_CODES, main
 
 

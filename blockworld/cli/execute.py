@@ -3,7 +3,7 @@ from __future__ import annotations
 
 import click
 
-from ..registry import DEFAULT_HEURISTIC
+from ..registry.entries import DEFAULT_HEURISTIC
 from .group import EXIT_CODES, main
 
 EXECUTE_EXITS = """\b
@@ -104,7 +104,7 @@ def report(log, fit):
     from ..cell.log import read_events
     from ..cell.report import analyse, fit_cell, report_lines
     from ..hrc.report import load_cell
-    from ..output import write_atomic
+    from ..storage.files import write_atomic
 
     events, warnings, _ = read_events(log)
     for warning in warnings:

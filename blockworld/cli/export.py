@@ -3,7 +3,7 @@ from __future__ import annotations
 
 import click
 
-from ..registry import DEFAULT_HEURISTIC, DEFAULT_PLANNER
+from ..registry.entries import DEFAULT_HEURISTIC, DEFAULT_PLANNER
 from .group import EXIT_CODES, echo_warnings, load_cell_file, main
 
 
@@ -46,7 +46,7 @@ def _schedule(problem, domain_path, policy, cell_path, planner, heuristic):
 
 def _emit(text: str, output: str | None) -> None:
     if output:
-        from ..output import write_atomic
+        from ..storage.files import write_atomic
         write_atomic(output, text)
     else:
         click.echo(text, nl=False)

@@ -24,7 +24,7 @@ def fmt(file, in_place, domain_path, strict):
       bwplan fmt problems/paper-example.pddl
       cp problems/paper-example.pddl mine.pddl && bwplan fmt mine.pddl --in-place
     """
-    from ..output import write_atomic
+    from ..storage.files import write_atomic
     from ..pddl.write import write_pddl
     from ..solve import read_checked
 
@@ -54,7 +54,7 @@ def import_ipc(file, places, output):
       bwplan import-ipc ../shared/benchmarks/ipc2000-blocks/probBLOCKS-9-0.pddl --places 5
     """
     from ..bench.ipc import convert_file
-    from ..output import write_atomic
+    from ..storage.files import write_atomic
 
     conversion = convert_file(file, places)
     for warning in conversion.warnings:
@@ -90,7 +90,7 @@ def generate(blocks, places, seed, partial, output):
       bwplan generate --blocks 9 --places 5 --seed 7 --partial | bwplan run /dev/stdin
     """
     from ..bench.generate import generate as random_problem
-    from ..output import write_atomic
+    from ..storage.files import write_atomic
 
     text = random_problem(blocks, places, seed, partial)
     if output:

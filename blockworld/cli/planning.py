@@ -8,7 +8,7 @@ from pathlib import Path
 import click
 
 from ..errors import ExitCode, UsageError
-from ..registry import DEFAULT_HEURISTIC
+from ..registry.entries import DEFAULT_HEURISTIC
 from ..tree import TABLE_FORMATS, TreeRecorder, check_path, export, format_table, table_rows
 from .group import (EXIT_CODES, STATUS_EXIT, STRICT_HELP, echo_warnings, load_cell_file, main,
                     states_json, vector_text)
@@ -64,8 +64,8 @@ def run(problem, domain_path, planner, heuristic, weight, as_json, plan_file, ma
       bwplan run problems/paper-example.pddl --tree tree.html
       bwplan run problems/experiment.pddl --assign trial1 --gantt trial1.png
     """
-    from ..output import write_atomic
-    from ..progress import progress_line
+    from ..storage.files import write_atomic
+    from .progress import progress_line
 
     if show_table and as_json:
         raise UsageError("--table prints text; it cannot be combined with --json")
@@ -188,7 +188,7 @@ def _print_run(task, result) -> None:
 @click.option("--strict", is_flag=True, help=STRICT_HELP)
 def validate(problem, planfile, domain_path, strict):
     """Check that PLANFILE solves PROBLEM: valid, or the first failing step and why."""
-    from ..plan import check_steps, read_plan, validate_task
+    from ..task.plan import check_steps, read_plan, validate_task
     from ..solve import load_task
 
     task = load_task(problem, domain_path, strict)

@@ -4,7 +4,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Callable
 
-from ..world import Goal, State, World
+from ..task.world import Goal, State, World
 
 HeuristicFn = Callable[[State], float]
 

@@ -39,7 +39,7 @@ from __future__ import annotations
 from .base import HeuristicFn, HeuristicInfo
 from .feedback import kernel_feedback, reduce
 from .successors import Children
-from ..world import OPEN, Goal, State, World
+from ..task.world import OPEN, Goal, State, World
 
 
 _KERNELS_KEPT = 20_000  # answers kept (~100 B each); most searches need a few thousand

@@ -3,7 +3,7 @@ from __future__ import annotations
 
 from typing import Callable
 
-from ..world import Goal, State, World
+from ..task.world import Goal, State, World
 from .base import HeuristicFn, HeuristicInfo
 
 

@@ -44,7 +44,7 @@ stack x now stands on. tests/test_lazy.py checks every value against `bound`.
 """
 from __future__ import annotations
 
-from ..world import OPEN, State
+from ..task.world import OPEN, State
 from .feedback import cycle_packing
 
 

@@ -8,10 +8,10 @@ from dataclasses import dataclass
 from functools import cached_property
 
 from ..errors import UsageError
-from ..ground import Task
-from ..plan import Plan
-from ..world import Move, State, World
-from .cell import AGENTS, Cell
+from ..task.ground import Task
+from ..task.plan import Plan
+from ..task.world import Move, State, World
+from .cellfile import AGENTS, CellFile
 
 PLACE, STACK = "place", "stack"
 
@@ -60,7 +60,7 @@ class Assembly:
     """Everything an assigner needs: the task, the plan's actions and the cell."""
     task: Task
     plan: Plan
-    cell: Cell
+    cell: CellFile
 
     @property
     def world(self) -> World:
@@ -130,7 +130,7 @@ class Assembly:
         return any(a.cannot_reach for a in self.cell.agents.values())
 
 
-def assembly(task: Task, plan: Plan, cell: Cell) -> Assembly:
+def assembly(task: Task, plan: Plan, cell: CellFile) -> Assembly:
     if task.world is None:
         raise UsageError(f"assignment needs the blockworld domain: {task.shape_error}")
     cell.check_names(task.world)

@@ -4,11 +4,11 @@ from __future__ import annotations
 import io
 from pathlib import Path
 
-from ..colours import fill
+from ..task.colours import fill
 from ..errors import UsageError
-from ..output import write_atomic
-from ..world import World
-from .cell import AGENTS, LABELS
+from ..storage.files import write_atomic
+from ..task.world import World
+from .cellfile import AGENTS, LABELS
 from .timeline import Timeline
 
 FORMATS = {".png": "png", ".svg": "svg"}

@@ -7,9 +7,9 @@ declaration numbers, which are also the S(x) values.
 """
 from __future__ import annotations
 
-from ..world import World
+from ..task.world import World
 from .actions import PLACE, Action
-from .cell import LABELS
+from .cellfile import LABELS
 
 
 def block_phrase(world: World, block: str) -> str:

@@ -33,7 +33,7 @@ from dataclasses import dataclass
 
 from ..errors import UsageError
 from .actions import Assembly
-from .cell import AGENTS
+from .cellfile import AGENTS
 
 TIME_LIMIT = 10.0  # seconds per CP-SAT solve
 

@@ -4,12 +4,12 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from ..errors import UsageError
-from ..ground import Task
-from ..plan import Plan
-from ..registry import ASSIGNERS
+from ..task.ground import Task
+from ..task.plan import Plan
+from ..registry.entries import ASSIGNERS
 from .actions import Assembly, assembly
 from .assign import Assignment
-from .cell import Cell, default_cell, read_cell
+from .cellfile import CellFile, default_cell_file, read_cell_file
 from .instructions import instruction
 from .timeline import Timeline, execute
 
@@ -20,8 +20,8 @@ def seconds(ms: float) -> str:
     return text + "0" if text.endswith(".") else text
 
 
-def load_cell(path: str | None) -> Cell:
-    return default_cell() if path is None else read_cell(path)
+def load_cell(path: str | None) -> CellFile:
+    return default_cell_file() if path is None else read_cell_file(path)
 
 
 @dataclass(frozen=True)
@@ -31,7 +31,7 @@ class Outcome:
     timeline: Timeline
 
 
-def run_policy(task: Task, plan: Plan, policy: str, cell: Cell) -> Outcome:
+def run_policy(task: Task, plan: Plan, policy: str, cell: CellFile) -> Outcome:
     """Assign the plan with a registered policy and execute it (invariants checked)."""
     work = assembly(task, plan, cell)
     assignment = ASSIGNERS.get(policy).assign(work)
@@ -80,7 +80,7 @@ def json_fields(outcome: Outcome) -> dict:
 PAPER_ORDER = ("trial1", "trial2", "human", "robot", "alternate", "fastest", "makespan")
 
 
-def compare(task: Task, plan: Plan, cell: Cell, policies: list[str] | None = None) -> list[dict]:
+def compare(task: Task, plan: Plan, cell: CellFile, policies: list[str] | None = None) -> list[dict]:
     """One row per policy (the built-ins first, then plugins): its numbers, or why it cannot."""
     rows = []
     names = policies or sorted(ASSIGNERS.names(), key=lambda n: (PAPER_ORDER + (n,)).index(n))
@@ -101,7 +101,7 @@ def compare(task: Task, plan: Plan, cell: Cell, policies: list[str] | None = Non
     return rows
 
 
-def compare_lines(rows: list[dict], cell: Cell) -> list[str]:
+def compare_lines(rows: list[dict], cell: CellFile) -> list[str]:
     lines = [f"cell {cell.source}; seconds; expected = with drops and mistakes",
              f"  {'policy':<10} {'total':>7} {'makespan':>9} {'operator':>9} {'expected':>9}"
              f" {'expected':>9}  schedule",
@@ -123,7 +123,7 @@ def gantt_title(task: Task, outcome: Outcome) -> str:
             f"total {seconds(timeline.total)} s, makespan {seconds(timeline.makespan)} s")
 
 
-def assign_plan(task: Task, plan: Plan, policy: str, cell: Cell, gantt: str | None = None) -> Outcome:
+def assign_plan(task: Task, plan: Plan, policy: str, cell: CellFile, gantt: str | None = None) -> Outcome:
     """run_policy, then the Gantt chart when a file is asked for."""
     outcome = run_policy(task, plan, policy, cell)
     if gantt:

@@ -12,8 +12,8 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from ..errors import BwplanError
-from ..plan import Plan, validate_task
-from ..world import State, World
+from ..task.plan import Plan, validate_task
+from ..task.world import State, World
 from .actions import Action, Assembly, base
 from .assign import Assignment
 

@@ -15,7 +15,7 @@ from pathlib import Path
 from lark import Lark, Token, Transformer, v_args
 from lark.exceptions import UnexpectedCharacters, UnexpectedEOF, UnexpectedInput, UnexpectedToken
 
-from ..cache import private_folder
+from ..storage.cache import private_folder
 from ..errors import InputError, ParseError
 from .bounds import MAX_INPUT_BYTES, check_nesting, context_line, end_position, shown
 from .model import (Action, And, Atom, Derived, Domain, Equals, Exists, Forall, Function,

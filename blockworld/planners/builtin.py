@@ -8,7 +8,7 @@ import abc
 from dataclasses import dataclass
 from typing import Protocol
 
-from ..ground import Task
+from ..task.ground import Task
 from ..heuristics.base import HeuristicFn
 from ..search import Limits, SearchObserver, SearchResult, best_first, breadth_first
 from ..search.idastar import ida_star

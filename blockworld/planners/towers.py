@@ -28,10 +28,10 @@ from __future__ import annotations
 
 from typing import Callable
 
-from ..ground import Task
+from ..task.ground import Task
 from .builtin import VectorPlanner
 from ..search import Guard, Limits, SearchResult
-from ..world import OPEN, Goal, Move, State, World
+from ..task.world import OPEN, Goal, Move, State, World
 
 NONE = -1
 INF = float("inf")

@@ -16,7 +16,7 @@ from collections import deque
 from dataclasses import dataclass, field
 from typing import Callable, Protocol
 
-from ..world import Goal, Move, State, World
+from ..task.world import Goal, Move, State, World
 from .store import OpenList, StateTable
 
 Heuristic = Callable[[State], float]

@@ -3,7 +3,7 @@ from __future__ import annotations
 
 from collections import deque
 
-from ..world import Goal, State, World
+from ..task.world import Goal, State, World
 
 
 def distances_to_goal(world: World, initial: State, goal: Goal) -> dict[State, int]:

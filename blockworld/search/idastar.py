@@ -17,7 +17,7 @@ from __future__ import annotations
 
 import math
 
-from ..world import Goal, State, World
+from ..task.world import Goal, State, World
 from .core import Guard, Heuristic, Limits, SearchObserver, SearchResult
 
 

@@ -43,7 +43,7 @@ from __future__ import annotations
 import math
 from typing import Callable, Iterator, Protocol
 
-from ..world import Goal, Move, State, World
+from ..task.world import Goal, Move, State, World
 from .core import Guard, Limits, SearchObserver, SearchResult
 from .store import OpenList, StateTable
 

@@ -13,7 +13,7 @@ from __future__ import annotations
 import heapq
 from collections import deque
 
-from ..world import Move, State, World
+from ..task.world import Move, State, World
 
 
 class StateTable:

@@ -18,10 +18,10 @@ from typing import Any
 
 from .. import api
 from ..errors import BwplanError, UsageError
-from ..ground import Task, builtin_domain, builtin_domain_text
+from ..task.ground import Task, builtin_domain, builtin_domain_text
 from ..pddl.syntax import read_text
-from ..plan import Plan, validate_task
-from ..registry import HEURISTICS, PLANNERS
+from ..task.plan import Plan, validate_task
+from ..registry.entries import HEURISTICS, PLANNERS
 from ..solve import planners_for
 
 DEFAULT_TIMEOUT = 60.0

@@ -15,7 +15,7 @@ from ..errors import UsageError
 from .record import vector_from_text, vector_text
 
 if TYPE_CHECKING:
-    from ..world import World
+    from ..task.world import World
 
 FORMATS = (".graphml", ".gexf", ".json", ".dot", ".svg", ".png", ".html")
 
@@ -94,7 +94,7 @@ def export(tree, path: str | Path, world: World | None = None, title: str = "") 
     `.html` needs the World the tree was searched in (its names and has-colour colours);
     `title` heads the page.
     """
-    from ..output import write_atomic
+    from ..storage.files import write_atomic
 
     suffix = check_path(path)
     if suffix == ".html":

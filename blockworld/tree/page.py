@@ -18,7 +18,7 @@ from typing import TYPE_CHECKING
 from .record import node_order
 
 if TYPE_CHECKING:
-    from ..world import World
+    from ..task.world import World
 
 STATIC = Path(__file__).with_name("static")
 D3_VERSION = "7.9.0"  # static/d3.min.js, from the npm package d3 (see static/README.md)

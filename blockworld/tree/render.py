@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import io
 
-from ..colours import fill, ink
+from ..task.colours import fill, ink
 from ..errors import UsageError
 from .record import ROOT, node_order
 

@@ -11,11 +11,11 @@ from __future__ import annotations
 import re
 from dataclasses import replace
 
-from blockworld.ground import Task, builtin_domain, builtin_domain_text
+from blockworld.task.ground import Task, builtin_domain, builtin_domain_text
 from blockworld.pddl.model import Domain, PlanStep, Predicate
 from blockworld.pddl.write import write_pddl
 from blockworld.pddl.syntax import read_text
-from blockworld.plan import Plan
+from blockworld.task.plan import Plan
 
 
 def domain_text(task: Task) -> str:

@@ -18,7 +18,7 @@ from __future__ import annotations
 import time
 
 from blockworld.errors import BwplanError, ExitCode, UsageError
-from blockworld.ground import Task
+from blockworld.task.ground import Task
 from blockworld.search import Limits, SearchResult
 
 from .convert import engine_counts, from_up_plan, up_problem

@@ -9,10 +9,10 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
-from .errors import SemanticError
-from .pddl.evaluate import Change, Fact, Semantics, Undefined, ground, show
-from .pddl.model import Action, Domain, PlanStep, Problem
-from .pddl.syntax import parse_plan, read_text
+from ..errors import SemanticError
+from ..pddl.evaluate import Change, Fact, Semantics, Undefined, ground, show
+from ..pddl.model import Action, Domain, PlanStep, Problem
+from ..pddl.syntax import parse_plan, read_text
 from .world import Move, World
 
 if TYPE_CHECKING:

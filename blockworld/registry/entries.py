@@ -17,7 +17,7 @@ import os
 import sys
 from dataclasses import dataclass
 
-from .errors import UsageError
+from ..errors import UsageError
 
 # The fastest optimal search is the default; the paper's eq. 7 is `--heuristic paper` (README).
 DEFAULT_PLANNER = "astar"
@@ -157,7 +157,7 @@ def installed_entry_points() -> dict[str, list[list[str]]]:
     mtimes, and made again whenever one of them changes. Only names are cached: loading a
     plugin still imports it from where it is installed.
     """
-    from .cache import private_folder, write_private
+    from ..storage.cache import private_folder, write_private
 
     folder = private_folder()
     key = _path_key()

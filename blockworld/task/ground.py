@@ -12,17 +12,17 @@ import functools
 import os
 from dataclasses import dataclass
 
-from .errors import StateError
-from .pddl.check import InputWarning, TypeTable, check_domain, check_problem
-from .pddl.model import Atom, Domain, Pos, Problem, conjuncts
-from .pddl.syntax import parse_pddl
+from ..errors import StateError
+from ..pddl.check import InputWarning, TypeTable, check_domain, check_problem
+from ..pddl.model import Atom, Domain, Pos, Problem, conjuncts
+from ..pddl.syntax import parse_pddl
 from .world import OPEN, Goal, State, World
 
 
 @functools.lru_cache(maxsize=1)
 def builtin_domain_text() -> str:
     # a plain file beside the package (importlib.resources costs ~7 ms of imports a run)
-    with open(os.path.join(os.path.dirname(__file__), "data", "blockworld.pddl"), encoding="utf-8") as handle:
+    with open(os.path.join(os.path.dirname(os.path.dirname(__file__)), "data", "blockworld.pddl"), encoding="utf-8") as handle:
         return handle.read()
 
 

@@ -8,13 +8,13 @@ attempt of an action fails with probability `drop_probability` (costing `drop_pe
 seconds before the retry) or `mistake_probability` (`mistake_penalty`); attempts repeat until
 one succeeds, so the expected time is (d + pd*Pd + pm*Pm) / (1 - pd - pm).
 
-The built-in default (`blockworld/data/cell.toml`, a copy of `cells/default.toml`) holds
+The built-in default (`blockworld/data/default-cell.toml`, a copy of `cells/default.toml`) holds
 Table II's means: operator place 10.5 s, stack 16.3 s; robot place 3.2 s, stack 3.0 s.
 
 An optional `[layout]` table gives a real robot its poses (`cells/ur3e.toml`): the position
 of each place in the robot's base frame, the block height, the approach height, the tool
 output that drives the suction cup, speeds and accelerations. It is validated here and handed
-to robot drivers as a plain dict (`Cell.layout`, empty when the file has none).
+to robot drivers as a plain dict (`CellFile.layout`, empty when the file has none).
 """
 from __future__ import annotations
 
@@ -26,7 +26,7 @@ from importlib import resources
 from pathlib import Path
 
 from ..errors import InputError
-from ..world import World
+from ..task.world import World
 
 AGENTS = ("human", "robot")
 KINDS = ("place", "stack")
@@ -88,7 +88,7 @@ class Agent:
 
 
 @dataclass(frozen=True)
-class Cell:
+class CellFile:
     source: str
     agents: dict[str, Agent]
     one_agent_per_tower: bool = True
@@ -250,8 +250,8 @@ def layout_lines(layout: dict) -> list[str]:
     return lines
 
 
-def parse_cell(text: str, source: str) -> Cell:
-    """A Cell from TOML text; any error names the source and the key at fault."""
+def parse_cell_file(text: str, source: str) -> CellFile:
+    """A CellFile from TOML text; any error names the source and the key at fault."""
     try:
         data = tomllib.loads(text)
     except tomllib.TOMLDecodeError as err:
@@ -275,17 +275,17 @@ def parse_cell(text: str, source: str) -> Cell:
     if isinstance(share, bool) or not isinstance(share, (int, float)) or not 0 <= share <= 1:
         raise _fail(source, "constraints.min_operator_share", f"must be a fraction in [0, 1], got {share!r}")
     layout = _layout(source, data["layout"]) if "layout" in data else {}
-    return Cell(source, agents, exclusive, float(share), layout)
+    return CellFile(source, agents, exclusive, float(share), layout)
 
 
-def read_cell(path: str | Path) -> Cell:
+def read_cell_file(path: str | Path) -> CellFile:
     try:
         text = Path(path).read_text(encoding="utf-8")
     except (OSError, UnicodeDecodeError) as err:
         raise InputError(f"cannot read cell file: {getattr(err, 'strerror', None) or err}", str(path))
-    return parse_cell(text, str(path))
+    return parse_cell_file(text, str(path))
 
 
-def default_cell() -> Cell:
-    text = resources.files("blockworld").joinpath("data/cell.toml").read_text(encoding="utf-8")
-    return parse_cell(text, "<default cell>")
+def default_cell_file() -> CellFile:
+    text = resources.files("blockworld").joinpath("data/default-cell.toml").read_text(encoding="utf-8")
+    return parse_cell_file(text, "<default cell>")

@@ -14,17 +14,15 @@ change only with notice. Everything below `blockworld` (its modules and packages
 change. Errors are the exception classes exported here, all subclasses of `BwplanError`.
 
 Importing `blockworld` is cheap: each public name is imported on first use (PEP 562), so
-`bwplan run` starts as fast as before. Four public names, `solve`, `compare`, `planners` and
-`heuristics`, are also the names of modules; here they are always the functions (the modules
-stay importable as `from blockworld.solve import ...`).
+`bwplan run` starts as fast as before. No module of the package shares a name with a public
+function, so importing one never hides a function.
 """
-import sys
-
 TYPE_CHECKING = False  # typing.TYPE_CHECKING without importing typing (type checkers read it)
 if TYPE_CHECKING:
-    from .api import (AssignedStep, Assignment, Comparison, ComparisonRow, HeuristicInfo,
-                      PlannerInfo, Result, Status, assign, compare, heuristics, load, planners,
-                      solve, validate)
+    from .api import assign, compare, list_heuristics, list_planners, load, solve, validate
+    from .results import (AssignedStep, Assignment, Comparison, ComparisonRow, HeuristicInfo,
+                          PlannerInfo, Result, Status)
+    from .search import Limits
     from .errors import BwplanError, InputError, ParseError, SemanticError, StateError, UsageError
     from .task.ground import Task
     from .task.plan import Plan, Validation
@@ -32,19 +30,21 @@ if TYPE_CHECKING:
 
 # public name -> the module that defines it (imported on first use)
 _HOMES = {
-    **dict.fromkeys(("load", "solve", "validate", "compare", "assign", "planners", "heuristics",
-                     "Result", "Status", "Comparison", "ComparisonRow", "Assignment",
-                     "AssignedStep", "PlannerInfo", "HeuristicInfo"), "api"),
+    **dict.fromkeys(("load", "solve", "validate", "compare", "assign", "list_planners",
+                     "list_heuristics"), "api"),
+    **dict.fromkeys(("Result", "Status", "Comparison", "ComparisonRow", "Assignment",
+                     "AssignedStep", "PlannerInfo", "HeuristicInfo"), "results"),
+    "Limits": "search",
     "Task": "task.ground",
     "Plan": "task.plan",
     "Validation": "task.plan",
-    **dict.fromkeys(("BwplanError", "UsageError", "InputError", "ParseError", "SemanticError",
-                     "StateError"), "errors"),
+    **dict.fromkeys(("BwplanError", "UsageError", "InputError", "ParseError",
+                     "SemanticError", "StateError"), "errors"),
     "PluginLoadError": "registry.entries",
 }
 
-__all__ = ["load", "solve", "validate", "compare", "assign", "planners", "heuristics",
-           "Task", "Result", "Status", "Plan", "Validation", "Comparison", "ComparisonRow",
+__all__ = ["load", "solve", "validate", "compare", "assign", "list_planners", "list_heuristics",
+           "Task", "Limits", "Result", "Status", "Plan", "Validation", "Comparison", "ComparisonRow",
            "Assignment", "AssignedStep", "PlannerInfo", "HeuristicInfo",
            "BwplanError", "UsageError", "PluginLoadError", "InputError", "ParseError",
            "SemanticError", "StateError"]
@@ -54,7 +54,7 @@ def __getattr__(name: str) -> object:
     home = _HOMES.get(name)
     if home is None:
         raise AttributeError(f"module 'blockworld' has no attribute {name!r}")
-    from importlib import import_module  # here, on first use: the package imports only sys
+    from importlib import import_module  # here, on first use: the package imports nothing
 
     value = getattr(import_module(f".{home}", __name__), name)
     globals()[name] = value
@@ -63,22 +63,3 @@ def __getattr__(name: str) -> object:
 
 def __dir__() -> list[str]:
     return sorted(set(globals()) | set(__all__))
-
-
-if TYPE_CHECKING:
-    from types import ModuleType as _Module
-else:
-    _Module = type(sys)  # types.ModuleType, without importing types
-
-
-class _Package(_Module):
-    """Keeps the public functions when submodules of the same names are imported: the
-    import system binds every submodule as an attribute of its package."""
-
-    def __setattr__(self, name: str, value: object) -> None:
-        if name in _HOMES and isinstance(value, _Module):
-            return
-        super().__setattr__(name, value)
-
-
-sys.modules[__name__].__class__ = _Package

@@ -1,163 +1,36 @@
-"""The public functions and result types behind `import blockworld as bw`.
+"""The public application layer behind `import blockworld as bw`: every front end uses it.
 
-A thin, typed layer over `solve`, `compare`, `plan`, `registry`, `catalog` and `hrc`: it
-turns their results into frozen values whose fields are the documented promise, so those
-modules stay free to change. Read the names through `blockworld`, not from here.
+The command line, the cell executive, the pytest plugin and users' own code call these
+functions and get the result types of `blockworld.results`, the only ones there are. Read
+the names through `blockworld`, not from here.
+
+It stands on the parts below: `task` (reading, grounding, plans, the validator),
+`registry` (installed planners, heuristics and assigners) and `hrc` (assignment; OR-Tools
+and matplotlib only when a policy or a chart needs them).
 """
 from __future__ import annotations
 
 import os
-from dataclasses import dataclass, field
 from collections.abc import Iterable
-from typing import Any, Literal, cast
+from dataclasses import replace
+from typing import TYPE_CHECKING, Any, cast
 
-from .catalog import heuristic_listings, planner_listings
-from .compare import compare as compare_rows
-from .compare import disagreement, format_table
 from .errors import UsageError
+from .registry.entries import (DEFAULT_HEURISTIC, DEFAULT_PLANNER, HEURISTICS, PLANNERS, Entry,
+                               is_family, planners_for)
+from .results import (AssignedStep, Assignment, Comparison, ComparisonRow, HeuristicInfo,
+                      PlannerInfo, Result, Status)
+from .search import Limits, SearchObserver
 from .task.ground import Task
-from .hrc.report import json_fields, load_cell, run_policy, text_lines
+from .task.load import load_task
 from .task.plan import Plan, Validation, check_steps, read_plan, validate_task
-from .registry.entries import DEFAULT_PLANNER
-from .search import Limits
-from .solve import load_task
-from .solve import solve as run_planner
 
-Status = Literal["solved", "unsolvable", "timeout", "limit"]
-"""How a search ended: a plan found, the problem proven unsolvable, or a limit reached."""
+if TYPE_CHECKING:
+    from .hrc.cellfile import CellFile
+
+__all__ = ["load", "solve", "validate", "compare", "assign", "list_planners", "list_heuristics"]
 
 PathLike = str | os.PathLike[str]
-
-
-@dataclass(frozen=True)
-class Result:
-    """What `solve` returns: how the search ended, the plan, and the planner's counts."""
-    status: Status
-    """`solved` (then `plan` is set), `unsolvable`, `timeout` or `limit` (the type
-    `Status` names these four)."""
-    planner: str
-    """The planner's name, as given."""
-    heuristic: str | None
-    """The heuristic it ran with; None for planners that take none."""
-    plan: Plan | None
-    """The plan when `status` is `solved`, else None."""
-    expanded: int | None
-    """Nodes expanded; None when the planner does not say (some plugin planners)."""
-    generated: int | None
-    """Nodes generated; None when the planner does not say."""
-    seconds: float
-    """The planner's own time: the search, not reading the problem."""
-    reason: str = ""
-    """What stopped a search that ended in `timeout` or `limit`."""
-
-    @property
-    def length(self) -> int | None:
-        """The number of moves of the plan, None without one."""
-        return None if self.plan is None else self.plan.cost
-
-
-@dataclass(frozen=True)
-class ComparisonRow:
-    """One planner's line in a `Comparison`."""
-    planner: str
-    """The label as given: `PLANNER` or `PLANNER/HEURISTIC`."""
-    status: str
-    """A `Status`, or `unsupported` when the planner cannot take the problem."""
-    length: int | None
-    expanded: int | None
-    generated: int | None
-    seconds: float | None
-    valid: bool | None
-    """The plan checked by bwplan's validator; None without a plan."""
-    optimal: bool
-    """Optimal with the heuristic it ran with, so its length must be the optimum."""
-    reason: str = ""
-    """Why it is unsupported, or what stopped it."""
-
-
-@dataclass(frozen=True)
-class Comparison:
-    """What `compare` returns: a row per planner, and what is wrong, if anything."""
-    rows: tuple[ComparisonRow, ...]
-    disagreement: str | None
-    """None when every plan is valid and the optimal planners agree; else what is wrong."""
-    text: str = field(repr=False)
-    """The table `bwplan compare` prints."""
-
-    def __str__(self) -> str:
-        return self.text
-
-
-@dataclass(frozen=True)
-class AssignedStep:
-    """One action of an `Assignment`, in the order it is executed."""
-    step: int
-    """Position in the execution order, from 1."""
-    plan_step: int
-    """Position of the move in the plan, from 1 (`makespan` may reorder moves)."""
-    action: str
-    """The move in the paper's notation, `MOVE(b3,b2,p2)`."""
-    agent: Literal["human", "robot"]
-    kind: Literal["place", "stack"]
-    """`place`: onto a place; `stack`: onto a block."""
-    instruction: str
-    """The paper's instruction for the agent."""
-    start: float
-    """Seconds from the start of the assembly."""
-    end: float
-
-
-@dataclass(frozen=True)
-class Assignment:
-    """What `assign` returns: who does each action, when, and the times."""
-    policy: str
-    cell: str
-    """Where the cell came from: its file, or `<default cell>`."""
-    schedule: str
-    """`by rule`, or how good a schedule the policy found (`optimal`, ...)."""
-    steps: tuple[AssignedStep, ...]
-    total_seconds: float
-    """The actions one after another."""
-    makespan_seconds: float
-    """Until the last action ends, as scheduled (operator and robot may overlap)."""
-    expected_total_seconds: float
-    """`total_seconds` with the cell's drops and mistakes, in expectation."""
-    expected_makespan_seconds: float
-    text: str = field(repr=False)
-    """The report `bwplan run --assign` prints."""
-
-    def __str__(self) -> str:
-        return self.text
-
-
-@dataclass(frozen=True)
-class PlannerInfo:
-    """An installed planner, as `bwplan planners` lists it."""
-    name: str
-    distribution: str
-    """The Python distribution that registers it (`bwplan`, `bwplan-up`, ...)."""
-    description: str
-    optimal: bool
-    """It returns shortest plans (with an admissible heuristic, when it takes one)."""
-    complete: bool
-    """It finds a plan whenever one exists, and proves unsolvable otherwise."""
-    uses_heuristic: bool
-    problems: str
-    """Which problems it takes, in words."""
-    error: str | None
-    """Why the plugin failed to load; then the flags above are False."""
-
-
-@dataclass(frozen=True)
-class HeuristicInfo:
-    """An installed heuristic, as `bwplan planners` lists it."""
-    name: str
-    distribution: str
-    description: str
-    admissible: bool
-    """Never above the number of moves still needed."""
-    error: str | None
-    """Why the plugin failed to load; then `admissible` is False."""
 
 
 def load(problem: PathLike, domain: PathLike | None = None, *, strict: bool = False) -> Task:
@@ -183,14 +56,18 @@ def _positive(name: str, value: float | None) -> None:
         raise UsageError(f"{name} must be positive, got {value!r}")
 
 
-def solve(task: Task, planner: str = DEFAULT_PLANNER, heuristic: str | None = None, *,
-          timeout: float | None = None, max_expansions: int | None = None,
+def solve(task: Task, planner: str = DEFAULT_PLANNER, heuristic: str | None = None,
+          limits: Limits | None = None, *, timeout: float | None = None,
+          max_expansions: int | None = None, observer: SearchObserver | None = None,
           **options: float) -> Result:
     """Plan with an installed planner.
 
     `heuristic=None` means the planner's default (the one `bwplan run` uses); planners that
     take no heuristic ignore it. `timeout` (seconds) and `max_expansions` end the search
-    cleanly with status `timeout` or `limit`. `options` are planner settings, such as
+    cleanly with status `timeout` or `limit`; they are shorthands for the fields of
+    `limits`, a `bw.Limits`, which also takes `max_memory_mb` and a `progress(expanded,
+    seconds)` callback. An `observer` (such as `blockworld.tree.TreeRecorder`) hears of
+    every node the search generates and expands. `options` are planner settings, such as
     `weight=3` for `wastar`.
 
     >>> import blockworld as bw
@@ -207,10 +84,38 @@ def solve(task: Task, planner: str = DEFAULT_PLANNER, heuristic: str | None = No
     """
     _positive("timeout", timeout)
     _positive("max_expansions", max_expansions)
+    limits = limits or Limits()
+    if timeout is not None:
+        limits = replace(limits, timeout=timeout)
+    if max_expansions is not None:
+        limits = replace(limits, max_expansions=max_expansions)
+    engine = PLANNERS.get(planner)
+    reason = engine.supports(task)
+    if reason:
+        raise UsageError(f"planner '{planner}' cannot take this problem: {reason}; "
+                         f"{_who_can(task)}")
+    heuristic_fn, heuristic_name = None, None
+    if engine.uses_heuristic:
+        info = HEURISTICS.get(heuristic or DEFAULT_HEURISTIC)
+        heuristic_fn, heuristic_name = info.make(task.world, task.goal), info.name
     settings: dict[str, Any] = options  # planner-specific settings, passed through as given
-    found = run_planner(task, planner, heuristic, Limits(max_expansions, timeout), **settings)
-    return Result(cast(Status, found.status), found.planner, found.heuristic, found.plan,
-                  found.expanded, found.generated, found.seconds, found.reason)
+    found = engine.solve(task, heuristic_fn, limits, observer, **settings)
+    plan = found.plan
+    if plan is not None and not isinstance(plan, Plan):
+        assert task.world is not None, "moves come from vector planners, which need a world"
+        plan = Plan.from_moves(task.world, plan)
+    return Result(cast(Status, found.status), planner, heuristic_name, plan, found.expanded,
+                  found.generated, found.seconds, found.reason)
+
+
+def _who_can(task: Task) -> str:
+    able = planners_for(task)
+    if able:
+        return f"planners that can: {', '.join(able)}"
+    if any(name.startswith("up:") for name in PLANNERS.names()):
+        return "no installed planner can"
+    return ("no installed planner can; the up: planners (unified-planning) take most "
+            "STRIPS and ADL domains: pip install -e plugins/bwplan-up")
 
 
 def validate(task: Task, plan: Plan | PathLike) -> Validation:
@@ -246,9 +151,12 @@ def compare(task: Task, planners: str | Iterable[str], heuristic: str | None = N
 
     Planners are named `PLANNER` or `PLANNER/HEURISTIC` (a list, or one comma-separated
     string as `bwplan compare --planners` takes); the others run with `heuristic`
-    (None: each planner's default). The planners that are optimal with their heuristic must
-    agree on the length (or all prove the problem unsolvable); `Comparison.disagreement`
-    says where they do not, or which plans are invalid.
+    (None: each planner's default). `seconds` is each planner's own figure (the search
+    alone for bwplan's planners; for `up:` planners the engine call, starting its process
+    included). The planners that are optimal with their heuristic (an admissible one, or
+    none) must agree on the length (or all prove the problem unsolvable);
+    `Comparison.disagreement` says where they do not, or which plans are invalid. A planner
+    that cannot take the problem gets a row with status `unsupported` and the reason.
 
     >>> import blockworld as bw
     >>> task = bw.load("problems/experiment.pddl")
@@ -262,22 +170,46 @@ def compare(task: Task, planners: str | Iterable[str], heuristic: str | None = N
     """
     _positive("timeout", timeout)
     labels = planners.split(",") if isinstance(planners, str) else list(planners)
-    rows = compare_rows(task, labels, heuristic, Limits(timeout=timeout))
-    wrong = disagreement(rows)
-    table = format_table(rows)
-    return Comparison(tuple(ComparisonRow(row.planner, row.status, row.length, row.expanded,
-                                          row.generated, row.seconds, row.valid, row.optimal,
-                                          row.reason) for row in rows),
-                      wrong, table if wrong is None else f"{table}\n{wrong}")
+    labels = [label.strip() for label in labels if label.strip()]
+    if not labels:
+        raise UsageError("no planner to compare")
+    configured = [(label, *_configure(label, heuristic)) for label in labels]  # fail before running
+    rows = []
+    for label, name, engine, info in configured:
+        optimal = bool(engine.optimal and (info is None or info.admissible))
+        reason = engine.supports(task)
+        if reason:
+            rows.append(ComparisonRow(label, "unsupported", None, None, None, None, None,
+                                      optimal, reason))
+            continue
+        result = solve(task, name, info.name if info else heuristic, Limits(timeout=timeout))
+        valid = None if result.plan is None else validate_task(task, result.plan).valid
+        rows.append(ComparisonRow(label, result.status, result.length, result.expanded,
+                                  result.generated, result.seconds, valid, optimal, result.reason))
+    return Comparison.of(rows)
 
 
-def assign(task: Task, plan: Plan, policy: str = "trial1", cell: PathLike | None = None
+def _configure(label: str, heuristic: str | None) -> tuple[str, Any, Any]:
+    """(planner name, planner, heuristic entry or None); unknown names are usage errors."""
+    name, _, own = label.partition("/")
+    engine = PLANNERS.get(name)
+    if not engine.uses_heuristic:
+        if own:
+            raise UsageError(f"planner '{name}' takes no heuristic (in '{label}')")
+        return name, engine, None
+    return name, engine, HEURISTICS.get(own or heuristic or DEFAULT_HEURISTIC)
+
+
+def assign(task: Task, plan: Plan, policy: str = "trial1",
+           cell: PathLike | CellFile | None = None, *, gantt: PathLike | None = None
            ) -> Assignment:
     """Give every action of a valid plan to the operator or the robot, and time it.
 
     `policy` is an installed assigner (`trial1`: operator places, robot stacks, as in the
-    paper's first trial; `makespan`: both at once, least time to the end; see the README).
-    `cell` is a cell file (TOML); None is the default cell (Table II's mean durations).
+    paper's first trial; `makespan`: both at once, least time to the end, which needs the
+    `hrc` extra). `cell` is a cell file (TOML), or one already read; None is the default
+    cell (Table II's mean durations). `gantt` names a .png or .svg file to draw the
+    timeline to (needs the `plot` extra).
 
     >>> import blockworld as bw
     >>> task = bw.load("problems/experiment.pddl")
@@ -293,46 +225,106 @@ def assign(task: Task, plan: Plan, policy: str = "trial1", cell: PathLike | None
     Raises `UsageError` for an unknown policy, one that cannot honour the cell, an invalid
     plan or a problem outside the blockworld domain; `InputError` for a bad cell file.
     """
+    from .hrc.cellfile import CellFile, default_cell_file, read_cell_file
+    from .hrc.instructions import instruction
+    from .hrc.report import assign_plan, text_lines
+
     verdict = validate_task(task, plan)
     if not verdict.valid:
         raise UsageError(f"cannot assign an invalid plan: {verdict.message}")
-    outcome = run_policy(task, plan, policy, load_cell(None if cell is None else os.fspath(cell)))
-    fields = json_fields(outcome)
-    steps = tuple(AssignedStep(s["step"], s["plan_step"], s["action"], s["agent"], s["kind"],
-                               s["instruction"], s["start"], s["end"]) for s in fields["assignment"])
-    return Assignment(fields["policy"], fields["cell"], fields["schedule"], steps,
-                      fields["total_seconds"], fields["makespan_seconds"],
-                      fields["expected_total_seconds"], fields["expected_makespan_seconds"],
-                      "\n".join(text_lines(outcome)))
+    if not isinstance(cell, CellFile):
+        cell = default_cell_file() if cell is None else read_cell_file(os.fspath(cell))
+    outcome = assign_plan(task, plan, policy, cell, None if gantt is None else os.fspath(gantt))
+    work, timeline, chosen = outcome.assembly, outcome.timeline, outcome.assignment
+    steps = tuple(AssignedStep(number, entry.action.step, entry.action.notation,
+                               cast(Any, entry.agent), cast(Any, entry.action.kind),
+                               instruction(work.world, entry.action, entry.agent),
+                               entry.start / 1000, entry.end / 1000, tuple(entry.B),
+                               tuple(entry.P))
+                  for number, entry in enumerate(timeline.entries, 1))
+    return Assignment(chosen.policy, work.cell.source, chosen.status or "by rule", steps,
+                      timeline.total / 1000, timeline.makespan / 1000,
+                      round(timeline.expected_total) / 1000,
+                      round(timeline.expected_makespan) / 1000, "\n".join(text_lines(outcome)),
+                      tuple(chosen.vector(work)))
 
 
-def planners() -> list[PlannerInfo]:
+def list_planners() -> list[PlannerInfo]:
     """Every installed planner (plugins too), with what it declares; a plugin that failed
-    to load is listed with its `error`.
+    to load is listed with its `error`, and the others as usual.
 
     >>> import blockworld as bw
-    >>> astar = next(p for p in bw.planners() if p.name == "astar")
-    >>> astar.optimal, astar.uses_heuristic, astar.distribution
-    (True, True, 'bwplan')
+    >>> astar = next(p for p in bw.list_planners() if p.name == "astar")
+    >>> astar.optimal, astar.uses_heuristic, astar.distribution, astar.default
+    (True, True, 'bwplan', True)
     """
-    found = []
-    for listing in planner_listings():
-        flags = listing.properties
-        found.append(PlannerInfo(listing.name, listing.distribution, listing.description,
-                                 bool(flags.get("optimal")), bool(flags.get("complete")),
-                                 bool(flags.get("uses_heuristic")), str(flags.get("problems", "")),
-                                 listing.error))
+    found: list[PlannerInfo] = []
+    for entry in PLANNERS.load_all():
+        family = entry.error is None and is_family(entry.loaded)
+        if family:
+            found += _members(entry)  # may record the family's own error
+        if entry.error is not None:
+            found.append(_failed_planner(entry.name, entry.distribution, entry.error))
+        elif not family:
+            found.append(_planner(entry.name, entry, entry.loaded))
     return found
 
 
-def heuristics() -> list[HeuristicInfo]:
-    """Every installed heuristic, with whether it is admissible; a plugin that failed to
-    load is listed with its `error`.
+def _failed_planner(name: str, distribution: str, error: str) -> PlannerInfo:
+    return PlannerInfo(name, distribution, "", False, False, False, "", error)
+
+
+def _planner(name: str, entry: Entry, planner: Any) -> PlannerInfo:
+    return PlannerInfo(name, entry.distribution, planner.description, bool(planner.optimal),
+                       bool(planner.complete), bool(planner.uses_heuristic),
+                       str(planner.problems), None, name == DEFAULT_PLANNER)
+
+
+def _members(entry: Entry) -> list[PlannerInfo]:
+    members = PLANNERS.members(entry)
+    if not members and entry.error is None:
+        hint = getattr(entry.loaded, "install_hint", "a planner family; no members installed")
+        return [PlannerInfo(f"{entry.name}:*", entry.distribution, hint, False, False, False,
+                            "", None)]
+    found = []
+    for member in members:
+        name = f"{entry.name}:{member}"
+        try:
+            found.append(_planner(name, entry, cast(Any, entry.loaded).resolve(member)))
+        except Exception as err:  # one broken member does not hide the others
+            found.append(_failed_planner(name, entry.distribution, f"{type(err).__name__}: {err}"))
+    return found
+
+
+def list_heuristics() -> list[HeuristicInfo]:
+    """Every installed heuristic, with whether it is admissible, sorted by name; entry
+    points naming a heuristic under another name (`st` for `deadlocks`) are its `aliases`.
+    A plugin that failed to load is listed with its `error`.
 
     >>> import blockworld as bw
-    >>> {h.name: h.admissible for h in bw.heuristics()}["paper-printed"]
+    >>> {h.name: h.admissible for h in bw.list_heuristics()}["paper-printed"]
     False
     """
-    return [HeuristicInfo(listing.name, listing.distribution, listing.description,
-                          bool(listing.properties.get("admissible")), listing.error)
-            for listing in heuristic_listings()]
+    loaded = HEURISTICS.load_all()
+    canonical = {entry.name for entry in loaded
+                 if entry.error is None and entry.name == cast(Any, entry.loaded).name}
+    failed: list[HeuristicInfo] = []
+    aliases: dict[str, list[str]] = {}
+    own: dict[str, tuple[Entry, Any]] = {}
+    for entry in loaded:
+        if entry.error is not None:
+            failed.append(HeuristicInfo(entry.name, entry.distribution, "", False, entry.error))
+            continue
+        info = cast(Any, entry.loaded)
+        if entry.name == info.name:
+            own[info.name] = (entry, info)
+        elif info.name in canonical:
+            aliases.setdefault(info.name, []).append(entry.name)  # listed under its own name
+        else:  # registered under aliases only: listed under its own name all the same
+            own.setdefault(info.name, (entry, info))
+            aliases.setdefault(info.name, []).append(entry.name)
+    found = failed + [HeuristicInfo(name, entry.distribution, info.description,
+                                    bool(info.admissible), None, name == DEFAULT_HEURISTIC,
+                                    tuple(aliases.get(name, ())))
+                      for name, (entry, info) in own.items()]
+    return sorted(found, key=lambda heuristic: heuristic.name)

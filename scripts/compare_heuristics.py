@@ -4,7 +4,7 @@ import sys
 import time
 
 from blockworld.search import Limits
-from blockworld.solve import solve
+from blockworld.api import solve
 from check_admissible import task_for
 
 blocks, places, count = (int(a) for a in sys.argv[1:4])

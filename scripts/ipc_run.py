@@ -10,7 +10,7 @@ from blockworld.task.ground import builtin_domain, ground
 from blockworld.pddl.check import check_domain
 from blockworld.pddl.syntax import parse_pddl
 from blockworld.search import Limits
-from blockworld.solve import solve
+from blockworld.api import solve
 
 FOLDER = Path("/work/shared/benchmarks/ipc2000-blocks")
 

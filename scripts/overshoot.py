@@ -17,7 +17,8 @@ from pathlib import Path
 from blockworld.bench.generate import generate
 from blockworld.registry.entries import HEURISTICS, PLANNERS, is_family
 from blockworld.search import Limits
-from blockworld.solve import load_task, solve
+from blockworld.task.load import load_task
+from blockworld.api import solve
 
 
 def configurations():

@@ -12,7 +12,8 @@ import time
 from pathlib import Path
 
 from blockworld.search import Limits
-from blockworld.solve import load_task, solve
+from blockworld.task.load import load_task
+from blockworld.api import solve
 from blockworld.tree import TreeRecorder
 
 PROBLEM = Path(__file__).resolve().parent.parent / "problems" / "larger.pddl"

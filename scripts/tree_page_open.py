@@ -19,7 +19,8 @@ from selenium import webdriver
 from selenium.webdriver.chrome.service import Service
 
 from blockworld.search import Limits
-from blockworld.solve import load_task, solve
+from blockworld.task.load import load_task
+from blockworld.api import solve
 from blockworld.tree import TreeRecorder, export
 
 ROOT = Path(__file__).resolve().parent.parent

@@ -13,7 +13,7 @@ import blockworld as bw
 from blockworld import api
 from conftest import PROBLEMS, ROOT
 
-FUNCTIONS = ["load", "solve", "validate", "compare", "assign", "planners", "heuristics"]
+FUNCTIONS = ["load", "solve", "validate", "compare", "assign", "list_planners", "list_heuristics"]
 ERRORS = ["BwplanError", "UsageError", "PluginLoadError", "InputError", "ParseError",
           "SemanticError", "StateError"]
 
@@ -48,28 +48,29 @@ def test_all_lists_the_documented_names_and_each_resolves():
     assert "load" in dir(bw) and not hasattr(bw, "no_such_name")
 
 
-def test_import_is_lazy_and_the_functions_win_over_modules_of_the_same_name():
-    """`import blockworld` imports nothing else of bwplan; once the modules named solve,
-    compare, planners and heuristics are imported (as the CLI and the registry do), the
-    public names are still the functions."""
+def test_import_is_lazy_and_no_module_hides_a_public_function():
+    """`import blockworld` imports nothing else of bwplan; no module or part directly in the
+    package has the name of a public function (importing it would rebind the name), so once
+    every module is imported (as the CLI and the registry do) the public names are still
+    the functions."""
     code = """
 import sys, blockworld as bw
 print(sorted(m for m in sys.modules if m.split('.')[0] in ('blockworld', 'lark', 'numpy', 'click')))
-import importlib
-for module in ('solve', 'compare', 'planners', 'heuristics', 'cli'):
-    importlib.import_module('blockworld.' + module)
+import importlib, pkgutil
+for found in pkgutil.walk_packages(bw.__path__, 'blockworld.'):
+    if found.name != 'blockworld.__main__':  # runs the command line
+        importlib.import_module(found.name)
 from blockworld.registry.entries import HEURISTICS, PLANNERS
 PLANNERS.load_all(); HEURISTICS.load_all()
 from blockworld import api
-print(all(getattr(bw, name) is getattr(api, name) for name in ('solve', 'compare', 'planners', 'heuristics')))
-from blockworld.solve import load_task  # the module stays importable
-print(load_task.__module__)
+print(all(getattr(bw, name) is getattr(api, name) for name in api.__all__))
+print(sorted(set(api.__all__) & {m.name for m in pkgutil.iter_modules(bw.__path__)}))
 """
     done = _python(code)
     assert done.returncode == 0, done.stderr
-    modules, functions, module = done.stdout.splitlines()
+    modules, functions, shared = done.stdout.splitlines()
     assert modules == "['blockworld']"
-    assert functions == "True" and module == "blockworld.solve"
+    assert functions == "True" and shared == "[]"
 
 
 def test_solve_and_compare_follow_the_planners_default_heuristic():
@@ -138,8 +139,8 @@ def test_validate_reads_plan_files(tmp_path):
 def test_listings_match_bwplan_planners():
     listed = json.loads(subprocess.run([sys.executable, "-m", "blockworld", "planners", "--json"],
                                        capture_output=True, text=True, timeout=120).stdout)
-    assert [p.name for p in bw.planners()] == [p["name"] for p in listed["planners"]]
-    assert {h.name: h.admissible for h in bw.heuristics()} == {
+    assert [p.name for p in bw.list_planners()] == [p["name"] for p in listed["planners"]]
+    assert {h.name: h.admissible for h in bw.list_heuristics()} == {
         h["name"]: h["admissible"] for h in listed["heuristics"]}
 
 
@@ -168,8 +169,9 @@ def shortest(path: str) -> int:
     row: bw.ComparisonRow = comparison.rows[0]
     assignment: bw.Assignment = bw.assign(task, result.plan, "makespan")
     step: bw.AssignedStep = assignment.steps[0]
-    planners: list[bw.PlannerInfo] = bw.planners()
-    heuristics: list[bw.HeuristicInfo] = bw.heuristics()
+    planners: list[bw.PlannerInfo] = bw.list_planners()
+    limits: bw.Limits = bw.Limits(timeout=5.0)
+    heuristics: list[bw.HeuristicInfo] = bw.list_heuristics()
     try:
         bw.load("missing.pddl")
     except bw.InputError as err:

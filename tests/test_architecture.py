@@ -80,7 +80,7 @@ def test_nothing_imports_cli():
     ("blockworld.pddl", ("blockworld.task", "blockworld.search",
                          "blockworld.heuristics", "blockworld.planners", "blockworld.tree",
                          "blockworld.hrc", "blockworld.cell", "blockworld.bench", "blockworld.cli",
-                         "blockworld.solve", "blockworld.registry")),
+                         "blockworld.api", "blockworld.registry")),
     ("blockworld.hrc", ("blockworld.cell", "blockworld.cli", "blockworld.bench")),
     ("blockworld.task", ("blockworld.search", "blockworld.heuristics", "blockworld.planners",
                          "blockworld.tree", "blockworld.hrc", "blockworld.cell", "blockworld.bench",
@@ -119,4 +119,4 @@ def test_the_package_imports_its_public_names_only_for_type_checkers():
     # `import blockworld` stays cheap: everything it names is imported on first use
     tree = ast.parse((PACKAGE / "__init__.py").read_text())
     top_level = [node for node in tree.body if isinstance(node, (ast.Import, ast.ImportFrom))]
-    assert [alias.name for node in top_level for alias in node.names] == ["sys"]
+    assert [alias.name for node in top_level for alias in node.names] == []

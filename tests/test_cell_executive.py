@@ -15,7 +15,7 @@ from blockworld.hrc.cellfile import default_cell_file, parse_cell_file
 from blockworld.task.plan import Plan, validate_task
 from blockworld.pddl.model import PlanStep
 from blockworld.registry.entries import ROBOTS
-from blockworld.solve import load_task
+from blockworld.task.load import load_task
 
 from cell_helpers import EXPERIMENT
 

@@ -79,7 +79,7 @@ def test_urscript_waits_cover_every_operator_step_a_robot_step_depends_on():
     from blockworld.cell.export.urscript import operator_waits
     from blockworld.cell.planning import schedule_for
     from blockworld.hrc.cellfile import read_cell_file
-    from blockworld.solve import load_task
+    from blockworld.task.load import load_task
 
     task = load_task(EXPERIMENT)
     cell = read_cell_file(ROOT / "cells" / "constrained.toml")    # at least half for the operator, in parallel

@@ -2,7 +2,7 @@
 import pytest
 
 from blockworld.errors import StateError
-from blockworld.solve import load_task
+from blockworld.task.load import load_task
 from conftest import PROBLEMS
 
 

@@ -7,8 +7,9 @@ from blockworld.errors import InputError, UsageError
 from blockworld.hrc.actions import assembly
 from blockworld.hrc.cellfile import default_cell_file, parse_cell_file, read_cell_file
 from blockworld.hrc.instructions import instruction
-from blockworld.hrc.report import assign_plan, compare, run_policy
-from blockworld.solve import load_task, solve
+from blockworld.hrc.report import assign_plan, compare_policies, run_policy
+from blockworld.task.load import load_task
+from blockworld.api import solve
 from conftest import PROBLEMS, ROOT, run_cli
 
 CELLS = ROOT / "cells"
@@ -78,7 +79,7 @@ def test_durations_overrides_and_expected_time():
 def test_constraints_are_honoured_or_refused(experiment):
     task, plan = experiment
     cell = read_cell_file(CELLS / "constrained.toml")
-    rows = {row["policy"]: row for row in compare(task, plan, cell)}
+    rows = {row["policy"]: row for row in compare_policies(task, plan, cell)}
     assert rows["trial1"]["error"] == "step 1 MOVE(b6,b3,p4): the operator cannot reach p3"
     assert rows["robot"]["error"] == "step 3 MOVE(b8,b5,p5): the robot cannot handle b8"
     for name in ("fastest", "makespan"):

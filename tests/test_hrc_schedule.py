@@ -5,11 +5,12 @@ import pytest
 
 from blockworld.bench.generate import generate
 from blockworld.hrc.actions import assembly
-from blockworld.hrc.assign import Assignment
+from blockworld.hrc.assign import Allocation
 from blockworld.hrc.cellfile import parse_cell_file
 from blockworld.hrc.report import run_policy
 from blockworld.hrc.timeline import execute
-from blockworld.solve import load_task, solve
+from blockworld.task.load import load_task
+from blockworld.api import solve
 
 # Durations that make parallel work pay off (with Table II's means the robot is faster at all).
 SPLIT = "[human]\nplace = 4.0\nstack = 5.5\n[robot]\nplace = 3.0\nstack = 6.5\n"
@@ -111,10 +112,10 @@ def test_the_timeline_reports_broken_schedules(write):
     task, plan = random_task(write, 4, 3, 2)
     work = assembly(task, plan, parse_cell_file(SPLIT, "split.toml"))
     n = work.n
-    together = Assignment("bad", (True,) * n, (0,) * n)
+    together = Allocation("bad", (True,) * n, (0,) * n)
     violations = " ".join(execute(work, together).violations)
     assert "the human does two things at once" in violations
     assert "which it depends on, has ended" in violations
-    backwards = Assignment("bad", (True,) * n, tuple(range(n * 10000, 0, -10000)))
+    backwards = Allocation("bad", (True,) * n, tuple(range(n * 10000, 0, -10000)))
     violations = execute(work, backwards).violations
     assert any("cannot run" in v for v in violations) and any("not a valid plan" in v for v in violations)

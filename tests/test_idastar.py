@@ -3,7 +3,8 @@ from blockworld.bench.generate import generate
 from blockworld.heuristics.paper import make_paper
 from blockworld.search import Limits
 from blockworld.search.idastar import ida_star
-from blockworld.solve import load_task, solve
+from blockworld.task.load import load_task
+from blockworld.api import solve
 from conftest import PROBLEMS
 
 

@@ -10,7 +10,7 @@ from blockworld.pddl.syntax import parse_pddl
 from blockworld.task.plan import validate
 from blockworld.registry.entries import HEURISTICS
 from blockworld.search.exact import distances_to_goal
-from blockworld.solve import solve
+from blockworld.api import solve
 from conftest import IPC_DIR
 
 ORDERED = ["paper", "in-position", "st"]  # each dominates the one before

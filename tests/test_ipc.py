@@ -7,7 +7,7 @@ from blockworld.errors import StateError, UsageError
 from blockworld.task.ground import builtin_domain, ground
 from blockworld.bench.ipc import convert, convert_file, instance_name, read_optimal
 from blockworld.pddl.syntax import parse_pddl
-from blockworld.solve import solve
+from blockworld.api import solve
 from conftest import IPC_DIR, run_cli
 
 needs_ipc = pytest.mark.skipif(IPC_DIR is None, reason="IPC-2000 instances not found "

@@ -13,7 +13,8 @@ from blockworld.registry.entries import HEURISTICS
 from blockworld.search import Limits
 from blockworld.search.exact import distances_to_goal
 from blockworld.search.lazy import lazy_astar
-from blockworld.solve import load_task, solve
+from blockworld.task.load import load_task
+from blockworld.api import solve
 from blockworld.tree import TreeRecorder
 from blockworld.task.world import OPEN
 from conftest import PROBLEMS

@@ -20,7 +20,8 @@ from blockworld.task.plan import validate_task
 from blockworld.registry.entries import PLANNERS
 from blockworld.search import Limits
 from blockworld.search.core import _rss_mb
-from blockworld.solve import load_task, solve
+from blockworld.task.load import load_task
+from blockworld.api import solve
 from conftest import run_cli
 
 SEARCHERS = [name for name in PLANNERS.names() if ":" not in name]

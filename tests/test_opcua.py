@@ -14,7 +14,7 @@ from blockworld.cell.robots.base import RobotOptions
 from blockworld.errors import UsageError
 from blockworld.hrc.cellfile import default_cell_file
 from blockworld.registry.entries import ROBOTS
-from blockworld.solve import load_task
+from blockworld.task.load import load_task
 
 from conftest import PROBLEMS
 

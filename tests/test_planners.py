@@ -8,7 +8,8 @@ import pytest
 
 from blockworld.bench.generate import generate
 from blockworld.registry.entries import HEURISTICS, PLANNERS
-from blockworld.solve import load_task, solve
+from blockworld.task.load import load_task
+from blockworld.api import solve
 from conftest import PROBLEMS
 
 pytestmark = pytest.mark.crosscheck

@@ -7,9 +7,9 @@ import sys
 
 import pytest
 
-from blockworld.compare import Row, disagreement
+from blockworld.results import Comparison, ComparisonRow
 from blockworld.registry.entries import HEURISTICS, PLANNERS
-from blockworld.solve import load_task
+from blockworld.task.load import load_task
 from conftest import PROBLEMS, run_cli
 
 ENTRY_POINTS = """[bwplan.planners]
@@ -133,7 +133,11 @@ def test_compare_unknown_names_are_usage_errors():
 
 
 def _row(planner, status, length, optimal=True, valid=True):
-    return Row(planner, status, length, None, None, 0.0, valid if length else None, optimal)
+    return ComparisonRow(planner, status, length, None, None, 0.0, valid if length else None, optimal)
+
+
+def disagreement(rows):
+    return Comparison.of(rows).disagreement
 
 
 def test_disagreements_are_found():

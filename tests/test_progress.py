@@ -3,7 +3,8 @@ import io
 
 from blockworld.cli.progress import ProgressLine, progress_line
 from blockworld.search import Limits, core
-from blockworld.solve import load_task, solve
+from blockworld.task.load import load_task
+from blockworld.api import solve
 from conftest import PROBLEMS, run_cli
 
 

@@ -13,7 +13,7 @@ from blockworld.pddl.syntax import parse_pddl
 from blockworld.task.plan import validate_task
 from blockworld.registry.entries import PLANNERS
 from blockworld.search import Limits
-from blockworld.solve import solve
+from blockworld.api import solve
 from pddl_strategies import mutated_files, read_clean, tokens
 
 READING = settings(max_examples=150, deadline=None, suppress_health_check=[HealthCheck.too_slow])

@@ -7,7 +7,8 @@ from blockworld.bench.generate import generate
 from blockworld.heuristics.paper import make_paper, make_paper_printed
 from blockworld.task.plan import Plan, validate
 from blockworld.search import Limits
-from blockworld.solve import load_task, solve
+from blockworld.task.load import load_task
+from blockworld.api import solve
 from conftest import PROBLEMS
 
 # Table I, row n6 corrected from the misprint P = (0,1,2,0) to (0,0,2,1).

@@ -9,7 +9,7 @@ from blockworld.bench.generate import generate
 from blockworld.task.ground import builtin_domain, ground
 from blockworld.pddl.syntax import parse_pddl
 from blockworld.search import breadth_first
-from blockworld.solve import solve
+from blockworld.api import solve
 from blockworld.planners.towers import Unsolvable, out_of_position, towers_plan
 from blockworld.task.world import OPEN, Goal, World
 

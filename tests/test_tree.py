@@ -8,7 +8,8 @@ import pytest
 
 from blockworld.bench.generate import generate
 from blockworld.search import Limits
-from blockworld.solve import load_task, solve
+from blockworld.task.load import load_task
+from blockworld.api import solve
 from blockworld.tree import TreeRecorder, export, format_table, read_tree, table_rows
 from blockworld.tree.record import vector_text
 from conftest import PROBLEMS, run_cli

@@ -7,7 +7,8 @@ import time
 import pytest
 
 from blockworld.search import Limits
-from blockworld.solve import load_task, solve
+from blockworld.task.load import load_task
+from blockworld.api import solve
 from blockworld.tree import TreeRecorder, export, table_rows
 from blockworld.tree.page import DUPLICATE, ON_PATH, page_data, page_html
 from conftest import PROBLEMS, run_cli

@@ -6,7 +6,8 @@ from blockworld.bench.generate import generate
 from blockworld.task.plan import validate_task
 from blockworld.registry.entries import PLANNERS
 from blockworld.search import Limits
-from blockworld.solve import load_task, solve
+from blockworld.task.load import load_task
+from blockworld.api import solve
 from bwplan_up.convert import domain_text, engine_counts
 from conftest import PROBLEMS
 
@@ -130,11 +131,11 @@ def test_the_plugin_brings_an_optimal_and_a_satisficing_engine():
 
 
 def test_with_no_engine_installed_the_listing_and_the_error_name_the_package(monkeypatch):
-    from blockworld.catalog import planner_listings
+    from blockworld.api import list_planners
     from bwplan_up import FAMILY
 
     monkeypatch.setattr(type(FAMILY), "members", lambda self: [])
-    up = [listing for listing in planner_listings() if listing.name.startswith("up:")]
+    up = [listing for listing in list_planners() if listing.name.startswith("up:")]
     assert len(up) == 1 and "pip install up-fast-downward" in up[0].description
     with pytest.raises(UsageError, match="pip install up-fast-downward"):
         PLANNERS.get("up:fast-downward-opt")

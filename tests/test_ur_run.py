@@ -11,7 +11,7 @@ from blockworld.cell.planning import schedule_for
 from blockworld.cell.robots.base import RobotOptions
 from blockworld.hrc.cellfile import read_cell_file
 from blockworld.registry.entries import ROBOTS
-from blockworld.solve import load_task
+from blockworld.task.load import load_task
 
 from conftest import PROBLEMS, ROOT
 from test_ur import events

@@ -6,7 +6,7 @@ from ..errors import BwplanError, ExitCode
 from ..task.ground import Task
 from ..hrc.cellfile import CellFile
 from ..search import Limits
-from ..solve import solve
+from ..api import solve
 from .schedule import Schedule, plan_schedule
 
 REPLAN_TIMEOUT = 60.0  # seconds: the cell waits for the new plan, so planning is bounded

@@ -14,7 +14,7 @@ from typing import Callable
 from ..errors import ExitCode, InputError, UsageError
 from ..hrc.report import load_cell
 from ..registry.entries import ROBOTS
-from ..solve import load_task
+from ..task.load import load_task
 from .executive import Executive, Settings, sha256_of
 from .http import LOOPBACK, address, bind, make_server
 from .log import EventLog, read_events

@@ -12,7 +12,7 @@ from dataclasses import dataclass, field
 
 from ..task.ground import Task
 from ..hrc.actions import Action, Assembly, assembly, base
-from ..hrc.assign import Assignment
+from ..hrc.assign import Allocation
 from ..hrc.cellfile import CellFile
 from ..hrc.instructions import instruction
 from ..hrc.report import run_policy
@@ -52,7 +52,7 @@ class Step:
 class Schedule:
     version: int
     assembly: Assembly
-    assignment: Assignment
+    assignment: Allocation
     timeline: Timeline
     steps: list[Step] = field(default_factory=list)
 
@@ -75,7 +75,7 @@ class Schedule:
                           for s in self.steps]}
 
 
-def _steps(outcome_assembly: Assembly, assignment: Assignment, timeline: Timeline) -> list[Step]:
+def _steps(outcome_assembly: Assembly, assignment: Allocation, timeline: Timeline) -> list[Step]:
     world, entries = outcome_assembly.world, timeline.entries
     touches = [set(e.action.move) for e in entries]
     steps = []
@@ -102,7 +102,7 @@ def rebuild_schedule(task: Task, record: dict, cell: CellFile, version: int) -> 
     plan = Plan(tuple(PlanStep("move", tuple(args)) for args in record["plan"]))
     work = assembly(task, plan, cell)
     starts = record["starts"]
-    assignment = Assignment(record["policy"], tuple(record["human"]),
+    assignment = Allocation(record["policy"], tuple(record["human"]),
                             None if starts is None else tuple(starts), record.get("schedule", ""))
     timeline = execute(work, assignment).check()
     return Schedule(version, work, assignment, timeline, _steps(work, assignment, timeline))

@@ -11,7 +11,7 @@ from . import planning
 from .group import EXIT_CODES, STATUS_EXIT, echo_warnings, load_cell_file, main
 
 
-@main.command(epilog=EXIT_CODES, short_help="Assign a plan's moves to the operator and the robot.")
+@main.command("assign", epilog=EXIT_CODES, short_help="Assign a plan's moves to the operator and the robot.")
 @click.argument("problem", type=click.Path(dir_okay=False))
 @click.option("--domain", "domain_path", type=click.Path(dir_okay=False), help="Domain file.")
 @click.option("--plan", "plan_path", type=click.Path(dir_okay=False),
@@ -23,7 +23,7 @@ from .group import EXIT_CODES, STATUS_EXIT, echo_warnings, load_cell_file, main
 @click.option("--cell", "cell_path", type=click.Path(dir_okay=False), help="Cell file (TOML).")
 @click.option("--json", "as_json", is_flag=True, help="Print one JSON object instead of text.")
 @click.option("--gantt", type=click.Path(dir_okay=False), help="With --policy: draw the timeline to FILE.png|svg.")
-def assign(problem, domain_path, plan_path, policy, compare, cell_path, as_json, gantt, planner, heuristic):
+def assign_command(problem, domain_path, plan_path, policy, compare, cell_path, as_json, gantt, planner, heuristic):
     """Plan for PROBLEM (or take --plan FILE) and assign the moves to the operator and the
     robot: every policy side by side, or one with --policy.
 
@@ -35,24 +35,24 @@ def assign(problem, domain_path, plan_path, policy, compare, cell_path, as_json,
       bwplan run problems/experiment.pddl --plan-file sas_plan
       bwplan assign problems/experiment.pddl --plan sas_plan --policy trial2
     """
-    from ..hrc import report
-    from ..solve import load_task
+    from ..api import assign, load
+    from ..hrc.report import compare_lines, compare_policies
 
     if compare and policy:
         raise click.UsageError("give either --policy NAME or --compare, not both")
     if gantt and not policy:
         raise click.UsageError("--gantt needs --policy NAME")
-    task = load_task(problem, domain_path)
+    task = load(problem, domain_path)
     echo_warnings(task.warnings)
     cell = load_cell_file(cell_path)
     plan = _given_plan(task, plan_path) if plan_path else _planned(task, planner, heuristic)
     if not policy:
-        rows = report.compare(task, plan, cell)
+        rows = compare_policies(task, plan, cell)
         click.echo(json.dumps({"cell": cell.source, "length": plan.cost, "policies": rows}) if as_json
-                   else "\n".join(report.compare_lines(rows, cell)))
+                   else "\n".join(compare_lines(rows, cell)))
         return
-    outcome = report.assign_plan(task, plan, policy, cell, gantt)
-    click.echo(json.dumps(report.json_fields(outcome)) if as_json else "\n".join(report.text_lines(outcome)))
+    assignment = assign(task, plan, policy, cell, gantt=gantt)
+    click.echo(json.dumps(assignment.as_json()) if as_json else assignment.text)
 
 
 def _given_plan(task, path):
@@ -69,7 +69,7 @@ def _given_plan(task, path):
 
 
 def _planned(task, planner, heuristic):
-    from ..solve import solve
+    from ..api import solve
 
     result = solve(task, planner, heuristic)
     if result.plan is None:
@@ -79,4 +79,4 @@ def _planned(task, planner, heuristic):
 
 
 # `assign` plans with the same --planner and --heuristic as `run`, defined once there.
-assign.params.extend(p for p in planning.run.params if p.name in {"planner", "heuristic"})
+assign_command.params.extend(p for p in planning.run.params if p.name in {"planner", "heuristic"})

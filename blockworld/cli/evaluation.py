@@ -84,9 +84,10 @@ def bench(paths, blocks, places, count, seed, ipc_paths, planners, heuristic, re
              f"--timeout {timeout:g} s, --jobs {jobs}")
 
 
-@main.command(short_help="List the installed planners and heuristics.", epilog=EXIT_CODES)
+@main.command("planners", short_help="List the installed planners and heuristics.",
+              epilog=EXIT_CODES)
 @click.option("--json", "as_json", is_flag=True, help="Print one JSON object instead of tables.")
-def planners(as_json):
+def planners_command(as_json):
     """List every installed planner and heuristic: what each declares, its distribution, and
     the error of any plugin that failed to load (the others still work).
 
@@ -95,17 +96,18 @@ def planners(as_json):
     complete (find a plan whenever one exists, prove unsolvable otherwise), whether they take
     --heuristic, and which problems they take.
     """
-    from ..catalog import format_listings, heuristic_listings, planner_listings
+    from ..api import list_heuristics, list_planners
+    from .tables import listing_tables
 
-    found, heuristics = planner_listings(), heuristic_listings()
+    found, heuristics = list_planners(), list_heuristics()
     if as_json:
         click.echo(json.dumps({"planners": [p.as_json() for p in found],
                                "heuristics": [h.as_json() for h in heuristics]}))
     else:
-        click.echo(format_listings(found, heuristics))
+        click.echo(listing_tables(found, heuristics))
 
 
-@main.command(short_help="Solve a problem with several planners side by side.", epilog="""\b
+@main.command("compare", short_help="Solve a problem with several planners side by side.", epilog="""\b
 Exit codes (compare):
   0   the table is printed and the optimal planners agree
   1   an optimal planner disagrees with another, or a plan is invalid (a bug somewhere)
@@ -119,7 +121,7 @@ Exit codes (compare):
 @click.option("--domain", "domain_path", type=click.Path(dir_okay=False), help="Domain file.")
 @click.option("--timeout", type=click.FloatRange(min=0, min_open=True), help="Seconds per planner.")
 @click.option("--json", "as_json", is_flag=True, help="Print a JSON list of rows instead of a table.")
-def compare(problem, labels, heuristic, domain_path, timeout, as_json):
+def compare_command(problem, labels, heuristic, domain_path, timeout, as_json):
     """Solve PROBLEM with several planners; print planner, status, length, expanded, seconds.
 
     Each plan is checked by bwplan's validator (column valid); planners that are optimal with
@@ -134,20 +136,17 @@ def compare(problem, labels, heuristic, domain_path, timeout, as_json):
       bwplan compare problems/larger.pddl --planners astar,astar/in-position,idastar,towers
       bwplan compare problems/paper-example.pddl --planners bfs,ucs,up:fast-downward --json
     """
-    from ..compare import compare as run_all, disagreement, format_table
-    from ..search import Limits
-    from ..solve import load_task
+    from ..api import compare, load
 
-    task = load_task(problem, domain_path)
+    task = load(problem, domain_path)
     names = [label.strip() for label in labels.split(",") if label.strip()]
     if not names:
         raise UsageError("--planners names no planner")
-    rows = run_all(task, names, heuristic, Limits(timeout=timeout))
+    comparison = compare(task, names, heuristic, timeout=timeout)
     if as_json:
-        click.echo(json.dumps([row.as_json() for row in rows]))
+        click.echo(json.dumps([row.as_json() for row in comparison.rows]))
     else:
-        click.echo(format_table(rows))
-    problem_found = disagreement(rows)
-    if problem_found:
-        click.echo(f"bwplan: error: {problem_found}", err=True)
+        click.echo(comparison.table)
+    if comparison.disagreement:
+        click.echo(f"bwplan: error: {comparison.disagreement}", err=True)
         sys.exit(ExitCode.INTERNAL)

@@ -36,9 +36,9 @@ def _options(command):
 
 def _schedule(problem, domain_path, policy, cell_path, planner, heuristic):
     from ..cell.planning import schedule_for
-    from ..solve import load_task
+    from ..api import load
 
-    task = load_task(problem, domain_path)
+    task = load(problem, domain_path)
     echo_warnings(task.warnings)
     cell = load_cell_file(cell_path)
     return cell, schedule_for(task, planner, heuristic, policy, cell, 1)

@@ -26,7 +26,7 @@ def fmt(file, in_place, domain_path, strict):
     """
     from ..storage.files import write_atomic
     from ..pddl.write import write_pddl
-    from ..solve import read_checked
+    from ..task.load import read_checked
 
     model, warnings = read_checked(file, domain_path, strict)
     echo_warnings(warnings)

@@ -82,28 +82,21 @@ def run(problem, domain_path, planner, heuristic, weight, as_json, plan_file, ma
         export(recorder.graph(tree_depth), tree_file, task.world, _tree_title(problem, result))
     if plan_file and result.plan is not None:
         write_atomic(plan_file, result.plan.to_sas())
-    outcome = None
+    assignment = None
     if policy and result.plan is not None:
-        from ..hrc.report import assign_plan
-        outcome = assign_plan(task, result.plan, policy, cell, gantt)
+        from ..api import assign
+        assignment = assign(task, result.plan, policy, cell, gantt=gantt)
     if as_json:
-        payload = {"status": result.status, "planner": result.planner, "heuristic": result.heuristic,
-                   "plan": [list(s.args) for s in result.plan.steps] if result.plan else [],
-                   "length": result.length, "expanded": result.expanded,
-                   "generated": result.generated, "seconds": round(result.seconds, 6)}
+        payload = result.as_json()
         if task.world is not None:
             payload.update(states_json(task))
-        if result.reason:
-            payload["reason"] = result.reason
-        if outcome is not None:
-            from ..hrc.report import json_fields
-            payload.update(json_fields(outcome))
+        if assignment is not None:
+            payload.update(assignment.as_json())
         click.echo(json.dumps(payload))
     else:
         _print_run(task, result)
-        if outcome is not None:
-            from ..hrc.report import text_lines
-            click.echo("\n".join(text_lines(outcome)))
+        if assignment is not None:
+            click.echo(assignment.text)
     if show_table:
         click.echo(format_table(table_rows(recorder.graph(table_depth), table_depth), table_format), nl=False)
     sys.exit(STATUS_EXIT[result.status])
@@ -117,10 +110,10 @@ def _tree_title(problem, result) -> str:
 def _search(problem, domain_path, planner, heuristic, weight, limits, record: bool,
             strict: bool = False):
     """Load and solve; with `record`, a TreeRecorder observes the search (else none: no cost)."""
+    from ..api import load, solve
     from ..search import Limits
-    from ..solve import load_task, solve
 
-    task = load_task(problem, domain_path, strict)
+    task = load(problem, domain_path, strict=strict)
     echo_warnings(task.warnings)
     recorder = None
     if record:
@@ -181,20 +174,17 @@ def _print_run(task, result) -> None:
     click.echo(f"expanded {counts[0]}, generated {counts[1]}, {result.seconds:.3f} s")
 
 
-@main.command(short_help="Check a plan file against PROBLEM.", epilog=EXIT_CODES)
+@main.command("validate", short_help="Check a plan file against PROBLEM.", epilog=EXIT_CODES)
 @click.argument("problem", type=click.Path(dir_okay=False))
 @click.argument("planfile", type=click.Path(dir_okay=False))
 @click.option("--domain", "domain_path", type=click.Path(dir_okay=False), help="Domain file.")
 @click.option("--strict", is_flag=True, help=STRICT_HELP)
-def validate(problem, planfile, domain_path, strict):
+def validate_command(problem, planfile, domain_path, strict):
     """Check that PLANFILE solves PROBLEM: valid, or the first failing step and why."""
-    from ..task.plan import check_steps, read_plan, validate_task
-    from ..solve import load_task
+    from ..api import load, validate
 
-    task = load_task(problem, domain_path, strict)
+    task = load(problem, domain_path, strict=strict)
     echo_warnings(task.warnings)
-    plan = read_plan(planfile)
-    check_steps(task.domain, task.problem, plan, planfile)
-    verdict = validate_task(task, plan)
+    verdict = validate(task, planfile)
     click.echo(verdict.message)
     sys.exit(ExitCode.SOLVED if verdict.valid else ExitCode.UNSOLVABLE)

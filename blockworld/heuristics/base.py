@@ -10,7 +10,7 @@ HeuristicFn = Callable[[State], float]
 
 
 @dataclass(frozen=True)
-class HeuristicInfo:
+class HeuristicSpec:
     """An entry of the `bwplan.heuristics` group; `admissible`: never above the moves left."""
     name: str
     admissible: bool

@@ -36,7 +36,7 @@ its tower must be built on) must leave and come back.
 """
 from __future__ import annotations
 
-from .base import HeuristicFn, HeuristicInfo
+from .base import HeuristicFn, HeuristicSpec
 from .feedback import kernel_feedback, reduce
 from .successors import Children
 from ..task.world import OPEN, Goal, State, World
@@ -213,8 +213,8 @@ def make_deadlock_bound(world: World, goal: Goal) -> HeuristicFn:
     return OrderedHeuristic(analysis.bound, analysis.children)
 
 
-IN_POSITION = HeuristicInfo("in-position", True,
+IN_POSITION = HeuristicSpec("in-position", True,
                             "blocks not in position (must move at least once)", make_in_position)
-DEADLOCK = HeuristicInfo("deadlocks", True, "Slaney & Thiebaux: blocks not in position + minimum "
+DEADLOCK = HeuristicSpec("deadlocks", True, "Slaney & Thiebaux: blocks not in position + minimum "
                          "hitting set of deadlocks (the strongest admissible one)",
                          make_deadlock_bound)

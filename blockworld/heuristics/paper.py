@@ -4,7 +4,7 @@ from __future__ import annotations
 from typing import Callable
 
 from ..task.world import Goal, State, World
-from .base import HeuristicFn, HeuristicInfo
+from .base import HeuristicFn, HeuristicSpec
 
 
 def _mismatches(world: World, goal: Goal) -> Callable[[State], int]:
@@ -42,9 +42,9 @@ def make_blind(world: World, goal: Goal) -> HeuristicFn:
     return lambda state: 0
 
 
-PAPER = HeuristicInfo("paper", True, "eq. 7 of the paper: half the mismatched S(x) entries",
+PAPER = HeuristicSpec("paper", True, "eq. 7 of the paper: half the mismatched S(x) entries",
                       make_paper)
-PAPER_PRINTED = HeuristicInfo("paper-printed", False,
+PAPER_PRINTED = HeuristicSpec("paper-printed", False,
                               "eq. 7 without the 1/2, as the paper prints it (overestimates)",
                               make_paper_printed)
-BLIND = HeuristicInfo("blind", True, "always 0", make_blind)
+BLIND = HeuristicSpec("blind", True, "always 0", make_blind)

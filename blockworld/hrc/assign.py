@@ -15,7 +15,9 @@ from .actions import PLACE, STACK, Action, Assembly
 
 
 @dataclass(frozen=True)
-class Assignment:
+class Allocation:
+    """What a policy decides: who does each action (H_i) and, for a parallel policy, when it
+    starts. `bw.assign` times it on the cell and returns the public `Assignment`."""
     policy: str
     human: tuple[bool, ...]            # H_i by plan step: True = operator, False = robot
     starts: tuple[int, ...] | None     # ms by plan step; None = one after another, plan order
@@ -56,10 +58,10 @@ class RulePolicy:
     rule: Callable[[Action, int], bool]
     parallel: bool = False
 
-    def assign(self, assembly: Assembly) -> Assignment:
+    def assign(self, assembly: Assembly) -> Allocation:
         human = tuple(self.rule(a, i) for i, a in enumerate(assembly.actions))
         check_constraints(assembly, self.name, human)
-        return Assignment(self.name, human, None)
+        return Allocation(self.name, human, None)
 
 
 @dataclass(frozen=True)
@@ -73,7 +75,7 @@ class Fastest:
     description: str = "least total time, one action after another, plan order"
     parallel: bool = False
 
-    def assign(self, assembly: Assembly) -> Assignment:
+    def assign(self, assembly: Assembly) -> Allocation:
         human = []
         for i in range(assembly.n):
             agents = assembly.allowed(i)
@@ -85,7 +87,7 @@ class Fastest:
             for i in switchable[:need]:
                 human[i] = True
         check_constraints(assembly, self.name, tuple(human))
-        return Assignment(self.name, tuple(human), None, "optimal")
+        return Allocation(self.name, tuple(human), None, "optimal")
 
 
 @dataclass(frozen=True)
@@ -94,14 +96,14 @@ class Makespan:
     description: str = "operator and robot in parallel, moves reordered, least makespan"
     parallel: bool = True
 
-    def assign(self, assembly: Assembly) -> Assignment:
+    def assign(self, assembly: Assembly) -> Allocation:
         from .makespan import optimise
 
         try:
             schedule = optimise(assembly)
         except UsageError as err:
             raise _cannot(self.name, str(err)) from None
-        return Assignment(self.name, schedule.human, schedule.starts, schedule.status)
+        return Allocation(self.name, schedule.human, schedule.starts, schedule.status)
 
 
 TRIAL1 = RulePolicy("trial1", "the paper's trial 1: the operator places, the robot stacks",

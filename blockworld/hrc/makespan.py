@@ -39,7 +39,8 @@ TIME_LIMIT = 10.0  # seconds per CP-SAT solve
 
 
 @dataclass(frozen=True)
-class Schedule:
+class MakespanSolution:
+    """CP-SAT's (or the greedy fallback's) answer: agents and start times by plan index."""
     human: tuple[bool, ...]      # by plan index
     starts: tuple[int, ...]      # milliseconds, by plan index
     status: str                  # "optimal", "feasible (time limit)", "greedy"
@@ -87,7 +88,7 @@ def _choices(assembly: Assembly) -> list[list[str]]:
     return result
 
 
-def greedy(assembly: Assembly) -> Schedule:
+def greedy(assembly: Assembly) -> MakespanSolution:
     """Plan order; each move to the allowed agent that ends it first; starts as early as possible."""
     visits, own, chains = _structure(assembly)
     choices = _choices(assembly)
@@ -111,7 +112,7 @@ def greedy(assembly: Assembly) -> Schedule:
         human.append(agent == "human")
         starts.append(start)
         need -= agent == "human"
-    return Schedule(tuple(human), tuple(starts), "greedy")
+    return MakespanSolution(tuple(human), tuple(starts), "greedy")
 
 
 def _share_error(assembly: Assembly) -> UsageError:
@@ -120,14 +121,14 @@ def _share_error(assembly: Assembly) -> UsageError:
                       f"{assembly.cell.min_operator_share:g}), but the operator may do fewer")
 
 
-def optimise(assembly: Assembly, time_limit: float = TIME_LIMIT) -> Schedule:
+def optimise(assembly: Assembly, time_limit: float = TIME_LIMIT) -> MakespanSolution:
     """The least makespan over agents and valid orders (see the module docstring)."""
     from ortools.sat.python import cp_model
 
     start_hint = greedy(assembly)
     n, durations = assembly.n, assembly.durations
     if n == 0:
-        return Schedule((), (), "optimal")
+        return MakespanSolution((), (), "optimal")
     horizon = sum(max(d.values()) for d in durations)
     model = cp_model.CpModel()
     is_human = [model.NewBoolVar(f"h{i}") for i in range(n)]
@@ -191,6 +192,6 @@ def optimise(assembly: Assembly, time_limit: float = TIME_LIMIT) -> Schedule:
         again = solver.Solve(model)
         if again not in (cp_model.OPTIMAL, cp_model.FEASIBLE):
             raise AssertionError("CP-SAT lost the schedule it had just found")
-    return Schedule(tuple(bool(solver.Value(h)) for h in is_human),
+    return MakespanSolution(tuple(bool(solver.Value(h)) for h in is_human),
                     tuple(solver.Value(s) for s in start),
                     "optimal" if proven else "feasible (time limit)")

@@ -1,4 +1,5 @@
-"""Assigning a solved plan and reporting it: instruction lines, JSON, the policy comparison."""
+"""Assigning a solved plan and reporting it: instruction lines, the policy comparison, the
+Gantt chart. `bw.assign` turns an `Outcome` into the public `Assignment`."""
 from __future__ import annotations
 
 from dataclasses import dataclass
@@ -8,7 +9,7 @@ from ..task.ground import Task
 from ..task.plan import Plan
 from ..registry.entries import ASSIGNERS
 from .actions import Assembly, assembly
-from .assign import Assignment
+from .assign import Allocation
 from .cellfile import CellFile, default_cell_file, read_cell_file
 from .instructions import instruction
 from .timeline import Timeline, execute
@@ -27,7 +28,7 @@ def load_cell(path: str | None) -> CellFile:
 @dataclass(frozen=True)
 class Outcome:
     assembly: Assembly
-    assignment: Assignment
+    assignment: Allocation
     timeline: Timeline
 
 
@@ -61,26 +62,11 @@ def text_lines(outcome: Outcome) -> list[str]:
     return lines
 
 
-def json_fields(outcome: Outcome) -> dict:
-    work, timeline = outcome.assembly, outcome.timeline
-    steps = [{"step": number, "plan_step": e.action.step, "action": e.action.notation,
-              "agent": e.agent, "kind": e.action.kind,
-              "instruction": instruction(work.world, e.action, e.agent),
-              "start": e.start / 1000, "end": e.end / 1000, "B": list(e.B), "P": list(e.P)}
-             for number, e in enumerate(timeline.entries, 1)]
-    return {"policy": outcome.assignment.policy, "cell": work.cell.source,
-            "schedule": outcome.assignment.status or "by rule",
-            "vector": [[a, h] for a, h in outcome.assignment.vector(work)],
-            "assignment": steps, "total_seconds": timeline.total / 1000,
-            "makespan_seconds": timeline.makespan / 1000,
-            "expected_total_seconds": round(timeline.expected_total) / 1000,
-            "expected_makespan_seconds": round(timeline.expected_makespan) / 1000}
-
-
 PAPER_ORDER = ("trial1", "trial2", "human", "robot", "alternate", "fastest", "makespan")
 
 
-def compare(task: Task, plan: Plan, cell: CellFile, policies: list[str] | None = None) -> list[dict]:
+def compare_policies(task: Task, plan: Plan, cell: CellFile, policies: list[str] | None = None
+                     ) -> list[dict]:
     """One row per policy (the built-ins first, then plugins): its numbers, or why it cannot."""
     rows = []
     names = policies or sorted(ASSIGNERS.names(), key=lambda n: (PAPER_ORDER + (n,)).index(n))

@@ -15,7 +15,7 @@ from ..errors import BwplanError
 from ..task.plan import Plan, validate_task
 from ..task.world import State, World
 from .actions import Action, Assembly, base
-from .assign import Assignment
+from .assign import Allocation
 
 
 class TimelineError(BwplanError):
@@ -89,7 +89,7 @@ def _early_starts(order: list[int], agents: list[str], durations: list[float],
     return start
 
 
-def execute(assembly: Assembly, assignment: Assignment) -> Timeline:
+def execute(assembly: Assembly, assignment: Allocation) -> Timeline:
     world, actions, n = assembly.world, assembly.actions, assembly.n
     agents = [assignment.agent(i) for i in range(n)]
     durations = [assembly.durations[i][agents[i]] for i in range(n)]

@@ -17,7 +17,7 @@ import os
 import sys
 from dataclasses import dataclass
 
-from ..errors import UsageError
+from ..errors import BwplanError, UsageError
 
 # The fastest optimal search is the default; the paper's eq. 7 is `--heuristic paper` (README).
 DEFAULT_PLANNER = "astar"
@@ -181,6 +181,18 @@ def installed_entry_points() -> dict[str, list[list[str]]]:
 
 def is_family(obj) -> bool:
     return hasattr(obj, "members") and hasattr(obj, "resolve")
+
+
+def planners_for(task: object) -> list[str]:
+    """The installed planners that can take the task (plugins that fail to load are left out)."""
+    able = []
+    for name in PLANNERS.names():
+        try:
+            if PLANNERS.get(name).supports(task) is None:
+                able.append(name)
+        except BwplanError:
+            continue
+    return able
 
 
 PLANNERS = Registry("planner")

@@ -28,6 +28,8 @@ _PROGRESS_EVERY = 0.25  # seconds between progress reports
 
 @dataclass(frozen=True)
 class Limits:
+    """Where a search stops cleanly (status `limit` or `timeout`), and who hears of its
+    progress; every field None means no limit."""
     max_expansions: int | None = None
     timeout: float | None = None        # seconds
     max_memory_mb: float | None = None  # resident set size of the whole process

@@ -21,8 +21,7 @@ from ..errors import BwplanError, UsageError
 from ..task.ground import Task, builtin_domain, builtin_domain_text
 from ..pddl.syntax import read_text
 from ..task.plan import Plan, validate_task
-from ..registry.entries import HEURISTICS, PLANNERS
-from ..solve import planners_for
+from ..registry.entries import HEURISTICS, PLANNERS, planners_for
 
 DEFAULT_TIMEOUT = 60.0
 

@@ -6,7 +6,7 @@ move above the target, lower, suction off, lift), sent to the controller's secon
 PLAYING when the program starts and STOPPED when it ends; `safetystatus` (`safetymode` on
 controllers that lack it) reports a protective stop, which fails the step without retry, so
 the executive pauses the run with the reason. Poses come from the cell file's `[layout]`
-table (`hrc.cell`), handed over as `RobotOptions.layout`.
+table (`hrc.cellfile`), handed over as `RobotOptions.layout`.
 
 `--robot-host HOST` uses the standard ports; `HOST:SECONDARY` or `HOST:SECONDARY:DASHBOARD`
 names others (URSim in a container, the tests' stand-in controller).

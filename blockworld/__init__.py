@@ -23,7 +23,8 @@ if TYPE_CHECKING:
     from .results import (AssignedStep, Assignment, Comparison, ComparisonRow, HeuristicInfo,
                           PlannerInfo, Result, Status)
     from .search import Limits
-    from .errors import BwplanError, InputError, ParseError, SemanticError, StateError, UsageError
+    from .errors import (BwplanError, InputError, MissingExtra, ParseError, SemanticError,
+                         StateError, UsageError)
     from .task.ground import Task
     from .task.plan import Plan, Validation
     from .registry.entries import PluginLoadError
@@ -38,7 +39,7 @@ _HOMES = {
     "Task": "task.ground",
     "Plan": "task.plan",
     "Validation": "task.plan",
-    **dict.fromkeys(("BwplanError", "UsageError", "InputError", "ParseError",
+    **dict.fromkeys(("BwplanError", "UsageError", "MissingExtra", "InputError", "ParseError",
                      "SemanticError", "StateError"), "errors"),
     "PluginLoadError": "registry.entries",
 }
@@ -46,7 +47,7 @@ _HOMES = {
 __all__ = ["load", "solve", "validate", "compare", "assign", "list_planners", "list_heuristics",
            "Task", "Limits", "Result", "Status", "Plan", "Validation", "Comparison", "ComparisonRow",
            "Assignment", "AssignedStep", "PlannerInfo", "HeuristicInfo",
-           "BwplanError", "UsageError", "PluginLoadError", "InputError", "ParseError",
+           "BwplanError", "UsageError", "MissingExtra", "PluginLoadError", "InputError", "ParseError",
            "SemanticError", "StateError"]
 
 

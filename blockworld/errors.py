@@ -63,3 +63,24 @@ class StateError(InputError):
 
 class DomainShapeError(UsageError):
     """A vector planner was given a domain that is not the blockworld shape."""
+
+
+# The heavy packages behind extras: top-level module -> the extra of `bwplan[...]` that brings it.
+EXTRAS = {"ortools": "hrc", "matplotlib": "plot", "starlette": "cell", "uvicorn": "cell",
+          "asyncua": "cell", "cv2": "camera", "dask": "bench", "distributed": "bench"}
+
+
+class MissingExtra(UsageError):
+    """A command or call needs a package of an extra that is not installed."""
+
+    def __init__(self, extra: str, what: str = "this"):
+        super().__init__(f"{what} needs the {extra} extra: pip install 'bwplan[{extra}]'")
+        self.extra = extra
+
+    @classmethod
+    def of(cls, error: ImportError, what: str = "this") -> MissingExtra | None:
+        """The MissingExtra an ImportError of an extra's package stands for; None when the
+        missing module belongs to no extra (then it is a bug, not a missing extra)."""
+        name = (getattr(error, "name", None) or "").split(".")[0]
+        extra = EXTRAS.get(name)
+        return None if extra is None else cls(extra, what)

@@ -14,7 +14,7 @@ from blockworld import api
 from conftest import PROBLEMS, ROOT
 
 FUNCTIONS = ["load", "solve", "validate", "compare", "assign", "list_planners", "list_heuristics"]
-ERRORS = ["BwplanError", "UsageError", "PluginLoadError", "InputError", "ParseError",
+ERRORS = ["BwplanError", "UsageError", "MissingExtra", "PluginLoadError", "InputError", "ParseError",
           "SemanticError", "StateError"]
 
 

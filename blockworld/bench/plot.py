@@ -131,12 +131,9 @@ def _quality(ax, records, planners: list[str], colours) -> None:
 
 def figure(records, planners: list[str], title: str = ""):
     """The two panels for `records`, one line and one marker per planner (a Figure)."""
-    try:
-        from matplotlib.figure import Figure
-        from matplotlib.ticker import MaxNLocator
-    except ImportError:
-        raise UsageError("bench plots need matplotlib, a bwplan dependency: "
-                         "pip install matplotlib (or reinstall bwplan)") from None
+    # without the plot extra an ImportError: the command line names the pip install
+    from matplotlib.figure import Figure
+    from matplotlib.ticker import MaxNLocator
 
     problems = len({r.problem for r in records})
     colours = [f"C{i % 10}" for i in range(len(planners))]

@@ -6,7 +6,7 @@ import traceback
 
 import click
 
-from ..errors import BwplanError, ExitCode, InputError
+from ..errors import BwplanError, ExitCode, InputError, MissingExtra
 
 EXIT_CODES = """\b
 Exit codes:
@@ -23,12 +23,20 @@ STATUS_EXIT = {"solved": ExitCode.SOLVED, "unsolvable": ExitCode.UNSOLVABLE,
 
 
 class _Group(click.Group):
-    """Maps every library error to its exit code, in one place."""
+    """Maps every library error to its exit code, in one place. A heavy package of an extra
+    that is not installed (OR-Tools, matplotlib, the web server, asyncua, ...) is a usage
+    error naming the `pip install` that brings it, whichever command needed it."""
 
     def invoke(self, ctx):
         debug = "--debug" in sys.argv
         try:
-            return super().invoke(ctx)
+            try:
+                return super().invoke(ctx)
+            except ImportError as err:
+                missing = MissingExtra.of(err, f"bwplan {ctx.invoked_subcommand or ''}".strip())
+                if missing is None:
+                    raise
+                raise missing from None
         except BwplanError as err:
             click.echo(f"bwplan: error: {err}", err=True)
             if isinstance(err, InputError) and err.context:
@@ -83,7 +91,6 @@ def states_json(task) -> dict:
     bg, pg = task.goal.vectors(world)
     return {"initial": {"B": entries[:world.n], "P": entries[world.n:]},
             "goal": {"B": bg, "P": pg}}
-
 
 
 def load_cell_file(path):

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from ..errors import UsageError
+from ..errors import MissingExtra, UsageError
 from ..task.ground import Task
 from ..task.plan import Plan
 from ..registry.entries import ASSIGNERS
@@ -76,6 +76,12 @@ def compare_policies(task: Task, plan: Plan, cell: CellFile, policies: list[str]
         except UsageError as err:
             rows.append({"policy": name, "error": str(err).removeprefix(
                 f"policy '{name}' cannot honour the cell: ")})
+            continue
+        except ImportError as err:  # a policy whose extra is missing: the others still compare
+            missing = MissingExtra.of(err, f"policy '{name}'")
+            if missing is None:
+                raise
+            rows.append({"policy": name, "error": str(missing).removeprefix(f"policy '{name}' ")})
             continue
         timeline = outcome.timeline
         share = sum(outcome.assignment.human) / max(outcome.assembly.n, 1)

@@ -13,7 +13,6 @@ from __future__ import annotations
 import io
 
 from ..task.colours import fill, ink
-from ..errors import UsageError
 from .record import ROOT, node_order
 
 MAX_WIDTH = 30.0      # inches: wider trees are cut
@@ -219,11 +218,8 @@ def _draw_towers(ax, name, data, cx, base, sizes, moved):
 
 def draw_tree(tree, fmt: str = "png") -> bytes:
     """The tree (as `TreeRecorder.graph` builds it) as a PNG or SVG picture."""
-    try:
-        from matplotlib.figure import Figure
-    except ImportError:
-        raise UsageError("tree pictures need matplotlib, a bwplan dependency: "
-                         "pip install matplotlib (or reinstall bwplan)") from None
+    # without the plot extra an ImportError: the command line names the pip install
+    from matplotlib.figure import Figure
 
     children = _children(tree)
     sizes = _Sizes(tree)

@@ -1,7 +1,8 @@
-"""The package's import graph: one-way, as ARCHITECTURE.md draws it.
+"""The package's shape and its import graph: one-way, as docs/architecture.md draws it.
 
 Every `import`/`from ... import` in blockworld/, at module level or inside a function, is an
-edge; the walk reads the source with `ast`, so lazy imports count too.
+edge; the walk reads the source with `ast`, so lazy imports count too. The start-up rule
+reads module-level imports only: those are what `bwplan` pays for before a command runs.
 """
 import ast
 from pathlib import Path
@@ -17,11 +18,13 @@ def _module_name(path: Path) -> str:
     return ".".join(parts[:-1] if parts[-1] == "__init__" else parts)
 
 
-def _imports(path: Path) -> set[str]:
+def _imports(path: Path, top_level_only: bool = False) -> set[str]:
     name = _module_name(path)
     package = name if path.name == "__init__.py" else name.rsplit(".", 1)[0]
     found = set()
-    for node in ast.walk(ast.parse(path.read_text())):
+    tree = ast.parse(path.read_text())
+    nodes = _top_level(tree) if top_level_only else ast.walk(tree)
+    for node in nodes:
         if isinstance(node, ast.Import):
             found.update(alias.name for alias in node.names)
         elif isinstance(node, ast.ImportFrom):
@@ -36,6 +39,22 @@ def _imports(path: Path) -> set[str]:
     return found
 
 
+def _top_level(tree: ast.Module):
+    """Statements run on import: the module's body and the branches of its `if`/`try`
+    (`if TYPE_CHECKING:` blocks are skipped: they never run)."""
+    pending = list(tree.body)
+    while pending:
+        node = pending.pop()
+        if isinstance(node, ast.If):
+            if not (isinstance(node.test, ast.Name) and node.test.id == "TYPE_CHECKING"):
+                pending += node.body + node.orelse
+        elif isinstance(node, ast.Try):
+            pending += node.body + node.orelse + node.finalbody + [
+                statement for handler in node.handlers for statement in handler.body]
+        else:
+            yield node
+
+
 def _graph() -> nx.DiGraph:
     modules = {_module_name(p): p for p in PACKAGE.rglob("*.py")}
     graph = nx.DiGraph()
@@ -48,6 +67,74 @@ def _graph() -> nx.DiGraph:
 
 
 GRAPH, RAW = _graph()
+ON_IMPORT = {_module_name(p): _imports(p, top_level_only=True) for p in PACKAGE.rglob("*.py")}
+
+# The heavy packages, each behind an extra, and the parts allowed to import them (lazily,
+# where a command needs them).
+HEAVY = {"ortools": ("blockworld.hrc",),
+         "matplotlib": ("blockworld.tree", "blockworld.hrc", "blockworld.bench",
+                        "blockworld.task.colours"),
+         "starlette": ("blockworld.cell",), "uvicorn": ("blockworld.cell",),
+         "asyncua": ("blockworld.cell",), "cv2": ("blockworld.observe",),
+         "dask": ("blockworld.bench",), "distributed": ("blockworld.bench",)}
+# Parts that use the public layer (api, results); everything else lies beneath it.
+FRONT_ENDS = ("blockworld.cli", "blockworld.cell", "blockworld.testing", "blockworld.bench",
+              "blockworld.observe", "blockworld.__main__")
+
+
+def test_the_root_holds_the_public_layer_and_the_parts_only():
+    modules = sorted(p.stem for p in PACKAGE.glob("*.py"))
+    assert len(modules) <= 5
+    assert set(modules) <= {"__init__", "__main__", "api", "errors", "results"}
+
+
+def test_no_part_or_root_module_has_the_name_of_a_public_function():
+    # importing it would rebind `bw.NAME` to the module
+    import blockworld.api
+
+    names = {p.stem for p in PACKAGE.glob("*.py")} | {p.parent.name for p in PACKAGE.glob("*/__init__.py")}
+    assert names & set(blockworld.api.__all__) == set()
+
+
+def test_only_the_front_ends_use_the_public_layer():
+    layer = ("blockworld.api", "blockworld.results")
+    users = sorted({a for a, b in GRAPH.edges if any(_within(b, x) for x in layer)
+                    and not any(_within(a, x) for x in layer + FRONT_ENDS + ("blockworld",))})
+    assert users == []
+
+
+def test_the_result_types_and_errors_stand_alone():
+    # reading a result or an error costs nothing: results imports the plan type, errors nothing
+    assert {b for a, b in GRAPH.edges if a == "blockworld.results"} <= {"blockworld.task.plan"}
+    assert {t for t in RAW["blockworld.errors"] if t.startswith("blockworld")} == set()
+
+
+@pytest.mark.parametrize("package", sorted(HEAVY))
+def test_a_heavy_package_is_imported_only_by_its_parts(package):
+    found = sorted(name for name, targets in RAW.items()
+                   if any(_within(t, package) for t in targets)
+                   and not any(_within(name, part) for part in HEAVY[package]))
+    assert found == []
+
+
+def test_the_command_line_starts_without_heavy_packages():
+    """What `bwplan` imports before a command runs (module-level imports, followed through
+    the package) names no heavy package and not unified-planning: they load inside the
+    command that needs them."""
+    heavy = set(HEAVY) | {"unified_planning", "networkx", "bwplan_up"}
+    seen, pending, found = set(), ["blockworld.cli", "blockworld.__main__"], []
+    while pending:
+        name = pending.pop()
+        if name in seen or name not in ON_IMPORT:
+            continue
+        seen.add(name)
+        for target in ON_IMPORT[name]:
+            if target.split(".")[0] in heavy:
+                found.append((name, target))
+            parts = target.split(".")
+            # importing a.b.c runs a/__init__, a/b/__init__ and a/b/c
+            pending += [".".join(parts[:i]) for i in range(1, len(parts) + 1)]
+    assert found == []
 
 
 def _within(name: str, part: str) -> bool:

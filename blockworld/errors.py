@@ -28,7 +28,7 @@ class InputError(BwplanError):
     exit_code = ExitCode.INPUT
 
     def __init__(self, message: str, source: str = "", line: int = 0, column: int = 0,
-                 context: str = ""):
+                 context: str = "") -> None:
         super().__init__(message)
         self.message = message
         self.source = source
@@ -73,7 +73,7 @@ EXTRAS = {"ortools": "hrc", "matplotlib": "plot", "starlette": "cell", "uvicorn"
 class MissingExtra(UsageError):
     """A command or call needs a package of an extra that is not installed."""
 
-    def __init__(self, extra: str, what: str = "this"):
+    def __init__(self, extra: str, what: str = "this") -> None:
         super().__init__(f"{what} needs the {extra} extra: pip install 'bwplan[{extra}]'")
         self.extra = extra
 

@@ -58,7 +58,7 @@ def sha256_of(path: str) -> str:
 
 class Executive:
     def __init__(self, task: Task, cell: CellFile, settings: Settings, robot: RobotDriver,
-                 log: EventLog | None = None):
+                 log: EventLog | None = None) -> None:
         self.task, self.world, self.cell = task, task.world, cell
         self.settings, self.robot, self.log = settings, robot, log
         self.state: State = task.initial

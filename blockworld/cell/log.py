@@ -48,7 +48,7 @@ def read_events(path: str | Path) -> tuple[list[dict], list[str], int]:
 class EventLog:
     """An open log. New: the file must not exist (nothing is ever overwritten)."""
 
-    def __init__(self, path: str | Path, resume_at: int | None = None):
+    def __init__(self, path: str | Path, resume_at: int | None = None) -> None:
         self.path = Path(path)
         try:
             if resume_at is None:

@@ -87,7 +87,7 @@ def certificate_paths(security: Security) -> tuple[Path, Path]:
 class _OneUser:
     """asyncua user manager: the one configured user, nobody else (no anonymous access)."""
 
-    def __init__(self, security: Security):
+    def __init__(self, security: Security) -> None:
         self.security = security
 
     def get_user(self, iserver, username=None, password=None, certificate=None):
@@ -100,7 +100,7 @@ class _GuardedWrites(AttributeService):
     """Client writes to the door's writable variables go to `handler` (async, returns a
     status code); every other write takes asyncua's ordinary path."""
 
-    def __init__(self, aspace, handled: dict, handler):
+    def __init__(self, aspace, handled: dict, handler) -> None:
         super().__init__(aspace)
         self._handled, self._handler = handled, handler
 
@@ -177,7 +177,7 @@ class TwinServer:
     """`await TwinServer(executive, host, port).start()`; `await close()` when the run ends."""
 
     def __init__(self, executive, host: str = "127.0.0.1", port: int = 4840,
-                 security: Security | None = None):
+                 security: Security | None = None) -> None:
         if not is_loopback(host) and security is None:
             raise UsageError(f"--opcua {host}:{port}: a non-loopback address needs security: give "
                              "--opcua-user and --opcua-password (Basic256Sha256, SignAndEncrypt)")

@@ -9,6 +9,7 @@ import click
 from ..errors import ExitCode
 from . import planning
 from .group import EXIT_CODES, STATUS_EXIT, echo_warnings, load_cell_file, main
+from blockworld.task.ground import Task
 
 
 @main.command("assign", epilog=EXIT_CODES, short_help="Assign a plan's moves to the operator and the robot.")
@@ -55,7 +56,7 @@ def assign_command(problem, domain_path, plan_path, policy, compare, cell_path, 
     click.echo(json.dumps(assignment.as_json()) if as_json else assignment.text)
 
 
-def _given_plan(task, path):
+def _given_plan(task: Task, path):
     """The plan in a sas_plan file; an invalid one ends the command (exit 10) with the reason."""
     from ..task.plan import check_steps, read_plan, validate_task
 
@@ -68,7 +69,7 @@ def _given_plan(task, path):
     return plan
 
 
-def _planned(task, planner, heuristic):
+def _planned(task: Task, planner, heuristic):
     from ..api import solve
 
     result = solve(task, planner, heuristic)

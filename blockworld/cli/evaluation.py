@@ -87,7 +87,7 @@ def bench(paths, blocks, places, count, seed, ipc_paths, planners, heuristic, re
 @main.command("planners", short_help="List the installed planners and heuristics.",
               epilog=EXIT_CODES)
 @click.option("--json", "as_json", is_flag=True, help="Print one JSON object instead of tables.")
-def planners_command(as_json):
+def planners_command(as_json) -> None:
     """List every installed planner and heuristic: what each declares, its distribution, and
     the error of any plugin that failed to load (the others still work).
 

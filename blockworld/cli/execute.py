@@ -91,7 +91,7 @@ def execute(problem, domain_path, policy, cell_path, planner, heuristic, robot, 
 @click.argument("log", type=click.Path(dir_okay=False))
 @click.option("--fit-cell", "fit", type=click.Path(dir_okay=False),
               help="Write a cell file with the measured mean times per agent and action kind.")
-def report(log, fit):
+def report(log, fit) -> None:
     """Planned against measured times of a cell run's log.
 
     Per step and in total (as Table II), with the deviations and replans of the run in LOG.

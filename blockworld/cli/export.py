@@ -8,7 +8,7 @@ from .group import EXIT_CODES, echo_warnings, load_cell_file, main
 
 
 @main.group(epilog=EXIT_CODES)
-def export():
+def export() -> None:
     """Export a planned run for the digital twin.
 
     URScript for the robot's part, a Python 2.7 script for Visual Components.
@@ -54,7 +54,7 @@ def _emit(text: str, output: str | None) -> None:
 
 @export.command(epilog=EXIT_CODES)
 @_options
-def urscript(problem, domain_path, policy, cell_path, planner, heuristic, output):
+def urscript(problem, domain_path, policy, cell_path, planner, heuristic, output) -> None:
     """The robot's part as one URScript program.
 
     For the teach pendant, URSim or the controller's port 30002. The poses come from the cell file's [layout] table; wherever the robot must wait for the
@@ -77,7 +77,7 @@ def urscript(problem, domain_path, policy, cell_path, planner, heuristic, output
 @_options
 @click.option("--opcua", "address", default="127.0.0.1:4840", show_default=True,
               help="HOST:PORT of `bwplan execute --opcua`, written into the script's endpoint.")
-def vc(problem, domain_path, policy, cell_path, planner, heuristic, output, address):
+def vc(problem, domain_path, policy, cell_path, planner, heuristic, output, address) -> None:
     """A Python 2.7 script for Visual Components.
 
     For a Python Script behaviour (Python 2.7, as the paper used). It holds the initial and goal B and P vectors, the colours, the plan, the assignment, the

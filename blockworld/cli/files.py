@@ -12,7 +12,7 @@ from .group import EXIT_CODES, STRICT_HELP, echo_warnings, main
 @click.option("--domain", "domain_path", type=click.Path(dir_okay=False),
               help="Domain of a problem FILE (found as `bwplan run` finds it by default).")
 @click.option("--strict", is_flag=True, help=STRICT_HELP)
-def fmt(file, in_place, domain_path, strict):
+def fmt(file, in_place, domain_path, strict) -> None:
     """Print FILE, a domain or a problem, as canonical PDDL (checked first).
 
     \b
@@ -41,7 +41,7 @@ def fmt(file, in_place, domain_path, strict):
 @click.argument("file", type=click.Path(dir_okay=False))
 @click.option("--places", type=click.IntRange(min=1), help="Number of places (default: one per block).")
 @click.option("-o", "--output", type=click.Path(dir_okay=False), help="Write here instead of stdout.")
-def import_ipc(file, places, output):
+def import_ipc(file, places, output) -> None:
     """Convert an IPC 4-operator blocks problem FILE into the blockworld domain.
 
     Goal (on x y) becomes (above y x), (clear x) becomes (free x); (ontable x) is left
@@ -81,7 +81,7 @@ uniformly random colour of nine. The same arguments always write the same text."
 @click.option("--seed", type=int, default=0, show_default=True, help="Random seed.")
 @click.option("--partial", is_flag=True, help="Keep each goal fact with probability 1/2.")
 @click.option("-o", "--output", type=click.Path(dir_okay=False), help="Write here instead of stdout.")
-def generate(blocks, places, seed, partial, output):
+def generate(blocks, places, seed, partial, output) -> None:
     """Write a random blockworld problem (see the distribution below).
 
     \b

@@ -7,6 +7,7 @@ import traceback
 import click
 
 from ..errors import BwplanError, ExitCode, InputError, MissingExtra
+from blockworld.task.ground import Task
 
 EXIT_CODES = """\b
 Exit codes:
@@ -85,7 +86,7 @@ def vector_text(values) -> str:
     return "(" + ",".join("*" if v is None else str(int(v)) for v in values) + ")"
 
 
-def states_json(task) -> dict:
+def states_json(task: Task) -> dict:
     world = task.world
     entries = list(world.decode(task.initial))  # not world.vectors: numpy is slow to import
     bg, pg = task.goal.vectors(world)

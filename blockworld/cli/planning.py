@@ -12,6 +12,7 @@ from ..registry.entries import DEFAULT_HEURISTIC
 from ..tree import TABLE_FORMATS, TreeRecorder, check_path, export, format_table, table_rows
 from .group import (EXIT_CODES, STATUS_EXIT, STRICT_HELP, echo_warnings, load_cell_file, main,
                     states_json, vector_text)
+from blockworld.task.ground import Task
 
 
 @main.command(short_help="Plan for PROBLEM and print the plan.", epilog=EXIT_CODES)
@@ -131,7 +132,7 @@ def _search(problem, domain_path, planner, heuristic, weight, limits, record: bo
 @click.argument("problem", type=click.Path(dir_okay=False))
 @click.argument("file", type=click.Path(dir_okay=False))
 def tree(problem, file, domain_path, planner, heuristic, weight, max_expansions, timeout,
-         max_memory, tree_depth):
+         max_memory, tree_depth) -> None:
     """Search PROBLEM and write its search tree to FILE (format by extension); no plan printed.
 
     \b
@@ -155,7 +156,7 @@ tree.params.extend(p for p in run.params if p.name in {
     "tree_depth"})
 
 
-def _print_run(task, result) -> None:
+def _print_run(task: Task, result) -> None:
     if task.world is not None:
         states = states_json(task)
         click.echo(f"initial  B = {vector_text(states['initial']['B'])}  P = {vector_text(states['initial']['P'])}")
@@ -179,7 +180,7 @@ def _print_run(task, result) -> None:
 @click.argument("planfile", type=click.Path(dir_okay=False))
 @click.option("--domain", "domain_path", type=click.Path(dir_okay=False), help="Domain file.")
 @click.option("--strict", is_flag=True, help=STRICT_HELP)
-def validate_command(problem, planfile, domain_path, strict):
+def validate_command(problem, planfile, domain_path, strict) -> None:
     """Check that PLANFILE solves PROBLEM: valid, or the first failing step and why."""
     from ..api import load, validate
 

@@ -11,7 +11,7 @@ _QUIET_FOR = 1.0  # seconds: short searches print nothing
 class ProgressLine:
     """Rewrites one stderr line in place; `clear` removes it before the results print."""
 
-    def __init__(self, stream: TextIO):
+    def __init__(self, stream: TextIO) -> None:
         self.stream = stream
         self.shown = False
 

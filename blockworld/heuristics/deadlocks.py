@@ -48,7 +48,7 @@ _KERNELS_KEPT = 20_000  # answers kept (~100 B each); most searches need a few t
 class PositionAnalysis:
     """Precomputed goal structure; `must_move` and `bound` evaluate states."""
 
-    def __init__(self, world: World, goal: Goal):
+    def __init__(self, world: World, goal: Goal) -> None:
         self.world = world
         n = world.n
         self.wanted = list(goal.entries)
@@ -188,7 +188,7 @@ class OrderedHeuristic:
     """h(state), with the successor order it suggests (the lazy A* of `search.lazy` uses it)."""
     __slots__ = ("evaluate", "ordered_successors")
 
-    def __init__(self, evaluate, ordered_successors):
+    def __init__(self, evaluate, ordered_successors) -> None:
         self.evaluate, self.ordered_successors = evaluate, ordered_successors
 
     def __call__(self, state: State) -> int:

@@ -30,7 +30,7 @@ def bits(mask: int):
 class _Graph:
     __slots__ = ("out", "into")
 
-    def __init__(self, out: dict[int, int], into: dict[int, int]):
+    def __init__(self, out: dict[int, int], into: dict[int, int]) -> None:
         self.out, self.into = out, into
 
     @classmethod

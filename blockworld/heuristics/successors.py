@@ -52,7 +52,7 @@ class Children:
     """Iterates (move, child state); `evaluate(move, child)` is h(child), `estimate` is h
     or a lower bound that costs no feedback-set search."""
 
-    def __init__(self, analysis, state: State, deadlocks: bool):
+    def __init__(self, analysis, state: State, deadlocks: bool) -> None:
         world = analysis.world
         self.analysis, self.deadlocks, self.n = analysis, deadlocks, world.n
         self.entries = world.decode(state)

@@ -68,7 +68,7 @@ class Requirements:
     first use, or with `strict` fail at that position."""
 
     def __init__(self, declared: set[str], strict: bool = False,
-                 warnings: list[InputWarning] | None = None):
+                 warnings: list[InputWarning] | None = None) -> None:
         self.declared = declared
         self.strict = strict
         self.warnings = warnings if warnings is not None else []
@@ -91,7 +91,7 @@ class Requirements:
 class TypeTable:
     """The type hierarchy of a domain; `object` is the implicit root."""
 
-    def __init__(self, domain: Domain, leniency: "Requirements | None" = None):
+    def __init__(self, domain: Domain, leniency: "Requirements | None" = None) -> None:
         self.parent: dict[str, str] = {"object": "object"}
         source = domain.source
         leniency = leniency or Requirements(set())
@@ -181,7 +181,7 @@ class _FormulaChecker:
     """Checks formulas against declared predicates and functions, terms against a scope of
     typed names; quantifiers extend the scope for their body."""
 
-    def __init__(self, domain: Domain, types: TypeTable, source: str, requirements: Requirements):
+    def __init__(self, domain: Domain, types: TypeTable, source: str, requirements: Requirements) -> None:
         self.predicates = {p.name: p for p in domain.predicates}
         self.functions = {f.name: f for f in domain.functions}
         self.derived = {d.predicate.name for d in domain.derived}

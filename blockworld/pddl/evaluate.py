@@ -53,7 +53,7 @@ def _negated_atoms(formula: Formula, negated: bool = False):
 
 
 class Semantics:
-    def __init__(self, domain: Domain, problem: Problem):
+    def __init__(self, domain: Domain, problem: Problem) -> None:
         self.types = TypeTable(domain)
         self.object_type = {o.name: o.type for o in (*domain.constants, *problem.objects)}
         self.values = {ground(f.function, {}): f.value for f in problem.numeric_init}

@@ -13,6 +13,7 @@ from ..heuristics.base import HeuristicFn
 from ..search import Limits, SearchObserver, SearchResult, best_first, breadth_first
 from ..search.idastar import ida_star
 from ..search.lazy import lazy_astar
+from blockworld.task.world import State
 
 
 class Planner(Protocol):
@@ -57,14 +58,14 @@ class _BestFirst(VectorPlanner):
     def priority(self, **options):
         """The key `(g, h) -> tuple` the open list is ordered by."""
 
-    def solve(self, task, heuristic, limits, observer=None, **options):
+    def solve(self, task: Task, heuristic, limits, observer=None, **options):
         if heuristic is None:  # planners that take no heuristic (ucs) order by g alone
             heuristic = _zero
         return best_first(task.world, task.initial, task.goal, heuristic,
                           self.priority(**options), limits, observer)
 
 
-def _zero(state) -> float:
+def _zero(state: State) -> float:
     return 0.0
 
 
@@ -72,7 +73,7 @@ class AStar(_BestFirst):
     def priority(self, **options):
         return lambda g, h: (g + h, h)
 
-    def solve(self, task, heuristic, limits, observer=None, **options):
+    def solve(self, task: Task, heuristic, limits, observer=None, **options):
         """Partial expansion (`search.lazy`) when the heuristic orders successors; it is
         admissible then, so the plan is still optimal."""
         order = getattr(heuristic, "ordered_successors", None)
@@ -97,12 +98,12 @@ class GreedyBestFirst(_BestFirst):
 
 
 class BreadthFirst(VectorPlanner):
-    def solve(self, task, heuristic, limits, observer=None, **options):
+    def solve(self, task: Task, heuristic, limits, observer=None, **options):
         return breadth_first(task.world, task.initial, task.goal, limits, observer)
 
 
 class IterativeDeepeningAStar(VectorPlanner):
-    def solve(self, task, heuristic, limits, observer=None, **options):
+    def solve(self, task: Task, heuristic, limits, observer=None, **options):
         return ida_star(task.world, task.initial, task.goal, heuristic, limits, observer)
 
 

@@ -68,7 +68,7 @@ def out_of_position(world: World, state: State, goal: Goal) -> int:
     """
     want, goal_under = _goal_links(world, goal)
 
-    def accept(block, support):
+    def accept(block, support) -> bool:
         return want[support] in (None, block) and goal_under[block] in (None, support)
     return world.n - sum(_done_sweep(world, world.decode(state), accept))
 
@@ -80,7 +80,7 @@ class Unsolvable(Exception):
 class Stopped(Exception):
     """A limit ended the run: the status and reason `Guard.check` gave."""
 
-    def __init__(self, status: str, reason: str):
+    def __init__(self, status: str, reason: str) -> None:
         super().__init__(reason)
         self.status, self.reason = status, reason
 
@@ -99,7 +99,7 @@ class _Steps:
 
     EVERY = 16  # divides the guard's memory-check period, so memory is checked as often
 
-    def __init__(self, guard: Guard):
+    def __init__(self, guard: Guard) -> None:
         self.guard, self.count, self.next_check = guard, 0, 0
         self.cap = guard.limits.max_expansions
 
@@ -166,7 +166,7 @@ class _Board:
     the tower is needed)."""
 
     def __init__(self, world: World, entries, reserved: set[int], urgency=lambda block, below: INF,
-                 step: Step = _no_limits):
+                 step: Step = _no_limits) -> None:
         n = self.n = world.n
         self.step = step
         self.on = [v - 1 for v in entries]           # block on each location, or NONE
@@ -230,7 +230,7 @@ class _Builder:
 
     SAMPLE = 32  # candidates compared when a block must be dug out
 
-    def __init__(self, world: World, entries, support: list[int], step: Step = _no_limits):
+    def __init__(self, world: World, entries, support: list[int], step: Step = _no_limits) -> None:
         n = self.n = world.n
         self.support = support
         self.wanted = [NONE] * (n + world.m)         # the block the goal puts on a location

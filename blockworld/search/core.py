@@ -69,7 +69,7 @@ class Guard:
     """Checks the limits every few expansions; says why the search must stop, if it must.
     Every vector planner runs under one (the best-first engine, BFS, IDA*, towers)."""
 
-    def __init__(self, limits: Limits):
+    def __init__(self, limits: Limits) -> None:
         self.limits = limits
         self.start = time.perf_counter()
         self.deadline = self.start + limits.timeout if limits.timeout is not None else None

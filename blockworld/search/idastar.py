@@ -19,6 +19,7 @@ import math
 
 from ..task.world import Goal, State, World
 from .core import Guard, Heuristic, Limits, SearchObserver, SearchResult
+from blockworld.task.plan import Plan
 
 
 def ida_star(world: World, initial: State, goal: Goal, heuristic: Heuristic,
@@ -43,12 +44,12 @@ def ida_star(world: World, initial: State, goal: Goal, heuristic: Heuristic,
 
 
 class _DepthFirst:
-    def __init__(self, world, goal, heuristic, guard, observer):
+    def __init__(self, world: World, goal: Goal, heuristic, guard, observer) -> None:
         self.world, self.goal, self.heuristic = world, goal, heuristic
         self.guard, self.observer = guard, observer
         self.expanded = self.generated = 0
 
-    def result(self, status, plan, reason="", depth=0) -> SearchResult:
+    def result(self, status, plan: Plan, reason="", depth=0) -> SearchResult:
         return SearchResult(status, plan, self.expanded, self.generated, self.guard.elapsed(),
                             depth + 1, reason)
 

@@ -19,7 +19,7 @@ from ..task.world import Move, State, World
 class StateTable:
     """Every state reached: best g, the move that reached it with that g, closed or not."""
 
-    def __init__(self, world: World, initial: State):
+    def __init__(self, world: World, initial: State) -> None:
         self.world = world
         self.locations = world.n + world.m
         self.bits = world.n.bit_length()                 # a field holds 0..n
@@ -86,7 +86,7 @@ class OpenList:
     first wins ties. One FIFO bucket a key and a heap of the distinct keys: an open state
     costs one pointer."""
 
-    def __init__(self):
+    def __init__(self) -> None:
         self._buckets: dict[tuple, deque] = {}
         self._keys: list[tuple] = []
 

@@ -123,7 +123,7 @@ def _up_problem(task: Task) -> Any:
 class _UPValidator:
     """unified-planning's SequentialPlanValidator on the task; each distinct plan once."""
 
-    def __init__(self, problem: Any):
+    def __init__(self, problem: Any) -> None:
         self.problem = problem
         self.verdicts: dict[tuple[object, ...], str] = {}
 

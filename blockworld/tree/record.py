@@ -16,6 +16,7 @@ for none), plan_length (when solved), depth_limit (when cut). Files store vector
 from __future__ import annotations
 
 from typing import TYPE_CHECKING
+from blockworld.task.world import State
 
 if TYPE_CHECKING:
     from ..task.world import World
@@ -44,13 +45,13 @@ def vector_from_text(text: str) -> tuple[int, ...]:
 class TreeRecorder:
     """Implements the `SearchObserver` protocol of `blockworld.search.core`."""
 
-    def __init__(self, world: World):
+    def __init__(self, world: World) -> None:
         self.world = world
         self.nodes: list[tuple] = []         # (node, parent, move, state, g, h, duplicate)
         self.expansions: dict[int, int] = {}  # node -> expansion order
         self.path: list[int] = []             # node ids of the solution, root first
 
-    def generated(self, node, parent, move, state, g, h, duplicate) -> None:
+    def generated(self, node, parent, move, state: State, g, h, duplicate) -> None:
         self.nodes.append((node, parent, move, state, g, h, duplicate))
 
     def expanded(self, node, order) -> None:

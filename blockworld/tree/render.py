@@ -70,7 +70,7 @@ def _towers(b, p) -> list[list[int]]:
 class _Sizes:
     """Box geometry (inches) for the tree's numbers of blocks and places."""
 
-    def __init__(self, tree):
+    def __init__(self, tree) -> None:
         root = tree.nodes[ROOT]
         self.m = len(root["P"])
         places, blocks = tree.graph.get("places", ""), tree.graph.get("blocks", "")
@@ -132,7 +132,7 @@ def _layout(kept, children, column):
     return x, stubs, place(ROOT, 0.0)
 
 
-def _vector_line(ax, x, y, label, values, highlight, char):
+def _vector_line(ax, x, y, label, values, highlight, char) -> None:
     """`B=(0,3,1)` centred at x, the entry equal to `highlight` in blue and bold."""
     pieces = [[f"{label}=(", "black"]]
     for i, v in enumerate(values):
@@ -149,7 +149,7 @@ def _vector_line(ax, x, y, label, values, highlight, char):
         left += len(text) * char
 
 
-def _draw_node(ax, name, data, parent, cx, top, sizes):
+def _draw_node(ax, name, data, parent, cx, top, sizes) -> None:
     from matplotlib.patches import Ellipse, Rectangle
 
     w, h = sizes.width, sizes.height
@@ -193,7 +193,7 @@ def _moved_number(data, parent) -> int:
     return 0
 
 
-def _draw_towers(ax, name, data, cx, base, sizes, moved):
+def _draw_towers(ax, name, data, cx, base, sizes, moved) -> None:
     from matplotlib.patches import Rectangle
 
     left = cx - sizes.slot * sizes.m / 2
@@ -284,7 +284,7 @@ def _notes(tree, kept) -> list[str]:
     return notes
 
 
-def _draw_stub(ax, px, py, cx, top, hidden, sizes):
+def _draw_stub(ax, px, py, cx, top, hidden, sizes) -> None:
     from matplotlib.patches import Rectangle
 
     w = STUB * sizes.column - GAP

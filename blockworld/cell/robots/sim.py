@@ -13,7 +13,7 @@ from .base import Done, Failed, Outcome, RobotMove, RobotOptions, RobotPlugin
 
 
 class SimRobot:
-    def __init__(self, options: RobotOptions):
+    def __init__(self, options: RobotOptions) -> None:
         self.speed = options.speed
         self.drop_probability = options.drop_probability
         self.random = random.Random(options.seed)

@@ -114,7 +114,7 @@ def parse_host(text: str | None) -> tuple[str, int, int]:
 
 
 class URDriver:
-    def __init__(self, options: RobotOptions):
+    def __init__(self, options: RobotOptions) -> None:
         self.host, self.secondary_port, self.dashboard_port = parse_host(options.host)
         self.layout = options.layout
         self._dashboard: tuple[asyncio.StreamReader, asyncio.StreamWriter] | None = None

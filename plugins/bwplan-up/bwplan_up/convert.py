@@ -59,7 +59,7 @@ def up_problem(task: Task):
     return problem
 
 
-def from_up_plan(plan) -> Plan:
+def from_up_plan(plan: Plan) -> Plan:
     """A unified-planning SequentialPlan as bwplan's Plan (names as PDDL writes them)."""
     return Plan(tuple(PlanStep(step.action.name, tuple(str(p) for p in step.actual_parameters))
                       for step in plan.actions))

@@ -50,7 +50,7 @@ class UPPlanner:
     problems = ("PDDL problems unified-planning reads and the engine supports (grounded "
                 "first when the engine lacks equality or negative preconditions)")
 
-    def __init__(self, engine: str):
+    def __init__(self, engine: str) -> None:
         from unified_planning.engines import OptimalityGuarantee
 
         self.engine = engine
@@ -156,7 +156,7 @@ class UPFamily:
                 if factory.engine(name).is_oneshot_planner()
                 and not issubclass(factory.engine(name), MetaEngine)]
 
-    def __init__(self):
+    def __init__(self) -> None:
         self._planners: dict[str, UPPlanner] = {}
 
     def resolve(self, member: str) -> UPPlanner:

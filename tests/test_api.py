@@ -187,11 +187,11 @@ USER_FLAGS = ["--strict", "--follow-imports", "silent"]
 
 
 def test_the_public_api_passes_mypy_strict(tmp_path):
-    """The API's own modules (pyproject's [tool.mypy]), and a user's code that uses every
+    """The whole package and the bridge (pyproject's [tool.mypy]), and a user's code that uses every
     public name, checked with --strict; a wrong use is caught, so the types are real."""
     env = {**os.environ, "MYPYPATH": str(ROOT)}  # the editable install is an import hook mypy cannot follow
     mypy = [sys.executable, "-m", "mypy", "--cache-dir", str(tmp_path / "cache")]
-    own = subprocess.run(mypy, capture_output=True, text=True, cwd=ROOT, timeout=300)
+    own = subprocess.run(mypy, capture_output=True, text=True, cwd=ROOT, timeout=900)
     assert own.returncode == 0, own.stdout
     (tmp_path / "mypy.ini").write_text("[mypy]\n")  # not the repository's configuration
     user = tmp_path / "user.py"

@@ -36,6 +36,8 @@ its tower must be built on) must leave and come back.
 """
 from __future__ import annotations
 
+from typing import Any, Callable
+
 from .base import HeuristicFn, HeuristicSpec
 from .feedback import kernel_feedback, reduce
 from .successors import Children
@@ -53,7 +55,7 @@ class PositionAnalysis:
         n = world.n
         self.wanted = list(goal.entries)
         self.has_target = [False] * (n + 1)          # t(b) exists, by block number
-        target = [None] * (n + 1)
+        target: list[int | None] = [None] * (n + 1)
         for location, block in enumerate(goal.entries):
             if block > 0:
                 self.has_target[block] = True
@@ -62,27 +64,27 @@ class PositionAnalysis:
         # chain(x) without its place, as a block bitmask (bit b-1 for block b).
         self.chain_blocks = [0] * (n + 1)
         for block in range(1, n + 1):
-            mask, location = 0, target[block]
-            while location is not None and location < n:
-                mask |= 1 << location
-                location = target[location + 1]
+            mask, at = 0, target[block]
+            while at is not None and at < n:
+                mask |= 1 << at
+                at = target[at + 1]
             self.chain_blocks[block] = mask
         # The same with chain(x)'s place, over locations (bit L for location L), and for
         # each block the blocks whose chain holds it (those above it in its goal tower).
         self.chain_locations = [0] * (n + 1)
         self.chain_into = [0] * (n + 1)
         for block in range(1, n + 1):
-            mask, location = 0, target[block]
-            while location is not None:
-                mask |= 1 << location
-                if location >= n:
+            mask, at = 0, target[block]
+            while at is not None:
+                mask |= 1 << at
+                if at >= n:
                     break
-                self.chain_into[location + 1] |= 1 << (block - 1)
-                location = target[location + 1]
+                self.chain_into[at + 1] |= 1 << (block - 1)
+                at = target[at + 1]
             self.chain_locations[block] = mask
         # Shorter chains first: a block's goal support comes before it.
         self.goal_order = sorted(range(1, n + 1), key=lambda b: self.chain_blocks[b].bit_count())
-        self._fvs_cache: dict[tuple[int, ...], int] = {}
+        self._fvs_cache: dict[tuple[tuple[int, int], ...], int] = {}
 
     def towers(self, state: State) -> list[list[int]]:
         """Block numbers bottom to top on each place."""
@@ -188,7 +190,8 @@ class OrderedHeuristic:
     """h(state), with the successor order it suggests (the lazy A* of `search.lazy` uses it)."""
     __slots__ = ("evaluate", "ordered_successors")
 
-    def __init__(self, evaluate, ordered_successors) -> None:
+    def __init__(self, evaluate: Callable[[State], int],
+                 ordered_successors: Callable[..., Any]) -> None:
         self.evaluate, self.ordered_successors = evaluate, ordered_successors
 
     def __call__(self, state: State) -> int:

@@ -19,8 +19,10 @@ of their own).
 """
 from __future__ import annotations
 
+from collections.abc import Iterator
 
-def bits(mask: int):
+
+def bits(mask: int) -> Iterator[int]:
     while mask:
         low = mask & -mask
         yield low.bit_length()
@@ -111,15 +113,16 @@ class _Graph:
             both = succ & into[v]
             if both:
                 return [v, (both & -both).bit_length()]
-        best = None
+        best: list[int] | None = None
         for start in out:  # breadth-first: the shortest cycle through each vertex
-            start_bit, parent, frontier, length = 1 << (start - 1), {start: None}, [start], 1
+            start_bit, frontier, length = 1 << (start - 1), [start], 1
+            parent: dict[int, int | None] = {start: None}
             while frontier and (best is None or length < len(best)):
                 closing = next((v for v in frontier if out[v] & start_bit), None)
                 if closing is not None:
                     best = [closing]
-                    while parent[best[-1]] is not None:
-                        best.append(parent[best[-1]])
+                    while (before := parent[best[-1]]) is not None:
+                        best.append(before)
                     break
                 nxt = []
                 for v in frontier:
@@ -130,6 +133,7 @@ class _Graph:
                 frontier, length = nxt, length + 1
             if best is not None and len(best) == 3:  # no loops or two-cycles are left
                 break
+        assert best is not None, "a reduced graph holds a cycle"
         return best
 
     def disjoint_cycles(self) -> int:

@@ -44,15 +44,24 @@ stack x now stands on. tests/test_lazy.py checks every value against `bound`.
 """
 from __future__ import annotations
 
-from ..task.world import OPEN, State
+from array import array
+from collections.abc import Iterator
+from typing import TYPE_CHECKING
+
+from ..task.world import OPEN, Move, State
 from .feedback import cycle_packing
+
+if TYPE_CHECKING:
+    from .deadlocks import PositionAnalysis
+
+Child = tuple[Move, State]
 
 
 class Children:
     """Iterates (move, child state); `evaluate(move, child)` is h(child), `estimate` is h
     or a lower bound that costs no feedback-set search."""
 
-    def __init__(self, analysis, state: State, deadlocks: bool) -> None:
+    def __init__(self, analysis: PositionAnalysis, state: State, deadlocks: bool) -> None:
         world = analysis.world
         self.analysis, self.deadlocks, self.n = analysis, deadlocks, world.n
         self.entries = world.decode(state)
@@ -62,7 +71,7 @@ class Children:
         for location, block in enumerate(self.entries):
             if block:
                 self.support[block] = location
-        self._graph = None              # (cover, out), made on the first deadlock value
+        self._graph: tuple[list[int], dict[int, int]] | None = None  # (cover, out), made on the first deadlock value
         self._without: dict[int, tuple[int, int]] = {}  # x -> fvs(G - x): size, a set
         self._stacks: dict[int, tuple[int, int, int]] = {}  # z -> `_stack(z)`
         self._packings: dict[int, tuple[int, int]] = {}  # x -> `_packing(x)`
@@ -70,18 +79,18 @@ class Children:
         # object, so a spent cursor is freed at once, without the cycle collector.
         self._moves = _ordered(analysis, self.entries, self.moving, self.support)
 
-    def __iter__(self):
+    def __iter__(self) -> Iterator[Child]:
         return self._moves
 
-    def __next__(self):
+    def __next__(self) -> Child:
         return next(self._moves)
 
-    def evaluate(self, move, child: State) -> int:
+    def evaluate(self, move: Move, child: State) -> int:
         """h(child)."""
         value, exact = self.estimate(move, child)
         return value if exact else self._full(move)
 
-    def estimate(self, move, child: State) -> tuple[int, bool]:
+    def estimate(self, move: Move, child: State) -> tuple[int, bool]:
         """(h(child), True), or (a lower bound, False) when only the last case of the module
         docstring would give h: F is a lower bound there (fvs(G') >= fvs(G - x))."""
         x, _, z = move
@@ -127,11 +136,12 @@ class Children:
             known = self._packings[block] = cycle_packing(out, within & ~(1 << (block - 1)))
         return known
 
-    def _full(self, move) -> int:
+    def _full(self, move: Move) -> int:
         """The last case: fvs(G') on G', the parent's rows with x's bit fixed and x's row."""
         x, _, z = move
         analysis, block, bit = self.analysis, x + 1, 1 << x
         moving = self.moving | bit  # x must move (the other cases answered otherwise)
+        assert self._graph is not None  # made by `estimate`, which answered otherwise
         cover, out = self._graph
         _, under, covering = self._stack(z)
         out_x = (analysis.chain_blocks[block] | cover[block] & ~bit) & moving
@@ -142,7 +152,7 @@ class Children:
         return moving.bit_count() + analysis.minimum(graph)
 
     @staticmethod
-    def _cycle_through(bit, into, out_of, out, chosen) -> bool:
+    def _cycle_through(bit: int, into: int, out_of: int, out: dict[int, int], chosen: int) -> bool:
         """Is x on a cycle of G' once `chosen` (a minimum feedback set of G - x) is taken
         out? That is, does G - x - chosen, which has no cycle, lead from x's successors
         to its predecessors?"""
@@ -175,6 +185,7 @@ class Children:
                     break
                 location = support[location + 1]
             chains, covering = self.analysis.chain_locations, 0
+            assert self._graph is not None  # asked for deadlock values only
             for b in self._graph[1]:
                 if chains[b] & stack:
                     covering |= 1 << (b - 1)
@@ -182,10 +193,13 @@ class Children:
         return known
 
 
-def _ordered(analysis, entries, moving: int, support: list[int]):
+def _ordered(analysis: PositionAnalysis, entries: array[int], moving: int, support: list[int]
+             ) -> Iterator[Child]:
     """The children in the order of the module docstring, symmetric places once."""
     n, wanted, target = analysis.world.n, analysis.wanted, analysis.target
-    clear, places, seen = [], [], set()
+    clear: list[int] = []
+    places: list[int] = []
+    seen: set[int] = set()
     for location, block in enumerate(entries):
         if block:
             continue
@@ -197,7 +211,7 @@ def _ordered(analysis, entries, moving: int, support: list[int]):
     places.sort(key=lambda p: wanted[p] != OPEN)
     movers = [x for x in clear if moving >> x & 1]
     settled = [x for x in clear if not moving >> x & 1]
-    done = set()
+    done: set[int] = set()
     for x in movers:
         goal_support = target[x + 1]
         if (goal_support is not None and not entries[goal_support]
@@ -214,7 +228,7 @@ def _ordered(analysis, entries, moving: int, support: list[int]):
                     yield _child(entries, x, y, z)
 
 
-def _child(entries, x: int, y: int, z: int):
+def _child(entries: array[int], x: int, y: int, z: int) -> Child:
     child = entries[:]
     child[y] = 0
     child[z] = x + 1

@@ -7,12 +7,14 @@ name twice.
 """
 from __future__ import annotations
 
+from collections.abc import Iterable
 from dataclasses import dataclass
+from typing import Any, cast
 
 from ..errors import SemanticError
-from .model import (And, Atom, Domain, Equals, Exists, Expression, Forall, Formula,
-                    FunctionTerm, Imply, Increase, Not, Or, Pos, Predicate, Problem, TypedName,
-                    When)
+from .model import (Action, And, Atom, Domain, Equals, Exists, Expression, Forall, Formula,
+                    Function, FunctionTerm, Imply, Increase, Not, Or, Pos, Predicate, Problem, Requirement,
+                    TypedName, When)
 
 KNOWN_REQUIREMENTS = {
     ":strips", ":typing", ":equality", ":negative-preconditions", ":disjunctive-preconditions",
@@ -40,7 +42,7 @@ def _fail(source: str, pos: Pos, message: str) -> SemanticError:
     return SemanticError(message, source, pos.line, pos.column)
 
 
-def declared_requirements(*requirement_lists) -> set[str]:
+def declared_requirements(*requirement_lists: Iterable[Requirement]) -> set[str]:
     names = {r.name for reqs in requirement_lists for r in reqs}
     pending = list(names)
     while pending:
@@ -135,10 +137,10 @@ class TypeTable:
 
     def is_subtype(self, actual: str, wanted: str) -> bool:
         # Asked once per argument of every fact: remembered, for problems of 1,000 blocks.
-        known = self.__dict__.setdefault("_subtype", {})
+        known: dict[tuple[str, str], bool] = self.__dict__.setdefault("_subtype", {})
         if (actual, wanted) not in known:
             wanted_members = set(self.members(wanted))
-            known[actual, wanted] = all(self.ancestors(a) & wanted_members
+            known[actual, wanted] = all(bool(self.ancestors(a) & wanted_members)
                                         for a in self.members(actual))
         return known[actual, wanted]
 
@@ -148,7 +150,8 @@ class TypeTable:
                 raise _fail(source, typed.pos, f"{what} '{typed.name}' has undeclared type '{member}'")
 
 
-def _check_unique(source: str, names, what: str) -> None:
+def _check_unique(source: str, names: Iterable[TypedName | Function | Predicate | Action],
+                  what: str) -> None:
     seen: set[str] = set()
     for typed in names:
         if typed.name in seen:
@@ -168,7 +171,7 @@ def _check_placeholders(source: str, predicate: Predicate, leniency: Requirement
         seen.add(typed.name)
 
 
-def _check_requirements(source: str, requirements) -> None:
+def _check_requirements(source: str, requirements: Iterable[Requirement]) -> None:
     for req in requirements:
         if req.name not in KNOWN_REQUIREMENTS:
             raise _fail(source, req.pos, f"unknown requirement '{req.name}'")
@@ -198,7 +201,8 @@ class _FormulaChecker:
             raise _fail(self.source, pos, f"undeclared {kind} '{term}'")
         return scope[term]
 
-    def _applied(self, what: str, declarations: dict, name: str, args, arg_pos, pos: Pos,
+    def _applied(self, what: str, declarations: dict[str, Any], name: str, args: tuple[str, ...],
+                 arg_pos: tuple[Pos, ...], pos: Pos,
                  scope: dict[str, str]) -> None:
         """A predicate or function applied to terms: declared, arity, argument types."""
         declared = declarations.get(name)
@@ -267,7 +271,7 @@ class _FormulaChecker:
                 self.effect(part, scope)
         elif isinstance(formula, Atom) or (isinstance(formula, Not)
                                            and isinstance(formula.formula, Atom)):
-            atom = formula if isinstance(formula, Atom) else formula.formula
+            atom = cast(Atom, formula if isinstance(formula, Atom) else formula.formula)
             self.atom(atom, scope)
             if atom.predicate in self.derived:
                 raise _fail(self.source, atom.pos, f"derived predicate '{atom.predicate}' "
@@ -302,7 +306,7 @@ def _check_functions(source: str, domain: Domain, types: TypeTable,
         requirements.need(_NUMERIC, source, domain.functions[0].pos, "':functions'")
 
 
-def _check_derived(source: str, domain: Domain, checker: _FormulaChecker, constants: dict,
+def _check_derived(source: str, domain: Domain, checker: _FormulaChecker, constants: dict[str, str],
                    requirements: Requirements) -> None:
     for rule in domain.derived:
         requirements.need(":derived-predicates", source, rule.pos, "':derived'")
@@ -318,7 +322,7 @@ def _check_derived(source: str, domain: Domain, checker: _FormulaChecker, consta
         checker.condition(rule.formula, scope)
 
 
-def _uses_types(domain: Domain):
+def _uses_types(domain: Domain) -> TypedName | None:
     """The first type or typed declaration of the domain, or None when it uses no types."""
     if domain.types:
         return domain.types[0]

@@ -7,6 +7,8 @@ and constants of their type; derived predicates hold in the least fixpoint of th
 from __future__ import annotations
 
 import itertools
+from collections.abc import Iterator
+from typing import cast
 from dataclasses import dataclass, field
 
 from ..errors import UsageError
@@ -36,7 +38,7 @@ def ground(atom: Atom | FunctionTerm, bind: Bind) -> Fact:
     return (name, *(bind.get(a, a) for a in atom.args))
 
 
-def _negated_atoms(formula: Formula, negated: bool = False):
+def _negated_atoms(formula: Formula, negated: bool = False) -> Iterator[str]:
     if isinstance(formula, Atom):
         if negated:
             yield formula.predicate
@@ -71,7 +73,7 @@ class Semantics:
                                         if self.types.is_subtype(t, type_name)]
         return self._objects[type_name]
 
-    def bindings(self, variables: tuple[TypedName, ...], bind: Bind):
+    def bindings(self, variables: tuple[TypedName, ...], bind: Bind) -> Iterator[Bind]:
         choices = [self.objects(v.type) for v in variables]
         for values in itertools.product(*choices):
             yield bind | {v.name: value for v, value in zip(variables, values)}
@@ -140,7 +142,7 @@ class Semantics:
         elif isinstance(effect, Atom):
             into.adds.add(ground(effect, bind))
         elif isinstance(effect, Not):
-            into.deletes.add(ground(effect.formula, bind))
+            into.deletes.add(ground(cast(Atom, effect.formula), bind))  # the checker allows atoms only
         elif isinstance(effect, When):
             if self.holds(effect.condition, facts, bind) is None:
                 self.change(effect.effect, facts, bind, into)

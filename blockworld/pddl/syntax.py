@@ -11,6 +11,8 @@ import hashlib
 import os
 import sys
 from pathlib import Path
+from collections.abc import Iterable
+from typing import Any, cast
 
 from lark import Lark, Token, Transformer, v_args
 from lark.exceptions import UnexpectedCharacters, UnexpectedEOF, UnexpectedInput, UnexpectedToken
@@ -24,7 +26,7 @@ from .model import (Action, And, Atom, Derived, Domain, Equals, Exists, Forall, 
 
 
 def _pos(token: Token) -> Pos:
-    return Pos(token.line, token.column)
+    return Pos(token.line or 0, token.column or 0)
 
 
 def _number(token: Token) -> int | float:
@@ -32,16 +34,18 @@ def _number(token: Token) -> int | float:
 
 
 @v_args(inline=True)
-class _Builder(Transformer):
+class _Builder(Transformer[Token, Any]):
 
     @staticmethod
-    def _error(message: str, token: Token) -> InputError:
+    def _error(message: str, token: Token | None) -> InputError:
         # The source is filled in by _parse: one parser (and builder) serves every file.
-        return ParseError(message, "", token.line, token.column)
+        return ParseError(message, "", (token and token.line) or 0, (token and token.column) or 0)
 
     # ------------------------------------------------------------ typed lists
-    def typed_list(self, *items):
-        result, pending, dash = [], [], None
+    def typed_list(self, *items: Any) -> Any:
+        result: list[TypedName] = []
+        pending: list[Token] = []
+        dash: Token | None = None
         for item in items:
             if isinstance(item, Token) and item.type == "DASH":
                 dash = item
@@ -55,32 +59,34 @@ class _Builder(Transformer):
         result.extend(TypedName(t.lower(), "object", _pos(t)) for t in pending)
         return tuple(result)
 
-    def type_spec(self, name):
+    def type_spec(self, name: Any) -> Any:
         return name.lower(), name
 
-    def either_type(self, *names):
+    def either_type(self, *names: Any) -> Any:
         # `(either a b)` is kept as its canonical text; the checker resolves it.
         return "(either " + " ".join(n.lower() for n in names) + ")", names[0]
 
     # ------------------------------------------------------------ domain
-    def requirements(self, *reqs):
+    def requirements(self, *reqs: Any) -> Any:
         return ("requirements", tuple(Requirement(r.lower(), _pos(r)) for r in reqs))
 
-    def types(self, names):
+    def types(self, names: Any) -> Any:
         return ("types", names)
 
-    def constants(self, names):
+    def constants(self, names: Any) -> Any:
         return ("constants", names)
 
-    def predicate_decl(self, name, params):
+    def predicate_decl(self, name: Any, params: Any) -> Any:
         return Predicate(name.lower(), params, _pos(name))
 
-    def predicates(self, *decls):
+    def predicates(self, *decls: Any) -> Any:
         return ("predicates", decls)
 
-    def functions(self, keyword, *items):
+    def functions(self, keyword: Any, *items: Any) -> Any:
         # Read flat like a typed list: `(f ?x) (g) - number`; an untyped function is numeric.
-        result, pending, dash = [], [], keyword
+        result: list[Function] = []
+        pending: list[Any] = []
+        dash: Token = keyword
         for item in items:
             if isinstance(item, Token):
                 dash = item
@@ -94,26 +100,26 @@ class _Builder(Transformer):
         result.extend(Function(p.name, p.parameters, "number", p.pos) for p in pending)
         return ("functions", tuple(result))
 
-    def derived(self, keyword, predicate, formula):
+    def derived(self, keyword: Any, predicate: Any, formula: Any) -> Any:
         return ("derived", (Derived(predicate, formula, _pos(keyword)),))
 
-    def parameters(self, params):
+    def parameters(self, params: Any) -> Any:
         return ("parameters", params)
 
-    def precondition(self, formula):
+    def precondition(self, formula: Any) -> Any:
         return ("precondition", formula)
 
-    def effect(self, formula):
+    def effect(self, formula: Any) -> Any:
         return ("effect", formula)
 
-    def action(self, name, *parts):
-        fields = {"parameters": (), "precondition": And(()), "effect": And(())}
+    def action(self, name: Any, *parts: Any) -> Any:
+        fields: dict[str, Any] = {"parameters": (), "precondition": And(()), "effect": And(())}
         for kind, value in parts:
             fields[kind] = value
         return ("action", Action(name.lower(), pos=_pos(name), **fields))
 
-    def domain(self, name, *sections):
-        collected = {"requirements": [], "types": [], "constants": [], "predicates": [],
+    def domain(self, name: Any, *sections: Any) -> Any:
+        collected: dict[str, list[Any]] = {"requirements": [], "types": [], "constants": [], "predicates": [],
                      "action": [], "functions": [], "derived": []}
         for kind, value in sections:
             if kind == "action":
@@ -126,26 +132,26 @@ class _Builder(Transformer):
                       functions=tuple(collected["functions"]), derived=tuple(collected["derived"]))
 
     # ------------------------------------------------------------ problem
-    def problem_domain(self, name):
+    def problem_domain(self, name: Any) -> Any:
         return ("domain", (name.lower(), _pos(name)))
 
-    def objects(self, names):
+    def objects(self, names: Any) -> Any:
         return ("objects", names)
 
-    def init(self, *elements):
+    def init(self, *elements: Any) -> Any:
         return ("init", elements)
 
-    def numeric_fact(self, sign, function, value):
+    def numeric_fact(self, sign: Any, function: Any, value: Any) -> Any:
         return NumericFact(function, _number(value), _pos(sign))
 
-    def goal(self, formula):
+    def goal(self, formula: Any) -> Any:
         return ("goal", formula)
 
-    def metric(self, direction, expression):
+    def metric(self, direction: Any, expression: Any) -> Any:
         return ("metric", Metric(direction.lower(), expression, _pos(direction)))
 
-    def problem(self, name, *sections):
-        collected = {"requirements": [], "objects": [], "init": [], "goal": [], "domain": [],
+    def problem(self, name: Any, *sections: Any) -> Any:
+        collected: dict[str, list[Any]] = {"requirements": [], "objects": [], "init": [], "goal": [], "domain": [],
                      "metric": []}
         for kind, value in sections:
             if kind in ("goal", "domain", "metric"):
@@ -165,56 +171,56 @@ class _Builder(Transformer):
                        metric=collected["metric"][0] if collected["metric"] else None)
 
     # ------------------------------------------------------------ formulas
-    def atom(self, name, *terms):
+    def atom(self, name: Any, *terms: Any) -> Any:
         return Atom(name.lower(), tuple([t.lower() for t in terms]), _pos(name),
                     tuple([Pos(t.line, t.column) for t in terms]))
 
-    def conjunction(self, keyword, *parts):
+    def conjunction(self, keyword: Any, *parts: Any) -> Any:
         # Nested conjunctions are flattened here, so deep (and (and ...)) stays shallow.
-        flat = []
+        flat: list[Any] = []
         for part in parts:
             flat.extend(part.parts if isinstance(part, And) else (part,))
         return And(tuple(flat), _pos(keyword))
 
-    def empty(self):
+    def empty(self) -> Any:
         return And(())
 
-    def disjunction(self, keyword, *parts):
+    def disjunction(self, keyword: Any, *parts: Any) -> Any:
         return Or(parts, _pos(keyword))
 
-    def negation(self, keyword, formula):
+    def negation(self, keyword: Any, formula: Any) -> Any:
         return Not(formula, _pos(keyword))
 
-    def implication(self, keyword, condition, consequence):
+    def implication(self, keyword: Any, condition: Any, consequence: Any) -> Any:
         return Imply(condition, consequence, _pos(keyword))
 
-    def exists(self, keyword, variables, formula):
+    def exists(self, keyword: Any, variables: Any, formula: Any) -> Any:
         return Exists(variables, formula, _pos(keyword))
 
-    def forall(self, keyword, variables, formula):
+    def forall(self, keyword: Any, variables: Any, formula: Any) -> Any:
         return Forall(variables, formula, _pos(keyword))
 
-    def when(self, keyword, condition, effect):
+    def when(self, keyword: Any, condition: Any, effect: Any) -> Any:
         return When(condition, effect, _pos(keyword))
 
-    def increase(self, keyword, function, value):
+    def increase(self, keyword: Any, function: Any, value: Any) -> Any:
         return Increase(function, value, _pos(keyword))
 
-    def number(self, token):
+    def number(self, token: Any) -> Any:
         return _number(token)
 
-    def function_term(self, name, *terms):
+    def function_term(self, name: Any, *terms: Any) -> Any:
         return FunctionTerm(name.lower(), tuple(t.lower() for t in terms), _pos(name),
                             tuple(_pos(t) for t in terms))
 
-    def equality(self, sign, left, right):
+    def equality(self, sign: Any, left: Any, right: Any) -> Any:
         return Equals(left.lower(), right.lower(), _pos(sign), (_pos(left), _pos(right)))
 
     # ------------------------------------------------------------ plans
-    def plan_step(self, name, *args):
+    def plan_step(self, name: Any, *args: Any) -> Any:
         return PlanStep(name.lower(), tuple(a.lower() for a in args), _pos(name))
 
-    def plan(self, *steps):
+    def plan(self, *steps: Any) -> Any:
         return steps
 
 
@@ -248,8 +254,8 @@ def _parser(start: str) -> Lark:
                 transformer=_Builder(), cache=_table_cache(start))
 
 
-def _describe(terminals) -> str:
-    names = []
+def _describe(terminals: Iterable[str]) -> str:
+    names: list[str] = []
     for t in sorted(terminals):
         if t in _TERMINAL_TEXT:
             names.append(_TERMINAL_TEXT[t])
@@ -274,17 +280,19 @@ def _syntax_error(err: UnexpectedInput, text: str, source: str) -> ParseError:
         if err.token.type == "$END":
             line, column = end_position(text)
         # LALR's merged states over-report what was expected; ask the parser what it accepts.
-        expected = (err.interactive_parser.accepts() if err.interactive_parser else None) or err.expected
+        accepted: set[str] | None = (err.interactive_parser.accepts()  # type: ignore[no-untyped-call]
+                                     if err.interactive_parser else None)
+        expected = accepted or err.expected
         message = f"unexpected {found}, expected {_describe(expected)}"
     else:
         assert isinstance(err, UnexpectedCharacters)
         line, column = err.line, err.column
-        char = text[err.pos_in_stream]
+        char = text[err.pos_in_stream or 0]
         message = f"unexpected character {char!r}"
     return ParseError(message, source, line, column, context_line(text, line, column))
 
 
-def _parse(text: str, source: str, start: str):
+def _parse(text: str, source: str, start: str) -> Any:
     check_nesting(text, source)
     try:
         result = _parser(start).parse(text)
@@ -308,12 +316,12 @@ def _comments(text: str) -> tuple[tuple[int, str], ...]:
 
 def parse_pddl(text: str, source: str = "<string>") -> Domain | Problem:
     """Parse a domain or a problem, whichever the text defines."""
-    return _parse(text, source, "start")
+    return cast("Domain | Problem", _parse(text, source, "start"))
 
 
 def parse_plan(text: str, source: str = "<string>") -> tuple[PlanStep, ...]:
     """Parse a plan file: one `(action arg ...)` a line; `;` comments (such as the cost line)."""
-    return _parse(text, source, "plan")
+    return cast("tuple[PlanStep, ...]", _parse(text, source, "plan"))
 
 
 def read_text(path: str | Path) -> str:

@@ -5,14 +5,17 @@ Reading what this writes gives an equal model (positions aside): `bwplan fmt` re
 """
 from __future__ import annotations
 
+from collections.abc import Iterable, Sequence
+from typing import Any
+
 from .model import (Action, And, Atom, Derived, Domain, Equals, Exists, Expression, Forall,
                     Formula, Function, FunctionTerm, Imply, Increase, Not, NumericFact, Or,
-                    Predicate, Problem, TypedName, When)
+                    Predicate, Problem, Requirement, TypedName, When)
 
 WIDTH = 90  # a formula longer than this is broken over lines
 
 
-def _number(value) -> str:
+def _number(value: float) -> str:
     return str(int(value)) if float(value).is_integer() else repr(float(value))
 
 
@@ -107,18 +110,18 @@ def _action(action: Action) -> str:
     return "\n".join(lines) + ")"
 
 
-def _requirements(requirements) -> list[tuple[int, str]]:
+def _requirements(requirements: Sequence[Requirement]) -> list[tuple[int, str]]:
     if not requirements:
         return []
     return [(requirements[0].pos.line,
              "  (:requirements " + " ".join(r.name for r in requirements) + ")")]
 
 
-def _first_line(items) -> int:
+def _first_line(items: Sequence[Any]) -> int:
     return items[0].pos.line if items else 0
 
 
-def _with_comments(units: list[tuple[int, str]], comments) -> str:
+def _with_comments(units: list[tuple[int, str]], comments: Iterable[tuple[int, str]]) -> str:
     """Join the sections; each comment goes before the first section that starts after it
     (a comment inside a section moves to before the next one), the rest at the end."""
     pending = list(comments)
@@ -162,7 +165,7 @@ def write_problem(problem: Problem) -> str:
     if problem.objects:
         units.append((_first_line(problem.objects),
                       _section(":objects", typed_list(problem.objects))))
-    init = [*problem.init, *problem.numeric_init]
+    init: list[Atom | NumericFact] = [*problem.init, *problem.numeric_init]
     units.append((min((f.pos.line for f in init), default=0), _section(
         ":init", [*map(str, problem.init), *map(_numeric_fact, problem.numeric_init)])))
     units.append((problem.goal.pos.line, f"  (:goal {_formula_lines(problem.goal, 9)})"))

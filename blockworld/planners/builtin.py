@@ -6,14 +6,15 @@ from __future__ import annotations
 
 import abc
 from dataclasses import dataclass
-from typing import Protocol
+from typing import Any, Protocol
 
 from ..task.ground import Task
 from ..heuristics.base import HeuristicFn
 from ..search import Limits, SearchObserver, SearchResult, best_first, breadth_first
+from ..search.core import Priority
 from ..search.idastar import ida_star
 from ..search.lazy import lazy_astar
-from blockworld.task.world import State
+from ..task.world import Goal, State, World
 
 
 class Planner(Protocol):
@@ -29,7 +30,7 @@ class Planner(Protocol):
         """None when the planner can take the task, else the reason it cannot."""
 
     def solve(self, task: Task, heuristic: HeuristicFn | None, limits: Limits,
-              observer: SearchObserver | None = None, **options) -> SearchResult:
+              observer: SearchObserver | None = None, **options: Any) -> SearchResult:
         """Plan; `SearchResult.plan` is a tuple of moves or a `Plan`; counts may be None."""
 
 
@@ -49,20 +50,27 @@ class VectorPlanner(abc.ABC):
 
     @abc.abstractmethod
     def solve(self, task: Task, heuristic: HeuristicFn | None, limits: Limits,
-              observer: SearchObserver | None = None, **options) -> SearchResult:
+              observer: SearchObserver | None = None, **options: Any) -> SearchResult:
         """Search; `options` carries planner-specific settings such as `weight`."""
+
+
+def _vectors(task: Task) -> tuple[World, State, Goal]:
+    """The task's world, initial state and goal: a task `supports` accepted has all three."""
+    assert task.world is not None and task.initial is not None and task.goal is not None, \
+        task.shape_error
+    return task.world, task.initial, task.goal
 
 
 class _BestFirst(VectorPlanner):
     @abc.abstractmethod
-    def priority(self, **options):
+    def priority(self, **options: Any) -> Priority:
         """The key `(g, h) -> tuple` the open list is ordered by."""
 
-    def solve(self, task: Task, heuristic, limits, observer=None, **options):
+    def solve(self, task: Task, heuristic: HeuristicFn | None, limits: Limits,
+              observer: SearchObserver | None = None, **options: Any) -> SearchResult:
         if heuristic is None:  # planners that take no heuristic (ucs) order by g alone
             heuristic = _zero
-        return best_first(task.world, task.initial, task.goal, heuristic,
-                          self.priority(**options), limits, observer)
+        return best_first(*_vectors(task), heuristic, self.priority(**options), limits, observer)
 
 
 def _zero(state: State) -> float:
@@ -70,41 +78,44 @@ def _zero(state: State) -> float:
 
 
 class AStar(_BestFirst):
-    def priority(self, **options):
+    def priority(self, **options: Any) -> Priority:
         return lambda g, h: (g + h, h)
 
-    def solve(self, task: Task, heuristic, limits, observer=None, **options):
+    def solve(self, task: Task, heuristic: HeuristicFn | None, limits: Limits,
+              observer: SearchObserver | None = None, **options: Any) -> SearchResult:
         """Partial expansion (`search.lazy`) when the heuristic orders successors; it is
         admissible then, so the plan is still optimal."""
         order = getattr(heuristic, "ordered_successors", None)
-        if order is None:
+        if order is None or heuristic is None:
             return super().solve(task, heuristic, limits, observer, **options)
-        return lazy_astar(task.world, task.initial, task.goal, heuristic, order, limits, observer)
+        return lazy_astar(*_vectors(task), heuristic, order, limits, observer)
 
 
 class WeightedAStar(_BestFirst):
-    def priority(self, weight: float = 2.0, **options):
+    def priority(self, weight: float = 2.0, **options: Any) -> Priority:
         return lambda g, h: (g + weight * h, h)
 
 
 class UniformCost(_BestFirst):
-    def priority(self, **options):
+    def priority(self, **options: Any) -> Priority:
         return lambda g, h: (g,)
 
 
 class GreedyBestFirst(_BestFirst):
-    def priority(self, **options):
+    def priority(self, **options: Any) -> Priority:
         return lambda g, h: (h, g)
 
 
 class BreadthFirst(VectorPlanner):
-    def solve(self, task: Task, heuristic, limits, observer=None, **options):
-        return breadth_first(task.world, task.initial, task.goal, limits, observer)
+    def solve(self, task: Task, heuristic: HeuristicFn | None, limits: Limits,
+              observer: SearchObserver | None = None, **options: Any) -> SearchResult:
+        return breadth_first(*_vectors(task), limits, observer)
 
 
 class IterativeDeepeningAStar(VectorPlanner):
-    def solve(self, task: Task, heuristic, limits, observer=None, **options):
-        return ida_star(task.world, task.initial, task.goal, heuristic, limits, observer)
+    def solve(self, task: Task, heuristic: HeuristicFn | None, limits: Limits,
+              observer: SearchObserver | None = None, **options: Any) -> SearchResult:
+        return ida_star(*_vectors(task), _zero if heuristic is None else heuristic, limits, observer)
 
 
 ASTAR = AStar("astar", "A* with f = g + h (the paper's planner)", True, True, True)

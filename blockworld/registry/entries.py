@@ -16,6 +16,7 @@ import json
 import os
 import sys
 from dataclasses import dataclass
+from typing import Any, cast
 
 from ..errors import BwplanError, UsageError
 
@@ -36,7 +37,7 @@ class Entry:
     name: str
     distribution: str
     target: str            # module:attribute
-    loaded: object = None
+    loaded: Any = None     # what the entry point names: duck-typed (planner, heuristic, ...)
     error: str | None = None
 
 
@@ -48,13 +49,13 @@ class Registry:
     @property
     def entries(self) -> dict[str, Entry]:
         if self._entries is None:
-            found = {}
+            found: dict[str, Entry] = {}
             for name, dist, value in installed_entry_points().get(GROUPS[self.kind], []):
                 found.setdefault(name, Entry(name, dist, value))
             self._entries = dict(sorted(found.items()))
         return self._entries
 
-    def _load(self, entry: Entry) -> object:
+    def _load(self, entry: Entry) -> Any:
         if entry.loaded is None and entry.error is None:
             try:
                 entry.loaded = _load_target(entry.target)
@@ -78,7 +79,7 @@ class Registry:
     def names(self) -> list[str]:
         """Every name this registry answers, family members included (loads families);
         plugins that fail to load answer none."""
-        result = []
+        result: list[str] = []
         for entry in self.entries.values():
             loaded = self._load(entry)
             if entry.error:
@@ -89,7 +90,7 @@ class Registry:
                 result.append(entry.name)
         return result
 
-    def get(self, name: str):
+    def get(self, name: str) -> Any:
         family, _, member = name.partition(":")
         entry = self.entries.get(family if member else name)
         if entry is None:
@@ -114,7 +115,7 @@ class Registry:
         return loaded
 
 
-def _path_key() -> list:
+def _path_key() -> list[list[Any]]:
     """What the installed distributions depend on: every folder on sys.path and its mtime
     (installing, upgrading or removing a distribution rewrites its site-packages folder)."""
     key = []
@@ -170,7 +171,7 @@ def installed_entry_points() -> dict[str, list[list[str]]]:
             with open(path) as handle:
                 cached = json.load(handle)
             if cached["key"] == key and set(cached["groups"]) == set(GROUPS.values()):
-                return cached["groups"]
+                return cast("dict[str, list[list[str]]]", cached["groups"])
         except (OSError, ValueError, KeyError, TypeError):
             pass  # no cache yet, or a stale or damaged one: scan again
     groups = _scan()
@@ -179,7 +180,7 @@ def installed_entry_points() -> dict[str, list[list[str]]]:
     return groups
 
 
-def is_family(obj) -> bool:
+def is_family(obj: object) -> bool:
     return hasattr(obj, "members") and hasattr(obj, "resolve")
 
 

@@ -14,13 +14,13 @@ import os
 import time
 from collections import deque
 from dataclasses import dataclass, field
-from typing import Callable, Protocol
+from typing import Any, Callable, Protocol, cast
 
 from ..task.world import Goal, Move, State, World
 from .store import OpenList, StateTable
 
 Heuristic = Callable[[State], float]
-Priority = Callable[[int, float], tuple]
+Priority = Callable[[int, float], tuple[float, ...]]
 
 _CHECK_EVERY = 64     # expansions between memory checks (the clock is read every expansion)
 _PROGRESS_EVERY = 0.25  # seconds between progress reports
@@ -47,7 +47,7 @@ class SearchResult:
     seconds: float = 0.0
     stored: int = 0                   # distinct states kept
     reason: str = ""                  # what stopped it, for timeout and limit
-    extra: dict = field(default_factory=dict)
+    extra: dict[str, Any] = field(default_factory=dict)
 
 
 class SearchObserver(Protocol):
@@ -124,7 +124,7 @@ def best_first(world: World, initial: State, goal: Goal, heuristic: Heuristic,
     table = StateTable(world, initial)
     root = table.key(initial)
     table.record(root, 0, None)
-    node_ids = {root: 0} if observer is not None else None  # node holding a state's best path
+    node_ids: dict[int, int] = {root: 0} if observer is not None else {}  # a state's best path's node
     frontier = OpenList()
     # g joins the key so that a popped entry says which g it was pushed with; for every
     # built-in priority g follows from the other parts, so the order is unchanged.
@@ -133,8 +133,9 @@ def best_first(world: World, initial: State, goal: Goal, heuristic: Heuristic,
     if observer is not None:
         observer.generated(0, None, None, initial, 0, h0, False)
     while frontier:
-        (*_, g), key = frontier.pop()
-        if table.is_closed(key) or g > table.g(key):
+        (*_, last), key = frontier.pop()
+        g = cast(int, last)  # every key ends with the g it was pushed with
+        if table.is_closed(key) or g > cast(int, table.g(key)):
             continue  # a stale entry: this state was reached more cheaply since
         state = table.state(key)
         if goal.satisfied_by(world, state):
@@ -147,7 +148,7 @@ def best_first(world: World, initial: State, goal: Goal, heuristic: Heuristic,
             return SearchResult(stop[0], None, expanded, generated, guard.elapsed(), len(table), stop[1])
         table.close(key)
         expanded += 1
-        node = node_ids[key] if observer is not None else None
+        node = node_ids[key] if observer is not None else 0
         if observer is not None:
             observer.expanded(node, expanded)
         child_g = g + 1
@@ -175,7 +176,7 @@ def breadth_first(world: World, initial: State, goal: Goal, limits: Limits = Lim
     table = StateTable(world, initial)
     root = table.key(initial)
     table.record(root, 0, None)
-    node_ids = {root: 0} if observer is not None else None
+    node_ids: dict[int, int] = {root: 0} if observer is not None else {}
     if observer is not None:
         observer.generated(0, None, None, initial, 0, 0.0, False)
     if goal.satisfied_by(world, initial):
@@ -190,10 +191,10 @@ def breadth_first(world: World, initial: State, goal: Goal, limits: Limits = Lim
         if stop:
             return SearchResult(stop[0], None, expanded, generated, guard.elapsed(), len(table), stop[1])
         expanded += 1
-        node = node_ids[key] if observer is not None else None
+        node = node_ids[key] if observer is not None else 0
         if observer is not None:
             observer.expanded(node, expanded)
-        child_g = table.g(key) + 1
+        child_g = (table.g(key) or 0) + 1  # recorded when queued
         for move, child in world.successors(table.state(key)):
             generated += 1
             child_key = table.child_key(key, move)

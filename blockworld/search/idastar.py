@@ -17,9 +17,8 @@ from __future__ import annotations
 
 import math
 
-from ..task.world import Goal, State, World
+from ..task.world import Goal, Move, State, World
 from .core import Guard, Heuristic, Limits, SearchObserver, SearchResult
-from blockworld.task.plan import Plan
 
 
 def ida_star(world: World, initial: State, goal: Goal, heuristic: Heuristic,
@@ -44,17 +43,19 @@ def ida_star(world: World, initial: State, goal: Goal, heuristic: Heuristic,
 
 
 class _DepthFirst:
-    def __init__(self, world: World, goal: Goal, heuristic, guard, observer) -> None:
+    def __init__(self, world: World, goal: Goal, heuristic: Heuristic, guard: Guard,
+                 observer: SearchObserver | None) -> None:
         self.world, self.goal, self.heuristic = world, goal, heuristic
         self.guard, self.observer = guard, observer
         self.expanded = self.generated = 0
 
-    def result(self, status, plan: Plan, reason="", depth=0) -> SearchResult:
+    def result(self, status: str, plan: tuple[Move, ...] | None, reason: str = "",
+               depth: int = 0) -> SearchResult:
         return SearchResult(status, plan, self.expanded, self.generated, self.guard.elapsed(),
                             depth + 1, reason)
 
     def _expand(self, node: int) -> tuple[str, str] | None:
-        stop = self.guard.check(self.expanded)
+        stop: tuple[str, str] | None = self.guard.check(self.expanded)
         if stop is None:
             self.expanded += 1
             if self.observer is not None:
@@ -69,7 +70,8 @@ class _DepthFirst:
         if stop:
             return self.result(stop[0], None, stop[1])
         frames = [(initial, 0, world.successors(initial))]
-        on_path, moves = {initial}, []
+        on_path: set[State] = {initial}
+        moves: list[Move] = []
         while frames:
             state, node, children = frames[-1]
             step = next(children, None)

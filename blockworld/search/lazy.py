@@ -41,7 +41,7 @@ generated, and an expansion is a node's first pop.
 from __future__ import annotations
 
 import math
-from typing import Callable, Iterator, Protocol
+from typing import Any, Callable, Iterator, Protocol, cast
 
 from ..task.world import Goal, Move, State, World
 from .core import Guard, Limits, SearchObserver, SearchResult
@@ -72,21 +72,21 @@ def lazy_astar(world: World, initial: State, goal: Goal, heuristic: Callable[[St
     table = StateTable(world, initial)
     root = table.key(initial)
     table.record(root, 0, None)
-    node_ids = {root: 0} if observer is not None else None
+    node_ids: dict[int, int] = {root: 0} if observer is not None else {}
     frontier = OpenList()
     frontier.push((h0, h0, 0), root)
     # Cursor ids are negative, state keys never are: one open list holds both.
-    cursors: dict[int, tuple] = {}
+    cursors: dict[int, tuple[Any, ...]] = {}
     next_cursor = -1
-    tentative: dict[int, tuple] = {}  # open states keyed by a lower bound: (children, move)
+    tentative: dict[int, tuple[Any, ...]] = {}  # open states keyed by a lower bound: (children, move)
     generated = expanded = 0
     if observer is not None:
         observer.generated(0, None, None, initial, 0, h0, False)
     while frontier:
         priority, key = frontier.pop()
         if key >= 0:
-            g = priority[2]
-            if table.is_closed(key) or g > table.g(key):
+            g = cast(int, priority[2])
+            if table.is_closed(key) or g > cast(int, table.g(key)):
                 continue  # a stale entry: this state was reached more cheaply since
             state = table.state(key)
             if key in tentative:  # keyed by a lower bound: now the value itself
@@ -106,17 +106,18 @@ def lazy_astar(world: World, initial: State, goal: Goal, heuristic: Callable[[St
                 return SearchResult(stop[0], None, expanded, generated, guard.elapsed(), len(table), stop[1])
             table.close(key)
             expanded += 1
-            node = node_ids[key] if observer is not None else None
+            node = node_ids[key] if observer is not None else 0
             if observer is not None:
                 observer.expanded(node, expanded)
             cursor = (ordered_successors(state), key, g, node, table.last_block(key))
             key, next_cursor = next_cursor, next_cursor - 1
         else:
             cursor = cursors.pop(key)
-            if table.g(cursor[1]) < cursor[2]:
+            if cast(int, table.g(cursor[1])) < cursor[2]:
                 continue  # its node was reached more cheaply since and has a newer cursor
             if guard.out_of_time():
                 stop = guard.check(expanded)
+                assert stop is not None  # out of time is a stop
                 return SearchResult(stop[0], None, expanded, generated, guard.elapsed(), len(table), stop[1])
         children, parent, g, node, last = cursor
         bound, child_g = priority[0], g + 1

@@ -81,26 +81,29 @@ class StateTable:
         return tuple(reversed(moves)), keys[::-1]
 
 
+Priority = tuple[float, ...]  # compared lexicographically: f, then the tie-breakers
+
+
 class OpenList:
     """States by priority key; first in, first out among equal keys, so the node generated
     first wins ties. One FIFO bucket a key and a heap of the distinct keys: an open state
     costs one pointer."""
 
     def __init__(self) -> None:
-        self._buckets: dict[tuple, deque] = {}
-        self._keys: list[tuple] = []
+        self._buckets: dict[Priority, deque[int]] = {}
+        self._keys: list[Priority] = []
 
     def __bool__(self) -> bool:
         return bool(self._keys)
 
-    def push(self, priority: tuple, key: int) -> None:
+    def push(self, priority: Priority, key: int) -> None:
         bucket = self._buckets.get(priority)
         if bucket is None:
             bucket = self._buckets[priority] = deque()
             heapq.heappush(self._keys, priority)
         bucket.append(key)
 
-    def pop(self) -> tuple[tuple, int]:
+    def pop(self) -> tuple[Priority, int]:
         priority = self._keys[0]
         bucket = self._buckets[priority]
         key = bucket.popleft()

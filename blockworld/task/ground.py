@@ -11,6 +11,7 @@ from __future__ import annotations
 import functools
 import os
 from dataclasses import dataclass
+from typing import cast
 
 from ..errors import StateError
 from ..pddl.check import InputWarning, TypeTable, check_domain, check_problem
@@ -28,7 +29,7 @@ def builtin_domain_text() -> str:
 
 @functools.lru_cache(maxsize=1)
 def builtin_domain() -> Domain:
-    return parse_pddl(builtin_domain_text(), "<blockworld domain>")
+    return cast(Domain, parse_pddl(builtin_domain_text(), "<blockworld domain>"))
 
 
 def _signatures(domain: Domain) -> list[tuple[str, tuple[str, ...]]]:
@@ -130,9 +131,9 @@ def _initial_state(problem: Problem, world: World) -> State:
             if entries[world.index(name)]:
                 below = world.blocks[entries[world.index(name)] - 1]
                 raise _error(problem, atom.pos, f"initial state: {atom} contradicts (above {name} {below})")
-        for location, block in enumerate(entries):
+        for location, entry in enumerate(entries):
             name = world.locations[location]
-            if block == 0 and name not in stated:
+            if entry == 0 and name not in stated:
                 raise _error(problem, problem.pos, f"initial state: nothing is on '{name}', "
                              f"but (free {name}) is missing (give every free fact, or none)")
     return world.encode(entries)
@@ -140,13 +141,15 @@ def _initial_state(problem: Problem, world: World) -> State:
 
 def _goal(problem: Problem, world: World) -> Goal:
     parts = conjuncts(problem.goal)
+    atoms: list[Atom] = []
     for part in parts:
         if not isinstance(part, Atom):
             raise _error(problem, part.pos, "vector planners take goals that are conjunctions of "
                          "(above ...) and (free ...) facts; use a up: planner for this goal")
-    above = [a for a in parts if a.predicate == "above"]
+        atoms.append(part)
+    above = [a for a in atoms if a.predicate == "above"]
     entries = _place_entries(problem, world, above, "goal")
-    for atom in parts:
+    for atom in atoms:
         if atom.predicate == "free":
             location = world.index(atom.args[0])
             if entries[location] not in (OPEN, 0):

@@ -7,6 +7,7 @@ domain when the problem names it.
 from __future__ import annotations
 
 from pathlib import Path
+from typing import TypeVar
 
 from ..errors import InputError
 from ..pddl.check import InputWarning, check_domain, check_problem
@@ -15,7 +16,10 @@ from ..pddl.syntax import parse_pddl, read_text
 from .ground import Task, builtin_domain, ground
 
 
-def _read_model(path: str | Path, kind: type = object):
+M = TypeVar("M", Domain, Problem)
+
+
+def _read_model(path: str | Path, kind: type[M]) -> M:
     model = parse_pddl(read_text(path), str(path))
     if not isinstance(model, kind):
         found = "a domain" if isinstance(model, Domain) else "a problem"
@@ -43,14 +47,18 @@ def load_task(problem_path: str | Path, domain_path: str | Path | None = None,
     """Read, check and ground; `strict` makes an undeclared requirement an error."""
     problem = _read_model(problem_path, Problem)
     domain = find_domain(problem_path, problem, domain_path)
-    warnings = []
+    warnings: list[InputWarning] = []
     return ground(domain, problem, check_domain(domain, strict, warnings), strict, warnings)
+
+
+def _read_any(path: str | Path) -> Domain | Problem:
+    return parse_pddl(read_text(path), str(path))
 
 
 def read_checked(path: str | Path, domain_path: str | Path | None = None, strict: bool = False
                  ) -> tuple[Domain | Problem, list[InputWarning]]:
     """A domain or problem file, checked (a problem against its domain, found as `run` does)."""
-    model = _read_model(path)
+    model = _read_any(path)
     warnings: list[InputWarning] = []
     if isinstance(model, Domain):
         check_domain(model, strict, warnings)

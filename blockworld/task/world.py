@@ -10,7 +10,10 @@ from __future__ import annotations
 import functools
 from array import array
 from dataclasses import dataclass
-from typing import Iterator
+from typing import TYPE_CHECKING, Iterable, Iterator
+
+if TYPE_CHECKING:
+    import numpy as np
 
 State = bytes
 # A move as location indices: (block's own location index, from, to).
@@ -57,10 +60,10 @@ class World:
         return location < self.n
 
     # ------------------------------------------------------------ encoding
-    def encode(self, entries) -> State:
+    def encode(self, entries: Iterable[int]) -> State:
         return array(self.typecode, entries).tobytes()
 
-    def decode(self, state: State) -> array:
+    def decode(self, state: State) -> array[int]:
         return array(self.typecode, state)
 
     def vectors(self, state: State) -> tuple["np.ndarray", "np.ndarray"]:
@@ -94,7 +97,7 @@ class World:
     def facts(self, state: State) -> set[tuple[str, ...]]:
         """The state back as PDDL facts: (above x y) and (free x)."""
         names = self.locations
-        result = set()
+        result: set[tuple[str, ...]] = set()
         for location, block in enumerate(self.decode(state)):
             if block:
                 result.add(("above", names[location], self.blocks[block - 1]))

@@ -1,6 +1,8 @@
 """Commands for the human-robot cell: assign."""
 from __future__ import annotations
 
+from typing import Any
+
 import json
 import sys
 
@@ -24,7 +26,7 @@ from blockworld.task.ground import Task
 @click.option("--cell", "cell_path", type=click.Path(dir_okay=False), help="Cell file (TOML).")
 @click.option("--json", "as_json", is_flag=True, help="Print one JSON object instead of text.")
 @click.option("--gantt", type=click.Path(dir_okay=False), help="With --policy: draw the timeline to FILE.png|svg.")
-def assign_command(problem, domain_path, plan_path, policy, compare, cell_path, as_json, gantt, planner, heuristic):
+def assign_command(problem: Any, domain_path: Any, plan_path: Any, policy: Any, compare: Any, cell_path: Any, as_json: Any, gantt: Any, planner: Any, heuristic: Any) -> Any:
     """Plan for PROBLEM (or take --plan FILE) and assign the moves to the operator and the
     robot: every policy side by side, or one with --policy.
 
@@ -56,7 +58,7 @@ def assign_command(problem, domain_path, plan_path, policy, compare, cell_path, 
     click.echo(json.dumps(assignment.as_json()) if as_json else assignment.text)
 
 
-def _given_plan(task: Task, path):
+def _given_plan(task: Task, path: Any) -> Any:
     """The plan in a sas_plan file; an invalid one ends the command (exit 10) with the reason."""
     from ..task.plan import check_steps, read_plan, validate_task
 
@@ -69,7 +71,7 @@ def _given_plan(task: Task, path):
     return plan
 
 
-def _planned(task: Task, planner, heuristic):
+def _planned(task: Task, planner: Any, heuristic: Any) -> Any:
     from ..api import solve
 
     result = solve(task, planner, heuristic)

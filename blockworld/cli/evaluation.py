@@ -1,6 +1,8 @@
 """Commands that compare planners: bench, compare, planners."""
 from __future__ import annotations
 
+from typing import Any
+
 import json
 import sys
 
@@ -35,8 +37,7 @@ from .group import EXIT_CODES, main
 @click.option("--plot", "plot_path", type=click.Path(dir_okay=False),
               help="Draw FILE.png or FILE.svg: problems solved against time (a cactus plot) and "
                    "plan length against the optimum (or the bound where none is known).")
-def bench(paths, blocks, places, count, seed, ipc_paths, planners, heuristic, reference, timeout,
-          jobs, executor, scheduler, out_dir, plot_path):
+def bench(paths: Any, blocks: Any, places: Any, count: Any, seed: Any, ipc_paths: Any, planners: Any, heuristic: Any, reference: Any, timeout: Any, jobs: Any, executor: Any, scheduler: Any, out_dir: Any, plot_path: Any) -> Any:
     """Run a suite of problems through planners, each run in its own process, and compare.
 
     Suites (combine freely): PATHS (blockworld problem files or folders), --blocks with
@@ -87,7 +88,7 @@ def bench(paths, blocks, places, count, seed, ipc_paths, planners, heuristic, re
 @main.command("planners", short_help="List the installed planners and heuristics.",
               epilog=EXIT_CODES)
 @click.option("--json", "as_json", is_flag=True, help="Print one JSON object instead of tables.")
-def planners_command(as_json) -> None:
+def planners_command(as_json: Any) -> None:
     """List every installed planner and heuristic: what each declares, its distribution, and
     the error of any plugin that failed to load (the others still work).
 
@@ -121,7 +122,7 @@ Exit codes (compare):
 @click.option("--domain", "domain_path", type=click.Path(dir_okay=False), help="Domain file.")
 @click.option("--timeout", type=click.FloatRange(min=0, min_open=True), help="Seconds per planner.")
 @click.option("--json", "as_json", is_flag=True, help="Print a JSON list of rows instead of a table.")
-def compare_command(problem, labels, heuristic, domain_path, timeout, as_json):
+def compare_command(problem: Any, labels: Any, heuristic: Any, domain_path: Any, timeout: Any, as_json: Any) -> Any:
     """Solve PROBLEM with several planners; print planner, status, length, expanded, seconds.
 
     Each plan is checked by bwplan's validator (column valid); planners that are optimal with

@@ -1,6 +1,8 @@
 """Commands that run the plan in the cell: execute, report."""
 from __future__ import annotations
 
+from typing import Any
+
 import click
 
 from ..registry.entries import DEFAULT_HEURISTIC
@@ -53,8 +55,7 @@ def _http(value: str) -> tuple[str, int]:
 @click.option("--opcua-user", help="OPC UA user name (required, with the password, off loopback).")
 @click.option("--opcua-password", envvar="BWPLAN_OPCUA_PASSWORD",
               help="OPC UA password (or the environment variable BWPLAN_OPCUA_PASSWORD).")
-def execute(problem, domain_path, policy, cell_path, planner, heuristic, robot, robot_host, operator,
-            speed, seed, http, token, log_path, resume, exit_when_done, opcua, opcua_user, opcua_password):
+def execute(problem: Any, domain_path: Any, policy: Any, cell_path: Any, planner: Any, heuristic: Any, robot: Any, robot_host: Any, operator: Any, speed: Any, seed: Any, http: Any, token: Any, log_path: Any, resume: Any, exit_when_done: Any, opcua: Any, opcua_user: Any, opcua_password: Any) -> Any:
     """Run the plan in the cell: screen, robot, event log.
 
     Prints the plan, the assignment and the operator screen's address
@@ -74,7 +75,7 @@ def execute(problem, domain_path, policy, cell_path, planner, heuristic, robot, 
     host, port = _http(http)
     options = Options(problem, domain_path, planner, heuristic, policy, cell_path, robot, robot_host,
                       operator, speed, seed, host, port, token, log_path, resume, exit_when_done)
-    doors = ()
+    doors: tuple[Any, ...] = ()
     if opcua:
         from ..cell.opcua import check_address, door
 
@@ -91,7 +92,7 @@ def execute(problem, domain_path, policy, cell_path, planner, heuristic, robot, 
 @click.argument("log", type=click.Path(dir_okay=False))
 @click.option("--fit-cell", "fit", type=click.Path(dir_okay=False),
               help="Write a cell file with the measured mean times per agent and action kind.")
-def report(log, fit) -> None:
+def report(log: Any, fit: Any) -> None:
     """Planned against measured times of a cell run's log.
 
     Per step and in total (as Table II), with the deviations and replans of the run in LOG.

@@ -1,6 +1,8 @@
 """Commands that export a planned run for the digital twin: export urscript, export vc."""
 from __future__ import annotations
 
+from typing import Any
+
 import click
 
 from ..registry.entries import DEFAULT_HEURISTIC, DEFAULT_PLANNER
@@ -20,7 +22,7 @@ def export() -> None:
     """
 
 
-def _options(command):
+def _options(command: Any) -> Any:
     for option in reversed([
         click.argument("problem", type=click.Path(dir_okay=False)),
         click.option("--domain", "domain_path", type=click.Path(dir_okay=False), help="Domain file."),
@@ -34,7 +36,7 @@ def _options(command):
     return command
 
 
-def _schedule(problem, domain_path, policy, cell_path, planner, heuristic):
+def _schedule(problem: Any, domain_path: Any, policy: Any, cell_path: Any, planner: Any, heuristic: Any) -> Any:
     from ..cell.planning import schedule_for
     from ..api import load
 
@@ -54,7 +56,7 @@ def _emit(text: str, output: str | None) -> None:
 
 @export.command(epilog=EXIT_CODES)
 @_options
-def urscript(problem, domain_path, policy, cell_path, planner, heuristic, output) -> None:
+def urscript(problem: Any, domain_path: Any, policy: Any, cell_path: Any, planner: Any, heuristic: Any, output: Any) -> None:
     """The robot's part as one URScript program.
 
     For the teach pendant, URSim or the controller's port 30002. The poses come from the cell file's [layout] table; wherever the robot must wait for the
@@ -77,7 +79,7 @@ def urscript(problem, domain_path, policy, cell_path, planner, heuristic, output
 @_options
 @click.option("--opcua", "address", default="127.0.0.1:4840", show_default=True,
               help="HOST:PORT of `bwplan execute --opcua`, written into the script's endpoint.")
-def vc(problem, domain_path, policy, cell_path, planner, heuristic, output, address) -> None:
+def vc(problem: Any, domain_path: Any, policy: Any, cell_path: Any, planner: Any, heuristic: Any, output: Any, address: Any) -> None:
     """A Python 2.7 script for Visual Components.
 
     For a Python Script behaviour (Python 2.7, as the paper used). It holds the initial and goal B and P vectors, the colours, the plan, the assignment, the

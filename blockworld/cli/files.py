@@ -1,6 +1,8 @@
 """Commands that write problem files: fmt, import-ipc, generate."""
 from __future__ import annotations
 
+from typing import Any
+
 import click
 
 from .group import EXIT_CODES, STRICT_HELP, echo_warnings, main
@@ -12,7 +14,7 @@ from .group import EXIT_CODES, STRICT_HELP, echo_warnings, main
 @click.option("--domain", "domain_path", type=click.Path(dir_okay=False),
               help="Domain of a problem FILE (found as `bwplan run` finds it by default).")
 @click.option("--strict", is_flag=True, help=STRICT_HELP)
-def fmt(file, in_place, domain_path, strict) -> None:
+def fmt(file: Any, in_place: Any, domain_path: Any, strict: Any) -> None:
     """Print FILE, a domain or a problem, as canonical PDDL (checked first).
 
     \b
@@ -41,7 +43,7 @@ def fmt(file, in_place, domain_path, strict) -> None:
 @click.argument("file", type=click.Path(dir_okay=False))
 @click.option("--places", type=click.IntRange(min=1), help="Number of places (default: one per block).")
 @click.option("-o", "--output", type=click.Path(dir_okay=False), help="Write here instead of stdout.")
-def import_ipc(file, places, output) -> None:
+def import_ipc(file: Any, places: Any, output: Any) -> None:
     """Convert an IPC 4-operator blocks problem FILE into the blockworld domain.
 
     Goal (on x y) becomes (above y x), (clear x) becomes (free x); (ontable x) is left
@@ -81,7 +83,7 @@ uniformly random colour of nine. The same arguments always write the same text."
 @click.option("--seed", type=int, default=0, show_default=True, help="Random seed.")
 @click.option("--partial", is_flag=True, help="Keep each goal fact with probability 1/2.")
 @click.option("-o", "--output", type=click.Path(dir_okay=False), help="Write here instead of stdout.")
-def generate(blocks, places, seed, partial, output) -> None:
+def generate(blocks: Any, places: Any, seed: Any, partial: Any, output: Any) -> None:
     """Write a random blockworld problem (see the distribution below).
 
     \b

@@ -1,6 +1,8 @@
 """The click group `bwplan`, its exit codes, and what the command modules share."""
 from __future__ import annotations
 
+from typing import Any
+
 import sys
 import traceback
 
@@ -28,7 +30,7 @@ class _Group(click.Group):
     that is not installed (OR-Tools, matplotlib, the web server, asyncua, ...) is a usage
     error naming the `pip install` that brings it, whichever command needed it."""
 
-    def invoke(self, ctx):
+    def invoke(self, ctx: Any) -> Any:
         debug = "--debug" in sys.argv
         try:
             try:
@@ -77,23 +79,23 @@ STRICT_HELP = ("Make what is read with a warning an error: a feature used withou
                ":requirements declared, a type listed twice, a repeated predicate parameter name.")
 
 
-def echo_warnings(warnings) -> None:
+def echo_warnings(warnings: Any) -> None:
     for warning in warnings:
         click.echo(f"bwplan: warning: {warning}", err=True)
 
 
-def vector_text(values) -> str:
+def vector_text(values: Any) -> str:
     return "(" + ",".join("*" if v is None else str(int(v)) for v in values) + ")"
 
 
-def states_json(task: Task) -> dict:
-    world = task.world
-    entries = list(world.decode(task.initial))  # not world.vectors: numpy is slow to import
-    bg, pg = task.goal.vectors(world)
+def states_json(task: Task) -> dict[str, Any]:
+    world, initial, goal = task.vectors()
+    entries = list(world.decode(initial))  # not world.vectors: numpy is slow to import
+    bg, pg = goal.vectors(world)
     return {"initial": {"B": entries[:world.n], "P": entries[world.n:]},
             "goal": {"B": bg, "P": pg}}
 
 
-def load_cell_file(path):
+def load_cell_file(path: Any) -> Any:
     from ..hrc.report import load_cell
     return load_cell(path)

@@ -1,6 +1,8 @@
 """Planning commands: run, tree, validate."""
 from __future__ import annotations
 
+from typing import Any
+
 import json
 import sys
 from pathlib import Path
@@ -50,9 +52,7 @@ from blockworld.task.ground import Task
 @click.option("--cell", "cell_path", type=click.Path(dir_okay=False),
               help="Cell file (TOML) with durations and constraints (default: Table II's means).")
 @click.option("--gantt", type=click.Path(dir_okay=False), help="Draw the timeline to FILE.png or FILE.svg.")
-def run(problem, domain_path, planner, heuristic, weight, as_json, plan_file, max_expansions,
-        timeout, max_memory, tree_file, tree_depth, show_table, table_depth, table_format, strict,
-        quiet, policy, cell_path, gantt):
+def run(problem: Any, domain_path: Any, planner: Any, heuristic: Any, weight: Any, as_json: Any, plan_file: Any, max_expansions: Any, timeout: Any, max_memory: Any, tree_file: Any, tree_depth: Any, show_table: Any, table_depth: Any, table_format: Any, strict: Any, quiet: Any, policy: Any, cell_path: Any, gantt: Any) -> Any:
     """Plan for PROBLEM and print the plan.
 
     \b
@@ -104,12 +104,11 @@ def run(problem, domain_path, planner, heuristic, weight, as_json, plan_file, ma
 
 
 
-def _tree_title(problem, result) -> str:
+def _tree_title(problem: Any, result: Any) -> str:
     return f"{Path(problem).name} · {result.planner}, h = {result.heuristic}"
 
 
-def _search(problem, domain_path, planner, heuristic, weight, limits, record: bool,
-            strict: bool = False):
+def _search(problem: Any, domain_path: Any, planner: Any, heuristic: Any, weight: Any, limits: Any, record: bool, strict: bool = False) -> Any:
     """Load and solve; with `record`, a TreeRecorder observes the search (else none: no cost)."""
     from ..api import load, solve
     from ..search import Limits
@@ -131,8 +130,7 @@ def _search(problem, domain_path, planner, heuristic, weight, limits, record: bo
 @main.command(short_help="Write the search tree of PROBLEM to FILE.", epilog=EXIT_CODES)
 @click.argument("problem", type=click.Path(dir_okay=False))
 @click.argument("file", type=click.Path(dir_okay=False))
-def tree(problem, file, domain_path, planner, heuristic, weight, max_expansions, timeout,
-         max_memory, tree_depth) -> None:
+def tree(problem: Any, file: Any, domain_path: Any, planner: Any, heuristic: Any, weight: Any, max_expansions: Any, timeout: Any, max_memory: Any, tree_depth: Any) -> None:
     """Search PROBLEM and write its search tree to FILE (format by extension); no plan printed.
 
     \b
@@ -156,7 +154,7 @@ tree.params.extend(p for p in run.params if p.name in {
     "tree_depth"})
 
 
-def _print_run(task: Task, result) -> None:
+def _print_run(task: Task, result: Any) -> None:
     if task.world is not None:
         states = states_json(task)
         click.echo(f"initial  B = {vector_text(states['initial']['B'])}  P = {vector_text(states['initial']['P'])}")
@@ -180,7 +178,7 @@ def _print_run(task: Task, result) -> None:
 @click.argument("planfile", type=click.Path(dir_okay=False))
 @click.option("--domain", "domain_path", type=click.Path(dir_okay=False), help="Domain file.")
 @click.option("--strict", is_flag=True, help=STRICT_HELP)
-def validate_command(problem, planfile, domain_path, strict) -> None:
+def validate_command(problem: Any, planfile: Any, domain_path: Any, strict: Any) -> None:
     """Check that PLANFILE solves PROBLEM: valid, or the first failing step and why."""
     from ..api import load, validate
 

@@ -3,7 +3,7 @@ from __future__ import annotations
 
 import contextlib
 import sys
-from typing import Callable, Iterator, TextIO
+from typing import Any, Callable, Iterator, TextIO
 
 _QUIET_FOR = 1.0  # seconds: short searches print nothing
 
@@ -30,8 +30,7 @@ class ProgressLine:
 
 
 @contextlib.contextmanager
-def progress_line(enabled: bool, stream: TextIO | None = None
-                  ) -> Iterator[Callable[[int, float], None] | None]:
+def progress_line(enabled: bool, stream: TextIO | None = None) -> Iterator[Callable[[int, float], None] | None]:
     """A progress callback for `Limits(progress=...)` when enabled and stderr is a terminal."""
     stream = stream or sys.stderr
     if not enabled or not stream.isatty():

@@ -1,6 +1,8 @@
 """The tables `bwplan planners` prints: planners, then heuristics, the defaults starred."""
 from __future__ import annotations
 
+from typing import Any
+
 from ..results import HeuristicInfo, PlannerInfo
 
 
@@ -15,7 +17,8 @@ def _label(listing: PlannerInfo | HeuristicInfo) -> str:
 
 def listing_tables(planners: list[PlannerInfo], heuristics: list[HeuristicInfo]) -> str:
     """Two tables; each planner's problem class, and each load error, on a line below it."""
-    width = max(len(_label(listing)) for listing in [*planners, *heuristics])
+    listings: list[PlannerInfo | HeuristicInfo] = [*planners, *heuristics]
+    width = max(len(_label(listing)) for listing in listings)
     lines = [f"planners:\n  {'NAME':<{width}}  OPTIMAL  COMPLETE  HEURISTIC  {'FROM':<10}  DESCRIPTION"]
     for p in planners:
         if p.error:

@@ -5,6 +5,7 @@ Times are kept in integer milliseconds so that sums are exact (Table II's 27.0 s
 from __future__ import annotations
 
 from dataclasses import dataclass
+from collections.abc import Iterable
 from functools import cached_property
 
 from ..errors import UsageError
@@ -42,7 +43,7 @@ def base(world: World, state: State, location: int) -> int:
     return location
 
 
-def replay(world: World, state: State, moves) -> list[State]:
+def replay(world: World, state: State, moves: Iterable[Move]) -> list[State]:
     """The states after each move (no checks: the caller validates)."""
     states = []
     for move in moves:
@@ -64,14 +65,15 @@ class Assembly:
 
     @property
     def world(self) -> World:
-        return self.task.world
+        return self.task.vectors()[0]
 
     @cached_property
     def actions(self) -> tuple[Action, ...]:
         world = self.world
         result = []
         for number, step in enumerate(self.plan.steps, 1):
-            move = tuple(world.index(name) for name in step.args)
+            block, source, target = (world.index(name) for name in step.args)
+            move = (block, source, target)
             result.append(Action(number, move, classify(world, move), *step.args))
         return tuple(result)
 
@@ -94,7 +96,8 @@ class Assembly:
     @cached_property
     def towers(self) -> list[frozenset[int]]:
         """Places whose towers each action touches (from and to), executed in plan order."""
-        world, state, result = self.world, self.task.initial, []
+        world, state, _ = self.task.vectors()
+        result = []
         for action in self.actions:
             _, y, z = action.move
             result.append(frozenset((base(world, state, y), base(world, state, z))))
@@ -117,7 +120,7 @@ class Assembly:
         agents = [a for a in AGENTS if self.refusal(index, a) is None]
         if not agents:
             action = self.actions[index]
-            reasons = "; ".join(self.refusal(index, a) for a in AGENTS)
+            reasons = "; ".join(str(self.refusal(index, a)) for a in AGENTS)
             raise UsageError(f"no agent can do step {action.step} {action.notation}: {reasons}")
         return agents
 

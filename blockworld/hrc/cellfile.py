@@ -18,6 +18,8 @@ to robot drivers as a plain dict (`CellFile.layout`, empty when the file has non
 """
 from __future__ import annotations
 
+from typing import Any
+
 import math
 import re
 import tomllib
@@ -93,7 +95,7 @@ class CellFile:
     agents: dict[str, Agent]
     one_agent_per_tower: bool = True
     min_operator_share: float = 0.0
-    layout: dict = field(default_factory=dict, compare=False)   # [layout], normalised; {} if none
+    layout: dict[str, Any] = field(default_factory=dict, compare=False)   # [layout], normalised; {} if none
 
     @property
     def has_failures(self) -> bool:
@@ -117,7 +119,7 @@ def _fail(source: str, key: str, message: str) -> InputError:
     return InputError(f"{key}: {message}", source)
 
 
-def _seconds(source: str, key: str, value, allow_zero: bool = False) -> float:
+def _seconds(source: str, key: str, value: Any, allow_zero: bool = False) -> float:
     if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value) \
             or value < 0 or (value == 0 and not allow_zero):
         bound = ">= 0" if allow_zero else "> 0"
@@ -125,19 +127,19 @@ def _seconds(source: str, key: str, value, allow_zero: bool = False) -> float:
     return float(value)
 
 
-def _probability(source: str, key: str, value) -> float:
+def _probability(source: str, key: str, value: Any) -> float:
     if isinstance(value, bool) or not isinstance(value, (int, float)) or not 0 <= value < 1:
         raise _fail(source, key, f"must be a probability in [0, 1), got {value!r}")
     return float(value)
 
 
-def _names(source: str, key: str, value) -> frozenset[str]:
+def _names(source: str, key: str, value: Any) -> frozenset[str]:
     if not isinstance(value, list) or not all(isinstance(v, str) for v in value):
         raise _fail(source, key, f"must be a list of names, got {value!r}")
     return frozenset(value)
 
 
-def _table(source: str, key: str, value, allowed: set[str] | None = None) -> dict:
+def _table(source: str, key: str, value: Any, allowed: set[str] | None = None) -> dict[str, Any]:
     if not isinstance(value, dict):
         raise _fail(source, key, f"must be a table, got {value!r}")
     if allowed is not None:
@@ -147,7 +149,7 @@ def _table(source: str, key: str, value, allowed: set[str] | None = None) -> dic
     return value
 
 
-def _agent(source: str, name: str, data) -> Agent:
+def _agent(source: str, name: str, data: Any) -> Agent:
     data = _table(source, name, data, _AGENT_KEYS)
     for kind in KINDS:
         if kind not in data:
@@ -177,26 +179,26 @@ def _agent(source: str, name: str, data) -> Agent:
                  _names(source, f"{name}.cannot_reach", data.get("cannot_reach", [])), **numbers)
 
 
-def _length(source: str, key: str, value, positive: bool = True) -> float:
+def _length(source: str, key: str, value: Any, positive: bool = True) -> float:
     if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value) \
             or (positive and value <= 0):
         raise _fail(source, key, f"must be a number{' > 0' if positive else ''}, got {value!r}")
     return float(value)
 
 
-def _vector(source: str, key: str, value) -> list[float]:
+def _vector(source: str, key: str, value: Any) -> list[float]:
     if not isinstance(value, list) or len(value) != 3:
         raise _fail(source, key, f"must be a list of 3 numbers [x, y, z], got {value!r}")
     return [_length(source, key, v, positive=False) for v in value]
 
 
-def _index(source: str, key: str, value, count: int) -> int:
+def _index(source: str, key: str, value: Any, count: int) -> int:
     if isinstance(value, bool) or not isinstance(value, int) or not 0 <= value < count:
         raise _fail(source, key, f"must be an integer from 0 to {count - 1}, got {value!r}")
     return value
 
 
-def _layout(source: str, data) -> dict:
+def _layout(source: str, data: Any) -> dict[str, Any]:
     """The [layout] table with every key present and checked (see LAYOUT_DEFAULTS)."""
     data = _table(source, "layout", data, set(LAYOUT_DEFAULTS))
     for key, default in LAYOUT_DEFAULTS.items():
@@ -205,10 +207,10 @@ def _layout(source: str, data) -> dict:
     places = _table(source, "layout.places", data["places"])
     if not places:
         raise _fail(source, "layout.places", "must give the position of at least one place")
-    layout = {"places": {name: _vector(source, f"layout.places.{name}", value)
+    layout: dict[str, Any] = {"places": {name: _vector(source, f"layout.places.{name}", value)
                          for name, value in places.items()}}
 
-    def value(key):
+    def value(key: Any) -> Any:
         return data.get(key, LAYOUT_DEFAULTS[key])
 
     layout["block_height"] = _length(source, "layout.block_height", value("block_height"))
@@ -229,7 +231,7 @@ def _layout(source: str, data) -> dict:
     return layout
 
 
-def _toml_value(value) -> str:
+def _toml_value(value: Any) -> str:
     if isinstance(value, str):
         return '"' + value + '"'
     if isinstance(value, bool):
@@ -239,7 +241,7 @@ def _toml_value(value) -> str:
     return repr(value)
 
 
-def layout_lines(layout: dict) -> list[str]:
+def layout_lines(layout: dict[str, Any]) -> list[str]:
     """The [layout] table as TOML lines (none when empty), for files bwplan writes."""
     if not layout:
         return []

@@ -30,6 +30,7 @@ the agent that finishes it first, as early as the resources allow).
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Any
 
 from ..errors import UsageError
 from .actions import Assembly
@@ -46,10 +47,12 @@ class MakespanSolution:
     status: str                  # "optimal", "feasible (time limit)", "greedy"
 
 
-def _structure(assembly: Assembly):
+def _structure(assembly: Assembly) -> tuple[dict[int, list[tuple[int | None, int | None]]],
+                                            dict[int, list[int]], dict[int, list[int]]]:
     """Per block its moves in plan order; per location its visits [arrival, departure]."""
-    entries = assembly.world.decode(assembly.task.initial)
-    arrival = {loc: (None if entries[loc] else "empty") for loc in range(len(entries))}
+    entries = assembly.world.decode(assembly.task.vectors()[1])
+    # the move that brought each location's block, None: there from the start, or "empty"
+    arrival: dict[int, Any] = {loc: (None if entries[loc] else "empty") for loc in range(len(entries))}
     visits: dict[int, list[tuple[int | None, int | None]]] = {loc: [] for loc in arrival}
     own: dict[int, list[int]] = {loc: [] for loc in arrival}
     for i, action in enumerate(assembly.actions):
@@ -137,7 +140,8 @@ def optimise(assembly: Assembly, time_limit: float = TIME_LIMIT) -> MakespanSolu
     choices = _choices(assembly)
     if assembly.min_operator_actions > sum("human" in c for c in choices):
         raise _share_error(assembly)
-    span, lanes = [], {a: [] for a in AGENTS}
+    span: list[Any] = []
+    lanes: dict[str, list[Any]] = {a: [] for a in AGENTS}
     for i, choice in enumerate(choices):
         d_h, d_r = durations[i]["human"], durations[i]["robot"]
         size = model.NewIntVarFromDomain(cp_model.Domain.FromValues(sorted({d_h, d_r})), f"d{i}")

@@ -3,6 +3,7 @@ Gantt chart. `bw.assign` turns an `Outcome` into the public `Assignment`."""
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Any
 
 from ..errors import MissingExtra, UsageError
 from ..task.ground import Task
@@ -66,9 +67,9 @@ PAPER_ORDER = ("trial1", "trial2", "human", "robot", "alternate", "fastest", "ma
 
 
 def compare_policies(task: Task, plan: Plan, cell: CellFile, policies: list[str] | None = None
-                     ) -> list[dict]:
+                     ) -> list[dict[str, Any]]:
     """One row per policy (the built-ins first, then plugins): its numbers, or why it cannot."""
-    rows = []
+    rows: list[dict[str, Any]] = []
     names = policies or sorted(ASSIGNERS.names(), key=lambda n: (PAPER_ORDER + (n,)).index(n))
     for name in names:
         try:
@@ -93,7 +94,7 @@ def compare_policies(task: Task, plan: Plan, cell: CellFile, policies: list[str]
     return rows
 
 
-def compare_lines(rows: list[dict], cell: CellFile) -> list[str]:
+def compare_lines(rows: list[dict[str, Any]], cell: CellFile) -> list[str]:
     lines = [f"cell {cell.source}; seconds; expected = with drops and mistakes",
              f"  {'policy':<10} {'total':>7} {'makespan':>9} {'operator':>9} {'expected':>9}"
              f" {'expected':>9}  schedule",
@@ -121,5 +122,5 @@ def assign_plan(task: Task, plan: Plan, policy: str, cell: CellFile, gantt: str 
     if gantt:
         from .gantt import draw
 
-        draw(outcome.timeline, task.world, gantt, gantt_title(task, outcome))
+        draw(outcome.timeline, task.vectors()[0], gantt, gantt_title(task, outcome))
     return outcome

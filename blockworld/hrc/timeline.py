@@ -81,7 +81,7 @@ def _early_starts(order: list[int], agents: list[str], durations: list[float],
     """Each action as early as its agent and its dependencies allow, keeping `order`."""
     start = [0.0] * len(order)
     end = [0.0] * len(order)
-    free = {}
+    free: dict[str, float] = {}
     for k, i in enumerate(order):
         ready = max([end[j] for j in order[:k] if touches[i] & touches[j]], default=0.0)
         start[i] = max(ready, free.get(agents[i], 0.0))
@@ -100,7 +100,9 @@ def execute(assembly: Assembly, assignment: Allocation) -> Timeline:
     else:
         starts = list(assignment.starts)
         order = sorted(range(n), key=lambda i: (starts[i], i))
-    violations, entries, state = [], [], assembly.task.initial
+    violations: list[str] = []
+    entries: list[Entry] = []
+    state = assembly.task.vectors()[1]
     for i in order:
         action = actions[i]
         blocked = _inapplicable(world, state, action)

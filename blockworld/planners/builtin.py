@@ -14,7 +14,7 @@ from ..search import Limits, SearchObserver, SearchResult, best_first, breadth_f
 from ..search.core import Priority
 from ..search.idastar import ida_star
 from ..search.lazy import lazy_astar
-from ..task.world import Goal, State, World
+from ..task.world import State
 
 
 class Planner(Protocol):
@@ -54,13 +54,6 @@ class VectorPlanner(abc.ABC):
         """Search; `options` carries planner-specific settings such as `weight`."""
 
 
-def _vectors(task: Task) -> tuple[World, State, Goal]:
-    """The task's world, initial state and goal: a task `supports` accepted has all three."""
-    assert task.world is not None and task.initial is not None and task.goal is not None, \
-        task.shape_error
-    return task.world, task.initial, task.goal
-
-
 class _BestFirst(VectorPlanner):
     @abc.abstractmethod
     def priority(self, **options: Any) -> Priority:
@@ -70,7 +63,7 @@ class _BestFirst(VectorPlanner):
               observer: SearchObserver | None = None, **options: Any) -> SearchResult:
         if heuristic is None:  # planners that take no heuristic (ucs) order by g alone
             heuristic = _zero
-        return best_first(*_vectors(task), heuristic, self.priority(**options), limits, observer)
+        return best_first(*task.vectors(), heuristic, self.priority(**options), limits, observer)
 
 
 def _zero(state: State) -> float:
@@ -88,7 +81,7 @@ class AStar(_BestFirst):
         order = getattr(heuristic, "ordered_successors", None)
         if order is None or heuristic is None:
             return super().solve(task, heuristic, limits, observer, **options)
-        return lazy_astar(*_vectors(task), heuristic, order, limits, observer)
+        return lazy_astar(*task.vectors(), heuristic, order, limits, observer)
 
 
 class WeightedAStar(_BestFirst):
@@ -109,13 +102,13 @@ class GreedyBestFirst(_BestFirst):
 class BreadthFirst(VectorPlanner):
     def solve(self, task: Task, heuristic: HeuristicFn | None, limits: Limits,
               observer: SearchObserver | None = None, **options: Any) -> SearchResult:
-        return breadth_first(*_vectors(task), limits, observer)
+        return breadth_first(*task.vectors(), limits, observer)
 
 
 class IterativeDeepeningAStar(VectorPlanner):
     def solve(self, task: Task, heuristic: HeuristicFn | None, limits: Limits,
               observer: SearchObserver | None = None, **options: Any) -> SearchResult:
-        return ida_star(*_vectors(task), _zero if heuristic is None else heuristic, limits, observer)
+        return ida_star(*task.vectors(), _zero if heuristic is None else heuristic, limits, observer)
 
 
 ASTAR = AStar("astar", "A* with f = g + h (the paper's planner)", True, True, True)

@@ -26,28 +26,32 @@ not enough such supports for them, no state satisfies the goal and that is repor
 """
 from __future__ import annotations
 
-from typing import Callable
+from array import array
+from typing import TYPE_CHECKING, Any, Callable, cast
 
 from ..task.ground import Task
 from .builtin import VectorPlanner
-from ..search import Guard, Limits, SearchResult
+from ..heuristics.base import HeuristicFn
+from ..search import Guard, Limits, SearchObserver, SearchResult
 from ..task.world import OPEN, Goal, Move, State, World
 
+if TYPE_CHECKING:
+    Entries = array[int]  # a state's entries, as World.decode gives them
 NONE = -1
 INF = float("inf")
 
 
-def _goal_links(world: World, goal: Goal) -> tuple[list, list]:
+def _goal_links(world: World, goal: Goal) -> tuple[list[int | None], list[int | None]]:
     """want[loc]: the block the goal puts on loc, FREE(-2) or None; under[b]: b's goal support."""
     want = [None if v == OPEN else (v - 1 if v else -2) for v in goal.entries]
-    under = [None] * world.n
+    under: list[int | None] = [None] * world.n
     for location, block in enumerate(want):
         if block is not None and block >= 0:
             under[block] = location
     return want, under
 
 
-def _done_sweep(world: World, entries, accept) -> list[bool]:
+def _done_sweep(world: World, entries: Entries, accept: Callable[[int, int], bool]) -> list[bool]:
     """done[b] for a state, bottom up each tower; `accept(block, support)` says b is final there."""
     done = [False] * world.n
     for place in range(world.n, world.n + world.m):
@@ -68,7 +72,7 @@ def out_of_position(world: World, state: State, goal: Goal) -> int:
     """
     want, goal_under = _goal_links(world, goal)
 
-    def accept(block, support) -> bool:
+    def accept(block: int, support: int) -> bool:
         return want[support] in (None, block) and goal_under[block] in (None, support)
     return world.n - sum(_done_sweep(world, world.decode(state), accept))
 
@@ -114,16 +118,18 @@ class _Steps:
         self.count += 1
 
 
-def _complete(world: World, entries, want: list, goal_under: list) -> list[int]:
+def _complete(world: World, entries: Entries, want: list[int | None], goal_under: list[int | None]
+              ) -> list[int]:
     """A goal support for every block, consistent with the (partial) goal, or Unsolvable."""
     n = world.n
     bottoms = [b for b in range(n) if goal_under[b] is None]
-    top = {}
+    top: dict[int, int] = {}
     for b in range(n):
-        if goal_under[b] is None or goal_under[b] >= n:  # a chain bottom: walk to its top
+        under = goal_under[b]
+        if under is None or under >= n:  # a chain bottom: walk to its top
             t = b
-            while want[t] is not None and want[t] >= 0:
-                t = want[t]
+            while (above := want[t]) is not None and above >= 0:
+                t = above
             top[b] = t
     is_open = {b: want[top[b]] is None for b in top}
     slots = [p for p in range(n, n + world.m) if want[p] is None]
@@ -135,7 +141,7 @@ def _complete(world: World, entries, want: list, goal_under: list) -> list[int]:
     support = list(goal_under)
     free_slots, remaining = set(slots), {"open": len(bottoms) - closed, "closed": closed}
 
-    def stays(block, below):  # keep a floating chain where it already stands, when final
+    def stays(block: int, below: int) -> bool:  # keep a floating chain where it already stands, when final
         if goal_under[block] is not None:
             return want[below] in (None, block) and goal_under[block] == below
         if below not in free_slots:
@@ -156,7 +162,7 @@ def _complete(world: World, entries, want: list, goal_under: list) -> list[int]:
         support[block] = (empty or others).pop()
         if is_open[block]:
             others.append(top[block])
-    return support
+    return cast("list[int]", support)  # every block has one now
 
 
 class _Board:
@@ -165,7 +171,8 @@ class _Board:
     running minimum of `urgency(block, below)` from the bottom up (how soon something in
     the tower is needed)."""
 
-    def __init__(self, world: World, entries, reserved: set[int], urgency=lambda block, below: INF,
+    def __init__(self, world: World, entries: Entries, reserved: set[int],
+                 urgency: Callable[[int, int], float] = lambda block, below: INF,
                  step: Step = _no_limits) -> None:
         n = self.n = world.n
         self.step = step
@@ -189,7 +196,7 @@ class _Board:
                 self._push(place, block)
                 block = self.on[block]
         self.reserved = reserved
-        self.empty = {True: set(), False: set()}     # empty places, by reserved or not
+        self.empty: dict[bool, set[int]] = {True: set(), False: set()}  # by reserved or not
         for place in self.places:
             if self.on[place] == NONE:
                 self.empty[place in reserved].add(place)
@@ -230,7 +237,7 @@ class _Builder:
 
     SAMPLE = 32  # candidates compared when a block must be dug out
 
-    def __init__(self, world: World, entries, support: list[int], step: Step = _no_limits) -> None:
+    def __init__(self, world: World, entries: Entries, support: list[int], step: Step = _no_limits) -> None:
         n = self.n = world.n
         self.support = support
         self.wanted = [NONE] * (n + world.m)         # the block the goal puts on a location
@@ -371,14 +378,14 @@ class _Builder:
         return self.board.moves
 
 
-def _two_places(world: World, entries, goal: Goal, step: Step = _no_limits) -> list[Move]:
+def _two_places(world: World, entries: Entries, goal: Goal, step: Step = _no_limits) -> list[Move]:
     """One or two places: the reachable states form a path; take the nearest goal state."""
     if world.m < 2:
         if goal.satisfied_by(world, world.encode(entries)):
             return []
         raise Unsolvable("with one place no block can move, and the initial state is not the goal")
     board = _Board(world, entries, set(), step=step)
-    towers = [[], []]
+    towers: list[list[int]] = [[], []]
     for side, place in enumerate(board.places):
         block = board.on[place]
         while block != NONE:
@@ -386,7 +393,7 @@ def _two_places(world: World, entries, goal: Goal, step: Step = _no_limits) -> l
             block = board.on[block]
     order, start = towers[0] + towers[1][::-1], len(towers[0])
 
-    def state(split):
+    def state(split: int) -> State:
         step()
         result = [0] * (world.n + 2)
         for side, tower in enumerate((order[:split], order[split:][::-1])):
@@ -421,17 +428,18 @@ class TowersPlanner(VectorPlanner):
     """Polynomial time and always a valid plan when there is one; not optimal. It honours
     the search limits like every planner, counting the states it works through."""
 
-    def solve(self, task: Task, heuristic=None, limits=None, observer=None, **options):
+    def solve(self, task: Task, heuristic: HeuristicFn | None = None, limits: Limits | None = None,
+              observer: SearchObserver | None = None, **options: Any) -> SearchResult:
         guard = Guard(limits or Limits())
         steps = _Steps(guard)
-        world = task.world
-        bound = out_of_position(world, task.initial, task.goal)
+        world, initial, goal = task.vectors()
+        bound = out_of_position(world, initial, goal)
 
-        def result(status, plan=None, reason=""):
+        def result(status: str, plan: tuple[Move, ...] | None = None, reason: str = "") -> SearchResult:
             return SearchResult(status, plan, steps.count, steps.count, guard.elapsed(),
                                 reason=reason, extra={"lower_bound": bound})
         try:
-            plan = tuple(towers_plan(world, task.initial, task.goal, steps))
+            plan = tuple(towers_plan(world, initial, goal, steps))
         except Unsolvable as reason:
             return result("unsolvable", reason=str(reason))
         except Stopped as stop:

@@ -13,7 +13,7 @@ import os
 from dataclasses import dataclass
 from typing import cast
 
-from ..errors import StateError
+from ..errors import DomainShapeError, StateError
 from ..pddl.check import InputWarning, TypeTable, check_domain, check_problem
 from ..pddl.model import Atom, Domain, Pos, Problem, conjuncts
 from ..pddl.syntax import parse_pddl
@@ -71,6 +71,13 @@ class Task:
     @property
     def source(self) -> str:
         return self.problem.source
+
+    def vectors(self) -> tuple[World, State, Goal]:
+        """The world, initial state and goal the vector planners and the cell work on;
+        a `DomainShapeError` (a usage error) when the domain is not the blockworld shape."""
+        if self.world is None or self.initial is None or self.goal is None:
+            raise DomainShapeError(self.shape_error or "the domain is not the blockworld shape")
+        return self.world, self.initial, self.goal
 
 
 def _error(problem: Problem, pos: Pos, message: str) -> StateError:

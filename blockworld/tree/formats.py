@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import json
 from pathlib import Path
-from typing import TYPE_CHECKING
+from typing import Any, Callable, TYPE_CHECKING
 
 from ..errors import UsageError
 from .record import vector_from_text, vector_text
@@ -20,16 +20,16 @@ if TYPE_CHECKING:
 FORMATS = (".graphml", ".gexf", ".json", ".dot", ".svg", ".png", ".html")
 
 
-def _text_attributes(data: dict) -> dict:
+def _text_attributes(data: dict[str, Any]) -> dict[str, Any]:
     return {k: vector_text(v) if isinstance(v, tuple) else v for k, v in data.items()}
 
 
-def _graph_attributes(tree) -> dict:
+def _graph_attributes(tree: Any) -> dict[str, Any]:
     """The graph's attributes with lists as comma-separated text (the colours)."""
     return {k: ",".join(v) if isinstance(v, list) else v for k, v in tree.graph.items()}
 
 
-def _with_text_vectors(tree):
+def _with_text_vectors(tree: Any) -> Any:
     """A copy whose tuple attributes are `(0,3,1)` text, for formats without lists."""
     import networkx as nx
 
@@ -39,16 +39,16 @@ def _with_text_vectors(tree):
     return copy
 
 
-def _dot_value(value) -> str:
+def _dot_value(value: Any) -> str:
     text = vector_text(value) if isinstance(value, tuple) else str(value)
     return '"' + text.replace("\\", "\\\\").replace('"', '\\"') + '"'
 
 
-def _dot_attributes(data: dict) -> str:
+def _dot_attributes(data: dict[str, Any]) -> str:
     return ", ".join(f"{key}={_dot_value(value)}" for key, value in data.items())
 
 
-def dot_text(tree) -> str:
+def dot_text(tree: Any) -> str:
     """DOT for Graphviz: the recorded attributes plus `label`/`shape`/`style` for display."""
     lines = ["digraph search_tree {",
              *(f"  {key}={_dot_value(value)};" for key, value in _graph_attributes(tree).items()),
@@ -67,7 +67,7 @@ def dot_text(tree) -> str:
     return "\n".join(lines) + "\n"
 
 
-def export_text(tree, suffix: str) -> str:
+def export_text(tree: Any, suffix: str) -> str:
     """The tree in a data format (.graphml, .gexf, .json, .dot) as text."""
     import networkx as nx
 
@@ -88,7 +88,7 @@ def check_path(path: str | Path) -> str:
     return suffix
 
 
-def export(tree, path: str | Path, world: World | None = None, title: str = "") -> None:
+def export(tree: Any, path: str | Path, world: World | None = None, title: str = "") -> None:
     """Write the tree to `path`; the extension chooses the format (see FORMATS).
 
     `.html` needs the World the tree was searched in (its names and has-colour colours);
@@ -109,45 +109,45 @@ def export(tree, path: str | Path, world: World | None = None, title: str = "") 
         write_atomic(path, export_text(tree, suffix))
 
 
-def _boolean(value) -> bool:
+def _boolean(value: Any) -> bool:
     return value if isinstance(value, bool) else value == "True"  # DOT holds only text
 
 
-def _vector(value) -> tuple[int, ...]:
+def _vector(value: Any) -> tuple[int, ...]:
     return tuple(value) if isinstance(value, list) else vector_from_text(value)  # JSON: a list
 
 
-_TYPES = {"g": int, "expanded": int, "h": float, "f": float, "on_path": _boolean,
+_TYPES: dict[str, Callable[[Any], Any]] = {"g": int, "expanded": int, "h": float, "f": float, "on_path": _boolean,
           "duplicate": _boolean, "B": _vector, "P": _vector}
 _FORMAT_FIELDS = {"label", "shape", "style", "id"}  # GEXF's and Graphviz's own fields
 
 
-def _names(value) -> list[str]:
+def _names(value: Any) -> list[str]:
     return list(value) if isinstance(value, list) else value.split(",")  # JSON: a list
 
 
 # The graph attributes `TreeRecorder.graph` sets; GEXF keeps none of them.
-_GRAPH_TYPES = {"nodes_recorded": int, "plan_length": int, "depth_limit": int, "blocks": str,
+_GRAPH_TYPES: dict[str, Callable[[Any], Any]] = {"nodes_recorded": int, "plan_length": int, "depth_limit": int, "blocks": str,
                 "places": str, "colours": _names}
 
 
-def _unquoted(value):
+def _unquoted(value: Any) -> Any:
     if isinstance(value, str) and len(value) >= 2 and value[0] == value[-1] == '"':
         return value[1:-1].replace('\\"', '"').replace("\\\\", "\\")  # pydot keeps DOT quotes
     return value
 
 
-def _typed(data: dict) -> dict:
+def _typed(data: dict[str, Any]) -> dict[str, Any]:
     return {key: _TYPES.get(key, str)(_unquoted(value)) for key, value in data.items()
             if key not in _FORMAT_FIELDS}
 
 
-def _graph_typed(data: dict) -> dict:
+def _graph_typed(data: dict[str, Any]) -> dict[str, Any]:
     return {key: _GRAPH_TYPES[key](_unquoted(value)) for key, value in data.items()
             if key in _GRAPH_TYPES}
 
 
-def read_tree(path: str | Path):
+def read_tree(path: str | Path) -> Any:
     """Read an exported tree back into the form `TreeRecorder.graph` builds.
 
     GEXF files (as networkx writes them) hold no graph attributes, so a tree read from one

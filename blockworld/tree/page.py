@@ -13,7 +13,7 @@ import json
 import math
 import re
 from pathlib import Path
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 from .record import node_order
 
@@ -26,7 +26,7 @@ SCRIPTS = ("model.js", "figure.js", "view.js", "panel.js", "chart.js", "main.js"
 ON_PATH, DUPLICATE = 1, 2  # flag bits
 
 
-def _number(value: float):
+def _number(value: float) -> float | None:
     """h and f as JSON: whole numbers without `.0`; inf (past a deadline) as null."""
     if math.isinf(value):
         return None
@@ -38,14 +38,14 @@ def _move(world: World, rule: str) -> list[int]:
     return [world.index(name) for name in rule[rule.index("(") + 1:-1].split(",")]
 
 
-def page_data(tree, world: World) -> dict:
+def page_data(tree: Any, world: World) -> dict[str, Any]:
     """The tree as the page reads it (see the module's docstring)."""
     names = sorted(tree.nodes, key=node_order)
     index = {name: i for i, name in enumerate(names)}
     root = tree.nodes[names[0]]
     moves: list[list[int]] = []
     move_of: dict[str, int] = {}
-    columns: dict[str, list] = {key: [] for key in ("parent", "move", "g", "h", "expanded", "flags")}
+    columns: dict[str, list[Any]] = {key: [] for key in ("parent", "move", "g", "h", "expanded", "flags")}
     f_differs = False
     for name in names:
         data = tree.nodes[name]
@@ -81,7 +81,7 @@ def _script(text: str) -> str:
     return text.replace("</", "<\\/")
 
 
-def page_html(tree, world: World, title: str = "") -> str:
+def page_html(tree: Any, world: World, title: str = "") -> str:
     """The whole page: template, style, d3, the page's scripts and the tree's data, inline."""
     data = json.dumps(page_data(tree, world), separators=(",", ":"), allow_nan=False)
     parts = {

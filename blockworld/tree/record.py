@@ -15,11 +15,11 @@ for none), plan_length (when solved), depth_limit (when cut). Files store vector
 """
 from __future__ import annotations
 
-from typing import TYPE_CHECKING
-from blockworld.task.world import State
+from collections.abc import Iterable
+from typing import TYPE_CHECKING, Any
 
 if TYPE_CHECKING:
-    from ..task.world import World
+    from ..task.world import Move, State, World
 
 ROOT = "pn"
 
@@ -33,7 +33,7 @@ def node_order(name: str) -> int:
     return 0 if name == ROOT else int(name[1:])
 
 
-def vector_text(values) -> str:
+def vector_text(values: Iterable[float]) -> str:
     return "(" + ",".join(str(int(v)) for v in values) + ")"
 
 
@@ -47,20 +47,22 @@ class TreeRecorder:
 
     def __init__(self, world: World) -> None:
         self.world = world
-        self.nodes: list[tuple] = []         # (node, parent, move, state, g, h, duplicate)
+        # (node, parent, move, state, g, h, duplicate)
+        self.nodes: list[tuple[int, int | None, Move | None, State, int, float, bool]] = []
         self.expansions: dict[int, int] = {}  # node -> expansion order
         self.path: list[int] = []             # node ids of the solution, root first
 
-    def generated(self, node, parent, move, state: State, g, h, duplicate) -> None:
+    def generated(self, node: int, parent: int | None, move: Move | None, state: State, g: int,
+                  h: float, duplicate: bool) -> None:
         self.nodes.append((node, parent, move, state, g, h, duplicate))
 
-    def expanded(self, node, order) -> None:
+    def expanded(self, node: int, order: int) -> None:
         self.expansions[node] = order
 
-    def solved(self, path) -> None:
+    def solved(self, path: Iterable[int]) -> None:
         self.path = list(path)
 
-    def graph(self, max_depth: int | None = None):
+    def graph(self, max_depth: int | None = None) -> Any:  # a networkx DiGraph
         """The recorded tree as a networkx DiGraph, levels deeper than `max_depth` left out."""
         import networkx as nx
 
@@ -69,8 +71,8 @@ class TreeRecorder:
                           places=",".join(world.places),
                           colours=[colour or "" for colour in world.colours])
         depth: dict[int, int] = {}
-        rules: dict = {}  # move -> (rule, moved block); moves repeat across the tree
-        vectors: dict = {}
+        rules: dict[Move | None, tuple[str, str]] = {}  # move -> (rule, moved block); moves repeat across the tree
+        vectors: dict[State, Any] = {}
         nodes, edges = [], []
         for node, parent, move, state, g, h, duplicate in self.nodes:
             depth[node] = 0 if parent is None else depth[parent] + 1
@@ -102,7 +104,7 @@ class TreeRecorder:
         return tree
 
 
-def _rule(world: World, move) -> tuple[str, str]:
+def _rule(world: World, move: Move | None) -> tuple[str, str]:
     """`Move(b1,p1,b3)` and the moved block's name; empty for the root."""
     if move is None:
         return "", ""

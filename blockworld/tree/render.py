@@ -10,6 +10,8 @@ nodes — with "+N more" stubs and a red note saying what is missing.
 """
 from __future__ import annotations
 
+from typing import Any
+
 import io
 
 from ..task.colours import fill, ink
@@ -27,11 +29,11 @@ GAP = 0.22            # inches between neighbouring boxes
 STUB = 0.75           # width of a "+N more" box, in columns
 
 
-def _children(tree) -> dict[str, list[str]]:
+def _children(tree: Any) -> dict[str, list[str]]:
     return {name: sorted(tree.successors(name), key=node_order) for name in tree}
 
 
-def _width_units(node, kept, children) -> float:
+def _width_units(node: Any, kept: Any, children: Any) -> float:
     """Columns a kept node's subtree takes: its kept children's, plus a stub for hidden ones."""
     shown = [c for c in children[node] if c in kept]
     units = sum(_width_units(c, kept, children) for c in shown)
@@ -40,7 +42,7 @@ def _width_units(node, kept, children) -> float:
     return max(1.0, units)
 
 
-def select(tree, max_columns: int) -> set[str]:
+def select(tree: Any, max_columns: int) -> set[str]:
     """The nodes to draw: the solution path, then by depth, f and generation, while they fit."""
     children = _children(tree)
     nodes = tree.nodes
@@ -56,7 +58,7 @@ def select(tree, max_columns: int) -> set[str]:
     return kept
 
 
-def _towers(b, p) -> list[list[int]]:
+def _towers(b: Any, p: Any) -> list[list[int]]:
     towers = []
     for block in p:
         tower = []
@@ -70,7 +72,7 @@ def _towers(b, p) -> list[list[int]]:
 class _Sizes:
     """Box geometry (inches) for the tree's numbers of blocks and places."""
 
-    def __init__(self, tree) -> None:
+    def __init__(self, tree: Any) -> None:
         root = tree.nodes[ROOT]
         self.m = len(root["P"])
         places, blocks = tree.graph.get("places", ""), tree.graph.get("blocks", "")
@@ -106,12 +108,13 @@ class _Sizes:
         return self.blocks[block - 1] if self.blocks else f"b{block}"
 
 
-def _layout(kept, children, column):
+def _layout(kept: Any, children: Any, column: Any) -> Any:
     """x of each box's centre (a tidy tree: leaves left to right, parents over their children)
     and of each "+N more" stub, with the picture's width."""
-    x, stubs = {}, {}
+    x: dict[str, float] = {}
+    stubs: dict[str, tuple[float, int]] = {}
 
-    def place(node, left):
+    def place(node: Any, left: Any) -> Any:
         shown = [c for c in children[node] if c in kept]
         hidden = len(children[node]) - len(shown)
         cursor = left
@@ -132,7 +135,7 @@ def _layout(kept, children, column):
     return x, stubs, place(ROOT, 0.0)
 
 
-def _vector_line(ax, x, y, label, values, highlight, char) -> None:
+def _vector_line(ax: Any, x: Any, y: Any, label: Any, values: Any, highlight: Any, char: Any) -> None:
     """`B=(0,3,1)` centred at x, the entry equal to `highlight` in blue and bold."""
     pieces = [[f"{label}=(", "black"]]
     for i, v in enumerate(values):
@@ -149,7 +152,7 @@ def _vector_line(ax, x, y, label, values, highlight, char) -> None:
         left += len(text) * char
 
 
-def _draw_node(ax, name, data, parent, cx, top, sizes) -> None:
+def _draw_node(ax: Any, name: Any, data: Any, parent: Any, cx: Any, top: Any, sizes: Any) -> None:
     from matplotlib.patches import Ellipse, Rectangle
 
     w, h = sizes.width, sizes.height
@@ -183,17 +186,17 @@ def _draw_node(ax, name, data, parent, cx, top, sizes) -> None:
             va="center", fontsize=FONT, family="DejaVu Sans Mono")
 
 
-def _moved_number(data, parent) -> int:
+def _moved_number(data: Any, parent: Any) -> int:
     """The moved block's number: the entry that became non-zero since the parent."""
     if parent is None:
         return 0
     for now, before in zip(data["B"] + data["P"], parent["B"] + parent["P"]):
         if now and now != before:
-            return now
+            return int(now)
     return 0
 
 
-def _draw_towers(ax, name, data, cx, base, sizes, moved) -> None:
+def _draw_towers(ax: Any, name: Any, data: Any, cx: Any, base: Any, sizes: Any, moved: Any) -> None:
     from matplotlib.patches import Rectangle
 
     left = cx - sizes.slot * sizes.m / 2
@@ -216,7 +219,7 @@ def _draw_towers(ax, name, data, cx, base, sizes, moved) -> None:
                     color=ink(face), weight="bold" if is_moved else "normal", zorder=4)
 
 
-def draw_tree(tree, fmt: str = "png") -> bytes:
+def draw_tree(tree: Any, fmt: str = "png") -> bytes:
     """The tree (as `TreeRecorder.graph` builds it) as a PNG or SVG picture."""
     # without the plot extra an ImportError: the command line names the pip install
     from matplotlib.figure import Figure
@@ -263,7 +266,7 @@ def draw_tree(tree, fmt: str = "png") -> bytes:
     return buffer.getvalue()
 
 
-def _title(tree) -> str:
+def _title(tree: Any) -> str:
     nodes = tree.nodes
     expanded = sum(1 for n in tree if nodes[n]["expanded"])
     moves = tree.graph.get("plan_length")
@@ -271,7 +274,7 @@ def _title(tree) -> str:
     return f"Search tree: {tree.number_of_nodes()} nodes, {expanded} expanded, {solved}"
 
 
-def _notes(tree, kept) -> list[str]:
+def _notes(tree: Any, kept: Any) -> list[str]:
     notes = []
     recorded = tree.graph.get("nodes_recorded", tree.number_of_nodes())
     if "depth_limit" in tree.graph and recorded > tree.number_of_nodes():
@@ -284,7 +287,7 @@ def _notes(tree, kept) -> list[str]:
     return notes
 
 
-def _draw_stub(ax, px, py, cx, top, hidden, sizes) -> None:
+def _draw_stub(ax: Any, px: Any, py: Any, cx: Any, top: Any, hidden: Any, sizes: Any) -> None:
     from matplotlib.patches import Rectangle
 
     w = STUB * sizes.column - GAP

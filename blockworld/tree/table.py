@@ -3,6 +3,7 @@ from __future__ import annotations
 
 import csv
 import io
+from typing import Any
 
 from ..errors import UsageError
 from .record import node_order, vector_text
@@ -16,9 +17,9 @@ def _number(value: float) -> str:
     return f"{value:g}"
 
 
-def table_rows(tree, depth: int = 1) -> list[tuple[str, ...]]:
+def table_rows(tree: Any, depth: int = 1) -> list[tuple[str, ...]]:
     """Table I's rows for the nodes up to `depth` levels below the root, in generation order."""
-    rows = []
+    rows: list[tuple[str, ...]] = []
     for name, data in sorted(tree.nodes(data=True), key=lambda item: node_order(item[0])):
         if data["g"] > depth:
             continue

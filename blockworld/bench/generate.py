@@ -7,6 +7,8 @@ drawn uniformly over all configurations). The goal is a second independent draw;
 """
 from __future__ import annotations
 
+from typing import Any
+
 import random
 
 COLOURS = ("green", "cyan", "red", "grey", "pink", "orange", "yellow", "blue", "purple")
@@ -33,8 +35,7 @@ def _free_facts(towers: list[list[str]], places: list[str]) -> list[str]:
     return [f"(free {tower[-1] if tower else place})" for place, tower in zip(places, towers)]
 
 
-def problem_text(name: str, initial: list[list[str]], goal_facts: list[str], blocks: list[str],
-                 places: list[str], colours: dict[str, str] | None = None, comment: str = "") -> str:
+def problem_text(name: str, initial: list[list[str]], goal_facts: list[str], blocks: list[str], places: list[str], colours: dict[str, str] | None = None, comment: str = "") -> str:
     colours = colours or {}
     used = sorted(set(colours.values()))
     objects = f"{' '.join(blocks)} - block {' '.join(places)} - place"

@@ -9,6 +9,8 @@ cannot say, so it is left open (a warning says so); the IPC-2000 instances have 
 """
 from __future__ import annotations
 
+from typing import Any
+
 import re
 from dataclasses import dataclass
 
@@ -30,7 +32,8 @@ class Conversion:
 
 def _error(kind: type, problem: Problem, atom: Atom | None, message: str) -> InputError:
     pos = atom.pos if atom is not None else problem.pos
-    return kind(message, problem.source, pos.line, pos.column)
+    error: InputError = kind(message, problem.source, pos.line, pos.column)
+    return error
 
 
 def _check_atom(problem: Problem, atom: Atom, blocks: set[str], where: str) -> None:
@@ -151,7 +154,7 @@ def convert(problem: Problem, places: int | None = None) -> Conversion:
     return Conversion(text, len(blocks), count, tuple(warnings))
 
 
-def convert_file(path, places: int | None = None) -> Conversion:
+def convert_file(path: Any, places: int | None = None) -> Conversion:
     problem = parse_pddl(read_text(path), str(path))
     if not isinstance(problem, Problem):
         raise InputError("expected an IPC blocks problem file, found a domain", str(path),
@@ -159,13 +162,13 @@ def convert_file(path, places: int | None = None) -> Conversion:
     return convert(problem, places)
 
 
-def read_optimal(path) -> dict[str, int]:
+def read_optimal(path: Any) -> dict[str, int]:
     """Optimal 4-operator lengths from an OPTIMAL.md table (`| 4-0 | 6 |` cells), by instance."""
     cells = re.findall(r"\|\s*(\d+-\d+)\s*\|\s*(\d+)\s*(?=\|)", read_text(path))
     return {name: int(length) for name, length in cells}
 
 
-def instance_name(path) -> str | None:
+def instance_name(path: Any) -> str | None:
     """`4-0` for `probBLOCKS-4-0.pddl`, the key OPTIMAL.md uses; None for other names."""
     found = re.search(r"(\d+-\d+)\.pddl$", str(path))
     return found.group(1) if found else None

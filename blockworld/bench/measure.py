@@ -8,6 +8,8 @@ so a run needs no shared file system (the dask executor may run it on another ma
 """
 from __future__ import annotations
 
+from typing import Any
+
 import json
 import os
 import signal
@@ -33,7 +35,7 @@ class RunSpec:
 @dataclass
 class Measured:
     status: str           # solved | unsolvable | timeout | limit | error
-    plan: list | None     # [[block, from, to], ...]
+    plan: list[list[str]] | None     # [[block, from, to], ...] by name
     expanded: int | None
     generated: int | None
     seconds: float        # whole-process wall time
@@ -55,7 +57,7 @@ def command(label: str, problem_path: str, timeout: float) -> list[str]:
     return args + (["--heuristic", heuristic] if heuristic else [])
 
 
-def _kill_group(process: subprocess.Popen) -> None:
+def _kill_group(process: subprocess.Popen[Any]) -> None:
     try:
         os.killpg(process.pid, signal.SIGKILL)
     except ProcessLookupError:

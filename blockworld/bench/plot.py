@@ -10,6 +10,8 @@ diagonal are optimal (or meet the bound), points above it are longer.
 """
 from __future__ import annotations
 
+from typing import Any
+
 import io
 import math
 from pathlib import Path
@@ -42,7 +44,7 @@ def proven_optimal(label: str) -> bool:
     return not planner.uses_heuristic or HEURISTICS.get(heuristic or DEFAULT_HEURISTIC).admissible
 
 
-def optima(records) -> dict[str, int]:
+def optima(records: Any) -> dict[str, int]:
     """Each problem's optimal length where it is known: OPTIMAL.md's, else the one length
     every proven-optimal run found (none when they disagree, which `bench` reports)."""
     found: dict[str, set[int]] = {}
@@ -55,12 +57,12 @@ def optima(records) -> dict[str, int]:
     return {problem: lengths.pop() for problem, lengths in found.items() if len(lengths) == 1}
 
 
-def _solved(records, planner: str) -> list:
+def _solved(records: Any, planner: str) -> list[Any]:
     return [r for r in records if r.planner == planner and r.status == "solved"
             and r.valid is not False and r.length is not None]
 
 
-def _cactus(ax, records, planners: list[str], problems: int, colours) -> None:
+def _cactus(ax: Any, records: Any, planners: list[str], problems: int, colours: Any) -> None:
     longest = max((r.seconds for r in records), default=1.0)
     for planner, colour, marker in zip(planners, colours, MARKERS * len(planners)):
         times = sorted(r.seconds for r in _solved(records, planner))
@@ -84,21 +86,21 @@ def _cactus(ax, records, planners: list[str], problems: int, colours) -> None:
     ax.legend(fontsize=8, loc="lower right")
 
 
-def _plain_seconds(ax, shortest: float, longest: float) -> None:
+def _plain_seconds(ax: Any, shortest: float, longest: float) -> None:
     """Log-axis labels as 0.5, 1, 2 rather than 5x10^-1; the 2s and 5s between powers of ten
     too when the times span two decades or less (else only the powers are labelled)."""
     from matplotlib.ticker import FuncFormatter
 
     few_decades = longest <= 100 * shortest
 
-    def minor(value, _):
+    def minor(value: Any, _: Any) -> Any:
         leading = round(value / 10 ** math.floor(math.log10(value) + 1e-9))
         return f"{value:g}" if few_decades and leading in (2, 5) else ""
     ax.xaxis.set_major_formatter(FuncFormatter(lambda value, _: f"{value:g}"))
     ax.xaxis.set_minor_formatter(FuncFormatter(minor))
 
 
-def _quality(ax, records, planners: list[str], colours) -> None:
+def _quality(ax: Any, records: Any, planners: list[str], colours: Any) -> None:
     from matplotlib.lines import Line2D
 
     known_optima = optima(records)
@@ -129,7 +131,7 @@ def _quality(ax, records, planners: list[str], colours) -> None:
               fontsize=8, loc="upper left")
 
 
-def figure(records, planners: list[str], title: str = ""):
+def figure(records: Any, planners: list[str], title: str = "") -> Any:
     """The two panels for `records`, one line and one marker per planner (a Figure)."""
     # without the plot extra an ImportError: the command line names the pip install
     from matplotlib.figure import Figure
@@ -149,7 +151,7 @@ def figure(records, planners: list[str], title: str = ""):
     return result
 
 
-def draw(records, planners: list[str], path: str | Path, title: str = "") -> None:
+def draw(records: Any, planners: list[str], path: str | Path, title: str = "") -> None:
     """Write the picture of `records` to `path`; its suffix (.png or .svg) picks the format."""
     fmt = check_path(path)
     buffer = io.BytesIO()

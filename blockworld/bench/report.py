@@ -1,6 +1,8 @@
 """The bench's output: the per-run table, the summary (medians, ratios), CSV and JSON."""
 from __future__ import annotations
 
+from typing import Any
+
 import csv
 import io
 import json
@@ -14,21 +16,21 @@ RUN_COLUMNS = [("problem", 24), ("planner", 22), ("status", 10), ("length", 6), 
                ("optimum", 7), ("expanded", 9), ("generated", 10), ("seconds", 8), ("memory_mb", 9)]
 
 
-def _median(values):
+def _median(values: Any) -> Any:
     values = [v for v in values if v is not None]
     return statistics.median(values) if values else None
 
 
-def _max(values):
+def _max(values: Any) -> Any:
     values = [v for v in values if v is not None]
     return max(values) if values else None
 
 
-def _ratio(a, b):
+def _ratio(a: Any, b: Any) -> Any:
     return a / b if a is not None and b else None
 
 
-def summarize(records, planners: list[str], reference: str | None) -> list[dict]:
+def summarize(records: Any, planners: list[str], reference: str | None) -> list[dict[str, Any]]:
     """Per planner: counts and medians; against the reference, over the problems both
     solved: the speed-up (median per-problem ratio of the reference's whole-process time to
     this planner's; above 1 is faster) and how often the lengths agree. Plan quality against the lower bound and the optimum where known."""
@@ -59,7 +61,7 @@ def summarize(records, planners: list[str], reference: str | None) -> list[dict]
     return summary
 
 
-def _cell(value) -> str:
+def _cell(value: Any) -> str:
     if value is None:
         return "-"
     if isinstance(value, float):
@@ -67,7 +69,7 @@ def _cell(value) -> str:
     return str(value)
 
 
-def format_runs(records) -> str:
+def format_runs(records: Any) -> str:
     lines = ["  ".join(f"{name:<{width}}" for name, width in RUN_COLUMNS)]
     for record in records:
         values = asdict(record)
@@ -75,7 +77,7 @@ def format_runs(records) -> str:
     return "\n".join(lines)
 
 
-def format_summary(summary: list[dict]) -> str:
+def format_summary(summary: list[dict[str, Any]]) -> str:
     lines = []
     for row in summary:
         text = (f"{row['planner']}: solved {row['solved']}/{row['runs']}"
@@ -96,7 +98,7 @@ def format_summary(summary: list[dict]) -> str:
     return "\n".join(lines)
 
 
-def write_outputs(directory: str | Path, records, summary, config: dict) -> None:
+def write_outputs(directory: str | Path, records: Any, summary: Any, config: dict[str, Any]) -> None:
     directory = Path(directory)
     directory.mkdir(parents=True, exist_ok=True)
     names = [f.name for f in fields(records[0])] if records else []

@@ -8,6 +8,8 @@ planner and ratios to a reference planner over the problems both solved.
 """
 from __future__ import annotations
 
+from typing import Any, TextIO, cast
+
 import re
 import sys
 from concurrent.futures import ThreadPoolExecutor, as_completed
@@ -54,7 +56,7 @@ def random_suite(blocks: int, places: int, count: int, seed: int) -> list[BenchP
             for s in range(seed, seed + count)]
 
 
-def _pddl_files(paths) -> list[Path]:
+def _pddl_files(paths: Any) -> list[Path]:
     files = []
     for path in map(Path, paths):
         if path.is_dir():
@@ -66,12 +68,12 @@ def _pddl_files(paths) -> list[Path]:
     return files
 
 
-def _natural(path: Path):
+def _natural(path: Path) -> Any:
     """probBLOCKS-9-0 before probBLOCKS-10-0."""
     return [int(t) if t.isdigit() else t for t in re.split(r"(\d+)", path.name)]
 
 
-def _problem_files(paths):
+def _problem_files(paths: Any) -> Any:
     """The problem files among `paths` (domain files in a folder are passed over)."""
     for path in _pddl_files(paths):
         text = read_text(path)
@@ -79,20 +81,21 @@ def _problem_files(paths):
             yield path, text
 
 
-def folder_suite(paths) -> list[BenchProblem]:
+def folder_suite(paths: Any) -> list[BenchProblem]:
     return [BenchProblem(path.stem, text) for path, text in _problem_files(paths)]
 
 
-def ipc_suite(paths, places: int | None = None) -> list[BenchProblem]:
+def ipc_suite(paths: Any, places: int | None = None) -> list[BenchProblem]:
     """IPC-2000 blocks files, converted; the optimum from an OPTIMAL.md beside them."""
     from .ipc import convert, instance_name, read_optimal
 
     suite = []
     for path, text in _problem_files(paths):
-        conversion = convert(parse_pddl(text, str(path)), places)
+        conversion = convert(cast(Problem, parse_pddl(text, str(path))), places)
         table = path.with_name("OPTIMAL.md")
         optimal = read_optimal(table) if table.is_file() else {}
-        four_op = optimal.get(instance_name(path))
+        name = instance_name(path)
+        four_op = None if name is None else optimal.get(name)
         # Half the 4-operator optimum is the optimum only when the table never runs short.
         optimum = four_op // 2 if four_op is not None and conversion.places >= conversion.blocks else None
         suite.append(BenchProblem(path.stem, conversion.text, optimum))
@@ -101,10 +104,10 @@ def ipc_suite(paths, places: int | None = None) -> list[BenchProblem]:
 
 # ------------------------------------------------------------------ checking plans
 def _task(problem: BenchProblem) -> Task:
-    return ground(builtin_domain(), parse_pddl(problem.text, problem.name))
+    return ground(builtin_domain(), cast(Problem, parse_pddl(problem.text, problem.name)))
 
 
-def plan_is_valid(world: World, initial: State, goal: Goal, plan: list) -> bool:
+def plan_is_valid(world: World, initial: State, goal: Goal, plan: list[list[str]]) -> bool:
     """Apply [block, from, to] steps to the S(x) entries, checking MOVE's preconditions."""
     entries = world.decode(initial)
     try:
@@ -120,7 +123,7 @@ def plan_is_valid(world: World, initial: State, goal: Goal, plan: list) -> bool:
 
 def _record(problem: BenchProblem, task: Task, bound: int, spec: RunSpec, got: Measured) -> Record:
     length = None if got.plan is None else len(got.plan)
-    valid = None if got.plan is None else plan_is_valid(task.world, task.initial, task.goal, got.plan)
+    valid = None if got.plan is None else plan_is_valid(*task.vectors(), got.plan)
     return Record(problem.name, spec.planner, got.status, length, valid, got.expanded,
                   got.generated, round(got.seconds, 4), round(got.cpu, 4),
                   round(got.memory_mb, 1), bound, problem.optimum, got.reason)
@@ -131,12 +134,12 @@ def _record(problem: BenchProblem, task: Task, bound: int, spec: RunSpec, got: M
 class Progress:
     """A one-line bar on stderr, only on a terminal."""
     total: int
-    stream: object = field(default_factory=lambda: sys.stderr)
+    stream: TextIO = field(default_factory=lambda: sys.stderr)
     done: int = 0
 
     @property
     def enabled(self) -> bool:
-        return self.stream.isatty()
+        return bool(self.stream.isatty())
 
     def step(self, label: str) -> None:
         self.done += 1
@@ -152,14 +155,14 @@ class Progress:
             self.stream.flush()
 
 
-def _local(specs, jobs: int):
+def _local(specs: Any, jobs: int) -> Any:
     with ThreadPoolExecutor(max_workers=jobs) as pool:  # threads only wait on child processes
         futures = {pool.submit(run, spec): i for i, spec in enumerate(specs)}
         for future in as_completed(futures):
             yield futures[future], future.result()
 
 
-def _dask(specs, jobs: int, scheduler: str | None):
+def _dask(specs: Any, jobs: int, scheduler: str | None) -> Any:
     try:
         from dask.distributed import Client, LocalCluster, as_completed as dask_completed
     except ImportError:
@@ -188,17 +191,15 @@ def planner_labels(planners: str, heuristic: str | None = None) -> list[str]:
         if named or (heuristic and takes_one):
             if not takes_one:
                 raise UsageError(f"planner '{planner}' takes no heuristic: {label}")
-            HEURISTICS.get(named or heuristic)
+            HEURISTICS.get(cast(str, named or heuristic))
             label = f"{planner}/{named or heuristic}"
         labels.append(label)
     return labels
 
 
-def run_suite(suite: list[BenchProblem], planners: list[str], timeout: float, jobs: int = 2,
-              executor: str = "local", scheduler: str | None = None,
-              progress: Progress | None = None) -> list[Record]:
+def run_suite(suite: list[BenchProblem], planners: list[str], timeout: float, jobs: int = 2, executor: str = "local", scheduler: str | None = None, progress: Progress | None = None) -> list[Record]:
     tasks = [_task(p) for p in suite]
-    bounds = [out_of_position(t.world, t.initial, t.goal) for t in tasks]
+    bounds = [out_of_position(*t.vectors()) for t in tasks]
     pairs = [(i, planner) for i in range(len(suite)) for planner in planners]
     specs = [RunSpec(suite[i].name, suite[i].text, planner, timeout) for i, planner in pairs]
     results = _dask(specs, jobs, scheduler) if executor == "dask" else _local(specs, jobs)
@@ -211,4 +212,4 @@ def run_suite(suite: list[BenchProblem], planners: list[str], timeout: float, jo
             progress.step(f"{specs[k].planner} {specs[k].problem}")
     finally:
         progress.close()
-    return records
+    return cast("list[Record]", records)  # every run reported

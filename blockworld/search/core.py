@@ -14,9 +14,12 @@ import os
 import time
 from collections import deque
 from dataclasses import dataclass, field
-from typing import Any, Callable, Protocol, cast
+from typing import TYPE_CHECKING, Any, Callable, Protocol, cast
 
 from ..task.world import Goal, Move, State, World
+
+if TYPE_CHECKING:
+    from ..task.plan import Plan
 from .store import OpenList, StateTable
 
 Heuristic = Callable[[State], float]
@@ -41,9 +44,9 @@ class Limits:
 @dataclass
 class SearchResult:
     status: str                       # solved | unsolvable | timeout | limit
-    plan: tuple[Move, ...] | None
-    expanded: int = 0
-    generated: int = 0
+    plan: tuple[Move, ...] | Plan | None  # plugin planners may give a Plan
+    expanded: int | None = 0          # None: the planner does not say (some plugins)
+    generated: int | None = 0
     seconds: float = 0.0
     stored: int = 0                   # distinct states kept
     reason: str = ""                  # what stopped it, for timeout and limit

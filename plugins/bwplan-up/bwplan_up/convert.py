@@ -8,6 +8,8 @@ file alone would believe them all false; they are added to the initial state her
 """
 from __future__ import annotations
 
+from typing import Any
+
 import re
 from dataclasses import replace
 
@@ -46,12 +48,12 @@ def _distinct_placeholders(domain: Domain) -> Domain | None:
     return None if predicates == domain.predicates else replace(domain, predicates=predicates)
 
 
-def up_problem(task: Task):
+def up_problem(task: Task) -> Any:
     """The task as a unified-planning Problem, with derived free facts made explicit."""
     from unified_planning.io import PDDLReader
 
     problem = PDDLReader().parse_problem_string(domain_text(task), read_text(task.problem.source))
-    if task.world is not None:
+    if task.world is not None and task.initial is not None:
         free = problem.fluent("free")
         for fact in task.world.facts(task.initial):
             if fact[0] == "free":
@@ -59,13 +61,13 @@ def up_problem(task: Task):
     return problem
 
 
-def from_up_plan(plan: Plan) -> Plan:
+def from_up_plan(plan: Any) -> Plan:
     """A unified-planning SequentialPlan as bwplan's Plan (names as PDDL writes them)."""
     return Plan(tuple(PlanStep(step.action.name, tuple(str(p) for p in step.actual_parameters))
                       for step in plan.actions))
 
 
-def to_up_plan(plan: Plan, problem):
+def to_up_plan(plan: Plan, problem: Any) -> Any:
     """bwplan's Plan as a unified-planning SequentialPlan over `problem`'s actions and objects."""
     from unified_planning.plans import ActionInstance, SequentialPlan
 

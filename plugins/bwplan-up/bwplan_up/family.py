@@ -15,6 +15,8 @@ time of the engine's solve call (including starting its process), not of reading
 """
 from __future__ import annotations
 
+from typing import Any
+
 import time
 
 from blockworld.errors import BwplanError, ExitCode, UsageError
@@ -32,7 +34,7 @@ class EngineError(BwplanError):
     exit_code = ExitCode.INTERNAL
 
 
-def _environment():
+def _environment() -> Any:
     from unified_planning.shortcuts import get_environment
 
     environment = get_environment()
@@ -40,7 +42,7 @@ def _environment():
     return environment
 
 
-def _log_text(result) -> str:
+def _log_text(result: Any) -> str:
     return "\n".join(message.message for message in result.log_messages or ())
 
 
@@ -62,14 +64,14 @@ class UPPlanner:
                             f" ({'optimal' if self.optimal else 'satisficing'})")
         self._prepared: tuple[Task, object] | None = None
 
-    def prepare(self, task: Task):
+    def prepare(self, task: Task) -> Any:
         """(problem the engine takes, [compiler results to map the plan back]) or a reason."""
         if self._prepared is not None and self._prepared[0] is task:
             return self._prepared[1]
         self._prepared = (task, self._prepare(task))
         return self._prepared[1]
 
-    def _prepare(self, task: Task):
+    def _prepare(self, task: Task) -> Any:
         from pyparsing.exceptions import ParseBaseException
         from unified_planning.engines import CompilationKind
         from unified_planning.exceptions import UPException
@@ -80,7 +82,7 @@ class UPPlanner:
         # UP's reader raises pyparsing's errors, and SyntaxError for what it cannot build.
         except (UPException, ParseBaseException, SyntaxError) as err:
             return f"unified-planning cannot read it: {err}"
-        compiled = []
+        compiled: list[Any] = []
         for kind_name in _COMPILATIONS:
             if self._engine_class.supports(problem.kind):
                 return problem, compiled
@@ -101,8 +103,7 @@ class UPPlanner:
         prepared = self.prepare(task)
         return prepared if isinstance(prepared, str) else None
 
-    def solve(self, task: Task, heuristic=None, limits: Limits = Limits(), observer=None,
-              **options) -> SearchResult:
+    def solve(self, task: Task, heuristic: Any = None, limits: Limits = Limits(), observer: Any = None, **options: Any) -> SearchResult:
         from unified_planning.engines import PlanGenerationResultStatus as Status
         from unified_planning.shortcuts import OneshotPlanner
 

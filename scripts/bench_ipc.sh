@@ -3,7 +3,7 @@
 # 4-operator optimum of OPTIMAL.md), optimal A* and the towers planner.
 # Usage: scripts/bench_ipc.sh [IPC_DIR] [OUT_DIR]
 set -euo pipefail
-ipc="${1:-../shared/benchmarks/ipc2000-blocks}"
+ipc="${1:-problems/ipc2000-blocks}"
 out="${2:-bench-results/ipc}"
 "${BWPLAN:-bwplan}" bench --ipc "$ipc" --planners astar/deadlocks,towers --reference astar/deadlocks \
     --timeout 60 --jobs 2 --out "$out"

@@ -12,7 +12,7 @@ from blockworld.pddl.syntax import parse_pddl
 from blockworld.search import Limits
 from blockworld.solve import solve
 
-FOLDER = Path("/work/shared/benchmarks/ipc2000-blocks")
+FOLDER = Path(__file__).resolve().parent.parent / "problems" / "ipc2000-blocks"
 
 
 if __name__ == "__main__":

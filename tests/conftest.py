@@ -27,12 +27,4 @@ def write(tmp_path):
     return _write
 
 
-def _ipc_dir() -> Path | None:
-    """The IPC-2000 blocks instances (../shared/benchmarks beside the checkout), if present."""
-    import os
-    candidates = [os.environ.get("BWPLAN_IPC_DIR"),
-                  *(p / "shared" / "benchmarks" / "ipc2000-blocks" for p in ROOT.parents)]
-    return next((Path(c) for c in candidates if c and (Path(c) / "OPTIMAL.md").is_file()), None)
-
-
-IPC_DIR = _ipc_dir()
+IPC_DIR = PROBLEMS / "ipc2000-blocks"  # the IPC-2000 blocks instances, shipped in the repository

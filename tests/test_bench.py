@@ -81,7 +81,6 @@ def test_progress_bar_only_on_a_terminal():
     assert "1/2 astar random-9-5-1" in shown.stream.getvalue()
 
 
-@pytest.mark.skipif(IPC_DIR is None, reason="IPC-2000 instances not found")
 def test_ipc_suite_knows_the_optimum_only_with_one_place_per_block():
     path = IPC_DIR / "probBLOCKS-4-1.pddl"
     assert [p.optimum for p in ipc_suite([path])] == [5]

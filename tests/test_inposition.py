@@ -60,10 +60,9 @@ def test_block_above_its_own_goal_chain_must_come_back():
     assert solve(task, "bfs").length == 4
 
 
-IPC_UP_TO_9 = sorted(IPC_DIR.glob("probBLOCKS-[4-9]-*.pddl")) if IPC_DIR else []
+IPC_UP_TO_9 = sorted(IPC_DIR.glob("probBLOCKS-[4-9]-*.pddl"))
 
 
-@pytest.mark.skipif(IPC_DIR is None, reason="IPC-2000 instances not found")
 @pytest.mark.parametrize("path", IPC_UP_TO_9, ids=lambda p: instance_name(p))
 def test_converted_ipc_instances_take_half_the_4_operator_optimum(path):
     optimum = read_optimal(IPC_DIR / "OPTIMAL.md")[instance_name(path)]

@@ -10,9 +10,7 @@ from blockworld.pddl.syntax import parse_pddl
 from blockworld.solve import solve
 from conftest import IPC_DIR, run_cli
 
-needs_ipc = pytest.mark.skipif(IPC_DIR is None, reason="IPC-2000 instances not found "
-                               "(../shared/benchmarks/ipc2000-blocks or $BWPLAN_IPC_DIR)")
-SMALL = sorted(IPC_DIR.glob("probBLOCKS-[456]-*.pddl")) if IPC_DIR else []
+SMALL = sorted(IPC_DIR.glob("probBLOCKS-[456]-*.pddl"))
 
 IPC = """(define (problem tiny) (:domain BLOCKS) (:objects A B C)
 (:INIT (CLEAR A) (ON A B) (ONTABLE B) (CLEAR C) (ONTABLE C) (HANDEMPTY))
@@ -79,14 +77,12 @@ def test_cli_writes_a_file_or_reports_one_error_line(write, tmp_path):
     assert not (tmp_path / "never.pddl").exists()
 
 
-@needs_ipc
 def test_optimal_table_lists_all_35_instances():
     optimal = read_optimal(IPC_DIR / "OPTIMAL.md")
     assert len(optimal) == 35
     assert {instance_name(p) for p in IPC_DIR.glob("probBLOCKS-*.pddl")} == set(optimal)
 
 
-@needs_ipc
 @pytest.mark.parametrize("path", SMALL, ids=instance_name)
 def test_one_place_per_block_gives_half_the_4_operator_optimum(path):
     task = task_of(convert_file(path).text)

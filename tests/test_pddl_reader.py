@@ -15,7 +15,7 @@ from blockworld.pddl.syntax import parse_plan
 from conftest import run_cli
 
 FIXTURES = Path(__file__).parent / "pddl_fixtures"
-IPC2000 = Path("/work/shared/benchmarks/ipc2000-blocks")
+IPC2000 = Path(__file__).resolve().parent.parent / "problems" / "ipc2000-blocks"
 
 
 def load(name: str):

@@ -10,7 +10,7 @@ from blockworld.pddl.write import write_pddl
 from conftest import DOMAIN, PROBLEMS, run_cli
 
 FIXTURES = Path(__file__).parent / "pddl_fixtures"
-IPC2000 = Path("/work/shared/benchmarks/ipc2000-blocks")
+IPC2000 = Path(__file__).resolve().parent.parent / "problems" / "ipc2000-blocks"
 FILES = [DOMAIN, *sorted(PROBLEMS.glob("*.pddl")), *sorted(FIXTURES.glob("*.pddl")),
          *sorted(IPC2000.glob("*.pddl"))]
 

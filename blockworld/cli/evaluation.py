@@ -47,7 +47,7 @@ def bench(paths, blocks, places, count, seed, ipc_paths, planners, heuristic, re
     \b
     Examples:
       bwplan bench --blocks 9 --places 5 --count 10 --planners astar
-      bwplan bench --ipc ../shared/benchmarks/ipc2000-blocks --planners astar,towers --reference astar
+      bwplan bench --ipc problems/ipc2000-blocks --planners astar,towers --reference astar
       bwplan bench problems --planners astar,bfs --reference astar --out bench-out
       bwplan bench problems --planners astar,towers --reference astar --plot bench.svg
     """

@@ -64,7 +64,7 @@ def execute(problem, domain_path, policy, cell_path, planner, heuristic, robot, 
 
     \b
     Examples:
-      bwplan execute problems/experiment.pddl --operator sim --speed 100 --exit-when-done
+      bwplan execute problems/experiment.pddl --operator sim --speed 100 --exit-when-done --log run.jsonl
       bwplan execute problems/experiment.pddl --policy makespan --http 127.0.0.1:0  # serves until Ctrl-C
       bwplan execute problems/experiment.pddl --log run.jsonl --resume
       bwplan execute problems/experiment.pddl --opcua 127.0.0.1:0 --http 127.0.0.1:0  # serves until Ctrl-C

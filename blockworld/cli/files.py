@@ -50,8 +50,8 @@ def import_ipc(file, places, output):
 
     \b
     Examples:
-      bwplan import-ipc ../shared/benchmarks/ipc2000-blocks/probBLOCKS-4-0.pddl -o blocks-4-0.pddl
-      bwplan import-ipc ../shared/benchmarks/ipc2000-blocks/probBLOCKS-9-0.pddl --places 5
+      bwplan import-ipc problems/ipc2000-blocks/probBLOCKS-4-0.pddl -o blocks-4-0.pddl
+      bwplan import-ipc problems/ipc2000-blocks/probBLOCKS-9-0.pddl --places 5
     """
     from ..bench.ipc import convert_file
     from ..storage.files import write_atomic

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Issue 14: optimal A* with the deadlock heuristic on large problems, whole-process figures
-# from `bwplan bench` (each run its own process), then the README table.
+# from `bwplan bench` (each run its own process), then the table of docs/performance.md.
 #   one place per block: 10 problems of 50 and of 100 blocks, 5 of 200;
 #   finite places: 20 problems of 16 blocks on 6 places and of 20 blocks on 8 places.
 # "length = root bound" counts the plans proved optimal by the deadlock bound alone.

@@ -1,4 +1,4 @@
-"""The README's Performance table from `bwplan bench --out` folders' bench.json files.
+"""The large-problem table of docs/performance.md from `bwplan bench --out` folders' bench.json files.
 
 Usage: python scripts/bench_table.py DIR/bench.json ...   (one line per file, for astar/deadlocks)"""
 import json

@@ -1,4 +1,4 @@
-"""The README's picture of the search-tree page: the paper example, its goal node clicked.
+"""docs/tree.md's picture of the search-tree page: the paper example, its goal node clicked.
 
 Usage: python scripts/tree_page_screenshot.py [OUT.png]   (default docs/tree-page.png)
 """

@@ -1,5 +1,6 @@
-"""The examples a user copies: every `bwplan ...` line in the README's sh/console blocks and in
-every command's --help "Examples:" block, in the order they appear.
+"""The examples a user copies: every `bwplan ...` line in the sh/console blocks of the README and
+of every page `docs/*.md`, and in every command's --help "Examples:" block, in the order they
+appear.
 
 An example whose comment says `serves until Ctrl-C` starts a server: it must come up and
 keep running (the test stops it), rather than exit 0."""
@@ -8,11 +9,18 @@ from __future__ import annotations
 import re
 from pathlib import Path
 
-README = Path(__file__).resolve().parent.parent / "README.md"
+ROOT = Path(__file__).resolve().parent.parent
+README = ROOT / "README.md"
 SHELL_FENCES = {"sh", "console", "shell", "bash", ""}
 
 
+def user_documents() -> list[Path]:
+    """The README and every docs page: what a user reads (a page added later joins in)."""
+    return [README, *sorted((ROOT / "docs").glob("*.md"))]
+
+
 def readme_examples(text: str | None = None) -> list[str]:
+    """The examples of a Markdown text (the README's by default)."""
     lines = (README.read_text() if text is None else text).splitlines()
     found, fence = [], None
     for line in lines:
@@ -44,10 +52,18 @@ def _without_comment(command: str) -> str:
 SERVES = "serves: "
 
 
+def commands(group, prefix: str = "bwplan") -> list[tuple[str, object]]:
+    """(full name, command) for the group and every command below it, subcommands included."""
+    found = [(prefix, group)]
+    for name, command in sorted(getattr(group, "commands", {}).items()):
+        found.extend(commands(command, f"{prefix} {name}"))
+    return found
+
+
 def help_examples(group) -> list[tuple[str, str]]:
     """(command name, example) for every example line in every command's help text."""
     found = []
-    for name, command in [("bwplan", group), *sorted(group.commands.items())]:
+    for name, command in commands(group):
         text = command.help or ""
         block = text.split("Examples:", 1)[1] if "Examples:" in text else ""
         for line in block.splitlines():

@@ -30,7 +30,7 @@ def test_every_public_function_has_a_docstring_example_that_runs(name, monkeypat
     tests = doctest.DocTestFinder().find(function, name, globs={})
     examples = sum(len(test.examples) for test in tests)
     assert examples >= 2, f"bw.{name} has no docstring example"
-    monkeypatch.chdir(ROOT)  # the examples read problems/ as the README's commands do
+    monkeypatch.chdir(ROOT)  # the examples read problems/ as the documented commands do
     runner = doctest.DocTestRunner(optionflags=doctest.ELLIPSIS)
     for test in tests:
         runner.run(test)
@@ -210,7 +210,7 @@ def test_py_typed_is_shipped():
 
 
 def test_api_reference_builds_without_warnings(tmp_path):
-    """The README's build command; pdoc's warnings (names that do not resolve, unreadable
+    """The API page's build command; pdoc's warnings (names that do not resolve, unreadable
     annotations) make it fail. Every public name gets its entry, and no internal module."""
     done = subprocess.run([sys.executable, "docs/build_api.py", str(tmp_path)], capture_output=True,
                           text=True, cwd=ROOT, timeout=300)
@@ -222,9 +222,15 @@ def test_api_reference_builds_without_warnings(tmp_path):
     assert "Submodules" not in page and "plan valid: 2 steps reach the goal" in page
 
 
-def _readme_section() -> str:
-    text = (ROOT / "README.md").read_text()
-    return text[text.index("## Python API\n"):text.index("\n## ", text.index("## Python API\n") + 1)]
+def _api_section() -> str:
+    """The API page's walk-through: its first part, up to the reference's build command."""
+    text = (ROOT / "docs" / "api.md").read_text()
+    return text[:text.index("\n## Cross-checking planners")]
+
+
+def _plugin_section() -> str:
+    text = (ROOT / "docs" / "api.md").read_text()
+    return text[text.index("\n## Cross-checking planners"):]
 
 
 def _fenced(section: str, language: str) -> list[str]:
@@ -241,28 +247,35 @@ def _fenced(section: str, language: str) -> list[str]:
     return blocks
 
 
-def test_the_readme_python_api_example_runs_as_written(monkeypatch, capsys):
-    walk_through, fixture_example = _fenced(_readme_section(), "python")
+def test_the_api_page_python_example_runs_as_written(monkeypatch, capsys):
+    walk_through, = _fenced(_api_section(), "python")
     monkeypatch.chdir(ROOT)
-    exec(compile(walk_through, "README.md", "exec"), {})
+    exec(compile(walk_through, "docs/api.md", "exec"), {})
     printed = capsys.readouterr().out
     for comment in ("solved 4 4", "plan valid: 4 steps reach the goal", "12.4",
                     "['MOVE(b6,b3,p4)', 'MOVE(b8,b5,p5)'"):
         assert comment in printed
-    assert "def test_mine(bwplan_crosscheck)" in fixture_example
+    assert "def test_mine(bwplan_crosscheck)" in _fenced(_plugin_section(), "python")[0]
 
+
+
+def test_the_readme_python_example_runs_as_written(monkeypatch, capsys):
+    example, = _fenced((ROOT / "README.md").read_text(), "python")
+    monkeypatch.chdir(ROOT)
+    exec(compile(example, "README.md", "exec"), {})
+    assert "['MOVE(b6,b3,p4)', 'MOVE(b8,b5,p5)'" in capsys.readouterr().out
 
 @pytest.mark.crosscheck
-def test_the_readme_plugin_examples_run_as_written(pytester):
+def test_the_api_page_plugin_examples_run_as_written(pytester):
     """The fixture example as a test file, and the two `pytest --bwplan-crosscheck` lines, in
     a scratch folder holding a copy of problems/."""
     import shutil
 
     shutil.copytree(PROBLEMS, pytester.path / "problems")
-    _, fixture_example = _fenced(_readme_section(), "python")
+    fixture_example, = _fenced(_plugin_section(), "python")
     pytester.makepyfile(test_readme=fixture_example)
     pytester.runpytest_subprocess("test_readme.py", timeout=600).assert_outcomes(passed=1)
-    commands = [line.split("  #")[0].split() for line in _fenced(_readme_section(), "sh")[1].splitlines()]
+    commands = [line.split("  #")[0].split() for line in _fenced(_plugin_section(), "sh")[0].splitlines()]
     assert [command[:2] for command in commands] == [["pytest", "--bwplan-crosscheck"]] * 2
     for command in commands:
         pytester.runpytest_subprocess(*command[1:], timeout=600).assert_outcomes(passed=5)

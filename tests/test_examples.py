@@ -1,6 +1,10 @@
-"""Every example in the README and in every --help runs as written, in order, in a scratch copy
-of the repository's problem, cell and domain folders (exit code 0)."""
+"""Every example in the README, in every page of docs/ and in every --help runs as written, in
+order, in a scratch copy of the repository's problem, cell and domain folders (exit code 0);
+each document gets its own scratch folder, so a page's examples may build on each other but
+not on another page's. The user documents name no path outside the repository and no internal
+issue number, and their links resolve."""
 import os
+import re
 import shutil
 import signal
 import subprocess
@@ -8,38 +12,45 @@ import sys
 from pathlib import Path
 
 import pytest
+from click.testing import CliRunner
 
 from blockworld.cli import main
-from examples import SERVES, help_examples, readme_examples
+from examples import ROOT, SERVES, commands, help_examples, readme_examples, user_documents
 
-REPO = Path(__file__).resolve().parent.parent
-# the benchmarks the examples name as ../shared: beside the clone (as CI lays it), else higher up
-SHARED = next((folder / "shared" for folder in REPO.parents if (folder / "shared").is_dir()),
-              REPO.parent / "shared")
-EXAMPLES = ([("README", command) for command in readme_examples()]
-            + [(f"bwplan {name} --help" if name != "bwplan" else "bwplan --help", command)
-               for name, command in help_examples(main)])
+DOCUMENTS = {str(path.relative_to(ROOT)): path for path in user_documents()}
+EXAMPLES = ([(source, command) for source, path in DOCUMENTS.items()
+             for command in readme_examples(path.read_text())]
+            + [("--help", command) for _, command in help_examples(main)])
+HELP = {name: CliRunner().invoke(main, [*name.split()[1:], "--help"]).output
+        for name, _ in commands(main)}
 
 
 @pytest.fixture(scope="module")
-def scratch(tmp_path_factory):
-    root = tmp_path_factory.mktemp("examples")
-    work = root / "repo"
-    work.mkdir()
-    for folder in ("problems", "cells", "domain"):
-        shutil.copytree(REPO / folder, work / folder)
-    if SHARED.exists():
-        (root / "shared").symlink_to(SHARED)
-    return work
+def scratches(tmp_path_factory):
+    """One scratch copy of problems/, cells/ and domain/ per document, made on first use."""
+    made = {}
+
+    def scratch(source: str) -> Path:
+        if source not in made:
+            work = tmp_path_factory.mktemp("examples") / "repo"
+            work.mkdir()
+            for folder in ("problems", "cells", "domain"):
+                shutil.copytree(ROOT / folder, work / folder)
+            made[source] = work
+        return made[source]
+    return scratch
 
 
 def test_there_are_examples():
     sources = {source for source, _ in EXAMPLES}
-    assert "README" in sources and "bwplan run --help" in sources and len(EXAMPLES) > 30
+    assert {"README.md", "--help"} <= sources and len(EXAMPLES) > 30
+    assert sum(name.startswith("docs/") for name in DOCUMENTS) >= 9
+    assert any(c.startswith("bwplan export vc") for s, c in EXAMPLES if s == "--help")  # subcommands too
 
 
 @pytest.mark.parametrize("source, command", EXAMPLES, ids=[f"{s}: {c}" for s, c in EXAMPLES])
-def test_example_runs(scratch, source, command):
+def test_example_runs(scratches, source, command):
+    scratch = scratches(source)
     env = dict(os.environ, PATH=str(Path(sys.executable).parent) + os.pathsep + os.environ["PATH"])
     if command.startswith(SERVES):
         _serves(scratch, env, source, command[len(SERVES):])
@@ -68,3 +79,45 @@ def _serves(scratch, env, source, command):
                 server.wait(timeout=10)
     out, err = server.communicate(timeout=10)
     pytest.fail(f"{source}: `{command}` should keep serving but exited {server.returncode}:\n{err[-2000:]}")
+
+
+# "issue 14", "issues 3 and 4", "#14", "GH-14": how an internal tracker number is written.
+ISSUE_NUMBER = re.compile(r"\bissues?\s+#?\d+|(?<![\w&#/])#\d+\b|\bGH-\d+", re.IGNORECASE)
+OUTSIDE = re.compile(r"\.\./shared|/work/|(?<![\w.])\.\./(?!README\.md|docs/)")
+
+
+def _user_texts() -> dict[str, str]:
+    return {**{name: path.read_text() for name, path in DOCUMENTS.items()},
+            **{f"{name} --help": text for name, text in HELP.items()}}
+
+
+def test_the_issue_number_pattern_finds_what_it_should():
+    for text in ("see issue 14", "Issue #3", "(#14)", "GH-7", "issues 12"):
+        assert ISSUE_NUMBER.search(text), text
+    for text in ("`#k` marks the k-th expansion", "## Search", "# serves until Ctrl-C", "n9*",
+                 "&#8722;", "colour #1f77b4"):
+        assert not ISSUE_NUMBER.search(text), text
+
+
+@pytest.mark.parametrize("name", sorted(_user_texts()))
+def test_no_user_document_names_an_internal_issue_or_a_path_outside_the_clone(name):
+    text = _user_texts()[name]
+    assert not ISSUE_NUMBER.search(text), f"{name}: {ISSUE_NUMBER.search(text).group(0)!r}"
+    assert not OUTSIDE.search(text), f"{name}: {OUTSIDE.search(text).group(0)!r}"
+
+
+def test_the_readme_is_a_front_door():
+    lines = (ROOT / "README.md").read_text().splitlines()
+    assert len(lines) <= 300, len(lines)
+
+
+LINK = re.compile(r"\]\(([^)\s]+)\)")
+
+
+@pytest.mark.parametrize("name", sorted(DOCUMENTS))
+def test_links_between_the_documents_resolve(name):
+    path = DOCUMENTS[name]
+    for target in LINK.findall(path.read_text()):
+        if re.match(r"[a-z]+:", target) or target.startswith("#"):
+            continue  # a web address or an anchor on the same page
+        assert (path.parent / target.split("#")[0]).exists(), f"{name}: link to {target}"

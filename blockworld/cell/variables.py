@@ -1,7 +1,7 @@
 """The twin link's variable tree: names, types and which ones a client may write.
 
 One list for the OPC UA server (`cell.opcua`), the Visual Components export (`cell.export.vc`)
-and the README, so the names a twin author pairs are the names the server serves. Flat scalar
+and docs/opcua.md, so the names a twin author pairs are the names the server serves. Flat scalar
 variables (and four Int32 arrays), because that is what twin tools pair with signals.
 Light on purpose: no asyncua here, so the export needs no OPC UA stack.
 """

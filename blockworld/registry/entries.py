@@ -19,7 +19,7 @@ from dataclasses import dataclass
 
 from ..errors import UsageError
 
-# The fastest optimal search is the default; the paper's eq. 7 is `--heuristic paper` (README).
+# The fastest optimal search is the default; the paper's eq. 7 is `--heuristic paper` (docs/paper.md).
 DEFAULT_PLANNER = "astar"
 DEFAULT_HEURISTIC = "deadlocks"
 

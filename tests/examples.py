@@ -10,18 +10,17 @@ import re
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
-README = ROOT / "README.md"
 SHELL_FENCES = {"sh", "console", "shell", "bash", ""}
 
 
 def user_documents() -> list[Path]:
     """The README and every docs page: what a user reads (a page added later joins in)."""
-    return [README, *sorted((ROOT / "docs").glob("*.md"))]
+    return [ROOT / "README.md", *sorted((ROOT / "docs").glob("*.md"))]
 
 
-def readme_examples(text: str | None = None) -> list[str]:
-    """The examples of a Markdown text (the README's by default)."""
-    lines = (README.read_text() if text is None else text).splitlines()
+def document_examples(text: str) -> list[str]:
+    """The examples of a Markdown text, in order."""
+    lines = text.splitlines()
     found, fence = [], None
     for line in lines:
         stripped = line.strip()

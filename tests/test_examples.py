@@ -15,11 +15,11 @@ import pytest
 from click.testing import CliRunner
 
 from blockworld.cli import main
-from examples import ROOT, SERVES, commands, help_examples, readme_examples, user_documents
+from examples import ROOT, SERVES, commands, help_examples, document_examples, user_documents
 
 DOCUMENTS = {str(path.relative_to(ROOT)): path for path in user_documents()}
 EXAMPLES = ([(source, command) for source, path in DOCUMENTS.items()
-             for command in readme_examples(path.read_text())]
+             for command in document_examples(path.read_text())]
             + [("--help", command) for _, command in help_examples(main)])
 HELP = {name: CliRunner().invoke(main, [*name.split()[1:], "--help"]).output
         for name, _ in commands(main)}

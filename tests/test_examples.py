@@ -121,3 +121,12 @@ def test_links_between_the_documents_resolve(name):
         if re.match(r"[a-z]+:", target) or target.startswith("#"):
             continue  # a web address or an anchor on the same page
         assert (path.parent / target.split("#")[0]).exists(), f"{name}: link to {target}"
+
+
+def test_the_readme_lists_the_exit_codes_of_the_one_table():
+    from blockworld.errors import ExitCode
+
+    text = (ROOT / "README.md").read_text()
+    section = text[text.index("## Exit codes"):text.index("\n## ", text.index("## Exit codes"))]
+    listed = {int(code) for code in re.findall(r"^\| (\d+) \|", section, re.MULTILINE)}
+    assert listed == {value for name, value in vars(ExitCode).items() if name.isupper()}

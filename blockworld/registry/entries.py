@@ -20,7 +20,7 @@ from typing import Any, cast
 
 from ..errors import BwplanError, UsageError
 
-# The fastest optimal search is the default; the paper's eq. 7 is `--heuristic paper` (README).
+# The fastest optimal search is the default; the paper's eq. 7 is `--heuristic paper` (docs/paper.md).
 DEFAULT_PLANNER = "astar"
 DEFAULT_HEURISTIC = "deadlocks"
 

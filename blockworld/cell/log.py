@@ -7,6 +7,8 @@ line was being written leaves a torn last line: `read` ignores it with a warning
 """
 from __future__ import annotations
 
+from typing import Any, BinaryIO
+
 import json
 import os
 from pathlib import Path
@@ -17,7 +19,7 @@ KINDS = ("started", "resumed", "dispatched", "done", "failed", "problem", "obser
          "deviation", "replanned", "completed", "stopped")
 
 
-def read_events(path: str | Path) -> tuple[list[dict], list[str], int]:
+def read_events(path: str | Path) -> tuple[list[dict[str, Any]], list[str], int]:
     """(events, warnings, byte length of the good part); InputError for a broken log."""
     try:
         data = Path(path).read_bytes()
@@ -51,6 +53,7 @@ class EventLog:
     def __init__(self, path: str | Path, resume_at: int | None = None) -> None:
         self.path = Path(path)
         try:
+            self._file: BinaryIO
             if resume_at is None:
                 self._file = open(self.path, "xb")
             else:
@@ -71,7 +74,7 @@ class EventLog:
         self._file.seek(size)
         return last == b"\n"
 
-    def append(self, *events: dict) -> None:
+    def append(self, *events: dict[str, Any]) -> None:
         """Durable before it returns: written, flushed, fsynced (one fsync for them all)."""
         self._file.write(b"".join(json.dumps(e, separators=(",", ":")).encode() + b"\n" for e in events))
         self._file.flush()

@@ -2,6 +2,8 @@
 planner, heuristic and policy."""
 from __future__ import annotations
 
+from typing import Any
+
 from ..errors import BwplanError, ExitCode
 from ..task.ground import Task
 from ..hrc.cellfile import CellFile
@@ -17,11 +19,10 @@ class Unreachable(BwplanError):
     exit_code = ExitCode.UNSOLVABLE
 
 
-def schedule_for(task: Task, planner: str, heuristic: str, policy: str, cell: CellFile, version: int,
-                 timeout: float | None = None) -> Schedule:
+def schedule_for(task: Task, planner: str, heuristic: str, policy: str, cell: CellFile, version: int, timeout: float | None = None) -> Schedule:
     """Plan from the task's initial state and assign; Unreachable when no plan is found."""
     result = solve(task, planner, heuristic, Limits(timeout=timeout))
-    if result.status != "solved":
+    if result.plan is None:
         what = "proven unreachable" if result.status == "unsolvable" else f"not reached ({result.status})"
         where = "the initial state" if version == 1 else "the state the cell is in"
         raise Unreachable(f"goal {what} from {where} (planner {planner})")

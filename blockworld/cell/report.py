@@ -7,6 +7,9 @@ per agent and action kind into a cell file, so the next plan uses this cell's ti
 """
 from __future__ import annotations
 
+from collections.abc import Sequence
+from typing import Any
+
 from dataclasses import dataclass, field
 from statistics import mean
 
@@ -40,17 +43,17 @@ class RunReport:
     measured: float | None              # end of the run, None when it did not end
     status: str
     steps: list[Measured]
-    deviations: list[dict]
-    replans: list[dict]
+    deviations: list[dict[str, Any]]
+    replans: list[dict[str, Any]]
     warnings: list[str]
 
 
-def analyse(events: list[dict], warnings: list[str] = ()) -> RunReport:
+def analyse(events: list[dict[str, Any]], warnings: Sequence[str] = ()) -> RunReport:
     started = events[0]
-    steps: dict[tuple[int, int], Measured] = {}
+    steps: dict[tuple[Any, Any], Measured] = {}  # (plan version, step index) as logged
     deviations, replans, status, measured = [], [], "running", None
 
-    def add_schedule(version: int, schedule: dict) -> None:
+    def add_schedule(version: int, schedule: dict[str, Any]) -> None:
         for s in schedule["steps"]:
             steps[version, s["index"]] = Measured(version, s["index"], s["agent"], s["kind"], s["text"],
                                                   s["planned_end"] - s["planned_start"])
@@ -95,7 +98,7 @@ def report_lines(report: RunReport) -> list[str]:
                      f" {m.failures:>6}  {m.text}" + "".join(f" [problem: {p}]" for p in m.problems))
     done = [m for m in report.steps if m.seconds is not None]
     lines.append(f"total: planned {_s(report.planned)} s, measured {_s(report.measured)} s"
-                 f" ({len(done)} steps done, sum of step times {_s(sum(m.seconds for m in done))} s)")
+                 f" ({len(done)} steps done, sum of step times {_s(sum(m.seconds or 0.0 for m in done))} s)")
     for d in report.deviations:
         lines.append(f"deviation at {d['t']:.1f} s: observed B={d['B']} P={d['P']}, "
                      f"expected B={d['expected']['B']} P={d['expected']['P']}")
@@ -105,11 +108,11 @@ def report_lines(report: RunReport) -> list[str]:
     return lines
 
 
-def timeline_lines(path) -> list[str]:
+def timeline_lines(path: Any) -> list[str]:
     events, warnings, _ = read_events(path)
     report = analyse(events, warnings)
     lines = ["measured timeline (cell seconds):"]
-    for m in sorted((m for m in report.steps if m.end is not None), key=lambda m: m.start):
+    for m in sorted((m for m in report.steps if m.end is not None), key=lambda m: m.start or 0.0):
         lines.append(f"  v{m.version} {m.index:>3}. {m.agent:<5} {m.start:7.1f} {m.end:7.1f}  {m.text}")
     lines.append(f"{report.status}: measured {_s(report.measured)} s, planned {_s(report.planned)} s"
                  + (f", {len(report.deviations)} deviation(s), {len(report.replans)} replan(s)"
@@ -117,7 +120,7 @@ def timeline_lines(path) -> list[str]:
     return lines
 
 
-def fit_cell(report: RunReport, base) -> str:
+def fit_cell(report: RunReport, base: Any) -> str:
     """A cell file (TOML text) with the measured mean seconds per agent and kind; kinds this
     run never measured keep the base cell's value, constraints are the base cell's."""
     lines = [f"# bwplan cell file fitted by `bwplan report --fit-cell` from a run of {report.name}",

@@ -8,6 +8,8 @@ a valid plan (see `hrc.makespan`). The clock never starts a step.
 """
 from __future__ import annotations
 
+from typing import Any
+
 from dataclasses import dataclass, field
 
 from ..task.ground import Task
@@ -40,7 +42,7 @@ class Step:
     def planned(self) -> float:
         return self.planned_end - self.planned_start
 
-    def as_json(self) -> dict:
+    def as_json(self) -> dict[str, Any]:
         a = self.action
         return {"index": self.index, "agent": self.agent, "block": a.block, "from": a.source,
                 "to": a.target, "kind": a.kind, "text": self.text, "status": self.status,
@@ -63,7 +65,7 @@ class Schedule:
     def step(self, index: int) -> Step | None:
         return self.steps[index - 1] if 1 <= index <= len(self.steps) else None
 
-    def record(self) -> dict:
+    def record(self) -> dict[str, Any]:
         """What the log keeps to rebuild this schedule exactly (no planner, no solver), and the
         planned steps for `bwplan report`."""
         return {"plan": [list(s.args) for s in self.assembly.plan.steps],
@@ -81,7 +83,7 @@ def _steps(outcome_assembly: Assembly, assignment: Allocation, timeline: Timelin
     steps = []
     for k, entry in enumerate(entries):
         if assignment.starts is None:
-            waits = (k,) if k else ()
+            waits: tuple[int, ...] = (k,) if k else ()
         else:
             waits = tuple(j + 1 for j in range(k) if touches[j] & touches[k])
         steps.append(Step(k + 1, entry.agent, entry.action,
@@ -97,7 +99,7 @@ def plan_schedule(task: Task, plan: Plan, policy: str, cell: CellFile, version: 
                     _steps(outcome.assembly, outcome.assignment, outcome.timeline))
 
 
-def rebuild_schedule(task: Task, record: dict, cell: CellFile, version: int) -> Schedule:
+def rebuild_schedule(task: Task, record: dict[str, Any], cell: CellFile, version: int) -> Schedule:
     """The schedule a log recorded, rebuilt without planning or solving again."""
     plan = Plan(tuple(PlanStep("move", tuple(args)) for args in record["plan"]))
     work = assembly(task, plan, cell)

@@ -6,6 +6,8 @@ as its init, so planning, the timeline and the independent validator all start f
 """
 from __future__ import annotations
 
+from typing import Any
+
 from dataclasses import replace
 
 from ..errors import StateError
@@ -15,7 +17,7 @@ from ..task.world import State, World
 from .errors import BadRequest, NotPhysical
 
 
-def entries_from(world: World, B, P) -> list[int]:
+def entries_from(world: World, B: Any, P: Any) -> list[int]:
     """S(x) entries from the JSON vectors; BadRequest (400) or NotPhysical (422)."""
     for name, vector, size in (("B", B, world.n), ("P", P, world.m)):
         if not isinstance(vector, list):
@@ -64,9 +66,9 @@ def why_not_physical(world: World, entries: list[int]) -> str | None:
 
 def task_from(task: Task, state: State) -> Task:
     """The task with `state` as its initial state (init facts replaced, colours kept)."""
-    world = task.world
+    world = task.vectors()[0]
     kept = tuple(a for a in task.problem.init if a.predicate not in ("above", "free"))
-    facts = tuple(Atom(*fact[:1], tuple(fact[1:])) for fact in sorted(world.facts(state)))
+    facts = tuple(Atom(fact[0], tuple(fact[1:])) for fact in sorted(world.facts(state)))
     problem = replace(task.problem, init=kept + facts)
     try:
         return ground(task.domain, problem)

@@ -2,10 +2,12 @@
 nodes. Built from the executive's fields only; it changes nothing."""
 from __future__ import annotations
 
+from typing import Any
+
 from .state import vectors
 
 
-def snapshot(executive) -> dict:
+def snapshot(executive: Any) -> dict[str, Any]:
     world, schedule = executive.world, executive.schedule
     b, p = vectors(world, executive.state)
     gb, gp = executive.task.goal.vectors(world)

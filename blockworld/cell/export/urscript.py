@@ -9,6 +9,8 @@ every operator step it depends on in the schedule (`Step.waits_for`).
 """
 from __future__ import annotations
 
+from typing import Any
+
 from ...errors import InputError
 from ...hrc.instructions import instruction
 from ..robots.ur import move_lines, suction
@@ -17,7 +19,9 @@ from ..schedule import Schedule, robot_move
 
 def operator_waits(schedule: Schedule) -> dict[int, int]:
     """Robot step index -> how many operator steps must be done before it starts."""
-    rank, needed, result = {}, 0, {}
+    rank: dict[int, int] = {}
+    result: dict[int, int] = {}
+    needed = 0
     for step in schedule.steps:
         if step.agent == "human":
             rank[step.index] = len(rank) + 1
@@ -27,12 +31,12 @@ def operator_waits(schedule: Schedule) -> dict[int, int]:
     return result
 
 
-def program(schedule: Schedule, layout: dict, name: str, source: str = "") -> str:
+def program(schedule: Schedule, layout: dict[str, Any], name: str, source: str = "") -> str:
     """The whole program; InputError when the layout lacks a place the robot works on."""
     if not layout:
         raise InputError("the URScript export needs a [layout] table in the cell file (poses, "
                          "block height, suction output; see cells/ur3e.toml): give it with --cell")
-    world, state = schedule.assembly.world, schedule.assembly.task.initial
+    world, state, _ = schedule.assembly.task.vectors()
     waits, pin = operator_waits(schedule), layout["operator_input"]
     robot_steps = [s for s in schedule.steps if s.agent == "robot"]
     ident = "".join(c if c.isalnum() else "_" for c in name) or "plan"

@@ -8,6 +8,8 @@ written to parse as Python 2.7 (VC's interpreter) and as Python 3.
 """
 from __future__ import annotations
 
+from typing import Any
+
 from ...hrc.actions import Assembly
 from ..schedule import Schedule
 from ..state import vectors
@@ -15,7 +17,7 @@ from ..variables import NAMESPACE, PATH, variables
 
 _FUNCTIONS = '''
 
-def apply_move(B, P, block, source, target):
+def apply_move(B: Any, P: Any, block: Any, source: Any, target: Any) -> Any:
     """The paper's vectors after MOVE(block, source, target): new lists, no checks."""
     B, P = list(B), list(P)
     number = BLOCKS.index(block) + 1
@@ -27,7 +29,7 @@ def apply_move(B, P, block, source, target):
     return B, P
 
 
-def states():
+def states() -> Any:
     """(step, B, P) after each step in execution order, starting with (0, INITIAL_B, INITIAL_P)."""
     B, P = INITIAL_B, INITIAL_P
     result = [(0, B, P)]
@@ -37,27 +39,28 @@ def states():
     return result
 
 
-def OnRun():
+def OnRun() -> Any:
     for step in STEPS:
         print("%d. %s: %s" % (step["index"], step["agent"], step["text"]))
 '''
 
 
-def _py(value) -> str:
+def _py(value: Any) -> str:
     """A Python literal that reads the same in 2.7 and 3 (ASCII strings, ints, floats, bools)."""
     return repr(value)
 
 
-def _lines(name: str, values: list, comment: str = "") -> list[str]:
+def _lines(name: str, values: list[Any], comment: str = "") -> list[str]:
     head = f"{name} = [" if not comment else f"# {comment}\n{name} = ["
     return [head] + [f"    {_py(v)}," for v in values] + ["]"]
 
 
 def script(schedule: Schedule, source: str, endpoint: str = "opc.tcp://127.0.0.1:4840" + PATH) -> str:
     work: Assembly = schedule.assembly
-    world, task = work.world, work.task
-    b, p = vectors(world, task.initial)
-    gb, gp = task.goal.vectors(world)
+    task = work.task
+    world, initial, goal = task.vectors()
+    b, p = vectors(world, initial)
+    gb, gp = goal.vectors(world)
     colours = {block: colour for block, colour in zip(world.blocks, world.colours)}
     tree = variables(world.blocks)
     out = [

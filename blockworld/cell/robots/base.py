@@ -6,7 +6,7 @@ which level the block is picked and put down), so a driver needs no planner stat
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Protocol
+from typing import Any, Callable, Protocol
 
 
 @dataclass(frozen=True)
@@ -51,7 +51,7 @@ class RobotOptions:
     seed: int | None = None
     host: str | None = None             # --robot-host
     drop_probability: float = 0.0       # the cell file's robot drop probability
-    layout: dict = field(default_factory=dict)   # the cell file's [layout] table, as read
+    layout: dict[str, Any] = field(default_factory=dict)   # the cell file's [layout] table, as read
 
 
 class RobotDriver(Protocol):
@@ -70,7 +70,7 @@ class RobotPlugin:
     """An entry in the `bwplan.robots` group."""
     name: str
     description: str
-    factory: object         # callable(RobotOptions) -> RobotDriver
+    factory: Callable[[RobotOptions], RobotDriver]
 
     def create(self, options: RobotOptions) -> RobotDriver:
         return self.factory(options)

@@ -6,6 +6,8 @@ With the cell's robot `drop_probability` a move fails now and then (the block is
 """
 from __future__ import annotations
 
+from typing import Any
+
 import asyncio
 import random
 

@@ -13,6 +13,8 @@ names others (URSim in a container, the tests' stand-in controller).
 """
 from __future__ import annotations
 
+from typing import Any
+
 import asyncio
 import time
 
@@ -30,23 +32,23 @@ _OUTPUT_CALLS = {"standard": "set_standard_digital_out", "configurable": "set_co
 
 
 # ------------------------------------------------------------------ URScript
-def _pose(xyz, rotation) -> str:
+def _pose(xyz: Any, rotation: Any) -> str:
     return "p[" + ", ".join(f"{v:.5f}" for v in (*xyz, *rotation)) + "]"
 
 
-def suction(layout: dict, on: bool) -> str:
+def suction(layout: dict[str, Any], on: bool) -> str:
     return f"{_OUTPUT_CALLS[layout['suction_output_type']]}({layout['suction_output']}, {on})"
 
 
-def place_position(layout: dict, place: str) -> list[float]:
+def place_position(layout: dict[str, Any], place: str) -> list[float]:
     try:
-        return layout["places"][place]
+        return list(layout["places"][place])
     except KeyError:
         raise InputError(f"layout.places.{place}: missing (the robot needs the position of "
                          f"every place it works on)") from None
 
 
-def poses(move: RobotMove, layout: dict) -> dict[str, list[float]]:
+def poses(move: RobotMove, layout: dict[str, Any]) -> dict[str, list[float]]:
     """The four tool positions of a move: above and at the block, above and at the target.
 
     The tool touches the block's top face: a block with k blocks under it has its top at
@@ -64,7 +66,7 @@ def poses(move: RobotMove, layout: dict) -> dict[str, list[float]]:
             "above_drop": [drop_x, drop_y, travel], "drop": drop}
 
 
-def move_lines(move: RobotMove, layout: dict, indent: str = "  ") -> list[str]:
+def move_lines(move: RobotMove, layout: dict[str, Any], indent: str = "  ") -> list[str]:
     """The URScript statements of one pick-and-place, each commented with its purpose."""
     at = poses(move, layout)
     rotation = layout["tool_orientation"]
@@ -92,7 +94,7 @@ def move_lines(move: RobotMove, layout: dict, indent: str = "  ") -> list[str]:
     return [indent + line for line in lines]
 
 
-def step_program(move: RobotMove, layout: dict) -> str:
+def step_program(move: RobotMove, layout: dict[str, Any]) -> str:
     """One step as a URScript program the secondary interface runs on arrival."""
     return "\n".join([f"def bwplan_step_{move.index}():", *move_lines(move, layout), "end", ""])
 
@@ -119,12 +121,12 @@ class URDriver:
         self.layout = options.layout
         self._dashboard: tuple[asyncio.StreamReader, asyncio.StreamWriter] | None = None
         self._secondary: asyncio.StreamWriter | None = None
-        self._drain: asyncio.Task | None = None
+        self._drain: asyncio.Task[None] | None = None
         self._lock = asyncio.Lock()
         self._safety_command = "safetystatus"
         self._playing = False
 
-    async def _connect(self, port: int):
+    async def _connect(self, port: int) -> tuple[asyncio.StreamReader, asyncio.StreamWriter]:
         try:
             return await asyncio.wait_for(asyncio.open_connection(self.host, port), CONNECT_TIMEOUT)
         except (OSError, asyncio.TimeoutError) as err:
@@ -205,6 +207,7 @@ class URDriver:
         except InputError as err:
             return Failed(str(err), retry=False)
         began = time.monotonic()
+        assert self._secondary is not None, "dispatch comes after connect"
         try:
             self._secondary.write(program.encode())
             await self._secondary.drain()

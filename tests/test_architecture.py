@@ -1,7 +1,8 @@
 """The package's shape and its import graph: one-way, as docs/architecture.md draws it.
 
 Every `import`/`from ... import` in blockworld/, at module level or inside a function, is an
-edge; the walk reads the source with `ast`, so lazy imports count too. The start-up rule
+edge; the walk reads the source with `ast`, so lazy imports count too (those under `if
+TYPE_CHECKING:` do not: they never run). The start-up rule
 reads module-level imports only: those are what `bwplan` pays for before a command runs.
 """
 import ast
@@ -23,7 +24,7 @@ def _imports(path: Path, top_level_only: bool = False) -> set[str]:
     package = name if path.name == "__init__.py" else name.rsplit(".", 1)[0]
     found = set()
     tree = ast.parse(path.read_text())
-    nodes = _top_level(tree) if top_level_only else ast.walk(tree)
+    nodes = _top_level(tree) if top_level_only else _run_time(tree)
     for node in nodes:
         if isinstance(node, ast.Import):
             found.update(alias.name for alias in node.names)
@@ -39,6 +40,21 @@ def _imports(path: Path, top_level_only: bool = False) -> set[str]:
     return found
 
 
+def _is_type_checking(node: ast.AST) -> bool:
+    return (isinstance(node, ast.If) and isinstance(node.test, ast.Name)
+            and node.test.id == "TYPE_CHECKING")
+
+
+def _run_time(tree: ast.Module):
+    """Every node that can run: `if TYPE_CHECKING:` blocks are for type checkers only (an
+    annotation naming a type is no import at run time, and no edge)."""
+    pending = [tree]
+    while pending:
+        node = pending.pop()
+        yield node
+        pending += [child for child in ast.iter_child_nodes(node) if not _is_type_checking(child)]
+
+
 def _top_level(tree: ast.Module):
     """Statements run on import: the module's body and the branches of its `if`/`try`
     (`if TYPE_CHECKING:` blocks are skipped: they never run)."""
@@ -46,7 +62,7 @@ def _top_level(tree: ast.Module):
     while pending:
         node = pending.pop()
         if isinstance(node, ast.If):
-            if not (isinstance(node.test, ast.Name) and node.test.id == "TYPE_CHECKING"):
+            if not _is_type_checking(node):
                 pending += node.body + node.orelse
         elif isinstance(node, ast.Try):
             pending += node.body + node.orelse + node.finalbody + [

@@ -17,7 +17,7 @@ from ..variables import NAMESPACE, PATH, variables
 
 _FUNCTIONS = '''
 
-def apply_move(B: Any, P: Any, block: Any, source: Any, target: Any) -> Any:
+def apply_move(B, P, block, source, target):
     """The paper's vectors after MOVE(block, source, target): new lists, no checks."""
     B, P = list(B), list(P)
     number = BLOCKS.index(block) + 1
@@ -29,7 +29,7 @@ def apply_move(B: Any, P: Any, block: Any, source: Any, target: Any) -> Any:
     return B, P
 
 
-def states() -> Any:
+def states():
     """(step, B, P) after each step in execution order, starting with (0, INITIAL_B, INITIAL_P)."""
     B, P = INITIAL_B, INITIAL_P
     result = [(0, B, P)]
@@ -39,7 +39,7 @@ def states() -> Any:
     return result
 
 
-def OnRun() -> Any:
+def OnRun():
     for step in STEPS:
         print("%d. %s: %s" % (step["index"], step["agent"], step["text"]))
 '''

@@ -10,7 +10,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from statistics import mean
 
-from ..hrc.cellfile import layout_lines
+from ..hrc.cellfile import camera_lines, layout_lines
 from .log import read_events
 
 
@@ -141,4 +141,5 @@ def fit_cell(report: RunReport, base) -> str:
     lines += ["", "[constraints]", f"one_agent_per_tower = {str(base.one_agent_per_tower).lower()}",
               f"min_operator_share = {base.min_operator_share}"]
     lines += layout_lines(base.layout)      # a real robot's poses stay with the cell
+    lines += camera_lines(base.camera)      # and so does its camera
     return "\n".join(lines) + "\n"

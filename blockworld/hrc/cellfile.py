@@ -15,6 +15,14 @@ An optional `[layout]` table gives a real robot its poses (`cells/ur3e.toml`): t
 of each place in the robot's base frame, the block height, the approach height, the tool
 output that drives the suction cup, speeds and accelerations. It is validated here and handed
 to robot drivers as a plain dict (`CellFile.layout`, empty when the file has none).
+`block_width` (default: the block height) is the width a camera sees of a block's face.
+
+An optional `[camera]` table (`cells/camera.toml`) is the contract a camera reads the cell by:
+ArUco markers of `dictionary`, `marker_size` metres wide, whose centres (`markers`: id ->
+[x, y, z] in the frame of `[layout.places]`) lie in the vertical plane through the places'
+centres; `[camera.colours]` maps a `has-colour` name to RGB or an OpenCV HSV range; `backdrop`
+is the colour behind the towers. It needs `[layout]`, is validated here (the plane too) and is
+handed to observers as a plain dict (`CellFile.camera`, empty when the file has none).
 """
 from __future__ import annotations
 
@@ -94,6 +102,7 @@ class CellFile:
     one_agent_per_tower: bool = True
     min_operator_share: float = 0.0
     layout: dict = field(default_factory=dict, compare=False)   # [layout], normalised; {} if none
+    camera: dict = field(default_factory=dict, compare=False)   # [camera], normalised; {} if none
 
     @property
     def has_failures(self) -> bool:
@@ -198,7 +207,7 @@ def _index(source: str, key: str, value, count: int) -> int:
 
 def _layout(source: str, data) -> dict:
     """The [layout] table with every key present and checked (see LAYOUT_DEFAULTS)."""
-    data = _table(source, "layout", data, set(LAYOUT_DEFAULTS))
+    data = _table(source, "layout", data, set(LAYOUT_DEFAULTS) | {"block_width"})
     for key, default in LAYOUT_DEFAULTS.items():
         if default is None and key not in data:
             raise _fail(source, f"layout.{key}", "missing")
@@ -212,6 +221,8 @@ def _layout(source: str, data) -> dict:
         return data.get(key, LAYOUT_DEFAULTS[key])
 
     layout["block_height"] = _length(source, "layout.block_height", value("block_height"))
+    layout["block_width"] = _length(source, "layout.block_width",
+                                    data.get("block_width", layout["block_height"]))
     layout["tool_orientation"] = _vector(source, "layout.tool_orientation", value("tool_orientation"))
     kind = value("suction_output_type")
     if kind not in OUTPUT_TYPES:
@@ -227,6 +238,122 @@ def _layout(source: str, data) -> dict:
     for key in ("approach_height", "speed", "acceleration", "approach_speed", "approach_acceleration"):
         layout[key] = _length(source, f"layout.{key}", value(key))
     return layout
+
+
+# OpenCV's predefined ArUco dictionaries and their sizes (the ids they hold)
+DICTIONARIES = {f"DICT_{bits}X{bits}_{size}": size for bits in (4, 5, 6, 7)
+                for size in (50, 100, 250, 1000)}
+DICTIONARIES.update({"DICT_ARUCO_ORIGINAL": 1024, "DICT_APRILTAG_16h5": 30,
+                     "DICT_APRILTAG_25h9": 35, "DICT_APRILTAG_36h10": 2320,
+                     "DICT_APRILTAG_36h11": 587})
+CAMERA_DEFAULTS = {"dictionary": "DICT_4X4_50", "marker_size": None, "markers": None,
+                   "colours": {}, "backdrop": "white", "steady_frames": 3, "fps": 10.0}
+PLANE_TOLERANCE = 0.01   # m: how far a marker or a place may lie off the camera's plane
+
+
+def camera_plane(points: list[list[float]]) -> tuple[list[float], list[float]]:
+    """The vertical plane through `points` ([x, y, z]): (origin [x, y], unit axis [dx, dy]).
+
+    The axis is the principal direction of the points' horizontal positions (the closed form
+    of a 2x2 eigenvector), pointing from the first point towards the others' mean when the
+    first is not the mean; in-plane coordinates are then u = (p - origin) . axis, v = z."""
+    n = len(points)
+    mx = sum(p[0] for p in points) / n
+    my = sum(p[1] for p in points) / n
+    sxx = sum((p[0] - mx) ** 2 for p in points)
+    syy = sum((p[1] - my) ** 2 for p in points)
+    sxy = sum((p[0] - mx) * (p[1] - my) for p in points)
+    angle = 0.5 * math.atan2(2 * sxy, sxx - syy)
+    axis = [math.cos(angle), math.sin(angle)]
+    if (points[0][0] - mx) * axis[0] + (points[0][1] - my) * axis[1] > 0:
+        axis = [-axis[0], -axis[1]]
+    return [mx, my], axis
+
+
+def plane_offset(origin: list[float], axis: list[float], point: list[float]) -> tuple[float, float]:
+    """(u, off): a point's position along the plane, and its distance off it."""
+    dx, dy = point[0] - origin[0], point[1] - origin[1]
+    return dx * axis[0] + dy * axis[1], -dx * axis[1] + dy * axis[0]
+
+
+def _colour_spec(source: str, key: str, value) -> dict:
+    """RGB [r, g, b] (0-255), or {hsv = [[h, s, v], [h, s, v]]} (OpenCV's H 0-179, S, V 0-255;
+    a low hue above the high one wraps through red)."""
+    def triple(v, top) -> bool:
+        return isinstance(v, list) and len(v) == 3 and all(
+            isinstance(c, int) and not isinstance(c, bool) and 0 <= c <= t for c, t in zip(v, top))
+    if isinstance(value, list):
+        if not triple(value, (255, 255, 255)):
+            raise _fail(source, key, f"must be [r, g, b] with integers 0-255, got {value!r}")
+        return {"rgb": list(value)}
+    if isinstance(value, dict):
+        _table(source, key, value, {"hsv"})
+        hsv = value.get("hsv")
+        if not (isinstance(hsv, list) and len(hsv) == 2 and all(triple(v, (179, 255, 255)) for v in hsv)):
+            raise _fail(source, f"{key}.hsv", "must be [[h, s, v], [h, s, v]] (low, high; H 0-179, "
+                        f"S and V 0-255), got {hsv!r}")
+        if any(lo > hi for lo, hi in zip(hsv[0][1:], hsv[1][1:])):
+            raise _fail(source, f"{key}.hsv", "the low S and V must not be above the high ones")
+        return {"hsv": [list(hsv[0]), list(hsv[1])]}
+    raise _fail(source, key, f"must be [r, g, b] or {{hsv = [[h, s, v], [h, s, v]]}}, got {value!r}")
+
+
+def _camera(source: str, data, layout: dict) -> dict:
+    """The [camera] table with every key present and checked (see CAMERA_DEFAULTS), the plane
+    of the markers and places too."""
+    data = _table(source, "camera", data, set(CAMERA_DEFAULTS))
+    for key, default in CAMERA_DEFAULTS.items():
+        if default is None and key not in data:
+            raise _fail(source, f"camera.{key}", "missing")
+    camera: dict = {}
+    dictionary = data.get("dictionary", CAMERA_DEFAULTS["dictionary"])
+    if dictionary not in DICTIONARIES:
+        raise _fail(source, "camera.dictionary", f"unknown ArUco dictionary {dictionary!r} "
+                    "(known: DICT_4X4_50 ... DICT_7X7_1000, DICT_ARUCO_ORIGINAL, DICT_APRILTAG_*)")
+    camera["dictionary"] = dictionary
+    camera["marker_size"] = _length(source, "camera.marker_size", data["marker_size"])
+    markers = {}
+    for name, xyz in _table(source, "camera.markers", data["markers"]).items():
+        key = f"camera.markers.{name}"
+        if not name.isdigit() or int(name) >= DICTIONARIES[dictionary]:
+            raise _fail(source, key, f"a marker id must be an integer 0-{DICTIONARIES[dictionary] - 1} "
+                        f"of {dictionary}, got {name!r}")
+        markers[int(name)] = _vector(source, key, xyz)
+    if len(markers) < 4:
+        raise _fail(source, "camera.markers", f"needs at least 4 markers, got {len(markers)}")
+    camera["markers"] = markers
+    places = layout["places"]
+    origin, axis = camera_plane(list(places.values()) + list(markers.values()))
+    for what, named in (("places", places), ("markers", markers)):
+        for name, xyz in named.items():
+            off = plane_offset(origin, axis, xyz)[1]
+            if abs(off) > PLANE_TOLERANCE:
+                raise _fail(source, f"{'layout' if what == 'places' else 'camera'}.{what}.{name}",
+                            f"lies {abs(off) * 1000:.0f} mm off the vertical plane through the "
+                            f"places and markers (at most {PLANE_TOLERANCE * 1000:.0f} mm)")
+    # at least one marker off the line through two others: else no homography of the plane
+    flat = [(plane_offset(origin, axis, xyz)[0], xyz[2]) for xyz in markers.values()]
+    (u0, v0), spread = flat[0], 0.0
+    far = max(flat, key=lambda p: (p[0] - u0) ** 2 + (p[1] - v0) ** 2)
+    length = math.hypot(far[0] - u0, far[1] - v0)
+    if length > 0:
+        spread = max(abs((p[0] - u0) * (far[1] - v0) - (p[1] - v0) * (far[0] - u0)) / length
+                     for p in flat)
+    if spread < camera["marker_size"]:
+        raise _fail(source, "camera.markers", "the markers lie on one line: put at least one "
+                    "above or below the others (a plane needs four markers not on a line)")
+    colours = _table(source, "camera.colours", data.get("colours", {}))
+    camera["colours"] = {name: _colour_spec(source, f"camera.colours.{name}", value)
+                         for name, value in colours.items()}
+    backdrop = data.get("backdrop", CAMERA_DEFAULTS["backdrop"])
+    camera["backdrop"] = backdrop if isinstance(backdrop, str) else \
+        _colour_spec(source, "camera.backdrop", backdrop)
+    frames = data.get("steady_frames", CAMERA_DEFAULTS["steady_frames"])
+    if isinstance(frames, bool) or not isinstance(frames, int) or not 1 <= frames <= 100:
+        raise _fail(source, "camera.steady_frames", f"must be an integer 1-100, got {frames!r}")
+    camera["steady_frames"] = frames
+    camera["fps"] = _length(source, "camera.fps", data.get("fps", CAMERA_DEFAULTS["fps"]))
+    return camera
 
 
 def _toml_value(value) -> str:
@@ -250,6 +377,27 @@ def layout_lines(layout: dict) -> list[str]:
     return lines
 
 
+def _spec_value(spec) -> str:
+    return _toml_value(spec) if isinstance(spec, str) else \
+        _toml_value(spec["rgb"]) if "rgb" in spec else f"{{ hsv = {_toml_value(spec['hsv'])} }}"
+
+
+def camera_lines(camera: dict) -> list[str]:
+    """The [camera] table as TOML lines (none when empty), for files bwplan writes."""
+    if not camera:
+        return []
+    lines = ["", "[camera]"]
+    lines += [f"{key} = {_toml_value(value)}" for key, value in camera.items()
+              if key not in ("markers", "colours", "backdrop")]
+    lines.append(f"backdrop = {_spec_value(camera['backdrop'])}")
+    lines += ["", "[camera.markers]"]
+    lines += [f"{name} = {_toml_value(xyz)}" for name, xyz in camera["markers"].items()]
+    if camera["colours"]:
+        lines += ["", "[camera.colours]"]
+        lines += [f"{name} = {_spec_value(spec)}" for name, spec in camera["colours"].items()]
+    return lines
+
+
 def parse_cell_file(text: str, source: str) -> CellFile:
     """A CellFile from TOML text; any error names the source and the key at fault."""
     try:
@@ -261,7 +409,7 @@ def parse_cell_file(text: str, source: str) -> CellFile:
             message = message[:at.start()].strip()
             raise InputError(f"TOML syntax: {message}", source, int(at.group(1)), int(at.group(2)))
         raise InputError(f"TOML syntax: {message}", source)
-    _table(source, "the file", data, {*AGENTS, "constraints", "layout"})
+    _table(source, "the file", data, {*AGENTS, "constraints", "layout", "camera"})
     agents = {}
     for name in AGENTS:
         if name not in data:
@@ -275,7 +423,13 @@ def parse_cell_file(text: str, source: str) -> CellFile:
     if isinstance(share, bool) or not isinstance(share, (int, float)) or not 0 <= share <= 1:
         raise _fail(source, "constraints.min_operator_share", f"must be a fraction in [0, 1], got {share!r}")
     layout = _layout(source, data["layout"]) if "layout" in data else {}
-    return CellFile(source, agents, exclusive, float(share), layout)
+    camera = {}
+    if "camera" in data:
+        if not layout:
+            raise _fail(source, "camera", "needs a [layout] table (the places' positions and "
+                        "block_height)")
+        camera = _camera(source, data["camera"], layout)
+    return CellFile(source, agents, exclusive, float(share), layout, camera)
 
 
 def read_cell_file(path: str | Path) -> CellFile:

@@ -1,0 +1,18 @@
+"""OpenCV, imported on first use: the `camera` extra (`pip install 'bwplan[camera]'`)."""
+from __future__ import annotations
+
+from types import ModuleType
+
+from ..errors import UsageError
+
+INSTALL = "pip install 'bwplan[camera]'"
+
+
+def load() -> ModuleType:
+    """The cv2 module, or a UsageError (exit 2) that says how to install it."""
+    try:
+        import cv2
+    except ImportError as err:
+        raise UsageError(f"the camera needs OpenCV, which is not installed ({err}): "
+                         f"{INSTALL}") from None
+    return cv2

@@ -1,6 +1,7 @@
 """Planners, heuristics and assigners, found through Python entry points.
 
-Groups: `bwplan.planners`, `bwplan.heuristics`, `bwplan.assigners`, `bwplan.robots`. The built-ins register
+Groups: `bwplan.planners`, `bwplan.heuristics`, `bwplan.assigners`, `bwplan.robots`,
+`bwplan.observers`. The built-ins register
 through the same mechanism as outside plugins (see pyproject.toml). Loading is lazy; a
 plugin that fails to import is reported with its error and does not break the others.
 
@@ -24,7 +25,7 @@ DEFAULT_PLANNER = "astar"
 DEFAULT_HEURISTIC = "deadlocks"
 
 GROUPS = {"planner": "bwplan.planners", "heuristic": "bwplan.heuristics",
-          "assigner": "bwplan.assigners", "robot": "bwplan.robots"}
+          "assigner": "bwplan.assigners", "robot": "bwplan.robots", "observer": "bwplan.observers"}
 
 
 class PluginLoadError(UsageError):
@@ -187,3 +188,4 @@ PLANNERS = Registry("planner")
 HEURISTICS = Registry("heuristic")
 ASSIGNERS = Registry("assigner")
 ROBOTS = Registry("robot")
+OBSERVERS = Registry("observer")

@@ -1,0 +1,84 @@
+"""The command that reads the cell's state from camera images: observe."""
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import click
+
+from .group import echo_warnings, load_cell_file, main, vector_text
+
+OBSERVE_EXITS = """\b
+Exit codes:
+  0   every image was read
+  2   usage error (OpenCV not installed: pip install 'bwplan[camera]')
+  3   input error (problem, cell file or image)
+  10  an image could not be read (markers not found, a block hidden, colours ambiguous)"""
+
+
+def _annotated(out: str, index: int, count: int) -> str:
+    if count == 1:
+        return out
+    path = Path(out)
+    return str(path.with_name(f"{path.stem}-{index + 1}{path.suffix or '.png'}"))
+
+
+@main.command(epilog=OBSERVE_EXITS)
+@click.argument("images", nargs=-1, required=True, type=click.Path(dir_okay=False))
+@click.option("--problem", "problem_path", required=True, type=click.Path(dir_okay=False),
+              help="The problem whose blocks and places the images show.")
+@click.option("--cell", "cell_path", required=True, type=click.Path(dir_okay=False),
+              help="Cell file with a [camera] table (markers, dictionary, colours).")
+@click.option("--domain", "domain_path", type=click.Path(dir_okay=False), help="Domain file.")
+@click.option("--annotate", "annotate_path", type=click.Path(dir_okay=False),
+              help="Draw what was found (markers, columns, blocks) to this PNG; with several "
+                   "images, OUT-1.png, OUT-2.png, ...")
+@click.option("--json", "as_json", is_flag=True, help="Print JSON instead of text.")
+def observe(images, problem_path, cell_path, domain_path, annotate_path, as_json):
+    """Read the cell's state (the B and P vectors) from camera images.
+
+    Each image is read in order: the markers give the plane of the places, colours the
+    blocks; blocks that share a colour are told apart by continuity (the fewest moves from
+    the previous image's state, the problem's initial state for the first).
+
+    \b
+    Examples:
+      bwplan observe docs/frames/initial.jpg --problem problems/experiment.pddl --cell cells/camera.toml
+      bwplan observe docs/frames/initial.jpg docs/frames/step-1.jpg --problem problems/experiment.pddl --cell cells/camera.toml --json
+    """
+    from ..errors import UsageError
+    from ..observe.annotate import annotate
+    from ..observe.camera import read_images
+    from ..observe.opencv import load as opencv
+    from ..observe.reader import Reader
+    from ..api import load
+
+    task = load(problem_path, domain_path)
+    echo_warnings(task.warnings)
+    if task.world is None:
+        raise UsageError(f"observe needs the blockworld domain: {task.shape_error}")
+    cell = load_cell_file(cell_path)
+    reader = Reader(task.world, cell)
+    results = read_images(reader, list(images), task.initial)
+    world, rows, unread = task.world, [], 0
+    for k, (path, image, sight, reading) in enumerate(results):
+        if annotate_path:
+            opencv().imwrite(_annotated(annotate_path, k, len(results)), annotate(reader, image, sight, reading))
+        if reading.state is None:
+            unread += 1
+            rows.append({"image": path, "error": reading.reason, "ambiguous": reading.ambiguous,
+                         "markers": list(sight.markers)})
+            if not as_json:
+                click.echo(f"{path}: cannot read: {reading.reason}")
+            continue
+        entries = list(world.decode(reading.state))
+        b, p = entries[:world.n], entries[world.n:]
+        towers = dict(zip(world.places, world.towers(reading.state)))
+        rows.append({"image": path, "B": b, "P": p, "towers": towers, "markers": list(sight.markers),
+                     "moves": reading.moves})
+        if not as_json:
+            click.echo(f"{path}: B = {vector_text(b)}  P = {vector_text(p)}")
+            click.echo("  " + "   ".join(f"{place}: {' '.join(t) or '-'}" for place, t in towers.items()))
+    if as_json:
+        click.echo(json.dumps({"problem": problem_path, "cell": cell_path, "images": rows}, indent=2))
+    raise SystemExit(10 if unread else 0)

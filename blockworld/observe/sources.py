@@ -1,0 +1,74 @@
+"""Where frames come from: a camera device (its number), a video URL or file (as OpenCV's
+VideoCapture opens them), or a folder of frames read in name order at the cell's `fps` (a
+replay: frame i is shown i / fps seconds after the first)."""
+from __future__ import annotations
+
+import os
+import time
+from dataclasses import dataclass
+from typing import Any
+
+from ..errors import UsageError
+from .opencv import load
+
+IMAGES = (".png", ".jpg", ".jpeg", ".bmp", ".tif", ".tiff", ".webp")
+
+
+@dataclass(frozen=True)
+class Frame:
+    index: int        # 0, 1, 2, ... in the order the source gave them
+    image: Any        # BGR uint8, or None when the frame could not be decoded
+    time: float       # time.monotonic() when it was captured (a folder: when it is due)
+    name: str = ""    # a folder's file name
+
+
+class Folder:
+    def __init__(self, folder: str, fps: float):
+        self.paths = sorted(os.path.join(folder, f) for f in os.listdir(folder)
+                            if f.lower().endswith(IMAGES))
+        if not self.paths:
+            raise UsageError(f"camera source {folder}: no image files ({', '.join(IMAGES)})")
+        self.fps, self.start, self.index = fps, None, 0
+
+    def next(self) -> Frame | None:
+        if self.index >= len(self.paths):
+            return None
+        if self.start is None:
+            self.start = time.monotonic()
+        due = self.start + self.index / self.fps
+        time.sleep(max(0.0, due - time.monotonic()))
+        path = self.paths[self.index]
+        frame = Frame(self.index, load().imread(path, load().IMREAD_COLOR), due, os.path.basename(path))
+        self.index += 1
+        return frame
+
+    def close(self) -> None:
+        pass
+
+
+class Capture:
+    def __init__(self, source: str):
+        cv2 = load()
+        self.capture = cv2.VideoCapture(int(source) if source.isdigit() else source)
+        if not self.capture.isOpened():
+            raise UsageError(f"camera source {source}: OpenCV cannot open it (a device number, "
+                             "a video URL or file, or a folder of frames)")
+        self.index = 0
+
+    def next(self) -> Frame | None:
+        ok, image = self.capture.read()
+        if not ok:
+            return None
+        frame = Frame(self.index, image, time.monotonic())
+        self.index += 1
+        return frame
+
+    def close(self) -> None:
+        self.capture.release()
+
+
+def open_source(source: str, fps: float) -> Folder | Capture:
+    """A folder of frames, else what OpenCV's VideoCapture opens (device number, URL, file)."""
+    if os.path.isdir(source):
+        return Folder(source, fps)
+    return Capture(source)

@@ -36,3 +36,9 @@ class NotActive(CellError):
 class NotPhysical(CellError):
     """An observed state that no real table can be in (422): the grounding check's message."""
     status = 422
+
+
+class NotSeen(CellError):
+    """A Done press the camera does not confirm (409, with --confirm camera): it does not see
+    the step's expected state; the message says what it sees."""
+    status = 409

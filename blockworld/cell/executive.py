@@ -22,12 +22,12 @@ from ..hrc.cellfile import CellFile
 from ..hrc.instructions import instruction
 from ..registry.entries import DEFAULT_HEURISTIC, DEFAULT_PLANNER
 from ..task.world import State
-from .errors import BadRequest, NotActive, UnknownStep
+from .errors import BadRequest, NotActive, NotSeen, UnknownStep
 from .log import EventLog
 from .planning import Unreachable, replan
 from .robots.base import Done, RobotDriver
 from .schedule import Schedule, Step, rebuild_schedule, robot_move
-from .state import entries_from, task_from, vectors
+from .state import differences, entries_from, task_from, vectors
 from .view import snapshot
 
 FINAL = ("completed", "failed", "stopped")
@@ -49,6 +49,8 @@ class Settings:
     operator: str = "screen"       # "screen": a person presses Done; "sim": pressed by itself
     speed: float = 1.0
     seed: int | None = None
+    observe: str | None = None     # "camera:SOURCE": an observer watches the cell
+    confirm: str | None = None     # "camera": a Done press counts when the camera sees it
 
 
 def sha256_of(path: str) -> str:
@@ -74,6 +76,8 @@ class Executive:
         self.seq = 0                     # events applied: orders the snapshots a door sends
         self._pending: list[dict] = []   # committed, not yet on disk nor announced
         self._starting: list[Step] = []  # dispatched, to start once the log has it
+        self.seen: State | None = None   # the camera's last reading (observed events by camera)
+        self.note: str | None = None     # how the cell differed from the plan, for the screens
 
     # ------------------------------------------------------------ time and events
     def elapsed(self) -> float:
@@ -137,6 +141,7 @@ class Executive:
         elif kind == "done":
             step.status, step.ended = "done", e["t"]
             self.state = self.world.apply(self.state, step.action.move)
+            self.note = None
             if self.status == "paused" and not any(s.status == "failed" for s in self.schedule.steps):
                 self.status, self.reason = "running", None
         elif kind == "failed" and not e["retry"]:
@@ -147,9 +152,13 @@ class Executive:
                 step.text = instruction(self.world, step.action, "robot")
             else:
                 self.status, self.reason = "paused", e["reason"]
+        elif kind == "observed":
+            if e.get("by") == "camera":
+                self.seen = self.world.encode(e["B"] + e["P"])
         elif kind == "deviation":
             self.state = self.world.encode(e["B"] + e["P"])
             self.status, self.reason = "replanning", None
+            self.note = e.get("note")
         elif kind == "replanned":
             self.schedule = rebuild_schedule(task_from(self.task, self.state), e["schedule"],
                                              self.cell, e["plan_version"])
@@ -180,7 +189,7 @@ class Executive:
                      name=self.task.problem.name, domain=s.domain, planner=s.planner,
                      heuristic=s.heuristic, policy=s.policy, cell=s.cell or "<default cell>",
                      robot=s.robot, operator=s.operator, speed=s.speed, seed=s.seed,
-                     B=b, P=p, schedule=first.record(), planned=first.makespan)
+                     observe=s.observe, confirm=s.confirm, B=b, P=p, schedule=first.record(), planned=first.makespan)
         self._flush()
 
     # ------------------------------------------------------------ the doors' API
@@ -229,6 +238,8 @@ class Executive:
             step = self._step(index)
             if step.agent == "robot" and step.status != "failed":
                 raise NotActive(f"step {index} is the robot's; the robot reports it done")
+            if self.settings.confirm == "camera" and by == "operator":
+                self._confirm(step)
             self._stop_worker(index)
             self._commit("done", plan_version=self.schedule.version, index=index, by=by)
             self._advance()
@@ -251,22 +262,53 @@ class Executive:
             self._advance()
             return snapshot(self)
 
-    async def observe(self, B, P) -> dict:
+    def _confirm(self, step: Step) -> None:
+        """NotSeen unless the camera's last reading is the state this step leads to."""
+        expected = self.world.apply(self.state, step.action.move)
+        if self.seen == expected:
+            return
+        if self.seen is None:
+            raise NotSeen(f"the camera has not read the cell yet: step {step.index} is not confirmed")
+        seen = "; ".join(differences(self.world, self.seen, expected)) or "the cell as before"
+        raise NotSeen(f"the camera does not see step {step.index} done: {seen}")
+
+    def _expected(self) -> list[State]:
+        """The states the active steps may leave the cell in (each alone, then all)."""
+        result, state = [], self.state
+        for step in (self.schedule.steps if self.schedule else []):
+            if step.status == "active":
+                result.append(self.world.apply(self.state, step.action.move))
+                state = self.world.apply(state, step.action.move)
+        return result + [state]
+
+    async def observe(self, B, P, by: str = "door", seen_at: float | None = None) -> dict:
         """What the cell really looks like. Equal to the state: nothing changes. Different:
         a deviation, then a new plan from it (plan_version + 1), or the run fails when the
-        goal cannot be reached from there. BadRequest, NotPhysical, NotActive otherwise."""
+        goal cannot be reached from there. BadRequest, NotPhysical, NotActive otherwise.
+
+        `by="camera"`: an observer's reading (first seen at cell time `seen_at`); a state an
+        active step leads to is that step under way (it waits for its Done), not a deviation."""
         async with self._changing():
             if self.status in FINAL or self.status == "replanning":
                 raise NotActive(f"the run is {self.status}")
             observed = self.world.encode(entries_from(self.world, B, P))
             task_from(self.task, observed)  # the grounding check too: NotPhysical, nothing logged
-            self._commit("observed", B=list(B), P=list(P), matches=observed == self.state)
-            if observed == self.state:
+            under_way = by == "camera" and observed != self.state and observed in self._expected()
+            extra = {"by": by} if by != "door" else {}
+            if seen_at is not None:
+                extra["seen_at"] = round(seen_at, 4)
+            if under_way:
+                extra["under_way"] = True
+            self._commit("observed", B=list(B), P=list(P), matches=observed == self.state, **extra)
+            if observed == self.state or under_way:
                 return snapshot(self)
+            expected = self._expected()[-1]
             expected_b, expected_p = vectors(self.world, self.state)
+            note = "; ".join(differences(self.world, observed, expected))
             for index in list(self._workers):
                 self._stop_worker(index)
-            self._commit("deviation", B=list(B), P=list(P), expected={"B": expected_b, "P": expected_p})
+            self._commit("deviation", B=list(B), P=list(P), expected={"B": expected_b, "P": expected_p},
+                         note=f"the cell differs from the plan: {note}")
             self._flush()  # the doors show "replanning" while the planner works
             await self._replan()
             return snapshot(self)

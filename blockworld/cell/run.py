@@ -20,7 +20,14 @@ from .http import LOOPBACK, address, bind, make_server
 from .log import EventLog, read_events
 from .planning import schedule_for
 from .report import timeline_lines
+from .state import task_from
+from .watch import door as watch_door, first_state, open_observer
 from .robots.base import RobotOptions
+
+def world_state(world, started: dict):
+    """The state a run's `started` event began from."""
+    return world.encode(started["B"] + started["P"])
+
 
 EXIT = {"completed": ExitCode.SOLVED, "failed": ExitCode.UNSOLVABLE, "stopped": ExitCode.INTERRUPTED}
 
@@ -46,6 +53,9 @@ class Options:
     log: str | None
     resume: bool
     exit_when_done: bool
+    observe: str | None = None       # "camera:SOURCE"
+    confirm: str | None = None       # "camera"
+    start_from: str | None = None    # "camera"
 
 
 def default_log(problem: str) -> str:
@@ -61,7 +71,7 @@ def default_log(problem: str) -> str:
 def _settings(options: Options) -> Settings:
     return Settings(options.problem, sha256_of(options.problem), options.domain, options.planner,
                     options.heuristic, options.policy, options.cell, options.robot,
-                    options.operator, options.speed, options.seed)
+                    options.operator, options.speed, options.seed, options.observe, options.confirm)
 
 
 def _resumed_settings(options: Options, started: dict, log: str) -> Settings:
@@ -73,17 +83,27 @@ def _resumed_settings(options: Options, started: dict, log: str) -> Settings:
     cell = None if started["cell"] == "<default cell>" else started["cell"]
     # the operator may change on resume (a person takes over from the simulation)
     return Settings(options.problem, started["problem_sha256"], cell=cell,
-                    operator=options.operator, **values)
+                    operator=options.operator, observe=options.observe,
+                    confirm=started.get("confirm"), **values)
 
 
 def prepare(options: Options, say: Callable[[str], None], warn: Callable[[str], None]) -> Executive:
     """Everything that can fail on bad input, before any server starts."""
+    return prepare_watched(options, say, warn)[0]
+
+
+def prepare_watched(options: Options, say: Callable[[str], None],
+                    warn: Callable[[str], None]) -> tuple[Executive, object | None]:
+    """`prepare`, and the observer's open feed when --observe asks for one."""
     if options.host not in LOOPBACK and options.token is None:
         raise UsageError(f"--http {options.host}: binding a non-loopback address needs --token")
     if options.resume and options.log is None:
         raise UsageError("--resume needs --log FILE (the log of the run to continue)")
     if options.speed <= 0:
         raise UsageError("--speed must be above 0")
+    for flag, value in (("--confirm", options.confirm), ("--start-from", options.start_from)):
+        if value is not None and not (options.observe or "").startswith(value + ":"):
+            raise UsageError(f"{flag} {value} needs --observe {value}:SOURCE")
     task = load_task(options.problem, options.domain)
     for warning in task.warnings:
         warn(str(warning))
@@ -98,6 +118,15 @@ def prepare(options: Options, say: Callable[[str], None], warn: Callable[[str], 
         settings = _settings(options)
     cell = load_cell(settings.cell)
     cell.check_names(task.world)
+    feed = open_observer(options.observe, task.world, cell) if options.observe else None
+    if options.resume:
+        started = world_state(task.world, events[0])
+        if started != task.initial:      # the run started from what a camera saw
+            task = task_from(task, started)
+    elif options.start_from == "camera":
+        task = task_from(task, first_state(feed, task.initial))
+        say("start from the camera: " + "   ".join(
+            f"{p}: {' '.join(t) or '-'}" for p, t in zip(task.world.places, task.world.towers(task.initial))))
     robot = ROBOTS.get(settings.robot).create(RobotOptions(
         speed=settings.speed, seed=settings.seed, host=options.robot_host,
         drop_probability=cell.agents["robot"].drop_probability, layout=cell.layout))
@@ -107,12 +136,12 @@ def prepare(options: Options, say: Callable[[str], None], warn: Callable[[str], 
         say(f"resumed {options.log}: plan version {executive.schedule.version}, "
             f"{sum(s.status == 'done' for s in executive.schedule.steps)} of "
             f"{len(executive.schedule.steps)} steps done, status {executive.status}")
-        return executive
+        return executive, feed
     first = schedule_for(task, settings.planner, settings.heuristic, settings.policy, cell, 1)
     log_path = options.log or default_log(options.problem)
     executive = Executive(task, cell, settings, robot, EventLog(log_path))
     executive.begin(first)
-    return executive
+    return executive, feed
 
 
 def plan_lines(executive: Executive) -> list[str]:
@@ -187,7 +216,12 @@ def execute(options: Options, say: Callable[[str], None], warn: Callable[[str], 
             doors: tuple = ()) -> int:
     """Run the cell; the exit code (0 goal holds, 10 unreachable, 130 interrupted)."""
     async def main() -> int:
-        executive = prepare(options, say, warn)
+        executive, feed = prepare_watched(options, say, warn)
+        if feed is not None:
+            say(f"observer: {options.observe} (a state counts after {feed.steady_frames} equal frames)")
+            doors_ = (*doors, watch_door(feed, say))
+        else:
+            doors_ = doors
         for line in plan_lines(executive):
             say(line)
         if executive.status in ("completed", "failed"):  # a resumed run that had ended
@@ -195,6 +229,6 @@ def execute(options: Options, say: Callable[[str], None], warn: Callable[[str], 
             for line in timeline_lines(executive.log.path):
                 say(line)
             return EXIT[executive.status]
-        return await serve_and_run(executive, options, say, doors)
+        return await serve_and_run(executive, options, say, doors_)
 
     return asyncio.run(main())

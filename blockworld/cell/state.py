@@ -77,3 +77,10 @@ def task_from(task: Task, state: State) -> Task:
 def vectors(world: World, state: State) -> tuple[list[int], list[int]]:
     entries = list(world.decode(state))
     return entries[:world.n], entries[world.n:]
+
+
+def differences(world: World, seen: State, expected: State) -> list[str]:
+    """Each block that stands elsewhere than expected: "block b6 is on p5, not on p4"."""
+    names, now, then = world.locations, world.supports(seen), world.supports(expected)
+    return [f"block {world.blocks[b - 1]} is on {names[now[b]]}, not on {names[then[b]]}"
+            for b in range(1, world.n + 1) if now[b] != then[b]]

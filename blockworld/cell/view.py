@@ -15,6 +15,8 @@ def snapshot(executive) -> dict:
         "status": executive.status,
         "seq": executive.seq,
         "reason": executive.reason,
+        "note": executive.note,
+        "camera": None if executive.seen is None else dict(zip("BP", vectors(world, executive.seen))),
         "plan_version": schedule.version if schedule else 0,
         "steps": steps,
         "active": [s["index"] for s in steps if s["status"] in ("active", "failed")],

@@ -53,8 +53,19 @@ def _http(value: str) -> tuple[str, int]:
 @click.option("--opcua-user", help="OPC UA user name (required, with the password, off loopback).")
 @click.option("--opcua-password", envvar="BWPLAN_OPCUA_PASSWORD",
               help="OPC UA password (or the environment variable BWPLAN_OPCUA_PASSWORD).")
+@click.option("--observe", "observe", metavar="OBSERVER:SOURCE",
+              help="Watch the cell (entry-point group bwplan.observers): camera:0 (a device), "
+                   "camera:URL (a video stream), camera:FOLDER (frames in name order, at the cell "
+                   "file's [camera] fps). Needs a cell file with a [camera] table; a state read in "
+                   "steady_frames frames in a row that differs from the plan is replanned.")
+@click.option("--confirm", type=click.Choice(["camera"]),
+              help="A Done press counts only when the camera sees the step's expected state.")
+@click.option("--start-from", "start_from", type=click.Choice(["camera"]),
+              help="Take the initial state from the camera (checked against the problem's blocks), "
+                   "not from the problem file.")
 def execute(problem, domain_path, policy, cell_path, planner, heuristic, robot, robot_host, operator,
-            speed, seed, http, token, log_path, resume, exit_when_done, opcua, opcua_user, opcua_password):
+            speed, seed, http, token, log_path, resume, exit_when_done, opcua, opcua_user, opcua_password,
+            observe, confirm, start_from):
     """Run the plan in the cell: screen, robot, event log.
 
     Prints the plan, the assignment and the operator screen's address
@@ -73,7 +84,8 @@ def execute(problem, domain_path, policy, cell_path, planner, heuristic, robot, 
 
     host, port = _http(http)
     options = Options(problem, domain_path, planner, heuristic, policy, cell_path, robot, robot_host,
-                      operator, speed, seed, host, port, token, log_path, resume, exit_when_done)
+                      operator, speed, seed, host, port, token, log_path, resume, exit_when_done,
+                      observe, confirm, start_from)
     doors = ()
     if opcua:
         from ..cell.opcua import check_address, door

@@ -41,8 +41,8 @@ class View:
 
 
 def random_view(rng: Any) -> View:
-    return View(yaw=rng.uniform(-0.5, 0.5), pitch=rng.uniform(-0.15, 0.45), roll=rng.uniform(-0.08, 0.08),
-                distance=rng.uniform(0.9, 1.6), fill=rng.uniform(0.5, 0.8),
+    return View(yaw=rng.uniform(-0.45, 0.45), pitch=rng.uniform(-0.15, 0.45), roll=rng.uniform(-0.08, 0.08),
+                distance=rng.uniform(0.9, 1.6), fill=rng.uniform(0.7, 0.95),
                 shift=(rng.uniform(-0.08, 0.08), rng.uniform(-0.06, 0.06)),
                 light=(rng.uniform(0.72, 0.95), rng.uniform(-0.25, 0.25), rng.uniform(-0.2, 0.2)),
                 tint=(rng.uniform(0.9, 1.05), rng.uniform(0.95, 1.03), rng.uniform(0.9, 1.05)),

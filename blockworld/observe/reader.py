@@ -26,6 +26,7 @@ MAX_SIDE = 1200        # rectified pixels at most on a side (a very wide cell ge
 FAR = 18.0             # Delta E beyond which a pixel is no shade's ("foreign")
 CELL_SHARE = 0.6       # the share of a cell's pixels its shade must have
 RING = (1.15, 1.4)     # the white margin sampled around a marker, as multiples of its width
+EDGE = 0.4             # the band along a block's edge (a share of its size) not checked for foreign pixels
 INNER = 0.6            # the part of a cell (each way) that is sampled: edges blur and mix
 
 
@@ -99,12 +100,25 @@ class Reader:
         for i, (u, v) in self.marker_uv.items():
             mx0, my0, mx1, my1 = self._box(u, v, s * 1.6, s * 1.6)
             zone[my0:my1, mx0:mx1] = False
+        # less the blocks' edges: blur and JPEG's half-resolution colour mix two shades there
+        for u, z in self.place_uv:
+            for side in (u - w / 2, u + w / 2):
+                ex0, ey0, ex1, ey1 = self._box(side, z + world.n * h / 2, w * EDGE, world.n * h)
+                zone[ey0:ey1, ex0:ex1] = False
+            for k in range(world.n + 1):
+                ex0, ey0, ex1, ey1 = self._box(u, z + k * h, w * (1 + EDGE), h * EDGE)
+                zone[ey0:ey1, ex0:ex1] = False
         self.zone = zone
         ys, xs = np.mgrid[0:self.height, 0:self.width].astype(np.float32)
         self.grid = (xs[..., None], ys[..., None])
         self.blob = max(6, int(0.3 * (w * INNER * self.scale) * (h * INNER * self.scale)))
         dictionary = cv2.aruco.getPredefinedDictionary(getattr(cv2.aruco, camera["dictionary"]))
-        self.detector = cv2.aruco.ArucoDetector(dictionary, cv2.aruco.DetectorParameters())
+        parameters = cv2.aruco.DetectorParameters()
+        # read each bit from 8 x 8 pixels, away from its edges: small, blurred, JPEG'd markers
+        # (20 pixels wide) are then read where the defaults (4, 0.13) miss half of them
+        parameters.perspectiveRemovePixelPerCell = 8
+        parameters.perspectiveRemoveIgnoredMarginPerCell = 0.2
+        self.detector = cv2.aruco.ArucoDetector(dictionary, parameters)
 
     def _box(self, u: float, v: float, width: float, height: float) -> tuple[int, int, int, int]:
         """Rectified pixel box (x0, y0, x1, y1) of a plane rectangle centred on (u, v)."""

@@ -60,6 +60,10 @@
       instruction.textContent = "Nothing more for you: the robot finishes";
       note.textContent = "";
     }
+    if (s.note && !["completed", "failed", "stopped"].includes(s.status)) {
+      note.textContent = s.note;   // what an observer saw differ from the plan
+      note.className = "alert";
+    }
     if (s.status === "paused" && s.reason) {
       note.textContent = "paused: " + s.reason;
       note.className = "alert";
@@ -150,7 +154,10 @@
     const index = Number(button.dataset.step);
     pressed = { index, version: state.plan_version, t: performance.now() };
     button.disabled = true;
-    api("/api/steps/" + index + "/done", {}).then((r) => { if (r.ok) render(r.data); else refresh(); });
+    api("/api/steps/" + index + "/done", {}).then((r) => {
+      if (r.ok) { render(r.data); return; }
+      refresh().then(() => { $("note").textContent = r.data.error; $("note").className = "alert"; });
+    });
   }
 
   function refresh() { return api("/api/state").then((r) => { if (r.ok) render(r.data); }); }

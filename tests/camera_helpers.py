@@ -1,0 +1,45 @@
+"""Frames of known truth for the camera tests: problems/experiment.pddl in cells/camera.toml,
+drawn small (CI time) by the frame generator."""
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+
+import blockworld as bw
+from blockworld.hrc.cellfile import read_cell_file
+from blockworld.observe.frames import Painter, random_view
+from blockworld.observe.opencv import load
+
+ROOT = Path(__file__).resolve().parent.parent
+PROBLEM = ROOT / "problems" / "experiment.pddl"
+CELL = ROOT / "cells" / "camera.toml"
+SIZE = (640, 360)
+
+
+def experiment():
+    """(task, cell, painter) of the experiment in the camera cell."""
+    task = bw.load(PROBLEM)
+    cell = read_cell_file(CELL)
+    return task, cell, Painter(task.world, cell, SIZE)
+
+
+def moved(world, state, block: str, onto: str):
+    """`state` with `block` (a free block) moved onto `onto`."""
+    return world.apply(state, (world.index(block), world.supports(state)[world.index(block) + 1],
+                               world.index(onto)))
+
+
+def write_frames(folder: Path, painter: Painter, runs: list[tuple[object, int]], seed: int = 7) -> int:
+    """Frames 00000.jpg, 00001.jpg, ... of each (state, count) in turn, one camera throughout;
+    the number written."""
+    cv2 = load()
+    folder.mkdir(parents=True, exist_ok=True)
+    rng = np.random.default_rng(seed)
+    view = random_view(rng)
+    index = 0
+    for state, count in runs:
+        for _ in range(count):
+            cv2.imwrite(str(folder / f"{index:05d}.jpg"), painter.render(state, view, rng))
+            index += 1
+    return index

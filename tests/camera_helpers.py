@@ -30,8 +30,10 @@ def moved(world, state, block: str, onto: str):
                                world.index(onto)))
 
 
-def write_frames(folder: Path, painter: Painter, runs: list[tuple[object, int]], seed: int = 7) -> int:
-    """Frames 00000.jpg, 00001.jpg, ... of each (state, count) in turn, one camera throughout;
+def write_frames(folder: Path, painter: Painter, runs: list[tuple[object, int]], seed: int = 7,
+                 distinct: int = 5) -> int:
+    """Frames 00000.jpg, 00001.jpg, ... of each (state, count) in turn, one camera throughout
+    (`distinct` renderings of each state, each with its own noise, repeated in turn: CI time);
     the number written."""
     cv2 = load()
     folder.mkdir(parents=True, exist_ok=True)
@@ -39,7 +41,9 @@ def write_frames(folder: Path, painter: Painter, runs: list[tuple[object, int]],
     view = random_view(rng)
     index = 0
     for state, count in runs:
-        for _ in range(count):
-            cv2.imwrite(str(folder / f"{index:05d}.jpg"), painter.render(state, view, rng))
+        made = [cv2.imencode(".jpg", painter.render(state, view, rng))[1].tobytes()
+                for _ in range(min(count, distinct))]
+        for k in range(count):
+            (folder / f"{index:05d}.jpg").write_bytes(made[k % len(made)])
             index += 1
     return index

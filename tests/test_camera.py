@@ -204,3 +204,14 @@ def test_bwplan_observe_names_a_cell_without_a_camera():
     done = _observe(ROOT / "docs" / "frames" / "initial.jpg", "--problem", PROBLEM, "--cell",
                     ROOT / "cells" / "ur3e.toml")
     assert done.returncode == 3 and "has no [camera] table" in done.stderr
+
+
+def test_the_camera_page_examples_run_as_written():
+    from examples import readme_examples
+
+    commands = readme_examples((ROOT / "docs" / "camera.md").read_text())
+    assert len(commands) == 2
+    for command in commands:
+        done = subprocess.run(["bash", "-o", "pipefail", "-c", command.replace("bwplan ", f"{sys.executable} -m blockworld ", 1)],
+                              cwd=ROOT, capture_output=True, text=True, timeout=120)
+        assert done.returncode == 0, f"`{command}`: {done.stderr}"

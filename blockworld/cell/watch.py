@@ -10,19 +10,20 @@ from __future__ import annotations
 
 import asyncio
 import time
-from typing import Any, Callable
+from typing import Any, Awaitable, Callable
 
 from ..errors import UsageError
 from ..observe.steady import Steady
 from ..registry.entries import OBSERVERS
-from ..task.world import State
+from ..hrc.cellfile import CellFile
+from ..task.world import State, World
 from .errors import CellError
 from .state import vectors
 
 START_TIMEOUT = 30.0   # seconds --start-from waits for a steady reading
 
 
-def open_observer(spec: str, world, cell) -> Any:
+def open_observer(spec: str, world: World, cell: CellFile) -> Any:
     """`camera:SOURCE` -> the observer's open feed (UsageError, InputError before anything runs)."""
     name, sep, source = spec.partition(":")
     if not sep or not source:
@@ -46,10 +47,10 @@ def first_state(feed: Any, last: State, timeout: float = START_TIMEOUT) -> State
     raise UsageError(f"--start-from camera: no steady reading of the cell ({reason})")
 
 
-def door(feed: Any, say: Callable[[str], None]):
+def door(feed: Any, say: Callable[[str], None]) -> Callable[[Any], Awaitable[None]]:
     """An async door for `serve_and_run`: watches until cancelled (or the source ends, after
     which the run goes on without it)."""
-    async def watch(executive) -> None:
+    async def watch(executive: Any) -> None:
         world, posted = executive.world, None
         steady = Steady(feed.steady_frames)
         try:

@@ -6,7 +6,7 @@ from pathlib import Path
 
 import click
 
-from .group import echo_warnings, load_cell_file, main, vector_text
+from .group import echo_warnings, main, vector_text
 
 OBSERVE_EXITS = """\b
 Exit codes:
@@ -34,7 +34,8 @@ def _annotated(out: str, index: int, count: int) -> str:
               help="Draw what was found (markers, columns, blocks) to this PNG; with several "
                    "images, OUT-1.png, OUT-2.png, ...")
 @click.option("--json", "as_json", is_flag=True, help="Print JSON instead of text.")
-def observe(images, problem_path, cell_path, domain_path, annotate_path, as_json):
+def observe(images: tuple[str, ...], problem_path: str, cell_path: str, domain_path: str | None,
+            annotate_path: str | None, as_json: bool) -> None:
     """Read the cell's state (the B and P vectors) from camera images.
 
     Each image is read in order: the markers give the plane of the places, colours the
@@ -52,15 +53,17 @@ def observe(images, problem_path, cell_path, domain_path, annotate_path, as_json
     from ..observe.opencv import load as opencv
     from ..observe.reader import Reader
     from ..api import load
+    from ..hrc.cellfile import read_cell_file
 
     task = load(problem_path, domain_path)
     echo_warnings(task.warnings)
-    if task.world is None:
+    if task.world is None or task.initial is None:
         raise UsageError(f"observe needs the blockworld domain: {task.shape_error}")
-    cell = load_cell_file(cell_path)
+    cell = read_cell_file(cell_path)
     reader = Reader(task.world, cell)
     results = read_images(reader, list(images), task.initial)
-    world, rows, unread = task.world, [], 0
+    world, unread = task.world, 0
+    rows: list[dict[str, object]] = []
     for k, (path, image, sight, reading) in enumerate(results):
         if annotate_path:
             opencv().imwrite(_annotated(annotate_path, k, len(results)), annotate(reader, image, sight, reading))

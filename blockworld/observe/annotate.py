@@ -18,6 +18,7 @@ def annotate(reader: Reader, image: Any, sight: Sight, reading: Reading) -> Any:
     world, h = reader.world, reader.cell.layout["block_height"]
     w = reader.cell.layout["block_width"]
     good, bad = (40, 200, 40), (30, 30, 230)
+    towers = world.towers(reading.state) if reading.state is not None else None
     if sight.homography is not None:
         def project(points: list[tuple[float, float]]) -> Any:
             array = np.array(points, dtype=np.float64).reshape(-1, 1, 2)
@@ -30,7 +31,6 @@ def annotate(reader: Reader, image: Any, sight: Sight, reading: Reading) -> Any:
             cv2.polylines(out, [square], True, (255, 160, 0), 2)
             cv2.putText(out, str(i), tuple(int(c) for c in square[0]), cv2.FONT_HERSHEY_SIMPLEX, 0.6,
                         (255, 160, 0), 2)
-        towers = world.towers(reading.state) if reading.state is not None else None
         for p, (u, z) in enumerate(reader.place_uv):
             base = project([(u - w / 2, z), (u + w / 2, z)])
             cv2.line(out, tuple(int(c) for c in base[0]), tuple(int(c) for c in base[1]), good, 2)
@@ -45,7 +45,7 @@ def annotate(reader: Reader, image: Any, sight: Sight, reading: Reading) -> Any:
                 cv2.putText(out, name, tuple(int(c) for c in cell[0] + np.array([2, -3])),
                             cv2.FONT_HERSHEY_SIMPLEX, 0.4, (0, 0, 0), 1)
     text = reading.reason or "read: " + "  ".join(
-        f"{p}: {' '.join(t) or '-'}" for p, t in zip(world.places, world.towers(reading.state)))
+        f"{p}: {' '.join(t) or '-'}" for p, t in zip(world.places, towers or []))
     cv2.rectangle(out, (0, 0), (out.shape[1], 26), (255, 255, 255), -1)
     cv2.putText(out, text[:150], (6, 18), cv2.FONT_HERSHEY_SIMPLEX, 0.5,
                 good if reading.state is not None else bad, 1)

@@ -2,8 +2,9 @@
 colours repeat.
 
 Of the states that fit the colours seen, the one fewest MOVEs from the last known state is
-taken (a breadth-first walk of MOVE from it, at most DEPTH moves deep); when two are equally
-near, or none is within DEPTH moves, the reading is ambiguous and no state is given.
+taken (a breadth-first walk of MOVE from it, at most DEPTH moves deep; beyond that, the one
+with the fewest blocks standing elsewhere); when two are equally near, the reading is
+ambiguous and no state is given.
 """
 from __future__ import annotations
 
@@ -53,8 +54,8 @@ def candidates(world: World, towers: tuple[tuple[str, ...], ...]) -> list[State]
     result = []
     for choice in itertools.product(*(itertools.permutations(blocks) for _, blocks, _ in groups)):
         grid = [[0] * len(t) for t in towers]
-        for (_, _, where), blocks in zip(groups, choice):
-            for (p, level), block in zip(where, blocks):
+        for (_, _, where), chosen in zip(groups, choice):
+            for (p, level), block in zip(where, chosen):
                 grid[p][level] = block
         entries = [0] * (world.n + world.m)
         for p, column in enumerate(grid):
@@ -97,5 +98,13 @@ def resolve(world: World, towers: tuple[tuple[str, ...], ...], last: State) -> R
                 return Reading(None, "too many states near the last known one to settle which "
                                "look-alike block is which", ambiguous=True)
         frontier = following
-    return Reading(None, f"no reading of the look-alike blocks is within {DEPTH} moves of the "
-                   "last known state", ambiguous=True)
+    # beyond DEPTH moves: the fewest blocks standing elsewhere (each move changes one block's
+    # support, so this counts the moves at least needed)
+    before = world.supports(last)
+    changed = {s: sum(a != b for a, b in zip(world.supports(s), before)) for s in states}
+    fewest = min(changed.values())
+    nearest = [s for s, count in changed.items() if count == fewest]
+    if len(nearest) == 1:
+        return Reading(nearest[0])
+    return Reading(None, f"blocks that share a colour could be {len(nearest)} ways round, none "
+                   f"within {DEPTH} moves of the last known state", ambiguous=True)

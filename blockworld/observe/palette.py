@@ -54,7 +54,7 @@ def _shade(name: str, spec: Any) -> Shade:
     return Shade(name, hsv=(tuple(low), tuple(high)))
 
 
-def shades(world: World, camera: dict, source: str) -> tuple[list[Shade], Shade]:
+def shades(world: World, camera: dict[str, Any], source: str) -> tuple[list[Shade], Shade]:
     """(one shade per colour the problem's blocks have, in first-use order; the backdrop).
     InputError (the cell file's) when a block has no colour, a name has no shade, or two
     shades look alike."""

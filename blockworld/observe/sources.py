@@ -1,6 +1,7 @@
 """Where frames come from: a camera device (its number), a video URL or file (as OpenCV's
 VideoCapture opens them), or a folder of frames read in name order at the cell's `fps` (a
-replay: frame i is shown i / fps seconds after the first)."""
+replay: frame i is shown i / fps seconds after the first, and a frame whose time has passed
+while the previous one was read is skipped)."""
 from __future__ import annotations
 
 import os
@@ -28,14 +29,18 @@ class Folder:
                             if f.lower().endswith(IMAGES))
         if not self.paths:
             raise UsageError(f"camera source {folder}: no image files ({', '.join(IMAGES)})")
-        self.fps, self.start, self.index = fps, None, 0
+        self.fps, self.index = fps, 0
+        self.start: float | None = None
 
     def next(self) -> Frame | None:
+        """The frame due now (a reader slower than `fps` skips the frames it missed, as it
+        would miss them from a live camera); it waits for the next when early."""
+        now = time.monotonic()
+        start = self.start = now if self.start is None else self.start
+        self.index = max(self.index, int((now - start) * self.fps))
         if self.index >= len(self.paths):
             return None
-        if self.start is None:
-            self.start = time.monotonic()
-        due = self.start + self.index / self.fps
+        due = start + self.index / self.fps
         time.sleep(max(0.0, due - time.monotonic()))
         path = self.paths[self.index]
         frame = Frame(self.index, load().imread(path, load().IMREAD_COLOR), due, os.path.basename(path))

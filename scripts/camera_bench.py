@@ -1,0 +1,84 @@
+"""The camera's figures: time to read one frame on one core, and accuracy on frames of known
+truth (the frame generator: a random state, camera pose, light, noise, blur and JPEG each).
+
+    python scripts/camera_bench.py [--frames 100] [--size 1280x720] [--seed 20000]
+
+Prints the median and 90th percentile of the read time (marker detection, and all of it:
+markers, homography, rectification, light, shades, identity), and how many frames were read
+exactly, were unsure (no state given), or were read wrong. One core: OpenCV and numpy are
+held to one thread. Timings depend on the machine and its load: say which when quoting them.
+"""
+from __future__ import annotations
+
+import os
+
+for variable in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
+    os.environ.setdefault(variable, "1")
+
+import argparse
+import statistics
+import time
+from pathlib import Path
+
+import numpy as np
+
+import blockworld as bw
+from blockworld.hrc.cellfile import read_cell_file
+from blockworld.observe.camera import judge
+from blockworld.observe.frames import Painter, random_state, random_view
+from blockworld.observe.opencv import load
+from blockworld.observe.reader import Reader
+
+ROOT = Path(__file__).resolve().parent.parent
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--frames", type=int, default=100)
+    parser.add_argument("--size", default="1280x720")
+    parser.add_argument("--seed", type=int, default=20_000)
+    parser.add_argument("--problem", default=str(ROOT / "problems" / "experiment.pddl"))
+    parser.add_argument("--cell", default=str(ROOT / "cells" / "camera.toml"))
+    args = parser.parse_args()
+    cv2 = load()
+    cv2.setNumThreads(1)
+    width, height = map(int, args.size.split("x"))
+    task, cell = bw.load(args.problem), read_cell_file(args.cell)
+    world = task.world
+    painter, reader = Painter(world, cell, (width, height)), Reader(world, cell)
+    detect, total, exact, unsure, wrong = [], [], 0, [], 0
+    grey = None
+    for k in range(args.frames):
+        rng = np.random.default_rng(args.seed + k)
+        truth = random_state(world, rng)
+        image = painter.render(truth, random_view(rng), rng)
+        start = time.perf_counter()
+        grey = cv2.cvtColor(image, cv2.COLOR_BGR2GRAY)
+        reader.detector.detectMarkers(grey)
+        detect.append(time.perf_counter() - start)
+        start = time.perf_counter()
+        _, reading = judge(reader, image, truth)
+        total.append(time.perf_counter() - start)
+        if reading.state == truth:
+            exact += 1
+        elif reading.state is None:
+            unsure.append(reading.reason)
+        else:
+            wrong += 1
+
+    def ms(values: list[float], q: float) -> str:
+        return f"{np.percentile(values, q) * 1000:.1f}"
+
+    print(f"{args.frames} frames {width}x{height} of {Path(args.problem).name} in {Path(args.cell).name}, "
+          f"OpenCV {cv2.__version__}, one thread, seeds {args.seed}..{args.seed + args.frames - 1}")
+    print(f"  marker detection   median {ms(detect, 50)} ms   p90 {ms(detect, 90)} ms")
+    print(f"  whole reading      median {ms(total, 50)} ms   p90 {ms(total, 90)} ms")
+    print(f"  read exactly {exact} ({100 * exact / args.frames:.1f} %), unsure {len(unsure)}, wrong {wrong}")
+    for reason, count in sorted(((r, unsure.count(r)) for r in set(unsure)), key=lambda x: -x[1])[:5]:
+        print(f"    unsure x{count}: {reason}")
+    print(f"  load average {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores "
+          f"(median of {statistics.median(total) * 1000:.1f} ms)")
+
+
+if __name__ == "__main__":
+    main()

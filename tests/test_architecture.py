@@ -89,6 +89,9 @@ def test_nothing_imports_cli():
                             "blockworld.hrc", "blockworld.cell", "blockworld.registry")),
     ("blockworld.heuristics", ("blockworld.search", "blockworld.planners", "blockworld.cli",
                                "networkx", "matplotlib")),
+    # observers know the task model and the cell file, not the executive
+    ("blockworld.observe", ("blockworld.cell", "blockworld.cli", "blockworld.search",
+                            "blockworld.planners", "blockworld.tree", "blockworld.bench")),
 ])
 def test_part_does_not_import(part, forbidden):
     found = sorted((name, target) for name, targets in RAW.items() if _within(name, part)
@@ -120,3 +123,18 @@ def test_the_package_imports_its_public_names_only_for_type_checkers():
     tree = ast.parse((PACKAGE / "__init__.py").read_text())
     top_level = [node for node in tree.body if isinstance(node, (ast.Import, ast.ImportFrom))]
     assert [alias.name for node in top_level for alias in node.names] == ["sys"]
+
+
+def test_opencv_is_imported_only_where_a_frame_is_read():
+    # the camera extra: `import cv2` inside functions only, and only in observe/
+    top_level, elsewhere = [], []
+    for path in PACKAGE.rglob("*.py"):
+        tree = ast.parse(path.read_text())
+        for node in ast.walk(tree):
+            if isinstance(node, ast.Import) and any(a.name == "cv2" for a in node.names):
+                name = _module_name(path)
+                if node in tree.body:
+                    top_level.append(name)
+                if not _within(name, "blockworld.observe"):
+                    elsewhere.append(name)
+    assert top_level == [] and elsewhere == []

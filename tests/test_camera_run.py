@@ -10,6 +10,11 @@ import pytest
 
 from camera_helpers import CELL, PROBLEM, experiment, moved, write_frames
 from cell_helpers import Cell, events, run_bwplan
+from test_cell_screen import CHROMEDRIVER, CHROMIUM, browser, text  # noqa: F401  (the fixture)
+
+if CHROMIUM and CHROMEDRIVER:
+    from selenium.webdriver.common.by import By
+    from selenium.webdriver.support.ui import WebDriverWait
 
 pytest.importorskip("cv2", reason="the camera extra (opencv-python-headless) is in the test extra")
 
@@ -24,9 +29,10 @@ def _wait_event(log, check, timeout=90.0):
     raise AssertionError(f"no such event within {timeout} s: {[e['event'] for e in events(log)]}")
 
 
-def test_a_misplaced_block_is_flagged_and_replanned(tmp_path):
+def test_a_misplaced_block_is_flagged_and_replanned(tmp_path, request):
     """The operator's step 1 is `move b6 to p4`; the frames show b6 put on p5 from frame 20 on
-    (2 s in). The deviation names the block, the screen's state shows it, the plan is new."""
+    (2 s in). The deviation names the block, the operator screen shows it (in headless
+    Chromium, where it is installed), the plan is new."""
     task, _, painter = experiment()
     world = task.world
     wrong = moved(world, task.initial, "b6", "p5")
@@ -41,6 +47,11 @@ def test_a_misplaced_block_is_flagged_and_replanned(tmp_path):
         assert world.encode(deviation["B"] + deviation["P"]) == wrong
         state = cell.state()
         assert state["plan_version"] == 2 and state["note"] == deviation["note"]
+        if CHROMIUM and CHROMEDRIVER:
+            browser = request.getfixturevalue("browser")
+            browser.get(cell.url)
+            WebDriverWait(browser, 30).until(lambda d: "block b6 is on p5, not on p4" in text(d, "note"))
+            assert "alert" in browser.find_element(By.ID, "note").get_attribute("class")
         observed = [e for e in events(log) if e["event"] == "observed"]
         assert [e["by"] for e in observed] == ["camera", "camera"] and observed[0]["matches"]
         latency = replanned["t"] - observed[-1]["seen_at"]
@@ -84,17 +95,20 @@ def test_the_run_starts_from_what_the_camera_sees(tmp_path):
     task, _, painter = experiment()
     world = task.world
     start = moved(world, moved(world, task.initial, "b6", "p4"), "b8", "p5")   # two moves done
-    write_frames(tmp_path / "frames", painter, [(start, 3)])
+    write_frames(tmp_path / "frames", painter, [(start, 40)])
     log = tmp_path / "run.jsonl"
-    done = run_bwplan("execute", PROBLEM, "--cell", CELL, "--observe", f"camera:{tmp_path / 'frames'}",
-                      "--start-from", "camera", "--operator", "sim", "--speed", "200", "--exit-when-done",
-                      "--http", "127.0.0.1:0", "--log", log)
-    assert done.returncode == 0, done.stderr
-    assert "start from the camera: p1: b1 b4 b7 b9   p2: b2 b5   p3: b3   p4: b6   p5: b8" in done.stdout
-    assert "(2 moves, planner astar)" in done.stdout
-    started = events(log)[0]
-    assert world.encode(started["B"] + started["P"]) == start
-    assert events(log)[-1]["event"] == "completed"
+    cell = Cell(PROBLEM, "--cell", CELL, "--observe", f"camera:{tmp_path / 'frames'}", "--start-from",
+                "camera", "--policy", "human", "--log", log, timeout=90)
+    try:
+        assert "start from the camera: p1: b1 b4 b7 b9   p2: b2 b5   p3: b3   p4: b6   p5: b8" in cell.output
+        assert any("(2 moves, planner astar)" in line for line in cell.output)
+        started = events(log)[0]
+        assert world.encode(started["B"] + started["P"]) == start
+        # the camera goes on seeing the same: it agrees with the run
+        observed = _wait_event(log, lambda e: e["event"] == "observed")
+        assert observed["matches"] and cell.state()["plan_version"] == 1
+    finally:
+        cell.stop()
 
 
 def test_confirm_and_start_from_need_an_observer():

@@ -68,6 +68,7 @@ class Painter:
     cell: CellFile
     size: tuple[int, int] = (1280, 720)
     _texture_scale: float = field(init=False, default=0.0)
+    _base: Any = field(init=False, default=None)
 
     def __post_init__(self) -> None:
         layout, camera = self.cell.layout, self.cell.camera
@@ -97,23 +98,9 @@ class Painter:
         import numpy as np
 
         cv2 = load()
-        k = self._texture_scale
-        width, height = int((self.u1 - self.u0) * k), int((self.v1 - self.v0) * k)
-        paper = np.array(BACKDROP_RGB[::-1], dtype=np.float32) * rng.uniform(0.93, 1.0)
-        image = np.empty((height, width, 3), dtype=np.float32)
-        image[:] = paper
-        table_top = min(v for _, v in self.place_uv)
-        _, y = self._px(0.0, table_top)
-        image[y:] = np.array([95, 120, 140], dtype=np.float32) * rng.uniform(0.8, 1.1)   # wood, BGR
-        dictionary = cv2.aruco.getPredefinedDictionary(getattr(cv2.aruco, self.cell.camera["dictionary"]))
-        side = max(8, int(round(self.s * k)))
-        for i, (u, v) in self.marker_uv.items():
-            quiet = int(round(side * 0.25))
-            x0, y0 = self._px(u - self.s / 2, v + self.s / 2)
-            image[y0 - quiet:y0 + side + quiet, x0 - quiet:x0 + side + quiet] = paper
-            marker = cv2.aruco.generateImageMarker(dictionary, i, side)
-            ink = np.where(marker[..., None] > 127, paper, np.float32(25.0))
-            image[y0:y0 + side, x0:x0 + side] = ink
+        if self._base is None:
+            self._base = self._paper()
+        image = self._base * np.float32(rng.uniform(0.93, 1.0))
         for p, tower in enumerate(self.world.towers(state)):
             u, z = self.place_uv[p]
             level = 0
@@ -123,6 +110,28 @@ class Painter:
                     break   # what stood on it went with it: never drawn floating
                 self._block(image, rng, block, u, z + level * self.h)
                 level += 1
+        return image
+
+    def _paper(self) -> Any:
+        """The still part of the texture: backdrop, table, markers on white paper."""
+        import numpy as np
+
+        cv2 = load()
+        k = self._texture_scale
+        width, height = int((self.u1 - self.u0) * k), int((self.v1 - self.v0) * k)
+        paper = np.array(BACKDROP_RGB[::-1], dtype=np.float32)
+        image = np.empty((height, width, 3), dtype=np.float32)
+        image[:] = paper
+        _, y = self._px(0.0, min(v for _, v in self.place_uv))
+        image[y:] = np.array([95, 120, 140], dtype=np.float32)   # the table: wood, BGR
+        dictionary = cv2.aruco.getPredefinedDictionary(getattr(cv2.aruco, self.cell.camera["dictionary"]))
+        side = max(8, int(round(self.s * k)))
+        for i, (u, v) in self.marker_uv.items():
+            quiet = int(round(side * 0.25))
+            x0, y0 = self._px(u - self.s / 2, v + self.s / 2)
+            image[y0 - quiet:y0 + side + quiet, x0 - quiet:x0 + side + quiet] = paper
+            marker = cv2.aruco.generateImageMarker(dictionary, i, side)
+            image[y0:y0 + side, x0:x0 + side] = np.where(marker[..., None] > 127, paper, np.float32(25.0))
         return image
 
     def _block(self, image: Any, rng: Any, block: int, u: float, bottom: float) -> None:
@@ -171,7 +180,7 @@ class Painter:
         plane = self.homography(view)
         room = rng.uniform(40, 110, 3).astype(np.float32)
         texture = self.texture(state, rng, hand.carries if hand else 0)
-        frame = cv2.warpPerspective(texture, plane @ from_texture, (width, height), flags=cv2.INTER_AREA,
+        frame = cv2.warpPerspective(texture, plane @ from_texture, (width, height), flags=cv2.INTER_LINEAR,
                                     borderMode=cv2.BORDER_CONSTANT, borderValue=tuple(float(c) for c in room))
         if hand is not None:
             self._hand(frame, plane, hand, rng)

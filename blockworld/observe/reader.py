@@ -4,7 +4,8 @@ The steps: ArUco markers (OpenCV's detector) -> the homography of the places' pl
 from the markers' centres (RANSAC when five or more), then from their corners -> a rectified
 front view of the plane at a fixed number of pixels per block -> the light at each point,
 fitted (an affine field per channel) to the markers' white -> each pixel's reflectance, its
-nearest shade (CIE Lab) or "foreign" when none is near -> each column's cells, bottom up.
+nearest shade (CIE Lab, through a table of 64 levels a channel made once) or "foreign" when
+none is near -> each column's cells, bottom up.
 
 A frame yields no towers when the markers are not found, when foreign pixels (a hand, a
 sleeve) form a blob in the towers' zone, or when a cell is not clearly one shade: a reading
@@ -26,6 +27,7 @@ MAX_SIDE = 1200        # rectified pixels at most on a side (a very wide cell ge
 FAR = 18.0             # Delta E beyond which a pixel is no shade's ("foreign")
 CELL_SHARE = 0.6       # the share of a cell's pixels its shade must have
 RING = (1.15, 1.4)     # the white margin sampled around a marker, as multiples of its width
+LEVELS = 64            # reflectance levels a channel in the shade table (Delta E error about 1)
 EDGE = 0.4             # the band along a block's edge (a share of its size) not checked for foreign pixels
 INNER = 0.6            # the part of a cell (each way) that is sampled: edges blur and mix
 
@@ -113,6 +115,14 @@ class Reader:
         self.grid = (xs[..., None], ys[..., None])
         self.blob = max(6, int(0.3 * (w * INNER * self.scale) * (h * INNER * self.scale)))
         dictionary = cv2.aruco.getPredefinedDictionary(getattr(cv2.aruco, camera["dictionary"]))
+        # the shade of every reflectance, 64 levels a channel (BGR): a table lookup per pixel
+        centres = (np.indices((LEVELS, LEVELS, LEVELS)).reshape(3, -1).T.astype(np.float32) + 0.5) / LEVELS
+        bgr = centres.reshape(-1, 1, 3)
+        lab = cv2.cvtColor(bgr, cv2.COLOR_BGR2Lab).reshape(-1, 3)
+        hsv = cv2.cvtColor(bgr, cv2.COLOR_BGR2HSV).reshape(-1, 3)
+        d = distances(lab, hsv, self.shades)
+        self.lut_label = d.argmin(axis=1).astype(np.uint8)
+        self.lut_foreign = d.min(axis=1) > FAR
         parameters = cv2.aruco.DetectorParameters()
         # read each bit from 8 x 8 pixels, away from its edges: small, blurred, JPEG'd markers
         # (20 pixels wide) are then read where the defaults (4, 0.13) miss half of them
@@ -209,13 +219,11 @@ class Reader:
             coef = np.vstack([white.mean(axis=0), np.zeros((2, 3))])
         xs, ys = self.grid
         light = coef[0].astype(np.float32) + xs * coef[1].astype(np.float32) + ys * coef[2].astype(np.float32)
-        reflectance = np.clip(rect / np.maximum(light, 8.0).astype(np.float32), 0.0, 1.0)
-        lab = cv2.cvtColor(reflectance, cv2.COLOR_BGR2Lab).reshape(-1, 3)
-        hsv = cv2.cvtColor(reflectance, cv2.COLOR_BGR2HSV).reshape(-1, 3)
-        d = distances(lab, hsv, self.shades)
-        label = d.argmin(axis=1).reshape(self.height, self.width)
-        foreign = (d.min(axis=1) > FAR).reshape(self.height, self.width)
-        return label, foreign
+        # reflectance to 6 bits a channel, then each pixel's shade from the table made once
+        levels = rect * (LEVELS / np.maximum(light, 8.0).astype(np.float32))
+        q = np.clip(levels, 0, LEVELS - 1).astype(np.int32)
+        index = (q[..., 0] << 12) | (q[..., 1] << 6) | q[..., 2]
+        return self.lut_label[index], self.lut_foreign[index]
 
     def read(self, image: Any) -> Sight:
         """The towers a frame (BGR, as OpenCV reads it) shows, or why it cannot say."""

@@ -93,6 +93,7 @@ def test_frames_of_held_out_seeds_are_read_exactly_or_not_at_all():
             unsure.append((seed, reading.reason))
         else:
             wrong.append((seed, sight.towers))
+    print(f"held-out frames: {exact} of 300 read exactly, {len(unsure)} unsure, {len(wrong)} wrong")
     assert wrong == []
     assert exact >= 297, unsure
 

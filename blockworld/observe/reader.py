@@ -24,7 +24,7 @@ from .palette import Shade, distances, shades
 
 PX_PER_BLOCK = 16      # rectified pixels per block height: enough for a cell's median
 MAX_SIDE = 1200        # rectified pixels at most on a side (a very wide cell gets fewer per block)
-FAR = 18.0             # Delta E beyond which a pixel is no shade's ("foreign")
+FAR = 25.0             # Delta E beyond which a pixel is no shade's ("foreign")
 CELL_SHARE = 0.6       # the share of a cell's pixels its shade must have
 RING = (1.15, 1.4)     # the white margin sampled around a marker, as multiples of its width
 LEVELS = 64            # reflectance levels a channel in the shade table (Delta E error about 1)
@@ -196,7 +196,8 @@ class Reader:
         rect = cv2.warpPerspective(image, inverse, (self.width, self.height),
                                    flags=cv2.INTER_LINEAR | cv2.WARP_INVERSE_MAP,
                                    borderMode=cv2.BORDER_CONSTANT, borderValue=(0, 0, 0))
-        return rect.astype(np.float32)
+        # a 3 x 3 mean: sensor noise and JPEG blocks average out, a block is 16 pixels high
+        return cv2.blur(rect, (3, 3)).astype(np.float32)
 
     def labels(self, rect: Any, seen: tuple[int, ...]) -> tuple[Any, Any]:
         """(shade index per rectified pixel, foreign mask): reflectance against the light

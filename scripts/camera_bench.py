@@ -47,15 +47,13 @@ def main() -> None:
     world = task.world
     painter, reader = Painter(world, cell, (width, height)), Reader(world, cell)
     detect, total, cpu, exact, unsure, wrong = [], [], [], 0, [], 0
-    grey = None
     for k in range(args.frames):
         rng = np.random.default_rng(args.seed + k)
         truth = random_state(world, rng)
         image = painter.render(truth, random_view(rng), rng)
-        start = time.perf_counter()
-        grey = cv2.cvtColor(image, cv2.COLOR_BGR2GRAY)
-        reader.detector.detectMarkers(grey)
-        detect.append(time.perf_counter() - start)
+        start = time.process_time()
+        reader.homography(image)
+        detect.append(time.process_time() - start)
         start, start_cpu = time.perf_counter(), time.process_time()
         _, reading = judge(reader, image, truth)
         total.append(time.perf_counter() - start)
@@ -72,7 +70,7 @@ def main() -> None:
 
     print(f"{args.frames} frames {width}x{height} of {Path(args.problem).name} in {Path(args.cell).name}, "
           f"OpenCV {cv2.__version__}, one thread, seeds {args.seed}..{args.seed + args.frames - 1}")
-    print(f"  marker detection   median {ms(detect, 50)} ms   p90 {ms(detect, 90)} ms")
+    print(f"  markers+homography median {ms(detect, 50)} ms   p90 {ms(detect, 90)} ms (CPU time)")
     print(f"  whole reading      median {ms(total, 50)} ms   p90 {ms(total, 90)} ms (wall)")
     print(f"  whole reading      median {ms(cpu, 50)} ms   p90 {ms(cpu, 90)} ms (CPU time of the process)")
     print(f"  read exactly {exact} ({100 * exact / args.frames:.1f} %), unsure {len(unsure)}, wrong {wrong}")

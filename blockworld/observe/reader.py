@@ -22,6 +22,7 @@ from ..task.world import World
 from .opencv import load
 from .palette import Shade, distances, shades
 
+DETECT_WIDTH = 800     # frames wider than this are searched for markers at this width
 PX_PER_BLOCK = 16      # rectified pixels per block height: enough for a cell's median
 MAX_SIDE = 1200        # rectified pixels at most on a side (a very wide cell gets fewer per block)
 FAR = 25.0             # Delta E beyond which a pixel is no shade's ("foreign")
@@ -145,7 +146,21 @@ class Reader:
 
         cv2 = load()
         grey = image if image.ndim == 2 else cv2.cvtColor(image, cv2.COLOR_BGR2GRAY)
-        corners, ids, _ = self.detector.detectMarkers(grey)
+        shrink = grey.shape[1] / DETECT_WIDTH
+        if shrink > 1.2:
+            # found on a smaller copy (the detector's time grows with the pixels), then each
+            # corner refined on the whole frame
+            small = cv2.resize(grey, None, fx=1 / shrink, fy=1 / shrink, interpolation=cv2.INTER_AREA)
+            corners, ids, _ = self.detector.detectMarkers(small)
+            if corners:
+                points = np.concatenate([c.reshape(-1, 2) for c in corners]).astype(np.float32) * shrink
+                window = max(2, int(round(shrink * 1.5)))
+                points = cv2.cornerSubPix(grey, points.reshape(-1, 1, 2), (window, window), (-1, -1),
+                                          (cv2.TERM_CRITERIA_EPS + cv2.TERM_CRITERIA_COUNT, 20, 0.05)
+                                          ).reshape(-1, 2)
+                corners = [points[4 * k:4 * k + 4].reshape(1, 4, 2) for k in range(len(corners))]
+        else:
+            corners, ids, _ = self.detector.detectMarkers(grey)
         found = [] if ids is None else [(int(i), c.reshape(4, 2)) for i, c in zip(ids.ravel(), corners)
                                         if int(i) in self.marker_uv]
         seen = tuple(sorted(i for i, _ in found))

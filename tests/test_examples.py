@@ -1,5 +1,5 @@
 """Every example in the README and in every --help runs as written, in order, in a scratch copy
-of the repository's problem, cell and domain folders (exit code 0)."""
+of the repository's problem, cell and domain folders and sample frames (exit code 0)."""
 import os
 import shutil
 import signal
@@ -26,7 +26,7 @@ def scratch(tmp_path_factory):
     root = tmp_path_factory.mktemp("examples")
     work = root / "repo"
     work.mkdir()
-    for folder in ("problems", "cells", "domain"):
+    for folder in ("problems", "cells", "domain", "docs/frames"):   # docs/frames: `bwplan observe`'s
         shutil.copytree(REPO / folder, work / folder)
     if SHARED.exists():
         (root / "shared").symlink_to(SHARED)

@@ -15,4 +15,6 @@ def load() -> ModuleType:
     except ImportError as err:
         raise UsageError(f"the camera needs OpenCV, which is not installed ({err}): "
                          f"{INSTALL}") from None
+    # bwplan says what went wrong in one line of its own; OpenCV's warnings would add noise
+    cv2.utils.logging.setLogLevel(cv2.utils.logging.LOG_LEVEL_ERROR)
     return cv2

@@ -36,7 +36,7 @@ def _annotated(out: str, index: int, count: int) -> str:
 @click.option("--json", "as_json", is_flag=True, help="Print JSON instead of text.")
 def observe(images: tuple[str, ...], problem_path: str, cell_path: str, domain_path: str | None,
             annotate_path: str | None, as_json: bool) -> None:
-    """Read the cell's state (the B and P vectors) from camera images.
+    """Read the cell's state (B and P) from camera images.
 
     Each image is read in order: the markers give the plane of the places, colours the
     blocks; blocks that share a colour are told apart by continuity (the fewest moves from

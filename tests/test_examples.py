@@ -1,5 +1,6 @@
 """Every example in the README, in every page of docs/ and in every --help runs as written, in
-order, in a scratch copy of the repository's problem, cell and domain folders (exit code 0);
+order, in a scratch copy of the repository's problem, cell and domain folders and sample
+frames (exit code 0);
 each document gets its own scratch folder, so a page's examples may build on each other but
 not on another page's. The user documents name no path outside the repository and no internal
 issue number, and their links resolve."""
@@ -34,7 +35,7 @@ def scratches(tmp_path_factory):
         if source not in made:
             work = tmp_path_factory.mktemp("examples") / "repo"
             work.mkdir()
-            for folder in ("problems", "cells", "domain"):
+            for folder in ("problems", "cells", "domain", "docs/frames"):   # docs/frames: observe's
                 shutil.copytree(ROOT / folder, work / folder)
             made[source] = work
         return made[source]

@@ -173,3 +173,23 @@ def test_the_entry_point_scan_is_cached_and_redone_when_an_install_changes(tmp_p
     shutil.rmtree(info)
     os.utime(site, ns=(os.stat(site).st_atime_ns, os.stat(site).st_mtime_ns + 2 * 10**9))
     assert planners() == before
+
+
+def test_the_entry_point_cache_is_one_bounded_file_per_environment(tmp_path):
+    """Runs started from many folders (each puts its own folder first on sys.path) share one
+    cache file, which remembers a bounded few layouts."""
+    from blockworld.registry.entries import PATH_SETS_KEPT
+
+    cache = tmp_path / "cache"
+    env = {**os.environ, "XDG_CACHE_HOME": str(cache)}
+    for k in range(PATH_SETS_KEPT + 2):
+        here = tmp_path / f"folder{k}"
+        here.mkdir()
+        out = subprocess.run([sys.executable, "-m", "blockworld", "planners", "--json"], cwd=here,
+                             capture_output=True, text=True, env=env, timeout=120)
+        assert out.returncode == 0, out.stderr
+    files = list((cache / "bwplan").glob("entry-points-*.json"))
+    assert len(files) == 1, files
+    layouts = json.loads(files[0].read_text())["layouts"]
+    assert len(layouts) == PATH_SETS_KEPT
+    assert layouts[0]["key"][0][0] == str(tmp_path / f"folder{PATH_SETS_KEPT + 1}")  # newest first

@@ -148,6 +148,26 @@ def _scan() -> dict[str, list[list[str]]]:
             for group in GROUPS.values()}
 
 
+PATH_SETS_KEPT = 8   # sys.path layouts remembered per environment (one per script folder seen)
+
+
+def _cache_file(folder: str) -> str:
+    """One file per environment (interpreter and prefix), whatever script folder starts it:
+    the file holds a bounded few path sets, so the cache never grows with the number of
+    folders bwplan was started from."""
+    environment = json.dumps([sys.executable, sys.prefix])
+    return os.path.join(folder, f"entry-points-{hashlib.sha256(environment.encode()).hexdigest()[:16]}.json")
+
+
+def _cached_rows(path: str) -> list[dict]:
+    try:
+        with open(path) as handle:
+            rows = json.load(handle)["layouts"]
+        return [row for row in rows if isinstance(row, dict) and "key" in row and "groups" in row]
+    except (OSError, ValueError, KeyError, TypeError):
+        return []  # no cache yet, or a stale or damaged one: scan again
+
+
 @functools.lru_cache(maxsize=None)
 def installed_entry_points() -> dict[str, list[list[str]]]:
     """bwplan's entry-point groups as [name, distribution, module:attribute] rows.
@@ -155,27 +175,26 @@ def installed_entry_points() -> dict[str, list[list[str]]]:
     Scanning every installed distribution's metadata is a large part of a short run's time, so
     the scan is kept in the user's private cache, keyed by the sys.path folders and their
     mtimes, and made again whenever one of them changes. Only names are cached: loading a
-    plugin still imports it from where it is installed.
+    plugin still imports it from where it is installed. One cache file per environment holds
+    the PATH_SETS_KEPT most recently used sys.path layouts (a script's own folder comes first
+    on sys.path, so runs of different scripts differ there).
     """
     from ..storage.cache import private_folder, write_private
 
     folder = private_folder()
     key = _path_key()
-    # one file per sys.path (a script's own folder comes first), so runs of different scripts
-    # do not overwrite each other's
-    layout = hashlib.sha256(json.dumps([entry[0] for entry in key]).encode()).hexdigest()[:16]
-    path = os.path.join(folder, f"entry-points-{layout}.json") if folder else None
-    if path:
-        try:
-            with open(path) as handle:
-                cached = json.load(handle)
-            if cached["key"] == key and set(cached["groups"]) == set(GROUPS.values()):
-                return cached["groups"]
-        except (OSError, ValueError, KeyError, TypeError):
-            pass  # no cache yet, or a stale or damaged one: scan again
+    path = _cache_file(folder) if folder else None
+    rows = _cached_rows(path) if path else []
+    for row in rows:
+        if row["key"] == key and isinstance(row["groups"], dict) \
+                and set(row["groups"]) == set(GROUPS.values()):
+            return row["groups"]
     groups = _scan()
     if path:
-        write_private(path, json.dumps({"key": key, "groups": groups}))
+        folders = [entry[0] for entry in key]
+        others = [row for row in rows if [entry[0] for entry in row["key"]] != folders]
+        kept = [{"key": key, "groups": groups}] + others[:PATH_SETS_KEPT - 1]
+        write_private(path, json.dumps({"layouts": kept}))
     return groups
 
 

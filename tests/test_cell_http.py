@@ -74,8 +74,18 @@ def test_refused_page_and_unchanged_state(screen_cell, tmp_path):
     assert refused.value.code == 401
     with urllib.request.urlopen(cell.url, timeout=10) as page:
         assert b"Done" in page.read()
-    with urllib.request.urlopen(cell.base + "/static/screen.js", timeout=10) as script:
+        cookie = page.headers["Set-Cookie"].split(";")[0]
+    with pytest.raises(urllib.error.HTTPError) as refused:       # static files need the token too
+        urllib.request.urlopen(cell.base + "/static/screen.js", timeout=10)
+    assert refused.value.code == 401
+    # ... which the page's own <script> and <link> send as the cookie the page set
+    request = urllib.request.Request(cell.base + "/static/screen.js", headers={"Cookie": cookie})
+    with urllib.request.urlopen(request, timeout=10) as script:
         assert b"EventSource" in script.read()
+    evil = urllib.request.Request(cell.url, headers={"Host": "evil.example"})
+    with pytest.raises(urllib.error.HTTPError) as refused:       # DNS rebinding: another name
+        urllib.request.urlopen(evil, timeout=10)
+    assert refused.value.code == 400
 
 
 def test_done_twice_then_sse_reports_the_change(screen_cell):
@@ -127,6 +137,13 @@ def test_headless_experiment_exits_0_with_the_timeline(tmp_path):
 
 @pytest.mark.parametrize("args, code, message", [
     (["--http", "0.0.0.0:0"], 2, "needs --token"),
+    (["--http", "0.0.0.0:0", "--token", "a"], 2, "too weak off loopback"),
+    (["--http", "0.0.0.0:0", "--token", "x" * 64], 2, "too weak off loopback"),
+    (["--token", ""], 2, "--token: empty"),
+    (["--token", "   "], 2, "--token: empty"),
+    (["--token-file", "nosuch.txt"], 3, "cannot read the token"),
+    (["--tls-cert", "nosuch.pem"], 2, "go together"),
+    (["--tls-cert", "nosuch.pem", "--tls-key", "nosuch.key"], 2, "--tls-cert nosuch.pem"),
     (["--resume"], 2, "--resume needs --log"),
     (["--policy", "nosuch"], 2, "unknown assigner"),
     (["--robot", "nosuch"], 2, "unknown robot"),
@@ -246,3 +263,93 @@ def test_makespan_runs_steps_in_parallel_within_10_percent(tmp_path):
                    if a[2] == "human" and b[2] == "robot" and a[0] < b[1] and b[0] < a[1]]
     assert overlapping, f"no operator step ran while a robot step did: {spans}"
     assert abs(report.measured - report.planned) <= 0.1 * report.planned, (report.measured, report.planned)
+
+
+def test_the_token_from_the_environment_or_a_file_and_not_on_the_command_line(tmp_path):
+    import sys
+
+    env = {**os.environ, "BWPLAN_TOKEN": "from-the-environment-0123456789"}
+    proc = subprocess.run([sys.executable, "-m", "blockworld", "execute", EXPERIMENT, "--operator", "sim",
+                           "--speed", "1000", "--exit-when-done", "--http", "127.0.0.1:0", "--log",
+                           tmp_path / "a.jsonl"], capture_output=True, text=True, env=env, timeout=120)
+    assert proc.returncode == 0, proc.stderr
+    assert "?token=from-the-environment-0123456789" in proc.stdout and "warning" not in proc.stderr
+    secret = tmp_path / "token.txt"
+    secret.write_text("from-a-file-0123456789abcdef\n")
+    secret.chmod(0o600)
+    result = run_bwplan("execute", EXPERIMENT, "--operator", "sim", "--speed", "1000", "--exit-when-done",
+                        "--http", "127.0.0.1:0", "--token-file", secret, "--log", tmp_path / "b.jsonl")
+    assert result.returncode == 0 and "?token=from-a-file-0123456789abcdef" in result.stdout, result.stderr
+    assert "warning" not in result.stderr
+    result = run_bwplan("execute", EXPERIMENT, "--operator", "sim", "--speed", "1000", "--exit-when-done",
+                        "--http", "127.0.0.1:0", "--token", "on-the-command-line", "--log", tmp_path / "c.jsonl")
+    assert result.returncode == 0 and "visible to every local user" in result.stderr
+
+
+def test_a_wildcard_address_is_printed_as_one_that_reaches_this_machine():
+    import socket
+
+    from blockworld.cell.http import reachable_host
+
+    for wildcard, family in (("0.0.0.0", socket.AF_INET),):
+        shown = reachable_host(wildcard)
+        assert shown not in ("0.0.0.0", "::", "")
+        with socket.socket(family, socket.SOCK_DGRAM) as probe:
+            probe.bind((shown, 0))                 # an address of this machine
+    assert reachable_host("127.0.0.1") == "127.0.0.1"
+
+
+def _self_signed(folder):
+    """A certificate for 127.0.0.1 and localhost, made here (cryptography comes with asyncua)."""
+    import datetime
+    import ipaddress
+
+    from cryptography import x509
+    from cryptography.hazmat.primitives import hashes, serialization
+    from cryptography.hazmat.primitives.asymmetric import ec
+    from cryptography.x509.oid import NameOID
+
+    key = ec.generate_private_key(ec.SECP256R1())
+    name = x509.Name([x509.NameAttribute(NameOID.COMMON_NAME, "bwplan test")])
+    now = datetime.datetime.now(datetime.timezone.utc)
+    cert = (x509.CertificateBuilder().subject_name(name).issuer_name(name).public_key(key.public_key())
+            .serial_number(x509.random_serial_number()).not_valid_before(now - datetime.timedelta(days=1))
+            .not_valid_after(now + datetime.timedelta(days=1))
+            .add_extension(x509.SubjectAlternativeName([x509.DNSName("localhost"),
+                                                        x509.IPAddress(ipaddress.ip_address("127.0.0.1"))]),
+                           critical=False)
+            .sign(key, hashes.SHA256()))
+    (folder / "cert.pem").write_bytes(cert.public_bytes(serialization.Encoding.PEM))
+    (folder / "key.pem").write_bytes(key.private_bytes(serialization.Encoding.PEM,
+                                                       serialization.PrivateFormat.PKCS8,
+                                                       serialization.NoEncryption()))
+    return folder / "cert.pem", folder / "key.pem"
+
+
+def test_tls_serves_https_with_the_given_certificate(tmp_path):
+    import http.client
+    import ssl
+
+    cert, key = _self_signed(tmp_path)
+    cell = Cell(EXPERIMENT, "--speed", "1000", "--log", tmp_path / "run.jsonl", "--tls-cert", cert,
+                "--tls-key", key, cwd=tmp_path)
+    try:
+        assert cell.url.startswith("https://127.0.0.1:")
+        host, port = cell.base.removeprefix("https://").rsplit(":", 1)
+        context = ssl.create_default_context(cafile=str(cert))
+        connection = http.client.HTTPSConnection(host, int(port), context=context, timeout=10)
+        connection.request("GET", "/api/state", headers={"Authorization": f"Bearer {cell.token}"})
+        answer = connection.getresponse()
+        assert answer.status == 200 and json.loads(answer.read())["problem"] == "experiment"
+        connection.request("GET", f"/?token={cell.token}")
+        page = connection.getresponse()
+        page.read()
+        assert "; Secure" in page.headers["Set-Cookie"]
+        connection.close()
+        plain = http.client.HTTPConnection(host, int(port), timeout=10)   # no TLS: no answer
+        with pytest.raises((http.client.HTTPException, ConnectionError, OSError)):
+            plain.request("GET", "/api/state")
+            plain.getresponse()
+        plain.close()
+    finally:
+        cell.stop()

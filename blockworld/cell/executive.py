@@ -74,6 +74,7 @@ class Executive:
         self.seq = 0                     # events applied: orders the snapshots a door sends
         self._pending: list[dict] = []   # committed, not yet on disk nor announced
         self._starting: list[Step] = []  # dispatched, to start once the log has it
+        self._interrupted: set[int] = set()  # robot steps cut off by a crash, awaiting a person
 
     # ------------------------------------------------------------ time and events
     def elapsed(self) -> float:
@@ -87,7 +88,8 @@ class Executive:
 
     def _commit(self, kind: str, **fields) -> dict:
         """Apply an event; it reaches the log, the doors and the agents at `_flush`."""
-        event = {"event": kind, "t": round(self.elapsed(), 4), **fields}
+        # wall: the machine's clock, so a resume can tell how long the cell was down
+        event = {"event": kind, "t": round(self.elapsed(), 4), "wall": round(time.time(), 3), **fields}
         self.seq += 1
         self._apply(event)
         self._pending.append(event)
@@ -134,8 +136,18 @@ class Executive:
                 self.finished.clear()
         elif kind == "dispatched":
             step.status, step.started = "active", e["t"]
+            self._interrupted.discard(step.index)
+            if self.status == "paused" and not any(s.status == "failed" for s in self.schedule.steps):
+                self.status, self.reason = "running", None   # an interrupted step taken up again
+        elif kind == "interrupted":
+            if e["then"] == "ask":
+                step.status, self.status, self.reason = "failed", "paused", e["reason"]
+                self._interrupted.add(step.index)
+            else:
+                step.status, step.started = "waiting", None
         elif kind == "done":
             step.status, step.ended = "done", e["t"]
+            self._interrupted.discard(step.index)
             self.state = self.world.apply(self.state, step.action.move)
             if self.status == "paused" and not any(s.status == "failed" for s in self.schedule.steps):
                 self.status, self.reason = "running", None
@@ -154,6 +166,7 @@ class Executive:
             self.schedule = rebuild_schedule(task_from(self.task, self.state), e["schedule"],
                                              self.cell, e["plan_version"])
             self.status, self.version_started = "running", e["t"]
+            self._interrupted.clear()
         elif kind == "completed":
             self.status = "completed"
         elif kind == "stopped":
@@ -162,15 +175,39 @@ class Executive:
             self._ended = e["t"]
             self.finished.set()
 
-    def replay(self, events: list[dict]) -> None:
-        """Rebuild the state from a log's events (--resume); time goes on from the last."""
+    def replay(self, events: list[dict], overrides: dict | None = None) -> None:
+        """Rebuild the state from a log's events (--resume) and go on.
+
+        The cell clock runs on across the gap: the `resumed` event records the wall seconds
+        since the log's last event (`downtime`), and cell time resumes that much (x speed)
+        later. A robot step that was under way when the log ended (a crash, or a stop while
+        it moved) is marked `interrupted`: with a driver whose moves are `atomic` (the
+        simulation: a move happened exactly when its `done` is logged) it is done again;
+        with a real robot nobody knows where the block is, so the run pauses until a person
+        answers: Done (the block reached its target) or the observed state (still where it
+        was: the robot does the step again; anywhere else: a deviation, a new plan)."""
         for event in events:
             self.seq += 1
             self._apply(event)
-        self._offset = events[-1]["t"]
-        if self.status not in ("completed", "failed"):  # running, or interrupted: go on
-            self._commit("resumed")
-            self._flush()
+        last = events[-1]
+        self._offset = last["t"]
+        if self.status in ("completed", "failed"):
+            return
+        downtime = max(0.0, time.time() - last["wall"])
+        self._offset = last["t"] + downtime * self.settings.speed
+        self._commit("resumed", downtime=round(downtime, 3), overrides=overrides or {})
+        atomic = bool(getattr(self.robot, "atomic", False))
+        for step in self.schedule.steps:
+            if step.agent == "robot" and step.status == "active":
+                what = f"{step.action.block} from {step.action.source} to {step.action.target}"
+                reason = (f"robot step {step.index} ({what}) was under way when the run stopped: "
+                          "the simulation does it again" if atomic else
+                          f"robot step {step.index} ({what}) was under way when the run stopped: "
+                          f"press Done if {step.action.block} is on {step.action.target}, else "
+                          "send the state the cell is in")
+                self._commit("interrupted", plan_version=self.schedule.version, index=step.index,
+                             reason=reason, then="redo" if atomic else "ask")
+        self._flush()
 
     def begin(self, first: Schedule) -> None:
         """Log the `started` event of a new run."""
@@ -180,7 +217,7 @@ class Executive:
                      name=self.task.problem.name, domain=s.domain, planner=s.planner,
                      heuristic=s.heuristic, policy=s.policy, cell=s.cell or "<default cell>",
                      robot=s.robot, operator=s.operator, speed=s.speed, seed=s.seed,
-                     B=b, P=p, schedule=first.record(), planned=first.makespan)
+                     blocks=list(self.world.blocks), places=list(self.world.places), B=b, P=p, schedule=first.record(), planned=first.makespan)
         self._flush()
 
     # ------------------------------------------------------------ the doors' API
@@ -238,6 +275,10 @@ class Executive:
         """The operator cannot do step `index`: to the robot if the cell lets it, else pause."""
         if not isinstance(reason, str) or not reason.strip() or len(reason) > 500:
             raise BadRequest("reason must be a non-empty text of at most 500 characters")
+        try:
+            reason.encode("utf-8")
+        except UnicodeEncodeError:
+            raise BadRequest("reason holds a lone surrogate (a \\ud800-\\udfff escape): not text") from None
         async with self._changing():
             step = self._step(index)
             if step.agent != "human" or step.status != "active":
@@ -262,6 +303,11 @@ class Executive:
             task_from(self.task, observed)  # the grounding check too: NotPhysical, nothing logged
             self._commit("observed", B=list(B), P=list(P), matches=observed == self.state)
             if observed == self.state:
+                # an interrupted robot step whose block is still where it was: do it again
+                for index in sorted(self._interrupted):
+                    self._commit("dispatched", plan_version=self.schedule.version, index=index,
+                                 agent="robot")
+                    self._start_worker(self.schedule.step(index))
                 return snapshot(self)
             expected_b, expected_p = vectors(self.world, self.state)
             for index in list(self._workers):

@@ -1,86 +1,94 @@
 """The HTTP door: the JSON API, server-sent events and the operator screen's static files.
 
-Thin: each route checks the token, parses the body, calls the executive and returns its
-state. The executive validates; `cell.errors` map to status codes in `_refused`, the one
-place. Starlette + uvicorn: asyncio-native (the executive's loop serves the page, the SSE
-streams and, later, the OPC UA server), small, well kept, and StreamingResponse is all SSE needs.
+Thin: every request passes the one guard (`cell.guard`: Host, then token) before any route;
+each route reads its body through `cell.body` (one place for size, depth, numbers and text),
+calls the executive and returns its state. The executive validates; `cell.errors` map to
+status codes in `_refused`, the one place. Starlette + uvicorn: asyncio-native (the
+executive's loop serves the page, the SSE streams and the OPC UA server), small, well kept,
+and StreamingResponse is all SSE needs.
 """
 from __future__ import annotations
 
+import asyncio
 import contextlib
 import json
-import secrets
 import socket
+import ssl
+from dataclasses import dataclass
 from pathlib import Path
+from typing import Any, AsyncIterator
 
 from starlette.applications import Starlette
+from starlette.middleware import Middleware
 from starlette.requests import Request
 from starlette.responses import FileResponse, JSONResponse, Response, StreamingResponse
 from starlette.routing import Mount, Route
 from starlette.staticfiles import StaticFiles
 
-from .errors import BadRequest, CellError, Unauthorized
+from ..errors import UsageError
+from .body import MAX_BODY, parse_object, step_index
+from .errors import BadRequest, CellError
+from .guard import WILDCARDS, Guard, HostPolicy
 
 SCREEN = Path(__file__).with_name("screen")
-MAX_BODY = 64 * 1024
 KEEPALIVE = 15.0  # seconds between SSE comments on a quiet run (proxies drop idle streams)
+LOOPBACK = ("127.0.0.1", "::1", "localhost")
+STOP_WAIT = 5.0   # seconds the server gets to finish its requests once told to stop
 
 
-def _refused(request: Request, err: CellError) -> Response:
-    return JSONResponse({"error": str(err)}, status_code=err.status)
+@dataclass(frozen=True)
+class Tls:
+    """A certificate chain and its private key (PEM files) for https."""
+    cert: str
+    key: str
 
-
-def make_app(executive, token: str) -> Starlette:
-    def authorize(request: Request) -> None:
-        given = request.query_params.get("token", "")
-        header = request.headers.get("authorization", "")
-        if header.lower().startswith("bearer "):
-            given = header[7:].strip()
-        if not secrets.compare_digest(given.encode(), token.encode()):
-            raise Unauthorized("missing or wrong token: send Authorization: Bearer TOKEN or ?token=TOKEN")
-
-    async def body(request: Request) -> dict:
-        raw = b""
-        async for chunk in request.stream():  # read no more than the limit, whatever is sent
-            raw += chunk
-            if len(raw) > MAX_BODY:
-                raise BadRequest(f"body larger than {MAX_BODY} bytes")
+    def check(self) -> None:
+        """Load them once now, so a wrong file is a one-line error before anything starts."""
         try:
-            data = json.loads(raw)
-        except (ValueError, UnicodeDecodeError) as err:
-            raise BadRequest(f"body is not JSON: {err}") from None
-        if not isinstance(data, dict):
-            raise BadRequest("body must be a JSON object")
-        return data
+            ssl.create_default_context(ssl.Purpose.CLIENT_AUTH).load_cert_chain(self.cert, self.key)
+        except (OSError, ssl.SSLError) as err:
+            reason = getattr(err, "strerror", None) or getattr(err, "reason", None) or str(err)
+            raise UsageError(f"--tls-cert {self.cert} --tls-key {self.key}: {reason}") from None
 
+
+def _refused(request: Request, err: Exception) -> Response:
+    status = err.status if isinstance(err, CellError) else 400
+    return JSONResponse({"error": str(err)}, status_code=status)
+
+
+async def _body(request: Request) -> dict[str, Any]:
+    raw = b""
+    async for chunk in request.stream():  # read no more than the limit, whatever is sent
+        raw += chunk
+        if len(raw) > MAX_BODY:
+            raise BadRequest(f"body larger than {MAX_BODY} bytes")
+    return parse_object(raw)
+
+
+def make_app(executive: Any, token: str, hosts: HostPolicy | None = None) -> Starlette:
+    """The door's app. `hosts`: which Host headers it answers (default: a loopback server's)."""
     async def page(request: Request) -> Response:
-        authorize(request)
         return FileResponse(SCREEN / "index.html", headers={"Cache-Control": "no-store"})
 
     async def state(request: Request) -> Response:
-        authorize(request)
         return JSONResponse(executive.snapshot())
 
     async def done(request: Request) -> Response:
-        authorize(request)
-        return JSONResponse(await executive.done(request.path_params["index"]))
+        return JSONResponse(await executive.done(step_index(request.path_params["index"])))
 
     async def problem(request: Request) -> Response:
-        authorize(request)
-        data = await body(request)
-        return JSONResponse(await executive.problem(request.path_params["index"], data.get("reason")))
+        index = step_index(request.path_params["index"])
+        data = await _body(request)
+        return JSONResponse(await executive.problem(index, data.get("reason")))
 
     async def observed(request: Request) -> Response:
-        authorize(request)
-        data = await body(request)
+        data = await _body(request)
         if "B" not in data or "P" not in data:
             raise BadRequest('body must be {"B": [...], "P": [...]}')
         return JSONResponse(await executive.observe(data["B"], data["P"]))
 
     async def events(request: Request) -> Response:
-        authorize(request)
-
-        async def stream():
+        async def stream() -> AsyncIterator[str]:
             async for item in executive.subscribe(keepalive=KEEPALIVE):
                 if not item:
                     yield ": keep-alive\n\n"
@@ -94,44 +102,98 @@ def make_app(executive, token: str) -> Starlette:
     routes = [
         Route("/", page),
         Route("/api/state", state),
-        Route("/api/steps/{index:int}/done", done, methods=["POST"]),
-        Route("/api/steps/{index:int}/problem", problem, methods=["POST"]),
+        Route("/api/steps/{index}/done", done, methods=["POST"]),
+        Route("/api/steps/{index}/problem", problem, methods=["POST"]),
         Route("/api/observed", observed, methods=["POST"]),
         Route("/api/events", events),
         Mount("/static", StaticFiles(directory=SCREEN), name="static"),
     ]
-    return Starlette(routes=routes, exception_handlers={CellError: _refused})
-
-
-LOOPBACK = ("127.0.0.1", "::1", "localhost")
+    guard = Middleware(Guard, token=token, hosts=hosts or HostPolicy("127.0.0.1"))
+    return Starlette(routes=routes, middleware=[guard],
+                     exception_handlers={CellError: _refused})
 
 
 def bind(host: str, port: int) -> socket.socket:
-    """A listening socket (port 0: a free one); an InputError-free OSError is the caller's."""
+    """A listening TCP socket (port 0: a free one); OSError is the caller's.
+
+    Made with IPPROTO_TCP so that asyncio sets TCP_NODELAY on every connection it accepts
+    (it only does for sockets whose protocol says TCP): without it each keep-alive answer
+    after the first waits for the client's delayed ACK (Nagle), about 40 ms."""
     family = socket.AF_INET6 if ":" in host else socket.AF_INET
-    sock = socket.socket(family, socket.SOCK_STREAM)
+    sock = socket.socket(family, socket.SOCK_STREAM, socket.IPPROTO_TCP)
     sock.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)
+    sock.setsockopt(socket.IPPROTO_TCP, socket.TCP_NODELAY, 1)
     sock.bind((host, port))
     sock.listen(128)
     sock.setblocking(False)
     return sock
 
 
-def address(sock: socket.socket) -> str:
-    host, port = sock.getsockname()[:2]
+def reachable_host(host: str) -> str:
+    """An address another machine can use for a server bound to `host`: `host` itself, or for
+    a wildcard (0.0.0.0, ::) the address of the interface that routes outwards (no packet is
+    sent: connecting a UDP socket only picks the route), else the host name's address."""
+    if host not in WILDCARDS:
+        return host
+    family, probe = (socket.AF_INET6, "2001:db8::1") if host == "::" else (socket.AF_INET, "192.0.2.1")
+    try:
+        with socket.socket(family, socket.SOCK_DGRAM) as udp:
+            udp.connect((probe, 9))
+            return str(udp.getsockname()[0])
+    except OSError:
+        pass
+    try:
+        return socket.gethostbyname(socket.gethostname())
+    except OSError:
+        return "::1" if host == "::" else "127.0.0.1"
+
+
+def address(sock: socket.socket, host: str | None = None) -> str:
+    """HOST:PORT of a listening socket (`host`: the name to show instead of the bound one)."""
+    bound, port = sock.getsockname()[:2]
+    host = host or bound
     return f"[{host}]:{port}" if ":" in host else f"{host}:{port}"
 
 
-def make_server(executive, token: str, sock: socket.socket):
-    """A uvicorn server for the app; `await server.serve(sockets=[sock])` runs it and
-    `server.should_exit = True` stops it. Signals stay with the caller (it closes the log)."""
+def make_server(executive: Any, token: str, sock: socket.socket, hosts: HostPolicy | None = None,
+                tls: Tls | None = None) -> Any:
+    """A uvicorn server for the app (`serving` runs it). Signals stay with the caller (it
+    closes the log first)."""
     import uvicorn
 
     class Server(uvicorn.Server):
+        def __init__(self, config: uvicorn.Config) -> None:
+            super().__init__(config)
+            self.listening = asyncio.Event()
+
         @contextlib.contextmanager
-        def capture_signals(self):
+        def capture_signals(self):  # type: ignore[no-untyped-def]
             yield
 
-    config = uvicorn.Config(make_app(executive, token), log_level="warning", access_log=False,
-                            lifespan="off", timeout_graceful_shutdown=1)
+        async def startup(self, sockets: list[socket.socket] | None = None) -> None:
+            await super().startup(sockets=sockets)
+            self.listening.set()
+
+    bound = sock.getsockname()[0]
+    config = uvicorn.Config(make_app(executive, token, hosts or HostPolicy(bound)), log_level="warning",
+                            access_log=False, lifespan="off", timeout_graceful_shutdown=1,
+                            ssl_certfile=tls.cert if tls else None, ssl_keyfile=tls.key if tls else None)
     return Server(config)
+
+
+@contextlib.asynccontextmanager
+async def serving(server: Any, sock: socket.socket, tasks: asyncio.TaskGroup) -> AsyncIterator[Any]:
+    """Run `server` on `sock` as a task of `tasks`; inside, it listens; on the way out it is
+    told to stop and given STOP_WAIT seconds to finish its requests."""
+    serve = tasks.create_task(server.serve(sockets=[sock]))
+    listening = tasks.create_task(server.listening.wait())
+    await asyncio.wait({serve, listening}, return_when=asyncio.FIRST_COMPLETED)
+    listening.cancel()
+    if serve.done():
+        raise UsageError(f"the HTTP server did not start: {serve.exception() or 'it ended'}")
+    try:
+        yield server
+    finally:
+        server.should_exit = True
+        await asyncio.wait({serve}, timeout=STOP_WAIT)
+        serve.cancel()

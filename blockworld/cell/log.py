@@ -1,69 +1,103 @@
 """The event log: JSON Lines, one event a line, on disk before anyone hears of the change.
 
-`append` writes, flushes and fsyncs; only then does the executive apply the event and tell
-the doors, so after a crash the log holds every change anyone was told of. A crash while a
-line was being written leaves a torn last line: `read` ignores it with a warning and
-`EventLog(resume=True)` cuts it off before appending, so the file stays one event a line.
+`append` numbers each event (`seq`, from 1), links it to the line before (`prev`, that line's
+SHA-256) and writes, flushes and fsyncs; only then does the executive tell the doors, so after
+a crash the log holds every change anyone was told of. `read_events` believes a log only when
+the whole of it passes `cell.audit` (chain, schema, physics): anything else is an InputError
+naming FILE:LINE (exit 3). A crash while a line was being written leaves a torn last line (no
+newline, not JSON): `read_events` ignores it with a warning and `EventLog(resume_at=...)` cuts
+it off before appending, so the file stays one event a line.
 """
 from __future__ import annotations
 
 import json
 import os
 from pathlib import Path
+from typing import Any
 
 from ..errors import InputError
+from .audit import KINDS, Audit, LogDamage, check_fields, line_hash
 
-KINDS = ("started", "resumed", "dispatched", "done", "failed", "problem", "observed",
-         "deviation", "replanned", "completed", "stopped")
+__all__ = ["KINDS", "EventLog", "read_events"]
 
 
-def read_events(path: str | Path) -> tuple[list[dict], list[str], int]:
-    """(events, warnings, byte length of the good part); InputError for a broken log."""
+def _line(event: dict[str, Any]) -> bytes:
+    # ensure_ascii: whatever text an event holds, the file is ASCII and every reader can print it
+    return json.dumps(event, separators=(",", ":"), ensure_ascii=True).encode()
+
+
+def read_events(path: str | Path) -> tuple[list[dict[str, Any]], list[str], int]:
+    """(events, warnings, byte length of the good part); InputError for a log that is not a
+    whole, consistent bwplan run."""
     try:
         data = Path(path).read_bytes()
     except OSError as err:
         raise InputError(f"cannot read log: {err.strerror or err}", str(path)) from None
-    events, warnings, good = [], [], 0
+    events: list[dict[str, Any]] = []
+    warnings: list[str] = []
+    good, previous, audit = 0, "", Audit()
     lines = data.split(b"\n")
-    if lines and not lines[-1]:
+    complete = not lines[-1]
+    if complete:
         lines.pop()  # the file ends with a newline, as it should
     for number, raw in enumerate(lines, 1):
         try:
-            event = json.loads(raw)
-            if not isinstance(event, dict) or event.get("event") not in KINDS:
-                raise ValueError("not a bwplan event")
-        except ValueError as err:
-            if number == len(lines):
-                warnings.append(f"{path}:{number}: torn last line ignored (the run was cut off "
-                                "while writing it)")
-                break
-            raise InputError(f"not a bwplan event log line: {err}", str(path), number, 1) from None
+            try:
+                event = json.loads(raw)
+            except (ValueError, RecursionError):
+                if number == len(lines) and not complete and number > 1:
+                    warnings.append(f"{path}:{number}: torn last line ignored (the run was cut off "
+                                    "while writing it)")
+                    break
+                raise LogDamage("not a JSON line") from None
+            check_fields(event)
+            if event["seq"] != number:
+                raise LogDamage(f"sequence number {event['seq']} on line {number}: a line was "
+                                "removed, repeated or moved")
+            if event["prev"] != previous:
+                raise LogDamage("the line before is not the one this line was written after "
+                                "(the hash chain breaks: the log was edited)")
+            audit.check(event)
+        except LogDamage as damage:
+            raise InputError(f"not a consistent bwplan event log: {damage}", str(path), number) from None
         events.append(event)
+        previous = line_hash(raw)
         good = min(good + len(raw) + 1, len(data))
-    if not events or events[0]["event"] != "started":
-        raise InputError("not a bwplan event log (the first event must be 'started')", str(path), 1, 1)
+    if not events:
+        raise InputError("not a bwplan event log (it is empty)", str(path), 1)
     return events, warnings, good
 
 
 class EventLog:
-    """An open log. New: the file must not exist (nothing is ever overwritten)."""
+    """An open log. New: the file must not exist (nothing is ever overwritten). Resumed:
+    `resume_at` is the good length `read_events` gave; appending goes on from there."""
 
     def __init__(self, path: str | Path, resume_at: int | None = None):
         self.path = Path(path)
+        self.seq, self.previous = 0, ""
         try:
             if resume_at is None:
                 self._file = open(self.path, "xb")
             else:
                 self._file = open(self.path, "r+b")
                 self._file.truncate(resume_at)  # drop a torn last line
-                self._file.seek(resume_at)
-                if resume_at and not self._ends_with_newline(resume_at):
-                    self._file.write(b"\n")
+                self._continue(resume_at)
         except FileExistsError:
             raise InputError("log file exists: give --resume to continue that run, or another "
                              "--log", str(path)) from None
         except OSError as err:
             raise InputError(f"cannot open log: {err.strerror or err}", str(path)) from None
+
+    def _continue(self, size: int) -> None:
+        """Read the last good line back: the chain goes on from its number and hash."""
+        self._file.seek(0)
+        lines = self._file.read(size).rstrip(b"\n").split(b"\n")
+        last = lines[-1] if lines and lines[-1] else b""
+        if last:
+            self.seq, self.previous = json.loads(last)["seq"], line_hash(last)
+        self._file.seek(size)
+        if size and not self._ends_with_newline(size):
+            self._file.write(b"\n")
 
     def _ends_with_newline(self, size: int) -> bool:
         self._file.seek(size - 1)
@@ -71,9 +105,17 @@ class EventLog:
         self._file.seek(size)
         return last == b"\n"
 
-    def append(self, *events: dict) -> None:
-        """Durable before it returns: written, flushed, fsynced (one fsync for them all)."""
-        self._file.write(b"".join(json.dumps(e, separators=(",", ":")).encode() + b"\n" for e in events))
+    def append(self, *events: dict[str, Any]) -> None:
+        """Number and chain each event, then make them durable before returning: written,
+        flushed, fsynced (one fsync for them all)."""
+        out = []
+        for event in events:
+            self.seq += 1
+            event["seq"], event["prev"] = self.seq, self.previous
+            raw = _line(event)
+            self.previous = line_hash(raw)
+            out.append(raw + b"\n")
+        self._file.write(b"".join(out))
         self._file.flush()
         os.fsync(self._file.fileno())
 

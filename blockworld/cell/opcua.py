@@ -18,6 +18,7 @@ certificate made on first use in the user's config directory (`certificate_paths
 from __future__ import annotations
 
 import asyncio
+import contextlib
 import ipaddress
 import logging
 import os
@@ -27,7 +28,11 @@ from pathlib import Path
 
 from asyncua import Server, ua
 from asyncua.crypto.permission_rules import User, UserRole
+from asyncua.crypto.security_policies import SecurityPolicyNone
+from asyncua.server import binary_server_asyncio
 from asyncua.server.address_space import AttributeService
+from asyncua.server.uaprocessor import UaProcessor
+from asyncua.ua.ua_binary import nodeid_from_binary, struct_from_binary, uatcp_to_binary
 
 from ..errors import UsageError
 from .errors import BadRequest, CellError, NotActive, NotPhysical, UnknownStep
@@ -116,6 +121,57 @@ class _GuardedWrites(AttributeService):
         return results
 
 
+DISCOVERY = (ua.NodeId(ua.ObjectIds.GetEndpointsRequest_Encoding_DefaultBinary),
+             ua.NodeId(ua.ObjectIds.FindServersRequest_Encoding_DefaultBinary))
+
+
+class _SecureChannels(UaProcessor):
+    """asyncua's per-connection processor, with two refusals it lacks (asyncua 2.1):
+
+    - a channel whose policy and mode the server does not offer (Sign when only
+      SignAndEncrypt is) is answered at once with an Error message and closed, where
+      asyncua raises inside its reader and leaves the client waiting for its timeout;
+    - a SecurityPolicy None channel on a server that offers no None endpoint serves
+      discovery (GetEndpoints, FindServers: how a client learns the secure endpoint) and
+      nothing else, where asyncua would let it create and activate a session, the user
+      name token's password in clear.
+    """
+
+    def _offers(self, uri: str, mode: int | None = None) -> bool:
+        return any(policy.matches(uri, mode) for policy in self._connection._policies)
+
+    def open_secure_channel(self, algohdr, seqhdr, body):
+        if not self._connection.is_open():
+            request = struct_from_binary(ua.OpenSecureChannelRequest, body.copy())
+            uri, mode = algohdr.SecurityPolicyURI, request.Parameters.SecurityMode
+            none = uri == SecurityPolicyNone.URI and mode == ua.MessageSecurityMode.None_
+            if not none and not self._offers(uri, mode):
+                code = ua.StatusCodes.BadSecurityModeRejected if self._offers(uri) else \
+                    ua.StatusCodes.BadSecurityPolicyRejected
+                error = ua.ErrorMessage(ua.StatusCode(code), f"not offered: {uri} {mode.name}")
+                self._transport.write(uatcp_to_binary(ua.MessageType.Error, error))
+                self._transport.close()
+                return
+        super().open_secure_channel(algohdr, seqhdr, body)
+
+    async def process_message(self, seqhdr, body):
+        if self._connection.security_policy.URI == SecurityPolicyNone.URI \
+                and not self._offers(SecurityPolicyNone.URI):
+            peek = body.copy()
+            if nodeid_from_binary(peek) not in DISCOVERY:
+                header = struct_from_binary(ua.RequestHeader, peek)
+                fault = ua.ServiceFault()
+                fault.ResponseHeader.ServiceResult = ua.StatusCode(ua.StatusCodes.BadSecurityPolicyRejected)
+                self.send_response(header.RequestHandle, seqhdr, fault)
+                return False                    # and close the connection
+        return await super().process_message(seqhdr, body)
+
+
+# Installed where asyncua's TCP server makes each connection's processor: a replaced private
+# part, hence the pinned asyncua versions (pyproject.toml) that the tests run against.
+binary_server_asyncio.UaProcessor = _SecureChannels
+
+
 def _values(view: dict) -> dict[str, object]:
     """Every read-only variable's value from one snapshot of the executive."""
     steps, blocks = view["steps"], [b["name"] for b in view["blocks"]]
@@ -159,22 +215,24 @@ def check_address(host: str, port: int, user: str | None, password: str | None) 
 
 
 def door(host: str, port: int, security: Security | None, say):
-    """`bwplan execute --opcua HOST:PORT`: a door for `cell.run` (an async callable taking the
-    executive, cancelled when the run ends) that serves until then and says where."""
-    async def serve(executive) -> None:
-        twin = await TwinServer(executive, host, port, security).start()
+    """`bwplan execute --opcua HOST:PORT`: a door for `cell.run`: `door(executive, tasks)` is
+    an async context manager that listens inside (its work a task of `tasks`) and says where."""
+    @contextlib.asynccontextmanager
+    async def opened(executive, tasks: asyncio.TaskGroup):
+        twin = await TwinServer(executive, host, port, security).start(tasks)
         try:
             if twin.certificate is not None:
                 say(f"opc ua certificate: {twin.certificate}")
             say(f"opc ua: {twin.endpoint}")
-            await asyncio.Event().wait()
+            yield twin
         finally:
             await twin.close()
-    return serve
+    return opened
 
 
 class TwinServer:
-    """`await TwinServer(executive, host, port).start()`; `await close()` when the run ends."""
+    """`async with TwinServer(executive, host, port) as twin:` serves inside (or `await
+    start()` ... `await close()`)."""
 
     def __init__(self, executive, host: str = "127.0.0.1", port: int = 4840,
                  security: Security | None = None):
@@ -196,7 +254,14 @@ class TwinServer:
         host = f"[{self.host}]" if ":" in self.host else self.host
         return f"opc.tcp://{host}:{self.port}{PATH}"
 
-    async def start(self) -> "TwinServer":
+    async def __aenter__(self) -> "TwinServer":
+        return await self.start()
+
+    async def __aexit__(self, *exc) -> None:
+        await self.close()
+
+    async def start(self, tasks: asyncio.TaskGroup | None = None) -> "TwinServer":
+        """Listen; the door's background work runs as tasks of `tasks` (default: the loop's)."""
         if self.port == 0:
             self.port = _free_port(self.host)
         server = Server()
@@ -215,13 +280,15 @@ class TwinServer:
         server.iserver.attribute_service = _GuardedWrites(server.iserver.aspace, handled, self._write)
         self.server = server
         view = self.executive.snapshot()
-        self._staged = {"Observed/B": list(view["B"]), "Observed/P": list(view["P"])}
+        self._staged = {}
         await self._publish(view)
+        await self._show_observed(view)
         try:
             await server.start()
         except OSError as err:
             raise UsageError(f"--opcua {self.host}:{self.port}: {err.strerror or err}") from None
-        self._tasks = [asyncio.create_task(self._follow()), asyncio.create_task(self._tick())]
+        spawn = tasks.create_task if tasks is not None else asyncio.create_task
+        self._tasks = [spawn(self._follow()), spawn(self._tick())]
         return self
 
     async def _secure(self, server: Server) -> None:
@@ -229,9 +296,10 @@ class TwinServer:
         from cryptography.x509.oid import ExtendedKeyUsageOID
 
         key, cert = certificate_paths(self.security)
-        key.parent.mkdir(parents=True, exist_ok=True)
+        private_folder(key.parent)
         await setup_self_signed_certificate(key, cert, "urn:bwplan:server", socket.gethostname(),
                                             [ExtendedKeyUsageOID.SERVER_AUTH], {"commonName": "bwplan cell"})
+        key.chmod(0o600)     # inside a 0700 folder, so never readable by others even before
         await server.load_certificate(str(cert))
         await server.load_private_key(str(key))
         self.certificate = cert
@@ -301,13 +369,29 @@ class TwinServer:
                 self._check_vector(variable.path, data)
                 self._staged[variable.path] = list(data)
             elif variable.path == "Observed/Commit" and data:
-                await self.executive.observe(self._staged["Observed/B"], self._staged["Observed/P"])
+                await self._commit_observed()
         except CellError as error:
             _log.info("OPC UA write to %s refused: %s", variable.path, error)
             return bad_code(error)
         if variable.path != "Observed/Commit":      # a trigger reads back false
             await self._set(variable.path, data)
         return ua.StatusCodes.Good
+
+    async def _commit_observed(self) -> None:
+        """Observed/B and Observed/P as written since the last commit; one not written counts
+        as the state the cell is in now. Each commit starts the staging afresh."""
+        view = self.executive.snapshot()
+        staged, self._staged = self._staged, {}
+        try:
+            await self.executive.observe(staged.get("Observed/B", view["B"]),
+                                         staged.get("Observed/P", view["P"]))
+        finally:
+            await self._show_observed(self.executive.snapshot())
+
+    async def _show_observed(self, view: dict) -> None:
+        """Observed/B, Observed/P read back what a commit would start from: the state now."""
+        for path, value in (("Observed/B", view["B"]), ("Observed/P", view["P"])):
+            await self._set(path, value)
 
     def _check_vector(self, path: str, data: list) -> None:
         world = self.executive.world
@@ -326,6 +410,15 @@ class TwinServer:
         if self.server is not None:
             await self.server.stop()
             self.server = None
+
+
+def private_folder(folder: Path) -> None:
+    """Make `folder` (and its parents) with mode 0700, or tighten it to 0700 when it is the
+    user's; UsageError when another user owns it."""
+    folder.mkdir(mode=0o700, parents=True, exist_ok=True)
+    if folder.stat().st_uid != os.getuid():
+        raise UsageError(f"{folder}: the OPC UA key folder belongs to another user")
+    folder.chmod(0o700)
 
 
 def _free_port(host: str) -> int:

@@ -36,19 +36,22 @@ class Measured:
 class RunReport:
     name: str
     policy: str
-    planned: float                      # the first plan's total or makespan
+    planned: float                      # the current plan's end: when it began + its total or makespan
     measured: float | None              # end of the run, None when it did not end
     status: str
     steps: list[Measured]
     deviations: list[dict]
     replans: list[dict]
     warnings: list[str]
+    downtime: float = 0.0               # wall seconds the run was down between a stop and --resume
+    interrupted: int = 0                # robot steps cut off by a stop, marked on --resume
 
 
 def analyse(events: list[dict], warnings: list[str] = ()) -> RunReport:
     started = events[0]
     steps: dict[tuple[int, int], Measured] = {}
     deviations, replans, status, measured = [], [], "running", None
+    planned, downtime, interrupted = started["schedule"]["makespan"], 0.0, 0
 
     def add_schedule(version: int, schedule: dict) -> None:
         for s in schedule["steps"]:
@@ -59,7 +62,11 @@ def analyse(events: list[dict], warnings: list[str] = ()) -> RunReport:
     for e in events[1:]:
         kind, key = e["event"], (e.get("plan_version"), e.get("index"))
         if kind == "dispatched":
-            steps[key].start, steps[key].agent = e["t"], e["agent"]
+            if steps[key].start is None:     # taken up again after an interruption: from the first
+                steps[key].start = e["t"]
+            steps[key].agent = e["agent"]
+        elif kind == "interrupted":
+            interrupted += 1
         elif kind == "done":
             steps[key].end = e["t"]
         elif kind == "failed":
@@ -71,14 +78,15 @@ def analyse(events: list[dict], warnings: list[str] = ()) -> RunReport:
         elif kind == "replanned":
             replans.append(e)
             add_schedule(e["plan_version"], e["schedule"])
+            planned = e["t"] + e["planned"]
         elif kind == "completed":
-            status, measured = "completed", e["measured"]
+            status, measured, planned = "completed", e["measured"], e["planned"]
         elif kind == "stopped":
             status, measured = e["status"], e["t"]
         elif kind == "resumed":
-            status = "running"
-    return RunReport(started["name"], started["policy"], started["schedule"]["makespan"], measured,
-                     status, list(steps.values()), deviations, replans, list(warnings))
+            status, downtime = "running", downtime + e.get("downtime", 0.0)
+    return RunReport(started["name"], started["policy"], planned, measured, status,
+                     list(steps.values()), deviations, replans, list(warnings), downtime, interrupted)
 
 
 def _s(value: float | None) -> str:
@@ -96,6 +104,9 @@ def report_lines(report: RunReport) -> list[str]:
     done = [m for m in report.steps if m.seconds is not None]
     lines.append(f"total: planned {_s(report.planned)} s, measured {_s(report.measured)} s"
                  f" ({len(done)} steps done, sum of step times {_s(sum(m.seconds for m in done))} s)")
+    if report.downtime or report.interrupted:
+        lines.append(f"down {report.downtime:.1f} s (wall) between stops and resumes, counted in the "
+                     f"measured time; {report.interrupted} robot step(s) interrupted")
     for d in report.deviations:
         lines.append(f"deviation at {d['t']:.1f} s: observed B={d['B']} P={d['P']}, "
                      f"expected B={d['expected']['B']} P={d['expected']['P']}")

@@ -4,25 +4,31 @@ CLI passes options in and gets an exit code back."""
 from __future__ import annotations
 
 import asyncio
+import contextlib
 import secrets
 import signal
 import time
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Callable
+from typing import Any, Callable
 
-from ..errors import ExitCode, InputError, UsageError
+from ..errors import BwplanError, ExitCode, InputError, UsageError
 from ..hrc.report import load_cell
 from ..registry.entries import ROBOTS
 from ..solve import load_task
 from .executive import Executive, Settings, sha256_of
-from .http import LOOPBACK, address, bind, make_server
+from .guard import MIN_TOKEN_BITS, HostPolicy, token_bits
+from .http import LOOPBACK, Tls, address, bind, make_server, reachable_host, serving
 from .log import EventLog, read_events
 from .planning import schedule_for
 from .report import timeline_lines
 from .robots.base import RobotOptions
 
 EXIT = {"completed": ExitCode.SOLVED, "failed": ExitCode.UNSOLVABLE, "stopped": ExitCode.INTERRUPTED}
+# what --resume takes from the log; the ones --override may change (the rest change the
+# meaning of the log itself: another domain, other durations)
+RESUMED = ("domain", "cell", "planner", "heuristic", "policy", "robot", "speed", "seed")
+OVERRIDABLE = ("planner", "heuristic", "policy", "robot", "speed", "seed")
 
 
 @dataclass(frozen=True)
@@ -46,6 +52,10 @@ class Options:
     log: str | None
     resume: bool
     exit_when_done: bool
+    allow_hosts: tuple[str, ...] = ()
+    tls: Tls | None = None
+    override: bool = False               # --resume with other settings than the log's, logged
+    given: frozenset[str] = field(default_factory=frozenset)   # options set on the command line
 
 
 def default_log(problem: str) -> str:
@@ -64,22 +74,51 @@ def _settings(options: Options) -> Settings:
                     options.operator, options.speed, options.seed)
 
 
-def _resumed_settings(options: Options, started: dict, log: str) -> Settings:
+def _resumed_settings(options: Options, events: list[dict], log: str) -> tuple[Settings, dict]:
+    """The log's settings (with the overrides of earlier resumes), and what this resume
+    overrides; UsageError naming each option given that differs from the log's."""
+    started = events[0]
     if started["problem_sha256"] != sha256_of(options.problem):
         raise InputError(f"the log is of another problem ({started['problem']}, a different "
                          f"text from {options.problem})", log)
-    keys = ("domain", "planner", "heuristic", "policy", "robot", "speed", "seed")
-    values = {k: started[k] for k in keys}
-    cell = None if started["cell"] == "<default cell>" else started["cell"]
+    values = {k: started[k] for k in RESUMED}
+    values["cell"] = None if values["cell"] == "<default cell>" else values["cell"]
+    for event in events:
+        if event["event"] == "resumed":
+            values.update({k: v for k, v in event.get("overrides", {}).items() if k in OVERRIDABLE})
+    asked = {k: getattr(options, k) for k in RESUMED if k in options.given}
+    differing = {k: v for k, v in asked.items() if v != values[k]}
+    fixed = [k for k in differing if k not in OVERRIDABLE]
+    if differing and (fixed or not options.override):
+        shown = ", ".join(f"--{k} {v} (the log has {values[k]})" for k, v in differing.items())
+        hint = (f"--{fixed[0]} cannot change within a run" if fixed else
+                "leave them out to continue as logged, or add --override to use them (logged)")
+        raise UsageError(f"--resume {log}: {shown}: {hint}")
+    values.update(differing)
     # the operator may change on resume (a person takes over from the simulation)
-    return Settings(options.problem, started["problem_sha256"], cell=cell,
-                    operator=options.operator, **values)
+    return Settings(options.problem, started["problem_sha256"], operator=options.operator,
+                    **values), differing
+
+
+def _check_token(options: Options) -> None:
+    if options.token is not None and not options.token.strip():
+        raise UsageError("--token: empty: give a token (or leave it out for a random one)")
+    if options.host in LOOPBACK:
+        return
+    if options.token is None:
+        raise UsageError(f"--http {options.host}: binding a non-loopback address needs --token, "
+                         "--token-file or BWPLAN_TOKEN")
+    if token_bits(options.token) < MIN_TOKEN_BITS:
+        raise UsageError(f"--http {options.host}: the token is too weak off loopback "
+                         f"(about {token_bits(options.token):.0f} bits, at least {MIN_TOKEN_BITS}): "
+                         "make one with `python3 -c 'import secrets; print(secrets.token_urlsafe(16))'`")
 
 
 def prepare(options: Options, say: Callable[[str], None], warn: Callable[[str], None]) -> Executive:
     """Everything that can fail on bad input, before any server starts."""
-    if options.host not in LOOPBACK and options.token is None:
-        raise UsageError(f"--http {options.host}: binding a non-loopback address needs --token")
+    _check_token(options)
+    if options.tls is not None:
+        options.tls.check()
     if options.resume and options.log is None:
         raise UsageError("--resume needs --log FILE (the log of the run to continue)")
     if options.speed <= 0:
@@ -93,9 +132,11 @@ def prepare(options: Options, say: Callable[[str], None], warn: Callable[[str], 
         events, warnings, good = read_events(options.log)
         for warning in warnings:
             warn(warning)
-        settings = _resumed_settings(options, events[0], options.log)
+        settings, overrides = _resumed_settings(options, events, options.log)
+        if events[0]["blocks"] != list(task.world.blocks) or events[0]["places"] != list(task.world.places):
+            raise InputError("the log's blocks and places are not the problem's", options.log, 1)
     else:
-        settings = _settings(options)
+        settings, overrides = _settings(options), {}
     cell = load_cell(settings.cell)
     cell.check_names(task.world)
     robot = ROBOTS.get(settings.robot).create(RobotOptions(
@@ -103,7 +144,7 @@ def prepare(options: Options, say: Callable[[str], None], warn: Callable[[str], 
         drop_probability=cell.agents["robot"].drop_probability, layout=cell.layout))
     if options.resume:
         executive = Executive(task, cell, settings, robot, EventLog(options.log, resume_at=good))
-        executive.replay(events)
+        executive.replay(events, overrides)
         say(f"resumed {options.log}: plan version {executive.schedule.version}, "
             f"{sum(s.status == 'done' for s in executive.schedule.steps)} of "
             f"{len(executive.schedule.steps)} steps done, status {executive.status}")
@@ -130,57 +171,73 @@ def plan_lines(executive: Executive) -> list[str]:
 
 async def serve_and_run(executive: Executive, options: Options, say: Callable[[str], None],
                         doors: tuple = ()) -> int:
-    """Serve HTTP (and each extra door: an async callable taking the executive, run as a task
-    and cancelled at the end, such as an OPC UA server) while the executive runs."""
+    """Serve HTTP (and each extra door) while the executive runs, all under one TaskGroup.
+
+    A door is a callable `door(executive, tasks)` giving an async context manager: entered,
+    the door listens (its background work a task of `tasks`); left, it has stopped. The
+    executive is closed first (its streams end, the log is closed), then the doors in the
+    reverse order of opening. A task that fails (a robot that cannot connect, a door that
+    cannot start) cancels the rest; its one-line reason is raised."""
     token = options.token or secrets.token_urlsafe(16)
     try:
         sock = bind(options.host, options.port)
     except OSError as err:
         await executive.close("could not listen")
         raise UsageError(f"--http {options.host}:{options.port}: {err.strerror or err}") from None
-    server = make_server(executive, token, sock)
-    serving = asyncio.create_task(server.serve(sockets=[sock]))
     interrupted = asyncio.Event()
     loop = asyncio.get_running_loop()
     for sig in (signal.SIGINT, signal.SIGTERM):
         loop.add_signal_handler(sig, interrupted.set)
+    status_before = executive.status
+
+    async def close_executive() -> None:
+        await executive.close("interrupted" if interrupted.is_set() else "stopped")
+
     try:
-        while not server.started and not serving.done():
-            await asyncio.sleep(0.01)
-        if serving.done():
-            raise UsageError(f"--http {options.host}:{options.port}: the server did not start")
-        say(f"operator screen: http://{address(sock)}/?token={token}")
-        say(f"log: {executive.log.path}")
-        others = [asyncio.create_task(door(executive)) for door in doors]
-        running = asyncio.create_task(executive.run())
-        waiting = asyncio.create_task(interrupted.wait())
-        await asyncio.wait({running, waiting, *others}, return_when=asyncio.FIRST_COMPLETED)
-        if running.done() and running.exception() is not None:
-            raise running.exception()  # e.g. a robot that cannot connect: its one-line reason
-        for task in others:            # a door that could not start (a busy port): its reason
-            if task.done() and task.exception() is not None:
-                raise task.exception()
-        if running.done() and not options.exit_when_done:
-            say(f"run {executive.status}; the screen stays up until Ctrl-C")
-            await waiting
-        running.cancel()
-        waiting.cancel()
-        for task in others:
-            task.cancel()
-        await asyncio.gather(*others, return_exceptions=True)
+        async with asyncio.TaskGroup() as tasks, contextlib.AsyncExitStack() as stack:
+            hosts = HostPolicy(options.host, options.allow_hosts)
+            server = make_server(executive, token, sock, hosts, options.tls)
+            await stack.enter_async_context(serving(server, sock, tasks))
+            scheme = "https" if options.tls else "http"
+            shown = reachable_host(options.host)
+            say(f"operator screen: {scheme}://{address(sock, shown)}/?token={token}")
+            if shown != options.host:
+                say(f"listening on every address of this machine ({address(sock)})")
+            say(f"log: {executive.log.path}")
+            for door in doors:
+                await stack.enter_async_context(door(executive, tasks))
+            stack.push_async_callback(close_executive)   # first out: before the doors stop
+            running = tasks.create_task(executive.run())
+            waiting = tasks.create_task(interrupted.wait())
+            await asyncio.wait({running, waiting}, return_when=asyncio.FIRST_COMPLETED)
+            if running.done() and not waiting.done() and not options.exit_when_done:
+                say(f"run {executive.status}; the screen stays up until Ctrl-C")
+                await waiting
+            status_before = executive.status
+            running.cancel()
+            waiting.cancel()
+    except BaseExceptionGroup as group:
+        raise _reason(group) from None
     finally:
         for sig in (signal.SIGINT, signal.SIGTERM):
             loop.remove_signal_handler(sig)
-        status_before = executive.status
-        await executive.close("interrupted" if interrupted.is_set() else "stopped")
-        server.should_exit = True
-        await asyncio.wait({serving}, timeout=5)
+        await close_executive()                   # when a door failed before the callback
         sock.close()
     for line in timeline_lines(executive.log.path):
         say(line)
     if status_before == "failed" and executive.reason:
         say(f"run failed: {executive.reason}")
     return EXIT[executive.status]
+
+
+def _reason(group: BaseExceptionGroup) -> BaseException:
+    """The first bwplan error of a task group (a one-line reason), else the group itself."""
+    for error in group.exceptions:
+        if isinstance(error, BaseExceptionGroup):
+            error = _reason(error)
+        if isinstance(error, BwplanError):
+            return error
+    return group
 
 
 def execute(options: Options, say: Callable[[str], None], warn: Callable[[str], None],

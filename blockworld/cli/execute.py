@@ -1,6 +1,8 @@
 """Commands that run the plan in the cell: execute, report."""
 from __future__ import annotations
 
+import os
+
 import click
 
 from ..registry.entries import DEFAULT_HEURISTIC
@@ -42,19 +44,34 @@ def _http(value: str) -> tuple[str, int]:
 @click.option("--seed", type=int, help="Seed of the simulated robot's drops.")
 @click.option("--http", "http", default="127.0.0.1:8080", show_default=True,
               help="Where the operator screen and the API listen; port 0 picks a free port.")
-@click.option("--token", help="API token (default: a random one, printed with the screen's address); "
-              "required to bind a non-loopback address.")
+@click.option("--token", envvar="BWPLAN_TOKEN", show_envvar=True,
+              help="API token (default: a random one, printed with the screen's address); required "
+                   "to bind a non-loopback address, then at least 128 bits. Prefer BWPLAN_TOKEN or "
+                   "--token-file: a command line is visible to every local user.")
+@click.option("--token-file", type=click.Path(dir_okay=False),
+              help="Read the API token from the first line of this file.")
+@click.option("--allow-host", "allow_hosts", multiple=True, metavar="NAME",
+              help="Also answer requests whose Host header is NAME (*.example.com: any name under "
+                   "it); repeatable. Default: localhost and the bound address only.")
+@click.option("--tls-cert", type=click.Path(dir_okay=False), help="Serve https with this certificate (PEM).")
+@click.option("--tls-key", type=click.Path(dir_okay=False), help="The private key of --tls-cert (PEM).")
 @click.option("--log", "log_path", type=click.Path(dir_okay=False),
               help="Event log (JSON Lines; default PROBLEM-DATE-TIME.jsonl here). Never overwritten.")
-@click.option("--resume", is_flag=True, help="Continue the run of --log: its steps done stay done.")
+@click.option("--resume", is_flag=True, help="Continue the run of --log: its steps done stay done; "
+              "its settings are kept (an option that differs is an error, unless --override).")
+@click.option("--override", is_flag=True,
+              help="With --resume: use the planner, heuristic, policy, robot, speed or seed given "
+                   "instead of the log's (the change is logged).")
 @click.option("--exit-when-done", is_flag=True, help="Exit when the run ends (else the screen stays up).")
 @click.option("--opcua", help="Also serve the cell over OPC UA at opc.tcp://HOST:PORT/bwplan/ (the digital "
               "twin's link; port 0 picks a free one). Anonymous on loopback only.")
 @click.option("--opcua-user", help="OPC UA user name (required, with the password, off loopback).")
 @click.option("--opcua-password", envvar="BWPLAN_OPCUA_PASSWORD",
               help="OPC UA password (or the environment variable BWPLAN_OPCUA_PASSWORD).")
-def execute(problem, domain_path, policy, cell_path, planner, heuristic, robot, robot_host, operator,
-            speed, seed, http, token, log_path, resume, exit_when_done, opcua, opcua_user, opcua_password):
+@click.pass_context
+def execute(ctx, problem, domain_path, policy, cell_path, planner, heuristic, robot, robot_host, operator,
+            speed, seed, http, token, token_file, allow_hosts, tls_cert, tls_key, log_path, resume, override,
+            exit_when_done, opcua, opcua_user, opcua_password):
     """Run the plan in the cell: screen, robot, event log.
 
     Prints the plan, the assignment and the operator screen's address
@@ -69,11 +86,27 @@ def execute(problem, domain_path, policy, cell_path, planner, heuristic, robot, 
       bwplan execute problems/experiment.pddl --log run.jsonl --resume
       bwplan execute problems/experiment.pddl --opcua 127.0.0.1:0 --http 127.0.0.1:0  # serves until Ctrl-C
     """
+    from ..cell.http import Tls
     from ..cell.run import Options, execute as run_cell
+    from ..errors import UsageError
 
     host, port = _http(http)
+    warn = lambda w: click.echo(f"bwplan: warning: {w}", err=True)  # noqa: E731
+    if token_file is not None:
+        if token is not None:
+            raise UsageError("give the token once: --token (or BWPLAN_TOKEN) or --token-file")
+        token = _read_token(token_file, warn)
+    elif token is not None and ctx.get_parameter_source("token") == click.core.ParameterSource.COMMANDLINE:
+        warn("--token on the command line is visible to every local user (ps); "
+             "prefer BWPLAN_TOKEN or --token-file")
+    if (tls_cert is None) != (tls_key is None):
+        raise UsageError("--tls-cert and --tls-key go together")
+    given = frozenset(name for name in ("domain", "cell", "planner", "heuristic", "policy", "robot", "speed", "seed")
+                      if ctx.get_parameter_source({"domain": "domain_path", "cell": "cell_path"}.get(name, name))
+                      == click.core.ParameterSource.COMMANDLINE)
     options = Options(problem, domain_path, planner, heuristic, policy, cell_path, robot, robot_host,
-                      operator, speed, seed, host, port, token, log_path, resume, exit_when_done)
+                      operator, speed, seed, host, port, token, log_path, resume, exit_when_done,
+                      tuple(allow_hosts), Tls(tls_cert, tls_key) if tls_cert else None, override, given)
     doors = ()
     if opcua:
         from ..cell.opcua import check_address, door
@@ -82,16 +115,33 @@ def execute(problem, domain_path, policy, cell_path, planner, heuristic, robot, 
         # refused here, before anything starts: a non-loopback address without security
         security = check_address(twin_host, twin_port, opcua_user, opcua_password)
         doors = (door(twin_host, twin_port, security, click.echo),)
-    code = run_cell(options, lambda line: click.echo(line), lambda w: click.echo(f"bwplan: warning: {w}", err=True),
-                    doors)
+    code = run_cell(options, lambda line: click.echo(line), warn, doors)
     raise SystemExit(code)
+
+
+def _read_token(path: str, warn) -> str:
+    import os
+    import stat
+
+    from ..errors import InputError
+
+    try:
+        with open(path, encoding="utf-8") as handle:
+            token = handle.readline().strip()
+        mode = os.stat(path).st_mode
+    except (OSError, UnicodeDecodeError) as err:
+        raise InputError(f"cannot read the token: {getattr(err, 'strerror', None) or err}", path) from None
+    if mode & (stat.S_IRGRP | stat.S_IROTH):
+        warn(f"{path}: the token file is readable by other users (chmod 600 {path})")
+    return token
 
 
 @main.command(epilog=EXIT_CODES)
 @click.argument("log", type=click.Path(dir_okay=False))
 @click.option("--fit-cell", "fit", type=click.Path(dir_okay=False),
               help="Write a cell file with the measured mean times per agent and action kind.")
-def report(log, fit):
+@click.option("--force", is_flag=True, help="Let --fit-cell overwrite an existing file.")
+def report(log, fit, force):
     """Planned against measured times of a cell run's log.
 
     Per step and in total (as Table II), with the deviations and replans of the run in LOG.
@@ -104,8 +154,11 @@ def report(log, fit):
     from ..cell.log import read_events
     from ..cell.report import analyse, fit_cell, report_lines
     from ..hrc.report import load_cell
+    from ..errors import UsageError
     from ..storage.files import write_atomic
 
+    if fit and os.path.exists(fit) and not force:
+        raise UsageError(f"--fit-cell {fit}: the file exists: give --force to overwrite it")
     events, warnings, _ = read_events(log)
     for warning in warnings:
         click.echo(f"bwplan: warning: {warning}", err=True)

@@ -55,6 +55,10 @@ class RobotOptions:
 
 
 class RobotDriver(Protocol):
+    """A driver may set `atomic = True` when a move has no effect in the cell until it
+    reports Done (a simulation): a move cut off by a crash is then simply done again on
+    --resume. Without it, --resume asks a person where the block is."""
+
     async def start(self) -> None:
         """Connect (a real robot) or get ready; raise InputError/UsageError with a one-line reason."""
 

@@ -13,6 +13,9 @@ from .base import Done, Failed, Outcome, RobotMove, RobotOptions, RobotPlugin
 
 
 class SimRobot:
+    # a simulated move happens exactly when its `done` is logged: after a crash, do it again
+    atomic = True
+
     def __init__(self, options: RobotOptions):
         self.speed = options.speed
         self.drop_probability = options.drop_probability

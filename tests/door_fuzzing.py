@@ -1,0 +1,186 @@
+"""The doors in process, for the guard tests and the property-based fuzz of both doors.
+
+Used by tests/test_cell_guard.py, tests/test_fuzz_doors.py and, with many more cases, by
+scripts/fuzz_doors.py. The HTTP app is called as uvicorn calls it (one ASGI request, the
+executive on the same loop); the OPC UA door is driven by a real asyncua client.
+
+The property of every refused request (status >= 400, or a Bad code): no 5xx, no exception
+out of the app, a one-line error, and the executive's state and the log's bytes unchanged.
+"""
+from __future__ import annotations
+
+import asyncio
+import json
+from pathlib import Path
+
+from hypothesis import strategies as st
+
+from blockworld.cell.executive import Executive, Settings, sha256_of
+from blockworld.cell.log import EventLog
+from blockworld.cell.planning import schedule_for
+from blockworld.cell.robots.base import RobotOptions
+from blockworld.hrc.cellfile import default_cell_file
+from blockworld.registry.entries import ROBOTS
+from blockworld.solve import load_task
+
+EXPERIMENT = str(Path(__file__).resolve().parent.parent / "problems" / "experiment.pddl")
+TOKEN = "t0k3n-for-the-tests-only-0123456789"
+
+
+class StillRobot:
+    """A robot that never finishes a move: the state changes only by the doors' requests."""
+
+    async def start(self) -> None:
+        pass
+
+    async def perform(self, move):
+        await asyncio.Event().wait()
+
+    async def stop(self) -> None:
+        pass
+
+
+def make_executive(log: Path, operator: str = "screen", speed: float = 1000.0, robot=None) -> Executive:
+    task = load_task(EXPERIMENT)
+    cell = default_cell_file()
+    settings = Settings(EXPERIMENT, sha256_of(EXPERIMENT), operator=operator, speed=speed)
+    robot = robot or ROBOTS.get("sim").create(RobotOptions(speed=speed))
+    executive = Executive(task, cell, settings, robot, EventLog(log))
+    executive.begin(schedule_for(task, "astar", "paper", "trial1", cell, 1))
+    return executive
+
+
+async def asgi(app, method: str, path: str, headers: dict[str, str] | None = None, body: bytes = b"",
+               query: bytes = b"", server=("127.0.0.1", 8080)) -> tuple[int, dict[str, str], bytes]:
+    """One request through the app as uvicorn makes it: (status, headers, body)."""
+    headers = {"host": "127.0.0.1:8080", **(headers or {})}
+    scope = {"type": "http", "asgi": {"version": "3.0"}, "http_version": "1.1", "method": method,
+             "scheme": "http", "path": path, "raw_path": path.encode("utf-8", "surrogateescape"),
+             "root_path": "", "query_string": query, "server": server, "client": ("127.0.0.1", 50000),
+             "headers": [(k.lower().encode("latin-1"), v.encode("latin-1")) for k, v in headers.items()]}
+    pending = [{"type": "http.request", "body": body, "more_body": False}]
+
+    async def receive():
+        if pending:
+            return pending.pop(0)
+        await asyncio.Event().wait()      # the client stays connected until the answer is sent
+
+    sent = []
+
+    async def send(message):
+        sent.append(message)
+
+    await app(scope, receive, send)
+    start = sent[0]
+    answer = b"".join(m.get("body", b"") for m in sent[1:])
+    return start["status"], {k.decode(): v.decode() for k, v in start["headers"]}, answer
+
+
+def stable(view: dict) -> dict:
+    return {k: v for k, v in view.items() if k != "elapsed"}
+
+
+# ---------------------------------------------------------------- HTTP requests
+def _deep(depth: int) -> bytes:
+    return b'{"B": ' + b"[" * depth + b"]" * depth + b', "P": []}'
+
+
+_json_values = st.recursive(
+    st.none() | st.booleans() | st.integers() | st.floats(allow_nan=False) | st.text(max_size=8),
+    lambda inner: st.lists(inner, max_size=4) | st.dictionaries(st.text(max_size=4), inner, max_size=4),
+    max_leaves=12)
+_bodies = st.one_of(
+    st.binary(max_size=64),
+    _json_values.map(lambda v: json.dumps(v).encode()),
+    st.fixed_dictionaries({"B": _json_values, "P": _json_values}).map(lambda v: json.dumps(v).encode()),
+    st.fixed_dictionaries({"B": st.lists(st.integers(-2, 12), max_size=10),
+                           "P": st.lists(st.integers(-2, 12), max_size=6)}).map(lambda v: json.dumps(v).encode()),
+    st.fixed_dictionaries({"reason": _json_values}).map(lambda v: json.dumps(v).encode()),
+    st.sampled_from([b'{"reason": "\\ud800"}', b'{"reason": "\\udfff x"}', b'{"B": NaN, "P": []}',
+                     b'{"B": [1e999], "P": []}', b'{"B": [' + b"9" * 5000 + b'], "P": []}',
+                     _deep(1000), _deep(60), b'{"reason": ' + b"[" * 500 + b"]" * 500 + b"}"]),
+)
+_indexes = st.one_of(st.integers(-3, 12).map(str), st.text(max_size=6), st.just("9" * 5000),
+                     st.just("1e3"), st.just("%00"), st.just(" 1"))
+_tokens = st.one_of(st.just(TOKEN), st.just(None), st.text(max_size=40), st.just(TOKEN + "x"))
+_hosts = st.one_of(st.sampled_from(["127.0.0.1:8080", "localhost", "[::1]:1", "evil.example",
+                                    "127.0.0.1.nip.io", "", "localhost.", "LOCALHOST:80"]),
+                   st.text(alphabet=st.characters(min_codepoint=32, max_codepoint=126), max_size=20))
+
+
+@st.composite
+def http_requests(draw) -> dict:
+    """A request of the API's shape, mostly malformed in one or more ways."""
+    kind = draw(st.sampled_from(["done", "problem", "observed", "state", "page", "static", "other"]))
+    index = draw(_indexes)
+    path = {"done": f"/api/steps/{index}/done", "problem": f"/api/steps/{index}/problem",
+            "observed": "/api/observed", "state": "/api/state", "page": "/",
+            "static": draw(st.sampled_from(["/static/screen.js", "/static/../http.py", "/static/nosuch"])),
+            "other": draw(st.sampled_from(["/twin", "/twin/static/x.js", "/api", "/api/events/x"]))}[kind]
+    method = draw(st.sampled_from(["POST", "POST", "GET", "PUT", "DELETE"]))
+    token = draw(_tokens)
+    headers = {"host": draw(_hosts)}
+    if token is not None:
+        headers["authorization"] = f"Bearer {token}".encode("utf-8", "replace").decode("latin-1")
+    return {"method": method, "path": path, "headers": headers, "body": draw(_bodies)}
+
+
+async def check_http(app, executive: Executive, log: Path, request: dict) -> int:
+    """Send one request; assert the refusal property; the status."""
+    before, log_before = stable(executive.snapshot()), log.read_bytes()
+    status, headers, body = await asgi(app, request["method"], request["path"], request["headers"],
+                                       request["body"])
+    assert status < 500, (status, request, body[:200])
+    if status >= 400:
+        if headers.get("content-type", "").startswith("application/json"):
+            error = json.loads(body)["error"]
+            assert isinstance(error, str) and "\n" not in error and "Traceback" not in error
+        assert stable(executive.snapshot()) == before, request
+        assert log.read_bytes() == log_before, request
+    return status
+
+
+# ---------------------------------------------------------------- OPC UA writes
+WRITABLE = ("Ack/Done", "Ack/Problem", "Observed/B", "Observed/P", "Observed/Commit")
+
+
+@st.composite
+def opcua_writes(draw) -> tuple[str, object, str]:
+    """(variable, value, variant type name): right and wrong types, odd values."""
+    path = draw(st.sampled_from(WRITABLE + ("Status", "State/B", "Step/Go")))
+    kind = draw(st.sampled_from(["Int32", "Int32", "Boolean", "String", "Double", "Int64"]))
+    if kind in ("Int32", "Int64"):
+        bound = 2 ** 31 - 1 if kind == "Int32" else 2 ** 63 - 1
+        scalar = st.integers(-bound - 1, bound) | st.integers(-2, 12)
+        value = draw(st.lists(st.integers(-2, 12) | scalar, max_size=12) | scalar)
+    elif kind == "Boolean":
+        value = draw(st.booleans() | st.lists(st.booleans(), max_size=3))
+    elif kind == "Double":
+        value = draw(st.floats(allow_nan=True) | st.lists(st.floats(), max_size=3))
+    else:
+        value = draw(st.text(max_size=20) | st.lists(st.text(max_size=3), max_size=3))
+    return path, value, kind
+
+
+async def check_opcua_write(twin, executive: Executive, log: Path, write: tuple[str, object, str]) -> str:
+    """One client write; assert the refusal property on a Bad code; the code's name."""
+    from asyncua import ua
+
+    path, value, kind = write
+    before, log_before = stable(executive.snapshot()), log.read_bytes()
+    node = twin.get_node(ua.NodeId(f"Cell/{path}", twin.bwplan_ns))
+    try:
+        variant = ua.Variant(value, getattr(ua.VariantType, kind))
+        data = ua.DataValue(variant)
+        results = await twin.uaclient.write_attributes([node.nodeid], [data], ua.AttributeIds.Value)
+    except (ua.UaError, OverflowError, ValueError, TypeError) as err:  # the client refuses to encode it
+        return f"client: {type(err).__name__}"
+    code = results[0]
+    if not code.is_good():
+        assert stable(executive.snapshot()) == before, (write, code)
+        assert log.read_bytes() == log_before, (write, code)
+    return code.name
+
+
+def run_on(loop: asyncio.AbstractEventLoop, coroutine, timeout: float = 60):
+    return loop.run_until_complete(asyncio.wait_for(coroutine, timeout))

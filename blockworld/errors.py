@@ -38,8 +38,10 @@ class InputError(BwplanError):
 
     @property
     def location(self) -> str:
-        if self.line:
+        if self.line and self.column:
             return f"{self.source}:{self.line}:{self.column}"
+        if self.line:                       # a whole line is wrong (an event log's line)
+            return f"{self.source}:{self.line}"
         return self.source
 
     def __str__(self) -> str:

@@ -1,6 +1,7 @@
 """The OPC UA door, driven by a real asyncua client as a twin would drive it."""
 import asyncio
 import json
+import stat
 import time
 
 import pytest
@@ -332,15 +333,18 @@ def test_security_off_loopback_needs_basic256sha256_and_a_user(tmp_path):
     from asyncua.crypto.security_policies import SecurityPolicyBasic256Sha256
     from cryptography.x509.oid import ExtendedKeyUsageOID
 
-    async def client_for(endpoint, user=None, password=None, secure=True):
-        client = Client(endpoint, timeout=5)
+    from blockworld.cell.opcua import certificate_paths
+
+    async def client_for(endpoint, user=None, password=None, secure=True,
+                         mode=ua.MessageSecurityMode.SignAndEncrypt, server_certificate=None):
+        client = Client(endpoint, timeout=30)    # a refusal must come at once, not as a timeout
         client.application_uri = "urn:bwplan:test-twin"
         if secure:
             key, cert = tmp_path / "client-key.pem", tmp_path / "client-cert.der"
             await setup_self_signed_certificate(key, cert, client.application_uri, "localhost",
                                                 [ExtendedKeyUsageOID.CLIENT_AUTH], {"commonName": "twin"})
             await client.set_security(SecurityPolicyBasic256Sha256, str(cert), str(key),
-                                      mode=ua.MessageSecurityMode.SignAndEncrypt)
+                                      mode=mode, server_certificate=server_certificate)
         if user:
             client.set_user(user)
             client.set_password(password)
@@ -371,18 +375,30 @@ def test_security_off_loopback_needs_basic256sha256_and_a_user(tmp_path):
                 "anonymous": await attempt(door.endpoint),
                 "wrong password": await attempt(door.endpoint, user="twin", password="guess"),
                 "right": await attempt(door.endpoint, user="twin", password="s3cret"),
+                # the password would travel in clear: a None channel serves discovery only
+                "none channel, right user": await attempt(door.endpoint, secure=False, user="twin",
+                                                          password="s3cret"),
+                # a client that knows the server's certificate asks for Sign without looking
+                "sign only": await attempt(door.endpoint, user="twin", password="s3cret",
+                                           mode=ua.MessageSecurityMode.Sign,
+                                           server_certificate=str(door.certificate)),
             }
-            return offered, results, door.certificate
+            key = certificate_paths(security)[0]
+            modes = (stat.S_IMODE(key.stat().st_mode), stat.S_IMODE(key.parent.stat().st_mode))
+            return offered, results, door.certificate, modes
         finally:
             await door.close()
             await executive.close()
 
-    offered, results, certificate = run(main())
+    offered, results, certificate, modes = run(main())
     assert offered == {("Basic256Sha256", "SignAndEncrypt", ("UserName",))}
     assert results["right"] == "running"
     assert results["anonymous"] == "BadIdentityTokenRejected"
     assert results["wrong password"] == "BadUserAccessDenied"
     assert results["no security"] != "running"         # no endpoint without security at all
+    assert results["none channel, right user"] == "BadSecurityPolicyRejected"
+    assert results["sign only"] == "BadSecurityModeRejected"
+    assert modes == (0o600, 0o700)
     assert certificate == tmp_path / "config" / "server-cert.der" and certificate.is_file()
 
 
@@ -476,3 +492,38 @@ def test_every_read_only_variable_gets_its_value_from_the_snapshot(tmp_path):
         assert served["Blocks/b9/Support"] == "b7" and served["State/P"] == [1, 2, 3, 0, 0]
     finally:
         executive.log.close()
+
+
+def test_an_observed_vector_not_written_is_the_current_state(tmp_path):
+    """Write only Observed/B (equal to the cell) and Commit: it matches, nothing to replan;
+    then only Observed/P with b6 on p5: a deviation from the current B, a new plan."""
+    I32, BOOL = ua.VariantType.Int32, ua.VariantType.Boolean
+
+    async def main():
+        executive = make_executive(tmp_path)
+        door, running = await serve(executive)
+        try:
+            async with Twin(door.endpoint) as twin:
+                while await twin.read("Step/Index") != 1:
+                    await asyncio.sleep(0.02)
+                view = executive.snapshot()
+                codes = [(await twin.write("Observed/B", view["B"], I32)).name,
+                         (await twin.write("Observed/Commit", True, BOOL)).name]
+                version = executive.snapshot()["plan_version"]
+                # the operator put b6 on p5; the twin sees only P change (B: b3 is free now)
+                codes.append((await twin.write("Observed/B", [4, 5, 0, 7, 8, 0, 9, 0, 0], I32)).name)
+                codes.append((await twin.write("Observed/Commit", True, BOOL)).name)   # P not written
+                after_half = executive.snapshot()["plan_version"]
+                codes.append((await twin.write("Observed/P", [1, 2, 3, 0, 6], I32)).name)
+                codes.append((await twin.write("Observed/B", [4, 5, 0, 7, 8, 0, 9, 0, 0], I32)).name)
+                codes.append((await twin.write("Observed/Commit", True, BOOL)).name)
+                return codes, version, after_half, executive.snapshot()["plan_version"], \
+                    await twin.read("Observed/P")
+        finally:
+            await stop(executive, door, running)
+
+    codes, version, after_half, final, shown = run(main())
+    # B alone with b3 free and b6 nowhere is no table: refused, and the staging starts afresh
+    assert codes == ["Good", "Good", "Good", "BadOutOfRange", "Good", "Good", "Good"]
+    assert version == 1 and after_half == 1 and final == 2
+    assert list(shown) == [1, 2, 3, 0, 6]                  # read back: what the next commit starts from

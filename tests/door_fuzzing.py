@@ -102,8 +102,9 @@ _bodies = st.one_of(
 )
 _indexes = st.one_of(st.integers(-3, 12).map(str), st.text(max_size=6), st.just("9" * 5000),
                      st.just("1e3"), st.just("%00"), st.just(" 1"))
-_tokens = st.one_of(st.just(TOKEN), st.just(None), st.text(max_size=40), st.just(TOKEN + "x"))
-_hosts = st.one_of(st.sampled_from(["127.0.0.1:8080", "localhost", "[::1]:1", "evil.example",
+_tokens = st.one_of(st.just(TOKEN), st.just(TOKEN), st.just(None), st.text(max_size=40), st.just(TOKEN + "x"))
+_hosts = st.one_of(st.just("127.0.0.1:8080"), st.just("localhost"),   # most cases pass the Host check
+                   st.sampled_from(["127.0.0.1:8080", "localhost", "[::1]:1", "evil.example",
                                     "127.0.0.1.nip.io", "", "localhost.", "LOCALHOST:80"]),
                    st.text(alphabet=st.characters(min_codepoint=32, max_codepoint=126), max_size=20))
 
@@ -184,3 +185,91 @@ async def check_opcua_write(twin, executive: Executive, log: Path, write: tuple[
 
 def run_on(loop: asyncio.AbstractEventLoop, coroutine, timeout: float = 60):
     return loop.run_until_complete(asyncio.wait_for(coroutine, timeout))
+
+
+def fuzz_http(folder: Path, examples: int, seed_value: int = 0) -> dict[int, int]:
+    """`examples` requests through the guard and the routes; statuses counted. Raises on the
+    first request that breaks the property (hypothesis shrinks it first)."""
+    from collections import Counter
+
+    from hypothesis import HealthCheck, given, seed, settings
+
+    from blockworld.cell.http import make_app
+
+    loop = asyncio.new_event_loop()
+    log = folder / "fuzz-http.jsonl"
+    executive = make_executive(log, robot=StillRobot())
+    app = make_app(executive, TOKEN)
+    statuses: Counter = Counter()
+
+    @seed(seed_value)
+    @settings(max_examples=examples, deadline=None, database=None,
+              suppress_health_check=list(HealthCheck))
+    @given(http_requests())
+    def one(request):
+        statuses[run_on(loop, check_http(app, executive, log, request))] += 1
+
+    try:
+        one()
+    finally:
+        loop.run_until_complete(executive.close())
+        loop.close()
+    return dict(statuses)
+
+
+def fuzz_opcua(folder: Path, examples: int, seed_value: int = 0) -> dict[str, int]:
+    """`examples` client writes to a served TwinServer; result codes counted. asyncua's own
+    processing must never fail (BadInternalError, or an exception it logs)."""
+    import logging
+    from collections import Counter
+
+    from asyncua import Client
+    from hypothesis import HealthCheck, given, seed, settings
+
+    from blockworld.cell.opcua import TwinServer
+
+    class Failures(logging.Handler):
+        def __init__(self):
+            super().__init__(logging.ERROR)
+            self.seen: list[str] = []
+
+        def emit(self, record):
+            if record.exc_info:                       # an exception escaped a handler
+                self.seen.append(record.getMessage())
+
+    loop = asyncio.new_event_loop()
+    log = folder / "fuzz-opcua.jsonl"
+    executive = make_executive(log, robot=StillRobot())
+    failures = Failures()
+    logging.getLogger("asyncua").addHandler(failures)
+    codes: Counter = Counter()
+
+    async def open_door():
+        door = await TwinServer(executive, "127.0.0.1", 0).start()
+        client = Client(door.endpoint, timeout=20)
+        await client.connect()
+        client.bwplan_ns = await client.get_namespace_index("urn:bwplan:cell")
+        return door, client
+
+    door, client = run_on(loop, open_door())
+
+    @seed(seed_value)
+    @settings(max_examples=examples, deadline=None, database=None,
+              suppress_health_check=list(HealthCheck))
+    @given(opcua_writes())
+    def one(write):
+        code = run_on(loop, check_opcua_write(client, executive, log, write))
+        assert code != "BadInternalError" and not failures.seen, (write, code, failures.seen)
+        codes[code] += 1
+
+    try:
+        one()
+    finally:
+        async def close():
+            await client.disconnect()
+            await door.close()
+            await executive.close()
+        run_on(loop, close())
+        loop.close()
+        logging.getLogger("asyncua").removeHandler(failures)
+    return dict(codes)

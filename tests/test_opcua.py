@@ -1,5 +1,6 @@
 """The OPC UA door, driven by a real asyncua client as a twin would drive it."""
 import asyncio
+import contextlib
 import json
 import stat
 import time
@@ -101,6 +102,20 @@ async def stop(executive, door, running):
     await door.close()
     running.cancel()
     await asyncio.gather(running, return_exceptions=True)
+
+
+@contextlib.asynccontextmanager
+async def step_one_active(tmp_path):
+    """A served run, a twin connected, the operator's step 1 dispatched; all stopped after."""
+    executive = make_executive(tmp_path)
+    door, running = await serve(executive)
+    try:
+        async with Twin(door.endpoint) as twin:
+            while await twin.read("Step/Index") != 1:
+                await asyncio.sleep(0.02)
+            yield executive, door, twin
+    finally:
+        await stop(executive, door, running)
 
 
 async def drive_by_opcua(endpoint):
@@ -248,20 +263,13 @@ def test_a_deviation_written_over_opcua_replans(tmp_path):
     I32 = ua.VariantType.Int32
 
     async def main():
-        executive = make_executive(tmp_path)
-        door, running = await serve(executive)
-        try:
-            async with Twin(door.endpoint) as twin:
-                while await twin.read("Step/Index") != 1:
-                    await asyncio.sleep(0.02)
-                codes = [(await twin.write("Observed/B", [4, 5, 0, 7, 8, 0, 9, 0, 0], I32)).name,
-                         (await twin.write("Observed/P", [1, 2, 3, 0, 6], I32)).name,
-                         (await twin.write("Observed/Commit", True, ua.VariantType.Boolean)).name]
-                version = await twin.read("PlanVersion")
-                state, done = await drive_by_opcua(door.endpoint)
-                return codes, version, state
-        finally:
-            await stop(executive, door, running)
+        async with step_one_active(tmp_path) as (executive, door, twin):
+            codes = [(await twin.write("Observed/B", [4, 5, 0, 7, 8, 0, 9, 0, 0], I32)).name,
+                     (await twin.write("Observed/P", [1, 2, 3, 0, 6], I32)).name,
+                     (await twin.write("Observed/Commit", True, ua.VariantType.Boolean)).name]
+            version = await twin.read("PlanVersion")
+            state, done = await drive_by_opcua(door.endpoint)
+            return codes, version, state
 
     codes, version, state = run(main())
     assert codes == ["Good", "Good", "Good"] and version == 2
@@ -500,27 +508,20 @@ def test_an_observed_vector_not_written_is_the_current_state(tmp_path):
     I32, BOOL = ua.VariantType.Int32, ua.VariantType.Boolean
 
     async def main():
-        executive = make_executive(tmp_path)
-        door, running = await serve(executive)
-        try:
-            async with Twin(door.endpoint) as twin:
-                while await twin.read("Step/Index") != 1:
-                    await asyncio.sleep(0.02)
-                view = executive.snapshot()
-                codes = [(await twin.write("Observed/B", view["B"], I32)).name,
-                         (await twin.write("Observed/Commit", True, BOOL)).name]
-                version = executive.snapshot()["plan_version"]
-                # the operator put b6 on p5; the twin sees only P change (B: b3 is free now)
-                codes.append((await twin.write("Observed/B", [4, 5, 0, 7, 8, 0, 9, 0, 0], I32)).name)
-                codes.append((await twin.write("Observed/Commit", True, BOOL)).name)   # P not written
-                after_half = executive.snapshot()["plan_version"]
-                codes.append((await twin.write("Observed/P", [1, 2, 3, 0, 6], I32)).name)
-                codes.append((await twin.write("Observed/B", [4, 5, 0, 7, 8, 0, 9, 0, 0], I32)).name)
-                codes.append((await twin.write("Observed/Commit", True, BOOL)).name)
-                return codes, version, after_half, executive.snapshot()["plan_version"], \
-                    await twin.read("Observed/P")
-        finally:
-            await stop(executive, door, running)
+        async with step_one_active(tmp_path) as (executive, door, twin):
+            view = executive.snapshot()
+            codes = [(await twin.write("Observed/B", view["B"], I32)).name,
+                     (await twin.write("Observed/Commit", True, BOOL)).name]
+            version = executive.snapshot()["plan_version"]
+            # the operator put b6 on p5; the twin sees only P change (B: b3 is free now)
+            codes.append((await twin.write("Observed/B", [4, 5, 0, 7, 8, 0, 9, 0, 0], I32)).name)
+            codes.append((await twin.write("Observed/Commit", True, BOOL)).name)   # P not written
+            after_half = executive.snapshot()["plan_version"]
+            codes.append((await twin.write("Observed/P", [1, 2, 3, 0, 6], I32)).name)
+            codes.append((await twin.write("Observed/B", [4, 5, 0, 7, 8, 0, 9, 0, 0], I32)).name)
+            codes.append((await twin.write("Observed/Commit", True, BOOL)).name)
+            return codes, version, after_half, executive.snapshot()["plan_version"], \
+                await twin.read("Observed/P")
 
     codes, version, after_half, final, shown = run(main())
     # B alone with b3 free and b6 nowhere is no table: refused, and the staging starts afresh

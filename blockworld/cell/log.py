@@ -13,7 +13,7 @@ from __future__ import annotations
 import json
 import os
 from pathlib import Path
-from typing import Any
+from typing import Any, BinaryIO
 
 from ..errors import InputError
 from .audit import KINDS, Audit, LogDamage, check_fields, line_hash
@@ -75,6 +75,7 @@ class EventLog:
     def __init__(self, path: str | Path, resume_at: int | None = None):
         self.path = Path(path)
         self.seq, self.previous = 0, ""
+        self._file: BinaryIO
         try:
             if resume_at is None:
                 self._file = open(self.path, "xb")

@@ -149,7 +149,7 @@ def report(log, fit, force):
     \b
     Examples:
       bwplan report run.jsonl
-      bwplan report run.jsonl --fit-cell measured.toml
+      bwplan report run.jsonl --fit-cell measured.toml --force
     """
     from ..cell.log import read_events
     from ..cell.report import analyse, fit_cell, report_lines

@@ -18,6 +18,9 @@
   }
 
   function operatorStep(s) {
+    // a robot step that stopped (or was cut off by a crash) waits for a person first
+    const stuck = s.steps.find((x) => x.agent === "robot" && x.status === "failed");
+    if (stuck) return stuck;
     const mine = s.steps.filter((x) => x.agent === "human" && x.status !== "done");
     return mine.length ? mine[0] : null;
   }
@@ -34,7 +37,7 @@
     badge.textContent = s.status;
     badge.className = "badge " + s.status;
     const step = operatorStep(s);
-    const active = step && step.status === "active";
+    const active = step && (step.status === "active" || step.status === "failed");
     const instruction = $("instruction"), note = $("note"), who = $("who");
     note.className = "";
     if (s.status === "completed") {
@@ -51,7 +54,8 @@
       instruction.textContent = "The cell differs from the plan: planning again…";
       note.textContent = "";
     } else if (step) {
-      who.textContent = active ? "Operator · step " + step.index : "Next for you · step " + step.index;
+      who.textContent = step.agent === "robot" ? "Robot stopped · step " + step.index + ": check the block"
+        : active ? "Operator · step " + step.index : "Next for you · step " + step.index;
       instruction.textContent = step.text;
       note.textContent = active ? (s.plan_version > 1 ? "new plan " + s.plan_version +
         ": the cell differed from the plan" : "") : "wait: the robot works first";
@@ -176,8 +180,8 @@
 
   const events = new EventSource("/api/events?token=" + encodeURIComponent(token));
   const onMessage = (e) => render(JSON.parse(e.data));
-  ["state", "started", "resumed", "dispatched", "done", "failed", "problem", "observed", "deviation",
-   "replanned", "completed", "stopped"].forEach((kind) => events.addEventListener(kind, onMessage));
+  ["state", "started", "resumed", "dispatched", "done", "failed", "interrupted", "problem", "observed",
+   "deviation", "replanned", "completed", "stopped"].forEach((kind) => events.addEventListener(kind, onMessage));
   events.onerror = () => { if (state) $("status").textContent = "reconnecting"; };
   setInterval(() => {   // the clock between events (the state itself comes by SSE)
     if (state && ["running", "paused"].includes(state.status)) {

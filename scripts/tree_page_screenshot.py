@@ -1,4 +1,4 @@
-"""The README's picture of the search-tree page: the paper example, its goal node clicked.
+"""docs/tree.md's picture of the search-tree page: the paper example, its goal node clicked.
 
 Usage: python scripts/tree_page_screenshot.py [OUT.png]   (default docs/tree-page.png)
 """
@@ -14,7 +14,8 @@ from selenium import webdriver
 from selenium.webdriver.chrome.service import Service
 
 from blockworld.search import Limits
-from blockworld.solve import load_task, solve
+from blockworld.task.load import load_task
+from blockworld.api import solve
 from blockworld.tree import TreeRecorder, export
 
 ROOT = Path(__file__).resolve().parent.parent

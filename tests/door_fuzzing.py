@@ -21,7 +21,7 @@ from blockworld.cell.planning import schedule_for
 from blockworld.cell.robots.base import RobotOptions
 from blockworld.hrc.cellfile import default_cell_file
 from blockworld.registry.entries import ROBOTS
-from blockworld.solve import load_task
+from blockworld.task.load import load_task
 
 EXPERIMENT = str(Path(__file__).resolve().parent.parent / "problems" / "experiment.pddl")
 TOKEN = "t0k3n-for-the-tests-only-0123456789"

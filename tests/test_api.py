@@ -13,8 +13,8 @@ import blockworld as bw
 from blockworld import api
 from conftest import PROBLEMS, ROOT
 
-FUNCTIONS = ["load", "solve", "validate", "compare", "assign", "planners", "heuristics"]
-ERRORS = ["BwplanError", "UsageError", "PluginLoadError", "InputError", "ParseError",
+FUNCTIONS = ["load", "solve", "validate", "compare", "assign", "list_planners", "list_heuristics"]
+ERRORS = ["BwplanError", "UsageError", "MissingExtra", "PluginLoadError", "InputError", "ParseError",
           "SemanticError", "StateError"]
 
 
@@ -30,7 +30,7 @@ def test_every_public_function_has_a_docstring_example_that_runs(name, monkeypat
     tests = doctest.DocTestFinder().find(function, name, globs={})
     examples = sum(len(test.examples) for test in tests)
     assert examples >= 2, f"bw.{name} has no docstring example"
-    monkeypatch.chdir(ROOT)  # the examples read problems/ as the README's commands do
+    monkeypatch.chdir(ROOT)  # the examples read problems/ as the documented commands do
     runner = doctest.DocTestRunner(optionflags=doctest.ELLIPSIS)
     for test in tests:
         runner.run(test)
@@ -48,28 +48,29 @@ def test_all_lists_the_documented_names_and_each_resolves():
     assert "load" in dir(bw) and not hasattr(bw, "no_such_name")
 
 
-def test_import_is_lazy_and_the_functions_win_over_modules_of_the_same_name():
-    """`import blockworld` imports nothing else of bwplan; once the modules named solve,
-    compare, planners and heuristics are imported (as the CLI and the registry do), the
-    public names are still the functions."""
+def test_import_is_lazy_and_no_module_hides_a_public_function():
+    """`import blockworld` imports nothing else of bwplan; no module or part directly in the
+    package has the name of a public function (importing it would rebind the name), so once
+    every module is imported (as the CLI and the registry do) the public names are still
+    the functions."""
     code = """
 import sys, blockworld as bw
 print(sorted(m for m in sys.modules if m.split('.')[0] in ('blockworld', 'lark', 'numpy', 'click')))
-import importlib
-for module in ('solve', 'compare', 'planners', 'heuristics', 'cli'):
-    importlib.import_module('blockworld.' + module)
+import importlib, pkgutil
+for found in pkgutil.walk_packages(bw.__path__, 'blockworld.'):
+    if found.name != 'blockworld.__main__':  # runs the command line
+        importlib.import_module(found.name)
 from blockworld.registry.entries import HEURISTICS, PLANNERS
 PLANNERS.load_all(); HEURISTICS.load_all()
 from blockworld import api
-print(all(getattr(bw, name) is getattr(api, name) for name in ('solve', 'compare', 'planners', 'heuristics')))
-from blockworld.solve import load_task  # the module stays importable
-print(load_task.__module__)
+print(all(getattr(bw, name) is getattr(api, name) for name in api.__all__))
+print(sorted(set(api.__all__) & {m.name for m in pkgutil.iter_modules(bw.__path__)}))
 """
     done = _python(code)
     assert done.returncode == 0, done.stderr
-    modules, functions, module = done.stdout.splitlines()
+    modules, functions, shared = done.stdout.splitlines()
     assert modules == "['blockworld']"
-    assert functions == "True" and module == "blockworld.solve"
+    assert functions == "True" and shared == "[]"
 
 
 def test_solve_and_compare_follow_the_planners_default_heuristic():
@@ -138,8 +139,8 @@ def test_validate_reads_plan_files(tmp_path):
 def test_listings_match_bwplan_planners():
     listed = json.loads(subprocess.run([sys.executable, "-m", "blockworld", "planners", "--json"],
                                        capture_output=True, text=True, timeout=120).stdout)
-    assert [p.name for p in bw.planners()] == [p["name"] for p in listed["planners"]]
-    assert {h.name: h.admissible for h in bw.heuristics()} == {
+    assert [p.name for p in bw.list_planners()] == [p["name"] for p in listed["planners"]]
+    assert {h.name: h.admissible for h in bw.list_heuristics()} == {
         h["name"]: h["admissible"] for h in listed["heuristics"]}
 
 
@@ -168,8 +169,9 @@ def shortest(path: str) -> int:
     row: bw.ComparisonRow = comparison.rows[0]
     assignment: bw.Assignment = bw.assign(task, result.plan, "makespan")
     step: bw.AssignedStep = assignment.steps[0]
-    planners: list[bw.PlannerInfo] = bw.planners()
-    heuristics: list[bw.HeuristicInfo] = bw.heuristics()
+    planners: list[bw.PlannerInfo] = bw.list_planners()
+    limits: bw.Limits = bw.Limits(timeout=5.0)
+    heuristics: list[bw.HeuristicInfo] = bw.list_heuristics()
     try:
         bw.load("missing.pddl")
     except bw.InputError as err:
@@ -210,7 +212,7 @@ def test_py_typed_is_shipped():
 
 
 def test_api_reference_builds_without_warnings(tmp_path):
-    """The README's build command; pdoc's warnings (names that do not resolve, unreadable
+    """The API page's build command; pdoc's warnings (names that do not resolve, unreadable
     annotations) make it fail. Every public name gets its entry, and no internal module."""
     done = subprocess.run([sys.executable, "docs/build_api.py", str(tmp_path)], capture_output=True,
                           text=True, cwd=ROOT, timeout=300)
@@ -222,9 +224,15 @@ def test_api_reference_builds_without_warnings(tmp_path):
     assert "Submodules" not in page and "plan valid: 2 steps reach the goal" in page
 
 
-def _readme_section() -> str:
-    text = (ROOT / "README.md").read_text()
-    return text[text.index("## Python API\n"):text.index("\n## ", text.index("## Python API\n") + 1)]
+def _api_section() -> str:
+    """The API page's walk-through: its first part, up to the reference's build command."""
+    text = (ROOT / "docs" / "api.md").read_text()
+    return text[:text.index("\n## Cross-checking planners")]
+
+
+def _plugin_section() -> str:
+    text = (ROOT / "docs" / "api.md").read_text()
+    return text[text.index("\n## Cross-checking planners"):]
 
 
 def _fenced(section: str, language: str) -> list[str]:
@@ -241,28 +249,35 @@ def _fenced(section: str, language: str) -> list[str]:
     return blocks
 
 
-def test_the_readme_python_api_example_runs_as_written(monkeypatch, capsys):
-    walk_through, fixture_example = _fenced(_readme_section(), "python")
+def test_the_api_page_python_example_runs_as_written(monkeypatch, capsys):
+    walk_through, = _fenced(_api_section(), "python")
     monkeypatch.chdir(ROOT)
-    exec(compile(walk_through, "README.md", "exec"), {})
+    exec(compile(walk_through, "docs/api.md", "exec"), {})
     printed = capsys.readouterr().out
     for comment in ("solved 4 4", "plan valid: 4 steps reach the goal", "12.4",
                     "['MOVE(b6,b3,p4)', 'MOVE(b8,b5,p5)'"):
         assert comment in printed
-    assert "def test_mine(bwplan_crosscheck)" in fixture_example
+    assert "def test_mine(bwplan_crosscheck)" in _fenced(_plugin_section(), "python")[0]
 
+
+
+def test_the_readme_python_example_runs_as_written(monkeypatch, capsys):
+    example, = _fenced((ROOT / "README.md").read_text(), "python")
+    monkeypatch.chdir(ROOT)
+    exec(compile(example, "README.md", "exec"), {})
+    assert "['MOVE(b6,b3,p4)', 'MOVE(b8,b5,p5)'" in capsys.readouterr().out
 
 @pytest.mark.crosscheck
-def test_the_readme_plugin_examples_run_as_written(pytester):
+def test_the_api_page_plugin_examples_run_as_written(pytester):
     """The fixture example as a test file, and the two `pytest --bwplan-crosscheck` lines, in
     a scratch folder holding a copy of problems/."""
     import shutil
 
     shutil.copytree(PROBLEMS, pytester.path / "problems")
-    _, fixture_example = _fenced(_readme_section(), "python")
+    fixture_example, = _fenced(_plugin_section(), "python")
     pytester.makepyfile(test_readme=fixture_example)
     pytester.runpytest_subprocess("test_readme.py", timeout=600).assert_outcomes(passed=1)
-    commands = [line.split("  #")[0].split() for line in _fenced(_readme_section(), "sh")[1].splitlines()]
+    commands = [line.split("  #")[0].split() for line in _fenced(_plugin_section(), "sh")[0].splitlines()]
     assert [command[:2] for command in commands] == [["pytest", "--bwplan-crosscheck"]] * 2
     for command in commands:
         pytester.runpytest_subprocess(*command[1:], timeout=600).assert_outcomes(passed=5)

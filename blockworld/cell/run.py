@@ -15,7 +15,7 @@ from typing import Any, Callable
 from ..errors import BwplanError, ExitCode, InputError, UsageError
 from ..hrc.report import load_cell
 from ..registry.entries import ROBOTS
-from ..solve import load_task
+from ..task.load import load_task
 from .executive import Executive, Settings, sha256_of
 from .guard import MIN_TOKEN_BITS, HostPolicy, token_bits
 from .http import LOOPBACK, Tls, address, bind, make_server, reachable_host, serving

@@ -9,8 +9,10 @@ yields no reading, and breaks the run of K.
 from __future__ import annotations
 
 import asyncio
+import contextlib
 import time
-from typing import Any, Awaitable, Callable
+from collections.abc import AsyncIterator
+from typing import Any, Callable
 
 from ..errors import UsageError
 from ..observe.steady import Steady
@@ -47,32 +49,40 @@ def first_state(feed: Any, last: State, timeout: float = START_TIMEOUT) -> State
     raise UsageError(f"--start-from camera: no steady reading of the cell ({reason})")
 
 
-def door(feed: Any, say: Callable[[str], None]) -> Callable[[Any], Awaitable[None]]:
-    """An async door for `serve_and_run`: watches until cancelled (or the source ends, after
-    which the run goes on without it)."""
+def door(feed: Any, say: Callable[[str], None]) -> Callable[[Any, asyncio.TaskGroup], Any]:
+    """A door for `serve_and_run`: `door(executive, tasks)` is an async context manager whose
+    watch runs as a task of `tasks` until the run ends or the source does (the run then goes
+    on without it); leaving it stops the watch and closes the feed."""
     async def watch(executive: Any) -> None:
         world, posted = executive.world, None
         steady = Steady(feed.steady_frames)
+        while executive.status not in ("completed", "failed", "stopped"):
+            last = executive.seen if executive.seen is not None else executive.state
+            seen = await asyncio.to_thread(feed.look, last)
+            if seen is None:
+                say("camera: the source ended; the run goes on without it")
+                return
+            hit = steady.push(seen.reading.state, seen.frame.time)
+            if hit is None or hit[0] == posted:
+                continue
+            state, since = hit
+            b, p = vectors(world, state)
+            seen_at = executive.elapsed() - (time.monotonic() - since) * executive.settings.speed
+            try:
+                await executive.observe(b, p, by="camera", seen_at=max(0.0, seen_at))
+                posted = state
+            except CellError:          # replanning or ended: read it again K frames on
+                steady = Steady(feed.steady_frames)
+
+    @contextlib.asynccontextmanager
+    async def opened(executive: Any, tasks: asyncio.TaskGroup) -> AsyncIterator[None]:
+        watching = tasks.create_task(watch(executive))
         try:
-            while executive.status not in ("completed", "failed", "stopped"):
-                last = executive.seen if executive.seen is not None else executive.state
-                seen = await asyncio.to_thread(feed.look, last)
-                if seen is None:
-                    say("camera: the source ended; the run goes on without it")
-                    break
-                hit = steady.push(seen.reading.state, seen.frame.time)
-                if hit is None or hit[0] == posted:
-                    continue
-                state, since = hit
-                b, p = vectors(world, state)
-                seen_at = executive.elapsed() - (time.monotonic() - since) * executive.settings.speed
-                try:
-                    await executive.observe(b, p, by="camera", seen_at=max(0.0, seen_at))
-                    posted = state
-                except CellError:          # replanning or ended: read it again K frames on
-                    steady = Steady(feed.steady_frames)
-            await asyncio.Event().wait()   # a door that ends would end the run
+            yield
         finally:
+            watching.cancel()
+            with contextlib.suppress(asyncio.CancelledError):
+                await watching
             feed.close()
 
-    return watch
+    return opened

@@ -28,6 +28,7 @@ from .planning import Unreachable, replan
 from .robots.base import Done, RobotDriver
 from .schedule import Schedule, Step, rebuild_schedule, robot_move
 from .state import entries_from, task_from, vectors
+from .scene import scene
 from .view import snapshot
 
 FINAL = ("completed", "failed", "stopped")
@@ -46,7 +47,8 @@ class Settings:
     policy: str = "trial1"
     cell: str | None = None
     robot: str = "sim"
-    operator: str = "screen"       # "screen": a person presses Done; "sim": pressed by itself
+    operator: str = "screen"       # "screen": a person presses Done; "sim": pressed by itself;
+                                   # "twin": a person moves the blocks in the digital twin
     speed: float = 1.0
     seed: int | None = None
 
@@ -74,6 +76,7 @@ class Executive:
         self.seq = 0                     # events applied: orders the snapshots a door sends
         self._pending: list[dict] = []   # committed, not yet on disk nor announced
         self._starting: list[Step] = []  # dispatched, to start once the log has it
+        self.mistakes: list[dict] = []   # the twin's placements the instruction did not ask for
 
     # ------------------------------------------------------------ time and events
     def elapsed(self) -> float:
@@ -147,6 +150,10 @@ class Executive:
                 step.text = instruction(self.world, step.action, "robot")
             else:
                 self.status, self.reason = "paused", e["reason"]
+        elif kind == "placed":
+            step.placed = e["placed"]
+        elif kind == "mistake":
+            self.mistakes.append(e)
         elif kind == "deviation":
             self.state = self.world.encode(e["B"] + e["P"])
             self.status, self.reason = "replanning", None
@@ -187,6 +194,10 @@ class Executive:
     def snapshot(self) -> dict:
         """The state the cell is in (what has been acknowledged): GET /api/state."""
         return snapshot(self)
+
+    def scene(self) -> dict:
+        """The digital twin's geometry (places, block size, the robot): GET /api/scene."""
+        return scene(self.world, self.cell)
 
     async def subscribe(self, keepalive: float | None = None):
         """The state now, as {"event": None, "state": snapshot}, then every change as
@@ -256,20 +267,61 @@ class Executive:
         a deviation, then a new plan from it (plan_version + 1), or the run fails when the
         goal cannot be reached from there. BadRequest, NotPhysical, NotActive otherwise."""
         async with self._changing():
-            if self.status in FINAL or self.status == "replanning":
-                raise NotActive(f"the run is {self.status}")
-            observed = self.world.encode(entries_from(self.world, B, P))
-            task_from(self.task, observed)  # the grounding check too: NotPhysical, nothing logged
+            observed = self._observed(B, P)
             self._commit("observed", B=list(B), P=list(P), matches=observed == self.state)
-            if observed == self.state:
-                return snapshot(self)
-            expected_b, expected_p = vectors(self.world, self.state)
-            for index in list(self._workers):
-                self._stop_worker(index)
-            self._commit("deviation", B=list(B), P=list(P), expected={"B": expected_b, "P": expected_p})
-            self._flush()  # the doors show "replanning" while the planner works
-            await self._replan()
+            if observed != self.state:
+                await self._deviate(B, P)
             return snapshot(self)
+
+    async def placed(self, B, P) -> dict:
+        """The digital twin's operator put a block down and the twin shows B, P: checked as
+        an observation. The state the active operator step leads to: the step is placed
+        (Done finishes it). The state before it: the block is back, not placed. Anything
+        else is a mistake: logged with what moved, then a deviation and a new plan."""
+        async with self._changing():
+            observed = self._observed(B, P)
+            steps = [s for s in self.schedule.steps if s.agent == "human" and s.status == "active"]
+            for step in steps:
+                if observed == self.world.apply(self.state, step.action.move):
+                    if not step.placed:
+                        self._commit("placed", plan_version=self.schedule.version, index=step.index,
+                                     placed=True)
+                    return snapshot(self)
+            if observed == self.state:
+                for step in steps:
+                    if step.placed:
+                        self._commit("placed", plan_version=self.schedule.version,
+                                     index=step.index, placed=False)
+                return snapshot(self)
+            self._commit("mistake", plan_version=self.schedule.version,
+                         index=steps[0].index if steps else None,
+                         expected=[[s.action.block, s.action.target] for s in steps],
+                         moved=self._moved(observed))
+            await self._deviate(B, P)
+            return snapshot(self)
+
+    def _observed(self, B, P) -> State:
+        """An observed state, checked (BadRequest, NotPhysical, NotActive): nothing logged."""
+        if self.status in FINAL or self.status == "replanning":
+            raise NotActive(f"the run is {self.status}")
+        observed = self.world.encode(entries_from(self.world, B, P))
+        task_from(self.task, observed)  # the grounding check too: NotPhysical, nothing logged
+        return observed
+
+    def _moved(self, observed: State) -> list[list[str]]:
+        """[block, from, to] for each block whose support differs between state and observed."""
+        names, was, now = self.world.locations, self.world.supports(self.state), self.world.supports(observed)
+        return [[self.world.blocks[b - 1], names[was[b]], names[now[b]]]
+                for b in range(1, self.world.n + 1) if was[b] != now[b]]
+
+    async def _deviate(self, B, P) -> None:
+        """The cell is not as believed: stop the agents, log the deviation, plan again."""
+        expected_b, expected_p = vectors(self.world, self.state)
+        for index in list(self._workers):
+            self._stop_worker(index)
+        self._commit("deviation", B=list(B), P=list(P), expected={"B": expected_b, "P": expected_p})
+        self._flush()  # the doors show "replanning" while the planner works
+        await self._replan()
 
     async def _replan(self) -> None:
         """From the deviation's state: a new plan with the same planner and policy, or the end."""

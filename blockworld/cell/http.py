@@ -22,6 +22,7 @@ from starlette.staticfiles import StaticFiles
 from .errors import BadRequest, CellError, Unauthorized
 
 SCREEN = Path(__file__).with_name("screen")
+TWIN = Path(__file__).with_name("twin")     # the digital twin's page, its scripts, three.js, iwer
 MAX_BODY = 64 * 1024
 KEEPALIVE = 15.0  # seconds between SSE comments on a quiet run (proxies drop idle streams)
 
@@ -77,6 +78,21 @@ def make_app(executive, token: str) -> Starlette:
             raise BadRequest('body must be {"B": [...], "P": [...]}')
         return JSONResponse(await executive.observe(data["B"], data["P"]))
 
+    async def twin(request: Request) -> Response:
+        authorize(request)
+        return FileResponse(TWIN / "index.html", headers={"Cache-Control": "no-store"})
+
+    async def scene(request: Request) -> Response:
+        authorize(request)
+        return JSONResponse(executive.scene())
+
+    async def placed(request: Request) -> Response:
+        authorize(request)
+        data = await body(request)
+        if "B" not in data or "P" not in data:
+            raise BadRequest('body must be {"B": [...], "P": [...]}')
+        return JSONResponse(await executive.placed(data["B"], data["P"]))
+
     async def events(request: Request) -> Response:
         authorize(request)
 
@@ -98,7 +114,11 @@ def make_app(executive, token: str) -> Starlette:
         Route("/api/steps/{index:int}/problem", problem, methods=["POST"]),
         Route("/api/observed", observed, methods=["POST"]),
         Route("/api/events", events),
+        Route("/api/scene", scene),
+        Route("/api/placed", placed, methods=["POST"]),
+        Route("/twin", twin),
         Mount("/static", StaticFiles(directory=SCREEN), name="static"),
+        Mount("/twin/static", StaticFiles(directory=TWIN), name="twin"),
     ]
     return Starlette(routes=routes, exception_handlers={CellError: _refused})
 

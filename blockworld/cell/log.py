@@ -14,7 +14,7 @@ from pathlib import Path
 from ..errors import InputError
 
 KINDS = ("started", "resumed", "dispatched", "done", "failed", "problem", "observed",
-         "deviation", "replanned", "completed", "stopped")
+         "placed", "mistake", "deviation", "replanned", "completed", "stopped")
 
 
 def read_events(path: str | Path) -> tuple[list[dict], list[str], int]:

@@ -43,12 +43,13 @@ class RunReport:
     deviations: list[dict]
     replans: list[dict]
     warnings: list[str]
+    mistakes: list[dict] = field(default_factory=list)   # the digital twin's wrong placements
 
 
 def analyse(events: list[dict], warnings: list[str] = ()) -> RunReport:
     started = events[0]
     steps: dict[tuple[int, int], Measured] = {}
-    deviations, replans, status, measured = [], [], "running", None
+    deviations, replans, mistakes, status, measured = [], [], [], "running", None
 
     def add_schedule(version: int, schedule: dict) -> None:
         for s in schedule["steps"]:
@@ -66,6 +67,8 @@ def analyse(events: list[dict], warnings: list[str] = ()) -> RunReport:
             steps[key].failures += 1
         elif kind == "problem":
             steps[key].problems.append(e["reason"])
+        elif kind == "mistake":
+            mistakes.append(e)
         elif kind == "deviation":
             deviations.append(e)
         elif kind == "replanned":
@@ -78,7 +81,7 @@ def analyse(events: list[dict], warnings: list[str] = ()) -> RunReport:
         elif kind == "resumed":
             status = "running"
     return RunReport(started["name"], started["policy"], started["schedule"]["makespan"], measured,
-                     status, list(steps.values()), deviations, replans, list(warnings))
+                     status, list(steps.values()), deviations, replans, list(warnings), mistakes)
 
 
 def _s(value: float | None) -> str:
@@ -96,6 +99,10 @@ def report_lines(report: RunReport) -> list[str]:
     done = [m for m in report.steps if m.seconds is not None]
     lines.append(f"total: planned {_s(report.planned)} s, measured {_s(report.measured)} s"
                  f" ({len(done)} steps done, sum of step times {_s(sum(m.seconds for m in done))} s)")
+    if report.mistakes:
+        lines.append(f"mistakes: {len(report.mistakes)}")
+    for m in report.mistakes:
+        lines.append("  " + mistake_text(m))
     for d in report.deviations:
         lines.append(f"deviation at {d['t']:.1f} s: observed B={d['B']} P={d['P']}, "
                      f"expected B={d['expected']['B']} P={d['expected']['P']}")
@@ -103,6 +110,14 @@ def report_lines(report: RunReport) -> list[str]:
         lines.append(f"replanned at {r['t']:.1f} s: plan version {r['plan_version']}, "
                      f"{len(r['schedule']['steps'])} moves, planned {r['planned']:.1f} s more")
     return lines
+
+
+def mistake_text(m: dict) -> str:
+    """One wrong placement in words: when, at which step, what moved, what was asked."""
+    moved = "; ".join(f"{block} from {source} to {target}" for block, source, target in m["moved"])
+    asked = " or ".join(f"{block} to {target}" for block, target in m["expected"]) or "nothing"
+    step = f"plan v{m['plan_version']} step {m['index']}" if m["index"] else f"plan v{m['plan_version']}"
+    return f"mistake at {m['t']:.1f} s ({step}): moved {moved}; the instruction was {asked}"
 
 
 def timeline_lines(path) -> list[str]:
@@ -113,7 +128,8 @@ def timeline_lines(path) -> list[str]:
         lines.append(f"  v{m.version} {m.index:>3}. {m.agent:<5} {m.start:7.1f} {m.end:7.1f}  {m.text}")
     lines.append(f"{report.status}: measured {_s(report.measured)} s, planned {_s(report.planned)} s"
                  + (f", {len(report.deviations)} deviation(s), {len(report.replans)} replan(s)"
-                    if report.deviations else ""))
+                    if report.deviations else "")
+                 + (f", {len(report.mistakes)} mistake(s)" if report.mistakes else ""))
     return lines
 
 

@@ -150,6 +150,7 @@ async def serve_and_run(executive: Executive, options: Options, say: Callable[[s
         if serving.done():
             raise UsageError(f"--http {options.host}:{options.port}: the server did not start")
         say(f"operator screen: http://{address(sock)}/?token={token}")
+        say(f"digital twin: http://{address(sock)}/twin?token={token}")
         say(f"log: {executive.log.path}")
         others = [asyncio.create_task(door(executive)) for door in doors]
         running = asyncio.create_task(executive.run())

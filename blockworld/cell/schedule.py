@@ -35,6 +35,7 @@ class Step:
     status: str = "waiting"       # waiting | active | done | failed
     started: float | None = None  # cell seconds, when dispatched
     ended: float | None = None
+    placed: bool = False          # the twin shows an operator step's block put as instructed
 
     @property
     def planned(self) -> float:
@@ -45,7 +46,7 @@ class Step:
         return {"index": self.index, "agent": self.agent, "block": a.block, "from": a.source,
                 "to": a.target, "kind": a.kind, "text": self.text, "status": self.status,
                 "planned_start": self.planned_start, "planned_end": self.planned_end,
-                "started": self.started, "ended": self.ended}
+                "started": self.started, "ended": self.ended, "placed": self.placed}
 
 
 @dataclass
@@ -71,7 +72,7 @@ class Schedule:
                 "starts": None if self.assignment.starts is None else list(self.assignment.starts),
                 "policy": self.assignment.policy, "schedule": self.assignment.status,
                 "makespan": self.makespan,
-                "steps": [{k: v for k, v in s.as_json().items() if k not in ("status", "started", "ended")}
+                "steps": [{k: v for k, v in s.as_json().items() if k not in ("status", "started", "ended", "placed")}
                           for s in self.steps]}
 
 

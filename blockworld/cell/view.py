@@ -31,4 +31,6 @@ def snapshot(executive) -> dict:
         "blocks": [{"name": name, "number": k + 1, "colour": colour}
                    for k, (name, colour) in enumerate(zip(world.blocks, world.colours))],
         "places": list(world.places),
+        "mistakes": len(executive.mistakes),
+        "mistake": executive.mistakes[-1] if executive.mistakes else None,
     }

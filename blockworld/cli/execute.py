@@ -34,9 +34,10 @@ def _http(value: str) -> tuple[str, int]:
 @click.option("--heuristic", default=DEFAULT_HEURISTIC, show_default=True, help="Heuristic, also for replanning.")
 @click.option("--robot", default="sim", show_default=True, help="Robot driver (entry-point group bwplan.robots).")
 @click.option("--robot-host", help="Address of a real robot's controller (for drivers that need one).")
-@click.option("--operator", type=click.Choice(["screen", "sim"]), default="screen", show_default=True,
+@click.option("--operator", type=click.Choice(["screen", "sim", "twin"]), default="screen", show_default=True,
               help="screen: a person presses Done on the operator screen; sim: Done is pressed "
-                   "after the cell's human time / --speed.")
+                   "after the cell's human time / --speed; twin: a person moves the blocks in the "
+                   "digital twin (/twin, in a browser or a VR headset) and presses its button.")
 @click.option("--speed", type=click.FloatRange(min=0, min_open=True), default=1.0, show_default=True,
               help="Simulated durations (sim robot, sim operator) are divided by this.")
 @click.option("--seed", type=int, help="Seed of the simulated robot's drops.")
@@ -58,7 +59,8 @@ def execute(problem, domain_path, policy, cell_path, planner, heuristic, robot, 
     """Run the plan in the cell: screen, robot, event log.
 
     Prints the plan, the assignment and the operator screen's address
-    (`operator screen: http://HOST:PORT/?token=TOKEN`), then dispatches each step when its
+    (`operator screen: http://HOST:PORT/?token=TOKEN`) and the digital twin's
+    (`digital twin: http://HOST:PORT/twin?token=TOKEN`), then dispatches each step when its
     agent is free and the steps it waits for are done, until the goal holds. POST
     /api/observed with the real state makes it replan when the cell differs.
 
@@ -66,6 +68,7 @@ def execute(problem, domain_path, policy, cell_path, planner, heuristic, robot, 
     Examples:
       bwplan execute problems/experiment.pddl --operator sim --speed 100 --exit-when-done
       bwplan execute problems/experiment.pddl --policy makespan --http 127.0.0.1:0  # serves until Ctrl-C
+      bwplan execute problems/experiment.pddl --operator twin --http 127.0.0.1:0  # serves until Ctrl-C
       bwplan execute problems/experiment.pddl --log run.jsonl --resume
       bwplan execute problems/experiment.pddl --opcua 127.0.0.1:0 --http 127.0.0.1:0  # serves until Ctrl-C
     """

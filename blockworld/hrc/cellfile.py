@@ -12,7 +12,7 @@ The built-in default (`blockworld/data/default-cell.toml`, a copy of `cells/defa
 Table II's means: operator place 10.5 s, stack 16.3 s; robot place 3.2 s, stack 3.0 s.
 
 An optional `[layout]` table gives a real robot its poses (`cells/ur3e.toml`): the position
-of each place in the robot's base frame, the block height, the approach height, the tool
+of each place in the robot's base frame, the block height and width, the approach height, the tool
 output that drives the suction cup, speeds and accelerations. It is validated here and handed
 to robot drivers as a plain dict (`CellFile.layout`, empty when the file has none).
 """
@@ -39,6 +39,7 @@ _CONSTRAINT_KEYS = {"one_agent_per_tower", "min_operator_share"}
 LAYOUT_DEFAULTS = {
     "places": None,
     "block_height": None,
+    "block_width": None,          # optional: 0.75 x the nearest two places' distance (0.05 alone)
     "approach_height": 0.10,
     "tool_orientation": [0.0, 3.1416, 0.0],
     "suction_output": 0,
@@ -200,7 +201,7 @@ def _layout(source: str, data) -> dict:
     """The [layout] table with every key present and checked (see LAYOUT_DEFAULTS)."""
     data = _table(source, "layout", data, set(LAYOUT_DEFAULTS))
     for key, default in LAYOUT_DEFAULTS.items():
-        if default is None and key not in data:
+        if default is None and key not in data and key != "block_width":
             raise _fail(source, f"layout.{key}", "missing")
     places = _table(source, "layout.places", data["places"])
     if not places:
@@ -212,6 +213,8 @@ def _layout(source: str, data) -> dict:
         return data.get(key, LAYOUT_DEFAULTS[key])
 
     layout["block_height"] = _length(source, "layout.block_height", value("block_height"))
+    layout["block_width"] = (_length(source, "layout.block_width", data["block_width"])
+                             if "block_width" in data else block_width(layout["places"]))
     layout["tool_orientation"] = _vector(source, "layout.tool_orientation", value("tool_orientation"))
     kind = value("suction_output_type")
     if kind not in OUTPUT_TYPES:
@@ -227,6 +230,14 @@ def _layout(source: str, data) -> dict:
     for key in ("approach_height", "speed", "acceleration", "approach_speed", "approach_acceleration"):
         layout[key] = _length(source, f"layout.{key}", value(key))
     return layout
+
+
+def block_width(places: dict[str, list[float]]) -> float:
+    """The default block width: 0.75 x the horizontal distance of the nearest two places, so
+    neighbouring towers keep a gap; 0.05 m for a single place."""
+    xy = [v[:2] for v in places.values()]
+    gaps = [math.dist(a, b) for i, a in enumerate(xy) for b in xy[i + 1:]]
+    return round(0.75 * min(gaps), 4) if gaps and min(gaps) > 0 else 0.05
 
 
 def _toml_value(value) -> str:

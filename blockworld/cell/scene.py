@@ -21,7 +21,7 @@ ROW_X = 0.30          # m, the default row's distance in front of the robot
 ROW_SPACING = 0.08    # m, between neighbouring places of the default row
 ROW_SPAN = 0.60       # m, the longest default row (its ends stay within reach)
 BLOCK_HEIGHT = 0.05   # m, the default block height
-HOME = (0.18, 0.0, 0.36)   # m, where the tool waits between steps (above the robot's side of the table)
+HOME = (0.20, 0.0, 0.28)   # m, where the tool waits between steps (between the robot and the places)
 
 
 def default_places(names: tuple[str, ...] | list[str]) -> dict[str, list[float]]:

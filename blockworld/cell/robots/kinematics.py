@@ -28,7 +28,7 @@ D = (0.15185, 0.0, 0.0, 0.13105, 0.08535, 0.0921)     # m, UR3e d1..d6
 A = (0.0, -0.24355, -0.2132, 0.0, 0.0, 0.0)           # m, UR3e a1..a6
 ALPHA = (math.pi / 2, 0.0, 0.0, math.pi / 2, -math.pi / 2, 0.0)
 TOOL = 0.06          # m, flange to the suction cup's tip (the twin's cup)
-REST = (0.0, -1.9, 1.9, -1.5708, -1.5708, 0.0)        # rad: elbow up, tool pointing down
+REST = (3.1416, -1.9, 1.9, -1.5708, -1.5708, 0.0)     # rad: facing +x, elbow up, tool down
 
 
 def joint(i: int, theta: float) -> Matrix:

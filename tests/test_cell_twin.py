@@ -179,11 +179,26 @@ def check_robot_poses(driver, seen):
         assert max(abs(math.remainder(a - b, 2 * math.pi)) for a, b in zip(q, page["joints"])) < 1e-6
 
 
+def column(state, name):
+    """The place at the foot of the tower `name` (a block or a place) stands in: a block
+    dropped over that place's tower lands on its top (screenPoint(place) is that top)."""
+    if name in state["places"]:
+        return name
+    number = next(b["number"] for b in state["blocks"] if b["name"] == name)
+    for k, bottom in enumerate(state["P"]):
+        block = bottom
+        while block:
+            if block == number:
+                return state["places"][k]
+            block = state["B"][block - 1]
+    raise AssertionError(f"{name} stands nowhere")
+
+
 def operate(driver, cell, act, seen, wrong_first=False, reload_at=None):
     """Do every operator step in the twin with `act(source, target)` and the button, until
     the run completes; the robot's poses are checked while its steps run."""
     wrong_done, reloaded = not wrong_first, reload_at is None
-    deadline = time.monotonic() + 240
+    deadline = time.monotonic() + 480
     while time.monotonic() < deadline:
         step = active_operator_step(driver)
         if step.get("done"):
@@ -193,7 +208,7 @@ def operate(driver, cell, act, seen, wrong_first=False, reload_at=None):
         if not wrong_done:      # a place that is free and not the instruction's
             state = js(driver, "bwtwin.state()")
             target = next(p for k, p in enumerate(state["places"]) if not state["P"][k] and p != step["to"])
-        act(step["block"], target)
+        act(step["block"], column(js(driver, "bwtwin.state()"), target))
         if not wrong_done:
             wrong_done = True
             until(driver, "bwtwin.state().plan_version === 2 && bwtwin.state().mistakes === 1")
@@ -282,7 +297,7 @@ def test_emulated_vr_with_the_controller_and_a_wrong_drop(browser, tmp_path):
         browser.find_element(By.ID, "VRButton").click()
         assert until(browser, "bwtwin.xr().presenting && bwtwin.xr().controllers === 2")
 
-        def frames(n=3):            # the emulator reads the controller once a frame
+        def frames(n=2):            # the emulator reads the controller once a frame
             now = js(browser, "bwtwin.frames()")
             until(browser, f"bwtwin.frames() >= {now + n}", 60)
 

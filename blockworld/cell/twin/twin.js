@@ -18,7 +18,8 @@ let emulator = null;
 if (params.get("xr") === "emulate") {
   const iwer = await import("./vendor/iwer.module.min.js");
   emulator = new iwer.XRDevice(iwer.metaQuest3);
-  emulator.installRuntime();
+  emulator.stereoEnabled = false;   // one view on a desktop screen (half the drawing of two eyes)
+  emulator.installRuntime({ forceInstall: true });   // over the browser's own navigator.xr (desktop Chromium has one, with no headset)
 }
 
 function api(path, body) {
@@ -674,6 +675,7 @@ window.bwtwin = {
              controllers: session ? [...session.inputSources].filter((s) => s.targetRayMode === "tracked-pointer").length : 0 };
   },
   panel: () => panel.lines.slice(),
+  dragging: () => (drag ? drag.block : null),
   hint: () => hintText,
   refused: () => refused.slice(),
   state: () => state,

@@ -36,6 +36,8 @@ FIELDS: dict[str, dict[str, str]] = {
     "interrupted": {"plan_version": WHOLE, "index": WHOLE, "reason": TEXT, "then": TEXT},
     "problem": {"plan_version": WHOLE, "index": WHOLE, "reason": TEXT, "to": MAYBE_TEXT},
     "observed": {"B": VECTOR, "P": VECTOR, "matches": FLAG},
+    "placed": {"plan_version": WHOLE, "index": WHOLE, "placed": FLAG},
+    "mistake": {"plan_version": WHOLE, "index": MAYBE_WHOLE, "expected": ANY, "moved": ANY},
     "deviation": {"B": VECTOR, "P": VECTOR, "expected": OBJECT},
     "replanned": {"plan_version": WHOLE, "schedule": OBJECT, "planned": NUMBER},
     "completed": {"measured": NUMBER, "planned": NUMBER},
@@ -195,6 +197,15 @@ class Audit:
             raise LogDamage(f"problem for step {e['index']}, a robot step")
         if e["to"] == "robot":
             step.agent, step.status = "robot", "waiting"
+
+    def _placed(self, e: dict[str, Any]) -> None:
+        step = self._step(e, "active")
+        if step.agent != "human":
+            raise LogDamage(f"placed for step {e['index']}, a robot step")
+
+    def _mistake(self, e: dict[str, Any]) -> None:
+        if e["plan_version"] != self.version:
+            raise LogDamage(f"mistake in plan version {e['plan_version']}, the current one is {self.version}")
 
     def _observed(self, e: dict[str, Any]) -> None:
         self._physical(e["B"], e["P"], "observed")

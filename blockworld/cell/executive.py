@@ -27,6 +27,7 @@ from .log import EventLog
 from .planning import Unreachable, replan
 from .robots.base import Done, RobotDriver
 from .schedule import Schedule, Step, rebuild_schedule, robot_move
+from .scene import scene
 from .state import differences, entries_from, task_from, vectors
 from .view import snapshot
 
@@ -46,7 +47,8 @@ class Settings:
     policy: str = "trial1"
     cell: str | None = None
     robot: str = "sim"
-    operator: str = "screen"       # "screen": a person presses Done; "sim": pressed by itself
+    operator: str = "screen"       # "screen": a person presses Done; "sim": pressed by itself;
+                                   # "twin": a person moves the blocks in the digital twin
     speed: float = 1.0
     seed: int | None = None
     observe: str | None = None     # "camera:SOURCE": an observer watches the cell
@@ -79,6 +81,7 @@ class Executive:
         self.seen: State | None = None   # the camera's last reading (observed events by camera)
         self.note: str | None = None     # how the cell differed from the plan, for the screens
         self._interrupted: set[int] = set()  # robot steps cut off by a crash, awaiting a person
+        self.mistakes: list[dict] = []   # the twin's placements the instruction did not ask for
 
     # ------------------------------------------------------------ time and events
     def elapsed(self) -> float:
@@ -167,6 +170,10 @@ class Executive:
         elif kind == "observed":
             if e.get("by") == "camera":
                 self.seen = self.world.encode(e["B"] + e["P"])
+        elif kind == "placed":
+            step.placed = e["placed"]
+        elif kind == "mistake":
+            self.mistakes.append(e)
         elif kind == "deviation":
             self.state = self.world.encode(e["B"] + e["P"])
             self.status, self.reason = "replanning", None
@@ -233,6 +240,10 @@ class Executive:
     def snapshot(self) -> dict:
         """The state the cell is in (what has been acknowledged): GET /api/state."""
         return snapshot(self)
+
+    def scene(self) -> dict:
+        """The digital twin's geometry (places, block size, the robot): GET /api/scene."""
+        return scene(self.world, self.cell)
 
     async def subscribe(self, keepalive: float | None = None):
         """The state now, as {"event": None, "state": snapshot}, then every change as
@@ -330,10 +341,7 @@ class Executive:
         `by="camera"`: an observer's reading (first seen at cell time `seen_at`); a state an
         active step leads to is that step under way (it waits for its Done), not a deviation."""
         async with self._changing():
-            if self.status in FINAL or self.status == "replanning":
-                raise NotActive(f"the run is {self.status}")
-            observed = self.world.encode(entries_from(self.world, B, P))
-            task_from(self.task, observed)  # the grounding check too: NotPhysical, nothing logged
+            observed = self._observed(B, P)
             under_way = by == "camera" and observed != self.state and observed in self._expected()
             extra = {"by": by} if by != "door" else {}
             if seen_at is not None:
@@ -347,18 +355,62 @@ class Executive:
                     self._commit("dispatched", plan_version=self.schedule.version, index=index,
                                  agent="robot")
                     self._start_worker(self.schedule.step(index))
-            if observed == self.state or under_way:
-                return snapshot(self)
-            expected = self._expected()[-1]
-            expected_b, expected_p = vectors(self.world, self.state)
-            note = "; ".join(differences(self.world, observed, expected))
-            for index in list(self._workers):
-                self._stop_worker(index)
-            self._commit("deviation", B=list(B), P=list(P), expected={"B": expected_b, "P": expected_p},
-                         note=f"the cell differs from the plan: {note}")
-            self._flush()  # the doors show "replanning" while the planner works
-            await self._replan()
+            elif not under_way:
+                await self._deviate(B, P, observed)
             return snapshot(self)
+
+    async def placed(self, B, P) -> dict:
+        """The digital twin's operator put a block down and the twin shows B, P: checked as
+        an observation. The state the active operator step leads to: the step is placed
+        (Done finishes it). The state before it: the block is back, not placed. Anything
+        else is a mistake: logged with what moved, then a deviation and a new plan."""
+        async with self._changing():
+            observed = self._observed(B, P)
+            steps = [s for s in self.schedule.steps if s.agent == "human" and s.status == "active"]
+            for step in steps:
+                if observed == self.world.apply(self.state, step.action.move):
+                    if not step.placed:
+                        self._commit("placed", plan_version=self.schedule.version, index=step.index,
+                                     placed=True)
+                    return snapshot(self)
+            if observed == self.state:
+                for step in steps:
+                    if step.placed:
+                        self._commit("placed", plan_version=self.schedule.version,
+                                     index=step.index, placed=False)
+                return snapshot(self)
+            self._commit("mistake", plan_version=self.schedule.version,
+                         index=steps[0].index if steps else None,
+                         expected=[[s.action.block, s.action.target] for s in steps],
+                         moved=self._moved(observed))
+            await self._deviate(B, P, observed)
+            return snapshot(self)
+
+    def _observed(self, B, P) -> State:
+        """An observed state, checked (BadRequest, NotPhysical, NotActive): nothing logged."""
+        if self.status in FINAL or self.status == "replanning":
+            raise NotActive(f"the run is {self.status}")
+        observed = self.world.encode(entries_from(self.world, B, P))
+        task_from(self.task, observed)  # the grounding check too: NotPhysical, nothing logged
+        return observed
+
+    def _moved(self, observed: State) -> list[list[str]]:
+        """[block, from, to] for each block whose support differs between state and observed."""
+        names, was, now = self.world.locations, self.world.supports(self.state), self.world.supports(observed)
+        return [[self.world.blocks[b - 1], names[was[b]], names[now[b]]]
+                for b in range(1, self.world.n + 1) if was[b] != now[b]]
+
+    async def _deviate(self, B, P, observed: State) -> None:
+        """The cell is not as believed: stop the agents, log the deviation (with how the cell
+        differs from where the plan was going), plan again."""
+        expected_b, expected_p = vectors(self.world, self.state)
+        note = "; ".join(differences(self.world, observed, self._expected()[-1]))
+        for index in list(self._workers):
+            self._stop_worker(index)
+        self._commit("deviation", B=list(B), P=list(P), expected={"B": expected_b, "P": expected_p},
+                     note=f"the cell differs from the plan: {note}")
+        self._flush()  # the doors show "replanning" while the planner works
+        await self._replan()
 
     async def _replan(self) -> None:
         """From the deviation's state: a new plan with the same planner and policy, or the end."""

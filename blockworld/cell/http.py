@@ -31,6 +31,7 @@ from .errors import BadRequest, CellError
 from .guard import WILDCARDS, Guard, HostPolicy
 
 SCREEN = Path(__file__).with_name("screen")
+TWIN = Path(__file__).with_name("twin")     # the digital twin's page, its scripts, three.js, iwer
 KEEPALIVE = 15.0  # seconds between SSE comments on a quiet run (proxies drop idle streams)
 LOOPBACK = ("127.0.0.1", "::1", "localhost")
 STOP_WAIT = 5.0   # seconds the server gets to finish its requests once told to stop
@@ -87,6 +88,18 @@ def make_app(executive: Any, token: str, hosts: HostPolicy | None = None) -> Sta
             raise BadRequest('body must be {"B": [...], "P": [...]}')
         return JSONResponse(await executive.observe(data["B"], data["P"]))
 
+    async def twin(request: Request) -> Response:
+        return FileResponse(TWIN / "index.html", headers={"Cache-Control": "no-store"})
+
+    async def scene(request: Request) -> Response:
+        return JSONResponse(executive.scene())
+
+    async def placed(request: Request) -> Response:
+        data = await _body(request)
+        if "B" not in data or "P" not in data:
+            raise BadRequest('body must be {"B": [...], "P": [...]}')
+        return JSONResponse(await executive.placed(data["B"], data["P"]))
+
     async def events(request: Request) -> Response:
         async def stream() -> AsyncIterator[str]:
             async for item in executive.subscribe(keepalive=KEEPALIVE):
@@ -106,7 +119,11 @@ def make_app(executive: Any, token: str, hosts: HostPolicy | None = None) -> Sta
         Route("/api/steps/{index}/problem", problem, methods=["POST"]),
         Route("/api/observed", observed, methods=["POST"]),
         Route("/api/events", events),
+        Route("/api/scene", scene),
+        Route("/api/placed", placed, methods=["POST"]),
+        Route("/twin", twin),
         Mount("/static", StaticFiles(directory=SCREEN), name="static"),
+        Mount("/twin/static", StaticFiles(directory=TWIN), name="twin"),
     ]
     guard = Middleware(Guard, token=token, hosts=hosts or HostPolicy("127.0.0.1"))
     return Starlette(routes=routes, middleware=[guard],

@@ -45,12 +45,13 @@ class RunReport:
     warnings: list[str]
     downtime: float = 0.0               # wall seconds the run was down between a stop and --resume
     interrupted: int = 0                # robot steps cut off by a stop, marked on --resume
+    mistakes: list[dict] = field(default_factory=list)   # the digital twin's wrong placements
 
 
 def analyse(events: list[dict], warnings: list[str] = ()) -> RunReport:
     started = events[0]
     steps: dict[tuple[int, int], Measured] = {}
-    deviations, replans, status, measured = [], [], "running", None
+    deviations, replans, mistakes, status, measured = [], [], [], "running", None
     planned, downtime, interrupted = started["schedule"]["makespan"], 0.0, 0
 
     def add_schedule(version: int, schedule: dict) -> None:
@@ -73,6 +74,8 @@ def analyse(events: list[dict], warnings: list[str] = ()) -> RunReport:
             steps[key].failures += 1
         elif kind == "problem":
             steps[key].problems.append(e["reason"])
+        elif kind == "mistake":
+            mistakes.append(e)
         elif kind == "deviation":
             deviations.append(e)
         elif kind == "replanned":
@@ -86,7 +89,8 @@ def analyse(events: list[dict], warnings: list[str] = ()) -> RunReport:
         elif kind == "resumed":
             status, downtime = "running", downtime + e.get("downtime", 0.0)
     return RunReport(started["name"], started["policy"], planned, measured, status,
-                     list(steps.values()), deviations, replans, list(warnings), downtime, interrupted)
+                     list(steps.values()), deviations, replans, list(warnings), downtime, interrupted,
+                     mistakes)
 
 
 def _s(value: float | None) -> str:
@@ -107,6 +111,10 @@ def report_lines(report: RunReport) -> list[str]:
     if report.downtime or report.interrupted:
         lines.append(f"down {report.downtime:.1f} s (wall) between stops and resumes, counted in the "
                      f"measured time; {report.interrupted} robot step(s) interrupted")
+    if report.mistakes:
+        lines.append(f"mistakes: {len(report.mistakes)}")
+    for m in report.mistakes:
+        lines.append("  " + mistake_text(m))
     for d in report.deviations:
         lines.append(f"deviation at {d['t']:.1f} s: observed B={d['B']} P={d['P']}, "
                      f"expected B={d['expected']['B']} P={d['expected']['P']}")
@@ -114,6 +122,14 @@ def report_lines(report: RunReport) -> list[str]:
         lines.append(f"replanned at {r['t']:.1f} s: plan version {r['plan_version']}, "
                      f"{len(r['schedule']['steps'])} moves, planned {r['planned']:.1f} s more")
     return lines
+
+
+def mistake_text(m: dict) -> str:
+    """One wrong placement in words: when, at which step, what moved, what was asked."""
+    moved = "; ".join(f"{block} from {source} to {target}" for block, source, target in m["moved"])
+    asked = " or ".join(f"{block} to {target}" for block, target in m["expected"]) or "nothing"
+    step = f"plan v{m['plan_version']} step {m['index']}" if m["index"] else f"plan v{m['plan_version']}"
+    return f"mistake at {m['t']:.1f} s ({step}): moved {moved}; the instruction was {asked}"
 
 
 def timeline_lines(path) -> list[str]:
@@ -124,7 +140,8 @@ def timeline_lines(path) -> list[str]:
         lines.append(f"  v{m.version} {m.index:>3}. {m.agent:<5} {m.start:7.1f} {m.end:7.1f}  {m.text}")
     lines.append(f"{report.status}: measured {_s(report.measured)} s, planned {_s(report.planned)} s"
                  + (f", {len(report.deviations)} deviation(s), {len(report.replans)} replan(s)"
-                    if report.deviations else ""))
+                    if report.deviations else "")
+                 + (f", {len(report.mistakes)} mistake(s)" if report.mistakes else ""))
     return lines
 
 

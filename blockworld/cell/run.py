@@ -229,6 +229,7 @@ async def serve_and_run(executive: Executive, options: Options, say: Callable[[s
             scheme = "https" if options.tls else "http"
             shown = reachable_host(options.host)
             say(f"operator screen: {scheme}://{address(sock, shown)}/?token={token}")
+            say(f"digital twin: {scheme}://{address(sock, shown)}/twin?token={token}")
             if shown != options.host:
                 say(f"listening on every address of this machine ({address(sock)})")
             say(f"log: {executive.log.path}")

@@ -119,7 +119,7 @@ class _Search:
         self.engine, self.translation, self.stream = engine, translation, stream
         self.start = time.perf_counter()
         self.deadline = None if timeout is None else self.start + timeout
-        self.expanded = 0
+        self.expanded = self.generated = 0
         self.best: tuple[int, Candidate, Any] | None = None   # (length, candidate, move plan)
 
     def result(self, status: Status, reason: str = "") -> PlanGenerationResult:
@@ -128,7 +128,7 @@ class _Search:
             _, candidate, moves = self.best
             plan = SequentialPlan(self.translation.actions(candidate, moves))
         metrics = {"engine_internal_time": f"{time.perf_counter() - self.start:.6f}",
-                   "expanded": str(self.expanded)}
+                   "expanded": str(self.expanded), "generated": str(self.generated)}
         if reason:
             BwplanEngine._log(self.stream, reason)
         return PlanGenerationResult(status, plan, self.engine.name, metrics)
@@ -154,6 +154,7 @@ class _Search:
             else:
                 found = bw.solve(task, PLANNER, timeout=remaining)
                 self.expanded += found.expanded or 0
+                self.generated += found.generated or 0
                 proven = proven and _proves_optimal(found.heuristic)
                 if found.status == "timeout":
                     return self._stopped(Status.TIMEOUT, found.reason)

@@ -10,7 +10,8 @@ compiled first; when even that is not enough the problem is reported unsupported
 Results map back to bwplan's statuses: SOLVED_* -> solved, UNSOLVABLE_PROVEN -> unsolvable,
 TIMEOUT -> timeout, MEMOUT and UNSOLVABLE_INCOMPLETELY (the engine stopped without a plan or a
 proof) -> limit. Expanded and generated counts come from the engine's log when it prints
-them in Fast Downward's format; otherwise they are unknown (None). `seconds` is the wall
+them in Fast Downward's format, or from its metrics `expanded` and `generated` (the
+`bwplan` engine's); otherwise they are unknown (None). `seconds` is the wall
 time of the engine's solve call (including starting its process), not of reading the PDDL.
 """
 from __future__ import annotations
@@ -80,6 +81,11 @@ class UPPlanner:
         # UP's reader raises pyparsing's errors, and SyntaxError for what it cannot build.
         except (UPException, ParseBaseException, SyntaxError) as err:
             return f"unified-planning cannot read it: {err}"
+        # An engine that can tell by structure (bwplan's own) says why it cannot take it.
+        why_not = getattr(self._engine_class, "why_not", None)
+        reason = why_not(problem) if why_not is not None else None
+        if reason:
+            return f"engine '{self.engine}' cannot take it: {reason}"
         compiled = []
         for kind_name in _COMPILATIONS:
             if self._engine_class.supports(problem.kind):
@@ -121,6 +127,9 @@ class UPPlanner:
         seconds = time.perf_counter() - start
         log = _log_text(result)
         counts = engine_counts(log)
+        for name in counts:  # an engine that reports them as metrics (bwplan's does)
+            if counts[name] is None and (result.metrics or {}).get(name, "").isdigit():
+                counts[name] = int(result.metrics[name])
         status = result.status
         if status in (Status.SOLVED_SATISFICING, Status.SOLVED_OPTIMALLY):
             plan = result.plan

@@ -283,3 +283,21 @@ def test_importing_the_plugin_first_registers_the_engine_when_unified_planning_c
             "print(get_environment().factory.engines.count('bwplan'))")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=300)
     assert out.stdout.strip() == "1", out.stderr
+
+
+def python_blocks(path):
+    return re.findall(r"^```python\n(.*?)^```", path.read_text(), re.S | re.M)
+
+
+def test_the_docs_page_example_runs_and_prints_what_it_says():
+    """docs/unified-planning.md: each ```python block runs from the repository root in a
+    fresh process (bwplan_up imported before unified-planning, as written), and every
+    `print(...)  # shown` line prints what its comment shows."""
+    blocks = python_blocks(ROOT / "docs" / "unified-planning.md")
+    assert blocks
+    for code in blocks:
+        shown = [m.group(1) for m in re.finditer(r"^\s*print\(.*\)\s+#\s(.*)$", code, re.M)]
+        out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                             cwd=ROOT, timeout=300)
+        assert out.returncode == 0, out.stderr
+        assert out.stdout.splitlines() == shown

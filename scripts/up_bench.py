@@ -1,0 +1,87 @@
+"""The IPC-2000 blocks suite through unified-planning: engine `bwplan` against
+`fast-downward-opt`, in one run.
+
+Each instance is read once by unified-planning's PDDL reader (not timed), then solved by
+each engine in turn through `OneshotPlanner(name=...)`; the time is the wall time of the
+`solve` call (Fast Downward's includes starting its process, as any unified-planning user
+pays it). Every plan is checked by unified-planning's validator and its length against
+OPTIMAL.md. With --repeat R each engine solves each instance R times and the median counts.
+
+    python scripts/up_bench.py [--timeout 60] [--repeat 1] [--markdown]
+"""
+from __future__ import annotations
+
+import argparse
+import re
+import statistics
+import time
+from pathlib import Path
+
+import bwplan_up  # noqa: F401  (adds the bwplan engine to unified-planning's factory)
+from unified_planning.engines import PlanGenerationResultStatus as Status
+from unified_planning.io import PDDLReader
+from unified_planning.shortcuts import OneshotPlanner, PlanValidator, get_environment
+
+FOLDER = Path(__file__).resolve().parent.parent / "problems" / "ipc2000-blocks"
+ENGINES = ("bwplan", "fast-downward-opt")
+
+
+def optimal_lengths() -> dict[str, int]:
+    cells = re.findall(r"\|\s*(\d+-\d+)\s*\|\s*(\d+)\s*(?=\|)", (FOLDER / "OPTIMAL.md").read_text())
+    return {name: int(length) for name, length in cells}
+
+
+def run(problem, engine: str, timeout: float) -> tuple[float, str, int | None, bool]:
+    """(seconds, status, plan length, plan valid by unified-planning's validator)."""
+    start = time.perf_counter()
+    with OneshotPlanner(name=engine) as planner:
+        result = planner.solve(problem, timeout=timeout)
+    seconds = time.perf_counter() - start
+    if result.status not in (Status.SOLVED_OPTIMALLY, Status.SOLVED_SATISFICING):
+        return seconds, result.status.name, None, False
+    with PlanValidator(problem_kind=problem.kind, plan_kind=result.plan.kind) as validator:
+        valid = validator.validate(problem, result.plan).status.name == "VALID"
+    return seconds, result.status.name, len(result.plan.actions), valid
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--timeout", type=float, default=60.0, help="seconds per solve")
+    parser.add_argument("--repeat", type=int, default=1)
+    parser.add_argument("--markdown", action="store_true", help="print a Markdown table")
+    args = parser.parse_args()
+    get_environment().credits_stream = None
+    best = optimal_lengths()
+    names = sorted(best, key=lambda k: tuple(map(int, k.split("-"))))
+    totals = {engine: 0.0 for engine in ENGINES}
+    rows = []
+    for name in names:
+        problem = PDDLReader().parse_problem(str(FOLDER / "domain.pddl"),
+                                             str(FOLDER / f"probBLOCKS-{name}.pddl"))
+        row = [name, str(best[name])]
+        for engine in ENGINES:
+            runs = [run(problem, engine, args.timeout) for _ in range(args.repeat)]
+            seconds = statistics.median(r[0] for r in runs)
+            _, status, length, valid = runs[-1]
+            totals[engine] += seconds
+            ok = length == best[name] and valid
+            row += [f"{seconds:.3f}", (str(length) if ok else
+                                       f"{status} {length} {'valid' if valid else 'invalid'}")]
+        rows.append(row)
+        if not args.markdown:
+            print("  ".join(f"{cell:>10}" for cell in row), flush=True)
+    ratio = totals["fast-downward-opt"] / totals["bwplan"]
+    if args.markdown:
+        print("| instance | optimal | bwplan s | bwplan length | fast-downward-opt s "
+              "| fast-downward-opt length |")
+        print("|---|---|---|---|---|---|")
+        for row in rows:
+            print("| " + " | ".join(row) + " |")
+    print(f"total: bwplan {totals['bwplan']:.2f} s, fast-downward-opt "
+          f"{totals['fast-downward-opt']:.2f} s ({ratio:.1f}x); median per instance: bwplan "
+          f"{statistics.median(float(r[2]) for r in rows):.3f} s, fast-downward-opt "
+          f"{statistics.median(float(r[4]) for r in rows):.3f} s")
+
+
+if __name__ == "__main__":
+    main()

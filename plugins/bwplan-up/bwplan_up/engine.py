@@ -79,9 +79,10 @@ class BwplanEngine(Engine, OneshotPlannerMixin):  # type: ignore[misc]
 
     @staticmethod
     def why_not(problem: AbstractProblem) -> str | None:
-        """Why bwplan cannot take the problem (its shape or its initial state), or None."""
+        """Why bwplan cannot take the problem (its features, its shape or its initial
+        state), or None when it can."""
         try:
-            translate(problem, recognise(problem))  # type: ignore[arg-type]
+            _translation(problem)
         except NotBlocksWorld as err:
             return str(err)
         return None
@@ -94,10 +95,8 @@ class BwplanEngine(Engine, OneshotPlannerMixin):  # type: ignore[misc]
                heuristic: Callable[[Any], float | None] | None = None,
                timeout: float | None = None, output_stream: IO[str] | None = None
                ) -> PlanGenerationResult:
-        if not isinstance(problem, Problem):
-            raise UPUnsupportedProblemTypeError(f"bwplan takes a Problem, not a {type(problem).__name__}")
         try:
-            translation = translate(problem, recognise(problem))
+            translation = _translation(problem)
         except NotBlocksWorld as err:
             raise UPUnsupportedProblemTypeError(f"bwplan cannot take problem "
                                                 f"'{problem.name}': {err}") from None
@@ -109,6 +108,16 @@ class BwplanEngine(Engine, OneshotPlannerMixin):  # type: ignore[misc]
     def _log(stream: IO[str] | None, line: str) -> None:
         if stream is not None:
             stream.write(f"bwplan: {line}\n")
+
+
+def _translation(problem: AbstractProblem) -> Translation:
+    """The problem as move problems, or NotBlocksWorld saying why it cannot be."""
+    if not isinstance(problem, Problem):
+        raise NotBlocksWorld(f"it is a {type(problem).__name__}, not a Problem")
+    if not BwplanEngine.supports(problem.kind):
+        extra = set(problem.kind.features) - set(BwplanEngine.supported_kind().features)
+        raise NotBlocksWorld("it uses features no blocks world has: " + ", ".join(sorted(extra)))
+    return translate(problem, recognise(problem))
 
 
 class _Search:

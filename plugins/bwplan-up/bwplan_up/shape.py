@@ -238,12 +238,8 @@ def _hand_shape(actions: list[Any], schemas: list[Schema]) -> HandShape:
 
 
 def recognise(problem: Problem) -> Shape:
-    """The problem's blocks world, or NotBlocksWorld saying why it is neither."""
-    from .engine import BwplanEngine
-
-    if not BwplanEngine.supports(problem.kind):
-        features = sorted(set(problem.kind.features) - set(BwplanEngine.supported_kind().features))
-        raise NotBlocksWorld("it uses features no blocks world has: " + ", ".join(features))
+    """The problem's blocks world, or NotBlocksWorld saying why it is neither (the caller
+    has checked that the problem's kind has no features beyond plain STRIPS)."""
     actions = list(problem.actions)
     schemas = [read_action(action) for action in actions]
     if len(actions) == 1:

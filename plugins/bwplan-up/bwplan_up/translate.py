@@ -328,7 +328,7 @@ def _hand_translation(problem: Problem, shape: HandShape) -> Translation:
     mentioned: set[Any] = set()
     empty_hand, unsolvable = False, None
     for fluent, args in atoms:
-        if not all(a in block_set for a in args) and fluent != shape.handempty:
+        if not all(a in block_set for a in args):
             unsolvable = unsolvable or _static((fluent, args), facts)
             continue
         if fluent == shape.on:

@@ -258,7 +258,10 @@ def test_the_readme_plugin_examples_run_as_written(pytester):
     a scratch folder holding a copy of problems/."""
     import shutil
 
-    shutil.copytree(PROBLEMS, pytester.path / "problems")
+    # The README's files: problems/*.pddl (the IPC-2000 suite beside them, problems/ipc2000-blocks,
+    # is the unified-planning engine's benchmark, 35 more problems than these lines promise).
+    shutil.copytree(PROBLEMS, pytester.path / "problems",
+                    ignore=shutil.ignore_patterns("ipc2000-blocks"))
     _, fixture_example = _fenced(_readme_section(), "python")
     pytester.makepyfile(test_readme=fixture_example)
     pytester.runpytest_subprocess("test_readme.py", timeout=600).assert_outcomes(passed=1)

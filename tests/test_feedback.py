@@ -103,3 +103,40 @@ def smallest_within(edges, within):
         for chosen in itertools.combinations(members, k):
             if acyclic(edges, within & ~sum(1 << (v - 1) for v in chosen)):
                 return k
+
+
+@pytest.mark.parametrize("seed", range(3))
+def test_fits_decides_a_set_of_k_on_a_strong_component(seed):
+    from blockworld.heuristics.feedback import component_of, fits
+
+    rng = random.Random(100 + seed)
+    for _ in range(150):
+        n, density = rng.randint(2, 8), rng.choice([0.2, 0.3, 0.5])
+        edges = {v: sum(1 << (w - 1) for w in range(1, n + 1)
+                        if w != v and rng.random() < density) for v in range(1, n + 1)}
+        full = (1 << n) - 1
+        v = rng.randint(1, n)
+        component = component_of(edges, v, full)
+        # v's component: every vertex of it reaches v and is reached from it
+        for w in range(1, n + 1):
+            inside = component >> (w - 1) & 1
+            assert inside == (w == v or (_reaches(edges, v, w) and _reaches(edges, w, v)))
+        sub = {w: edges[w] & component if component >> (w - 1) & 1 else 0 for w in edges}
+        best = smallest(sub, n)
+        for k in range(best + 2):
+            found = fits(edges, component, k)
+            assert (found is not None) == (k >= best)
+            if found is not None:
+                assert found & ~component == 0 and found.bit_count() <= k
+                assert acyclic(sub, component & ~found)
+
+
+def _reaches(edges, a, b):
+    seen, todo = {a}, [a]
+    while todo:
+        u = todo.pop()
+        for w in edges:
+            if edges[u] >> (w - 1) & 1 and w not in seen:
+                seen.add(w)
+                todo.append(w)
+    return b in seen

@@ -212,6 +212,24 @@ def min_feedback(edges: dict[int, int], within: int) -> int:
     return forced | kernel_feedback(kernel) if kernel else forced
 
 
+def component_of(edges: dict[int, int], v: int, within: int) -> int:
+    """The strongly connected component of v in `edges` restricted to `within` (a mask)."""
+    reverse: dict[int, int] = {}
+    bit = 1 << (v - 1)
+    for u in bits(within):
+        for w in bits(edges.get(u, 0) & within):
+            reverse[w] = reverse.get(w, 0) | 1 << (u - 1)
+    return _reach(edges, v, within) & _reach(reverse, v, within) | bit
+
+
+def fits(edges: dict[int, int], within: int, k: int) -> int | None:
+    """A feedback vertex set of at most k vertices (a mask) of `edges` restricted to
+    `within`, or None when there is none."""
+    if k < 0:
+        return None
+    return _fits(_Graph.of({v: edges.get(v, 0) & within for v in bits(within)}), k)
+
+
 def _reach(edges: dict[int, int], start: int, within: int) -> int:
     seen, frontier = 0, 1 << (start - 1)
     while frontier:

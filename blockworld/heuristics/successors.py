@@ -36,7 +36,25 @@ F = fvs(G - x), shared by every move of x:
   feedback set needs a vertex of each: fvs(G') >= F + 1; and S + x breaks G' (a cycle of G'
   avoiding x is one of G - x, hit by S): fvs(G') = F + 1. (On the slowest 16-block /
   6-place benchmark, 98% of the values the next case used to work out were F + 1.)
-- otherwise fvs(G') is computed on G' (parent's rows with x's bit fixed, and x's row).
+- otherwise fvs(G') is decided on G' (parent's rows with x's bit fixed, and x's row):
+  *The last case, on one component* below.
+*From the parent's feedback set.* fvs(G - x) is computed once per moved block x, but most
+often read off G's own minimum set S (|S| = F0) and a greedy packing of disjoint cycles of
+G: adding x to a feedback set of G - x breaks G, so fvs(G - x) >= F0 - 1; if x is in S,
+S - x breaks G - x, so fvs(G - x) = F0 - 1 with that set; if x is not in S, S breaks G - x,
+and if the packing has F0 cycles none of which passes through x, they are cycles of G - x,
+so fvs(G - x) = F0 with S. (The same packing, avoiding x, serves as G - x's below.)
+Otherwise only x's strongly connected component C of G is searched: cycles lie within
+components, so fvs(G - x) = F0 - |S & C| + fvs(G[C] - x), and S being minimum, |S & C| =
+fvs(G[C]), so fvs(G[C] - x) is |S & C| or one less: one decision (a set of |S & C| - 1?).
+
+*The last case, on one component.* Likewise there fvs(G') is F or F + 1 (G' - x = G - x),
+and only x's component C of G' need be searched: each strong component of G - x lies in
+one of G' (its cycles are in G'), so C - x is a union of them and S_x (the set found for
+G - x) meets it in fvs((G - x)[C - x]) vertices, call it k; the other components of G' are
+those of G - x outside C. So fvs(G') = F - k + fvs(G'[C]), with fvs(G'[C]) = k or k + 1:
+one decision (a set of k?).
+
 x's edges in G': out to its chain's must-move blocks and to the blocks above its chain
 (the parent's set, with x itself in it exactly when z's stack meets x's chain); in from
 the must-move blocks under z, those whose chain holds x, and those whose chain meets the
@@ -45,7 +63,7 @@ stack x now stands on. tests/test_lazy.py checks every value against `bound`.
 from __future__ import annotations
 
 from ..task.world import OPEN, State
-from .feedback import cycle_packing
+from .feedback import component_of, cycle_packing, fits
 
 
 class Children:
@@ -66,6 +84,7 @@ class Children:
         self._without: dict[int, tuple[int, int]] = {}  # x -> fvs(G - x): size, a set
         self._stacks: dict[int, tuple[int, int, int]] = {}  # z -> `_stack(z)`
         self._packings: dict[int, tuple[int, int]] = {}  # x -> `_packing(x)`
+        self._base: tuple[int, int, int, int] | None = None  # G's fvs: size, set; a packing
         # A generator of its own, not a method's: it holds no reference back to this
         # object, so a spent cursor is freed at once, without the cycle collector.
         self._moves = _ordered(analysis, self.entries, self.moving, self.support)
@@ -97,11 +116,7 @@ class Children:
         if self._graph is None:
             self._graph = analysis.graph(self.towers, self.moving)
         cover, out = self._graph
-        known = self._without.get(block)
-        if known is None:
-            chosen = analysis.minimum_set({b: succ & ~bit for b, succ in out.items() if b != block})
-            known = self._without[block] = (chosen.bit_count(), chosen)
-        rest, chosen = known
+        rest, chosen = self._fvs_without(block, out)
         if not must:
             return count + rest, True
         stack, under, covering = self._stack(z)
@@ -117,9 +132,39 @@ class Children:
             return count + rest + 1, True  # F + 1 disjoint cycles: see the module docstring
         return count + rest, False
 
+    def _fvs_without(self, block: int, out: dict[int, int]) -> tuple[int, int]:
+        """fvs(G - x): its size and a minimum set, mostly from G's own (module docstring:
+        *From the parent's feedback set*)."""
+        known = self._without.get(block)
+        if known is None:
+            if self._base is None:
+                chosen = self.analysis.minimum_set(out)
+                within = 0
+                for b in out:
+                    within |= 1 << (b - 1)
+                self._base = (chosen.bit_count(), chosen, *cycle_packing(out, within))
+            size, chosen, packed, used = self._base
+            bit = 1 << (block - 1)
+            if chosen & bit:
+                known = (size - 1, chosen & ~bit)
+            elif packed == size and not used & bit:
+                known = (size, chosen)
+            else:  # on x's strong component C of G only: fvs(G[C] - x) is |S & C| or one less
+                within = 0
+                for b in out:
+                    within |= 1 << (b - 1)
+                component = component_of(out, block, within)
+                smaller = fits(out, component & ~bit, (chosen & component).bit_count() - 1)
+                known = ((size, chosen) if smaller is None
+                         else (size - 1, chosen & ~component | smaller))
+            self._without[block] = known
+        return known
+
     def _packing(self, block: int, out: dict[int, int]) -> tuple[int, int]:
         """Vertex-disjoint cycles of G - x, found greedily: (how many, their vertices)."""
         known = self._packings.get(block)
+        if known is None and self._base is not None and not self._base[3] >> (block - 1) & 1:
+            known = self._packings[block] = self._base[2:]  # G's packing avoids x: one of G - x
         if known is None:
             within = 0
             for b in out:
@@ -139,7 +184,13 @@ class Children:
         graph = {b: succ & ~bit | (bit if in_x >> (b - 1) & 1 else 0)
                  for b, succ in out.items() if b != block}
         graph[block] = out_x
-        return moving.bit_count() + analysis.minimum(graph)
+        rest, chosen = self._without[block]
+        within = 0
+        for b in graph:
+            within |= 1 << (b - 1)
+        component = component_of(graph, block, within)
+        smaller = fits(graph, component, (chosen & component).bit_count())
+        return moving.bit_count() + rest + (0 if smaller is not None else 1)
 
     @staticmethod
     def _cycle_through(bit, into, out_of, out, chosen) -> bool:

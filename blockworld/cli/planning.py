@@ -25,6 +25,10 @@ from .group import (EXIT_CODES, STATUS_EXIT, STRICT_HELP, echo_warnings, load_ce
                    "as written (admissible; Table I, Fig. 3); 'paper-printed' is eq. 7 without its "
                    "1/2, as the paper prints it (overestimates: plans may not be optimal).")
 @click.option("--weight", type=float, default=None, help="Weight W for --planner wastar.")
+@click.option("--anytime", is_flag=True,
+              help="A plan at once, then a search for a shorter one: at --timeout, the best plan "
+                   "found and a proven lower bound on the optimum ('length L, optimum >= LB'; "
+                   "JSON lower_bound, optimal). Same as --planner anytime.")
 @click.option("--json", "as_json", is_flag=True, help="Print one JSON object instead of text.")
 @click.option("--plan-file", type=click.Path(dir_okay=False), help="Write the plan as a sas_plan file.")
 @click.option("--max-expansions", type=click.IntRange(min=1), help="Stop after N expansions (status limit).")
@@ -49,7 +53,7 @@ from .group import (EXIT_CODES, STATUS_EXIT, STRICT_HELP, echo_warnings, load_ce
 @click.option("--cell", "cell_path", type=click.Path(dir_okay=False),
               help="Cell file (TOML) with durations and constraints (default: Table II's means).")
 @click.option("--gantt", type=click.Path(dir_okay=False), help="Draw the timeline to FILE.png or FILE.svg.")
-def run(problem, domain_path, planner, heuristic, weight, as_json, plan_file, max_expansions,
+def run(problem, domain_path, planner, heuristic, weight, anytime, as_json, plan_file, max_expansions,
         timeout, max_memory, tree_file, tree_depth, show_table, table_depth, table_format, strict,
         quiet, policy, cell_path, gantt):
     """Plan for PROBLEM and print the plan.
@@ -63,12 +67,17 @@ def run(problem, domain_path, planner, heuristic, weight, as_json, plan_file, ma
       bwplan run problems/paper-example.pddl --tree fig3.png --tree-depth 1
       bwplan run problems/paper-example.pddl --tree tree.html
       bwplan run problems/experiment.pddl --assign trial1 --gantt trial1.png
+      bwplan run problems/larger.pddl --anytime --timeout 30
     """
     from ..storage.files import write_atomic
     from .progress import progress_line
 
     if show_table and as_json:
         raise UsageError("--table prints text; it cannot be combined with --json")
+    if anytime:
+        if planner not in ("astar", "anytime"):
+            raise UsageError(f"--anytime is its own planner; it cannot be combined with --planner {planner}")
+        planner = "anytime"
     if tree_file:
         check_path(tree_file)
     if (cell_path or gantt) and not policy:
@@ -95,6 +104,9 @@ def run(problem, domain_path, planner, heuristic, weight, as_json, plan_file, ma
             payload.update(states_json(task))
         if result.reason:
             payload["reason"] = result.reason
+        if result.planner == "anytime" and "lower_bound" in result.extra:
+            payload["lower_bound"] = result.extra["lower_bound"]
+            payload["optimal"] = result.extra["optimal"]
         if outcome is not None:
             from ..hrc.report import json_fields
             payload.update(json_fields(outcome))
@@ -177,8 +189,21 @@ def _print_run(task, result) -> None:
         click.echo("no plan: the goal cannot be reached from the initial state (search space exhausted)")
     else:
         click.echo(f"stopped ({result.status}): {result.reason}")
+    if result.planner == "anytime" and "lower_bound" in result.extra:
+        click.echo(_bound_line(result))
     counts = ["?" if n is None else n for n in (result.expanded, result.generated)]
     click.echo(f"expanded {counts[0]}, generated {counts[1]}, {result.seconds:.3f} s")
+
+
+def _bound_line(result) -> str:
+    """What the anytime planner proved: the plan optimal, or how far it may be from it."""
+    lower = result.extra["lower_bound"]
+    if result.plan is None:
+        return f"no plan found; optimum ≥ {lower:g}"
+    if result.extra["optimal"]:
+        return f"length {result.length}, proven optimal"
+    gap = (result.length - lower) / lower if lower else float("inf")
+    return f"length {result.length}, optimum ≥ {lower:g} (gap at most {gap:.1%})"
 
 
 @main.command(short_help="Check a plan file against PROBLEM.", epilog=EXIT_CODES)

@@ -65,16 +65,29 @@ OrderedSuccessors = Callable[[State], Children]
 
 def lazy_astar(world: World, initial: State, goal: Goal, heuristic: Callable[[State], float],
                ordered_successors: OrderedSuccessors, limits: Limits = Limits(),
-               observer: SearchObserver | None = None) -> SearchResult:
-    """A* (f = g + h, ties to lower h, then first generated) with partial expansion."""
+               observer: SearchObserver | None = None, weight: float = 1,
+               upper: float = math.inf) -> SearchResult:
+    """A* (f = g + h, ties to lower h, then first generated) with partial expansion.
+
+    `weight` W > 1 orders by g + W*h instead (weighted A*: plans within a factor W of the
+    optimum, found much sooner). `upper`: only plans shorter than it are wanted, so a state
+    with g + h >= upper is not kept (h admissible: every plan through it is that long); the
+    status is "unsolvable" when no shorter plan exists. With W = 1, `extra["lower_bound"]`
+    is the largest key popped, a proven lower bound on the optimum while no plan shorter
+    than `upper` is found: as argued above, while a plan of length C* < upper exists some
+    open entry has key <= C*, and a pop takes the least key (stale entries only lower it).
+    """
     guard = Guard(limits)
     h0 = guard.bounded(heuristic)(initial)
+    if h0 >= upper:
+        return SearchResult("unsolvable", None, 0, 0, guard.elapsed(), 1, extra={"lower_bound": h0})
     table = StateTable(world, initial)
     root = table.key(initial)
     table.record(root, 0, None)
     node_ids = {root: 0} if observer is not None else None
     frontier = OpenList()
-    frontier.push((h0, h0, 0), root)
+    frontier.push((weight * h0, h0, 0), root)
+    lower = h0
     # Cursor ids are negative, state keys never are: one open list holds both.
     cursors: dict[int, tuple] = {}
     next_cursor = -1
@@ -84,6 +97,8 @@ def lazy_astar(world: World, initial: State, goal: Goal, heuristic: Callable[[St
         observer.generated(0, None, None, initial, 0, h0, False)
     while frontier:
         priority, key = frontier.pop()
+        if weight == 1 and priority[0] > lower and not guard.out_of_time():
+            lower = priority[0]  # (past the deadline children are keyed inf, unevaluated)
         if key >= 0:
             g = priority[2]
             if table.is_closed(key) or g > table.g(key):
@@ -93,17 +108,20 @@ def lazy_astar(world: World, initial: State, goal: Goal, heuristic: Callable[[St
                 children, move, h = tentative.pop(key)
                 if h is None:
                     h = children.evaluate(move, state) if not guard.out_of_time() else math.inf
-                if g + h > priority[0]:
-                    frontier.push((g + h, h, g), key)
+                if g + weight * h > priority[0]:
+                    if g + h < upper:
+                        frontier.push((g + weight * h, h, g), key)
                     continue
             if goal.satisfied_by(world, state):
                 plan, keys = table.path(key)
                 if observer is not None:
                     observer.solved([node_ids[k] for k in keys])
-                return SearchResult("solved", plan, expanded, generated, guard.elapsed(), len(table))
+                return SearchResult("solved", plan, expanded, generated, guard.elapsed(), len(table),
+                                    extra={"lower_bound": g} if weight == 1 else {})
             stop = guard.check(expanded)
             if stop:
-                return SearchResult(stop[0], None, expanded, generated, guard.elapsed(), len(table), stop[1])
+                return SearchResult(stop[0], None, expanded, generated, guard.elapsed(), len(table),
+                                    stop[1], {"lower_bound": lower} if weight == 1 else {})
             table.close(key)
             expanded += 1
             node = node_ids[key] if observer is not None else None
@@ -117,7 +135,8 @@ def lazy_astar(world: World, initial: State, goal: Goal, heuristic: Callable[[St
                 continue  # its node was reached more cheaply since and has a newer cursor
             if guard.out_of_time():
                 stop = guard.check(expanded)
-                return SearchResult(stop[0], None, expanded, generated, guard.elapsed(), len(table), stop[1])
+                return SearchResult(stop[0], None, expanded, generated, guard.elapsed(), len(table),
+                                    stop[1], {"lower_bound": lower} if weight == 1 else {})
         children, parent, g, node, last = cursor
         bound, child_g = priority[0], g + 1
         for move, child in children:
@@ -136,7 +155,7 @@ def lazy_astar(world: World, initial: State, goal: Goal, heuristic: Callable[[St
             value = h if exact or observer is None else children.evaluate(move, child)
             if observer is not None:
                 observer.generated(generated, node, move, child, child_g, value, duplicate)
-            if duplicate:
+            if duplicate or child_g + h >= upper:
                 continue
             table.record(child_key, child_g, move)  # also reopens it if it was closed
             if observer is not None:
@@ -145,11 +164,12 @@ def lazy_astar(world: World, initial: State, goal: Goal, heuristic: Callable[[St
                 tentative.pop(child_key, None)
             else:
                 tentative[child_key] = (children, move, None if observer is None else value)
-            frontier.push((child_g + h, h, child_g), child_key)
-            if child_g + h <= bound:
+            frontier.push((child_g + weight * h, h, child_g), child_key)
+            if child_g + weight * h <= bound:
                 break  # it goes before this cursor: the rest can wait
         else:
             continue  # every child generated: the cursor is spent
         cursors[key] = cursor
         frontier.push(priority, key)
-    return SearchResult("unsolvable", None, expanded, generated, guard.elapsed(), len(table))
+    return SearchResult("unsolvable", None, expanded, generated, guard.elapsed(), len(table),
+                        extra={"lower_bound": upper} if weight == 1 else {})

@@ -1,0 +1,111 @@
+"""The anytime planner (planners/anytime.py), its lower bound (search/lazy.py's popped keys
+under an upper bound) and the plan shortening it starts from (planners/shorten.py): on
+small problems the bound never exceeds the exact optimum, a proof of optimality is right,
+and every plan is valid by bwplan's independent validator."""
+import json
+
+import pytest
+
+from blockworld.bench.generate import generate
+from blockworld.pddl.check import check_domain
+from blockworld.pddl.syntax import parse_pddl
+from blockworld.planners.shorten import replay, shorten
+from blockworld.planners.towers import towers_plan
+from blockworld.registry.entries import HEURISTICS
+from blockworld.search import Limits
+from blockworld.search.exact import distances_to_goal
+from blockworld.search.lazy import lazy_astar
+from blockworld.solve import solve
+from blockworld.task.ground import builtin_domain, ground
+from blockworld.task.plan import validate_task
+from conftest import run_cli
+
+# (blocks, places, seed, partial): 3-6 blocks, 2-4 places, complete and partial goals
+SMALL = [(4, 2, 29, False), (4, 3, 3, True), (5, 3, 6, False), (5, 3, 7, True),
+         (5, 4, 8, False), (6, 2, 28, False), (6, 3, 11, False), (6, 4, 2, True)]
+
+
+def task_for(blocks, places, seed, partial=False):
+    domain = builtin_domain()
+    return ground(domain, parse_pddl(generate(blocks, places, seed, partial)), check_domain(domain))
+
+
+@pytest.mark.parametrize("blocks,places,seed,partial", SMALL)
+def test_lower_bound_never_exceeds_the_optimum_at_any_cut(blocks, places, seed, partial):
+    # Stop the lazy A* after k expansions, for every k until it solves: the bound it reports
+    # is at most the exact optimum, and with an upper bound above the optimum too.
+    task = task_for(blocks, places, seed, partial)
+    optimum = distances_to_goal(task.world, task.initial, task.goal)[task.initial]
+    h = HEURISTICS.get("deadlocks").make(task.world, task.goal)
+    for upper in (float("inf"), optimum + 1, optimum + 3):
+        k = 1
+        while True:
+            found = lazy_astar(task.world, task.initial, task.goal, h, h.ordered_successors,
+                               Limits(max_expansions=k), upper=upper)
+            assert found.extra["lower_bound"] <= optimum
+            if found.status == "solved":
+                assert len(found.plan) == optimum == found.extra["lower_bound"]
+                break
+            assert found.status == "limit"
+            k += 1
+
+
+@pytest.mark.parametrize("blocks,places,seed,partial", SMALL)
+def test_an_upper_bound_at_the_optimum_proves_no_shorter_plan(blocks, places, seed, partial):
+    task = task_for(blocks, places, seed, partial)
+    optimum = distances_to_goal(task.world, task.initial, task.goal)[task.initial]
+    h = HEURISTICS.get("deadlocks").make(task.world, task.goal)
+    found = lazy_astar(task.world, task.initial, task.goal, h, h.ordered_successors, upper=optimum)
+    assert found.status == "unsolvable" and found.extra["lower_bound"] == optimum
+
+
+@pytest.mark.parametrize("blocks,places,seed,partial", SMALL)
+def test_anytime_returns_the_optimum_proven_and_valid(blocks, places, seed, partial):
+    task = task_for(blocks, places, seed, partial)
+    optimum = distances_to_goal(task.world, task.initial, task.goal)[task.initial]
+    result = solve(task, "anytime")
+    assert result.status == "solved" and result.length == optimum
+    assert result.extra == {"lower_bound": optimum, "optimal": True}
+    assert validate_task(task, result.plan).valid
+    assert solve(task, "astar").length == result.length  # optimal planners agree
+
+
+@pytest.mark.parametrize("blocks,places,seed", [(10, 3, 1), (12, 4, 2), (14, 4, 5)])
+def test_anytime_at_a_limit_keeps_a_valid_plan_and_a_lower_bound(blocks, places, seed):
+    task = task_for(blocks, places, seed)
+    h0 = HEURISTICS.get("deadlocks").make(task.world, task.goal)(task.initial)
+    result = solve(task, "anytime", limits=Limits(max_expansions=3))
+    assert result.status == "solved" and validate_task(task, result.plan).valid
+    lower = result.extra["lower_bound"]
+    assert h0 <= lower <= result.length
+    assert result.extra["optimal"] == (lower == result.length)
+    if not result.extra["optimal"]:
+        assert "not proven optimal" in result.reason
+    full = solve(task, "astar")  # the bound is below the optimum, the plan not shorter
+    assert lower <= full.length <= result.length
+
+
+@pytest.mark.parametrize("blocks,places,seed,partial", SMALL + [(12, 4, 2, False), (16, 5, 3, True)])
+def test_shortened_towers_plans_stay_plans(blocks, places, seed, partial):
+    task = task_for(blocks, places, seed, partial)
+    plan = tuple(towers_plan(task.world, task.initial, task.goal))
+    short = shorten(task.world, task.initial, task.goal, plan)
+    assert len(short) <= len(plan)
+    assert replay(task.world, task.initial, task.goal, list(short))
+    from blockworld.task.plan import Plan
+    assert validate_task(task, Plan.from_moves(task.world, short)).valid
+
+
+def test_cli_anytime_prints_the_bound(tmp_path):
+    problem = tmp_path / "p.pddl"
+    problem.write_text(generate(12, 4, 2))
+    cut = run_cli("run", problem, "--anytime", "--max-expansions", "2")
+    assert cut.returncode == 0, cut.stderr
+    assert "optimum \u2265" in cut.stdout or "proven optimal" in cut.stdout
+    full = run_cli("run", problem, "--anytime", "--json")
+    payload = json.loads(full.stdout)
+    assert payload["optimal"] is True and payload["lower_bound"] == payload["length"]
+    text = run_cli("run", problem, "--anytime").stdout.splitlines()
+    assert text[-2] == f"length {payload['length']}, proven optimal"
+    wrong = run_cli("run", problem, "--anytime", "--planner", "bfs")
+    assert wrong.returncode == 2 and "--anytime" in wrong.stderr

@@ -4,19 +4,22 @@ For each size BLOCKSxPLACES it writes seeded random problems (`bwplan generate`,
 1..N), runs `bwplan run PROBLEM --json` on each in its own process (with --timeout and
 --max-memory), validates every plan with bwplan's independent validator, and prints one
 line per size: solved (optimal, or for an anytime size: proven optimal), median and worst
-wall seconds, median CPU seconds, peak memory (the largest process, from wait4), and for
+wall and CPU seconds (an unsolved run counts with the time it was stopped at), peak memory (the largest process, from wait4), and for
 anytime sizes the median and largest gap (L - LB) / LB between the plan and the proven
 lower bound. Wall times on a shared machine are loaded ones: the load average is printed.
 
 Usage:
   python scripts/bench_fewplaces.py [--seeds 20] [--timeout 60] [--max-memory 2048]
-      [--sizes 18x4,20x6,24x6,30x8,40x10,60x15:anytime] [--anytime-timeout 30] [--out FILE.json]
+      [--sizes 18x4,20x6,24x6,30x8,40x10,60x15:anytime] [--anytime-timeout 30]
+      [--cpu-limit SECONDS] [--out FILE.json]
 """
 from __future__ import annotations
 
 import argparse
 import json
+import math
 import os
+import resource
 import statistics
 import subprocess
 import sys
@@ -29,11 +32,17 @@ import blockworld as bw
 BWPLAN = [sys.executable, "-m", "blockworld"]
 
 
-def run(command: list[str], timeout: float) -> tuple[int, bytes, float, float, float]:
-    """(exit code, stdout, wall s, CPU s, peak MB) of one whole process; killed past timeout."""
+def run(command: list[str], timeout: float, cpu: float | None = None
+        ) -> tuple[int, bytes, float, float, float]:
+    """(exit code, stdout, wall s, CPU s, peak MB) of one whole process; killed past timeout
+    wall seconds, or past `cpu` CPU seconds (RLIMIT_CPU: a bound a loaded machine keeps)."""
+    def limit() -> None:
+        if cpu is not None:
+            resource.setrlimit(resource.RLIMIT_CPU, (math.ceil(cpu), math.ceil(cpu) + 1))
+
     start = time.perf_counter()
     with tempfile.TemporaryFile() as out:
-        child = subprocess.Popen(command, stdout=out, stderr=subprocess.DEVNULL)
+        child = subprocess.Popen(command, stdout=out, stderr=subprocess.DEVNULL, preexec_fn=limit)
         deadline = start + timeout
         while True:
             pid, status, usage = os.wait4(child.pid, os.WNOHANG)
@@ -49,12 +58,12 @@ def run(command: list[str], timeout: float) -> tuple[int, bytes, float, float, f
     return child.returncode, text, wall, usage.ru_utime + usage.ru_stime, usage.ru_maxrss / 1024
 
 
-def one(problem: Path, anytime: bool, timeout: float, memory: float) -> dict:
+def one(problem: Path, anytime: bool, timeout: float, memory: float, cpu_limit: float | None) -> dict:
     command = [*BWPLAN, "run", str(problem), "--json", "-q", "--timeout", f"{timeout:g}",
                "--max-memory", f"{memory:g}"]
     if anytime:
         command.append("--anytime")
-    code, text, wall, cpu, peak = run(command, timeout + 30)
+    code, text, wall, cpu, peak = run(command, timeout + 30, None if anytime else cpu_limit)
     row = {"problem": problem.stem, "exit": code, "wall": wall, "cpu": cpu, "memory_mb": peak,
            "status": None, "length": None, "valid": None, "lower_bound": None, "optimal": None}
     try:
@@ -88,12 +97,11 @@ def line(blocks: int, places: int, rows: list[dict], anytime: bool) -> str:
     else:
         solved = sum(r["status"] == "solved" and bool(r["valid"]) for r in rows)
         gap = "-"
-    wall = sorted(r["wall"] for r in rows)
-    unsolved = len(rows) - solved
-    worst = f"{wall[-1]:.2f} s" if not unsolved or anytime else f"> {wall[-1]:.0f} s (timeout)"
+    wall, cpu = sorted(r["wall"] for r in rows), sorted(r["cpu"] for r in rows)
+    unsolved = "" if solved == len(rows) or anytime else " (some unsolved)"
     return (f"| {blocks} | {places} | {'anytime' if anytime else 'optimal'} | {solved}/{len(rows)} "
-            f"| {statistics.median(wall):.2f} s | {worst} "
-            f"| {statistics.median(r['cpu'] for r in rows):.2f} s "
+            f"| {statistics.median(wall):.2f} s | {wall[-1]:.2f} s{unsolved} "
+            f"| {statistics.median(cpu):.2f} s | {cpu[-1]:.2f} s{unsolved} "
             f"| {max(r['memory_mb'] for r in rows):.0f} MB | {gap} |")
 
 
@@ -104,6 +112,9 @@ def main() -> None:
     parser.add_argument("--timeout", type=float, default=60.0)
     parser.add_argument("--anytime-timeout", type=float, default=30.0)
     parser.add_argument("--max-memory", type=float, default=2048.0)
+    parser.add_argument("--cpu-limit", type=float,
+                        help="also stop an optimal run after this many CPU seconds (on a loaded "
+                             "machine wall time says little); --timeout stays the wall bound")
     parser.add_argument("--out", help="write every run as JSON here")
     args = parser.parse_args()
     results, lines = [], []
@@ -119,7 +130,7 @@ def main() -> None:
                 subprocess.run([*BWPLAN, "generate", "-n", str(blocks), "-m", str(places),
                                 "--seed", str(seed), "-o", str(problem)], check=True)
                 row = one(problem, anytime, args.anytime_timeout if anytime else args.timeout,
-                          args.max_memory)
+                          args.max_memory, args.cpu_limit)
                 row.update(blocks=blocks, places=places, seed=seed, anytime=anytime)
                 print(json.dumps(row), file=sys.stderr, flush=True)
                 rows.append(row)
@@ -127,9 +138,9 @@ def main() -> None:
             lines.append(line(blocks, places, rows, anytime))
             print(lines[-1], flush=True)
     print(f"load average at end {os.getloadavg()[0]:.1f}")
-    print("| blocks | places | mode | solved | median wall | worst wall | median CPU | peak memory "
-          "| anytime gap |")
-    print("|---|---|---|---|---|---|---|---|---|")
+    print("| blocks | places | mode | solved | median wall | worst wall | median CPU | worst CPU "
+          "| peak memory | anytime gap |")
+    print("|---|---|---|---|---|---|---|---|---|---|")
     print("\n".join(lines))
     if args.out:
         Path(args.out).write_text(json.dumps(results, indent=1))

@@ -1,21 +1,27 @@
-"""`anytime`: a plan at once, then a proof: the best plan found and a proven lower bound.
+"""`anytime`: a plan at once, then better ones and a proof: at its deadline the best plan
+found and a proven lower bound on the optimum.
 
 1. The `towers` plan (polynomial), shortened by merging a block's consecutive moves
-   (`shorten`): the incumbent, of length U.
-2. The lazy A* with the admissible heuristic (`search.lazy`), keeping only states with
-   g + h < U: it looks for a shorter plan, and the keys it pops are lower bounds.
+   (`shorten`): the first incumbent, of length U.
+2. Weighted lazy A* (`search.lazy`, W = 3, then 2 and 1.5 while time is left; each given
+   at most 2/3 of what is left of --timeout, and without one only W = 3), each keeping
+   only states with g + h < U: a plan it finds (shortened) is the new incumbent.
+3. The lazy A* (W = 1), with the same cut, for the rest of the time: it finds the optimum
+   or proves a lower bound.
 
-What it returns, with `extra["lower_bound"]` (LB) and `extra["optimal"]`:
-- A* finds a plan: it is optimal (A* with an admissible h and only the cut g + h >= U,
-  which removes no plan shorter than U), LB = its length.
-- A* runs out of states: no plan is shorter than U, so the incumbent is optimal, LB = U.
+The cut g + h >= U removes no plan shorter than U (h is admissible), so a phase that runs
+out of states proves that no plan is shorter than U: the incumbent is optimal. What it
+returns, with `extra["lower_bound"]` (LB) and `extra["optimal"]`:
+- A* finds a plan: it is optimal (A* with an admissible h and a cut that keeps every plan
+  shorter than U), LB = its length.
+- A phase runs out of states: the incumbent is optimal, LB = U.
 - A limit stops A*: the incumbent, status `solved` (a valid plan), LB = the larger of h at
   the root and the largest key A* popped (each a lower bound, `lazy_astar`'s docstring),
   and `reason` says the optimum was not proven. Without an incumbent (the towers phase
   itself was stopped), the limit's status, with LB.
---max-expansions counts A*'s expansions only (the towers phase, a few hundred steps, runs
-under the time and memory limits). The heuristic must be admissible (the CLI's default, deadlocks, is); the lower bound rests
-on it.
+--max-expansions bounds each search phase (the towers phase, a few hundred steps, runs
+under the time and memory limits). The heuristic must be admissible (the CLI's default,
+deadlocks, is): the lower bound and the proofs rest on it.
 """
 from __future__ import annotations
 
@@ -27,6 +33,7 @@ from ..heuristics.base import HeuristicFn
 from ..search import Guard, Limits, SearchObserver, SearchResult
 from ..search.lazy import lazy_astar
 from ..task.ground import Task
+from ..task.world import Move
 from .builtin import VectorPlanner
 from .shorten import shorten
 from .towers import TOWERS
@@ -47,26 +54,55 @@ class AnytimePlanner(VectorPlanner):
         if heuristic is None or order is None:
             raise UsageError("planner 'anytime' needs a heuristic that orders successors "
                              "(deadlocks or in-position)")
-        left = None if limits.timeout is None else max(limits.timeout - guard.elapsed(), 1e-3)
+        expanded, generated = first.expanded, first.generated
+        for weight in WEIGHTS if limits.timeout is not None else WEIGHTS[:1]:
+            left = self._left(limits, guard)
+            if left is not None and left <= 0:
+                break
+            share = None if left is None else left * 2 / 3
+            found = lazy_astar(world, task.initial, task.goal, heuristic, order,
+                               replace(limits, timeout=share), upper=upper, weight=weight)
+            expanded, generated = expanded + found.expanded, generated + found.generated
+            if found.status == "solved":
+                incumbent = shorten(world, task.initial, task.goal, found.plan)
+                upper = len(incumbent)
+            elif found.status == "unsolvable":  # no plan shorter than the incumbent
+                return self._result(incumbent, upper, expanded, generated, guard, found.stored, "")
+            elif found.reason.startswith("reached --max-memory"):
+                break
+        left = self._left(limits, guard)
         found = lazy_astar(world, task.initial, task.goal, heuristic, order,
-                           replace(limits, timeout=left), observer, upper=upper)
-        expanded, generated = first.expanded + found.expanded, first.generated + found.generated
+                           replace(limits, timeout=None if left is None else max(left, 1e-3)),
+                           observer, upper=upper)
+        expanded, generated = expanded + found.expanded, generated + found.generated
         lower = found.extra.get("lower_bound", 0)
         if found.status == "solved":
-            plan, lower, reason = found.plan, len(found.plan), ""
-        elif found.status == "unsolvable":
-            plan, lower, reason = incumbent, upper, ""
-        else:
-            plan = incumbent
-            reason = (f"{found.reason}: best plan found, not proven optimal "
-                      f"(optimum >= {lower:g})")
-        if plan is None:
+            return self._result(found.plan, len(found.plan), expanded, generated, guard,
+                                found.stored, "")
+        if found.status == "unsolvable":
+            return self._result(incumbent, upper, expanded, generated, guard, found.stored, "")
+        if incumbent is None:
             return SearchResult(found.status, None, expanded, generated, guard.elapsed(),
                                 found.stored, found.reason, {"lower_bound": lower, "optimal": False})
-        return SearchResult("solved", plan, expanded, generated, guard.elapsed(), found.stored,
-                            reason, {"lower_bound": lower, "optimal": lower >= len(plan)})
+        reason = f"{found.reason}: best plan found, not proven optimal (optimum >= {lower:g})"
+        return self._result(incumbent, lower, expanded, generated, guard, found.stored, reason)
+
+    @staticmethod
+    def _left(limits: Limits, guard: Guard) -> float | None:
+        return None if limits.timeout is None else limits.timeout - guard.elapsed()
+
+    @staticmethod
+    def _result(plan: tuple[Move, ...] | None, lower: float, expanded: int, generated: int,
+                guard: Guard, stored: int, reason: str) -> SearchResult:
+        if plan is None:  # a search ran out of states with no incumbent: there is no plan
+            return SearchResult("unsolvable", None, expanded, generated, guard.elapsed(), stored)
+        return SearchResult("solved", plan, expanded, generated, guard.elapsed(), stored, reason,
+                            {"lower_bound": lower, "optimal": lower >= len(plan)})
 
 
-ANYTIME = AnytimePlanner("anytime", "a plan at once (towers, shortened), then A* for a shorter one "
-                         "and a proven lower bound; returns the best plan at the deadline",
+WEIGHTS = (3, 2, 1.5)  # the weighted phases, greediest first
+
+
+ANYTIME = AnytimePlanner("anytime", "a plan at once (towers, shortened), then weighted A* for "
+                         "better ones and A* for a proven lower bound; the best plan at --timeout",
                          optimal=False, complete=True, uses_heuristic=True)

@@ -3,11 +3,13 @@ found and a proven lower bound on the optimum.
 
 1. The `towers` plan (polynomial), shortened by merging a block's consecutive moves
    (`shorten`): the first incumbent, of length U.
-2. Weighted lazy A* (`search.lazy`, W = 3, then 2 and 1.5 while time is left; each given
-   at most 2/3 of what is left of --timeout, and without one only W = 3), each keeping
-   only states with g + h < U: a plan it finds (shortened) is the new incumbent.
-3. The lazy A* (W = 1), with the same cut, for the rest of the time: it finds the optimum
-   or proves a lower bound.
+2. Weighted lazy A* (`search.lazy`): W = 3 for at most half of what is left of --timeout,
+   then W = 2 for at most a third of what is left then (without --timeout, W = 3 alone,
+   to its end), each keeping only states with g + h < U: a plan it finds (shortened) is
+   the new incumbent.
+3. The lazy A* (W = 1), with the same cut, for the rest of the time (at least a third):
+   it finds the optimum or proves a lower bound; on small problems it is what proves the
+   optimum, on large ones the weighted phases are what shorten the plan.
 
 The cut g + h >= U removes no plan shorter than U (h is admissible), so a phase that runs
 out of states proves that no plan is shorter than U: the incumbent is optimal. What it
@@ -55,11 +57,11 @@ class AnytimePlanner(VectorPlanner):
             raise UsageError("planner 'anytime' needs a heuristic that orders successors "
                              "(deadlocks or in-position)")
         expanded, generated = first.expanded, first.generated
-        for weight in WEIGHTS if limits.timeout is not None else WEIGHTS[:1]:
+        for weight, part in PHASES if limits.timeout is not None else PHASES[:1]:
             left = self._left(limits, guard)
             if left is not None and left <= 0:
                 break
-            share = None if left is None else left * 2 / 3
+            share = None if left is None else left * part
             found = lazy_astar(world, task.initial, task.goal, heuristic, order,
                                replace(limits, timeout=share), upper=upper, weight=weight)
             expanded, generated = expanded + found.expanded, generated + found.generated
@@ -100,7 +102,7 @@ class AnytimePlanner(VectorPlanner):
                             {"lower_bound": lower, "optimal": lower >= len(plan)})
 
 
-WEIGHTS = (3, 2, 1.5)  # the weighted phases, greediest first
+PHASES = ((3, 1 / 2), (2, 1 / 3))  # weighted phases: W, and the part of the time left it may use
 
 
 ANYTIME = AnytimePlanner("anytime", "a plan at once (towers, shortened), then weighted A* for "

@@ -22,16 +22,16 @@ returns, with `extra["lower_bound"]` (LB) and `extra["optimal"]`:
   and `reason` says the optimum was not proven. Without an incumbent (the towers phase
   itself was stopped), the limit's status, with LB.
 --max-expansions bounds each search phase (the towers phase, a few hundred steps, runs
-under the time and memory limits). The heuristic must be admissible (the CLI's default,
-deadlocks, is): the lower bound and the proofs rest on it.
+under the time and memory limits). The heuristic is always `deadlocks` (it takes no
+--heuristic): the lower bound and the proofs rest on its admissibility.
 """
 from __future__ import annotations
 
 import math
 from dataclasses import replace
 
-from ..errors import UsageError
 from ..heuristics.base import HeuristicFn
+from ..heuristics.deadlocks import make_deadlock_bound
 from ..search import Guard, Limits, SearchObserver, SearchResult
 from ..search.lazy import lazy_astar
 from ..task.ground import Task
@@ -52,10 +52,8 @@ class AnytimePlanner(VectorPlanner):
         if first.plan is not None:
             incumbent = shorten(world, task.initial, task.goal, first.plan)
         upper = math.inf if incumbent is None else len(incumbent)
-        order = getattr(heuristic, "ordered_successors", None)
-        if heuristic is None or order is None:
-            raise UsageError("planner 'anytime' needs a heuristic that orders successors "
-                             "(deadlocks or in-position)")
+        bound = make_deadlock_bound(world, task.goal)  # its own: admissible, orders children
+        heuristic, order = bound, bound.ordered_successors
         expanded, generated = first.expanded, first.generated
         for weight, part in PHASES if limits.timeout is not None else PHASES[:1]:
             left = self._left(limits, guard)
@@ -107,4 +105,4 @@ PHASES = ((3, 1 / 2), (2, 1 / 3))  # weighted phases: W, and the part of the tim
 
 ANYTIME = AnytimePlanner("anytime", "a plan at once (towers, shortened), then weighted A* for "
                          "better ones and A* for a proven lower bound; the best plan at --timeout",
-                         optimal=False, complete=True, uses_heuristic=True)
+                         optimal=False, complete=True, uses_heuristic=False)

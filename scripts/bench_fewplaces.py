@@ -65,13 +65,13 @@ def one(problem: Path, anytime: bool, timeout: float, memory: float, cpu_limit: 
         command.append("--anytime")
     code, text, wall, cpu, peak = run(command, timeout + 30, None if anytime else cpu_limit)
     row = {"problem": problem.stem, "exit": code, "wall": wall, "cpu": cpu, "memory_mb": peak,
-           "status": None, "length": None, "valid": None, "lower_bound": None, "optimal": None}
+           "status": None, "length": None, "valid": None, "lower_bound": None, "proven_optimal": None}
     try:
         payload = json.loads(text)
     except ValueError:
         return row
     row.update(status=payload["status"], length=payload.get("length"),
-               lower_bound=payload.get("lower_bound"), optimal=payload.get("optimal"))
+               lower_bound=payload.get("lower_bound"), proven_optimal=payload.get("proven_optimal"))
     if payload.get("plan"):
         row["valid"] = _valid(bw.load(problem), payload["plan"])
     return row
@@ -90,7 +90,7 @@ def _valid(task, plan: list[list[str]]) -> bool:
 def line(blocks: int, places: int, rows: list[dict], anytime: bool) -> str:
     if anytime:
         good = [r for r in rows if r["status"] == "solved" and r["valid"]]
-        solved = sum(bool(r["optimal"]) for r in good)
+        solved = sum(bool(r["proven_optimal"]) for r in good)
         gaps = [(r["length"] - r["lower_bound"]) / r["lower_bound"] for r in good]
         gap = (f"median {statistics.median(gaps):.1%}, max {max(gaps):.1%} ({len(good)} plans)"
                if gaps else "no plan")

@@ -15,7 +15,7 @@ from blockworld.registry.entries import HEURISTICS
 from blockworld.search import Limits
 from blockworld.search.exact import distances_to_goal
 from blockworld.search.lazy import lazy_astar
-from blockworld.solve import solve
+from blockworld.api import solve
 from blockworld.task.ground import builtin_domain, ground
 from blockworld.task.plan import validate_task
 from conftest import run_cli
@@ -65,7 +65,7 @@ def test_anytime_returns_the_optimum_proven_and_valid(blocks, places, seed, part
     optimum = distances_to_goal(task.world, task.initial, task.goal)[task.initial]
     result = solve(task, "anytime")
     assert result.status == "solved" and result.length == optimum
-    assert result.extra == {"lower_bound": optimum, "optimal": True}
+    assert (result.lower_bound, result.proven_optimal) == (optimum, True)
     assert validate_task(task, result.plan).valid
     assert solve(task, "astar").length == result.length  # optimal planners agree
 
@@ -76,10 +76,10 @@ def test_anytime_at_a_limit_keeps_a_valid_plan_and_a_lower_bound(blocks, places,
     h0 = HEURISTICS.get("deadlocks").make(task.world, task.goal)(task.initial)
     result = solve(task, "anytime", limits=Limits(max_expansions=3))
     assert result.status == "solved" and validate_task(task, result.plan).valid
-    lower = result.extra["lower_bound"]
+    lower = result.lower_bound
     assert h0 <= lower <= result.length
-    assert result.extra["optimal"] == (lower == result.length)
-    if not result.extra["optimal"]:
+    assert result.proven_optimal == (lower == result.length)
+    if not result.proven_optimal:
         assert "not proven optimal" in result.reason
     full = solve(task, "astar")  # the bound is below the optimum, the plan not shorter
     assert lower <= full.length <= result.length
@@ -104,7 +104,7 @@ def test_cli_anytime_prints_the_bound(tmp_path):
     assert "optimum \u2265" in cut.stdout or "proven optimal" in cut.stdout
     full = run_cli("run", problem, "--anytime", "--json")
     payload = json.loads(full.stdout)
-    assert payload["optimal"] is True and payload["lower_bound"] == payload["length"]
+    assert payload["proven_optimal"] is True and payload["lower_bound"] == payload["length"]
     text = run_cli("run", problem, "--anytime").stdout.splitlines()
     assert text[-2] == f"length {payload['length']}, proven optimal"
     wrong = run_cli("run", problem, "--anytime", "--planner", "bfs")

@@ -26,7 +26,7 @@ def fmt(file, in_place, domain_path, strict):
     """
     from ..storage.files import write_atomic
     from ..pddl.write import write_pddl
-    from ..solve import read_checked
+    from ..task.load import read_checked
 
     model, warnings = read_checked(file, domain_path, strict)
     echo_warnings(warnings)
@@ -50,8 +50,8 @@ def import_ipc(file, places, output):
 
     \b
     Examples:
-      bwplan import-ipc ../shared/benchmarks/ipc2000-blocks/probBLOCKS-4-0.pddl -o blocks-4-0.pddl
-      bwplan import-ipc ../shared/benchmarks/ipc2000-blocks/probBLOCKS-9-0.pddl --places 5
+      bwplan import-ipc problems/ipc2000-blocks/probBLOCKS-4-0.pddl -o blocks-4-0.pddl
+      bwplan import-ipc problems/ipc2000-blocks/probBLOCKS-9-0.pddl --places 5
     """
     from ..bench.ipc import convert_file
     from ..storage.files import write_atomic

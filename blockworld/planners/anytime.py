@@ -13,7 +13,7 @@ found and a proven lower bound on the optimum.
 
 The cut g + h >= U removes no plan shorter than U (h is admissible), so a phase that runs
 out of states proves that no plan is shorter than U: the incumbent is optimal. What it
-returns, with `extra["lower_bound"]` (LB) and `extra["optimal"]`:
+returns, with `extra["lower_bound"]` (LB) and `extra["proven_optimal"]`:
 - A* finds a plan: it is optimal (A* with an admissible h and a cut that keeps every plan
   shorter than U), LB = its length.
 - A phase runs out of states: the incumbent is optimal, LB = U.
@@ -83,7 +83,7 @@ class AnytimePlanner(VectorPlanner):
             return self._result(incumbent, upper, expanded, generated, guard, found.stored, "")
         if incumbent is None:
             return SearchResult(found.status, None, expanded, generated, guard.elapsed(),
-                                found.stored, found.reason, {"lower_bound": lower, "optimal": False})
+                                found.stored, found.reason, {"lower_bound": lower, "proven_optimal": False})
         reason = f"{found.reason}: best plan found, not proven optimal (optimum >= {lower:g})"
         return self._result(incumbent, lower, expanded, generated, guard, found.stored, reason)
 
@@ -97,7 +97,7 @@ class AnytimePlanner(VectorPlanner):
         if plan is None:  # a search ran out of states with no incumbent: there is no plan
             return SearchResult("unsolvable", None, expanded, generated, guard.elapsed(), stored)
         return SearchResult("solved", plan, expanded, generated, guard.elapsed(), stored, reason,
-                            {"lower_bound": lower, "optimal": lower >= len(plan)})
+                            {"lower_bound": lower, "proven_optimal": lower >= len(plan)})
 
 
 PHASES = ((3, 1 / 2), (2, 1 / 3))  # weighted phases: W, and the part of the time left it may use

@@ -67,7 +67,7 @@ def run(problem, domain_path, planner, heuristic, weight, anytime, as_json, plan
       bwplan run problems/paper-example.pddl --tree fig3.png --tree-depth 1
       bwplan run problems/paper-example.pddl --tree tree.html
       bwplan run problems/experiment.pddl --assign trial1 --gantt trial1.png
-      bwplan run problems/larger.pddl --anytime --timeout 30
+      bwplan run problems/larger.pddl --anytime --timeout 5
     """
     from ..storage.files import write_atomic
     from .progress import progress_line

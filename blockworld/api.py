@@ -104,8 +104,10 @@ def solve(task: Task, planner: str = DEFAULT_PLANNER, heuristic: str | None = No
     if plan is not None and not isinstance(plan, Plan):
         assert task.world is not None, "moves come from vector planners, which need a world"
         plan = Plan.from_moves(task.world, plan)
+    proven = found.extra.get("proven_optimal")  # planners that prove a bound say both
     return Result(cast(Status, found.status), planner, heuristic_name, plan, found.expanded,
-                  found.generated, found.seconds, found.reason)
+                  found.generated, found.seconds, found.reason,
+                  found.extra.get("lower_bound") if proven is not None else None, proven)
 
 
 def _who_can(task: Task) -> str:

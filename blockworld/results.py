@@ -38,7 +38,13 @@ class Result:
     seconds: float
     """The planner's own time: the search, not reading the problem."""
     reason: str = ""
-    """What stopped a search that ended in `timeout` or `limit`."""
+    """What stopped a search that ended in `timeout` or `limit`, or (`anytime`) why the plan
+    is not proven optimal."""
+    lower_bound: float | None = None
+    """A proven lower bound on the optimal plan's length, from planners that prove one
+    (`anytime`); None from the others."""
+    proven_optimal: bool | None = None
+    """With a `lower_bound`: the plan's length is that bound, so the plan is optimal."""
 
     @property
     def length(self) -> int | None:
@@ -54,6 +60,9 @@ class Result:
             "seconds": round(self.seconds, 6)}
         if self.reason:
             found["reason"] = self.reason
+        if self.lower_bound is not None:
+            found["lower_bound"] = self.lower_bound
+            found["proven_optimal"] = self.proven_optimal
         return found
 
 

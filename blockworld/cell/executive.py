@@ -22,12 +22,13 @@ from ..hrc.cellfile import CellFile
 from ..hrc.instructions import instruction
 from ..registry.entries import DEFAULT_HEURISTIC, DEFAULT_PLANNER
 from ..task.world import State
-from .errors import BadRequest, NotActive, UnknownStep
+from .errors import BadRequest, NotActive, NotSeen, UnknownStep
 from .log import EventLog
 from .planning import Unreachable, replan
 from .robots.base import Done, RobotDriver
 from .schedule import Schedule, Step, rebuild_schedule, robot_move
-from .state import entries_from, task_from, vectors
+from .scene import scene
+from .state import differences, entries_from, task_from, vectors
 from .view import snapshot
 
 FINAL = ("completed", "failed", "stopped")
@@ -46,9 +47,12 @@ class Settings:
     policy: str = "trial1"
     cell: str | None = None
     robot: str = "sim"
-    operator: str = "screen"       # "screen": a person presses Done; "sim": pressed by itself
+    operator: str = "screen"       # "screen": a person presses Done; "sim": pressed by itself;
+                                   # "twin": a person moves the blocks in the digital twin
     speed: float = 1.0
     seed: int | None = None
+    observe: str | None = None     # "camera:SOURCE": an observer watches the cell
+    confirm: str | None = None     # "camera": a Done press counts when the camera sees it
 
 
 def sha256_of(path: str) -> str:
@@ -74,6 +78,10 @@ class Executive:
         self.seq = 0                     # events applied: orders the snapshots a door sends
         self._pending: list[dict] = []   # committed, not yet on disk nor announced
         self._starting: list[Step] = []  # dispatched, to start once the log has it
+        self.seen: State | None = None   # the camera's last reading (observed events by camera)
+        self.note: str | None = None     # how the cell differed from the plan, for the screens
+        self._interrupted: set[int] = set()  # robot steps cut off by a crash, awaiting a person
+        self.mistakes: list[dict] = []   # the twin's placements the instruction did not ask for
 
     # ------------------------------------------------------------ time and events
     def elapsed(self) -> float:
@@ -87,7 +95,8 @@ class Executive:
 
     def _commit(self, kind: str, **fields) -> dict:
         """Apply an event; it reaches the log, the doors and the agents at `_flush`."""
-        event = {"event": kind, "t": round(self.elapsed(), 4), **fields}
+        # wall: the machine's clock, so a resume can tell how long the cell was down
+        event = {"event": kind, "t": round(self.elapsed(), 4), "wall": round(time.time(), 3), **fields}
         self.seq += 1
         self._apply(event)
         self._pending.append(event)
@@ -134,9 +143,20 @@ class Executive:
                 self.finished.clear()
         elif kind == "dispatched":
             step.status, step.started = "active", e["t"]
+            self._interrupted.discard(step.index)
+            if self.status == "paused" and not any(s.status == "failed" for s in self.schedule.steps):
+                self.status, self.reason = "running", None   # an interrupted step taken up again
+        elif kind == "interrupted":
+            if e["then"] == "ask":
+                step.status, self.status, self.reason = "failed", "paused", e["reason"]
+                self._interrupted.add(step.index)
+            else:
+                step.status, step.started = "waiting", None
         elif kind == "done":
             step.status, step.ended = "done", e["t"]
+            self._interrupted.discard(step.index)
             self.state = self.world.apply(self.state, step.action.move)
+            self.note = None
             if self.status == "paused" and not any(s.status == "failed" for s in self.schedule.steps):
                 self.status, self.reason = "running", None
         elif kind == "failed" and not e["retry"]:
@@ -147,13 +167,22 @@ class Executive:
                 step.text = instruction(self.world, step.action, "robot")
             else:
                 self.status, self.reason = "paused", e["reason"]
+        elif kind == "observed":
+            if e.get("by") == "camera":
+                self.seen = self.world.encode(e["B"] + e["P"])
+        elif kind == "placed":
+            step.placed = e["placed"]
+        elif kind == "mistake":
+            self.mistakes.append(e)
         elif kind == "deviation":
             self.state = self.world.encode(e["B"] + e["P"])
             self.status, self.reason = "replanning", None
+            self.note = e.get("note")
         elif kind == "replanned":
             self.schedule = rebuild_schedule(task_from(self.task, self.state), e["schedule"],
                                              self.cell, e["plan_version"])
             self.status, self.version_started = "running", e["t"]
+            self._interrupted.clear()
         elif kind == "completed":
             self.status = "completed"
         elif kind == "stopped":
@@ -162,15 +191,39 @@ class Executive:
             self._ended = e["t"]
             self.finished.set()
 
-    def replay(self, events: list[dict]) -> None:
-        """Rebuild the state from a log's events (--resume); time goes on from the last."""
+    def replay(self, events: list[dict], overrides: dict | None = None) -> None:
+        """Rebuild the state from a log's events (--resume) and go on.
+
+        The cell clock runs on across the gap: the `resumed` event records the wall seconds
+        since the log's last event (`downtime`), and cell time resumes that much (x speed)
+        later. A robot step that was under way when the log ended (a crash, or a stop while
+        it moved) is marked `interrupted`: with a driver whose moves are `atomic` (the
+        simulation: a move happened exactly when its `done` is logged) it is done again;
+        with a real robot nobody knows where the block is, so the run pauses until a person
+        answers: Done (the block reached its target) or the observed state (still where it
+        was: the robot does the step again; anywhere else: a deviation, a new plan)."""
         for event in events:
             self.seq += 1
             self._apply(event)
-        self._offset = events[-1]["t"]
-        if self.status not in ("completed", "failed"):  # running, or interrupted: go on
-            self._commit("resumed")
-            self._flush()
+        last = events[-1]
+        self._offset = last["t"]
+        if self.status in ("completed", "failed"):
+            return
+        downtime = max(0.0, time.time() - last["wall"])
+        self._offset = last["t"] + downtime * self.settings.speed
+        self._commit("resumed", downtime=round(downtime, 3), overrides=overrides or {})
+        atomic = bool(getattr(self.robot, "atomic", False))
+        for step in self.schedule.steps:
+            if step.agent == "robot" and step.status == "active":
+                what = f"{step.action.block} from {step.action.source} to {step.action.target}"
+                reason = (f"robot step {step.index} ({what}) was under way when the run stopped: "
+                          "the simulation does it again" if atomic else
+                          f"robot step {step.index} ({what}) was under way when the run stopped: "
+                          f"press Done if {step.action.block} is on {step.action.target}, else "
+                          "send the state the cell is in")
+                self._commit("interrupted", plan_version=self.schedule.version, index=step.index,
+                             reason=reason, then="redo" if atomic else "ask")
+        self._flush()
 
     def begin(self, first: Schedule) -> None:
         """Log the `started` event of a new run."""
@@ -180,13 +233,17 @@ class Executive:
                      name=self.task.problem.name, domain=s.domain, planner=s.planner,
                      heuristic=s.heuristic, policy=s.policy, cell=s.cell or "<default cell>",
                      robot=s.robot, operator=s.operator, speed=s.speed, seed=s.seed,
-                     B=b, P=p, schedule=first.record(), planned=first.makespan)
+                     observe=s.observe, confirm=s.confirm, blocks=list(self.world.blocks), places=list(self.world.places), B=b, P=p, schedule=first.record(), planned=first.makespan)
         self._flush()
 
     # ------------------------------------------------------------ the doors' API
     def snapshot(self) -> dict:
         """The state the cell is in (what has been acknowledged): GET /api/state."""
         return snapshot(self)
+
+    def scene(self) -> dict:
+        """The digital twin's geometry (places, block size, the robot): GET /api/scene."""
+        return scene(self.world, self.cell)
 
     async def subscribe(self, keepalive: float | None = None):
         """The state now, as {"event": None, "state": snapshot}, then every change as
@@ -229,6 +286,8 @@ class Executive:
             step = self._step(index)
             if step.agent == "robot" and step.status != "failed":
                 raise NotActive(f"step {index} is the robot's; the robot reports it done")
+            if self.settings.confirm == "camera" and by == "operator":
+                self._confirm(step)
             self._stop_worker(index)
             self._commit("done", plan_version=self.schedule.version, index=index, by=by)
             self._advance()
@@ -238,6 +297,10 @@ class Executive:
         """The operator cannot do step `index`: to the robot if the cell lets it, else pause."""
         if not isinstance(reason, str) or not reason.strip() or len(reason) > 500:
             raise BadRequest("reason must be a non-empty text of at most 500 characters")
+        try:
+            reason.encode("utf-8")
+        except UnicodeEncodeError:
+            raise BadRequest("reason holds a lone surrogate (a \\ud800-\\udfff escape): not text") from None
         async with self._changing():
             step = self._step(index)
             if step.agent != "human" or step.status != "active":
@@ -251,25 +314,103 @@ class Executive:
             self._advance()
             return snapshot(self)
 
-    async def observe(self, B, P) -> dict:
+    def _confirm(self, step: Step) -> None:
+        """NotSeen unless the camera's last reading is the state this step leads to."""
+        expected = self.world.apply(self.state, step.action.move)
+        if self.seen == expected:
+            return
+        if self.seen is None:
+            raise NotSeen(f"the camera has not read the cell yet: step {step.index} is not confirmed")
+        seen = "; ".join(differences(self.world, self.seen, expected)) or "the cell as before"
+        raise NotSeen(f"the camera does not see step {step.index} done: {seen}")
+
+    def _expected(self) -> list[State]:
+        """The states the active steps may leave the cell in (each alone, then all)."""
+        result, state = [], self.state
+        for step in (self.schedule.steps if self.schedule else []):
+            if step.status == "active":
+                result.append(self.world.apply(self.state, step.action.move))
+                state = self.world.apply(state, step.action.move)
+        return result + [state]
+
+    async def observe(self, B, P, by: str = "door", seen_at: float | None = None) -> dict:
         """What the cell really looks like. Equal to the state: nothing changes. Different:
         a deviation, then a new plan from it (plan_version + 1), or the run fails when the
-        goal cannot be reached from there. BadRequest, NotPhysical, NotActive otherwise."""
+        goal cannot be reached from there. BadRequest, NotPhysical, NotActive otherwise.
+
+        `by="camera"`: an observer's reading (first seen at cell time `seen_at`); a state an
+        active step leads to is that step under way (it waits for its Done), not a deviation."""
         async with self._changing():
-            if self.status in FINAL or self.status == "replanning":
-                raise NotActive(f"the run is {self.status}")
-            observed = self.world.encode(entries_from(self.world, B, P))
-            task_from(self.task, observed)  # the grounding check too: NotPhysical, nothing logged
-            self._commit("observed", B=list(B), P=list(P), matches=observed == self.state)
+            observed = self._observed(B, P)
+            under_way = by == "camera" and observed != self.state and observed in self._expected()
+            extra = {"by": by} if by != "door" else {}
+            if seen_at is not None:
+                extra["seen_at"] = round(seen_at, 4)
+            if under_way:
+                extra["under_way"] = True
+            self._commit("observed", B=list(B), P=list(P), matches=observed == self.state, **extra)
             if observed == self.state:
-                return snapshot(self)
-            expected_b, expected_p = vectors(self.world, self.state)
-            for index in list(self._workers):
-                self._stop_worker(index)
-            self._commit("deviation", B=list(B), P=list(P), expected={"B": expected_b, "P": expected_p})
-            self._flush()  # the doors show "replanning" while the planner works
-            await self._replan()
+                # an interrupted robot step whose block is still where it was: do it again
+                for index in sorted(self._interrupted):
+                    self._commit("dispatched", plan_version=self.schedule.version, index=index,
+                                 agent="robot")
+                    self._start_worker(self.schedule.step(index))
+            elif not under_way:
+                await self._deviate(B, P, observed)
             return snapshot(self)
+
+    async def placed(self, B, P) -> dict:
+        """The digital twin's operator put a block down and the twin shows B, P: checked as
+        an observation. The state the active operator step leads to: the step is placed
+        (Done finishes it). The state before it: the block is back, not placed. Anything
+        else is a mistake: logged with what moved, then a deviation and a new plan."""
+        async with self._changing():
+            observed = self._observed(B, P)
+            steps = [s for s in self.schedule.steps if s.agent == "human" and s.status == "active"]
+            for step in steps:
+                if observed == self.world.apply(self.state, step.action.move):
+                    if not step.placed:
+                        self._commit("placed", plan_version=self.schedule.version, index=step.index,
+                                     placed=True)
+                    return snapshot(self)
+            if observed == self.state:
+                for step in steps:
+                    if step.placed:
+                        self._commit("placed", plan_version=self.schedule.version,
+                                     index=step.index, placed=False)
+                return snapshot(self)
+            self._commit("mistake", plan_version=self.schedule.version,
+                         index=steps[0].index if steps else None,
+                         expected=[[s.action.block, s.action.target] for s in steps],
+                         moved=self._moved(observed))
+            await self._deviate(B, P, observed)
+            return snapshot(self)
+
+    def _observed(self, B, P) -> State:
+        """An observed state, checked (BadRequest, NotPhysical, NotActive): nothing logged."""
+        if self.status in FINAL or self.status == "replanning":
+            raise NotActive(f"the run is {self.status}")
+        observed = self.world.encode(entries_from(self.world, B, P))
+        task_from(self.task, observed)  # the grounding check too: NotPhysical, nothing logged
+        return observed
+
+    def _moved(self, observed: State) -> list[list[str]]:
+        """[block, from, to] for each block whose support differs between state and observed."""
+        names, was, now = self.world.locations, self.world.supports(self.state), self.world.supports(observed)
+        return [[self.world.blocks[b - 1], names[was[b]], names[now[b]]]
+                for b in range(1, self.world.n + 1) if was[b] != now[b]]
+
+    async def _deviate(self, B, P, observed: State) -> None:
+        """The cell is not as believed: stop the agents, log the deviation (with how the cell
+        differs from where the plan was going), plan again."""
+        expected_b, expected_p = vectors(self.world, self.state)
+        note = "; ".join(differences(self.world, observed, self._expected()[-1]))
+        for index in list(self._workers):
+            self._stop_worker(index)
+        self._commit("deviation", B=list(B), P=list(P), expected={"B": expected_b, "P": expected_p},
+                     note=f"the cell differs from the plan: {note}")
+        self._flush()  # the doors show "replanning" while the planner works
+        await self._replan()
 
     async def _replan(self) -> None:
         """From the deviation's state: a new plan with the same planner and policy, or the end."""

@@ -13,7 +13,7 @@ from typing import Any
 from dataclasses import dataclass, field
 from statistics import mean
 
-from ..hrc.cellfile import layout_lines
+from ..hrc.cellfile import camera_lines, layout_lines
 from .log import read_events
 
 
@@ -39,19 +39,23 @@ class Measured:
 class RunReport:
     name: str
     policy: str
-    planned: float                      # the first plan's total or makespan
+    planned: float                      # the current plan's end: when it began + its total or makespan
     measured: float | None              # end of the run, None when it did not end
     status: str
     steps: list[Measured]
     deviations: list[dict[str, Any]]
     replans: list[dict[str, Any]]
     warnings: list[str]
+    downtime: float = 0.0               # wall seconds the run was down between a stop and --resume
+    interrupted: int = 0                # robot steps cut off by a stop, marked on --resume
+    mistakes: list[dict[str, Any]] = field(default_factory=list)   # the digital twin's wrong placements
 
 
 def analyse(events: list[dict[str, Any]], warnings: Sequence[str] = ()) -> RunReport:
     started = events[0]
     steps: dict[tuple[Any, Any], Measured] = {}  # (plan version, step index) as logged
-    deviations, replans, status, measured = [], [], "running", None
+    deviations, replans, mistakes, status, measured = [], [], [], "running", None
+    planned, downtime, interrupted = started["schedule"]["makespan"], 0.0, 0
 
     def add_schedule(version: int, schedule: dict[str, Any]) -> None:
         for s in schedule["steps"]:
@@ -62,26 +66,34 @@ def analyse(events: list[dict[str, Any]], warnings: Sequence[str] = ()) -> RunRe
     for e in events[1:]:
         kind, key = e["event"], (e.get("plan_version"), e.get("index"))
         if kind == "dispatched":
-            steps[key].start, steps[key].agent = e["t"], e["agent"]
+            if steps[key].start is None:     # taken up again after an interruption: from the first
+                steps[key].start = e["t"]
+            steps[key].agent = e["agent"]
+        elif kind == "interrupted":
+            interrupted += 1
         elif kind == "done":
             steps[key].end = e["t"]
         elif kind == "failed":
             steps[key].failures += 1
         elif kind == "problem":
             steps[key].problems.append(e["reason"])
+        elif kind == "mistake":
+            mistakes.append(e)
         elif kind == "deviation":
             deviations.append(e)
         elif kind == "replanned":
             replans.append(e)
             add_schedule(e["plan_version"], e["schedule"])
+            planned = e["t"] + e["planned"]
         elif kind == "completed":
-            status, measured = "completed", e["measured"]
+            status, measured, planned = "completed", e["measured"], e["planned"]
         elif kind == "stopped":
             status, measured = e["status"], e["t"]
         elif kind == "resumed":
-            status = "running"
-    return RunReport(started["name"], started["policy"], started["schedule"]["makespan"], measured,
-                     status, list(steps.values()), deviations, replans, list(warnings))
+            status, downtime = "running", downtime + e.get("downtime", 0.0)
+    return RunReport(started["name"], started["policy"], planned, measured, status,
+                     list(steps.values()), deviations, replans, list(warnings), downtime, interrupted,
+                     mistakes)
 
 
 def _s(value: float | None) -> str:
@@ -99,6 +111,13 @@ def report_lines(report: RunReport) -> list[str]:
     done = [m for m in report.steps if m.seconds is not None]
     lines.append(f"total: planned {_s(report.planned)} s, measured {_s(report.measured)} s"
                  f" ({len(done)} steps done, sum of step times {_s(sum(m.seconds or 0.0 for m in done))} s)")
+    if report.downtime or report.interrupted:
+        lines.append(f"down {report.downtime:.1f} s (wall) between stops and resumes, counted in the "
+                     f"measured time; {report.interrupted} robot step(s) interrupted")
+    if report.mistakes:
+        lines.append(f"mistakes: {len(report.mistakes)}")
+    for mistake in report.mistakes:
+        lines.append("  " + mistake_text(mistake))
     for d in report.deviations:
         lines.append(f"deviation at {d['t']:.1f} s: observed B={d['B']} P={d['P']}, "
                      f"expected B={d['expected']['B']} P={d['expected']['P']}")
@@ -106,6 +125,14 @@ def report_lines(report: RunReport) -> list[str]:
         lines.append(f"replanned at {r['t']:.1f} s: plan version {r['plan_version']}, "
                      f"{len(r['schedule']['steps'])} moves, planned {r['planned']:.1f} s more")
     return lines
+
+
+def mistake_text(m: dict[str, Any]) -> str:
+    """One wrong placement in words: when, at which step, what moved, what was asked."""
+    moved = "; ".join(f"{block} from {source} to {target}" for block, source, target in m["moved"])
+    asked = " or ".join(f"{block} to {target}" for block, target in m["expected"]) or "nothing"
+    step = f"plan v{m['plan_version']} step {m['index']}" if m["index"] else f"plan v{m['plan_version']}"
+    return f"mistake at {m['t']:.1f} s ({step}): moved {moved}; the instruction was {asked}"
 
 
 def timeline_lines(path: Any) -> list[str]:
@@ -116,7 +143,8 @@ def timeline_lines(path: Any) -> list[str]:
         lines.append(f"  v{m.version} {m.index:>3}. {m.agent:<5} {m.start:7.1f} {m.end:7.1f}  {m.text}")
     lines.append(f"{report.status}: measured {_s(report.measured)} s, planned {_s(report.planned)} s"
                  + (f", {len(report.deviations)} deviation(s), {len(report.replans)} replan(s)"
-                    if report.deviations else ""))
+                    if report.deviations else "")
+                 + (f", {len(report.mistakes)} mistake(s)" if report.mistakes else ""))
     return lines
 
 
@@ -144,4 +172,5 @@ def fit_cell(report: RunReport, base: Any) -> str:
     lines += ["", "[constraints]", f"one_agent_per_tower = {str(base.one_agent_per_tower).lower()}",
               f"min_operator_share = {base.min_operator_share}"]
     lines += layout_lines(base.layout)      # a real robot's poses stay with the cell
+    lines += camera_lines(base.camera)      # and so does its camera
     return "\n".join(lines) + "\n"

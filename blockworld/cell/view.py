@@ -17,6 +17,8 @@ def snapshot(executive: Any) -> dict[str, Any]:
         "status": executive.status,
         "seq": executive.seq,
         "reason": executive.reason,
+        "note": executive.note,
+        "camera": None if executive.seen is None else dict(zip("BP", vectors(world, executive.seen))),
         "plan_version": schedule.version if schedule else 0,
         "steps": steps,
         "active": [s["index"] for s in steps if s["status"] in ("active", "failed")],
@@ -33,4 +35,6 @@ def snapshot(executive: Any) -> dict[str, Any]:
         "blocks": [{"name": name, "number": k + 1, "colour": colour}
                    for k, (name, colour) in enumerate(zip(world.blocks, world.colours))],
         "places": list(world.places),
+        "mistakes": len(executive.mistakes),
+        "mistake": executive.mistakes[-1] if executive.mistakes else None,
     }

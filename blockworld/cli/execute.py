@@ -3,6 +3,8 @@ from __future__ import annotations
 
 from typing import Any
 
+import os
+
 import click
 
 from ..registry.entries import DEFAULT_HEURISTIC
@@ -36,30 +38,56 @@ def _http(value: str) -> tuple[str, int]:
 @click.option("--heuristic", default=DEFAULT_HEURISTIC, show_default=True, help="Heuristic, also for replanning.")
 @click.option("--robot", default="sim", show_default=True, help="Robot driver (entry-point group bwplan.robots).")
 @click.option("--robot-host", help="Address of a real robot's controller (for drivers that need one).")
-@click.option("--operator", type=click.Choice(["screen", "sim"]), default="screen", show_default=True,
+@click.option("--operator", type=click.Choice(["screen", "sim", "twin"]), default="screen", show_default=True,
               help="screen: a person presses Done on the operator screen; sim: Done is pressed "
-                   "after the cell's human time / --speed.")
+                   "after the cell's human time / --speed; twin: a person moves the blocks in the "
+                   "digital twin (/twin, in a browser or a VR headset) and presses its button.")
 @click.option("--speed", type=click.FloatRange(min=0, min_open=True), default=1.0, show_default=True,
               help="Simulated durations (sim robot, sim operator) are divided by this.")
 @click.option("--seed", type=int, help="Seed of the simulated robot's drops.")
 @click.option("--http", "http", default="127.0.0.1:8080", show_default=True,
               help="Where the operator screen and the API listen; port 0 picks a free port.")
-@click.option("--token", help="API token (default: a random one, printed with the screen's address); "
-              "required to bind a non-loopback address.")
+@click.option("--token", envvar="BWPLAN_TOKEN", show_envvar=True,
+              help="API token (default: a random one, printed with the screen's address); required "
+                   "to bind a non-loopback address, then at least 128 bits. Prefer BWPLAN_TOKEN or "
+                   "--token-file: a command line is visible to every local user.")
+@click.option("--token-file", type=click.Path(dir_okay=False),
+              help="Read the API token from the first line of this file.")
+@click.option("--allow-host", "allow_hosts", multiple=True, metavar="NAME",
+              help="Also answer requests whose Host header is NAME (*.example.com: any name under "
+                   "it); repeatable. Default: localhost and the bound address only.")
+@click.option("--tls-cert", type=click.Path(dir_okay=False), help="Serve https with this certificate (PEM).")
+@click.option("--tls-key", type=click.Path(dir_okay=False), help="The private key of --tls-cert (PEM).")
 @click.option("--log", "log_path", type=click.Path(dir_okay=False),
               help="Event log (JSON Lines; default PROBLEM-DATE-TIME.jsonl here). Never overwritten.")
-@click.option("--resume", is_flag=True, help="Continue the run of --log: its steps done stay done.")
+@click.option("--resume", is_flag=True, help="Continue the run of --log: its steps done stay done; "
+              "its settings are kept (an option that differs is an error, unless --override).")
+@click.option("--override", is_flag=True,
+              help="With --resume: use the planner, heuristic, policy, robot, speed or seed given "
+                   "instead of the log's (the change is logged).")
 @click.option("--exit-when-done", is_flag=True, help="Exit when the run ends (else the screen stays up).")
 @click.option("--opcua", help="Also serve the cell over OPC UA at opc.tcp://HOST:PORT/bwplan/ (the digital "
               "twin's link; port 0 picks a free one). Anonymous on loopback only.")
 @click.option("--opcua-user", help="OPC UA user name (required, with the password, off loopback).")
 @click.option("--opcua-password", envvar="BWPLAN_OPCUA_PASSWORD",
               help="OPC UA password (or the environment variable BWPLAN_OPCUA_PASSWORD).")
-def execute(problem: Any, domain_path: Any, policy: Any, cell_path: Any, planner: Any, heuristic: Any, robot: Any, robot_host: Any, operator: Any, speed: Any, seed: Any, http: Any, token: Any, log_path: Any, resume: Any, exit_when_done: Any, opcua: Any, opcua_user: Any, opcua_password: Any) -> Any:
+@click.option("--observe", "observe", metavar="OBSERVER:SOURCE",
+              help="Watch the cell (entry-point group bwplan.observers): camera:0 (a device), "
+                   "camera:URL (a video stream), camera:FOLDER (frames in name order, at the cell "
+                   "file's [camera] fps). Needs a cell file with a [camera] table; a state read in "
+                   "steady_frames frames in a row that differs from the plan is replanned.")
+@click.option("--confirm", type=click.Choice(["camera"]),
+              help="A Done press counts only when the camera sees the step's expected state.")
+@click.option("--start-from", "start_from", type=click.Choice(["camera"]),
+              help="Take the initial state from the camera (checked against the problem's blocks), "
+                   "not from the problem file.")
+@click.pass_context
+def execute(ctx: Any, problem: Any, domain_path: Any, policy: Any, cell_path: Any, planner: Any, heuristic: Any, robot: Any, robot_host: Any, operator: Any, speed: Any, seed: Any, http: Any, token: Any, token_file: Any, allow_hosts: Any, tls_cert: Any, tls_key: Any, log_path: Any, resume: Any, override: Any, exit_when_done: Any, opcua: Any, opcua_user: Any, opcua_password: Any, observe: Any, confirm: Any, start_from: Any) -> Any:
     """Run the plan in the cell: screen, robot, event log.
 
     Prints the plan, the assignment and the operator screen's address
-    (`operator screen: http://HOST:PORT/?token=TOKEN`), then dispatches each step when its
+    (`operator screen: http://HOST:PORT/?token=TOKEN`) and the digital twin's
+    (`digital twin: http://HOST:PORT/twin?token=TOKEN`), then dispatches each step when its
     agent is free and the steps it waits for are done, until the goal holds. POST
     /api/observed with the real state makes it replan when the cell differs.
 
@@ -67,14 +95,36 @@ def execute(problem: Any, domain_path: Any, policy: Any, cell_path: Any, planner
     Examples:
       bwplan execute problems/experiment.pddl --operator sim --speed 100 --exit-when-done --log run.jsonl
       bwplan execute problems/experiment.pddl --policy makespan --http 127.0.0.1:0  # serves until Ctrl-C
+      bwplan execute problems/experiment.pddl --operator twin --http 127.0.0.1:0  # serves until Ctrl-C
       bwplan execute problems/experiment.pddl --log run.jsonl --resume
       bwplan execute problems/experiment.pddl --opcua 127.0.0.1:0 --http 127.0.0.1:0  # serves until Ctrl-C
     """
+    from ..cell.http import Tls
     from ..cell.run import Options, execute as run_cell
+    from ..errors import UsageError
 
     host, port = _http(http)
+
+    def warn(w: str) -> None:
+        click.echo(f"bwplan: warning: {w}", err=True)
+
+    if token_file is not None:
+        if token is not None:
+            raise UsageError("give the token once: --token (or BWPLAN_TOKEN) or --token-file")
+        token = _read_token(token_file, warn)
+    elif token is not None and ctx.get_parameter_source("token") == click.core.ParameterSource.COMMANDLINE:
+        warn("--token on the command line is visible to every local user (ps); "
+             "prefer BWPLAN_TOKEN or --token-file")
+    if (tls_cert is None) != (tls_key is None):
+        raise UsageError("--tls-cert and --tls-key go together")
+    given = frozenset(name for name in ("domain", "cell", "planner", "heuristic", "policy", "robot", "speed", "seed")
+                      if ctx.get_parameter_source({"domain": "domain_path", "cell": "cell_path"}.get(name, name))
+                      == click.core.ParameterSource.COMMANDLINE)
     options = Options(problem, domain_path, planner, heuristic, policy, cell_path, robot, robot_host,
-                      operator, speed, seed, host, port, token, log_path, resume, exit_when_done)
+                      operator, speed, seed, host, port, token, log_path, resume, exit_when_done,
+                      observe=observe, confirm=confirm, start_from=start_from,
+                      allow_hosts=tuple(allow_hosts), tls=Tls(tls_cert, tls_key) if tls_cert else None,
+                      override=override, given=given)
     doors: tuple[Any, ...] = ()
     if opcua:
         from ..cell.opcua import check_address, door
@@ -83,16 +133,33 @@ def execute(problem: Any, domain_path: Any, policy: Any, cell_path: Any, planner
         # refused here, before anything starts: a non-loopback address without security
         security = check_address(twin_host, twin_port, opcua_user, opcua_password)
         doors = (door(twin_host, twin_port, security, click.echo),)
-    code = run_cell(options, lambda line: click.echo(line), lambda w: click.echo(f"bwplan: warning: {w}", err=True),
-                    doors)
+    code = run_cell(options, lambda line: click.echo(line), warn, doors)
     raise SystemExit(code)
+
+
+def _read_token(path: str, warn: Any) -> str:
+    import os
+    import stat
+
+    from ..errors import InputError
+
+    try:
+        with open(path, encoding="utf-8") as handle:
+            token = handle.readline().strip()
+        mode = os.stat(path).st_mode
+    except (OSError, UnicodeDecodeError) as err:
+        raise InputError(f"cannot read the token: {getattr(err, 'strerror', None) or err}", path) from None
+    if mode & (stat.S_IRGRP | stat.S_IROTH):
+        warn(f"{path}: the token file is readable by other users (chmod 600 {path})")
+    return token
 
 
 @main.command(epilog=EXIT_CODES)
 @click.argument("log", type=click.Path(dir_okay=False))
 @click.option("--fit-cell", "fit", type=click.Path(dir_okay=False),
               help="Write a cell file with the measured mean times per agent and action kind.")
-def report(log: Any, fit: Any) -> None:
+@click.option("--force", is_flag=True, help="Let --fit-cell overwrite an existing file.")
+def report(log: Any, fit: Any, force: Any) -> Any:
     """Planned against measured times of a cell run's log.
 
     Per step and in total (as Table II), with the deviations and replans of the run in LOG.
@@ -100,13 +167,16 @@ def report(log: Any, fit: Any) -> None:
     \b
     Examples:
       bwplan report run.jsonl
-      bwplan report run.jsonl --fit-cell measured.toml
+      bwplan report run.jsonl --fit-cell measured.toml --force
     """
     from ..cell.log import read_events
     from ..cell.report import analyse, fit_cell, report_lines
     from ..hrc.report import load_cell
+    from ..errors import UsageError
     from ..storage.files import write_atomic
 
+    if fit and os.path.exists(fit) and not force:
+        raise UsageError(f"--fit-cell {fit}: the file exists: give --force to overwrite it")
     events, warnings, _ = read_events(log)
     for warning in warnings:
         click.echo(f"bwplan: warning: {warning}", err=True)

@@ -14,7 +14,6 @@ from ..registry.entries import DEFAULT_HEURISTIC
 from ..tree import TABLE_FORMATS, TreeRecorder, check_path, export, format_table, table_rows
 from .group import (EXIT_CODES, STATUS_EXIT, STRICT_HELP, echo_warnings, load_cell_file, main,
                     states_json, vector_text)
-from blockworld.task.ground import Task
 
 
 @main.command(short_help="Plan for PROBLEM and print the plan.", epilog=EXIT_CODES)
@@ -28,6 +27,10 @@ from blockworld.task.ground import Task
                    "as written (admissible; Table I, Fig. 3); 'paper-printed' is eq. 7 without its "
                    "1/2, as the paper prints it (overestimates: plans may not be optimal).")
 @click.option("--weight", type=float, default=None, help="Weight W for --planner wastar.")
+@click.option("--anytime", is_flag=True,
+              help="A plan at once, then a search for a shorter one: at --timeout, the best plan "
+                   "found and a proven lower bound on the optimum ('length L, optimum >= LB'; "
+                   "JSON lower_bound, optimal). Same as --planner anytime.")
 @click.option("--json", "as_json", is_flag=True, help="Print one JSON object instead of text.")
 @click.option("--plan-file", type=click.Path(dir_okay=False), help="Write the plan as a sas_plan file.")
 @click.option("--max-expansions", type=click.IntRange(min=1), help="Stop after N expansions (status limit).")
@@ -52,7 +55,7 @@ from blockworld.task.ground import Task
 @click.option("--cell", "cell_path", type=click.Path(dir_okay=False),
               help="Cell file (TOML) with durations and constraints (default: Table II's means).")
 @click.option("--gantt", type=click.Path(dir_okay=False), help="Draw the timeline to FILE.png or FILE.svg.")
-def run(problem: Any, domain_path: Any, planner: Any, heuristic: Any, weight: Any, as_json: Any, plan_file: Any, max_expansions: Any, timeout: Any, max_memory: Any, tree_file: Any, tree_depth: Any, show_table: Any, table_depth: Any, table_format: Any, strict: Any, quiet: Any, policy: Any, cell_path: Any, gantt: Any) -> Any:
+def run(problem: Any, domain_path: Any, planner: Any, heuristic: Any, weight: Any, anytime: Any, as_json: Any, plan_file: Any, max_expansions: Any, timeout: Any, max_memory: Any, tree_file: Any, tree_depth: Any, show_table: Any, table_depth: Any, table_format: Any, strict: Any, quiet: Any, policy: Any, cell_path: Any, gantt: Any) -> Any:
     """Plan for PROBLEM and print the plan.
 
     \b
@@ -64,12 +67,17 @@ def run(problem: Any, domain_path: Any, planner: Any, heuristic: Any, weight: An
       bwplan run problems/paper-example.pddl --tree fig3.png --tree-depth 1
       bwplan run problems/paper-example.pddl --tree tree.html
       bwplan run problems/experiment.pddl --assign trial1 --gantt trial1.png
+      bwplan run problems/larger.pddl --anytime --timeout 5
     """
     from ..storage.files import write_atomic
     from .progress import progress_line
 
     if show_table and as_json:
         raise UsageError("--table prints text; it cannot be combined with --json")
+    if anytime:
+        if planner not in ("astar", "anytime"):
+            raise UsageError(f"--anytime is its own planner; it cannot be combined with --planner {planner}")
+        planner = "anytime"
     if tree_file:
         check_path(tree_file)
     if (cell_path or gantt) and not policy:
@@ -130,7 +138,7 @@ def _search(problem: Any, domain_path: Any, planner: Any, heuristic: Any, weight
 @main.command(short_help="Write the search tree of PROBLEM to FILE.", epilog=EXIT_CODES)
 @click.argument("problem", type=click.Path(dir_okay=False))
 @click.argument("file", type=click.Path(dir_okay=False))
-def tree(problem: Any, file: Any, domain_path: Any, planner: Any, heuristic: Any, weight: Any, max_expansions: Any, timeout: Any, max_memory: Any, tree_depth: Any) -> None:
+def tree(problem: Any, file: Any, domain_path: Any, planner: Any, heuristic: Any, weight: Any, max_expansions: Any, timeout: Any, max_memory: Any, tree_depth: Any) -> Any:
     """Search PROBLEM and write its search tree to FILE (format by extension); no plan printed.
 
     \b
@@ -154,7 +162,7 @@ tree.params.extend(p for p in run.params if p.name in {
     "tree_depth"})
 
 
-def _print_run(task: Task, result: Any) -> None:
+def _print_run(task: Any, result: Any) -> None:
     if task.world is not None:
         states = states_json(task)
         click.echo(f"initial  B = {vector_text(states['initial']['B'])}  P = {vector_text(states['initial']['P'])}")
@@ -169,8 +177,21 @@ def _print_run(task: Task, result: Any) -> None:
         click.echo("no plan: the goal cannot be reached from the initial state (search space exhausted)")
     else:
         click.echo(f"stopped ({result.status}): {result.reason}")
+    if result.lower_bound is not None:
+        click.echo(_bound_line(result))
     counts = ["?" if n is None else n for n in (result.expanded, result.generated)]
     click.echo(f"expanded {counts[0]}, generated {counts[1]}, {result.seconds:.3f} s")
+
+
+def _bound_line(result: Any) -> str:
+    """What the anytime planner proved: the plan optimal, or how far it may be from it."""
+    lower = result.lower_bound
+    if result.plan is None:
+        return f"no plan found; optimum ≥ {lower:g}"
+    if result.proven_optimal:
+        return f"length {result.length}, proven optimal"
+    gap = (result.length - lower) / lower if lower else float("inf")
+    return f"length {result.length}, optimum ≥ {lower:g} (gap at most {gap:.1%})"
 
 
 @main.command("validate", short_help="Check a plan file against PROBLEM.", epilog=EXIT_CODES)
@@ -178,7 +199,7 @@ def _print_run(task: Task, result: Any) -> None:
 @click.argument("planfile", type=click.Path(dir_okay=False))
 @click.option("--domain", "domain_path", type=click.Path(dir_okay=False), help="Domain file.")
 @click.option("--strict", is_flag=True, help=STRICT_HELP)
-def validate_command(problem: Any, planfile: Any, domain_path: Any, strict: Any) -> None:
+def validate_command(problem: Any, planfile: Any, domain_path: Any, strict: Any) -> Any:
     """Check that PLANFILE solves PROBLEM: valid, or the first failing step and why."""
     from ..api import load, validate
 

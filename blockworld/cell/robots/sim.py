@@ -6,8 +6,6 @@ With the cell's robot `drop_probability` a move fails now and then (the block is
 """
 from __future__ import annotations
 
-from typing import Any
-
 import asyncio
 import random
 
@@ -15,7 +13,10 @@ from .base import Done, Failed, Outcome, RobotMove, RobotOptions, RobotPlugin
 
 
 class SimRobot:
-    def __init__(self, options: RobotOptions) -> None:
+    # a simulated move happens exactly when its `done` is logged: after a crash, do it again
+    atomic = True
+
+    def __init__(self, options: RobotOptions):
         self.speed = options.speed
         self.drop_probability = options.drop_probability
         self.random = random.Random(options.seed)

@@ -1,7 +1,7 @@
 """Commands for the human-robot cell: assign."""
 from __future__ import annotations
 
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import json
 import sys
@@ -11,7 +11,9 @@ import click
 from ..errors import ExitCode
 from . import planning
 from .group import EXIT_CODES, STATUS_EXIT, echo_warnings, load_cell_file, main
-from blockworld.task.ground import Task
+
+if TYPE_CHECKING:
+    from ..task.ground import Task  # annotations only: the CLI starts without the task model
 
 
 @main.command("assign", epilog=EXIT_CODES, short_help="Assign a plan's moves to the operator and the robot.")

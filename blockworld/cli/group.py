@@ -1,7 +1,7 @@
 """The click group `bwplan`, its exit codes, and what the command modules share."""
 from __future__ import annotations
 
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import sys
 import traceback
@@ -9,7 +9,9 @@ import traceback
 import click
 
 from ..errors import BwplanError, ExitCode, InputError, MissingExtra
-from blockworld.task.ground import Task
+
+if TYPE_CHECKING:
+    from ..task.ground import Task  # annotations only: the CLI starts without the task model
 
 EXIT_CODES = """\b
 Exit codes:

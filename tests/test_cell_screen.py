@@ -70,9 +70,10 @@ def test_whole_trial1_run_through_the_browser(browser, tmp_path):
         assert text(browser, "progress") == "step 1 of 4"
         assert browser.find_element(By.CSS_SELECTOR, "rect.block.moving").get_attribute("data-block") == "b6"
         assert browser.find_element(By.CSS_SELECTOR, "rect.target").get_attribute("data-target") == "p4"
-        done = browser.find_element(By.ID, "done")
-        done.click()
-        done.click()                    # the second press of the same button changes nothing
+        # Two presses in one task of the page, before any answer can arrive: the second press
+        # of the same button changes nothing. (Two WebDriver clicks in a row race the robot's
+        # short step 2: the second can land on step 3's button, a legitimate press.)
+        browser.execute_script("const done = document.getElementById('done'); done.click(); done.click();")
         cell.wait_state(lambda s: s["steps"][0]["status"] == "done")
         second = browser.execute_async_script(
             "const done = arguments[0]; fetch('/api/steps/1/done', {method: 'POST', headers: "

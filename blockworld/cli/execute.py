@@ -1,6 +1,8 @@
 """Commands that run the plan in the cell: execute, report."""
 from __future__ import annotations
 
+from typing import Any
+
 import os
 
 import click
@@ -80,9 +82,7 @@ def _http(value: str) -> tuple[str, int]:
               help="Take the initial state from the camera (checked against the problem's blocks), "
                    "not from the problem file.")
 @click.pass_context
-def execute(ctx, problem, domain_path, policy, cell_path, planner, heuristic, robot, robot_host, operator,
-            speed, seed, http, token, token_file, allow_hosts, tls_cert, tls_key, log_path, resume, override,
-            exit_when_done, opcua, opcua_user, opcua_password, observe, confirm, start_from):
+def execute(ctx: Any, problem: Any, domain_path: Any, policy: Any, cell_path: Any, planner: Any, heuristic: Any, robot: Any, robot_host: Any, operator: Any, speed: Any, seed: Any, http: Any, token: Any, token_file: Any, allow_hosts: Any, tls_cert: Any, tls_key: Any, log_path: Any, resume: Any, override: Any, exit_when_done: Any, opcua: Any, opcua_user: Any, opcua_password: Any, observe: Any, confirm: Any, start_from: Any) -> Any:
     """Run the plan in the cell: screen, robot, event log.
 
     Prints the plan, the assignment and the operator screen's address
@@ -104,7 +104,10 @@ def execute(ctx, problem, domain_path, policy, cell_path, planner, heuristic, ro
     from ..errors import UsageError
 
     host, port = _http(http)
-    warn = lambda w: click.echo(f"bwplan: warning: {w}", err=True)  # noqa: E731
+
+    def warn(w: str) -> None:
+        click.echo(f"bwplan: warning: {w}", err=True)
+
     if token_file is not None:
         if token is not None:
             raise UsageError("give the token once: --token (or BWPLAN_TOKEN) or --token-file")
@@ -122,7 +125,7 @@ def execute(ctx, problem, domain_path, policy, cell_path, planner, heuristic, ro
                       observe=observe, confirm=confirm, start_from=start_from,
                       allow_hosts=tuple(allow_hosts), tls=Tls(tls_cert, tls_key) if tls_cert else None,
                       override=override, given=given)
-    doors = ()
+    doors: tuple[Any, ...] = ()
     if opcua:
         from ..cell.opcua import check_address, door
 
@@ -134,7 +137,7 @@ def execute(ctx, problem, domain_path, policy, cell_path, planner, heuristic, ro
     raise SystemExit(code)
 
 
-def _read_token(path: str, warn) -> str:
+def _read_token(path: str, warn: Any) -> str:
     import os
     import stat
 
@@ -156,7 +159,7 @@ def _read_token(path: str, warn) -> str:
 @click.option("--fit-cell", "fit", type=click.Path(dir_okay=False),
               help="Write a cell file with the measured mean times per agent and action kind.")
 @click.option("--force", is_flag=True, help="Let --fit-cell overwrite an existing file.")
-def report(log, fit, force):
+def report(log: Any, fit: Any, force: Any) -> Any:
     """Planned against measured times of a cell run's log.
 
     Per step and in total (as Table II), with the deviations and replans of the run in LOG.

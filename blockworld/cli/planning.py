@@ -1,6 +1,8 @@
 """Planning commands: run, tree, validate."""
 from __future__ import annotations
 
+from typing import Any
+
 import json
 import sys
 from pathlib import Path
@@ -53,9 +55,7 @@ from .group import (EXIT_CODES, STATUS_EXIT, STRICT_HELP, echo_warnings, load_ce
 @click.option("--cell", "cell_path", type=click.Path(dir_okay=False),
               help="Cell file (TOML) with durations and constraints (default: Table II's means).")
 @click.option("--gantt", type=click.Path(dir_okay=False), help="Draw the timeline to FILE.png or FILE.svg.")
-def run(problem, domain_path, planner, heuristic, weight, anytime, as_json, plan_file, max_expansions,
-        timeout, max_memory, tree_file, tree_depth, show_table, table_depth, table_format, strict,
-        quiet, policy, cell_path, gantt):
+def run(problem: Any, domain_path: Any, planner: Any, heuristic: Any, weight: Any, anytime: Any, as_json: Any, plan_file: Any, max_expansions: Any, timeout: Any, max_memory: Any, tree_file: Any, tree_depth: Any, show_table: Any, table_depth: Any, table_format: Any, strict: Any, quiet: Any, policy: Any, cell_path: Any, gantt: Any) -> Any:
     """Plan for PROBLEM and print the plan.
 
     \b
@@ -112,12 +112,11 @@ def run(problem, domain_path, planner, heuristic, weight, anytime, as_json, plan
 
 
 
-def _tree_title(problem, result) -> str:
+def _tree_title(problem: Any, result: Any) -> str:
     return f"{Path(problem).name} · {result.planner}, h = {result.heuristic}"
 
 
-def _search(problem, domain_path, planner, heuristic, weight, limits, record: bool,
-            strict: bool = False):
+def _search(problem: Any, domain_path: Any, planner: Any, heuristic: Any, weight: Any, limits: Any, record: bool, strict: bool = False) -> Any:
     """Load and solve; with `record`, a TreeRecorder observes the search (else none: no cost)."""
     from ..api import load, solve
     from ..search import Limits
@@ -139,8 +138,7 @@ def _search(problem, domain_path, planner, heuristic, weight, limits, record: bo
 @main.command(short_help="Write the search tree of PROBLEM to FILE.", epilog=EXIT_CODES)
 @click.argument("problem", type=click.Path(dir_okay=False))
 @click.argument("file", type=click.Path(dir_okay=False))
-def tree(problem, file, domain_path, planner, heuristic, weight, max_expansions, timeout,
-         max_memory, tree_depth):
+def tree(problem: Any, file: Any, domain_path: Any, planner: Any, heuristic: Any, weight: Any, max_expansions: Any, timeout: Any, max_memory: Any, tree_depth: Any) -> Any:
     """Search PROBLEM and write its search tree to FILE (format by extension); no plan printed.
 
     \b
@@ -164,7 +162,7 @@ tree.params.extend(p for p in run.params if p.name in {
     "tree_depth"})
 
 
-def _print_run(task, result) -> None:
+def _print_run(task: Any, result: Any) -> None:
     if task.world is not None:
         states = states_json(task)
         click.echo(f"initial  B = {vector_text(states['initial']['B'])}  P = {vector_text(states['initial']['P'])}")
@@ -185,7 +183,7 @@ def _print_run(task, result) -> None:
     click.echo(f"expanded {counts[0]}, generated {counts[1]}, {result.seconds:.3f} s")
 
 
-def _bound_line(result) -> str:
+def _bound_line(result: Any) -> str:
     """What the anytime planner proved: the plan optimal, or how far it may be from it."""
     lower = result.lower_bound
     if result.plan is None:
@@ -201,7 +199,7 @@ def _bound_line(result) -> str:
 @click.argument("planfile", type=click.Path(dir_okay=False))
 @click.option("--domain", "domain_path", type=click.Path(dir_okay=False), help="Domain file.")
 @click.option("--strict", is_flag=True, help=STRICT_HELP)
-def validate_command(problem, planfile, domain_path, strict):
+def validate_command(problem: Any, planfile: Any, domain_path: Any, strict: Any) -> Any:
     """Check that PLANFILE solves PROBLEM: valid, or the first failing step and why."""
     from ..api import load, validate
 

@@ -26,6 +26,8 @@ handed to observers as a plain dict (`CellFile.camera`, empty when the file has 
 """
 from __future__ import annotations
 
+from typing import Any
+
 import math
 import re
 import tomllib
@@ -102,8 +104,8 @@ class CellFile:
     agents: dict[str, Agent]
     one_agent_per_tower: bool = True
     min_operator_share: float = 0.0
-    layout: dict = field(default_factory=dict, compare=False)   # [layout], normalised; {} if none
-    camera: dict = field(default_factory=dict, compare=False)   # [camera], normalised; {} if none
+    layout: dict[str, Any] = field(default_factory=dict, compare=False)   # [layout], normalised; {} if none
+    camera: dict[str, Any] = field(default_factory=dict, compare=False)   # [camera], normalised; {} if none
 
     @property
     def has_failures(self) -> bool:
@@ -127,7 +129,7 @@ def _fail(source: str, key: str, message: str) -> InputError:
     return InputError(f"{key}: {message}", source)
 
 
-def _seconds(source: str, key: str, value, allow_zero: bool = False) -> float:
+def _seconds(source: str, key: str, value: Any, allow_zero: bool = False) -> float:
     if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value) \
             or value < 0 or (value == 0 and not allow_zero):
         bound = ">= 0" if allow_zero else "> 0"
@@ -135,19 +137,19 @@ def _seconds(source: str, key: str, value, allow_zero: bool = False) -> float:
     return float(value)
 
 
-def _probability(source: str, key: str, value) -> float:
+def _probability(source: str, key: str, value: Any) -> float:
     if isinstance(value, bool) or not isinstance(value, (int, float)) or not 0 <= value < 1:
         raise _fail(source, key, f"must be a probability in [0, 1), got {value!r}")
     return float(value)
 
 
-def _names(source: str, key: str, value) -> frozenset[str]:
+def _names(source: str, key: str, value: Any) -> frozenset[str]:
     if not isinstance(value, list) or not all(isinstance(v, str) for v in value):
         raise _fail(source, key, f"must be a list of names, got {value!r}")
     return frozenset(value)
 
 
-def _table(source: str, key: str, value, allowed: set[str] | None = None) -> dict:
+def _table(source: str, key: str, value: Any, allowed: set[str] | None = None) -> dict[str, Any]:
     if not isinstance(value, dict):
         raise _fail(source, key, f"must be a table, got {value!r}")
     if allowed is not None:
@@ -157,7 +159,7 @@ def _table(source: str, key: str, value, allowed: set[str] | None = None) -> dic
     return value
 
 
-def _agent(source: str, name: str, data) -> Agent:
+def _agent(source: str, name: str, data: Any) -> Agent:
     data = _table(source, name, data, _AGENT_KEYS)
     for kind in KINDS:
         if kind not in data:
@@ -187,26 +189,26 @@ def _agent(source: str, name: str, data) -> Agent:
                  _names(source, f"{name}.cannot_reach", data.get("cannot_reach", [])), **numbers)
 
 
-def _length(source: str, key: str, value, positive: bool = True) -> float:
+def _length(source: str, key: str, value: Any, positive: bool = True) -> float:
     if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value) \
             or (positive and value <= 0):
         raise _fail(source, key, f"must be a number{' > 0' if positive else ''}, got {value!r}")
     return float(value)
 
 
-def _vector(source: str, key: str, value) -> list[float]:
+def _vector(source: str, key: str, value: Any) -> list[float]:
     if not isinstance(value, list) or len(value) != 3:
         raise _fail(source, key, f"must be a list of 3 numbers [x, y, z], got {value!r}")
     return [_length(source, key, v, positive=False) for v in value]
 
 
-def _index(source: str, key: str, value, count: int) -> int:
+def _index(source: str, key: str, value: Any, count: int) -> int:
     if isinstance(value, bool) or not isinstance(value, int) or not 0 <= value < count:
         raise _fail(source, key, f"must be an integer from 0 to {count - 1}, got {value!r}")
     return value
 
 
-def _layout(source: str, data) -> dict:
+def _layout(source: str, data: Any) -> dict[str, Any]:
     """The [layout] table with every key present and checked (see LAYOUT_DEFAULTS)."""
     data = _table(source, "layout", data, set(LAYOUT_DEFAULTS) | {"block_width"})
     for key, default in LAYOUT_DEFAULTS.items():
@@ -215,10 +217,10 @@ def _layout(source: str, data) -> dict:
     places = _table(source, "layout.places", data["places"])
     if not places:
         raise _fail(source, "layout.places", "must give the position of at least one place")
-    layout = {"places": {name: _vector(source, f"layout.places.{name}", value)
+    layout: dict[str, Any] = {"places": {name: _vector(source, f"layout.places.{name}", value)
                          for name, value in places.items()}}
 
-    def value(key):
+    def value(key: Any) -> Any:
         return data.get(key, LAYOUT_DEFAULTS[key])
 
     layout["block_height"] = _length(source, "layout.block_height", value("block_height"))
@@ -247,7 +249,7 @@ DICTIONARIES = {f"DICT_{bits}X{bits}_{size}": size for bits in (4, 5, 6, 7)
 DICTIONARIES.update({"DICT_ARUCO_ORIGINAL": 1024, "DICT_APRILTAG_16h5": 30,
                      "DICT_APRILTAG_25h9": 35, "DICT_APRILTAG_36h10": 2320,
                      "DICT_APRILTAG_36h11": 587})
-CAMERA_DEFAULTS = {"dictionary": "DICT_4X4_50", "marker_size": None, "markers": None,
+CAMERA_DEFAULTS: dict[str, Any] = {"dictionary": "DICT_4X4_50", "marker_size": None, "markers": None,
                    "colours": {}, "backdrop": "white", "steady_frames": 3, "fps": 10.0}
 PLANE_TOLERANCE = 0.01   # m: how far a marker or a place may lie off the camera's plane
 
@@ -277,10 +279,10 @@ def plane_offset(origin: list[float], axis: list[float], point: list[float]) -> 
     return dx * axis[0] + dy * axis[1], -dx * axis[1] + dy * axis[0]
 
 
-def _colour_spec(source: str, key: str, value) -> dict:
+def _colour_spec(source: str, key: str, value: Any) -> dict[str, Any]:
     """RGB [r, g, b] (0-255), or {hsv = [[h, s, v], [h, s, v]]} (OpenCV's H 0-179, S, V 0-255;
     a low hue above the high one wraps through red)."""
-    def triple(v, top) -> bool:
+    def triple(v: Any, top: Any) -> bool:
         return isinstance(v, list) and len(v) == 3 and all(
             isinstance(c, int) and not isinstance(c, bool) and 0 <= c <= t for c, t in zip(v, top))
     if isinstance(value, list):
@@ -299,14 +301,14 @@ def _colour_spec(source: str, key: str, value) -> dict:
     raise _fail(source, key, f"must be [r, g, b] or {{hsv = [[h, s, v], [h, s, v]]}}, got {value!r}")
 
 
-def _camera(source: str, data, layout: dict) -> dict:
+def _camera(source: str, data: Any, layout: dict[str, Any]) -> dict[str, Any]:
     """The [camera] table with every key present and checked (see CAMERA_DEFAULTS), the plane
     of the markers and places too."""
     data = _table(source, "camera", data, set(CAMERA_DEFAULTS))
     for key, default in CAMERA_DEFAULTS.items():
         if default is None and key not in data:
             raise _fail(source, f"camera.{key}", "missing")
-    camera: dict = {}
+    camera: dict[str, Any] = {}
     dictionary = data.get("dictionary", CAMERA_DEFAULTS["dictionary"])
     if dictionary not in DICTIONARIES:
         raise _fail(source, "camera.dictionary", f"unknown ArUco dictionary {dictionary!r} "
@@ -326,10 +328,10 @@ def _camera(source: str, data, layout: dict) -> dict:
     places = layout["places"]
     origin, axis = camera_plane(list(places.values()) + list(markers.values()))
     for what, named in (("places", places), ("markers", markers)):
-        for name, xyz in named.items():
+        for named_as, xyz in named.items():
             off = plane_offset(origin, axis, xyz)[1]
             if abs(off) > PLANE_TOLERANCE:
-                raise _fail(source, f"{'layout' if what == 'places' else 'camera'}.{what}.{name}",
+                raise _fail(source, f"{'layout' if what == 'places' else 'camera'}.{what}.{named_as}",
                             f"lies {abs(off) * 1000:.0f} mm off the vertical plane through the "
                             f"places and markers (at most {PLANE_TOLERANCE * 1000:.0f} mm)")
     # at least one marker off the line through two others: else no homography of the plane
@@ -365,7 +367,7 @@ def block_width(places: dict[str, list[float]]) -> float:
     return round(0.75 * min(gaps), 4) if gaps and min(gaps) > 0 else 0.05
 
 
-def _toml_value(value) -> str:
+def _toml_value(value: Any) -> str:
     if isinstance(value, str):
         return '"' + value + '"'
     if isinstance(value, bool):
@@ -375,7 +377,7 @@ def _toml_value(value) -> str:
     return repr(value)
 
 
-def layout_lines(layout: dict) -> list[str]:
+def layout_lines(layout: dict[str, Any]) -> list[str]:
     """The [layout] table as TOML lines (none when empty), for files bwplan writes."""
     if not layout:
         return []
@@ -386,12 +388,12 @@ def layout_lines(layout: dict) -> list[str]:
     return lines
 
 
-def _spec_value(spec) -> str:
+def _spec_value(spec: Any) -> str:
     return _toml_value(spec) if isinstance(spec, str) else \
         _toml_value(spec["rgb"]) if "rgb" in spec else f"{{ hsv = {_toml_value(spec['hsv'])} }}"
 
 
-def camera_lines(camera: dict) -> list[str]:
+def camera_lines(camera: dict[str, Any]) -> list[str]:
     """The [camera] table as TOML lines (none when empty), for files bwplan writes."""
     if not camera:
         return []

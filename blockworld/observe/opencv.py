@@ -17,4 +17,5 @@ def load() -> ModuleType:
                          f"{INSTALL}") from None
     # bwplan says what went wrong in one line of its own; OpenCV's warnings would add noise
     cv2.utils.logging.setLogLevel(cv2.utils.logging.LOG_LEVEL_ERROR)
-    return cv2
+    module: ModuleType = cv2
+    return module

@@ -44,40 +44,41 @@ from .towers import TOWERS
 class AnytimePlanner(VectorPlanner):
     def solve(self, task: Task, heuristic: HeuristicFn | None, limits: Limits,
               observer: SearchObserver | None = None, **options: float) -> SearchResult:
-        world, guard = task.world, Guard(limits)
+        (world, initial, goal), guard = task.vectors(), Guard(limits)
         first = TOWERS.solve(task, None, replace(limits, max_expansions=None))
         if first.status == "unsolvable":
             return first  # no state satisfies the goal
         incumbent = None
         if first.plan is not None:
-            incumbent = shorten(world, task.initial, task.goal, first.plan)
+            incumbent = shorten(world, initial, goal, _moves(first.plan))
         upper = math.inf if incumbent is None else len(incumbent)
-        bound = make_deadlock_bound(world, task.goal)  # its own: admissible, orders children
-        heuristic, order = bound, bound.ordered_successors
-        expanded, generated = first.expanded, first.generated
+        bound = make_deadlock_bound(world, goal)  # its own: admissible, orders children
+        heuristic, order = bound, getattr(bound, "ordered_successors")
+        expanded, generated = first.expanded or 0, first.generated or 0
         for weight, part in PHASES if limits.timeout is not None else PHASES[:1]:
             left = self._left(limits, guard)
             if left is not None and left <= 0:
                 break
             share = None if left is None else left * part
-            found = lazy_astar(world, task.initial, task.goal, heuristic, order,
+            found = lazy_astar(world, initial, goal, heuristic, order,
                                replace(limits, timeout=share), upper=upper, weight=weight)
-            expanded, generated = expanded + found.expanded, generated + found.generated
+            expanded, generated = expanded + (found.expanded or 0), generated + (found.generated or 0)
             if found.status == "solved":
-                incumbent = shorten(world, task.initial, task.goal, found.plan)
+                incumbent = shorten(world, initial, goal, _moves(found.plan))
                 upper = len(incumbent)
             elif found.status == "unsolvable":  # no plan shorter than the incumbent
                 return self._result(incumbent, upper, expanded, generated, guard, found.stored, "")
             elif found.reason.startswith("reached --max-memory"):
                 break
         left = self._left(limits, guard)
-        found = lazy_astar(world, task.initial, task.goal, heuristic, order,
+        found = lazy_astar(world, initial, goal, heuristic, order,
                            replace(limits, timeout=None if left is None else max(left, 1e-3)),
                            observer, upper=upper)
-        expanded, generated = expanded + found.expanded, generated + found.generated
+        expanded, generated = expanded + (found.expanded or 0), generated + (found.generated or 0)
         lower = found.extra.get("lower_bound", 0)
         if found.status == "solved":
-            return self._result(found.plan, len(found.plan), expanded, generated, guard,
+            plan = _moves(found.plan)
+            return self._result(plan, len(plan), expanded, generated, guard,
                                 found.stored, "")
         if found.status == "unsolvable":
             return self._result(incumbent, upper, expanded, generated, guard, found.stored, "")
@@ -98,6 +99,12 @@ class AnytimePlanner(VectorPlanner):
             return SearchResult("unsolvable", None, expanded, generated, guard.elapsed(), stored)
         return SearchResult("solved", plan, expanded, generated, guard.elapsed(), stored, reason,
                             {"lower_bound": lower, "proven_optimal": lower >= len(plan)})
+
+
+def _moves(plan: object) -> tuple[Move, ...]:
+    """The moves of a vector search's plan (towers and lazy A* give move tuples)."""
+    assert isinstance(plan, tuple), plan
+    return plan
 
 
 PHASES = ((3, 1 / 2), (2, 1 / 3))  # weighted phases: W, and the part of the time left it may use

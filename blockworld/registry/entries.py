@@ -17,6 +17,7 @@ import json
 import os
 import sys
 from dataclasses import dataclass
+from typing import Any, cast
 
 from ..errors import BwplanError, UsageError
 
@@ -37,25 +38,25 @@ class Entry:
     name: str
     distribution: str
     target: str            # module:attribute
-    loaded: object = None
+    loaded: Any = None     # what the entry point names: duck-typed (planner, heuristic, ...)
     error: str | None = None
 
 
 class Registry:
-    def __init__(self, kind: str):
+    def __init__(self, kind: str) -> None:
         self.kind = kind
         self._entries: dict[str, Entry] | None = None
 
     @property
     def entries(self) -> dict[str, Entry]:
         if self._entries is None:
-            found = {}
+            found: dict[str, Entry] = {}
             for name, dist, value in installed_entry_points().get(GROUPS[self.kind], []):
                 found.setdefault(name, Entry(name, dist, value))
             self._entries = dict(sorted(found.items()))
         return self._entries
 
-    def _load(self, entry: Entry) -> object:
+    def _load(self, entry: Entry) -> Any:
         if entry.loaded is None and entry.error is None:
             try:
                 entry.loaded = _load_target(entry.target)
@@ -79,7 +80,7 @@ class Registry:
     def names(self) -> list[str]:
         """Every name this registry answers, family members included (loads families);
         plugins that fail to load answer none."""
-        result = []
+        result: list[str] = []
         for entry in self.entries.values():
             loaded = self._load(entry)
             if entry.error:
@@ -90,7 +91,7 @@ class Registry:
                 result.append(entry.name)
         return result
 
-    def get(self, name: str):
+    def get(self, name: str) -> Any:
         family, _, member = name.partition(":")
         entry = self.entries.get(family if member else name)
         if entry is None:
@@ -115,7 +116,7 @@ class Registry:
         return loaded
 
 
-def _path_key() -> list:
+def _path_key() -> list[list[Any]]:
     """What the installed distributions depend on: every folder on sys.path and its mtime
     (installing, upgrading or removing a distribution rewrites its site-packages folder)."""
     key = []
@@ -160,7 +161,7 @@ def _cache_file(folder: str) -> str:
     return os.path.join(folder, f"entry-points-{hashlib.sha256(environment.encode()).hexdigest()[:16]}.json")
 
 
-def _cached_rows(path: str) -> list[dict]:
+def _cached_rows(path: str) -> list[dict[str, Any]]:
     try:
         with open(path) as handle:
             rows = json.load(handle)["layouts"]
@@ -199,7 +200,7 @@ def installed_entry_points() -> dict[str, list[list[str]]]:
     return groups
 
 
-def is_family(obj) -> bool:
+def is_family(obj: object) -> bool:
     return hasattr(obj, "members") and hasattr(obj, "resolve")
 
 

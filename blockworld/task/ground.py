@@ -11,8 +11,9 @@ from __future__ import annotations
 import functools
 import os
 from dataclasses import dataclass
+from typing import cast
 
-from ..errors import StateError
+from ..errors import DomainShapeError, StateError
 from ..pddl.check import InputWarning, TypeTable, check_domain, check_problem
 from ..pddl.model import Atom, Domain, Pos, Problem, conjuncts
 from ..pddl.syntax import parse_pddl
@@ -28,7 +29,7 @@ def builtin_domain_text() -> str:
 
 @functools.lru_cache(maxsize=1)
 def builtin_domain() -> Domain:
-    return parse_pddl(builtin_domain_text(), "<blockworld domain>")
+    return cast(Domain, parse_pddl(builtin_domain_text(), "<blockworld domain>"))
 
 
 def _signatures(domain: Domain) -> list[tuple[str, tuple[str, ...]]]:
@@ -70,6 +71,13 @@ class Task:
     @property
     def source(self) -> str:
         return self.problem.source
+
+    def vectors(self) -> tuple[World, State, Goal]:
+        """The world, initial state and goal the vector planners and the cell work on;
+        a `DomainShapeError` (a usage error) when the domain is not the blockworld shape."""
+        if self.world is None or self.initial is None or self.goal is None:
+            raise DomainShapeError(self.shape_error or "the domain is not the blockworld shape")
+        return self.world, self.initial, self.goal
 
 
 def _error(problem: Problem, pos: Pos, message: str) -> StateError:
@@ -130,9 +138,9 @@ def _initial_state(problem: Problem, world: World) -> State:
             if entries[world.index(name)]:
                 below = world.blocks[entries[world.index(name)] - 1]
                 raise _error(problem, atom.pos, f"initial state: {atom} contradicts (above {name} {below})")
-        for location, block in enumerate(entries):
+        for location, entry in enumerate(entries):
             name = world.locations[location]
-            if block == 0 and name not in stated:
+            if entry == 0 and name not in stated:
                 raise _error(problem, problem.pos, f"initial state: nothing is on '{name}', "
                              f"but (free {name}) is missing (give every free fact, or none)")
     return world.encode(entries)
@@ -140,13 +148,15 @@ def _initial_state(problem: Problem, world: World) -> State:
 
 def _goal(problem: Problem, world: World) -> Goal:
     parts = conjuncts(problem.goal)
+    atoms: list[Atom] = []
     for part in parts:
         if not isinstance(part, Atom):
             raise _error(problem, part.pos, "vector planners take goals that are conjunctions of "
                          "(above ...) and (free ...) facts; use a up: planner for this goal")
-    above = [a for a in parts if a.predicate == "above"]
+        atoms.append(part)
+    above = [a for a in atoms if a.predicate == "above"]
     entries = _place_entries(problem, world, above, "goal")
-    for atom in parts:
+    for atom in atoms:
         if atom.predicate == "free":
             location = world.index(atom.args[0])
             if entries[location] not in (OPEN, 0):

@@ -19,6 +19,8 @@ from __future__ import annotations
 
 import math
 
+from typing import Any
+
 import numpy as np
 from numpy.typing import NDArray
 
@@ -69,7 +71,9 @@ def rotation(rotvec: list[float] | tuple[float, ...]) -> Matrix:
         return np.eye(3)
     k = v / angle
     cross = np.array([[0.0, -k[2], k[1]], [k[2], 0.0, -k[0]], [-k[1], k[0], 0.0]])
-    return np.eye(3) + math.sin(angle) * cross + (1 - math.cos(angle)) * cross @ cross
+    rotation: np.ndarray[tuple[Any, ...], np.dtype[np.float64]] = (
+        np.eye(3) + math.sin(angle) * cross + (1 - math.cos(angle)) * cross @ cross)
+    return rotation
 
 
 def _wrap(angle: float) -> float:

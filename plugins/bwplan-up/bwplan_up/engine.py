@@ -41,7 +41,7 @@ def _proves_optimal(heuristic: str | None) -> bool:
     """bwplan's own declaration: A* is optimal with an admissible heuristic."""
     import blockworld as bw
 
-    admissible = {h.name: h.admissible for h in bw.heuristics()}
+    admissible = {h.name: h.admissible for h in bw.list_heuristics()}
     return heuristic is None or admissible.get(heuristic, False)
 
 
@@ -74,8 +74,8 @@ class BwplanEngine(Engine, OneshotPlannerMixin):  # type: ignore[misc]
         """For a kind, whether it is within `supported_kind`; for a problem, also whether
         its structure is one of the two blocks worlds."""
         if isinstance(problem_kind, ProblemKind):
-            return problem_kind <= BwplanEngine.supported_kind()
-        return BwplanEngine.why_not(problem_kind) is None
+            return bool(problem_kind <= BwplanEngine.supported_kind())
+        return bool(BwplanEngine.why_not(problem_kind) is None)
 
     @staticmethod
     def why_not(problem: AbstractProblem) -> str | None:

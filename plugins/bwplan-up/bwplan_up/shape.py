@@ -192,7 +192,8 @@ def _move_shape(action: Any, schema: Schema) -> MoveShape:
             action.parameters) != 3:
         raise NotBlocksWorld("its one action does not have the MOVE(x, y, z) shape")
     free, above = arity[1][0], arity[2][0]
-    for order in itertools.permutations(range(3)):
+    for x, y, z in itertools.permutations(range(3)):
+        order = (x, y, z)
         for above_order in ((0, 1), (1, 0)):
             if _fits(schema, _move_schema(free, above, above_order, order)):
                 types = [action.parameters[i].type for i in order]

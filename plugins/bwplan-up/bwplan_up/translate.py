@@ -63,8 +63,9 @@ step would be half a move, which moves do not count.
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING, Any, cast
 
+from blockworld.pddl.model import Problem as PddlProblem
 from blockworld.pddl.syntax import parse_pddl
 from blockworld.task.ground import Task, builtin_domain, ground
 from blockworld.task.plan import Plan
@@ -119,7 +120,7 @@ class Translation:
         text = (f"(define (problem up-problem) (:domain blockworld)\n"
                 f"  (:objects {blocks} - block {places} - place)\n"
                 f"  (:init {init})\n  (:goal (and {' '.join(candidate.goal)})))\n")
-        return ground(builtin_domain(), parse_pddl(text, "<unified-planning problem>"))
+        return ground(builtin_domain(), cast(PddlProblem, parse_pddl(text, "<unified-planning problem>")))
 
     def length(self, candidate: Candidate, moves: Plan) -> int:
         """The plan's length in the problem's own actions."""
@@ -289,8 +290,8 @@ def _hand_translation(problem: Problem, shape: HandShape) -> Translation:
     n, block_set = len(blocks), set(blocks)
     facts = _true_facts(problem)
     if not facts.get(shape.handempty) or facts.get(shape.holding):
-        held = ", ".join(str(a[0]) for a in facts.get(shape.holding, set())) or "nothing"
-        raise NotBlocksWorld(f"initial state: the hand is not empty (holding {held}); bwplan "
+        holding = ", ".join(str(a[0]) for a in facts.get(shape.holding, set())) or "nothing"
+        raise NotBlocksWorld(f"initial state: the hand is not empty (holding {holding}); bwplan "
                              "takes four-operator problems that start with the hand empty")
     on: dict[Any, list[Any]] = {}
     for args in facts.get(shape.on, set()):

@@ -66,6 +66,14 @@ async def _body(request: Request) -> dict[str, Any]:
     return parse_object(raw)
 
 
+async def _vectors(request: Request) -> tuple[Any, Any]:
+    """The B and P of a state a door was told (POST /api/observed, /api/placed)."""
+    data = await _body(request)
+    if "B" not in data or "P" not in data:
+        raise BadRequest('body must be {"B": [...], "P": [...]}')
+    return data["B"], data["P"]
+
+
 def make_app(executive: Any, token: str, hosts: HostPolicy | None = None) -> Starlette:
     """The door's app. `hosts`: which Host headers it answers (default: a loopback server's)."""
     async def page(request: Request) -> Response:
@@ -83,10 +91,7 @@ def make_app(executive: Any, token: str, hosts: HostPolicy | None = None) -> Sta
         return JSONResponse(await executive.problem(index, data.get("reason")))
 
     async def observed(request: Request) -> Response:
-        data = await _body(request)
-        if "B" not in data or "P" not in data:
-            raise BadRequest('body must be {"B": [...], "P": [...]}')
-        return JSONResponse(await executive.observe(data["B"], data["P"]))
+        return JSONResponse(await executive.observe(*await _vectors(request)))
 
     async def twin(request: Request) -> Response:
         return FileResponse(TWIN / "index.html", headers={"Cache-Control": "no-store"})
@@ -95,10 +100,7 @@ def make_app(executive: Any, token: str, hosts: HostPolicy | None = None) -> Sta
         return JSONResponse(executive.scene())
 
     async def placed(request: Request) -> Response:
-        data = await _body(request)
-        if "B" not in data or "P" not in data:
-            raise BadRequest('body must be {"B": [...], "P": [...]}')
-        return JSONResponse(await executive.placed(data["B"], data["P"]))
+        return JSONResponse(await executive.placed(*await _vectors(request)))
 
     async def events(request: Request) -> Response:
         async def stream() -> AsyncIterator[str]:

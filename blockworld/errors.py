@@ -11,6 +11,7 @@ class ExitCode:
     UNSOLVABLE = 10     # proven unsolvable, or the plan is invalid
     LIMIT = 11          # search stopped by --timeout, --max-expansions or --max-memory
     INTERRUPTED = 130   # Ctrl-C
+    PIPE_CLOSED = 141   # standard output closed by its reader (`| head`), as 128 + SIGPIPE
 
 
 class BwplanError(Exception):

@@ -94,3 +94,19 @@ def test_validate_uses_the_free_facts_bwplan_derives(write, tmp_path):
     plan = write("sas_plan", "(move b3 b2 p2)\n(move b1 p1 b3)\n")
     check = run_cli("validate", problem, plan)
     assert (check.returncode, check.stdout.strip()) == (0, "plan valid: 2 steps reach the goal")
+
+
+def test_a_reader_that_stops_early_ends_the_output_quietly(tmp_path):
+    import subprocess
+    import sys
+
+    from blockworld.bench.generate import generate
+
+    path = tmp_path / "long.pddl"
+    path.write_text(generate(300, 3, seed=7, colours=False))  # a plan of thousands of lines
+    proc = subprocess.Popen([sys.executable, "-m", "blockworld", "run", path, "--planner", "towers"],
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    assert proc.stdout.read(100).startswith(b"initial")
+    proc.stdout.close()  # as `| head -c 100` does
+    err = proc.stderr.read()
+    assert proc.wait(timeout=300) == 141 and err == b""

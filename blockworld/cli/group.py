@@ -3,6 +3,7 @@ from __future__ import annotations
 
 from typing import TYPE_CHECKING, Any
 
+import os
 import sys
 import traceback
 
@@ -21,7 +22,8 @@ Exit codes:
   3   input error (syntax, semantic or physical-state error in a file)
   10  proven unsolvable (or the plan is invalid)
   11  stopped by a limit (--timeout, --max-expansions, --max-memory)
-  130 interrupted (Ctrl-C)"""
+  130 interrupted (Ctrl-C)
+  141 standard output closed by its reader (as with | head)"""
 
 STATUS_EXIT = {"solved": ExitCode.SOLVED, "unsolvable": ExitCode.UNSOLVABLE,
                "timeout": ExitCode.LIMIT, "limit": ExitCode.LIMIT}
@@ -36,7 +38,9 @@ class _Group(click.Group):
         debug = "--debug" in sys.argv
         try:
             try:
-                return super().invoke(ctx)
+                answer = super().invoke(ctx)
+                sys.stdout.flush()  # inside the guard: a reader gone shows here at the latest
+                return answer
             except ImportError as err:
                 missing = MissingExtra.of(err, f"bwplan {ctx.invoked_subcommand or ''}".strip())
                 if missing is None:
@@ -47,6 +51,11 @@ class _Group(click.Group):
             if isinstance(err, InputError) and err.context:
                 click.echo(err.context, err=True)
             ctx.exit(err.exit_code)
+        except BrokenPipeError:
+            # The reader wanted no more (`bwplan run ... | head`): end as Unix tools do,
+            # quietly, with stdout pointed at /dev/null so that the exit's flush cannot fail.
+            os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+            ctx.exit(ExitCode.PIPE_CLOSED)
         except KeyboardInterrupt:
             click.echo("bwplan: interrupted", err=True)
             ctx.exit(ExitCode.INTERRUPTED)

@@ -3,38 +3,24 @@ driven by selenium): a whole trial1 run of the experiment, Done pressed on each 
 step (twice on the first, by keyboard on the last), a reload in the middle, "Task completed"
 at the end, and nothing loaded from anywhere but bwplan. Planned with `--heuristic paper`, so
 the steps come in the paper's order (Table II: the operator has steps 1 and 3)."""
-import os
-import shutil
 import statistics
 
 import pytest
 
+from browser_helpers import chromium, needs_chromium
 from cell_helpers import EXPERIMENT, Cell, events
 
 webdriver = pytest.importorskip("selenium.webdriver")
-from selenium.webdriver.chrome.service import Service  # noqa: E402
 from selenium.webdriver.common.by import By  # noqa: E402
 from selenium.webdriver.common.keys import Keys  # noqa: E402
 from selenium.webdriver.support.ui import WebDriverWait  # noqa: E402
 
-CHROMEDRIVER = shutil.which("chromedriver")
-CHROMIUM = shutil.which("chromium")
-# On a developer's machine without them the test is skipped; in CI (.ci/run installs them) it fails.
-if not (CHROMEDRIVER and CHROMIUM) and os.environ.get("CI"):
-    raise RuntimeError("CI needs Debian's chromium and chromium-driver for the operator screen's test")
-pytestmark = pytest.mark.skipif(not (CHROMEDRIVER and CHROMIUM),
-                                reason="needs Debian's chromium and chromium-driver (.ci/run installs them)")
+pytestmark = needs_chromium("the operator screen's test")
 
 
 @pytest.fixture
 def browser():
-    options = webdriver.ChromeOptions()
-    for flag in ("--headless=new", "--no-sandbox", "--disable-gpu", "--window-size=1280,720"):
-        options.add_argument(flag)
-    options.binary_location = CHROMIUM
-    driver = webdriver.Chrome(service=Service(CHROMEDRIVER), options=options)
-    driver.set_page_load_timeout(20)
-    driver.set_script_timeout(20)
+    driver = chromium("--disable-gpu")
     try:
         yield driver
     finally:

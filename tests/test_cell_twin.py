@@ -3,12 +3,11 @@ two whole runs of the experiment in a real headless Chromium (WebGL through Swif
 the operator's steps done in the 3D scene: one with real mouse events (drag, drop, press),
 one in emulated VR (iwer's Quest 3) with the controller's ray and trigger, a wrong drop first."""
 import math
-import os
-import shutil
 import time
 
 import pytest
 
+from browser_helpers import UNTHROTTLED, WEBGL, chromium, needs_chromium
 from cell_helpers import EXPERIMENT, ROOT, Cell, events, run_bwplan
 from blockworld.cell.robots import kinematics
 from blockworld.cell.robots.base import RobotMove
@@ -86,30 +85,16 @@ def test_default_layout_is_the_ur3e_cells_row():
 
 # ------------------------------------------------------------------ in the browser
 webdriver = pytest.importorskip("selenium.webdriver")
-from selenium.webdriver.chrome.service import Service  # noqa: E402
 from selenium.webdriver.common.action_chains import ActionChains  # noqa: E402
 from selenium.webdriver.common.by import By  # noqa: E402
 from selenium.webdriver.support.ui import WebDriverWait  # noqa: E402
 
-CHROMEDRIVER, CHROMIUM = shutil.which("chromedriver"), shutil.which("chromium")
-if not (CHROMEDRIVER and CHROMIUM) and os.environ.get("CI"):
-    raise RuntimeError("CI needs Debian's chromium and chromium-driver for the twin's test")
-browser_test = pytest.mark.skipif(not (CHROMEDRIVER and CHROMIUM),
-                                  reason="needs Debian's chromium and chromium-driver (.ci/run installs them)")
+browser_test = needs_chromium("the twin's test")
 
 
 @pytest.fixture
 def browser():
-    options = webdriver.ChromeOptions()
-    for flag in ("--headless=new", "--no-sandbox", "--use-angle=swiftshader", "--enable-unsafe-swiftshader",
-                 "--window-size=960,540", "--disable-background-timer-throttling",
-                 "--disable-backgrounding-occluded-windows", "--disable-renderer-backgrounding"):
-        options.add_argument(flag)
-    options.set_capability("goog:loggingPrefs", {"browser": "ALL"})
-    options.binary_location = CHROMIUM
-    driver = webdriver.Chrome(service=Service(CHROMEDRIVER), options=options)
-    driver.set_page_load_timeout(30)
-    driver.set_script_timeout(30)
+    driver = chromium(*WEBGL, *UNTHROTTLED, size=(960, 540), console=True, timeout=30)
     try:
         yield driver
     finally:

@@ -1,7 +1,6 @@
 """The search tree as an HTML page: its data, the CLI, and the page itself in headless Chromium."""
 import json
 import re
-import shutil
 import time
 
 import pytest
@@ -11,6 +10,7 @@ from blockworld.task.load import load_task
 from blockworld.api import solve
 from blockworld.tree import TreeRecorder, export, table_rows
 from blockworld.tree.page import DUPLICATE, ON_PATH, page_data, page_html
+from browser_helpers import chromium, needs_chromium
 from conftest import PROBLEMS, run_cli
 
 PAPER = PROBLEMS / "paper-example.pddl"
@@ -94,22 +94,17 @@ def test_export_and_cli_write_html(tmp_path):
 
 
 # ------------------------------------------------------------------ the page in Chromium
+browser_test = needs_chromium("the search-tree page's test")
+
+
 @pytest.fixture(scope="module")
 def browser():
-    from selenium import webdriver
-    from selenium.webdriver.chrome.service import Service
-
-    driver_path = shutil.which("chromedriver")
-    assert driver_path, "chromedriver is missing: apt-get install chromium chromium-driver"
-    options = webdriver.ChromeOptions()
-    for argument in ("--headless=new", "--no-sandbox", "--window-size=1400,900", "--disable-gpu"):
-        options.add_argument(argument)
-    options.set_capability("goog:loggingPrefs", {"browser": "ALL"})
-    driver = webdriver.Chrome(service=Service(driver_path), options=options)
-    driver.set_page_load_timeout(60)
+    driver = chromium("--disable-gpu", size=(1400, 900), console=True, timeout=60)
     driver.set_script_timeout(30)
-    yield driver
-    driver.quit()
+    try:
+        yield driver
+    finally:
+        driver.quit()
 
 
 def open_page(driver, path):
@@ -150,6 +145,7 @@ def paper_page(tmp_path_factory):
     return task, tree, path
 
 
+@browser_test
 def test_paper_page_draws_every_node_without_errors(browser, paper_page):
     task, tree, path = paper_page
     open_page(browser, path)
@@ -164,6 +160,7 @@ def test_paper_page_draws_every_node_without_errors(browser, paper_page):
         n: (d["B"], d["P"]) for n, d in tree.nodes(data=True)}
 
 
+@browser_test
 def test_clicking_the_solutions_last_node_shows_the_goal(browser, paper_page):
     task, tree, path = paper_page
     open_page(browser, path)
@@ -180,6 +177,7 @@ def test_clicking_the_solutions_last_node_shows_the_goal(browser, paper_page):
     assert console_errors(browser) == []
 
 
+@browser_test
 def test_table_one_for_the_root_matches_bwplans_table(browser, paper_page):
     task, tree, path = paper_page
     open_page(browser, path)
@@ -191,6 +189,7 @@ def test_table_one_for_the_root_matches_bwplans_table(browser, paper_page):
     assert "for pn" in browser.find_element("id", "table-for").text
 
 
+@browser_test
 def test_collapse_and_expand_a_subtree(browser, paper_page):
     task, tree, path = paper_page
     open_page(browser, path)
@@ -206,6 +205,7 @@ def test_collapse_and_expand_a_subtree(browser, paper_page):
     assert browser.execute_script("return bwtree.drawn()") == 19
 
 
+@browser_test
 def test_replay_shows_the_tree_as_the_search_grew(browser, paper_page):
     from selenium.webdriver.common.keys import Keys
 
@@ -235,6 +235,7 @@ def test_replay_shows_the_tree_as_the_search_grew(browser, paper_page):
     assert console_errors(browser) == []
 
 
+@browser_test
 def test_a_depth_cut_tree_keeps_its_names(browser, tmp_path):
     task, recorder = record(EXPERIMENT)
     export(recorder.graph(max_depth=2), tmp_path / "cut.html", task.world)
@@ -248,6 +249,7 @@ def test_a_depth_cut_tree_keeps_its_names(browser, tmp_path):
     assert console_errors(browser) == []
 
 
+@browser_test
 def test_a_large_tree_draws_only_what_is_in_view(browser, tmp_path):
     from selenium.webdriver.common.action_chains import ActionChains
     from selenium.webdriver.common.actions.wheel_input import ScrollOrigin

@@ -1,7 +1,7 @@
 """Commands for the human-robot cell: assign."""
 from __future__ import annotations
 
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING
 
 import json
 import sys
@@ -14,6 +14,7 @@ from .group import EXIT_CODES, STATUS_EXIT, echo_warnings, load_cell_file, main
 
 if TYPE_CHECKING:
     from ..task.ground import Task  # annotations only: the CLI starts without the task model
+    from ..task.plan import Plan
 
 
 @main.command("assign", epilog=EXIT_CODES, short_help="Assign a plan's moves to the operator and the robot.")
@@ -28,7 +29,9 @@ if TYPE_CHECKING:
 @click.option("--cell", "cell_path", type=click.Path(dir_okay=False), help="Cell file (TOML).")
 @click.option("--json", "as_json", is_flag=True, help="Print one JSON object instead of text.")
 @click.option("--gantt", type=click.Path(dir_okay=False), help="With --policy: draw the timeline to FILE.png|svg.")
-def assign_command(problem: Any, domain_path: Any, plan_path: Any, policy: Any, compare: Any, cell_path: Any, as_json: Any, gantt: Any, planner: Any, heuristic: Any) -> Any:
+def assign_command(problem: str, domain_path: str | None, plan_path: str | None, policy: str | None,
+                   compare: bool, cell_path: str | None, as_json: bool, gantt: str | None,
+                   planner: str, heuristic: str) -> None:
     """Plan for PROBLEM (or take --plan FILE) and assign the moves to the operator and the
     robot: every policy side by side, or one with --policy.
 
@@ -60,7 +63,7 @@ def assign_command(problem: Any, domain_path: Any, plan_path: Any, policy: Any, 
     click.echo(json.dumps(assignment.as_json()) if as_json else assignment.text)
 
 
-def _given_plan(task: Task, path: Any) -> Any:
+def _given_plan(task: Task, path: str) -> Plan:
     """The plan in a sas_plan file; an invalid one ends the command (exit 10) with the reason."""
     from ..task.plan import check_steps, read_plan, validate_task
 
@@ -73,7 +76,7 @@ def _given_plan(task: Task, path: Any) -> Any:
     return plan
 
 
-def _planned(task: Task, planner: Any, heuristic: Any) -> Any:
+def _planned(task: Task, planner: str, heuristic: str) -> Plan:
     from ..api import solve
 
     result = solve(task, planner, heuristic)

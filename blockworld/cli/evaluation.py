@@ -1,8 +1,6 @@
 """Commands that compare planners: bench, compare, planners."""
 from __future__ import annotations
 
-from typing import Any
-
 import json
 import sys
 
@@ -37,7 +35,10 @@ from .group import EXIT_CODES, main
 @click.option("--plot", "plot_path", type=click.Path(dir_okay=False),
               help="Draw FILE.png or FILE.svg: problems solved against time (a cactus plot) and "
                    "plan length against the optimum (or the bound where none is known).")
-def bench(paths: Any, blocks: Any, places: Any, count: Any, seed: Any, ipc_paths: Any, planners: Any, heuristic: Any, reference: Any, timeout: Any, jobs: Any, executor: Any, scheduler: Any, out_dir: Any, plot_path: Any) -> Any:
+def bench(paths: tuple[str, ...], blocks: int | None, places: int | None, count: int, seed: int,
+          ipc_paths: tuple[str, ...], planners: str, heuristic: str | None, reference: str,
+          timeout: float, jobs: int, executor: str, scheduler: str | None, out_dir: str | None,
+          plot_path: str | None) -> None:
     """Run a suite of problems through planners, each run in its own process, and compare.
 
     Suites (combine freely): PATHS (blockworld problem files or folders), --blocks with
@@ -67,16 +68,16 @@ def bench(paths: Any, blocks: Any, places: Any, count: Any, seed: Any, ipc_paths
     if not suite:
         raise UsageError("no problems: give PATHS, --blocks or --ipc")
     labels = planner_labels(planners, heuristic)
-    reference = None if reference == "none" else reference
-    if reference is not None and reference not in labels:
-        labels.append(reference)
+    yardstick = None if reference == "none" else reference
+    if yardstick is not None and yardstick not in labels:
+        labels.append(yardstick)
     records = run_suite(suite, labels, timeout, jobs, executor, scheduler)
-    summary = summarize(records, labels, reference)
+    summary = summarize(records, labels, yardstick)
     click.echo(format_runs(records))
     click.echo()
     click.echo(format_summary(summary))
     if out_dir:
-        config = {"problems": len(suite), "planners": labels, "reference": reference,
+        config = {"problems": len(suite), "planners": labels, "reference": yardstick,
                   "timeout": timeout, "jobs": jobs, "executor": executor}
         write_outputs(out_dir, records, summary, config)
     if plot_path:
@@ -88,7 +89,7 @@ def bench(paths: Any, blocks: Any, places: Any, count: Any, seed: Any, ipc_paths
 @main.command("planners", short_help="List the installed planners and heuristics.",
               epilog=EXIT_CODES)
 @click.option("--json", "as_json", is_flag=True, help="Print one JSON object instead of tables.")
-def planners_command(as_json: Any) -> None:
+def planners_command(as_json: bool) -> None:
     """List every installed planner and heuristic: what each declares, its distribution, and
     the error of any plugin that failed to load (the others still work).
 
@@ -122,7 +123,8 @@ Exit codes (compare):
 @click.option("--domain", "domain_path", type=click.Path(dir_okay=False), help="Domain file.")
 @click.option("--timeout", type=click.FloatRange(min=0, min_open=True), help="Seconds per planner.")
 @click.option("--json", "as_json", is_flag=True, help="Print a JSON list of rows instead of a table.")
-def compare_command(problem: Any, labels: Any, heuristic: Any, domain_path: Any, timeout: Any, as_json: Any) -> Any:
+def compare_command(problem: str, labels: str, heuristic: str, domain_path: str | None,
+                    timeout: float | None, as_json: bool) -> None:
     """Solve PROBLEM with several planners; print planner, status, length, expanded, seconds.
 
     Each plan is checked by bwplan's validator (column valid); planners that are optimal with

@@ -1,7 +1,7 @@
 """Commands that run the plan in the cell: execute, report."""
 from __future__ import annotations
 
-from typing import Any
+from typing import Any, Callable
 
 import os
 
@@ -82,7 +82,14 @@ def _http(value: str) -> tuple[str, int]:
               help="Take the initial state from the camera (checked against the problem's blocks), "
                    "not from the problem file.")
 @click.pass_context
-def execute(ctx: Any, problem: Any, domain_path: Any, policy: Any, cell_path: Any, planner: Any, heuristic: Any, robot: Any, robot_host: Any, operator: Any, speed: Any, seed: Any, http: Any, token: Any, token_file: Any, allow_hosts: Any, tls_cert: Any, tls_key: Any, log_path: Any, resume: Any, override: Any, exit_when_done: Any, opcua: Any, opcua_user: Any, opcua_password: Any, observe: Any, confirm: Any, start_from: Any) -> Any:
+def execute(ctx: click.Context, problem: str, domain_path: str | None, policy: str,
+            cell_path: str | None, planner: str, heuristic: str, robot: str,
+            robot_host: str | None, operator: str, speed: float, seed: int | None, http: str,
+            token: str | None, token_file: str | None, allow_hosts: tuple[str, ...],
+            tls_cert: str | None, tls_key: str | None, log_path: str | None, resume: bool,
+            override: bool, exit_when_done: bool, opcua: str | None, opcua_user: str | None,
+            opcua_password: str | None, observe: str | None, confirm: str | None,
+            start_from: str | None) -> None:
     """Run the plan in the cell: screen, robot, event log.
 
     Prints the plan, the assignment and the operator screen's address
@@ -123,7 +130,7 @@ def execute(ctx: Any, problem: Any, domain_path: Any, policy: Any, cell_path: An
     options = Options(problem, domain_path, planner, heuristic, policy, cell_path, robot, robot_host,
                       operator, speed, seed, host, port, token, log_path, resume, exit_when_done,
                       observe=observe, confirm=confirm, start_from=start_from,
-                      allow_hosts=tuple(allow_hosts), tls=Tls(tls_cert, tls_key) if tls_cert else None,
+                      allow_hosts=tuple(allow_hosts), tls=Tls(tls_cert, tls_key) if tls_cert and tls_key else None,
                       override=override, given=given)
     doors: tuple[Any, ...] = ()
     if opcua:
@@ -137,7 +144,7 @@ def execute(ctx: Any, problem: Any, domain_path: Any, policy: Any, cell_path: An
     raise SystemExit(code)
 
 
-def _read_token(path: str, warn: Any) -> str:
+def _read_token(path: str, warn: Callable[[str], None]) -> str:
     import os
     import stat
 
@@ -159,7 +166,7 @@ def _read_token(path: str, warn: Any) -> str:
 @click.option("--fit-cell", "fit", type=click.Path(dir_okay=False),
               help="Write a cell file with the measured mean times per agent and action kind.")
 @click.option("--force", is_flag=True, help="Let --fit-cell overwrite an existing file.")
-def report(log: Any, fit: Any, force: Any) -> Any:
+def report(log: str, fit: str | None, force: bool) -> None:
     """Planned against measured times of a cell run's log.
 
     Per step and in total (as Table II), with the deviations and replans of the run in LOG.

@@ -1,12 +1,18 @@
 """Commands that export a planned run for the digital twin: export urscript, export vc."""
 from __future__ import annotations
 
-from typing import Any
+from typing import TYPE_CHECKING, Callable, TypeVar
 
 import click
 
 from ..registry.entries import DEFAULT_HEURISTIC, DEFAULT_PLANNER
 from .group import EXIT_CODES, echo_warnings, load_cell_file, main
+
+if TYPE_CHECKING:  # annotations only: the CLI starts without the cell's modules
+    from ..cell.schedule import Schedule
+    from ..hrc.cellfile import CellFile
+
+Command = TypeVar("Command", bound=Callable[..., None])
 
 
 @main.group(epilog=EXIT_CODES)
@@ -22,7 +28,7 @@ def export() -> None:
     """
 
 
-def _options(command: Any) -> Any:
+def _options(command: Command) -> Command:
     for option in reversed([
         click.argument("problem", type=click.Path(dir_okay=False)),
         click.option("--domain", "domain_path", type=click.Path(dir_okay=False), help="Domain file."),
@@ -36,7 +42,8 @@ def _options(command: Any) -> Any:
     return command
 
 
-def _schedule(problem: Any, domain_path: Any, policy: Any, cell_path: Any, planner: Any, heuristic: Any) -> Any:
+def _schedule(problem: str, domain_path: str | None, policy: str, cell_path: str | None, planner: str,
+              heuristic: str) -> tuple[CellFile, Schedule]:
     from ..cell.planning import schedule_for
     from ..api import load
 
@@ -56,7 +63,8 @@ def _emit(text: str, output: str | None) -> None:
 
 @export.command(epilog=EXIT_CODES)
 @_options
-def urscript(problem: Any, domain_path: Any, policy: Any, cell_path: Any, planner: Any, heuristic: Any, output: Any) -> None:
+def urscript(problem: str, domain_path: str | None, policy: str, cell_path: str | None, planner: str,
+             heuristic: str, output: str | None) -> None:
     """The robot's part as one URScript program.
 
     For the teach pendant, URSim or the controller's port 30002. The poses come from the cell file's [layout] table; wherever the robot must wait for the
@@ -79,7 +87,8 @@ def urscript(problem: Any, domain_path: Any, policy: Any, cell_path: Any, planne
 @_options
 @click.option("--opcua", "address", default="127.0.0.1:4840", show_default=True,
               help="HOST:PORT of `bwplan execute --opcua`, written into the script's endpoint.")
-def vc(problem: Any, domain_path: Any, policy: Any, cell_path: Any, planner: Any, heuristic: Any, output: Any, address: Any) -> None:
+def vc(problem: str, domain_path: str | None, policy: str, cell_path: str | None, planner: str,
+       heuristic: str, output: str | None, address: str) -> None:
     """A Python 2.7 script for Visual Components.
 
     For a Python Script behaviour (Python 2.7, as the paper used). It holds the initial and goal B and P vectors, the colours, the plan, the assignment, the

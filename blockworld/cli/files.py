@@ -1,8 +1,6 @@
 """Commands that write problem files: fmt, import-ipc, generate."""
 from __future__ import annotations
 
-from typing import Any
-
 import click
 
 from .group import EXIT_CODES, STRICT_HELP, echo_warnings, main
@@ -14,7 +12,7 @@ from .group import EXIT_CODES, STRICT_HELP, echo_warnings, main
 @click.option("--domain", "domain_path", type=click.Path(dir_okay=False),
               help="Domain of a problem FILE (found as `bwplan run` finds it by default).")
 @click.option("--strict", is_flag=True, help=STRICT_HELP)
-def fmt(file: Any, in_place: Any, domain_path: Any, strict: Any) -> None:
+def fmt(file: str, in_place: bool, domain_path: str | None, strict: bool) -> None:
     """Print FILE, a domain or a problem, as canonical PDDL (checked first).
 
     \b
@@ -43,7 +41,7 @@ def fmt(file: Any, in_place: Any, domain_path: Any, strict: Any) -> None:
 @click.argument("file", type=click.Path(dir_okay=False))
 @click.option("--places", type=click.IntRange(min=1), help="Number of places (default: one per block).")
 @click.option("-o", "--output", type=click.Path(dir_okay=False), help="Write here instead of stdout.")
-def import_ipc(file: Any, places: Any, output: Any) -> None:
+def import_ipc(file: str, places: int | None, output: str | None) -> None:
     """Convert an IPC 4-operator blocks problem FILE into the blockworld domain.
 
     Goal (on x y) becomes (above y x), (clear x) becomes (free x); (ontable x) is left
@@ -83,7 +81,7 @@ uniformly random colour of nine. The same arguments always write the same text."
 @click.option("--seed", type=int, default=0, show_default=True, help="Random seed.")
 @click.option("--partial", is_flag=True, help="Keep each goal fact with probability 1/2.")
 @click.option("-o", "--output", type=click.Path(dir_okay=False), help="Write here instead of stdout.")
-def generate(blocks: Any, places: Any, seed: Any, partial: Any, output: Any) -> None:
+def generate(blocks: int, places: int, seed: int, partial: bool, output: str | None) -> None:
     """Write a random blockworld problem (see the distribution below).
 
     \b

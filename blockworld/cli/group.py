@@ -1,7 +1,7 @@
 """The click group `bwplan`, its exit codes, and what the command modules share."""
 from __future__ import annotations
 
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING, Any, Iterable
 
 import os
 import sys
@@ -12,6 +12,8 @@ import click
 from ..errors import BwplanError, ExitCode, InputError, MissingExtra
 
 if TYPE_CHECKING:
+    from ..hrc.cellfile import CellFile
+    from ..pddl.check import InputWarning
     from ..task.ground import Task  # annotations only: the CLI starts without the task model
 
 EXIT_CODES = """\b
@@ -34,7 +36,7 @@ class _Group(click.Group):
     that is not installed (OR-Tools, matplotlib, the web server, asyncua, ...) is a usage
     error naming the `pip install` that brings it, whichever command needed it."""
 
-    def invoke(self, ctx: Any) -> Any:
+    def invoke(self, ctx: click.Context) -> Any:
         debug = "--debug" in sys.argv
         try:
             try:
@@ -90,12 +92,12 @@ STRICT_HELP = ("Make what is read with a warning an error: a feature used withou
                ":requirements declared, a type listed twice, a repeated predicate parameter name.")
 
 
-def echo_warnings(warnings: Any) -> None:
+def echo_warnings(warnings: Iterable[InputWarning]) -> None:
     for warning in warnings:
         click.echo(f"bwplan: warning: {warning}", err=True)
 
 
-def vector_text(values: Any) -> str:
+def vector_text(values: Iterable[int | None]) -> str:
     return "(" + ",".join("*" if v is None else str(int(v)) for v in values) + ")"
 
 
@@ -107,6 +109,6 @@ def states_json(task: Task) -> dict[str, Any]:
             "goal": {"B": bg, "P": pg}}
 
 
-def load_cell_file(path: Any) -> Any:
+def load_cell_file(path: str | None) -> CellFile:
     from ..hrc.report import load_cell
     return load_cell(path)

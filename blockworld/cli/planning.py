@@ -1,7 +1,7 @@
 """Planning commands: run, tree, validate."""
 from __future__ import annotations
 
-from typing import Any
+from typing import TYPE_CHECKING
 
 import json
 import sys
@@ -14,6 +14,11 @@ from ..registry.entries import DEFAULT_HEURISTIC
 from ..tree import TABLE_FORMATS, TreeRecorder, check_path, export, format_table, table_rows
 from .group import (EXIT_CODES, STATUS_EXIT, STRICT_HELP, echo_warnings, load_cell_file, main,
                     states_json, vector_text)
+
+if TYPE_CHECKING:  # annotations only: `bwplan --help` starts without the task model
+    from ..results import Result
+    from ..search import Limits
+    from ..task.ground import Task
 
 
 @main.command(short_help="Plan for PROBLEM and print the plan.", epilog=EXIT_CODES)
@@ -55,7 +60,12 @@ from .group import (EXIT_CODES, STATUS_EXIT, STRICT_HELP, echo_warnings, load_ce
 @click.option("--cell", "cell_path", type=click.Path(dir_okay=False),
               help="Cell file (TOML) with durations and constraints (default: Table II's means).")
 @click.option("--gantt", type=click.Path(dir_okay=False), help="Draw the timeline to FILE.png or FILE.svg.")
-def run(problem: Any, domain_path: Any, planner: Any, heuristic: Any, weight: Any, anytime: Any, as_json: Any, plan_file: Any, max_expansions: Any, timeout: Any, max_memory: Any, tree_file: Any, tree_depth: Any, show_table: Any, table_depth: Any, table_format: Any, strict: Any, quiet: Any, policy: Any, cell_path: Any, gantt: Any) -> Any:
+def run(problem: str, domain_path: str | None, planner: str, heuristic: str, weight: float | None,
+        anytime: bool, as_json: bool, plan_file: str | None, max_expansions: int | None,
+        timeout: float | None, max_memory: float | None, tree_file: str | None,
+        tree_depth: int | None, show_table: bool, table_depth: int, table_format: str,
+        strict: bool, quiet: bool, policy: str | None, cell_path: str | None,
+        gantt: str | None) -> None:
     """Plan for PROBLEM and print the plan.
 
     \b
@@ -69,6 +79,7 @@ def run(problem: Any, domain_path: Any, planner: Any, heuristic: Any, weight: An
       bwplan run problems/experiment.pddl --assign trial1 --gantt trial1.png
       bwplan run problems/larger.pddl --anytime --timeout 5
     """
+    from ..search import Limits
     from ..storage.files import write_atomic
     from .progress import progress_line
 
@@ -85,9 +96,9 @@ def run(problem: Any, domain_path: Any, planner: Any, heuristic: Any, weight: An
     cell = load_cell_file(cell_path) if policy else None
     with progress_line(not (quiet or as_json)) as progress:
         task, result, recorder = _search(problem, domain_path, planner, heuristic, weight,
-                                         (max_expansions, timeout, max_memory, progress),
+                                         Limits(max_expansions, timeout, max_memory, progress),
                                          record=bool(tree_file or show_table), strict=strict)
-    if tree_file:
+    if tree_file and recorder is not None:
         export(recorder.graph(tree_depth), tree_file, task.world, _tree_title(problem, result))
     if plan_file and result.plan is not None:
         write_atomic(plan_file, result.plan.to_sas())
@@ -106,20 +117,21 @@ def run(problem: Any, domain_path: Any, planner: Any, heuristic: Any, weight: An
         _print_run(task, result)
         if assignment is not None:
             click.echo(assignment.text)
-    if show_table:
+    if show_table and recorder is not None:
         click.echo(format_table(table_rows(recorder.graph(table_depth), table_depth), table_format), nl=False)
     sys.exit(STATUS_EXIT[result.status])
 
 
 
-def _tree_title(problem: Any, result: Any) -> str:
+def _tree_title(problem: str, result: Result) -> str:
     return f"{Path(problem).name} · {result.planner}, h = {result.heuristic}"
 
 
-def _search(problem: Any, domain_path: Any, planner: Any, heuristic: Any, weight: Any, limits: Any, record: bool, strict: bool = False) -> Any:
+def _search(problem: str, domain_path: str | None, planner: str, heuristic: str,
+            weight: float | None, limits: Limits, record: bool,
+            strict: bool = False) -> tuple[Task, Result, TreeRecorder | None]:
     """Load and solve; with `record`, a TreeRecorder observes the search (else none: no cost)."""
     from ..api import load, solve
-    from ..search import Limits
 
     task = load(problem, domain_path, strict=strict)
     echo_warnings(task.warnings)
@@ -128,8 +140,10 @@ def _search(problem: Any, domain_path: Any, planner: Any, heuristic: Any, weight
         if task.world is None:
             raise UsageError("the search tree and Table I need a problem in the blockworld domain")
         recorder = TreeRecorder(task.world)
-    options = {} if weight is None else {"weight": weight}
-    result = solve(task, planner, heuristic, Limits(*limits), observer=recorder, **options)
+    if weight is None:
+        result = solve(task, planner, heuristic, limits, observer=recorder)
+    else:
+        result = solve(task, planner, heuristic, limits, observer=recorder, weight=weight)
     if recorder is not None and not recorder.nodes:
         raise UsageError(f"planner '{planner}' does not report its search tree")
     return task, result, recorder
@@ -138,7 +152,9 @@ def _search(problem: Any, domain_path: Any, planner: Any, heuristic: Any, weight
 @main.command(short_help="Write the search tree of PROBLEM to FILE.", epilog=EXIT_CODES)
 @click.argument("problem", type=click.Path(dir_okay=False))
 @click.argument("file", type=click.Path(dir_okay=False))
-def tree(problem: Any, file: Any, domain_path: Any, planner: Any, heuristic: Any, weight: Any, max_expansions: Any, timeout: Any, max_memory: Any, tree_depth: Any) -> Any:
+def tree(problem: str, file: str, domain_path: str | None, planner: str, heuristic: str,
+         weight: float | None, max_expansions: int | None, timeout: float | None,
+         max_memory: float | None, tree_depth: int | None) -> None:
     """Search PROBLEM and write its search tree to FILE (format by extension); no plan printed.
 
     \b
@@ -147,9 +163,12 @@ def tree(problem: Any, file: Any, domain_path: Any, planner: Any, heuristic: Any
       bwplan tree problems/experiment.pddl tree.graphml --tree-depth 2
       bwplan tree problems/experiment.pddl tree.html --heuristic blind
     """
+    from ..search import Limits
+
     check_path(file)
     task, result, recorder = _search(problem, domain_path, planner, heuristic, weight,
-                                     (max_expansions, timeout, max_memory), record=True)
+                                     Limits(max_expansions, timeout, max_memory), record=True)
+    assert recorder is not None  # record=True
     graph = recorder.graph(tree_depth)
     export(graph, file, task.world, _tree_title(problem, result))
     click.echo(f"search {result.status}: wrote {graph.number_of_nodes()} nodes to {file}")
@@ -162,14 +181,14 @@ tree.params.extend(p for p in run.params if p.name in {
     "tree_depth"})
 
 
-def _print_run(task: Any, result: Any) -> None:
+def _print_run(task: Task, result: Result) -> None:
     if task.world is not None:
         states = states_json(task)
         click.echo(f"initial  B = {vector_text(states['initial']['B'])}  P = {vector_text(states['initial']['P'])}")
         click.echo(f"goal     B = {vector_text(states['goal']['B'])}  P = {vector_text(states['goal']['P'])}"
                    + ("   (* = left open)" if None in states["goal"]["B"] + states["goal"]["P"] else ""))
     heuristic = f", heuristic {result.heuristic}" if result.heuristic else ""
-    if result.status == "solved":
+    if result.plan is not None:
         click.echo(f"plan ({result.length} moves, planner {result.planner}{heuristic}):")
         for number, step in enumerate(result.plan.paper_notation(), 1):
             click.echo(f"  {number:>3}. {step}")
@@ -183,10 +202,10 @@ def _print_run(task: Any, result: Any) -> None:
     click.echo(f"expanded {counts[0]}, generated {counts[1]}, {result.seconds:.3f} s")
 
 
-def _bound_line(result: Any) -> str:
+def _bound_line(result: Result) -> str:
     """What the anytime planner proved: the plan optimal, or how far it may be from it."""
     lower = result.lower_bound
-    if result.plan is None:
+    if result.plan is None or result.length is None:
         return f"no plan found; optimum ≥ {lower:g}"
     if result.proven_optimal:
         return f"length {result.length}, proven optimal"
@@ -199,7 +218,7 @@ def _bound_line(result: Any) -> str:
 @click.argument("planfile", type=click.Path(dir_okay=False))
 @click.option("--domain", "domain_path", type=click.Path(dir_okay=False), help="Domain file.")
 @click.option("--strict", is_flag=True, help=STRICT_HELP)
-def validate_command(problem: Any, planfile: Any, domain_path: Any, strict: Any) -> Any:
+def validate_command(problem: str, planfile: str, domain_path: str | None, strict: bool) -> None:
     """Check that PLANFILE solves PROBLEM: valid, or the first failing step and why."""
     from ..api import load, validate
 

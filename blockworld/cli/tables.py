@@ -1,7 +1,6 @@
 """The tables `bwplan planners` prints: planners, then heuristics, the defaults starred."""
 from __future__ import annotations
 
-from typing import Any
 
 from ..results import HeuristicInfo, PlannerInfo
 

@@ -1,8 +1,9 @@
 """The click group `bwplan`, its exit codes, and what the command modules share."""
 from __future__ import annotations
 
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING, Any, Iterable
 
+import os
 import sys
 import traceback
 
@@ -11,6 +12,8 @@ import click
 from ..errors import BwplanError, ExitCode, InputError, MissingExtra
 
 if TYPE_CHECKING:
+    from ..hrc.cellfile import CellFile
+    from ..pddl.check import InputWarning
     from ..task.ground import Task  # annotations only: the CLI starts without the task model
 
 EXIT_CODES = """\b
@@ -21,7 +24,8 @@ Exit codes:
   3   input error (syntax, semantic or physical-state error in a file)
   10  proven unsolvable (or the plan is invalid)
   11  stopped by a limit (--timeout, --max-expansions, --max-memory)
-  130 interrupted (Ctrl-C)"""
+  130 interrupted (Ctrl-C)
+  141 standard output closed by its reader (as with | head)"""
 
 STATUS_EXIT = {"solved": ExitCode.SOLVED, "unsolvable": ExitCode.UNSOLVABLE,
                "timeout": ExitCode.LIMIT, "limit": ExitCode.LIMIT}
@@ -32,11 +36,13 @@ class _Group(click.Group):
     that is not installed (OR-Tools, matplotlib, the web server, asyncua, ...) is a usage
     error naming the `pip install` that brings it, whichever command needed it."""
 
-    def invoke(self, ctx: Any) -> Any:
+    def invoke(self, ctx: click.Context) -> Any:
         debug = "--debug" in sys.argv
         try:
             try:
-                return super().invoke(ctx)
+                answer = super().invoke(ctx)
+                sys.stdout.flush()  # inside the guard: a reader gone shows here at the latest
+                return answer
             except ImportError as err:
                 missing = MissingExtra.of(err, f"bwplan {ctx.invoked_subcommand or ''}".strip())
                 if missing is None:
@@ -47,6 +53,11 @@ class _Group(click.Group):
             if isinstance(err, InputError) and err.context:
                 click.echo(err.context, err=True)
             ctx.exit(err.exit_code)
+        except BrokenPipeError:
+            # The reader wanted no more (`bwplan run ... | head`): end as Unix tools do,
+            # quietly, with stdout pointed at /dev/null so that the exit's flush cannot fail.
+            os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+            ctx.exit(ExitCode.PIPE_CLOSED)
         except KeyboardInterrupt:
             click.echo("bwplan: interrupted", err=True)
             ctx.exit(ExitCode.INTERRUPTED)
@@ -81,12 +92,12 @@ STRICT_HELP = ("Make what is read with a warning an error: a feature used withou
                ":requirements declared, a type listed twice, a repeated predicate parameter name.")
 
 
-def echo_warnings(warnings: Any) -> None:
+def echo_warnings(warnings: Iterable[InputWarning]) -> None:
     for warning in warnings:
         click.echo(f"bwplan: warning: {warning}", err=True)
 
 
-def vector_text(values: Any) -> str:
+def vector_text(values: Iterable[int | None]) -> str:
     return "(" + ",".join("*" if v is None else str(int(v)) for v in values) + ")"
 
 
@@ -98,6 +109,6 @@ def states_json(task: Task) -> dict[str, Any]:
             "goal": {"B": bg, "P": pg}}
 
 
-def load_cell_file(path: Any) -> Any:
+def load_cell_file(path: str | None) -> CellFile:
     from ..hrc.report import load_cell
     return load_cell(path)

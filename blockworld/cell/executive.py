@@ -15,7 +15,9 @@ import asyncio
 import contextlib
 import hashlib
 import time
+from collections.abc import AsyncIterator
 from dataclasses import dataclass
+from typing import Any, TypedDict
 
 from ..task.ground import Task
 from ..hrc.cellfile import CellFile
@@ -23,17 +25,24 @@ from ..hrc.instructions import instruction
 from ..registry.entries import DEFAULT_HEURISTIC, DEFAULT_PLANNER
 from ..task.world import State
 from .errors import BadRequest, NotActive, NotSeen, UnknownStep
-from .log import EventLog
+from .log import Event, EventLog
 from .planning import Unreachable, replan
 from .robots.base import Done, RobotDriver
 from .schedule import Schedule, Step, rebuild_schedule, robot_move
 from .scene import scene
 from .state import differences, entries_from, task_from, vectors
-from .view import snapshot
+from .view import Snapshot, snapshot
 
 FINAL = ("completed", "failed", "stopped")
 SUBSCRIBER_BACKLOG = 10_000  # changes a subscriber may fall behind before its stream is ended
 AGENTS = ("human", "robot")
+
+
+class Change(TypedDict):
+    """What a subscriber hears: the event (None for the state it starts from) and the state
+    after it."""
+    event: Event | None
+    state: Snapshot
 
 
 @dataclass(frozen=True)
@@ -62,26 +71,38 @@ def sha256_of(path: str) -> str:
 
 class Executive:
     def __init__(self, task: Task, cell: CellFile, settings: Settings, robot: RobotDriver,
-                 log: EventLog | None = None) -> None:
-        self.task, self.world, self.cell = task, task.world, cell
+                 log: EventLog) -> None:
+        self.task, self.cell = task, cell
+        # a DomainShapeError (usage) unless the problem is in the blockworld shape
+        self.world, self.state, self.goal = task.vectors()
         self.settings, self.robot, self.log = settings, robot, log
-        self.state: State = task.initial
-        self.schedule: Schedule | None = None
-        self.status, self.reason = "running", None
+        self._schedule: Schedule | None = None   # from begin() or replay() on
+        self.status: str = "running"
+        self.reason: str | None = None
         self.version_started = 0.0       # cell seconds when the current plan began
         # the clock runs from run() on (not while the plan is printed and the server starts)
-        self._offset, self._t0, self._ended = 0.0, None, None
+        self._offset = 0.0
+        self._t0: float | None = None
+        self._ended: float | None = None
         self._lock = asyncio.Lock()
-        self._subscribers: set[asyncio.Queue] = set()
-        self._workers: dict[int, asyncio.Task] = {}   # step index -> its robot or sim task
+        # None in a queue ends its stream
+        self._subscribers: set[asyncio.Queue[Change | None]] = set()
+        self._workers: dict[int, asyncio.Task[None]] = {}   # step index -> its robot or sim task
         self.finished = asyncio.Event()
         self.seq = 0                     # events applied: orders the snapshots a door sends
-        self._pending: list[dict] = []   # committed, not yet on disk nor announced
+        self._pending: list[Event] = []  # committed, not yet on disk nor announced
         self._starting: list[Step] = []  # dispatched, to start once the log has it
         self.seen: State | None = None   # the camera's last reading (observed events by camera)
         self.note: str | None = None     # how the cell differed from the plan, for the screens
         self._interrupted: set[int] = set()  # robot steps cut off by a crash, awaiting a person
-        self.mistakes: list[dict] = []   # the twin's placements the instruction did not ask for
+        self.mistakes: list[Event] = []  # the twin's placements the instruction did not ask for
+
+    @property
+    def schedule(self) -> Schedule:
+        """The plan being run: there is one once `begin` or `replay` has run."""
+        if self._schedule is None:
+            raise RuntimeError("the executive has no schedule before begin() or replay()")
+        return self._schedule
 
     # ------------------------------------------------------------ time and events
     def elapsed(self) -> float:
@@ -93,7 +114,7 @@ class Executive:
             return self._offset
         return self._offset + (time.monotonic() - self._t0) * self.settings.speed
 
-    def _commit(self, kind: str, **fields) -> dict:
+    def _commit(self, kind: str, **fields: Any) -> Event:
         """Apply an event; it reaches the log, the doors and the agents at `_flush`."""
         # wall: the machine's clock, so a resume can tell how long the cell was down
         event = {"event": kind, "t": round(self.elapsed(), 4), "wall": round(time.time(), 3), **fields}
@@ -107,8 +128,7 @@ class Executive:
         the agents. Nobody hears of an event before it is on disk."""
         events, self._pending = self._pending, []
         if events:
-            if self.log is not None:
-                self.log.append(*events)
+            self.log.append(*events)
             view = snapshot(self)
             for queue in list(self._subscribers):
                 for event in events:
@@ -123,7 +143,7 @@ class Executive:
             self._launch(step)
 
     @contextlib.asynccontextmanager
-    async def _changing(self):
+    async def _changing(self) -> AsyncIterator[None]:
         """The lock around one change: validate, commit, then flush on the way out."""
         async with self._lock:
             try:
@@ -131,28 +151,37 @@ class Executive:
             finally:
                 self._flush()
 
-    def _apply(self, e: dict) -> None:
-        kind, step = e["event"], None
-        if "index" in e and self.schedule is not None:
-            step = self.schedule.step(e["index"])
+    def _planned_step(self, index: int) -> Step:
+        """Step `index` of the current plan, which an event or a worker names (the doors'
+        indices are checked by `_step` first, a log's by its audit)."""
+        step = self.schedule.step(index)
+        if step is None:
+            raise LookupError(f"plan version {self.schedule.version} has no step {index}")
+        return step
+
+    def _apply(self, e: Event) -> None:
+        kind = e["event"]
         if kind == "started":
-            self.schedule = rebuild_schedule(self.task, e["schedule"], self.cell, 1)
+            self._schedule = rebuild_schedule(self.task, e["schedule"], self.cell, 1)
         elif kind == "resumed":
             if self.status == "stopped":
                 self.status, self.reason, self._ended = "running", None, None
                 self.finished.clear()
         elif kind == "dispatched":
+            step = self._planned_step(e["index"])
             step.status, step.started = "active", e["t"]
             self._interrupted.discard(step.index)
             if self.status == "paused" and not any(s.status == "failed" for s in self.schedule.steps):
                 self.status, self.reason = "running", None   # an interrupted step taken up again
         elif kind == "interrupted":
+            step = self._planned_step(e["index"])
             if e["then"] == "ask":
                 step.status, self.status, self.reason = "failed", "paused", e["reason"]
                 self._interrupted.add(step.index)
             else:
                 step.status, step.started = "waiting", None
         elif kind == "done":
+            step = self._planned_step(e["index"])
             step.status, step.ended = "done", e["t"]
             self._interrupted.discard(step.index)
             self.state = self.world.apply(self.state, step.action.move)
@@ -160,9 +189,10 @@ class Executive:
             if self.status == "paused" and not any(s.status == "failed" for s in self.schedule.steps):
                 self.status, self.reason = "running", None
         elif kind == "failed" and not e["retry"]:
-            step.status, self.status, self.reason = "failed", "paused", e["reason"]
+            self._planned_step(e["index"]).status, self.status, self.reason = "failed", "paused", e["reason"]
         elif kind == "problem":
             if e["to"] == "robot":
+                step = self._planned_step(e["index"])
                 step.agent, step.status, step.started = "robot", "waiting", None
                 step.text = instruction(self.world, step.action, "robot")
             else:
@@ -171,7 +201,7 @@ class Executive:
             if e.get("by") == "camera":
                 self.seen = self.world.encode(e["B"] + e["P"])
         elif kind == "placed":
-            step.placed = e["placed"]
+            self._planned_step(e["index"]).placed = e["placed"]
         elif kind == "mistake":
             self.mistakes.append(e)
         elif kind == "deviation":
@@ -179,7 +209,7 @@ class Executive:
             self.status, self.reason = "replanning", None
             self.note = e.get("note")
         elif kind == "replanned":
-            self.schedule = rebuild_schedule(task_from(self.task, self.state), e["schedule"],
+            self._schedule = rebuild_schedule(task_from(self.task, self.state), e["schedule"],
                                              self.cell, e["plan_version"])
             self.status, self.version_started = "running", e["t"]
             self._interrupted.clear()
@@ -191,7 +221,7 @@ class Executive:
             self._ended = e["t"]
             self.finished.set()
 
-    def replay(self, events: list[dict], overrides: dict | None = None) -> None:
+    def replay(self, events: list[Event], overrides: dict[str, Any] | None = None) -> None:
         """Rebuild the state from a log's events (--resume) and go on.
 
         The cell clock runs on across the gap: the `resumed` event records the wall seconds
@@ -237,20 +267,20 @@ class Executive:
         self._flush()
 
     # ------------------------------------------------------------ the doors' API
-    def snapshot(self) -> dict:
+    def snapshot(self) -> Snapshot:
         """The state the cell is in (what has been acknowledged): GET /api/state."""
         return snapshot(self)
 
-    def scene(self) -> dict:
+    def scene(self) -> dict[str, Any]:
         """The digital twin's geometry (places, block size, the robot): GET /api/scene."""
         return scene(self.world, self.cell)
 
-    async def subscribe(self, keepalive: float | None = None):
+    async def subscribe(self, keepalive: float | None = None) -> AsyncIterator[Change | None]:
         """The state now, as {"event": None, "state": snapshot}, then every change as
-        {"event": event, "state": snapshot}, none missed; with `keepalive`, {} after that many
-        seconds without a change. Ends at close(), or when the reader falls SUBSCRIBER_BACKLOG
+        {"event": event, "state": snapshot}, none missed; with `keepalive`, None after that
+        many seconds without a change. Ends at close(), or when the reader falls SUBSCRIBER_BACKLOG
         changes behind (it may subscribe again: the state comes first)."""
-        queue: asyncio.Queue = asyncio.Queue(SUBSCRIBER_BACKLOG)
+        queue: asyncio.Queue[Change | None] = asyncio.Queue(SUBSCRIBER_BACKLOG)
         self._subscribers.add(queue)
         try:
             yield {"event": None, "state": snapshot(self)}
@@ -258,7 +288,7 @@ class Executive:
                 try:
                     item = await asyncio.wait_for(queue.get(), keepalive)
                 except TimeoutError:
-                    yield {}
+                    yield None
                     continue
                 if item is None:
                     return
@@ -266,10 +296,10 @@ class Executive:
         finally:
             self._subscribers.discard(queue)
 
-    def _step(self, index) -> Step:
+    def _step(self, index: object) -> Step:
         if isinstance(index, bool) or not isinstance(index, int):
             raise BadRequest(f"step index must be an integer, got {index!r}")
-        step = self.schedule.step(index) if self.schedule else None
+        step = self.schedule.step(index)
         if step is None:
             raise UnknownStep(f"plan version {self.schedule.version} has no step {index} "
                               f"(steps 1..{len(self.schedule.steps)})")
@@ -279,7 +309,7 @@ class Executive:
             raise NotActive(f"step {index} is {step.status}, not active")
         return step
 
-    async def done(self, index: int, by: str = "operator") -> dict:
+    async def done(self, index: int, by: str = "operator") -> Snapshot:
         """The operator finished step `index` (a robot step only when it stopped and needs a
         person); UnknownStep, NotActive, BadRequest otherwise."""
         async with self._changing():
@@ -293,7 +323,7 @@ class Executive:
             self._advance()
             return snapshot(self)
 
-    async def problem(self, index: int, reason) -> dict:
+    async def problem(self, index: int, reason: object) -> Snapshot:
         """The operator cannot do step `index`: to the robot if the cell lets it, else pause."""
         if not isinstance(reason, str) or not reason.strip() or len(reason) > 500:
             raise BadRequest("reason must be a non-empty text of at most 500 characters")
@@ -327,13 +357,14 @@ class Executive:
     def _expected(self) -> list[State]:
         """The states the active steps may leave the cell in (each alone, then all)."""
         result, state = [], self.state
-        for step in (self.schedule.steps if self.schedule else []):
+        for step in self.schedule.steps:
             if step.status == "active":
                 result.append(self.world.apply(self.state, step.action.move))
                 state = self.world.apply(state, step.action.move)
         return result + [state]
 
-    async def observe(self, B, P, by: str = "door", seen_at: float | None = None) -> dict:
+    async def observe(self, B: object, P: object, by: str = "door",
+                      seen_at: float | None = None) -> Snapshot:
         """What the cell really looks like. Equal to the state: nothing changes. Different:
         a deviation, then a new plan from it (plan_version + 1), or the run fails when the
         goal cannot be reached from there. BadRequest, NotPhysical, NotActive otherwise.
@@ -343,23 +374,24 @@ class Executive:
         async with self._changing():
             observed = self._observed(B, P)
             under_way = by == "camera" and observed != self.state and observed in self._expected()
-            extra = {"by": by} if by != "door" else {}
+            extra: dict[str, str | float | bool] = {"by": by} if by != "door" else {}
             if seen_at is not None:
                 extra["seen_at"] = round(seen_at, 4)
             if under_way:
                 extra["under_way"] = True
-            self._commit("observed", B=list(B), P=list(P), matches=observed == self.state, **extra)
+            b, p = vectors(self.world, observed)
+            self._commit("observed", B=b, P=p, matches=observed == self.state, **extra)
             if observed == self.state:
                 # an interrupted robot step whose block is still where it was: do it again
                 for index in sorted(self._interrupted):
                     self._commit("dispatched", plan_version=self.schedule.version, index=index,
                                  agent="robot")
-                    self._start_worker(self.schedule.step(index))
+                    self._start_worker(self._planned_step(index))
             elif not under_way:
-                await self._deviate(B, P, observed)
+                await self._deviate(observed)
             return snapshot(self)
 
-    async def placed(self, B, P) -> dict:
+    async def placed(self, B: object, P: object) -> Snapshot:
         """The digital twin's operator put a block down and the twin shows B, P: checked as
         an observation. The state the active operator step leads to: the step is placed
         (Done finishes it). The state before it: the block is back, not placed. Anything
@@ -383,11 +415,12 @@ class Executive:
                          index=steps[0].index if steps else None,
                          expected=[[s.action.block, s.action.target] for s in steps],
                          moved=self._moved(observed))
-            await self._deviate(B, P, observed)
+            await self._deviate(observed)
             return snapshot(self)
 
-    def _observed(self, B, P) -> State:
-        """An observed state, checked (BadRequest, NotPhysical, NotActive): nothing logged."""
+    def _observed(self, B: object, P: object) -> State:
+        """An observed state, checked (BadRequest, NotPhysical, NotActive): nothing logged.
+        Its vectors are B and P as given (the encoding keeps every entry)."""
         if self.status in FINAL or self.status == "replanning":
             raise NotActive(f"the run is {self.status}")
         observed = self.world.encode(entries_from(self.world, B, P))
@@ -400,14 +433,15 @@ class Executive:
         return [[self.world.blocks[b - 1], names[was[b]], names[now[b]]]
                 for b in range(1, self.world.n + 1) if was[b] != now[b]]
 
-    async def _deviate(self, B, P, observed: State) -> None:
+    async def _deviate(self, observed: State) -> None:
         """The cell is not as believed: stop the agents, log the deviation (with how the cell
         differs from where the plan was going), plan again."""
         expected_b, expected_p = vectors(self.world, self.state)
         note = "; ".join(differences(self.world, observed, self._expected()[-1]))
         for index in list(self._workers):
             self._stop_worker(index)
-        self._commit("deviation", B=list(B), P=list(P), expected={"B": expected_b, "P": expected_p},
+        b, p = vectors(self.world, observed)
+        self._commit("deviation", B=b, P=p, expected={"B": expected_b, "P": expected_p},
                      note=f"the cell differs from the plan: {note}")
         self._flush()  # the doors show "replanning" while the planner works
         await self._replan()
@@ -433,7 +467,7 @@ class Executive:
             return
         steps = self.schedule.steps
         if all(s.status == "done" for s in steps):
-            if self.task.goal.satisfied_by(self.world, self.state):
+            if self.goal.satisfied_by(self.world, self.state):
                 self._commit("completed", measured=round(self.elapsed(), 4),
                              planned=round(self.version_started + self.schedule.makespan, 4))
             else:
@@ -470,7 +504,7 @@ class Executive:
     async def _robot_work(self, index: int) -> None:
         version = self.schedule.version
         while True:
-            step = self.schedule.step(index)
+            step = self._planned_step(index)
             outcome = await self.robot.perform(robot_move(self.world, self.state, step, self.nominal(step)))
             async with self._changing():
                 if self.schedule.version != version or step.status != "active":
@@ -487,7 +521,7 @@ class Executive:
                     return
 
     async def _sim_operator(self, index: int) -> None:
-        version, step = self.schedule.version, self.schedule.step(index)
+        version, step = self.schedule.version, self._planned_step(index)
         await asyncio.sleep(self.nominal(step) / self.settings.speed)
         async with self._changing():
             # a deviation or a problem press may have replaced the step while it slept
@@ -521,8 +555,7 @@ class Executive:
             if self.status not in FINAL:
                 self._commit("stopped", status="stopped", reason=reason)
         await self.robot.stop()
-        if self.log is not None:
-            self.log.close()
+        self.log.close()
         for queue in self._subscribers:
             if queue.full():
                 queue.get_nowait()

@@ -16,7 +16,7 @@ import socket
 import ssl
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any, AsyncIterator
+from typing import TYPE_CHECKING, Any, AsyncIterator, Iterator
 
 from starlette.applications import Starlette
 from starlette.middleware import Middleware
@@ -29,6 +29,9 @@ from ..errors import UsageError
 from .body import MAX_BODY, parse_object, step_index
 from .errors import BadRequest, CellError
 from .guard import WILDCARDS, Guard, HostPolicy
+
+if TYPE_CHECKING:
+    from .executive import Executive
 
 SCREEN = Path(__file__).with_name("screen")
 TWIN = Path(__file__).with_name("twin")     # the digital twin's page, its scripts, three.js, iwer
@@ -66,7 +69,7 @@ async def _body(request: Request) -> dict[str, Any]:
     return parse_object(raw)
 
 
-async def _vectors(request: Request) -> tuple[Any, Any]:
+async def _vectors(request: Request) -> tuple[object, object]:
     """The B and P of a state a door was told (POST /api/observed, /api/placed)."""
     data = await _body(request)
     if "B" not in data or "P" not in data:
@@ -74,7 +77,7 @@ async def _vectors(request: Request) -> tuple[Any, Any]:
     return data["B"], data["P"]
 
 
-def make_app(executive: Any, token: str, hosts: HostPolicy | None = None) -> Starlette:
+def make_app(executive: Executive, token: str, hosts: HostPolicy | None = None) -> Starlette:
     """The door's app. `hosts`: which Host headers it answers (default: a loopback server's)."""
     async def page(request: Request) -> Response:
         return FileResponse(SCREEN / "index.html", headers={"Cache-Control": "no-store"})
@@ -105,7 +108,7 @@ def make_app(executive: Any, token: str, hosts: HostPolicy | None = None) -> Sta
     async def events(request: Request) -> Response:
         async def stream() -> AsyncIterator[str]:
             async for item in executive.subscribe(keepalive=KEEPALIVE):
-                if not item:
+                if item is None:
                     yield ": keep-alive\n\n"
                     continue
                 kind = item["event"]["event"] if item["event"] else "state"
@@ -174,7 +177,7 @@ def address(sock: socket.socket, host: str | None = None) -> str:
     return f"[{host}]:{port}" if ":" in host else f"{host}:{port}"
 
 
-def make_server(executive: Any, token: str, sock: socket.socket, hosts: HostPolicy | None = None,
+def make_server(executive: Executive, token: str, sock: socket.socket, hosts: HostPolicy | None = None,
                 tls: Tls | None = None) -> Any:
     """A uvicorn server for the app (`serving` runs it). Signals stay with the caller (it
     closes the log first)."""
@@ -186,7 +189,7 @@ def make_server(executive: Any, token: str, sock: socket.socket, hosts: HostPoli
             self.listening = asyncio.Event()
 
         @contextlib.contextmanager
-        def capture_signals(self):  # type: ignore[no-untyped-def]
+        def capture_signals(self) -> Iterator[None]:
             yield
 
         async def startup(self, sockets: list[socket.socket] | None = None) -> None:

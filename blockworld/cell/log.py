@@ -18,22 +18,26 @@ from typing import Any, BinaryIO
 from ..errors import InputError
 from .audit import KINDS, Audit, LogDamage, check_fields, line_hash
 
-__all__ = ["KINDS", "EventLog", "read_events"]
+__all__ = ["KINDS", "Event", "EventLog", "read_events"]
+
+# One line of the log: a JSON object whose fields, by its kind, are `audit.FIELDS` (values of
+# JSON types, checked by `check_fields` before a log is believed; the executive writes them).
+Event = dict[str, Any]
 
 
-def _line(event: dict[str, Any]) -> bytes:
+def _line(event: Event) -> bytes:
     # ensure_ascii: whatever text an event holds, the file is ASCII and every reader can print it
     return json.dumps(event, separators=(",", ":"), ensure_ascii=True).encode()
 
 
-def read_events(path: str | Path) -> tuple[list[dict[str, Any]], list[str], int]:
+def read_events(path: str | Path) -> tuple[list[Event], list[str], int]:
     """(events, warnings, byte length of the good part); InputError for a log that is not a
     whole, consistent bwplan run."""
     try:
         data = Path(path).read_bytes()
     except OSError as err:
         raise InputError(f"cannot read log: {err.strerror or err}", str(path)) from None
-    events: list[dict[str, Any]] = []
+    events: list[Event] = []
     warnings: list[str] = []
     good, previous, audit = 0, "", Audit()
     lines = data.split(b"\n")
@@ -106,7 +110,7 @@ class EventLog:
         self._file.seek(size)
         return last == b"\n"
 
-    def append(self, *events: dict[str, Any]) -> None:
+    def append(self, *events: Event) -> None:
         """Number and chain each event, then make them durable before returning: written,
         flushed, fsynced (one fsync for them all)."""
         out = []

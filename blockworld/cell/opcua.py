@@ -23,8 +23,10 @@ import ipaddress
 import logging
 import os
 import socket
+from collections.abc import AsyncIterator, Awaitable, Callable
 from dataclasses import dataclass
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from asyncua import Server, ua
 from asyncua.crypto.permission_rules import User, UserRole
@@ -32,18 +34,31 @@ from asyncua.crypto.security_policies import SecurityPolicyNone
 from asyncua.server import binary_server_asyncio
 from asyncua.server.address_space import AttributeService
 from asyncua.server.uaprocessor import UaProcessor
+from asyncua.common.utils import Buffer
 from asyncua.ua.ua_binary import nodeid_from_binary, struct_from_binary, uatcp_to_binary
 
 from ..errors import UsageError
 from .errors import BadRequest, CellError, NotActive, NotPhysical, UnknownStep
 from .variables import BOOLEAN, DOUBLE, INT32, NAMESPACE, PATH, ROOT, STRING, Variable, variables
 
+if TYPE_CHECKING:
+    from .executive import Executive
+    from .run import Door
+    from .view import Snapshot
+
+# asyncua is not followed by mypy (pyproject.toml: its annotations refuse the plain ints and
+# strings its own API takes), so its names are untyped here: the codes are given their type once.
+GOOD: int = ua.StatusCodes.Good
+BAD_TYPE_MISMATCH: int = ua.StatusCodes.BadTypeMismatch
+BAD_INVALID_ARGUMENT: int = ua.StatusCodes.BadInvalidArgument
+BAD_OUT_OF_RANGE: int = ua.StatusCodes.BadOutOfRange
+
 # The executive's refusals as OPC UA status codes: the only place they are mapped.
-BAD_CODES = {
-    UnknownStep: ua.StatusCodes.BadOutOfRange,       # no such step in the current plan
-    NotActive: ua.StatusCodes.BadInvalidArgument,    # a real step, but not one that takes this now
-    BadRequest: ua.StatusCodes.BadInvalidArgument,   # wrong type, length or value
-    NotPhysical: ua.StatusCodes.BadOutOfRange,       # a state no table can be in
+BAD_CODES: dict[type[CellError], int] = {
+    UnknownStep: BAD_OUT_OF_RANGE,        # no such step in the current plan
+    NotActive: BAD_INVALID_ARGUMENT,      # a real step, but not one that takes this now
+    BadRequest: BAD_INVALID_ARGUMENT,     # wrong type, length or value
+    NotPhysical: BAD_OUT_OF_RANGE,        # a state no table can be in
 }
 VARIANTS = {INT32: ua.VariantType.Int32, DOUBLE: ua.VariantType.Double,
             STRING: ua.VariantType.String, BOOLEAN: ua.VariantType.Boolean}
@@ -59,7 +74,7 @@ def bad_code(error: CellError) -> int:
     for kind, code in BAD_CODES.items():
         if isinstance(error, kind):
             return code
-    return ua.StatusCodes.BadInvalidArgument
+    return BAD_INVALID_ARGUMENT
 
 
 def is_loopback(host: str) -> bool:
@@ -95,22 +110,26 @@ class _OneUser:
     def __init__(self, security: Security) -> None:
         self.security = security
 
-    def get_user(self, iserver, username=None, password=None, certificate=None):
+    def get_user(self, iserver: object, username: str | None = None, password: str | None = None,
+                 certificate: object = None) -> User | None:
         if username == self.security.user and password == self.security.password:
             return User(role=UserRole.User, name=username)
         return None
 
 
-class _GuardedWrites(AttributeService):
+# The two subclasses ignore [misc]: asyncua's classes are untyped to mypy (see above).
+class _GuardedWrites(AttributeService):  # type: ignore[misc]
     """Client writes to the door's writable variables go to `handler` (async, returns a
     status code); every other write takes asyncua's ordinary path."""
 
-    def __init__(self, aspace, handled: dict, handler) -> None:
+    def __init__(self, aspace: object, handled: dict[ua.NodeId, Variable],
+                 handler: Callable[[Variable, ua.DataValue], Awaitable[int]]) -> None:
         super().__init__(aspace)
         self._handled, self._handler = handled, handler
 
-    async def write(self, params, user=User(role=UserRole.Admin)):
-        results = []
+    async def write(self, params: ua.WriteParameters,
+                    user: User = User(role=UserRole.Admin)) -> list[ua.StatusCode]:
+        results: list[ua.StatusCode] = []
         for item in params.NodesToWrite:
             variable = self._handled.get(item.NodeId)
             if variable is not None and item.AttributeId == ua.AttributeIds.Value:
@@ -125,7 +144,7 @@ DISCOVERY = (ua.NodeId(ua.ObjectIds.GetEndpointsRequest_Encoding_DefaultBinary),
              ua.NodeId(ua.ObjectIds.FindServersRequest_Encoding_DefaultBinary))
 
 
-class _SecureChannels(UaProcessor):
+class _SecureChannels(UaProcessor):  # type: ignore[misc]
     """asyncua's per-connection processor, with two refusals it lacks (asyncua 2.1):
 
     - a channel whose policy and mode the server does not offer (Sign when only
@@ -140,7 +159,8 @@ class _SecureChannels(UaProcessor):
     def _offers(self, uri: str, mode: int | None = None) -> bool:
         return any(policy.matches(uri, mode) for policy in self._connection._policies)
 
-    def open_secure_channel(self, algohdr, seqhdr, body):
+    def open_secure_channel(self, algohdr: ua.AsymmetricAlgorithmHeader, seqhdr: ua.SequenceHeader,
+                            body: Buffer) -> None:
         if not self._connection.is_open():
             request = struct_from_binary(ua.OpenSecureChannelRequest, body.copy())
             uri, mode = algohdr.SecurityPolicyURI, request.Parameters.SecurityMode
@@ -154,7 +174,7 @@ class _SecureChannels(UaProcessor):
                 return
         super().open_secure_channel(algohdr, seqhdr, body)
 
-    async def process_message(self, seqhdr, body):
+    async def process_message(self, seqhdr: ua.SequenceHeader, body: Buffer) -> bool:
         if self._connection.security_policy.URI == SecurityPolicyNone.URI \
                 and not self._offers(SecurityPolicyNone.URI):
             peek = body.copy()
@@ -164,7 +184,8 @@ class _SecureChannels(UaProcessor):
                 fault.ResponseHeader.ServiceResult = ua.StatusCode(ua.StatusCodes.BadSecurityPolicyRejected)
                 self.send_response(header.RequestHandle, seqhdr, fault)
                 return False                    # and close the connection
-        return await super().process_message(seqhdr, body)
+        handled: bool = await super().process_message(seqhdr, body)
+        return handled
 
 
 # Installed where asyncua's TCP server makes each connection's processor: a replaced private
@@ -172,15 +193,15 @@ class _SecureChannels(UaProcessor):
 binary_server_asyncio.UaProcessor = _SecureChannels
 
 
-def _values(view: dict) -> dict[str, object]:
+def _values(view: Snapshot) -> dict[str, object]:
     """Every read-only variable's value from one snapshot of the executive."""
     steps, blocks = view["steps"], [b["name"] for b in view["blocks"]]
     names = blocks + view["places"]
-    supports = {}
-    for location, block in enumerate(view["B"] + view["P"]):
-        if block:
-            supports[blocks[block - 1]] = names[location]
-    values = {"Status": view["status"], "PlanVersion": view["plan_version"], "StepCount": len(steps),
+    supports: dict[str, str] = {}
+    for location, number in enumerate(view["B"] + view["P"]):
+        if number:
+            supports[blocks[number - 1]] = names[location]
+    values: dict[str, object] = {"Status": view["status"], "PlanVersion": view["plan_version"], "StepCount": len(steps),
               "Makespan": float(view["planned"]), "Elapsed": float(view["elapsed"]),
               "State/B": view["B"], "State/P": view["P"],
               "Goal/B": view["goal"]["B"], "Goal/P": view["goal"]["P"]}
@@ -192,8 +213,9 @@ def _values(view: dict) -> dict[str, object]:
     robot = next((s for s in steps if s["agent"] == "robot" and s["status"] in busy), None)
     for prefix, step in (("Step", human), ("Robot", robot)):
         values[f"{prefix}/Index"] = step["index"] if step else 0
-        for key, field in (("Block", "block"), ("From", "from"), ("To", "to")):
-            values[f"{prefix}/{key}"] = step[field] if step else ""
+        values[f"{prefix}/Block"] = step["block"] if step else ""
+        values[f"{prefix}/From"] = step["from"] if step else ""
+        values[f"{prefix}/To"] = step["to"] if step else ""
     values["Step/Agent"] = "human" if human else ""
     values["Step/Text"] = human["text"] if human else ""
     values["Step/Go"] = bool(human and human["status"] == "active" and view["status"] == "running")
@@ -214,11 +236,11 @@ def check_address(host: str, port: int, user: str | None, password: str | None) 
     return Security(user, password)
 
 
-def door(host: str, port: int, security: Security | None, say):
+def door(host: str, port: int, security: Security | None, say: Callable[[str], None]) -> Door:
     """`bwplan execute --opcua HOST:PORT`: a door for `cell.run`: `door(executive, tasks)` is
     an async context manager that listens inside (its work a task of `tasks`) and says where."""
     @contextlib.asynccontextmanager
-    async def opened(executive, tasks: asyncio.TaskGroup):
+    async def opened(executive: Executive, tasks: asyncio.TaskGroup) -> AsyncIterator[TwinServer]:
         twin = await TwinServer(executive, host, port, security).start(tasks)
         try:
             if twin.certificate is not None:
@@ -234,7 +256,7 @@ class TwinServer:
     """`async with TwinServer(executive, host, port) as twin:` serves inside (or `await
     start()` ... `await close()`)."""
 
-    def __init__(self, executive, host: str = "127.0.0.1", port: int = 4840,
+    def __init__(self, executive: Executive, host: str = "127.0.0.1", port: int = 4840,
                  security: Security | None = None) -> None:
         if not is_loopback(host) and security is None:
             raise UsageError(f"--opcua {host}:{port}: a non-loopback address needs security: give "
@@ -247,7 +269,7 @@ class TwinServer:
         self.certificate: Path | None = None
         self._served: dict[str, object] = {}
         self._staged: dict[str, list[int]] = {}
-        self._tasks: list[asyncio.Task] = []
+        self._tasks: list[asyncio.Task[None]] = []
 
     @property
     def endpoint(self) -> str:
@@ -257,7 +279,7 @@ class TwinServer:
     async def __aenter__(self) -> "TwinServer":
         return await self.start()
 
-    async def __aexit__(self, *exc) -> None:
+    async def __aexit__(self, *exc: object) -> None:
         await self.close()
 
     async def start(self, tasks: asyncio.TaskGroup | None = None) -> "TwinServer":
@@ -273,7 +295,7 @@ class TwinServer:
             server.set_security_policy([ua.SecurityPolicyType.NoSecurity])
             server.set_identity_tokens([ua.AnonymousIdentityToken])
         else:
-            await self._secure(server)
+            await self._secure(server, self.security)
         namespace = await server.register_namespace(NAMESPACE)
         await self._build(server, namespace)
         handled = {self.nodes[v.path]: v for v in self.tree if v.writable}
@@ -291,11 +313,11 @@ class TwinServer:
         self._tasks = [spawn(self._follow()), spawn(self._tick())]
         return self
 
-    async def _secure(self, server: Server) -> None:
+    async def _secure(self, server: Server, security: Security) -> None:
         from asyncua.crypto.cert_gen import setup_self_signed_certificate
         from cryptography.x509.oid import ExtendedKeyUsageOID
 
-        key, cert = certificate_paths(self.security)
+        key, cert = certificate_paths(security)
         private_folder(key.parent)
         await setup_self_signed_certificate(key, cert, "urn:bwplan:server", socket.gethostname(),
                                             [ExtendedKeyUsageOID.SERVER_AUTH], {"commonName": "bwplan cell"})
@@ -305,7 +327,7 @@ class TwinServer:
         self.certificate = cert
         server.set_security_policy([ua.SecurityPolicyType.Basic256Sha256_SignAndEncrypt])
         server.set_identity_tokens([ua.UserNameIdentityToken])
-        server.iserver.set_user_manager(_OneUser(self.security))
+        server.iserver.set_user_manager(_OneUser(security))
 
     async def _build(self, server: Server, ns: int) -> None:
         folders = {"": await server.nodes.objects.add_object(ua.NodeId(ROOT, ns), f"{ns}:{ROOT}")}
@@ -331,11 +353,13 @@ class TwinServer:
                 await node.set_writable()
             self.nodes[variable.path] = node.nodeid
 
-    async def _set(self, path: str, value) -> None:
+    async def _set(self, path: str, value: object) -> None:
+        if self.server is None:
+            raise RuntimeError("the OPC UA door is not started")
         await self.server.write_attribute_value(
             self.nodes[path], ua.DataValue(ua.Variant(value, self._kinds[path])))
 
-    async def _publish(self, view: dict) -> None:
+    async def _publish(self, view: Snapshot) -> None:
         """Write every read-only value that changed (unchanged ones notify nobody)."""
         for path, value in _values(view).items():
             if self._served.get(path) != value:
@@ -344,7 +368,8 @@ class TwinServer:
 
     async def _follow(self) -> None:
         async for item in self.executive.subscribe():
-            await self._publish(item["state"])
+            if item is not None:     # None is a keepalive, never sent without one asked
+                await self._publish(item["state"])
 
     async def _tick(self) -> None:
         """Elapsed goes on between events; any change missed while subscribing shows here."""
@@ -358,7 +383,7 @@ class TwinServer:
         variant = value.Value
         if variant is None or variant.VariantType != VARIANTS[variable.type] \
                 or isinstance(variant.Value, list) != variable.array:
-            return ua.StatusCodes.BadTypeMismatch
+            return BAD_TYPE_MISMATCH
         data = variant.Value
         try:
             if variable.path == "Ack/Done":
@@ -375,7 +400,7 @@ class TwinServer:
             return bad_code(error)
         if variable.path != "Observed/Commit":      # a trigger reads back false
             await self._set(variable.path, data)
-        return ua.StatusCodes.Good
+        return GOOD
 
     async def _commit_observed(self) -> None:
         """Observed/B and Observed/P as written since the last commit; one not written counts
@@ -388,12 +413,12 @@ class TwinServer:
         finally:
             await self._show_observed(self.executive.snapshot())
 
-    async def _show_observed(self, view: dict) -> None:
+    async def _show_observed(self, view: Snapshot) -> None:
         """Observed/B, Observed/P read back what a commit would start from: the state now."""
         for path, value in (("Observed/B", view["B"]), ("Observed/P", view["P"])):
             await self._set(path, value)
 
-    def _check_vector(self, path: str, data: list) -> None:
+    def _check_vector(self, path: str, data: list[int]) -> None:
         world = self.executive.world
         size, what = (world.n, "block") if path == "Observed/B" else (world.m, "place")
         if len(data) != size:
@@ -425,4 +450,5 @@ def _free_port(host: str) -> int:
     family = socket.AF_INET6 if ":" in host else socket.AF_INET
     with socket.socket(family, socket.SOCK_STREAM) as probe:
         probe.bind((host, 0))
-        return probe.getsockname()[1]
+        port: int = probe.getsockname()[1]
+        return port

@@ -24,9 +24,17 @@ from .planning import schedule_for
 from .report import timeline_lines
 from .state import task_from
 from .watch import door as watch_door, first_state, open_observer
+from .log import Event
 from .robots.base import RobotOptions
+from .watch import Feed
+from ..task.world import State, World
 
-def world_state(world, started: dict):
+# A door of `serve_and_run`: `door(executive, tasks)` is an async context manager that
+# listens inside (its background work a task of `tasks`) and has stopped once left.
+Door = Callable[[Executive, asyncio.TaskGroup], contextlib.AbstractAsyncContextManager[object]]
+
+
+def world_state(world: World, started: Event) -> State:
     """The state a run's `started` event began from."""
     return world.encode(started["B"] + started["P"])
 
@@ -84,7 +92,8 @@ def _settings(options: Options) -> Settings:
                     options.operator, options.speed, options.seed, options.observe, options.confirm)
 
 
-def _resumed_settings(options: Options, events: list[dict], log: str) -> tuple[Settings, dict]:
+def _resumed_settings(options: Options, events: list[Event],
+                      log: str) -> tuple[Settings, dict[str, Any]]:
     """The log's settings (with the overrides of earlier resumes), and what this resume
     overrides; UsageError naming each option given that differs from the log's."""
     started = events[0]
@@ -130,12 +139,13 @@ def prepare(options: Options, say: Callable[[str], None], warn: Callable[[str], 
 
 
 def prepare_watched(options: Options, say: Callable[[str], None],
-                    warn: Callable[[str], None]) -> tuple[Executive, object | None]:
+                    warn: Callable[[str], None]) -> tuple[Executive, Feed | None]:
     """`prepare`, and the observer's open feed when --observe asks for one."""
     _check_token(options)
     if options.tls is not None:
         options.tls.check()
-    if options.resume and options.log is None:
+    resumed_log = options.log if options.resume else None
+    if options.resume and resumed_log is None:
         raise UsageError("--resume needs --log FILE (the log of the run to continue)")
     if options.speed <= 0:
         raise UsageError("--speed must be above 0")
@@ -147,33 +157,37 @@ def prepare_watched(options: Options, say: Callable[[str], None],
         warn(str(warning))
     if task.world is None:
         raise UsageError(f"execute needs the blockworld domain: {task.shape_error}")
-    if options.resume:
-        events, warnings, good = read_events(options.log)
-        for warning in warnings:
-            warn(warning)
-        settings, overrides = _resumed_settings(options, events, options.log)
-        if events[0]["blocks"] != list(task.world.blocks) or events[0]["places"] != list(task.world.places):
-            raise InputError("the log's blocks and places are not the problem's", options.log, 1)
+    world, initial, _ = task.vectors()
+    events: list[Event] = []
+    good = 0
+    if resumed_log is not None:
+        events, log_warnings, good = read_events(resumed_log)
+        for log_warning in log_warnings:
+            warn(log_warning)
+        settings, overrides = _resumed_settings(options, events, resumed_log)
+        if events[0]["blocks"] != list(world.blocks) or events[0]["places"] != list(world.places):
+            raise InputError("the log's blocks and places are not the problem's", resumed_log, 1)
     else:
         settings, overrides = _settings(options), {}
     cell = load_cell(settings.cell)
-    cell.check_names(task.world)
-    feed = open_observer(options.observe, task.world, cell) if options.observe else None
-    if options.resume:
-        started = world_state(task.world, events[0])
-        if started != task.initial:      # the run started from what a camera saw
+    cell.check_names(world)
+    feed = open_observer(options.observe, world, cell) if options.observe else None
+    if resumed_log is not None:
+        started = world_state(world, events[0])
+        if started != initial:      # the run started from what a camera saw
             task = task_from(task, started)
-    elif options.start_from == "camera":
-        task = task_from(task, first_state(feed, task.initial))
+    elif options.start_from == "camera" and feed is not None:   # --observe camera:, checked above
+        initial = first_state(feed, initial)
+        task = task_from(task, initial)
         say("start from the camera: " + "   ".join(
-            f"{p}: {' '.join(t) or '-'}" for p, t in zip(task.world.places, task.world.towers(task.initial))))
+            f"{p}: {' '.join(t) or '-'}" for p, t in zip(world.places, world.towers(initial))))
     robot = ROBOTS.get(settings.robot).create(RobotOptions(
         speed=settings.speed, seed=settings.seed, host=options.robot_host,
         drop_probability=cell.agents["robot"].drop_probability, layout=cell.layout))
-    if options.resume:
-        executive = Executive(task, cell, settings, robot, EventLog(options.log, resume_at=good))
+    if resumed_log is not None:
+        executive = Executive(task, cell, settings, robot, EventLog(resumed_log, resume_at=good))
         executive.replay(events, overrides)
-        say(f"resumed {options.log}: plan version {executive.schedule.version}, "
+        say(f"resumed {resumed_log}: plan version {executive.schedule.version}, "
             f"{sum(s.status == 'done' for s in executive.schedule.steps)} of "
             f"{len(executive.schedule.steps)} steps done, status {executive.status}")
         return executive, feed
@@ -198,7 +212,7 @@ def plan_lines(executive: Executive) -> list[str]:
 
 
 async def serve_and_run(executive: Executive, options: Options, say: Callable[[str], None],
-                        doors: tuple = ()) -> int:
+                        doors: tuple[Door, ...] = ()) -> int:
     """Serve HTTP (and each extra door) while the executive runs, all under one TaskGroup.
 
     A door is a callable `door(executive, tasks)` giving an async context manager: entered,
@@ -270,7 +284,7 @@ def _reason(group: BaseExceptionGroup) -> BaseException:
 
 
 def execute(options: Options, say: Callable[[str], None], warn: Callable[[str], None],
-            doors: tuple = ()) -> int:
+            doors: tuple[Door, ...] = ()) -> int:
     """Run the cell; the exit code (0 goal holds, 10 unreachable, 130 interrupted)."""
     async def main() -> int:
         executive, feed = prepare_watched(options, say, warn)

@@ -8,7 +8,7 @@ a valid plan (see `hrc.makespan`). The clock never starts a step.
 """
 from __future__ import annotations
 
-from typing import Any
+from typing import Any, TypedDict
 
 from dataclasses import dataclass, field
 
@@ -23,6 +23,13 @@ from ..task.plan import Plan
 from ..pddl.model import PlanStep
 from ..task.world import State, World
 from .robots.base import RobotMove
+
+
+# A step as the doors show it (GET /api/state's `steps`; "from" is a keyword, hence this form)
+StepView = TypedDict("StepView", {
+    "index": int, "agent": str, "block": str, "from": str, "to": str, "kind": str, "text": str,
+    "status": str, "planned_start": float, "planned_end": float, "started": float | None,
+    "ended": float | None, "placed": bool})
 
 
 @dataclass
@@ -43,7 +50,7 @@ class Step:
     def planned(self) -> float:
         return self.planned_end - self.planned_start
 
-    def as_json(self) -> dict[str, Any]:
+    def as_json(self) -> StepView:
         a = self.action
         return {"index": self.index, "agent": self.agent, "block": a.block, "from": a.source,
                 "to": a.target, "kind": a.kind, "text": self.text, "status": self.status,

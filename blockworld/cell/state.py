@@ -6,8 +6,6 @@ as its init, so planning, the timeline and the independent validator all start f
 """
 from __future__ import annotations
 
-from typing import Any
-
 from dataclasses import replace
 
 from ..errors import StateError
@@ -17,8 +15,9 @@ from ..task.world import State, World
 from .errors import BadRequest, NotPhysical
 
 
-def entries_from(world: World, B: Any, P: Any) -> list[int]:
+def entries_from(world: World, B: object, P: object) -> list[int]:
     """S(x) entries from the JSON vectors; BadRequest (400) or NotPhysical (422)."""
+    entries: list[int] = []
     for name, vector, size in (("B", B, world.n), ("P", P, world.m)):
         if not isinstance(vector, list):
             raise BadRequest(f"{name} must be a list of {size} integers")
@@ -30,7 +29,7 @@ def entries_from(world: World, B: Any, P: Any) -> list[int]:
                 raise BadRequest(f"{name}[{k}] must be an integer, got {value!r}")
             if not 0 <= value <= world.n:
                 raise BadRequest(f"{name}[{k}] must be a block number 0..{world.n}, got {value}")
-    entries = list(B) + list(P)
+            entries.append(value)
     physical_error = why_not_physical(world, entries)
     if physical_error:
         raise NotPhysical(physical_error)

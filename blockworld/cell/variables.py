@@ -7,7 +7,7 @@ Light on purpose: no asyncua here, so the export needs no OPC UA stack.
 """
 from __future__ import annotations
 
-from typing import Any
+from collections.abc import Sequence
 
 from dataclasses import dataclass
 
@@ -31,7 +31,7 @@ class Variable:
         return f"{ROOT}/{self.path}"
 
 
-def variables(blocks: Any) -> tuple[Variable, ...]:
+def variables(blocks: Sequence[str]) -> tuple[Variable, ...]:
     """Every variable served for a problem with these block names, in browse order."""
     found = [
         Variable("Status", STRING, meaning="running, replanning, paused, completed, failed or stopped"),

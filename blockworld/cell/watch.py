@@ -12,7 +12,7 @@ import asyncio
 import contextlib
 import time
 from collections.abc import AsyncIterator
-from typing import Any, Callable
+from typing import TYPE_CHECKING, Callable, Protocol
 
 from ..errors import UsageError
 from ..observe.steady import Steady
@@ -22,19 +22,35 @@ from ..task.world import State, World
 from .errors import CellError
 from .state import vectors
 
+if TYPE_CHECKING:
+    from ..observe.camera import Observation
+    from .executive import Executive
+    from .run import Door
+
 START_TIMEOUT = 30.0   # seconds --start-from waits for a steady reading
 
 
-def open_observer(spec: str, world: World, cell: CellFile) -> Any:
+class Feed(Protocol):
+    """What an observer's `open(source, world, cell)` gives (the camera's `Camera`)."""
+    steady_frames: int     # K: equal readings in a row before one counts
+
+    def look(self, last: State) -> Observation | None:
+        """The next frame's observation (blocks until it comes); None when the source ends."""
+
+    def close(self) -> None: ...
+
+
+def open_observer(spec: str, world: World, cell: CellFile) -> Feed:
     """`camera:SOURCE` -> the observer's open feed (UsageError, InputError before anything runs)."""
     name, sep, source = spec.partition(":")
     if not sep or not source:
         raise UsageError(f"--observe {spec}: give OBSERVER:SOURCE, such as camera:0 (a device), "
                          "camera:rtsp://HOST/stream or camera:FOLDER (frames read in name order)")
-    return OBSERVERS.get(name).open(source, world, cell)
+    feed: Feed = OBSERVERS.get(name).open(source, world, cell)
+    return feed
 
 
-def first_state(feed: Any, last: State, timeout: float = START_TIMEOUT) -> State:
+def first_state(feed: Feed, last: State, timeout: float = START_TIMEOUT) -> State:
     """The first reading seen in K consecutive frames (--start-from camera); UsageError when
     the source ends or `timeout` passes without one (with the last frame's reason)."""
     steady, deadline, reason = Steady(feed.steady_frames), time.monotonic() + timeout, "no frame"
@@ -49,11 +65,11 @@ def first_state(feed: Any, last: State, timeout: float = START_TIMEOUT) -> State
     raise UsageError(f"--start-from camera: no steady reading of the cell ({reason})")
 
 
-def door(feed: Any, say: Callable[[str], None]) -> Callable[[Any, asyncio.TaskGroup], Any]:
+def door(feed: Feed, say: Callable[[str], None]) -> Door:
     """A door for `serve_and_run`: `door(executive, tasks)` is an async context manager whose
     watch runs as a task of `tasks` until the run ends or the source does (the run then goes
     on without it); leaving it stops the watch and closes the feed."""
-    async def watch(executive: Any) -> None:
+    async def watch(executive: Executive) -> None:
         world, posted = executive.world, None
         steady = Steady(feed.steady_frames)
         while executive.status not in ("completed", "failed", "stopped"):
@@ -75,7 +91,7 @@ def door(feed: Any, say: Callable[[str], None]) -> Callable[[Any, asyncio.TaskGr
                 steady = Steady(feed.steady_frames)
 
     @contextlib.asynccontextmanager
-    async def opened(executive: Any, tasks: asyncio.TaskGroup) -> AsyncIterator[None]:
+    async def opened(executive: Executive, tasks: asyncio.TaskGroup) -> AsyncIterator[None]:
         watching = tasks.create_task(watch(executive))
         try:
             yield

@@ -9,10 +9,11 @@ from __future__ import annotations
 
 import json
 from pathlib import Path
-from typing import Any, Callable, TYPE_CHECKING
+from collections.abc import Mapping
+from typing import Callable, TYPE_CHECKING
 
 from ..errors import UsageError
-from .record import vector_from_text, vector_text
+from .record import EdgeData, NodeData, SearchTree, vector_from_text, vector_text
 
 if TYPE_CHECKING:
     from ..task.world import World
@@ -20,35 +21,37 @@ if TYPE_CHECKING:
 FORMATS = (".graphml", ".gexf", ".json", ".dot", ".svg", ".png", ".html")
 
 
-def _text_attributes(data: dict[str, Any]) -> dict[str, Any]:
+def _text_attributes(data: NodeData | EdgeData) -> dict[str, object]:
     return {k: vector_text(v) if isinstance(v, tuple) else v for k, v in data.items()}
 
 
-def _graph_attributes(tree: Any) -> dict[str, Any]:
+def _graph_attributes(tree: SearchTree) -> dict[str, object]:
     """The graph's attributes with lists as comma-separated text (the colours)."""
     return {k: ",".join(v) if isinstance(v, list) else v for k, v in tree.graph.items()}
 
 
-def _with_text_vectors(tree: Any) -> Any:
-    """A copy whose tuple attributes are `(0,3,1)` text, for formats without lists."""
+def _with_text_vectors(tree: SearchTree) -> SearchTree:
+    """A copy whose tuple attributes are `(0,3,1)` text, for formats without lists (so no
+    longer NodeData's types: only networkx's writers read it)."""
     import networkx as nx
 
     copy = nx.DiGraph(**_graph_attributes(tree))
     copy.add_nodes_from((n, _text_attributes(d)) for n, d in tree.nodes(data=True))
     copy.add_edges_from((u, v, _text_attributes(d)) for u, v, d in tree.edges(data=True))
-    return copy
+    written: SearchTree = copy
+    return written
 
 
-def _dot_value(value: Any) -> str:
+def _dot_value(value: object) -> str:
     text = vector_text(value) if isinstance(value, tuple) else str(value)
     return '"' + text.replace("\\", "\\\\").replace('"', '\\"') + '"'
 
 
-def _dot_attributes(data: dict[str, Any]) -> str:
+def _dot_attributes(data: NodeData | EdgeData) -> str:
     return ", ".join(f"{key}={_dot_value(value)}" for key, value in data.items())
 
 
-def dot_text(tree: Any) -> str:
+def dot_text(tree: SearchTree) -> str:
     """DOT for Graphviz: the recorded attributes plus `label`/`shape`/`style` for display."""
     lines = ["digraph search_tree {",
              *(f"  {key}={_dot_value(value)};" for key, value in _graph_attributes(tree).items()),
@@ -61,13 +64,13 @@ def dot_text(tree: Any) -> str:
         attributes = _dot_attributes(data) + ", " + ", ".join(
             f'{k}="{v}"' for k, v in display.items())
         lines.append(f'  "{name}" [{attributes}];')
-    for parent, child, data in tree.edges(data=True):
-        lines.append(f'  "{parent}" -> "{child}" [{_dot_attributes(data)}, label={_dot_value(data["rule"])}];')
+    for parent, child, edge in tree.edges(data=True):
+        lines.append(f'  "{parent}" -> "{child}" [{_dot_attributes(edge)}, label={_dot_value(edge["rule"])}];')
     lines.append("}")
     return "\n".join(lines) + "\n"
 
 
-def export_text(tree: Any, suffix: str) -> str:
+def export_text(tree: SearchTree, suffix: str) -> str:
     """The tree in a data format (.graphml, .gexf, .json, .dot) as text."""
     import networkx as nx
 
@@ -88,7 +91,7 @@ def check_path(path: str | Path) -> str:
     return suffix
 
 
-def export(tree: Any, path: str | Path, world: World | None = None, title: str = "") -> None:
+def export(tree: SearchTree, path: str | Path, world: World | None = None, title: str = "") -> None:
     """Write the tree to `path`; the extension chooses the format (see FORMATS).
 
     `.html` needs the World the tree was searched in (its names and has-colour colours);
@@ -109,45 +112,65 @@ def export(tree: Any, path: str | Path, world: World | None = None, title: str =
         write_atomic(path, export_text(tree, suffix))
 
 
-def _boolean(value: Any) -> bool:
+# A value as networkx's readers give it: text (DOT, and what GraphML or GEXF could not type),
+# or a number, a flag or a list (JSON); each converter makes it the type TreeRecorder gives.
+def _scalar(value: object) -> str | int | float:
+    if isinstance(value, (str, int, float)):
+        return value
+    raise ValueError(f"not a number or text: {str(value)[:40]!r}")
+
+
+def _whole(value: object) -> int:
+    return int(_scalar(value))
+
+
+def _real(value: object) -> float:
+    return float(_scalar(value))
+
+
+def _boolean(value: object) -> bool:
     return value if isinstance(value, bool) else value == "True"  # DOT holds only text
 
 
-def _vector(value: Any) -> tuple[int, ...]:
-    return tuple(value) if isinstance(value, list) else vector_from_text(value)  # JSON: a list
+def _vector(value: object) -> tuple[int, ...]:
+    if isinstance(value, list):  # JSON: a list
+        return tuple(int(_scalar(v)) for v in value)
+    return vector_from_text(str(value))
 
 
-_TYPES: dict[str, Callable[[Any], Any]] = {"g": int, "expanded": int, "h": float, "f": float, "on_path": _boolean,
-          "duplicate": _boolean, "B": _vector, "P": _vector}
+_TYPES: dict[str, Callable[[object], object]] = {
+    "g": _whole, "expanded": _whole, "h": _real, "f": _real, "on_path": _boolean,
+    "duplicate": _boolean, "B": _vector, "P": _vector}
 _FORMAT_FIELDS = {"label", "shape", "style", "id"}  # GEXF's and Graphviz's own fields
 
 
-def _names(value: Any) -> list[str]:
-    return list(value) if isinstance(value, list) else value.split(",")  # JSON: a list
+def _names(value: object) -> list[str]:
+    return [str(v) for v in value] if isinstance(value, list) else str(value).split(",")  # JSON: a list
 
 
 # The graph attributes `TreeRecorder.graph` sets; GEXF keeps none of them.
-_GRAPH_TYPES: dict[str, Callable[[Any], Any]] = {"nodes_recorded": int, "plan_length": int, "depth_limit": int, "blocks": str,
-                "places": str, "colours": _names}
+_GRAPH_TYPES: dict[str, Callable[[object], object]] = {
+    "nodes_recorded": _whole, "plan_length": _whole, "depth_limit": _whole, "blocks": str,
+    "places": str, "colours": _names}
 
 
-def _unquoted(value: Any) -> Any:
+def _unquoted(value: object) -> object:
     if isinstance(value, str) and len(value) >= 2 and value[0] == value[-1] == '"':
         return value[1:-1].replace('\\"', '"').replace("\\\\", "\\")  # pydot keeps DOT quotes
     return value
 
 
-def _typed(data: dict[str, Any]) -> dict[str, Any]:
+def _typed(data: Mapping[str, object]) -> dict[str, object]:
     return {key: _TYPES.get(key, str)(_unquoted(value)) for key, value in data.items()
             if key not in _FORMAT_FIELDS}
 
 
-def _graph_typed(data: dict[str, Any]) -> dict[str, Any]:
+def _graph_typed(data: Mapping[str, object]) -> dict[str, object]:
     return {key: _GRAPH_TYPES[key](_unquoted(value)) for key, value in data.items()
             if key in _GRAPH_TYPES}
 
 
-def read_tree(path: str | Path) -> Any:
+def read_tree(path: str | Path) -> SearchTree:
     """Read an exported tree back into the form `TreeRecorder.graph` builds.
 
     GEXF files (as networkx writes them) hold no graph attributes, so a tree read from one
@@ -167,4 +190,5 @@ def read_tree(path: str | Path) -> Any:
     tree = nx.DiGraph(**_graph_typed(raw.graph.get("graph", {}) if suffix == ".dot" else raw.graph))
     tree.add_nodes_from((str(n), _typed(d)) for n, d in raw.nodes(data=True))
     tree.add_edges_from((str(u), str(v), _typed(d)) for u, v, d in raw.edges(data=True))
-    return tree
+    read: SearchTree = tree
+    return read

@@ -15,7 +15,7 @@ import re
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
-from .record import node_order
+from .record import SearchTree, node_order
 
 if TYPE_CHECKING:
     from ..task.world import World
@@ -38,14 +38,14 @@ def _move(world: World, rule: str) -> list[int]:
     return [world.index(name) for name in rule[rule.index("(") + 1:-1].split(",")]
 
 
-def page_data(tree: Any, world: World) -> dict[str, Any]:
+def page_data(tree: SearchTree, world: World) -> dict[str, Any]:
     """The tree as the page reads it (see the module's docstring)."""
     names = sorted(tree.nodes, key=node_order)
     index = {name: i for i, name in enumerate(names)}
     root = tree.nodes[names[0]]
     moves: list[list[int]] = []
     move_of: dict[str, int] = {}
-    columns: dict[str, list[Any]] = {key: [] for key in ("parent", "move", "g", "h", "expanded", "flags")}
+    columns: dict[str, list[float | None]] = {key: [] for key in ("parent", "move", "g", "h", "expanded", "flags")}
     f_differs = False
     for name in names:
         data = tree.nodes[name]
@@ -81,7 +81,7 @@ def _script(text: str) -> str:
     return text.replace("</", "<\\/")
 
 
-def page_html(tree: Any, world: World, title: str = "") -> str:
+def page_html(tree: SearchTree, world: World, title: str = "") -> str:
     """The whole page: template, style, d3, the page's scripts and the tree's data, inline."""
     data = json.dumps(page_data(tree, world), separators=(",", ":"), allow_nan=False)
     parts = {

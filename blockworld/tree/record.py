@@ -15,13 +15,67 @@ for none), plan_length (when solved), depth_limit (when cut). Files store vector
 """
 from __future__ import annotations
 
-from collections.abc import Iterable
-from typing import TYPE_CHECKING, Any
+from collections.abc import Iterable, Iterator
+from typing import TYPE_CHECKING, Literal, Protocol, TypedDict
 
 if TYPE_CHECKING:
     from ..task.world import Move, State, World
 
 ROOT = "pn"
+
+
+class NodeData(TypedDict):
+    """A node's attributes (see the module's docstring)."""
+    rule: str
+    B: tuple[int, ...]
+    P: tuple[int, ...]
+    g: int
+    h: float
+    f: float
+    parent: str
+    expanded: int
+    on_path: bool
+    moved: str
+    duplicate: bool
+
+
+class EdgeData(TypedDict):
+    rule: str
+    on_path: bool
+
+
+class TreeData(TypedDict, total=False):
+    """The graph's attributes; each may be missing in a tree read back (GEXF keeps none)."""
+    nodes_recorded: int
+    blocks: str           # names, comma-separated
+    places: str
+    colours: list[str]    # by block number, "" for none
+    plan_length: int
+    depth_limit: int
+
+
+class NodeView(Protocol):
+    def __getitem__(self, name: str, /) -> NodeData: ...
+    def __iter__(self) -> Iterator[str]: ...
+    def __call__(self, *, data: Literal[True]) -> Iterable[tuple[str, NodeData]]: ...
+
+
+class EdgeView(Protocol):
+    def __call__(self, *, data: Literal[True]) -> Iterable[tuple[str, str, EdgeData]]: ...
+
+
+class SearchTree(Protocol):
+    """The search tree as `TreeRecorder.graph` builds it and `formats.read_tree` reads it
+    back: a networkx DiGraph (networkx has no types), of which bwplan reads this much."""
+    @property
+    def nodes(self) -> NodeView: ...
+    @property
+    def edges(self) -> EdgeView: ...
+    @property
+    def graph(self) -> TreeData: ...
+    def successors(self, name: str, /) -> Iterator[str]: ...
+    def number_of_nodes(self) -> int: ...
+    def __iter__(self) -> Iterator[str]: ...
 
 
 def node_name(node: int) -> str:
@@ -62,7 +116,7 @@ class TreeRecorder:
     def solved(self, path: Iterable[int]) -> None:
         self.path = list(path)
 
-    def graph(self, max_depth: int | None = None) -> Any:  # a networkx DiGraph
+    def graph(self, max_depth: int | None = None) -> SearchTree:
         """The recorded tree as a networkx DiGraph, levels deeper than `max_depth` left out."""
         import networkx as nx
 
@@ -72,7 +126,7 @@ class TreeRecorder:
                           colours=[colour or "" for colour in world.colours])
         depth: dict[int, int] = {}
         rules: dict[Move | None, tuple[str, str]] = {}  # move -> (rule, moved block); moves repeat across the tree
-        vectors: dict[State, Any] = {}
+        vectors: dict[State, tuple[tuple[int, ...], tuple[int, ...]]] = {}
         nodes, edges = [], []
         for node, parent, move, state, g, h, duplicate in self.nodes:
             depth[node] = 0 if parent is None else depth[parent] + 1
@@ -82,8 +136,8 @@ class TreeRecorder:
                 rules[move] = _rule(world, move)
             rule, moved = rules[move]
             if state not in vectors:  # duplicates and reopened states share their vectors
-                b, p = world.vectors(state)
-                vectors[state] = tuple(b.tolist()), tuple(p.tolist())
+                vb, vp = world.vectors(state)
+                vectors[state] = tuple(vb.tolist()), tuple(vp.tolist())
             b, p = vectors[state]
             name = node_name(node)
             parent_name = "" if parent is None else node_name(parent)
@@ -101,7 +155,8 @@ class TreeRecorder:
             tree.graph["plan_length"] = len(self.path) - 1
         if max_depth is not None:
             tree.graph["depth_limit"] = max_depth
-        return tree
+        built: SearchTree = tree
+        return built
 
 
 def _rule(world: World, move: Move | None) -> tuple[str, str]:

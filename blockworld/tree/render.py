@@ -10,12 +10,15 @@ nodes — with "+N more" stubs and a red note saying what is missing.
 """
 from __future__ import annotations
 
-from typing import Any
-
 import io
+from collections.abc import Sequence
+from typing import TYPE_CHECKING
 
 from ..task.colours import fill, ink
-from .record import ROOT, node_order
+from .record import ROOT, NodeData, SearchTree, node_order
+
+if TYPE_CHECKING:
+    from matplotlib.axes import Axes
 
 MAX_WIDTH = 30.0      # inches: wider trees are cut
 PATH = "#d9730d"      # solution path
@@ -29,11 +32,11 @@ GAP = 0.22            # inches between neighbouring boxes
 STUB = 0.75           # width of a "+N more" box, in columns
 
 
-def _children(tree: Any) -> dict[str, list[str]]:
+def _children(tree: SearchTree) -> dict[str, list[str]]:
     return {name: sorted(tree.successors(name), key=node_order) for name in tree}
 
 
-def _width_units(node: Any, kept: Any, children: Any) -> float:
+def _width_units(node: str, kept: set[str], children: dict[str, list[str]]) -> float:
     """Columns a kept node's subtree takes: its kept children's, plus a stub for hidden ones."""
     shown = [c for c in children[node] if c in kept]
     units = sum(_width_units(c, kept, children) for c in shown)
@@ -42,7 +45,7 @@ def _width_units(node: Any, kept: Any, children: Any) -> float:
     return max(1.0, units)
 
 
-def select(tree: Any, max_columns: int) -> set[str]:
+def select(tree: SearchTree, max_columns: int) -> set[str]:
     """The nodes to draw: the solution path, then by depth, f and generation, while they fit."""
     children = _children(tree)
     nodes = tree.nodes
@@ -58,7 +61,7 @@ def select(tree: Any, max_columns: int) -> set[str]:
     return kept
 
 
-def _towers(b: Any, p: Any) -> list[list[int]]:
+def _towers(b: Sequence[int], p: Sequence[int]) -> list[list[int]]:
     towers = []
     for block in p:
         tower = []
@@ -72,7 +75,7 @@ def _towers(b: Any, p: Any) -> list[list[int]]:
 class _Sizes:
     """Box geometry (inches) for the tree's numbers of blocks and places."""
 
-    def __init__(self, tree: Any) -> None:
+    def __init__(self, tree: SearchTree) -> None:
         root = tree.nodes[ROOT]
         self.m = len(root["P"])
         places, blocks = tree.graph.get("places", ""), tree.graph.get("blocks", "")
@@ -108,13 +111,14 @@ class _Sizes:
         return self.blocks[block - 1] if self.blocks else f"b{block}"
 
 
-def _layout(kept: Any, children: Any, column: Any) -> Any:
+def _layout(kept: set[str], children: dict[str, list[str]],
+            column: float) -> tuple[dict[str, float], dict[str, tuple[float, int]], float]:
     """x of each box's centre (a tidy tree: leaves left to right, parents over their children)
     and of each "+N more" stub, with the picture's width."""
     x: dict[str, float] = {}
     stubs: dict[str, tuple[float, int]] = {}
 
-    def place(node: Any, left: Any) -> Any:
+    def place(node: str, left: float) -> float:
         shown = [c for c in children[node] if c in kept]
         hidden = len(children[node]) - len(shown)
         cursor = left
@@ -135,7 +139,8 @@ def _layout(kept: Any, children: Any, column: Any) -> Any:
     return x, stubs, place(ROOT, 0.0)
 
 
-def _vector_line(ax: Any, x: Any, y: Any, label: Any, values: Any, highlight: Any, char: Any) -> None:
+def _vector_line(ax: Axes, x: float, y: float, label: str, values: Sequence[int], highlight: int,
+                 char: float) -> None:
     """`B=(0,3,1)` centred at x, the entry equal to `highlight` in blue and bold."""
     pieces = [[f"{label}=(", "black"]]
     for i, v in enumerate(values):
@@ -152,7 +157,8 @@ def _vector_line(ax: Any, x: Any, y: Any, label: Any, values: Any, highlight: An
         left += len(text) * char
 
 
-def _draw_node(ax: Any, name: Any, data: Any, parent: Any, cx: Any, top: Any, sizes: Any) -> None:
+def _draw_node(ax: Axes, name: str, data: NodeData, parent: NodeData | None, cx: float, top: float,
+               sizes: _Sizes) -> None:
     from matplotlib.patches import Ellipse, Rectangle
 
     w, h = sizes.width, sizes.height
@@ -186,7 +192,7 @@ def _draw_node(ax: Any, name: Any, data: Any, parent: Any, cx: Any, top: Any, si
             va="center", fontsize=FONT, family="DejaVu Sans Mono")
 
 
-def _moved_number(data: Any, parent: Any) -> int:
+def _moved_number(data: NodeData, parent: NodeData | None) -> int:
     """The moved block's number: the entry that became non-zero since the parent."""
     if parent is None:
         return 0
@@ -196,7 +202,8 @@ def _moved_number(data: Any, parent: Any) -> int:
     return 0
 
 
-def _draw_towers(ax: Any, name: Any, data: Any, cx: Any, base: Any, sizes: Any, moved: Any) -> None:
+def _draw_towers(ax: Axes, name: str, data: NodeData, cx: float, base: float, sizes: _Sizes,
+                 moved: int) -> None:
     from matplotlib.patches import Rectangle
 
     left = cx - sizes.slot * sizes.m / 2
@@ -219,7 +226,7 @@ def _draw_towers(ax: Any, name: Any, data: Any, cx: Any, base: Any, sizes: Any, 
                     color=ink(face), weight="bold" if is_moved else "normal", zorder=4)
 
 
-def draw_tree(tree: Any, fmt: str = "png") -> bytes:
+def draw_tree(tree: SearchTree, fmt: str = "png") -> bytes:
     """The tree (as `TreeRecorder.graph` builds it) as a PNG or SVG picture."""
     # without the plot extra an ImportError: the command line names the pip install
     from matplotlib.figure import Figure
@@ -250,9 +257,9 @@ def draw_tree(tree: Any, fmt: str = "png") -> bytes:
                     color=PATH if on_path else "#777777", linewidth=2.2 if on_path else 0.7,
                     zorder=0)
         _draw_node(ax, name, data, parent, x[name], top_of[name], sizes)
-    for parent, (cx, hidden) in stubs.items():
-        _draw_stub(ax, x[parent], top_of[parent] - sizes.height, cx,
-                   top_of[parent] - sizes.level, hidden, sizes)
+    for above, (cx, hidden) in stubs.items():
+        _draw_stub(ax, x[above], top_of[above] - sizes.height, cx,
+                   top_of[above] - sizes.level, hidden, sizes)
     ax.text(0, height - 0.22, _title(tree), ha="left", va="center", fontsize=FONT + 1.5, weight="bold")
     ax.text(0, height - 0.42, "oval: the initial node   rule above each box   thick outline: the "
             "moved block (its B, P entries in blue)"
@@ -266,7 +273,7 @@ def draw_tree(tree: Any, fmt: str = "png") -> bytes:
     return buffer.getvalue()
 
 
-def _title(tree: Any) -> str:
+def _title(tree: SearchTree) -> str:
     nodes = tree.nodes
     expanded = sum(1 for n in tree if nodes[n]["expanded"])
     moves = tree.graph.get("plan_length")
@@ -274,7 +281,7 @@ def _title(tree: Any) -> str:
     return f"Search tree: {tree.number_of_nodes()} nodes, {expanded} expanded, {solved}"
 
 
-def _notes(tree: Any, kept: Any) -> list[str]:
+def _notes(tree: SearchTree, kept: set[str]) -> list[str]:
     notes = []
     recorded = tree.graph.get("nodes_recorded", tree.number_of_nodes())
     if "depth_limit" in tree.graph and recorded > tree.number_of_nodes():
@@ -287,7 +294,8 @@ def _notes(tree: Any, kept: Any) -> list[str]:
     return notes
 
 
-def _draw_stub(ax: Any, px: Any, py: Any, cx: Any, top: Any, hidden: Any, sizes: Any) -> None:
+def _draw_stub(ax: Axes, px: float, py: float, cx: float, top: float, hidden: int,
+               sizes: _Sizes) -> None:
     from matplotlib.patches import Rectangle
 
     w = STUB * sizes.column - GAP

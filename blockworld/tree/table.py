@@ -3,10 +3,8 @@ from __future__ import annotations
 
 import csv
 import io
-from typing import Any
-
 from ..errors import UsageError
-from .record import node_order, vector_text
+from .record import SearchTree, node_order, vector_text
 
 TABLE_FORMATS = ("text", "markdown", "csv", "latex")
 TABLE_HEADER = ("Rule", "Node Name", "B", "P", "Parent Node", "g", "h", "f")
@@ -17,7 +15,7 @@ def _number(value: float) -> str:
     return f"{value:g}"
 
 
-def table_rows(tree: Any, depth: int = 1) -> list[tuple[str, ...]]:
+def table_rows(tree: SearchTree, depth: int = 1) -> list[tuple[str, ...]]:
     """Table I's rows for the nodes up to `depth` levels below the root, in generation order."""
     rows: list[tuple[str, ...]] = []
     for name, data in sorted(tree.nodes(data=True), key=lambda item: node_order(item[0])):

@@ -33,6 +33,7 @@ def _cell(text: str):
 @pytest.mark.parametrize("change, key", [
     (("marker_size = 0.07", ""), "camera.marker_size: missing"),
     (('dictionary = "DICT_4X4_50"', 'dictionary = "DICT_9X9_5"'), "camera.dictionary: unknown ArUco dictionary"),
+    (('dictionary = "DICT_4X4_50"', 'dictionary = ["DICT_4X4_50"]'), "camera.dictionary: unknown ArUco dictionary"),
     (("4 = [0.30, 0.00, 0.53]", "4 = [0.36, 0.00, 0.53]"), "camera.markers.4: lies 54 mm off the vertical plane"),
     (("4 = [0.30, 0.00, 0.53]", "77 = [0.30, 0.00, 0.53]"), "camera.markers.77: a marker id must be an integer 0-49"),
     (("grey = [125, 125, 125]", "grey = [300, 0, 0]"), "camera.colours.grey: must be [r, g, b]"),

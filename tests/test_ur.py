@@ -151,6 +151,7 @@ def test_host_forms():
     ("block_height = 0", "layout.block_height: must be a number > 0"),
     ("suction_output = 9", "layout.suction_output: must be an integer from 0 to 7"),
     ("suction_output_type = \"air\"", "layout.suction_output_type: must be one of"),
+    ("suction_output_type = [\"tool\"]", "layout.suction_output_type: must be one of"),
     ("speed = \"fast\"", "layout.speed: must be a number > 0"),
     ("colour = 1", "layout.colour: unknown key"),
 ])

@@ -26,7 +26,7 @@ handed to observers as a plain dict (`CellFile.camera`, empty when the file has 
 """
 from __future__ import annotations
 
-from typing import Any
+from typing import Any, TypedDict
 
 import math
 import re
@@ -129,7 +129,11 @@ def _fail(source: str, key: str, message: str) -> InputError:
     return InputError(f"{key}: {message}", source)
 
 
-def _seconds(source: str, key: str, value: Any, allow_zero: bool = False) -> float:
+# The checks below take a value as TOML gave it (`object`: any TOML type, or a table of them)
+# and return it checked, or raise naming the key.
+
+
+def _seconds(source: str, key: str, value: object, allow_zero: bool = False) -> float:
     if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value) \
             or value < 0 or (value == 0 and not allow_zero):
         bound = ">= 0" if allow_zero else "> 0"
@@ -137,19 +141,19 @@ def _seconds(source: str, key: str, value: Any, allow_zero: bool = False) -> flo
     return float(value)
 
 
-def _probability(source: str, key: str, value: Any) -> float:
+def _probability(source: str, key: str, value: object) -> float:
     if isinstance(value, bool) or not isinstance(value, (int, float)) or not 0 <= value < 1:
         raise _fail(source, key, f"must be a probability in [0, 1), got {value!r}")
     return float(value)
 
 
-def _names(source: str, key: str, value: Any) -> frozenset[str]:
+def _names(source: str, key: str, value: object) -> frozenset[str]:
     if not isinstance(value, list) or not all(isinstance(v, str) for v in value):
         raise _fail(source, key, f"must be a list of names, got {value!r}")
     return frozenset(value)
 
 
-def _table(source: str, key: str, value: Any, allowed: set[str] | None = None) -> dict[str, Any]:
+def _table(source: str, key: str, value: object, allowed: set[str] | None = None) -> dict[str, Any]:
     if not isinstance(value, dict):
         raise _fail(source, key, f"must be a table, got {value!r}")
     if allowed is not None:
@@ -159,8 +163,8 @@ def _table(source: str, key: str, value: Any, allowed: set[str] | None = None) -
     return value
 
 
-def _agent(source: str, name: str, data: Any) -> Agent:
-    data = _table(source, name, data, _AGENT_KEYS)
+def _agent(source: str, name: str, raw: object) -> Agent:
+    data = _table(source, name, raw, _AGENT_KEYS)
     for kind in KINDS:
         if kind not in data:
             raise _fail(source, f"{name}.{kind}", "missing (seconds for this action kind)")
@@ -189,28 +193,28 @@ def _agent(source: str, name: str, data: Any) -> Agent:
                  _names(source, f"{name}.cannot_reach", data.get("cannot_reach", [])), **numbers)
 
 
-def _length(source: str, key: str, value: Any, positive: bool = True) -> float:
+def _length(source: str, key: str, value: object, positive: bool = True) -> float:
     if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value) \
             or (positive and value <= 0):
         raise _fail(source, key, f"must be a number{' > 0' if positive else ''}, got {value!r}")
     return float(value)
 
 
-def _vector(source: str, key: str, value: Any) -> list[float]:
+def _vector(source: str, key: str, value: object) -> list[float]:
     if not isinstance(value, list) or len(value) != 3:
         raise _fail(source, key, f"must be a list of 3 numbers [x, y, z], got {value!r}")
     return [_length(source, key, v, positive=False) for v in value]
 
 
-def _index(source: str, key: str, value: Any, count: int) -> int:
+def _index(source: str, key: str, value: object, count: int) -> int:
     if isinstance(value, bool) or not isinstance(value, int) or not 0 <= value < count:
         raise _fail(source, key, f"must be an integer from 0 to {count - 1}, got {value!r}")
     return value
 
 
-def _layout(source: str, data: Any) -> dict[str, Any]:
+def _layout(source: str, raw: object) -> dict[str, Any]:
     """The [layout] table with every key present and checked (see LAYOUT_DEFAULTS)."""
-    data = _table(source, "layout", data, set(LAYOUT_DEFAULTS) | {"block_width"})
+    data = _table(source, "layout", raw, set(LAYOUT_DEFAULTS) | {"block_width"})
     for key, default in LAYOUT_DEFAULTS.items():
         if default is None and key not in data and key != "block_width":
             raise _fail(source, f"layout.{key}", "missing")
@@ -220,7 +224,7 @@ def _layout(source: str, data: Any) -> dict[str, Any]:
     layout: dict[str, Any] = {"places": {name: _vector(source, f"layout.places.{name}", value)
                          for name, value in places.items()}}
 
-    def value(key: Any) -> Any:
+    def value(key: str) -> object:
         return data.get(key, LAYOUT_DEFAULTS[key])
 
     layout["block_height"] = _length(source, "layout.block_height", value("block_height"))
@@ -228,7 +232,7 @@ def _layout(source: str, data: Any) -> dict[str, Any]:
                              if "block_width" in data else block_width(layout["places"]))
     layout["tool_orientation"] = _vector(source, "layout.tool_orientation", value("tool_orientation"))
     kind = value("suction_output_type")
-    if kind not in OUTPUT_TYPES:
+    if not isinstance(kind, str) or kind not in OUTPUT_TYPES:
         raise _fail(source, "layout.suction_output_type",
                     f"must be one of {', '.join(sorted(OUTPUT_TYPES))}, got {kind!r}")
     layout["suction_output_type"] = kind
@@ -279,10 +283,16 @@ def plane_offset(origin: list[float], axis: list[float], point: list[float]) -> 
     return dx * axis[0] + dy * axis[1], -dx * axis[1] + dy * axis[0]
 
 
-def _colour_spec(source: str, key: str, value: Any) -> dict[str, Any]:
+class ColourSpec(TypedDict, total=False):
+    """A [camera.colours] entry, checked: one of the two keys."""
+    rgb: list[int]                # [r, g, b], 0-255
+    hsv: list[list[int]]          # [[h, s, v] low, [h, s, v] high], OpenCV's ranges
+
+
+def _colour_spec(source: str, key: str, value: object) -> ColourSpec:
     """RGB [r, g, b] (0-255), or {hsv = [[h, s, v], [h, s, v]]} (OpenCV's H 0-179, S, V 0-255;
     a low hue above the high one wraps through red)."""
-    def triple(v: Any, top: Any) -> bool:
+    def triple(v: object, top: tuple[int, int, int]) -> bool:
         return isinstance(v, list) and len(v) == 3 and all(
             isinstance(c, int) and not isinstance(c, bool) and 0 <= c <= t for c, t in zip(v, top))
     if isinstance(value, list):
@@ -301,16 +311,16 @@ def _colour_spec(source: str, key: str, value: Any) -> dict[str, Any]:
     raise _fail(source, key, f"must be [r, g, b] or {{hsv = [[h, s, v], [h, s, v]]}}, got {value!r}")
 
 
-def _camera(source: str, data: Any, layout: dict[str, Any]) -> dict[str, Any]:
+def _camera(source: str, raw: object, layout: dict[str, Any]) -> dict[str, Any]:
     """The [camera] table with every key present and checked (see CAMERA_DEFAULTS), the plane
     of the markers and places too."""
-    data = _table(source, "camera", data, set(CAMERA_DEFAULTS))
+    data = _table(source, "camera", raw, set(CAMERA_DEFAULTS))
     for key, default in CAMERA_DEFAULTS.items():
         if default is None and key not in data:
             raise _fail(source, f"camera.{key}", "missing")
     camera: dict[str, Any] = {}
     dictionary = data.get("dictionary", CAMERA_DEFAULTS["dictionary"])
-    if dictionary not in DICTIONARIES:
+    if not isinstance(dictionary, str) or dictionary not in DICTIONARIES:
         raise _fail(source, "camera.dictionary", f"unknown ArUco dictionary {dictionary!r} "
                     "(known: DICT_4X4_50 ... DICT_7X7_1000, DICT_ARUCO_ORIGINAL, DICT_APRILTAG_*)")
     camera["dictionary"] = dictionary
@@ -367,7 +377,7 @@ def block_width(places: dict[str, list[float]]) -> float:
     return round(0.75 * min(gaps), 4) if gaps and min(gaps) > 0 else 0.05
 
 
-def _toml_value(value: Any) -> str:
+def _toml_value(value: object) -> str:
     if isinstance(value, str):
         return '"' + value + '"'
     if isinstance(value, bool):
@@ -388,7 +398,7 @@ def layout_lines(layout: dict[str, Any]) -> list[str]:
     return lines
 
 
-def _spec_value(spec: Any) -> str:
+def _spec_value(spec: str | ColourSpec) -> str:
     return _toml_value(spec) if isinstance(spec, str) else \
         _toml_value(spec["rgb"]) if "rgb" in spec else f"{{ hsv = {_toml_value(spec['hsv'])} }}"
 

@@ -76,8 +76,13 @@ class MissingExtra(UsageError):
     """A command or call needs a package of an extra that is not installed."""
 
     def __init__(self, extra: str, what: str = "this") -> None:
-        super().__init__(f"{what} needs the {extra} extra: pip install 'bwplan[{extra}]'")
+        super().__init__(f"{what} needs the {extra} extra: {self.install(extra)}")
         self.extra = extra
+
+    @staticmethod
+    def install(extra: str) -> str:
+        """The command that brings an extra."""
+        return f"pip install 'bwplan[{extra}]'"
 
     @classmethod
     def of(cls, error: ImportError, what: str = "this") -> MissingExtra | None:

@@ -81,6 +81,14 @@ def test_a_command_whose_extra_is_missing_exits_2_naming_it(core, args, extra):
     assert not (ROOT / "fig3.png").exists()
 
 
+def test_the_camera_without_opencv_exits_2_naming_its_extra(core):
+    done = _run(core, "observe", "docs/frames/initial.jpg", "--problem", "problems/experiment.pddl",
+                "--cell", "cells/camera.toml")
+    assert done.returncode == 2, done.stdout + done.stderr
+    assert done.stderr.splitlines() == [
+        "bwplan: error: reading camera frames needs the camera extra: pip install 'bwplan[camera]'"]
+
+
 def test_the_policy_comparison_reports_the_missing_extra_on_its_row(core):
     done = _run(core, "assign", "problems/experiment.pddl")
     assert done.returncode == 0, done.stderr

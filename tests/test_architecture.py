@@ -112,6 +112,26 @@ def test_no_part_or_root_module_has_the_name_of_a_public_function():
     assert names & set(blockworld.api.__all__) == set()
 
 
+def _public_types(path: Path) -> set[str]:
+    """The public classes and type aliases (a CapWords name assigned) a module defines."""
+    names = set()
+    for node in ast.parse(path.read_text()).body:
+        if isinstance(node, ast.ClassDef):
+            names.add(node.name)
+        elif isinstance(node, ast.Assign) and len(node.targets) == 1 \
+                and isinstance(node.targets[0], ast.Name):
+            names.add(node.targets[0].id)
+    return {n for n in names if n[:1].isupper() and not n.isupper()}
+
+
+def test_one_word_one_thing_no_two_modules_define_a_type_of_one_name():
+    where: dict[str, list[str]] = {}
+    for path in sorted(PACKAGE.rglob("*.py")):
+        for name in _public_types(path):
+            where.setdefault(name, []).append(_module_name(path))
+    assert {name: modules for name, modules in where.items() if len(modules) > 1} == {}
+
+
 def test_only_the_front_ends_use_the_public_layer():
     layer = ("blockworld.api", "blockworld.results")
     users = sorted({a for a, b in GRAPH.edges if any(_within(b, x) for x in layer)

@@ -38,7 +38,7 @@ SUBSCRIBER_BACKLOG = 10_000  # changes a subscriber may fall behind before its s
 AGENTS = ("human", "robot")
 
 
-class Change(TypedDict):
+class Announcement(TypedDict):
     """What a subscriber hears: the event (None for the state it starts from) and the state
     after it."""
     event: Event | None
@@ -86,7 +86,7 @@ class Executive:
         self._ended: float | None = None
         self._lock = asyncio.Lock()
         # None in a queue ends its stream
-        self._subscribers: set[asyncio.Queue[Change | None]] = set()
+        self._subscribers: set[asyncio.Queue[Announcement | None]] = set()
         self._workers: dict[int, asyncio.Task[None]] = {}   # step index -> its robot or sim task
         self.finished = asyncio.Event()
         self.seq = 0                     # events applied: orders the snapshots a door sends
@@ -275,12 +275,12 @@ class Executive:
         """The digital twin's geometry (places, block size, the robot): GET /api/scene."""
         return scene(self.world, self.cell)
 
-    async def subscribe(self, keepalive: float | None = None) -> AsyncIterator[Change | None]:
+    async def subscribe(self, keepalive: float | None = None) -> AsyncIterator[Announcement | None]:
         """The state now, as {"event": None, "state": snapshot}, then every change as
         {"event": event, "state": snapshot}, none missed; with `keepalive`, None after that
         many seconds without a change. Ends at close(), or when the reader falls SUBSCRIBER_BACKLOG
         changes behind (it may subscribe again: the state comes first)."""
-        queue: asyncio.Queue[Change | None] = asyncio.Queue(SUBSCRIBER_BACKLOG)
+        queue: asyncio.Queue[Announcement | None] = asyncio.Queue(SUBSCRIBER_BACKLOG)
         self._subscribers.add(queue)
         try:
             yield {"event": None, "state": snapshot(self)}

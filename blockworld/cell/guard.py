@@ -88,7 +88,7 @@ def _cookie_name(scope: Scope) -> str:
     return f"bwplan-token-{server[1] or 0}"
 
 
-class Guard:
+class AccessGuard:
     """ASGI middleware: Host check, then token check, for every HTTP and WebSocket request."""
 
     def __init__(self, app: App, token: str, hosts: HostPolicy) -> None:

@@ -28,7 +28,7 @@ from starlette.staticfiles import StaticFiles
 from ..errors import UsageError
 from .body import MAX_BODY, parse_object, step_index
 from .errors import BadRequest, CellError
-from .guard import WILDCARDS, Guard, HostPolicy
+from .guard import WILDCARDS, AccessGuard, HostPolicy
 
 if TYPE_CHECKING:
     from .executive import Executive
@@ -130,7 +130,7 @@ def make_app(executive: Executive, token: str, hosts: HostPolicy | None = None) 
         Mount("/static", StaticFiles(directory=SCREEN), name="static"),
         Mount("/twin/static", StaticFiles(directory=TWIN), name="twin"),
     ]
-    guard = Middleware(Guard, token=token, hosts=hosts or HostPolicy("127.0.0.1"))
+    guard = Middleware(AccessGuard, token=token, hosts=hosts or HostPolicy("127.0.0.1"))
     return Starlette(routes=routes, middleware=[guard],
                      exception_handlers={CellError: _refused})
 

@@ -18,7 +18,7 @@ from .log import read_events
 
 
 @dataclass
-class Measured:
+class MeasuredStep:
     version: int
     index: int
     agent: str
@@ -42,7 +42,7 @@ class RunReport:
     planned: float                      # the current plan's end: when it began + its total or makespan
     measured: float | None              # end of the run, None when it did not end
     status: str
-    steps: list[Measured]
+    steps: list[MeasuredStep]
     deviations: list[dict[str, Any]]
     replans: list[dict[str, Any]]
     warnings: list[str]
@@ -53,13 +53,13 @@ class RunReport:
 
 def analyse(events: list[dict[str, Any]], warnings: Sequence[str] = ()) -> RunReport:
     started = events[0]
-    steps: dict[tuple[Any, Any], Measured] = {}  # (plan version, step index) as logged
+    steps: dict[tuple[Any, Any], MeasuredStep] = {}  # (plan version, step index) as logged
     deviations, replans, mistakes, status, measured = [], [], [], "running", None
     planned, downtime, interrupted = started["schedule"]["makespan"], 0.0, 0
 
     def add_schedule(version: int, schedule: dict[str, Any]) -> None:
         for s in schedule["steps"]:
-            steps[version, s["index"]] = Measured(version, s["index"], s["agent"], s["kind"], s["text"],
+            steps[version, s["index"]] = MeasuredStep(version, s["index"], s["agent"], s["kind"], s["text"],
                                                   s["planned_end"] - s["planned_start"])
 
     add_schedule(1, started["schedule"])

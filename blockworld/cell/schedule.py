@@ -13,7 +13,7 @@ from typing import Any, TypedDict
 from dataclasses import dataclass, field
 
 from ..task.ground import Task
-from ..hrc.actions import Action, Assembly, assembly, base
+from ..hrc.actions import Assembly, AssemblyAction, assembly, base
 from ..hrc.assign import Allocation
 from ..hrc.cellfile import CellFile
 from ..hrc.instructions import instruction
@@ -36,7 +36,7 @@ StepView = TypedDict("StepView", {
 class Step:
     index: int                    # 1-based, execution order
     agent: str                    # "human" | "robot"
-    action: Action
+    action: AssemblyAction
     text: str
     planned_start: float          # seconds, as scheduled
     planned_end: float

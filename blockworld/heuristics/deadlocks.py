@@ -40,7 +40,7 @@ from typing import Any, Callable
 
 from .base import HeuristicFn, HeuristicSpec
 from .feedback import kernel_feedback, reduce
-from .successors import Children
+from .successors import RankedChildren
 from ..task.world import OPEN, Goal, State, World
 
 
@@ -116,10 +116,10 @@ class PositionAnalysis:
     def count(self, state: State) -> int:
         return self.must_move(self.towers(state)).bit_count()
 
-    def children(self, state: State, deadlocks: bool = True) -> Children:
+    def children(self, state: State, deadlocks: bool = True) -> RankedChildren:
         """The state's children in a good order, each evaluated from what the state knows
-        (`successors.Children`): by `bound` if `deadlocks`, else by `count`."""
-        return Children(self, state, deadlocks)
+        (`successors.RankedChildren`): by `bound` if `deadlocks`, else by `count`."""
+        return RankedChildren(self, state, deadlocks)
 
     def graph(self, towers: list[list[int]], moving: int) -> tuple[list[int], dict[int, int]]:
         """cover[b] (blocks now above some location of chain(b)) for every block, and the

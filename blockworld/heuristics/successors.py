@@ -75,7 +75,7 @@ if TYPE_CHECKING:
 Child = tuple[Move, State]
 
 
-class Children:
+class RankedChildren:
     """Iterates (move, child state); `evaluate(move, child)` is h(child), `estimate` is h
     or a lower bound that costs no feedback-set search."""
 

@@ -18,7 +18,7 @@ PLACE, STACK = "place", "stack"
 
 
 @dataclass(frozen=True)
-class Action:
+class AssemblyAction:
     step: int        # 1-based position in the plan
     move: Move       # location indices (block, from, to)
     kind: str        # "place" (onto a place) or "stack" (onto a block)
@@ -68,13 +68,13 @@ class Assembly:
         return self.task.vectors()[0]
 
     @cached_property
-    def actions(self) -> tuple[Action, ...]:
+    def actions(self) -> tuple[AssemblyAction, ...]:
         world = self.world
         result = []
         for number, step in enumerate(self.plan.steps, 1):
             block, source, target = (world.index(name) for name in step.args)
             move = (block, source, target)
-            result.append(Action(number, move, classify(world, move), *step.args))
+            result.append(AssemblyAction(number, move, classify(world, move), *step.args))
         return tuple(result)
 
     @property

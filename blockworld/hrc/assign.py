@@ -11,7 +11,7 @@ from dataclasses import dataclass
 from typing import Callable
 
 from ..errors import UsageError
-from .actions import PLACE, STACK, Action, Assembly
+from .actions import PLACE, STACK, Assembly, AssemblyAction
 
 
 @dataclass(frozen=True)
@@ -55,7 +55,7 @@ class RulePolicy:
     """A fixed rule: H_i from the action and its plan position (0-based)."""
     name: str
     description: str
-    rule: Callable[[Action, int], bool]
+    rule: Callable[[AssemblyAction, int], bool]
     parallel: bool = False
 
     def assign(self, assembly: Assembly) -> Allocation:

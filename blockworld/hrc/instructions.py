@@ -8,7 +8,7 @@ declaration numbers, which are also the S(x) values.
 from __future__ import annotations
 
 from ..task.world import World
-from .actions import PLACE, Action
+from .actions import PLACE, AssemblyAction
 from .cellfile import LABELS
 
 
@@ -18,7 +18,7 @@ def block_phrase(world: World, block: str) -> str:
     return f"the {colour} block {number}" if colour else f"block {number}"
 
 
-def instruction(world: World, action: Action, agent: str) -> str:
+def instruction(world: World, action: AssemblyAction, agent: str) -> str:
     who = LABELS[agent]
     moved = block_phrase(world, action.block)
     if action.kind == PLACE:

@@ -1,5 +1,5 @@
 """Assigning a solved plan and reporting it: instruction lines, the policy comparison, the
-Gantt chart. `bw.assign` turns an `Outcome` into the public `Assignment`."""
+Gantt chart. `bw.assign` turns a `PolicyRun` into the public `Assignment`."""
 from __future__ import annotations
 
 from dataclasses import dataclass
@@ -27,27 +27,28 @@ def load_cell(path: str | None) -> CellFile:
 
 
 @dataclass(frozen=True)
-class Outcome:
+class PolicyRun:
+    """One policy applied to a plan: the assembly, who does what, and the checked timeline."""
     assembly: Assembly
     assignment: Allocation
     timeline: Timeline
 
 
-def run_policy(task: Task, plan: Plan, policy: str, cell: CellFile) -> Outcome:
+def run_policy(task: Task, plan: Plan, policy: str, cell: CellFile) -> PolicyRun:
     """Assign the plan with a registered policy and execute it (invariants checked)."""
     work = assembly(task, plan, cell)
     assignment = ASSIGNERS.get(policy).assign(work)
-    return Outcome(work, assignment, execute(work, assignment).check())
+    return PolicyRun(work, assignment, execute(work, assignment).check())
 
 
-def _how(outcome: Outcome) -> str:
+def _how(outcome: PolicyRun) -> str:
     if outcome.assignment.starts is None:
         return "one action after another"
     status = outcome.assignment.status
     return "operator and robot in parallel" + (f", {status}" if status else "")
 
 
-def text_lines(outcome: Outcome) -> list[str]:
+def text_lines(outcome: PolicyRun) -> list[str]:
     work, timeline = outcome.assembly, outcome.timeline
     lines = [f"assignment {outcome.assignment.policy} (cell {work.cell.source}): {_how(outcome)}",
              "  step  agent   start     end  instruction"]
@@ -110,13 +111,13 @@ def compare_lines(rows: list[dict[str, Any]], cell: CellFile) -> list[str]:
     return lines
 
 
-def gantt_title(task: Task, outcome: Outcome) -> str:
+def gantt_title(task: Task, outcome: PolicyRun) -> str:
     timeline = outcome.timeline
     return (f"{task.problem.name}: policy {outcome.assignment.policy}, {_how(outcome)}\n"
             f"total {seconds(timeline.total)} s, makespan {seconds(timeline.makespan)} s")
 
 
-def assign_plan(task: Task, plan: Plan, policy: str, cell: CellFile, gantt: str | None = None) -> Outcome:
+def assign_plan(task: Task, plan: Plan, policy: str, cell: CellFile, gantt: str | None = None) -> PolicyRun:
     """run_policy, then the Gantt chart when a file is asked for."""
     outcome = run_policy(task, plan, policy, cell)
     if gantt:

@@ -14,7 +14,7 @@ from dataclasses import dataclass
 from ..errors import BwplanError
 from ..task.plan import Plan, validate_task
 from ..task.world import State, World
-from .actions import Action, Assembly, base
+from .actions import Assembly, AssemblyAction, base
 from .assign import Allocation
 
 
@@ -23,9 +23,9 @@ class TimelineError(BwplanError):
 
 
 @dataclass(frozen=True)
-class Entry:
+class ScheduledAction:
     index: int                 # plan index (0-based) of the action
-    action: Action
+    action: AssemblyAction
     agent: str
     start: int                 # ms
     end: int                   # ms
@@ -37,7 +37,7 @@ class Entry:
 @dataclass(frozen=True)
 class Timeline:
     policy: str
-    entries: tuple[Entry, ...]  # in execution order
+    entries: tuple[ScheduledAction, ...]  # in execution order
     total: int                  # ms, sum of the durations (sequential execution)
     makespan: int               # ms, end of the last action as scheduled
     expected_total: float       # ms, with drops and mistakes
@@ -65,7 +65,7 @@ def _physical(world: World, state: State) -> str | None:
     return None
 
 
-def _inapplicable(world: World, state: State, action: Action) -> str | None:
+def _inapplicable(world: World, state: State, action: AssemblyAction) -> str | None:
     entries = world.decode(state)
     x, y, z = action.move
     if entries[y] != x + 1:
@@ -101,7 +101,7 @@ def execute(assembly: Assembly, assignment: Allocation) -> Timeline:
         starts = list(assignment.starts)
         order = sorted(range(n), key=lambda i: (starts[i], i))
     violations: list[str] = []
-    entries: list[Entry] = []
+    entries: list[ScheduledAction] = []
     state = assembly.task.vectors()[1]
     for i in order:
         action = actions[i]
@@ -118,7 +118,7 @@ def execute(assembly: Assembly, assignment: Allocation) -> Timeline:
         if broken:
             violations.append(f"after step {action.step}: {broken}")
         b, p = world.vectors(state)
-        entries.append(Entry(i, action, agents[i], starts[i], starts[i] + durations[i],
+        entries.append(ScheduledAction(i, action, agents[i], starts[i], starts[i] + durations[i],
                              tuple(int(v) for v in b), tuple(int(v) for v in p), touched))
     violations += _overlaps(assembly, entries, touches)
     if sum(agent == "human" for agent in agents) < assembly.min_operator_actions:
@@ -137,7 +137,7 @@ def execute(assembly: Assembly, assignment: Allocation) -> Timeline:
                     tuple(violations))
 
 
-def _overlaps(assembly: Assembly, entries: list[Entry], touches: list[set[int]]) -> list[str]:
+def _overlaps(assembly: Assembly, entries: list[ScheduledAction], touches: list[set[int]]) -> list[str]:
     """Pairs of actions that run at the same time although they must not."""
     found = []
     for k, first in enumerate(entries):

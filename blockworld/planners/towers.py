@@ -89,7 +89,7 @@ class Stopped(Exception):
         self.status, self.reason = status, reason
 
 
-Step = Callable[[], None]  # called before each state is worked through; raises Stopped
+Checkpoint = Callable[[], None]  # called before each state is worked through; raises Stopped
 
 
 def _no_limits() -> None:
@@ -97,7 +97,7 @@ def _no_limits() -> None:
 
 
 class _Steps:
-    """The `Step` of a run under `guard`: counts the states, and checks the limits before
+    """The `Checkpoint` of a run under `guard`: counts the states, and checks the limits before
     every `EVERY`-th (a move takes microseconds, so a check each would cost a quarter of
     the run) and before the one --max-expansions stops at."""
 
@@ -173,7 +173,7 @@ class _Board:
 
     def __init__(self, world: World, entries: Entries, reserved: set[int],
                  urgency: Callable[[int, int], float] = lambda block, below: INF,
-                 step: Step = _no_limits) -> None:
+                 step: Checkpoint = _no_limits) -> None:
         n = self.n = world.n
         self.step = step
         self.on = [v - 1 for v in entries]           # block on each location, or NONE
@@ -237,7 +237,7 @@ class _Builder:
 
     SAMPLE = 32  # candidates compared when a block must be dug out
 
-    def __init__(self, world: World, entries: Entries, support: list[int], step: Step = _no_limits) -> None:
+    def __init__(self, world: World, entries: Entries, support: list[int], step: Checkpoint = _no_limits) -> None:
         n = self.n = world.n
         self.support = support
         self.wanted = [NONE] * (n + world.m)         # the block the goal puts on a location
@@ -378,7 +378,7 @@ class _Builder:
         return self.board.moves
 
 
-def _two_places(world: World, entries: Entries, goal: Goal, step: Step = _no_limits) -> list[Move]:
+def _two_places(world: World, entries: Entries, goal: Goal, step: Checkpoint = _no_limits) -> list[Move]:
     """One or two places: the reachable states form a path; take the nearest goal state."""
     if world.m < 2:
         if goal.satisfied_by(world, world.encode(entries)):
@@ -413,7 +413,7 @@ def _two_places(world: World, entries: Entries, goal: Goal, step: Step = _no_lim
     return board.moves
 
 
-def towers_plan(world: World, initial: State, goal: Goal, step: Step = _no_limits) -> list[Move]:
+def towers_plan(world: World, initial: State, goal: Goal, step: Checkpoint = _no_limits) -> list[Move]:
     """A valid plan from `initial` to `goal`, or Unsolvable when no state satisfies the goal
     (or, with fewer than three places, none is reachable). `step` is called before each
     state is worked through (see the module docstring); it ends the run by raising."""

@@ -81,7 +81,7 @@ class StateTable:
         return tuple(reversed(moves)), keys[::-1]
 
 
-Priority = tuple[float, ...]  # compared lexicographically: f, then the tie-breakers
+PriorityKey = tuple[float, ...]  # compared lexicographically: f, then the tie-breakers
 
 
 class OpenList:
@@ -90,20 +90,20 @@ class OpenList:
     costs one pointer."""
 
     def __init__(self) -> None:
-        self._buckets: dict[Priority, deque[int]] = {}
-        self._keys: list[Priority] = []
+        self._buckets: dict[PriorityKey, deque[int]] = {}
+        self._keys: list[PriorityKey] = []
 
     def __bool__(self) -> bool:
         return bool(self._keys)
 
-    def push(self, priority: Priority, key: int) -> None:
+    def push(self, priority: PriorityKey, key: int) -> None:
         bucket = self._buckets.get(priority)
         if bucket is None:
             bucket = self._buckets[priority] = deque()
             heapq.heappush(self._keys, priority)
         bucket.append(key)
 
-    def pop(self) -> tuple[Priority, int]:
+    def pop(self) -> tuple[PriorityKey, int]:
         priority = self._keys[0]
         bucket = self._buckets[priority]
         key = bucket.popleft()

@@ -47,7 +47,7 @@ def _depth(raw: bytes) -> int:
     return max(itertools.accumulate(steps, initial=0))
 
 
-def _check_text(data: Any) -> None:
+def _check_text(data: object) -> None:
     """Every string (keys too) is encodable text; iterative, the depth is already bounded."""
     pending = [data]
     while pending:

@@ -16,7 +16,7 @@ import socket
 import ssl
 from dataclasses import dataclass
 from pathlib import Path
-from typing import TYPE_CHECKING, Any, AsyncIterator, Iterator
+from typing import TYPE_CHECKING, Any, AsyncIterator, Iterator, Protocol
 
 from starlette.applications import Starlette
 from starlette.middleware import Middleware
@@ -177,8 +177,17 @@ def address(sock: socket.socket, host: str | None = None) -> str:
     return f"[{host}]:{port}" if ":" in host else f"{host}:{port}"
 
 
+class Listening(Protocol):
+    """The uvicorn server `make_server` gives (its class is made there: uvicorn is imported
+    only when a server starts), as `serving` drives it."""
+    listening: asyncio.Event         # set once the socket accepts connections
+    should_exit: bool
+
+    async def serve(self, sockets: list[socket.socket] | None = None) -> None: ...
+
+
 def make_server(executive: Executive, token: str, sock: socket.socket, hosts: HostPolicy | None = None,
-                tls: Tls | None = None) -> Any:
+                tls: Tls | None = None) -> Listening:
     """A uvicorn server for the app (`serving` runs it). Signals stay with the caller (it
     closes the log first)."""
     import uvicorn
@@ -204,7 +213,8 @@ def make_server(executive: Executive, token: str, sock: socket.socket, hosts: Ho
 
 
 @contextlib.asynccontextmanager
-async def serving(server: Any, sock: socket.socket, tasks: asyncio.TaskGroup) -> AsyncIterator[Any]:
+async def serving(server: Listening, sock: socket.socket,
+                  tasks: asyncio.TaskGroup) -> AsyncIterator[Listening]:
     """Run `server` on `sock` as a task of `tasks`; inside, it listens; on the way out it is
     told to stop and given STOP_WAIT seconds to finish its requests."""
     serve = tasks.create_task(server.serve(sockets=[sock]))

@@ -8,12 +8,13 @@ per agent and action kind into a cell file, so the next plan uses this cell's ti
 from __future__ import annotations
 
 from collections.abc import Sequence
+from pathlib import Path
 from typing import Any
 
 from dataclasses import dataclass, field
 from statistics import mean
 
-from ..hrc.cellfile import camera_lines, layout_lines
+from ..hrc.cellfile import CellFile, camera_lines, layout_lines
 from .log import read_events
 
 
@@ -53,7 +54,7 @@ class RunReport:
 
 def analyse(events: list[dict[str, Any]], warnings: Sequence[str] = ()) -> RunReport:
     started = events[0]
-    steps: dict[tuple[Any, Any], MeasuredStep] = {}  # (plan version, step index) as logged
+    steps: dict[tuple[int | None, int | None], MeasuredStep] = {}  # (plan version, step index) as logged
     deviations, replans, mistakes, status, measured = [], [], [], "running", None
     planned, downtime, interrupted = started["schedule"]["makespan"], 0.0, 0
 
@@ -135,7 +136,7 @@ def mistake_text(m: dict[str, Any]) -> str:
     return f"mistake at {m['t']:.1f} s ({step}): moved {moved}; the instruction was {asked}"
 
 
-def timeline_lines(path: Any) -> list[str]:
+def timeline_lines(path: str | Path) -> list[str]:
     events, warnings, _ = read_events(path)
     report = analyse(events, warnings)
     lines = ["measured timeline (cell seconds):"]
@@ -148,7 +149,7 @@ def timeline_lines(path: Any) -> list[str]:
     return lines
 
 
-def fit_cell(report: RunReport, base: Any) -> str:
+def fit_cell(report: RunReport, base: CellFile) -> str:
     """A cell file (TOML text) with the measured mean seconds per agent and kind; kinds this
     run never measured keep the base cell's value, constraints are the base cell's."""
     lines = [f"# bwplan cell file fitted by `bwplan report --fit-cell` from a run of {report.name}",

@@ -8,7 +8,7 @@ written to parse as Python 2.7 (VC's interpreter) and as Python 3.
 """
 from __future__ import annotations
 
-from typing import Any
+from collections.abc import Sequence
 
 from ...hrc.actions import Assembly
 from ..schedule import Schedule
@@ -45,12 +45,12 @@ def OnRun():
 '''
 
 
-def _py(value: Any) -> str:
+def _py(value: object) -> str:
     """A Python literal that reads the same in 2.7 and 3 (ASCII strings, ints, floats, bools)."""
     return repr(value)
 
 
-def _lines(name: str, values: list[Any], comment: str = "") -> list[str]:
+def _lines(name: str, values: Sequence[object], comment: str = "") -> list[str]:
     head = f"{name} = [" if not comment else f"# {comment}\n{name} = ["
     return [head] + [f"    {_py(v)}," for v in values] + ["]"]
 

@@ -13,6 +13,7 @@ names others (URSim in a container, the tests' stand-in controller).
 """
 from __future__ import annotations
 
+from collections.abc import Sequence
 from typing import Any
 
 import asyncio
@@ -32,7 +33,7 @@ _OUTPUT_CALLS = {"standard": "set_standard_digital_out", "configurable": "set_co
 
 
 # ------------------------------------------------------------------ URScript
-def _pose(xyz: Any, rotation: Any) -> str:
+def _pose(xyz: Sequence[float], rotation: Sequence[float]) -> str:
     return "p[" + ", ".join(f"{v:.5f}" for v in (*xyz, *rotation)) + "]"
 
 

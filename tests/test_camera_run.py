@@ -10,7 +10,8 @@ import pytest
 
 from camera_helpers import CELL, PROBLEM, experiment, moved, write_frames
 from cell_helpers import Cell, events, run_bwplan
-from test_cell_screen import CHROMEDRIVER, CHROMIUM, browser, text  # noqa: F401  (the fixture)
+from browser_helpers import CHROMEDRIVER, CHROMIUM
+from test_cell_screen import browser, text  # noqa: F401  (the fixture)
 
 if CHROMIUM and CHROMEDRIVER:
     from selenium.webdriver.common.by import By

@@ -1,7 +1,7 @@
 """Commands that run the plan in the cell: execute, report."""
 from __future__ import annotations
 
-from typing import Any, Callable
+from typing import Callable
 
 import os
 
@@ -107,7 +107,7 @@ def execute(ctx: click.Context, problem: str, domain_path: str | None, policy: s
       bwplan execute problems/experiment.pddl --opcua 127.0.0.1:0 --http 127.0.0.1:0  # serves until Ctrl-C
     """
     from ..cell.http import Tls
-    from ..cell.run import Options, execute as run_cell
+    from ..cell.run import Door, Options, execute as run_cell
     from ..errors import UsageError
 
     host, port = _http(http)
@@ -132,7 +132,7 @@ def execute(ctx: click.Context, problem: str, domain_path: str | None, policy: s
                       observe=observe, confirm=confirm, start_from=start_from,
                       allow_hosts=tuple(allow_hosts), tls=Tls(tls_cert, tls_key) if tls_cert and tls_key else None,
                       override=override, given=given)
-    doors: tuple[Any, ...] = ()
+    doors: tuple[Door, ...] = ()
     if opcua:
         from ..cell.opcua import check_address, door
 

@@ -16,7 +16,7 @@ import socket
 import ssl
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any, AsyncIterator
+from typing import TYPE_CHECKING, Any, AsyncIterator, Iterator, Protocol
 
 from starlette.applications import Starlette
 from starlette.middleware import Middleware
@@ -28,7 +28,10 @@ from starlette.staticfiles import StaticFiles
 from ..errors import UsageError
 from .body import MAX_BODY, parse_object, step_index
 from .errors import BadRequest, CellError
-from .guard import WILDCARDS, Guard, HostPolicy
+from .guard import WILDCARDS, AccessGuard, HostPolicy
+
+if TYPE_CHECKING:
+    from .executive import Executive
 
 SCREEN = Path(__file__).with_name("screen")
 TWIN = Path(__file__).with_name("twin")     # the digital twin's page, its scripts, three.js, iwer
@@ -66,7 +69,7 @@ async def _body(request: Request) -> dict[str, Any]:
     return parse_object(raw)
 
 
-async def _vectors(request: Request) -> tuple[Any, Any]:
+async def _vectors(request: Request) -> tuple[object, object]:
     """The B and P of a state a door was told (POST /api/observed, /api/placed)."""
     data = await _body(request)
     if "B" not in data or "P" not in data:
@@ -74,7 +77,7 @@ async def _vectors(request: Request) -> tuple[Any, Any]:
     return data["B"], data["P"]
 
 
-def make_app(executive: Any, token: str, hosts: HostPolicy | None = None) -> Starlette:
+def make_app(executive: Executive, token: str, hosts: HostPolicy | None = None) -> Starlette:
     """The door's app. `hosts`: which Host headers it answers (default: a loopback server's)."""
     async def page(request: Request) -> Response:
         return FileResponse(SCREEN / "index.html", headers={"Cache-Control": "no-store"})
@@ -105,7 +108,7 @@ def make_app(executive: Any, token: str, hosts: HostPolicy | None = None) -> Sta
     async def events(request: Request) -> Response:
         async def stream() -> AsyncIterator[str]:
             async for item in executive.subscribe(keepalive=KEEPALIVE):
-                if not item:
+                if item is None:
                     yield ": keep-alive\n\n"
                     continue
                 kind = item["event"]["event"] if item["event"] else "state"
@@ -127,7 +130,7 @@ def make_app(executive: Any, token: str, hosts: HostPolicy | None = None) -> Sta
         Mount("/static", StaticFiles(directory=SCREEN), name="static"),
         Mount("/twin/static", StaticFiles(directory=TWIN), name="twin"),
     ]
-    guard = Middleware(Guard, token=token, hosts=hosts or HostPolicy("127.0.0.1"))
+    guard = Middleware(AccessGuard, token=token, hosts=hosts or HostPolicy("127.0.0.1"))
     return Starlette(routes=routes, middleware=[guard],
                      exception_handlers={CellError: _refused})
 
@@ -174,8 +177,17 @@ def address(sock: socket.socket, host: str | None = None) -> str:
     return f"[{host}]:{port}" if ":" in host else f"{host}:{port}"
 
 
-def make_server(executive: Any, token: str, sock: socket.socket, hosts: HostPolicy | None = None,
-                tls: Tls | None = None) -> Any:
+class Listening(Protocol):
+    """The uvicorn server `make_server` gives (its class is made there: uvicorn is imported
+    only when a server starts), as `serving` drives it."""
+    listening: asyncio.Event         # set once the socket accepts connections
+    should_exit: bool
+
+    async def serve(self, sockets: list[socket.socket] | None = None) -> None: ...
+
+
+def make_server(executive: Executive, token: str, sock: socket.socket, hosts: HostPolicy | None = None,
+                tls: Tls | None = None) -> Listening:
     """A uvicorn server for the app (`serving` runs it). Signals stay with the caller (it
     closes the log first)."""
     import uvicorn
@@ -186,7 +198,7 @@ def make_server(executive: Any, token: str, sock: socket.socket, hosts: HostPoli
             self.listening = asyncio.Event()
 
         @contextlib.contextmanager
-        def capture_signals(self):  # type: ignore[no-untyped-def]
+        def capture_signals(self) -> Iterator[None]:
             yield
 
         async def startup(self, sockets: list[socket.socket] | None = None) -> None:
@@ -201,7 +213,8 @@ def make_server(executive: Any, token: str, sock: socket.socket, hosts: HostPoli
 
 
 @contextlib.asynccontextmanager
-async def serving(server: Any, sock: socket.socket, tasks: asyncio.TaskGroup) -> AsyncIterator[Any]:
+async def serving(server: Listening, sock: socket.socket,
+                  tasks: asyncio.TaskGroup) -> AsyncIterator[Listening]:
     """Run `server` on `sock` as a task of `tasks`; inside, it listens; on the way out it is
     told to stop and given STOP_WAIT seconds to finish its requests."""
     serve = tasks.create_task(server.serve(sockets=[sock]))

@@ -61,7 +61,7 @@ from typing import Callable
 from .base import HeuristicFn, HeuristicSpec
 from .deadlocks import OrderedHeuristic, PositionAnalysis
 from .feedback import component_of, cycle_packing, fits
-from .successors import Children
+from .successors import RankedChildren
 from ..task.world import Goal, Move, State, World
 
 
@@ -201,7 +201,7 @@ def _members(mask: int) -> list[int]:
     return result
 
 
-class ParkingChildren(Children):
+class ParkingChildren(RankedChildren):
     """The deadlock children (order, incremental values), each value a lower bound: the
     rule's term is added when the lazy A* pops the child."""
 

@@ -109,3 +109,35 @@ def test_cli_anytime_prints_the_bound(tmp_path):
     assert text[-2] == f"length {payload['length']}, proven optimal"
     wrong = run_cli("run", problem, "--anytime", "--planner", "bfs")
     assert wrong.returncode == 2 and "--anytime" in wrong.stderr
+
+
+# ------------------------------------------------------------------ the descent (planners/descent.py)
+@pytest.mark.parametrize("blocks,places,seed,partial", SMALL + [
+    (18, 4, 1, False), (18, 4, 2, True), (30, 8, 3, False), (40, 10, 4, True)])
+def test_the_descent_plan_is_valid_and_between_the_bound_and_the_towers_plan(blocks, places, seed, partial):
+    from blockworld.planners.descent import descend
+    from blockworld.task.plan import Plan
+
+    task = task_for(blocks, places, seed, partial)
+    world, initial, goal = task.world, task.initial, task.goal
+    towers = towers_plan(world, initial, goal)
+    found = descend(world, initial, goal, upper=len(towers) + 1)
+    if places < 3:  # towers searches those exactly: nothing to descend
+        assert found is None
+        return
+    assert found is not None and len(found) <= len(towers)
+    assert validate_task(task, Plan.from_moves(world, tuple(found))).valid
+    bound = HEURISTICS.get("deadlocks").make(world, goal)(initial)
+    assert len(found) >= bound
+    if blocks <= 6:
+        assert len(found) >= distances_to_goal(world, initial, goal)[initial]
+    # a descent that cannot beat the incumbent gives up instead of returning a longer plan
+    assert descend(world, initial, goal, upper=bound) is None
+
+
+def test_anytime_starts_from_the_shorter_of_the_towers_and_the_descent_plans():
+    task = task_for(40, 10, 1)
+    towers = shorten(task.world, task.initial, task.goal, tuple(towers_plan(task.world, task.initial, task.goal)))
+    result = solve(task, "anytime", limits=Limits(max_expansions=1))  # the search phases barely start
+    assert result.plan is not None and validate_task(task, result.plan).valid
+    assert result.length < len(towers)

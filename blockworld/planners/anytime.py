@@ -2,7 +2,9 @@
 found and a proven lower bound on the optimum.
 
 1. The `towers` plan (polynomial), shortened by merging a block's consecutive moves
-   (`shorten`): the first incumbent, of length U.
+   (`shorten`): the first incumbent, of length U. Then the `descent` plan (productive
+   moves, towers moves where none is), shortened, when it is shorter: on 60 blocks and 15
+   places it is about a third shorter than the towers plan.
 2. Weighted lazy A* (`search.lazy`): W = 3 for at most half of what is left of --timeout,
    then W = 2 for at most a third of what is left then (without --timeout, W = 3 alone,
    to its end), each keeping only states with g + h < U: a plan it finds (shortened) is
@@ -37,6 +39,7 @@ from ..search.lazy import lazy_astar
 from ..task.ground import Task
 from ..task.world import Move
 from .builtin import VectorPlanner
+from .descent import descend
 from .shorten import shorten
 from .towers import TOWERS
 
@@ -52,6 +55,10 @@ class AnytimePlanner(VectorPlanner):
         if first.plan is not None:
             incumbent = shorten(world, initial, goal, _moves(first.plan))
         upper = math.inf if incumbent is None else len(incumbent)
+        descended = descend(world, initial, goal, upper, guard.out_of_time)
+        if descended is not None:
+            incumbent = shorten(world, initial, goal, tuple(descended))
+            upper = len(incumbent)
         bound = make_deadlock_bound(world, goal)  # its own: admissible, orders children
         heuristic, order = bound, getattr(bound, "ordered_successors")
         expanded, generated = first.expanded or 0, first.generated or 0

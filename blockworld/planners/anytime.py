@@ -117,6 +117,6 @@ def _moves(plan: object) -> tuple[Move, ...]:
 PHASES = ((3, 1 / 2), (2, 1 / 3))  # weighted phases: W, and the part of the time left it may use
 
 
-ANYTIME = AnytimePlanner("anytime", "a plan at once (towers, shortened), then weighted A* for "
+ANYTIME = AnytimePlanner("anytime", "a plan at once (towers, then a descent; shortened), then weighted A* for "
                          "better ones and A* for a proven lower bound; the best plan at --timeout",
                          optimal=False, complete=True, uses_heuristic=False)

@@ -11,12 +11,13 @@ import click
 
 from ..errors import ExitCode, UsageError
 from ..registry.entries import DEFAULT_HEURISTIC
-from ..tree import TABLE_FORMATS, TreeRecorder, check_path, export, format_table, table_rows
+from ..tree.table import TABLE_FORMATS
 from .group import (EXIT_CODES, STATUS_EXIT, STRICT_HELP, echo_warnings, load_cell_file, main,
                     states_json, vector_text)
 
 if TYPE_CHECKING:  # annotations only: `bwplan --help` starts without the task model
     from ..results import Result
+    from ..tree import TreeRecorder
     from ..search import Limits
     from ..task.ground import Task
 
@@ -81,6 +82,7 @@ def run(problem: str, domain_path: str | None, planner: str, heuristic: str, wei
     """
     from ..search import Limits
     from ..storage.files import write_atomic
+    from ..tree import check_path, export, format_table, table_rows
     from .progress import progress_line
 
     if show_table and as_json:
@@ -132,6 +134,7 @@ def _search(problem: str, domain_path: str | None, planner: str, heuristic: str,
             strict: bool = False) -> tuple[Task, Result, TreeRecorder | None]:
     """Load and solve; with `record`, a TreeRecorder observes the search (else none: no cost)."""
     from ..api import load, solve
+    from ..tree import TreeRecorder
 
     task = load(problem, domain_path, strict=strict)
     echo_warnings(task.warnings)
@@ -164,6 +167,7 @@ def tree(problem: str, file: str, domain_path: str | None, planner: str, heurist
       bwplan tree problems/experiment.pddl tree.html --heuristic blind
     """
     from ..search import Limits
+    from ..tree import check_path, export
 
     check_path(file)
     task, result, recorder = _search(problem, domain_path, planner, heuristic, weight,

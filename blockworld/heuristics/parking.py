@@ -60,7 +60,7 @@ from typing import Callable
 
 from .base import HeuristicFn, HeuristicSpec
 from .deadlocks import OrderedHeuristic, PositionAnalysis
-from .feedback import component_of, cycle_packing, fits
+from .feedback import bits, component_of, cycle_packing, fits
 from .successors import RankedChildren
 from ..task.world import Goal, Move, State, World
 
@@ -115,7 +115,7 @@ class ParkingAnalysis(PositionAnalysis):
                     component = components.get(block)
                     if component is None:
                         component = component_of(out, block, within)
-                        components.update(dict.fromkeys(_members(component), component))
+                        components.update(dict.fromkeys(bits(component), component))
                     answer = fits(out, component & ~bit, (chosen & component).bit_count() - 1) is not None
                 known[block] = answer
             return answer
@@ -190,15 +190,6 @@ class ParkingAnalysis(PositionAnalysis):
                     break
             else:
                 return False
-
-
-def _members(mask: int) -> list[int]:
-    result = []
-    while mask:
-        low = mask & -mask
-        result.append(low.bit_length())
-        mask ^= low
-    return result
 
 
 class ParkingChildren(RankedChildren):

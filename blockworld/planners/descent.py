@@ -11,8 +11,8 @@ of progress. A state already passed through is never entered again.
 
 It ends within `upper` steps: a descent whose moves so far plus h reach `upper` (no shorter
 plan can come out of it) stops with no plan, as one that meets a limit does (`anytime`
-gives the length of its incumbent). When the towers move leads back to a passed state, the towers plan from here
-finishes the descent. Every plan it returns is a valid one (each move is a legal move of
+gives the length of its incumbent). When the towers move leads back to a passed state,
+the towers plan from there finishes the descent. Every plan it returns is a valid one (each move is a legal move of
 the world, and it ends in a goal state).
 
 Only children whose bound the parent's analysis gives exactly without a search for

@@ -175,23 +175,28 @@ def reduce(edges: dict[int, int]) -> tuple[int, dict[int, int]]:
     left = 0
     for v in edges:
         left |= 1 << (v - 1)
-    while True:  # first, in bulk: vertices with no edge out or none in, until none is left
-        reached = keep = 0
-        for v, succ in edges.items():
-            if left >> (v - 1) & 1:
-                succ &= left
-                if succ:
-                    reached |= succ
-                    keep |= 1 << (v - 1)
-        keep &= reached
-        if keep == left:
-            break
-        left = keep
+    left = _core(edges, left)  # first, in bulk: vertices with no edge out or none in
     if not left:
         return 0, {}
     graph = _Graph.of({v: succ for v, succ in edges.items() if left >> (v - 1) & 1})
     forced = graph.reduce()
     return forced, graph.out
+
+
+def _core(edges: dict[int, int], within: int) -> int:
+    """`within` less the vertices on no cycle found by peeling, again and again, those with
+    no edge out or none in (restricted to what is left)."""
+    while True:
+        reached = keep = 0
+        for v in bits(within):
+            succ = edges.get(v, 0) & within
+            if succ:
+                reached |= succ
+                keep |= 1 << (v - 1)
+        keep &= reached
+        if keep == within:
+            return within
+        within = keep
 
 
 def kernel_feedback(kernel: dict[int, int]) -> int:
@@ -273,6 +278,17 @@ def cycle_packing(edges: dict[int, int], within: int) -> tuple[int, int]:
         if edges.get(v, 0) >> (v - 1) & 1:
             count += 1
             used |= 1 << (v - 1)
+    # Two-cycles, the shortest there are once loops are gone, in one pass over the edges
+    # (finding each by a breadth-first search from every vertex is the costly part).
+    for v in bits(within & ~used):
+        bit = 1 << (v - 1)
+        if used & bit:
+            continue
+        for w in bits(edges.get(v, 0) & within & ~used & ~bit):
+            if edges.get(w, 0) & bit:
+                count += 1
+                used |= bit | 1 << (w - 1)
+                break
     while True:
         cycle = _shortest_cycle(edges, within & ~used)
         if not cycle:
@@ -283,7 +299,9 @@ def cycle_packing(edges: dict[int, int], within: int) -> tuple[int, int]:
 
 def _shortest_cycle(edges: dict[int, int], within: int) -> int:
     """The vertices of a shortest cycle of length >= 2 in `edges` restricted to `within`
-    (no loops are left there), or 0: breadth-first layers from each vertex, by masks."""
+    (no loops are left there), or 0: breadth-first layers from each vertex, by masks, over
+    the part left once vertices with no edge in or none out are peeled off (on no cycle)."""
+    within = _core(edges, within)
     best, best_length = 0, None
     for start in bits(within):
         start_bit = 1 << (start - 1)

@@ -4,11 +4,12 @@ found and a proven lower bound on the optimum.
 1. The `towers` plan (polynomial), shortened by merging a block's consecutive moves
    (`shorten`): the first incumbent, of length U. Then the `descent` plan (productive
    moves, towers moves where none is), shortened, when it is shorter: on 60 blocks and 15
-   places it is about a third shorter than the towers plan.
+   places it is about a third shorter than the towers plan. The incumbent's windows are
+   then re-planned optimally (`windows`), for at most a quarter of the time left.
 2. Weighted lazy A* (`search.lazy`): W = 3 for at most half of what is left of --timeout,
    then W = 2 for at most a third of what is left then (without --timeout, W = 3 alone,
    to its end), each keeping only states with g + h < U: a plan it finds (shortened) is
-   the new incumbent.
+   the new incumbent (its windows re-planned as in 1).
 3. The lazy A* (W = 1), with the same cut, for the rest of the time (at least a third):
    it finds the optimum or proves a lower bound; on small problems it is what proves the
    optimum, on large ones the weighted phases are what shorten the plan.
@@ -30,7 +31,9 @@ under the time and memory limits). The heuristic is always `deadlocks` (it takes
 from __future__ import annotations
 
 import math
+import time
 from dataclasses import replace
+from typing import Callable
 
 from ..heuristics.base import HeuristicFn
 from ..heuristics.deadlocks import make_deadlock_bound
@@ -42,6 +45,7 @@ from .builtin import VectorPlanner
 from .descent import descend
 from .shorten import shorten
 from .towers import TOWERS
+from .windows import BUDGET, improve
 
 
 class AnytimePlanner(VectorPlanner):
@@ -58,6 +62,9 @@ class AnytimePlanner(VectorPlanner):
         descended = descend(world, initial, goal, upper, guard.out_of_time)
         if descended is not None:
             incumbent = shorten(world, initial, goal, tuple(descended))
+        if incumbent is not None:
+            incumbent = improve(world, initial, goal, incumbent, self._share(limits, guard),
+                                budget=min(BUDGET, limits.max_expansions or BUDGET))
             upper = len(incumbent)
         bound = make_deadlock_bound(world, goal)  # its own: admissible, orders children
         heuristic, order = bound, getattr(bound, "ordered_successors")
@@ -72,6 +79,8 @@ class AnytimePlanner(VectorPlanner):
             expanded, generated = expanded + (found.expanded or 0), generated + (found.generated or 0)
             if found.status == "solved":
                 incumbent = shorten(world, initial, goal, _moves(found.plan))
+                incumbent = improve(world, initial, goal, incumbent, self._share(limits, guard),
+                                budget=min(BUDGET, limits.max_expansions or BUDGET))
                 upper = len(incumbent)
             elif found.status == "unsolvable":  # no plan shorter than the incumbent
                 return self._result(incumbent, upper, expanded, generated, guard, found.stored, "")
@@ -94,6 +103,15 @@ class AnytimePlanner(VectorPlanner):
                                 found.stored, found.reason, {"lower_bound": lower, "proven_optimal": False})
         reason = f"{found.reason}: best plan found, not proven optimal (optimum >= {lower:g})"
         return self._result(incumbent, lower, expanded, generated, guard, found.stored, reason)
+
+    @classmethod
+    def _share(cls, limits: Limits, guard: Guard) -> Callable[[], bool]:
+        """out_of_time for a plan improvement: a quarter of the time left, or none."""
+        left = cls._left(limits, guard)
+        if left is None:
+            return guard.out_of_time
+        deadline = time.perf_counter() + left / 4
+        return lambda: time.perf_counter() >= deadline
 
     @staticmethod
     def _left(limits: Limits, guard: Guard) -> float | None:

@@ -110,3 +110,24 @@ def test_a_reader_that_stops_early_ends_the_output_quietly(tmp_path):
     proc.stdout.close()  # as `| head -c 100` does
     err = proc.stderr.read()
     assert proc.wait(timeout=300) == 141 and err == b""
+
+
+def test_a_plain_run_imports_no_exporter_and_no_numeric_library():
+    # start-up: `bwplan run` without --tree or --table needs neither the search-tree
+    # modules (networkx) nor numpy nor csv
+    import subprocess
+    import sys
+
+    code = (
+        "import sys\n"
+        "from blockworld.cli import main\n"
+        "try:\n"
+        f"    main(['run', {str(PROBLEMS / 'paper-example.pddl')!r}, '--quiet'])\n"
+        "except SystemExit as stop:\n"
+        "    assert stop.code == 0, stop.code\n"
+        "print(sorted(m for m in sys.modules if m.split('.')[0] in ('networkx', 'numpy', 'csv')\n"
+        "             or m.startswith(('blockworld.tree.record', 'blockworld.tree.formats'))))\n")
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
+    assert done.returncode == 0, done.stderr
+    assert "MOVE(b3,b2,p2)" in done.stdout
+    assert done.stdout.strip().splitlines()[-1] == "[]"

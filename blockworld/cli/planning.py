@@ -82,7 +82,6 @@ def run(problem: str, domain_path: str | None, planner: str, heuristic: str, wei
     """
     from ..search import Limits
     from ..storage.files import write_atomic
-    from ..tree import check_path, export, format_table, table_rows
     from .progress import progress_line
 
     if show_table and as_json:
@@ -92,6 +91,8 @@ def run(problem: str, domain_path: str | None, planner: str, heuristic: str, wei
             raise UsageError(f"--anytime is its own planner; it cannot be combined with --planner {planner}")
         planner = "anytime"
     if tree_file:
+        from ..tree import check_path  # the tree's modules only when a run asks for them
+
         check_path(tree_file)
     if (cell_path or gantt) and not policy:
         raise click.UsageError("--cell and --gantt need --assign POLICY")
@@ -101,6 +102,8 @@ def run(problem: str, domain_path: str | None, planner: str, heuristic: str, wei
                                          Limits(max_expansions, timeout, max_memory, progress),
                                          record=bool(tree_file or show_table), strict=strict)
     if tree_file and recorder is not None:
+        from ..tree import export
+
         export(recorder.graph(tree_depth), tree_file, task.world, _tree_title(problem, result))
     if plan_file and result.plan is not None:
         write_atomic(plan_file, result.plan.to_sas())
@@ -120,6 +123,8 @@ def run(problem: str, domain_path: str | None, planner: str, heuristic: str, wei
         if assignment is not None:
             click.echo(assignment.text)
     if show_table and recorder is not None:
+        from ..tree import format_table, table_rows
+
         click.echo(format_table(table_rows(recorder.graph(table_depth), table_depth), table_format), nl=False)
     sys.exit(STATUS_EXIT[result.status])
 
@@ -134,12 +139,13 @@ def _search(problem: str, domain_path: str | None, planner: str, heuristic: str,
             strict: bool = False) -> tuple[Task, Result, TreeRecorder | None]:
     """Load and solve; with `record`, a TreeRecorder observes the search (else none: no cost)."""
     from ..api import load, solve
-    from ..tree import TreeRecorder
 
     task = load(problem, domain_path, strict=strict)
     echo_warnings(task.warnings)
     recorder = None
     if record:
+        from ..tree import TreeRecorder  # only when recording: a plain run does not import it
+
         if task.world is None:
             raise UsageError("the search tree and Table I need a problem in the blockworld domain")
         recorder = TreeRecorder(task.world)

@@ -1,10 +1,13 @@
 """Table I of the paper: the root and its children with B, P, parent, g, h, f, in four formats."""
 from __future__ import annotations
 
-import csv
 import io
+from typing import TYPE_CHECKING
+
 from ..errors import UsageError
-from .record import SearchTree, node_order, vector_text
+
+if TYPE_CHECKING:
+    from .record import SearchTree
 
 TABLE_FORMATS = ("text", "markdown", "csv", "latex")
 TABLE_HEADER = ("Rule", "Node Name", "B", "P", "Parent Node", "g", "h", "f")
@@ -17,6 +20,8 @@ def _number(value: float) -> str:
 
 def table_rows(tree: SearchTree, depth: int = 1) -> list[tuple[str, ...]]:
     """Table I's rows for the nodes up to `depth` levels below the root, in generation order."""
+    from .record import node_order, vector_text  # here: the CLI imports TABLE_FORMATS at start-up
+
     rows: list[tuple[str, ...]] = []
     for name, data in sorted(tree.nodes(data=True), key=lambda item: node_order(item[0])):
         if data["g"] > depth:
@@ -41,6 +46,8 @@ def format_table(rows: list[tuple[str, ...]], fmt: str = "text") -> str:
     has_duplicates = any(row[1].endswith("*") for row in rows)
     if fmt == "csv":
         out = io.StringIO()
+        import csv
+
         csv.writer(out, lineterminator="\n").writerows([TABLE_HEADER, *rows])
         return out.getvalue()
     if fmt == "markdown":

@@ -71,6 +71,39 @@ def test_incremental_values_equal_full_ones_on_larger_states(blocks, places, see
     assert packed  # the packing case was reached
 
 
+@pytest.mark.parametrize("blocks,places,seed,partial", SMALL[6:] + [(12, 5, 3, False), (14, 4, 2, False)])
+def test_the_sets_handed_to_children_are_minimum_feedback_sets(blocks, places, seed, partial):
+    # every child's value comes with a set its own expansion starts from: a feedback set of
+    # the child's deadlock graph, as small as the minimum (the bound less the must-move count)
+    import random
+
+    from blockworld.heuristics.feedback import _core
+
+    task = task_for(blocks, places, seed, partial)
+    analysis = PositionAnalysis(task.world, task.goal)
+    rng, state, handed = random.Random(seed), task.initial, 0
+    for _ in range(30):
+        children = analysis.children(state)
+        moves = list(task.world.successors(state))
+        for move, child in moves:
+            analysis.inherited_sets.pop(child, None)
+            children.evaluate(move, child)
+            chosen = analysis.inherited_sets.get(child)
+            if chosen is None:
+                continue  # the child is a goal state or has no must-move block
+            towers = analysis.towers(child)
+            moving = analysis.must_move(towers)
+            out = analysis.graph(towers, moving)[1]
+            assert _core(out, moving & ~chosen) == 0, (child, chosen)  # no cycle is left
+            assert chosen & ~moving == 0
+            assert chosen.bit_count() == analysis.bound(child) - moving.bit_count()
+            handed += 1
+        if not moves or analysis.bound(state) == 0:
+            break
+        state = rng.choice(moves)[1]
+    assert handed
+
+
 def _same_class(task, z, w):
     n, wanted = task.world.n, task.goal.entries
     return z >= n and w >= n and wanted[z] == wanted[w] and wanted[z] in (OPEN, 0)

@@ -45,6 +45,7 @@ from ..task.world import OPEN, Goal, State, World
 
 
 _KERNELS_KEPT = 20_000  # answers kept (~100 B each); most searches need a few thousand
+_SETS_KEPT = 100_000   # minimum sets handed to children (~150 B each) until they are expanded
 
 
 class PositionAnalysis:
@@ -85,6 +86,15 @@ class PositionAnalysis:
         # Shorter chains first: a block's goal support comes before it.
         self.goal_order = sorted(range(1, n + 1), key=lambda b: self.chain_blocks[b].bit_count())
         self._fvs_cache: dict[tuple[tuple[int, int], ...], int] = {}
+        # state -> a minimum feedback set of its deadlock graph, worked out by the parent
+        # (`successors`, *Sets handed down*); taken when the state is expanded
+        self.inherited_sets: dict[State, int] = {}
+
+    def inherit(self, state: State, chosen: int) -> None:
+        """Keep `chosen`, a minimum feedback set of `state`'s deadlock graph, for its expansion."""
+        if len(self.inherited_sets) >= _SETS_KEPT:
+            self.inherited_sets.clear()  # most are never expanded: bound memory
+        self.inherited_sets[state] = chosen
 
     def towers(self, state: State) -> list[list[int]]:
         """Block numbers bottom to top on each place."""

@@ -201,9 +201,7 @@ class ParkingChildren(RankedChildren):
         self.parking = analysis
 
     def evaluate(self, move: Move, child: State) -> int:
-        value, exact = super().estimate(move, child)  # not ours: it answers inexact
-        if not exact:
-            value = self._full(move)
+        value = super().evaluate(move, child)  # the deadlock value (ours answers inexact)
         return value + self.parking.waits(child) if value else 0
 
     def estimate(self, move: Move, child: State) -> tuple[int, bool]:

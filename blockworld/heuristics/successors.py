@@ -55,6 +55,13 @@ G - x) meets it in fvs((G - x)[C - x]) vertices, call it k; the other components
 those of G - x outside C. So fvs(G') = F - k + fvs(G'[C]), with fvs(G'[C]) = k or k + 1:
 one decision (a set of k?).
 
+*Sets handed down.* Each case above gives not only fvs(G') but a minimum set of G': S_x
+when the value is F (x in position: G' is G - x; no path around x once S_x is out: S_x
+breaks G'), S_x + x when it is F + 1 (a cycle of G' avoiding x lies in G - x), and in the
+last case (S_x - C) + the set found for G'[C], or S_x + x when there is none. The child's
+own expansion starts from that set (`PositionAnalysis.inherit`) instead of searching its
+graph again: the graph depends on the state alone, so any minimum set of it will do.
+
 x's edges in G': out to its chain's must-move blocks and to the blocks above its chain
 (the parent's set, with x itself in it exactly when z's stack meets x's chain); in from
 the must-move blocks under z, those whose chain holds x, and those whose chain meets the
@@ -94,6 +101,7 @@ class RankedChildren:
         self._stacks: dict[int, tuple[int, int, int]] = {}  # z -> `_stack(z)`
         self._packings: dict[int, tuple[int, int]] = {}  # x -> `_packing(x)`
         self._base: tuple[int, int, int, int] | None = None  # G's fvs: size, set; a packing
+        self._inherited = analysis.inherited_sets.pop(state, None)  # a minimum set of G, if known
         # A generator of its own, not a method's: it holds no reference back to this
         # object, so a spent cursor is freed at once, without the cycle collector.
         self._moves = _ordered(analysis, self.entries, self.moving, self.support)
@@ -106,12 +114,24 @@ class RankedChildren:
 
     def evaluate(self, move: Move, child: State) -> int:
         """h(child)."""
-        value, exact = self.estimate(move, child)
-        return value if exact else self._full(move)
+        value, exact, chosen = self._estimate(move)
+        if not exact:
+            value, chosen = self._full(move)
+        if chosen is not None:
+            self.analysis.inherit(child, chosen)
+        return value
 
     def estimate(self, move: Move, child: State) -> tuple[int, bool]:
         """(h(child), True), or (a lower bound, False) when only the last case of the module
         docstring would give h: F is a lower bound there (fvs(G') >= fvs(G - x))."""
+        value, exact, chosen = self._estimate(move)
+        if chosen is not None:
+            self.analysis.inherit(child, chosen)
+        return value, exact
+
+    def _estimate(self, move: Move) -> tuple[int, bool, int | None]:
+        """`estimate`, with a minimum feedback set of G' when the case gives one (module
+        docstring, *Sets handed down*)."""
         x, _, z = move
         analysis, block, bit = self.analysis, x + 1, 1 << x
         want = analysis.wanted[z]
@@ -121,25 +141,25 @@ class RankedChildren:
         moving = self.moving | bit if must else self.moving & ~bit
         count = moving.bit_count()
         if not self.deadlocks or not moving:
-            return count, True
+            return count, True, None
         if self._graph is None:
             self._graph = analysis.graph(self.towers, self.moving)
         cover, out = self._graph
         rest, chosen = self._fvs_without(block, out)
         if not must:
-            return count + rest, True
+            return count + rest, True, chosen
         stack, under, covering = self._stack(z)
         own = bit if analysis.chain_locations[block] & stack else 0
         if own:
-            return count + rest + 1, True
+            return count + rest + 1, True, chosen | bit
         out_x = (analysis.chain_blocks[block] | cover[block] & ~bit) & moving
         in_x = (under | analysis.chain_into[block] | covering) & moving & ~bit
         if not self._cycle_through(bit, in_x & ~chosen, out_x & ~chosen, out, chosen):
-            return count + rest, True  # the set chosen for G - x breaks G' too
+            return count + rest, True, chosen  # the set chosen for G - x breaks G' too
         packed, used = self._packing(block, out)
         if packed == rest and self._cycle_through(bit, in_x & ~used, out_x & ~used, out, used):
-            return count + rest + 1, True  # F + 1 disjoint cycles: see the module docstring
-        return count + rest, False
+            return count + rest + 1, True, chosen | bit  # F + 1 disjoint cycles: module docstring
+        return count + rest, False, None
 
     def _fvs_without(self, block: int, out: dict[int, int]) -> tuple[int, int]:
         """fvs(G - x): its size and a minimum set, mostly from G's own (module docstring:
@@ -147,7 +167,9 @@ class RankedChildren:
         known = self._without.get(block)
         if known is None:
             if self._base is None:
-                chosen = self.analysis.minimum_set(out)
+                chosen = self._inherited
+                if chosen is None:
+                    chosen = self.analysis.minimum_set(out)
                 within = 0
                 for b in out:
                     within |= 1 << (b - 1)
@@ -181,8 +203,9 @@ class RankedChildren:
             known = self._packings[block] = cycle_packing(out, within & ~(1 << (block - 1)))
         return known
 
-    def _full(self, move: Move) -> int:
-        """The last case: fvs(G') on G', the parent's rows with x's bit fixed and x's row."""
+    def _full(self, move: Move) -> tuple[int, int]:
+        """The last case: fvs(G') on G', the parent's rows with x's bit fixed and x's row;
+        h(child) and a minimum feedback set of G'."""
         x, _, z = move
         analysis, block, bit = self.analysis, x + 1, 1 << x
         moving = self.moving | bit  # x must move (the other cases answered otherwise)
@@ -200,7 +223,9 @@ class RankedChildren:
             within |= 1 << (b - 1)
         component = component_of(graph, block, within)
         smaller = fits(graph, component, (chosen & component).bit_count())
-        return moving.bit_count() + rest + (0 if smaller is not None else 1)
+        if smaller is None:  # fvs(G') = F + 1, and S_x + x breaks G'
+            return moving.bit_count() + rest + 1, chosen | bit
+        return moving.bit_count() + rest, chosen & ~component | smaller
 
     @staticmethod
     def _cycle_through(bit: int, into: int, out_of: int, out: dict[int, int], chosen: int) -> bool:

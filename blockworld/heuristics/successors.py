@@ -55,6 +55,13 @@ G - x) meets it in fvs((G - x)[C - x]) vertices, call it k; the other components
 those of G - x outside C. So fvs(G') = F - k + fvs(G'[C]), with fvs(G'[C]) = k or k + 1:
 one decision (a set of k?).
 
+*A cycle through x first.* Before that search: take a shortest path in G - x from x's
+successors to its predecessors (with x, a cycle C_x of G'), and pack disjoint cycles
+greedily in G - x - C_x. If there are F of them, they are cycles of G' too (they avoid x),
+disjoint from C_x, so G' has F + 1 disjoint cycles: fvs(G') = F + 1, with S_x + x. (On
+30 blocks / 8 places this settles about a sixth of the last cases, each far cheaper than
+the search.)
+
 *Sets handed down.* Each case above gives not only fvs(G') but a minimum set of G': S_x
 when the value is F (x in position: G' is G - x; no path around x once S_x is out: S_x
 breaks G'), S_x + x when it is F + 1 (a cycle of G' avoiding x lies in G - x), and in the
@@ -74,7 +81,7 @@ from collections.abc import Iterator
 from typing import TYPE_CHECKING
 
 from ..task.world import OPEN, Move, State
-from .feedback import component_of, cycle_packing, fits
+from .feedback import bits, component_of, cycle_packing, fits
 
 if TYPE_CHECKING:
     from .deadlocks import PositionAnalysis
@@ -221,6 +228,9 @@ class RankedChildren:
         within = 0
         for b in graph:
             within |= 1 << (b - 1)
+        around = _shortest_path(out, out_x, in_x, bit)  # a cycle through x, less x
+        if around and cycle_packing(out, within & ~bit & ~around)[0] >= rest:
+            return moving.bit_count() + rest + 1, chosen | bit  # *A cycle through x first*
         component = component_of(graph, block, within)
         smaller = fits(graph, component, (chosen & component).bit_count())
         if smaller is None:  # fvs(G') = F + 1, and S_x + x breaks G'
@@ -267,6 +277,32 @@ class RankedChildren:
                     covering |= 1 << (b - 1)
             known = self._stacks[z] = (stack, stack & ((1 << n) - 1), covering)
         return known
+
+
+def _shortest_path(out: dict[int, int], sources: int, targets: int, blocked: int) -> int:
+    """The vertices of a shortest path in `out` from a vertex of `sources` to one of
+    `targets` avoiding `blocked` (a mask), or 0 when there is none."""
+    sources &= ~blocked
+    layers: list[int] = []
+    reached = frontier = sources
+    while frontier:
+        hit = frontier & targets
+        if hit:
+            path = nxt = hit & -hit
+            for layer in reversed(layers):  # back: a vertex of each layer with an edge onward
+                for u in bits(layer):
+                    if out[u] & nxt:
+                        nxt = 1 << (u - 1)
+                        path |= nxt
+                        break
+            return path
+        layers.append(frontier)
+        step = 0
+        for v in bits(frontier):
+            step |= out[v]
+        frontier = step & ~blocked & ~reached
+        reached |= frontier
+    return 0
 
 
 def _ordered(analysis: PositionAnalysis, entries: array[int], moving: int, support: list[int]

@@ -112,9 +112,11 @@ def test_a_reader_that_stops_early_ends_the_output_quietly(tmp_path):
     assert proc.wait(timeout=300) == 141 and err == b""
 
 
-def test_a_plain_run_imports_no_exporter_and_no_numeric_library():
+def test_a_plain_run_imports_no_exporter_and_no_numeric_library(tmp_path):
     # start-up: `bwplan run` without --tree or --table needs neither the search-tree
-    # modules (networkx) nor numpy nor csv
+    # modules (networkx) nor numpy (csv is not checked: on a cold entry-point cache the
+    # scan imports importlib.metadata, which imports it)
+    import os
     import subprocess
     import sys
 
@@ -125,9 +127,12 @@ def test_a_plain_run_imports_no_exporter_and_no_numeric_library():
         f"    main(['run', {str(PROBLEMS / 'paper-example.pddl')!r}, '--quiet'])\n"
         "except SystemExit as stop:\n"
         "    assert stop.code == 0, stop.code\n"
-        "print(sorted(m for m in sys.modules if m.split('.')[0] in ('networkx', 'numpy', 'csv')\n"
+        "print(sorted(m for m in sys.modules if m.split('.')[0] in ('networkx', 'numpy')\n"
         "             or m.startswith(('blockworld.tree.record', 'blockworld.tree.formats'))))\n")
-    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
-    assert done.returncode == 0, done.stderr
-    assert "MOVE(b3,b2,p2)" in done.stdout
-    assert done.stdout.strip().splitlines()[-1] == "[]"
+    for cache in ("warm", tmp_path):  # the user's entry-point cache, then a cold one
+        env = dict(os.environ) if cache == "warm" else {**os.environ, "XDG_CACHE_HOME": str(cache)}
+        done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                              timeout=120, env=env)
+        assert done.returncode == 0, done.stderr
+        assert "MOVE(b3,b2,p2)" in done.stdout
+        assert done.stdout.strip().splitlines()[-1] == "[]", cache

@@ -53,38 +53,43 @@ def test_incremental_values_equal_full_ones_for_every_move(blocks, places, seed,
 def test_incremental_values_equal_full_ones_on_larger_states(blocks, places, seed):
     # Larger deadlock graphs, where the packing case (F + 1 disjoint cycles) decides many
     # values: every move of every state on a seeded random walk, against the full bound.
-    import random
-
     task = task_for(blocks, places, seed)
     analysis = PositionAnalysis(task.world, task.goal)
-    rng, state, packed = random.Random(seed), task.initial, 0
-    for _ in range(40):
-        children = analysis.children(state)
-        moves = list(task.world.successors(state))
+    packed = 0
+    for state, children, moves in _random_walk(task, analysis, seed, 40):
         for move, child in moves:
             value = analysis.bound(child)
             estimate, exact = children.estimate(move, child)
             assert estimate == value if exact else value - 1 <= estimate <= value, (state, move)
             assert children.evaluate(move, child) == value, (state, move)
         packed += sum(1 for b in children._packings.values() if b[0])
-        state = rng.choice(moves)[1]
     assert packed  # the packing case was reached
+
+
+def _random_walk(task, analysis, seed, steps):
+    """(state, its children, its moves) along a seeded random walk from the initial state,
+    to a goal state at most; the next state is drawn after the caller has seen these."""
+    import random
+
+    rng, state = random.Random(seed), task.initial
+    for _ in range(steps):
+        moves = list(task.world.successors(state))
+        yield state, analysis.children(state), moves
+        if not moves or analysis.bound(state) == 0:
+            return
+        state = rng.choice(moves)[1]
 
 
 @pytest.mark.parametrize("blocks,places,seed,partial", SMALL[6:] + [(12, 5, 3, False), (14, 4, 2, False)])
 def test_the_sets_handed_to_children_are_minimum_feedback_sets(blocks, places, seed, partial):
     # every child's value comes with a set its own expansion starts from: a feedback set of
     # the child's deadlock graph, as small as the minimum (the bound less the must-move count)
-    import random
-
     from blockworld.heuristics.feedback import _core
 
     task = task_for(blocks, places, seed, partial)
     analysis = PositionAnalysis(task.world, task.goal)
-    rng, state, handed = random.Random(seed), task.initial, 0
-    for _ in range(30):
-        children = analysis.children(state)
-        moves = list(task.world.successors(state))
+    handed = 0
+    for _, children, moves in _random_walk(task, analysis, seed, 30):
         for move, child in moves:
             analysis.inherited_sets.pop(child, None)
             children.evaluate(move, child)
@@ -98,9 +103,6 @@ def test_the_sets_handed_to_children_are_minimum_feedback_sets(blocks, places, s
             assert chosen & ~moving == 0
             assert chosen.bit_count() == analysis.bound(child) - moving.bit_count()
             handed += 1
-        if not moves or analysis.bound(state) == 0:
-            break
-        state = rng.choice(moves)[1]
     assert handed
 
 

@@ -63,8 +63,7 @@ class AnytimePlanner(VectorPlanner):
         if descended is not None:
             incumbent = shorten(world, initial, goal, tuple(descended))
         if incumbent is not None:
-            incumbent = improve(world, initial, goal, incumbent, self._share(limits, guard),
-                                budget=min(BUDGET, limits.max_expansions or BUDGET))
+            incumbent = self._improve(task, incumbent, limits, guard)
             upper = len(incumbent)
         bound = make_deadlock_bound(world, goal)  # its own: admissible, orders children
         heuristic, order = bound, getattr(bound, "ordered_successors")
@@ -79,8 +78,7 @@ class AnytimePlanner(VectorPlanner):
             expanded, generated = expanded + (found.expanded or 0), generated + (found.generated or 0)
             if found.status == "solved":
                 incumbent = shorten(world, initial, goal, _moves(found.plan))
-                incumbent = improve(world, initial, goal, incumbent, self._share(limits, guard),
-                                budget=min(BUDGET, limits.max_expansions or BUDGET))
+                incumbent = self._improve(task, incumbent, limits, guard)
                 upper = len(incumbent)
             elif found.status == "unsolvable":  # no plan shorter than the incumbent
                 return self._result(incumbent, upper, expanded, generated, guard, found.stored, "")
@@ -105,13 +103,18 @@ class AnytimePlanner(VectorPlanner):
         return self._result(incumbent, lower, expanded, generated, guard, found.stored, reason)
 
     @classmethod
-    def _share(cls, limits: Limits, guard: Guard) -> Callable[[], bool]:
-        """out_of_time for a plan improvement: a quarter of the time left, or none."""
+    def _improve(cls, task: Task, plan: tuple[Move, ...], limits: Limits,
+                 guard: Guard) -> tuple[Move, ...]:
+        """`plan` with its windows re-planned, for at most a quarter of the time left (to
+        the end without --timeout), each window within --max-expansions."""
+        world, initial, goal = task.vectors()
         left = cls._left(limits, guard)
-        if left is None:
-            return guard.out_of_time
-        deadline = time.perf_counter() + left / 4
-        return lambda: time.perf_counter() >= deadline
+        out_of_time: Callable[[], bool] = guard.out_of_time
+        if left is not None:
+            deadline = time.perf_counter() + left / 4
+            out_of_time = lambda: time.perf_counter() >= deadline  # noqa: E731
+        return improve(world, initial, goal, plan, out_of_time,
+                       budget=min(BUDGET, limits.max_expansions or BUDGET))
 
     @staticmethod
     def _left(limits: Limits, guard: Guard) -> float | None:

@@ -55,7 +55,7 @@ def improve(world: World, initial: State, goal: Goal, plan: tuple[Move, ...],
                     i += max(1, width // 2)
                     continue
                 moves[i:j] = better
-                states[i:] = _states(world, states[i], moves[i:])
+                states[i:j + 1] = _states(world, states[i], better)  # from s_j on, as it was
                 # stay at i: the window that starts here now reaches further along the plan
     return _checked(world, initial, goal, moves, plan)
 

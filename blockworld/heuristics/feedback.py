@@ -82,11 +82,17 @@ class _Graph:
             into[low.bit_length()] |= sources
             mask ^= low
 
-    def reduce(self) -> int:
-        """Apply the reductions until none applies; the vertices forced in, as a mask."""
-        forced, out, into, todo = 0, self.out, self.into, 0
-        for v in out:
-            todo |= 1 << (v - 1)
+    def reduce(self, todo: int | None = None) -> int:
+        """Apply the reductions until none applies; the vertices forced in, as a mask.
+
+        `todo`: the vertices to look at first (default all). A reduced graph that then
+        loses vertices needs only their former neighbours looked at: no other vertex's
+        edges changed, and each reduction puts the vertices whose edges it changes back."""
+        forced, out, into = 0, self.out, self.into
+        if todo is None:
+            todo = 0
+            for v in out:
+                todo |= 1 << (v - 1)
         while todo:
             bit = todo & -todo
             todo ^= bit
@@ -136,34 +142,36 @@ class _Graph:
         assert best is not None, "a reduced graph holds a cycle"
         return best
 
-    def disjoint_cycles(self) -> int:
-        """Vertex-disjoint cycles found greedily (shortest first): a lower bound."""
+    def disjoint_cycles(self, reduced: bool = False) -> int:
+        """Vertex-disjoint cycles found greedily (shortest first): a lower bound. (`reduced`:
+        the graph is reduced already.)"""
         graph = self.copy()
-        count = graph.reduce().bit_count()
+        count = 0 if reduced else graph.reduce().bit_count()
         while graph.out:
+            touched = 0
             for v in graph.shortest_cycle():
-                graph.remove(v)
-            count += 1 + graph.reduce().bit_count()
+                touched |= graph.remove(v)
+            count += 1 + graph.reduce(touched).bit_count()
         return count
 
 
-def _fits(graph: _Graph, k: int) -> int | None:
-    """A feedback vertex set of at most k vertices (a mask), or None. (graph is changed)
+def _fits(graph: _Graph, k: int, todo: int | None = None) -> int | None:
+    """A feedback vertex set of at most k vertices (a mask), or None. (graph is changed;
+    `todo` as in `_Graph.reduce`.)
 
     The vertices the reductions force in and the branch's choices make a feedback set of
     the graph as given: a contracted vertex's cycles run through the vertex it went into."""
-    forced = graph.reduce()
+    forced = graph.reduce(todo)
     k -= forced.bit_count()
     if k < 0:
         return None
     if not graph.out:
         return forced
-    if k == 0 or graph.disjoint_cycles() > k:
+    if k == 0 or graph.disjoint_cycles(reduced=True) > k:
         return None
     for v in graph.shortest_cycle():
         rest = graph.copy()
-        rest.remove(v)
-        found = _fits(rest, k - 1)
+        found = _fits(rest, k - 1, rest.remove(v))
         if found is not None:
             return forced | found | 1 << (v - 1)
     return None
@@ -188,11 +196,14 @@ def _core(edges: dict[int, int], within: int) -> int:
     no edge out or none in (restricted to what is left)."""
     while True:
         reached = keep = 0
-        for v in bits(within):
-            succ = edges.get(v, 0) & within
+        mask = within
+        while mask:  # (bit loops inline: a hot path)
+            low = mask & -mask
+            mask ^= low
+            succ = edges.get(low.bit_length(), 0) & within
             if succ:
                 reached |= succ
-                keep |= 1 << (v - 1)
+                keep |= low
         keep &= reached
         if keep == within:
             return within
@@ -222,13 +233,22 @@ def min_feedback(edges: dict[int, int], within: int) -> int:
 
 
 def component_of(edges: dict[int, int], v: int, within: int) -> int:
-    """The strongly connected component of v in `edges` restricted to `within` (a mask)."""
-    reverse: dict[int, int] = {}
-    bit = 1 << (v - 1)
-    for u in bits(within):
-        for w in bits(edges.get(u, 0) & within):
-            reverse[w] = reverse.get(w, 0) | 1 << (u - 1)
-    return _reach(edges, v, within) & _reach(reverse, v, within) | bit
+    """The strongly connected component of v in `edges` restricted to `within` (a mask):
+    what v reaches and what reaches v. A path from u back to v runs only through vertices v
+    reaches (v reaches u), so the second search stays inside the first one's answer."""
+    forward = _reach(edges, v, within)
+    seen, left = 1 << (v - 1), forward & ~(1 << (v - 1))
+    grew = True
+    while grew:  # backwards, by sweeps over what is left: no reverse graph to build
+        grew, mask = False, left
+        while mask:
+            low = mask & -mask
+            mask ^= low
+            if edges.get(low.bit_length(), 0) & seen:
+                seen |= low
+                left ^= low
+                grew = True
+    return seen
 
 
 def fits(edges: dict[int, int], within: int, k: int) -> int | None:
@@ -244,8 +264,10 @@ def _reach(edges: dict[int, int], start: int, within: int) -> int:
     while frontier:
         seen |= frontier
         nxt = 0
-        for v in bits(frontier):
-            nxt |= edges.get(v, 0)
+        while frontier:
+            low = frontier & -frontier
+            nxt |= edges.get(low.bit_length(), 0)
+            frontier ^= low
         frontier = nxt & within & ~seen
     return seen
 
@@ -308,11 +330,13 @@ def _shortest_cycle(edges: dict[int, int], within: int) -> int:
         layers, reached = [start_bit], start_bit
         frontier = edges.get(start, 0) & within
         while frontier and (best_length is None or len(layers) + 1 < best_length):
-            closing = 0
-            for v in bits(frontier):
-                if edges.get(v, 0) & start_bit:
-                    closing = 1 << (v - 1)
+            closing, mask = 0, frontier
+            while mask:  # (bit loops inline: a hot path)
+                low = mask & -mask
+                if edges.get(low.bit_length(), 0) & start_bit:
+                    closing = low
                     break
+                mask ^= low
             if closing:  # back through the layers: a vertex of each with an edge onward
                 cycle, nxt = start_bit | closing, closing
                 for layer in reversed(layers[1:]):
@@ -325,9 +349,11 @@ def _shortest_cycle(edges: dict[int, int], within: int) -> int:
                 break
             layers.append(frontier)
             reached |= frontier
-            step = 0
-            for v in bits(frontier):
-                step |= edges.get(v, 0)
+            step, mask = 0, frontier
+            while mask:
+                low = mask & -mask
+                step |= edges.get(low.bit_length(), 0)
+                mask ^= low
             frontier = step & within & ~reached
         if best_length == 2:
             break

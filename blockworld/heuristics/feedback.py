@@ -19,6 +19,7 @@ of their own).
 """
 from __future__ import annotations
 
+import math
 from collections.abc import Iterator
 
 
@@ -142,12 +143,12 @@ class _Graph:
         assert best is not None, "a reduced graph holds a cycle"
         return best
 
-    def disjoint_cycles(self, reduced: bool = False) -> int:
+    def disjoint_cycles(self, reduced: bool = False, enough: float = math.inf) -> int:
         """Vertex-disjoint cycles found greedily (shortest first): a lower bound. (`reduced`:
-        the graph is reduced already.)"""
+        the graph is reduced already; the count stops growing once it reaches `enough`.)"""
         graph = self.copy()
         count = 0 if reduced else graph.reduce().bit_count()
-        while graph.out:
+        while graph.out and count < enough:
             touched = 0
             for v in graph.shortest_cycle():
                 touched |= graph.remove(v)
@@ -167,7 +168,7 @@ def _fits(graph: _Graph, k: int, todo: int | None = None) -> int | None:
         return None
     if not graph.out:
         return forced
-    if k == 0 or graph.disjoint_cycles(reduced=True) > k:
+    if k == 0 or graph.disjoint_cycles(reduced=True, enough=k + 1) > k:
         return None
     for v in graph.shortest_cycle():
         rest = graph.copy()
@@ -291,10 +292,11 @@ def _components(edges: dict[int, int]) -> list[int]:
     return result
 
 
-def cycle_packing(edges: dict[int, int], within: int) -> tuple[int, int]:
+def cycle_packing(edges: dict[int, int], within: int, enough: float = math.inf) -> tuple[int, int]:
     """Vertex-disjoint cycles of `edges` restricted to `within`, chosen greedily (loops, then
     repeatedly a shortest cycle of what is left): (how many, the union of their vertices).
-    Each is a cycle of the graph, so any feedback set has at least that many vertices."""
+    Each is a cycle of the graph, so any feedback set has at least that many vertices. The
+    search for longer cycles stops once the count reaches `enough`."""
     count = used = 0
     for v in bits(within):
         if edges.get(v, 0) >> (v - 1) & 1:
@@ -311,12 +313,13 @@ def cycle_packing(edges: dict[int, int], within: int) -> tuple[int, int]:
                 count += 1
                 used |= bit | 1 << (w - 1)
                 break
-    while True:
+    while count < enough:
         cycle = _shortest_cycle(edges, within & ~used)
         if not cycle:
             return count, used
         count += 1
         used |= cycle
+    return count, used
 
 
 def _shortest_cycle(edges: dict[int, int], within: int) -> int:

@@ -229,7 +229,7 @@ class RankedChildren:
         for b in graph:
             within |= 1 << (b - 1)
         around = _shortest_path(out, out_x, in_x, bit)  # a cycle through x, less x
-        if around and cycle_packing(out, within & ~bit & ~around)[0] >= rest:
+        if around and cycle_packing(out, within & ~bit & ~around, enough=rest)[0] >= rest:
             return moving.bit_count() + rest + 1, chosen | bit  # *A cycle through x first*
         component = component_of(graph, block, within)
         smaller = fits(graph, component, (chosen & component).bit_count())

@@ -113,48 +113,6 @@ class _Graph:
                 todo |= pred | succ
         return forced
 
-    def shortest_cycle(self) -> list[int]:
-        """A shortest cycle (the graph is reduced, so there is one): two-cycles first."""
-        out, into = self.out, self.into
-        for v, succ in out.items():
-            both = succ & into[v]
-            if both:
-                return [v, (both & -both).bit_length()]
-        best: list[int] | None = None
-        for start in out:  # breadth-first: the shortest cycle through each vertex
-            start_bit, frontier, length = 1 << (start - 1), [start], 1
-            parent: dict[int, int | None] = {start: None}
-            while frontier and (best is None or length < len(best)):
-                closing = next((v for v in frontier if out[v] & start_bit), None)
-                if closing is not None:
-                    best = [closing]
-                    while (before := parent[best[-1]]) is not None:
-                        best.append(before)
-                    break
-                nxt = []
-                for v in frontier:
-                    for w in bits(out[v]):
-                        if w not in parent:
-                            parent[w] = v
-                            nxt.append(w)
-                frontier, length = nxt, length + 1
-            if best is not None and len(best) == 3:  # no loops or two-cycles are left
-                break
-        assert best is not None, "a reduced graph holds a cycle"
-        return best
-
-    def disjoint_cycles(self, reduced: bool = False, enough: float = math.inf) -> int:
-        """Vertex-disjoint cycles found greedily (shortest first): a lower bound. (`reduced`:
-        the graph is reduced already; the count stops growing once it reaches `enough`.)"""
-        graph = self.copy()
-        count = 0 if reduced else graph.reduce().bit_count()
-        while graph.out and count < enough:
-            touched = 0
-            for v in graph.shortest_cycle():
-                touched |= graph.remove(v)
-            count += 1 + graph.reduce(touched).bit_count()
-        return count
-
 
 def _fits(graph: _Graph, k: int, todo: int | None = None) -> int | None:
     """A feedback vertex set of at most k vertices (a mask), or None. (graph is changed;
@@ -168,9 +126,13 @@ def _fits(graph: _Graph, k: int, todo: int | None = None) -> int | None:
         return None
     if not graph.out:
         return forced
-    if k == 0 or graph.disjoint_cycles(reduced=True, enough=k + 1) > k:
+    within = 0
+    for v in graph.out:
+        within |= 1 << (v - 1)
+    # Without reductions between cycles the packing is a little weaker, and much cheaper.
+    if k == 0 or cycle_packing(graph.out, within, enough=k + 1)[0] > k:
         return None
-    for v in graph.shortest_cycle():
+    for v in bits(_shortest_cycle(graph.out, within)):  # one of them is in the set
         rest = graph.copy()
         found = _fits(rest, k - 1, rest.remove(v))
         if found is not None:
@@ -218,7 +180,7 @@ def kernel_feedback(kernel: dict[int, int]) -> int:
     chosen = 0
     for component in _components(kernel):
         graph = _Graph.of({v: kernel[v] & component for v in bits(component)})
-        least = graph.disjoint_cycles()
+        least = cycle_packing(graph.out, component)[0]
         found = _fits(graph.copy(), least)
         while found is None:
             least += 1

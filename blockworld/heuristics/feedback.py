@@ -275,19 +275,22 @@ def cycle_packing(edges: dict[int, int], within: int, enough: float = math.inf) 
                 count += 1
                 used |= bit | 1 << (w - 1)
                 break
+    least = 3  # no loop or two-cycle is left, and taking cycles out makes none shorter
     while count < enough:
-        cycle = _shortest_cycle(edges, within & ~used)
+        cycle = _shortest_cycle(edges, within & ~used, least)
         if not cycle:
             return count, used
         count += 1
         used |= cycle
+        least = cycle.bit_count()
     return count, used
 
 
-def _shortest_cycle(edges: dict[int, int], within: int) -> int:
+def _shortest_cycle(edges: dict[int, int], within: int, least: int = 2) -> int:
     """The vertices of a shortest cycle of length >= 2 in `edges` restricted to `within`
     (no loops are left there), or 0: breadth-first layers from each vertex, by masks, over
-    the part left once vertices with no edge in or none out are peeled off (on no cycle)."""
+    the part left once vertices with no edge in or none out are peeled off (on no cycle).
+    `least`: no cycle there is shorter, so one that long ends the search."""
     within = _core(edges, within)
     best, best_length = 0, None
     for start in bits(within):
@@ -320,6 +323,6 @@ def _shortest_cycle(edges: dict[int, int], within: int) -> int:
                 step |= edges.get(low.bit_length(), 0)
                 mask ^= low
             frontier = step & within & ~reached
-        if best_length == 2:
+        if best_length == least:
             break
     return best

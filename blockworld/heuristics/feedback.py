@@ -260,20 +260,28 @@ def cycle_packing(edges: dict[int, int], within: int, enough: float = math.inf) 
     Each is a cycle of the graph, so any feedback set has at least that many vertices. The
     search for longer cycles stops once the count reaches `enough`."""
     count = used = 0
-    for v in bits(within):
-        if edges.get(v, 0) >> (v - 1) & 1:
+    mask = within
+    while mask:  # loops (bit loops inline here: a hot path)
+        low = mask & -mask
+        mask ^= low
+        if edges.get(low.bit_length(), 0) & low:
             count += 1
-            used |= 1 << (v - 1)
+            used |= low
     # Two-cycles, the shortest there are once loops are gone, in one pass over the edges
     # (finding each by a breadth-first search from every vertex is the costly part).
-    for v in bits(within & ~used):
-        bit = 1 << (v - 1)
-        if used & bit:
+    mask = within & ~used
+    while mask:
+        low = mask & -mask
+        mask ^= low
+        if used & low:
             continue
-        for w in bits(edges.get(v, 0) & within & ~used & ~bit):
-            if edges.get(w, 0) & bit:
+        ends = edges.get(low.bit_length(), 0) & within & ~used & ~low
+        while ends:
+            end = ends & -ends
+            ends ^= end
+            if edges.get(end.bit_length(), 0) & low:
                 count += 1
-                used |= bit | 1 << (w - 1)
+                used |= low | end
                 break
     least = 3  # no loop or two-cycle is left, and taking cycles out makes none shorter
     while count < enough:

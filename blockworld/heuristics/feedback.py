@@ -313,15 +313,9 @@ def _shortest_cycle(edges: dict[int, int], within: int, least: int = 2) -> int:
                     closing = low
                     break
                 mask ^= low
-            if closing:  # back through the layers: a vertex of each with an edge onward
-                cycle, nxt = start_bit | closing, closing
-                for layer in reversed(layers[1:]):
-                    for u in bits(layer):
-                        if edges.get(u, 0) & nxt:
-                            nxt = 1 << (u - 1)
-                            cycle |= nxt
-                            break
-                best, best_length = cycle, len(layers) + 1
+            if closing:
+                best = start_bit | _back_through(edges, layers[1:], closing)
+                best_length = len(layers) + 1
                 break
             layers.append(frontier)
             reached |= frontier
@@ -334,3 +328,37 @@ def _shortest_cycle(edges: dict[int, int], within: int, least: int = 2) -> int:
         if best_length == least:
             break
     return best
+
+
+def shortest_path(edges: dict[int, int], sources: int, targets: int, blocked: int) -> int:
+    """The vertices of a shortest path in `edges` from a vertex of `sources` to one of
+    `targets` avoiding `blocked` (a mask), or 0 when there is none."""
+    sources &= ~blocked
+    layers: list[int] = []
+    reached = frontier = sources
+    while frontier:
+        hit = frontier & targets
+        if hit:
+            return _back_through(edges, layers, hit & -hit)
+        layers.append(frontier)
+        step, mask = 0, frontier
+        while mask:
+            low = mask & -mask
+            step |= edges.get(low.bit_length(), 0)
+            mask ^= low
+        frontier = step & ~blocked & ~reached
+        reached |= frontier
+    return 0
+
+
+def _back_through(edges: dict[int, int], layers: list[int], end: int) -> int:
+    """A path's vertices (a mask) ending at `end` (a bit): back through the breadth-first
+    `layers` before it, a vertex of each with an edge on to the one after."""
+    path = nxt = end
+    for layer in reversed(layers):
+        for u in bits(layer):
+            if edges.get(u, 0) & nxt:
+                nxt = 1 << (u - 1)
+                path |= nxt
+                break
+    return path

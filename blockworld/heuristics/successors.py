@@ -81,7 +81,7 @@ from collections.abc import Iterator
 from typing import TYPE_CHECKING
 
 from ..task.world import OPEN, Move, State
-from .feedback import bits, component_of, cycle_packing, fits
+from .feedback import component_of, cycle_packing, fits, shortest_path
 
 if TYPE_CHECKING:
     from .deadlocks import PositionAnalysis
@@ -228,7 +228,7 @@ class RankedChildren:
         within = 0
         for b in graph:
             within |= 1 << (b - 1)
-        around = _shortest_path(out, out_x, in_x, bit)  # a cycle through x, less x
+        around = shortest_path(out, out_x, in_x, bit)  # a cycle through x, less x
         if around and cycle_packing(out, within & ~bit & ~around, enough=rest)[0] >= rest:
             return moving.bit_count() + rest + 1, chosen | bit  # *A cycle through x first*
         component = component_of(graph, block, within)
@@ -277,32 +277,6 @@ class RankedChildren:
                     covering |= 1 << (b - 1)
             known = self._stacks[z] = (stack, stack & ((1 << n) - 1), covering)
         return known
-
-
-def _shortest_path(out: dict[int, int], sources: int, targets: int, blocked: int) -> int:
-    """The vertices of a shortest path in `out` from a vertex of `sources` to one of
-    `targets` avoiding `blocked` (a mask), or 0 when there is none."""
-    sources &= ~blocked
-    layers: list[int] = []
-    reached = frontier = sources
-    while frontier:
-        hit = frontier & targets
-        if hit:
-            path = nxt = hit & -hit
-            for layer in reversed(layers):  # back: a vertex of each layer with an edge onward
-                for u in bits(layer):
-                    if out[u] & nxt:
-                        nxt = 1 << (u - 1)
-                        path |= nxt
-                        break
-            return path
-        layers.append(frontier)
-        step = 0
-        for v in bits(frontier):
-            step |= out[v]
-        frontier = step & ~blocked & ~reached
-        reached |= frontier
-    return 0
 
 
 def _ordered(analysis: PositionAnalysis, entries: array[int], moving: int, support: list[int]

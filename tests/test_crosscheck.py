@@ -198,3 +198,17 @@ def test_the_plugin_imports_nothing_of_bwplan_until_a_cross_check_runs():
             "print(sorted(set(sys.modules) - before))")
     done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
     assert done.stdout.strip() == "['blockworld', 'blockworld.testing', 'blockworld.testing.plugin']"
+
+
+def test_the_second_validator_reads_repeated_parameter_names_as_the_bridge_does():
+    """IPC-2000 Logistics declares `(in ?obj ?obj)`; unified-planning's reader, given the file
+    as it is, reads `in` as unary and fails on its first use. The cross-check reads the task
+    through the same conversion as the engine bridge, so both validators judge the plans."""
+    from blockworld.testing.crosscheck import crosscheck
+
+    fixtures = PROBLEMS.parent / "tests" / "pddl_fixtures"
+    report = crosscheck(fixtures / "logistics-problem.pddl", ["up:fast-downward-opt"],
+                        timeout=120, domain=fixtures / "logistics-domain.pddl")
+    assert report.failures == ()
+    [run] = report.runs
+    assert (run.status, run.length, run.bwplan_verdict, run.up_verdict) == ("solved", 10, "valid", "valid")

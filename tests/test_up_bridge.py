@@ -8,7 +8,8 @@ from blockworld.registry.entries import PLANNERS
 from blockworld.search import Limits
 from blockworld.task.load import load_task
 from blockworld.api import solve
-from bwplan_up.convert import domain_text, engine_counts
+from bwplan_up.convert import engine_counts
+from blockworld.task.unified import domain_text
 from conftest import PROBLEMS
 
 pytestmark = pytest.mark.crosscheck

@@ -18,9 +18,9 @@ from typing import Any
 
 from .. import api
 from ..errors import BwplanError, UsageError
-from ..task.ground import Task, builtin_domain, builtin_domain_text
-from ..pddl.syntax import read_text
+from ..task.ground import Task
 from ..task.plan import Plan, validate_task
+from ..task.unified import up_problem
 from ..registry.entries import HEURISTICS, PLANNERS, planners_for
 
 DEFAULT_TIMEOUT = 60.0
@@ -104,22 +104,6 @@ def check_labels(labels: Sequence[str]) -> None:
         _configure(label)
 
 
-def _up_problem(task: Task) -> Any:
-    """The task as unified-planning reads it from the PDDL text, plus the free facts bwplan
-    derives when the file gives none (any PDDL planner would believe them false)."""
-    from unified_planning.io import PDDLReader
-
-    domain = (builtin_domain_text() if task.domain is builtin_domain()
-              else read_text(task.domain.source))
-    problem = PDDLReader().parse_problem_string(domain, read_text(task.problem.source))
-    if task.world is not None and task.initial is not None:
-        free = problem.fluent("free")
-        for fact in task.world.facts(task.initial):
-            if fact[0] == "free":
-                problem.set_initial_value(free(problem.object(fact[1])), True)
-    return problem
-
-
 class _UPValidator:
     """unified-planning's SequentialPlanValidator on the task; each distinct plan once."""
 
@@ -196,8 +180,8 @@ def _read_for_up(task: Task, failures: list[str]) -> _UPValidator | None:
     from unified_planning.exceptions import UPException
 
     try:
-        return _UPValidator(_up_problem(task))
-    except (UPException, ParseBaseException) as err:
+        return _UPValidator(up_problem(task))
+    except (UPException, ParseBaseException, SyntaxError) as err:
         failures.append(f"unified-planning cannot read the problem, so cannot validate: {err}")
         return None
 

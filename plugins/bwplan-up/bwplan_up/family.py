@@ -22,9 +22,10 @@ import time
 
 from blockworld.errors import BwplanError, ExitCode, UsageError
 from blockworld.task.ground import Task
+from blockworld.task.unified import up_problem
 from blockworld.search import Limits, SearchResult
 
-from .convert import engine_counts, from_up_plan, up_problem
+from .convert import engine_counts, from_up_plan
 
 # Tried in this order until the engine supports what is left of the problem.
 _COMPILATIONS = ("GROUNDING", "NEGATIVE_CONDITIONS_REMOVING")

@@ -23,8 +23,8 @@ if TYPE_CHECKING:
     from .results import (AssignedStep, Assignment, Comparison, ComparisonRow, HeuristicInfo,
                           PlannerInfo, Result, Status)
     from .search import Limits
-    from .errors import (BwplanError, InputError, MissingExtra, ParseError, SemanticError,
-                         StateError, UsageError)
+    from .errors import (BwplanError, InputError, MissingExtra, OutputError, ParseError,
+                         SemanticError, StateError, UsageError)
     from .task.ground import Task
     from .task.plan import Plan, Validation
     from .registry.entries import PluginLoadError
@@ -39,16 +39,16 @@ _HOMES = {
     "Task": "task.ground",
     "Plan": "task.plan",
     "Validation": "task.plan",
-    **dict.fromkeys(("BwplanError", "UsageError", "MissingExtra", "InputError", "ParseError",
-                     "SemanticError", "StateError"), "errors"),
+    **dict.fromkeys(("BwplanError", "UsageError", "MissingExtra", "OutputError", "InputError",
+                     "ParseError", "SemanticError", "StateError"), "errors"),
     "PluginLoadError": "registry.entries",
 }
 
 __all__ = ["load", "solve", "validate", "compare", "assign", "list_planners", "list_heuristics",
            "Task", "Limits", "Result", "Status", "Plan", "Validation", "Comparison", "ComparisonRow",
            "Assignment", "AssignedStep", "PlannerInfo", "HeuristicInfo",
-           "BwplanError", "UsageError", "MissingExtra", "PluginLoadError", "InputError", "ParseError",
-           "SemanticError", "StateError"]
+           "BwplanError", "UsageError", "MissingExtra", "PluginLoadError", "OutputError",
+           "InputError", "ParseError", "SemanticError", "StateError"]
 
 
 def __getattr__(name: str) -> object:

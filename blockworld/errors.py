@@ -24,6 +24,11 @@ class UsageError(BwplanError):
     exit_code = ExitCode.USAGE
 
 
+class OutputError(UsageError):
+    """A file the user asked for cannot be written (no such folder, no permission, a full
+    disk); nothing of it is left behind."""
+
+
 class InputError(BwplanError):
     """Something wrong in an input file, with its position where there is one."""
     exit_code = ExitCode.INPUT

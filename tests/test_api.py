@@ -14,8 +14,8 @@ from blockworld import api
 from conftest import PROBLEMS, ROOT
 
 FUNCTIONS = ["load", "solve", "validate", "compare", "assign", "list_planners", "list_heuristics"]
-ERRORS = ["BwplanError", "UsageError", "MissingExtra", "PluginLoadError", "InputError", "ParseError",
-          "SemanticError", "StateError"]
+ERRORS = ["BwplanError", "UsageError", "MissingExtra", "PluginLoadError", "OutputError",
+          "InputError", "ParseError", "SemanticError", "StateError"]
 
 
 def _python(code: str, env=None) -> subprocess.CompletedProcess:

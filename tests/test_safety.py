@@ -9,6 +9,8 @@ import subprocess
 import sys
 from pathlib import Path
 
+import pytest
+
 from conftest import PROBLEMS, ROOT
 
 PLUGIN = '''
@@ -171,3 +173,31 @@ def test_output_files_get_the_ordinary_mode(tmp_path):
     finally:
         os.umask(old)
     assert stat.S_IMODE((tmp_path / "sas_plan").stat().st_mode) == 0o644
+
+
+@pytest.mark.parametrize("command", [
+    ["run", "{problem}", "--plan-file", "{out}/sas_plan"],
+    ["run", "{problem}", "--tree", "{out}/tree.graphml"],
+    ["tree", "{problem}", "{out}/tree.png"],
+    ["generate", "--blocks", "3", "--places", "2", "-o", "{out}/random.pddl"],
+    ["export", "vc", "{problem}", "-o", "{out}/vc.py"],
+], ids=["run-plan-file", "run-tree", "tree", "generate", "export"])
+def test_an_output_that_cannot_be_written_is_a_usage_error_and_leaves_nothing(command, tmp_path):
+    missing = tmp_path / "no-such-folder"
+    args = [a.format(problem=PROBLEMS / "paper-example.pddl", out=missing) for a in command]
+    result = _bwplan(*args, cwd=tmp_path)
+    [target] = [a for a in args if a.startswith(str(missing))]
+    assert result.returncode == 2, result.stderr
+    assert result.stderr == f"bwplan: error: cannot write '{target}': No such file or directory\n"
+    assert not missing.exists() and sorted(p.name for p in tmp_path.iterdir()) == []
+
+
+def test_a_write_over_a_folder_fails_whole_and_leaves_no_temporary_file(tmp_path):
+    from blockworld.errors import OutputError
+    from blockworld.storage.files import write_atomic
+
+    (tmp_path / "sas_plan").mkdir()
+    with pytest.raises(OutputError, match="cannot write '.*sas_plan': Is a directory"):
+        write_atomic(tmp_path / "sas_plan", "(move b1 p1 p2)\n")
+    assert [p.name for p in tmp_path.iterdir()] == ["sas_plan"]
+    assert list((tmp_path / "sas_plan").iterdir()) == []

@@ -20,7 +20,8 @@ EXIT_CODES = """\b
 Exit codes:
   0   solved (or the plan is valid)
   1   internal error (a bug: please report it)
-  2   usage error (bad option, unknown planner or heuristic)
+  2   usage error (bad option, unknown planner or heuristic, an output
+      file that cannot be written)
   3   input error (syntax, semantic or physical-state error in a file)
   10  proven unsolvable (or the plan is invalid)
   11  stopped by a limit (--timeout, --max-expansions, --max-memory)

@@ -1,4 +1,4 @@
 """Files on disk: writing a user's file whole or not at all, and the private cache folder.
 
-May import the standard library only: it lies beneath every other part (the PDDL reader's table cache too).
+May import `errors` and the standard library only: it lies beneath every other part (the PDDL reader's table cache too).
 """

@@ -4,6 +4,8 @@ from __future__ import annotations
 import os
 from pathlib import Path
 
+from ..errors import OutputError
+
 
 def _umask() -> int:
     current = os.umask(0)
@@ -12,17 +14,27 @@ def _umask() -> int:
 
 
 def write_atomic(path: str | Path, data: str | bytes) -> None:
+    """Write `data` to `path` whole or not at all; OutputError when it cannot be written."""
     import tempfile  # here: most runs write no file, and its imports cost ~4 ms
 
     path = Path(path)
     mode = "wb" if isinstance(data, bytes) else "w"
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent or ".")
+    try:
+        fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent or ".")
+    except OSError as err:
+        raise _cannot_write(path, err) from None
     try:
         # mkstemp makes the file owner-only; give it the mode an ordinary open() would.
         os.fchmod(fd, 0o666 & ~_umask())
         with os.fdopen(fd, mode) as handle:
             handle.write(data)
         os.replace(tmp, path)
-    except BaseException:
+    except BaseException as err:
         os.unlink(tmp)
+        if isinstance(err, OSError):
+            raise _cannot_write(path, err) from None
         raise
+
+
+def _cannot_write(path: Path, err: OSError) -> OutputError:
+    return OutputError(f"cannot write '{path}': {err.strerror or err}")

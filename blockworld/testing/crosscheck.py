@@ -2,7 +2,8 @@
 
 Every planner solves the problem (or proves it unsolvable); every plan is checked by two
 validators that share no code: bwplan's, which applies the domain's action schemas to sets
-of facts, and unified-planning's SequentialPlanValidator, which reads the PDDL files itself;
+of facts, and unified-planning's SequentialPlanValidator, which reads the PDDL text itself
+(given as `task.unified` makes it safe for its reader, as the engine bridge does);
 the planners that are optimal with their heuristic agree on the length, and no plan, from
 any planner, is shorter than that; a planner that times out (or overruns the timeout) fails
 the check with its name. The verdict is a report: the problem, a line per planner, and what

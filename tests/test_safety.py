@@ -181,7 +181,8 @@ def test_output_files_get_the_ordinary_mode(tmp_path):
     ["tree", "{problem}", "{out}/tree.png"],
     ["generate", "--blocks", "3", "--places", "2", "-o", "{out}/random.pddl"],
     ["export", "vc", "{problem}", "-o", "{out}/vc.py"],
-], ids=["run-plan-file", "run-tree", "tree", "generate", "export"])
+    ["assign", "{problem}", "--policy", "trial1", "--gantt", "{out}/trial1.png"],
+], ids=["run-plan-file", "run-tree", "tree", "generate", "export", "assign-gantt"])
 def test_an_output_that_cannot_be_written_is_a_usage_error_and_leaves_nothing(command, tmp_path):
     missing = tmp_path / "no-such-folder"
     args = [a.format(problem=PROBLEMS / "paper-example.pddl", out=missing) for a in command]
@@ -201,3 +202,19 @@ def test_a_write_over_a_folder_fails_whole_and_leaves_no_temporary_file(tmp_path
         write_atomic(tmp_path / "sas_plan", "(move b1 p1 p2)\n")
     assert [p.name for p in tmp_path.iterdir()] == ["sas_plan"]
     assert list((tmp_path / "sas_plan").iterdir()) == []
+
+
+@pytest.mark.parametrize("command", [
+    ["run", "{problem}", "--plan-file", "{out}/sas_plan"],
+    ["run", "{problem}", "--assign", "trial1", "--gantt", "{out}/trial1.png"],
+    ["tree", "{problem}", "{out}/tree.png"],
+    ["assign", "{problem}", "--policy", "trial1", "--gantt", "{out}/trial1.png"],
+], ids=["run", "run-gantt", "tree", "assign"])
+def test_outputs_are_checked_before_the_problem_is_read_or_searched(command, tmp_path):
+    """A search can be long, and its result would be lost to a mistyped folder: the output
+    path is refused first (here the problem does not even exist)."""
+    args = [a.format(problem=tmp_path / "no-such-problem.pddl", out=tmp_path / "no-such-folder")
+            for a in command]
+    result = _bwplan(*args, cwd=tmp_path)
+    assert result.returncode == 2, result.stderr
+    assert result.stderr.startswith("bwplan: error: cannot write ") and result.stdout == ""

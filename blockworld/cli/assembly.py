@@ -50,6 +50,10 @@ def assign_command(problem: str, domain_path: str | None, plan_path: str | None,
         raise click.UsageError("give either --policy NAME or --compare, not both")
     if gantt and not policy:
         raise click.UsageError("--gantt needs --policy NAME")
+    if gantt:
+        from ..storage.files import check_writable
+
+        check_writable(gantt)
     task = load(problem, domain_path)
     echo_warnings(task.warnings)
     cell = load_cell_file(cell_path)

@@ -81,9 +81,11 @@ def run(problem: str, domain_path: str | None, planner: str, heuristic: str, wei
       bwplan run problems/larger.pddl --anytime --timeout 5
     """
     from ..search import Limits
-    from ..storage.files import write_atomic
+    from ..storage.files import check_writable, write_atomic
     from .progress import progress_line
 
+    for output in filter(None, (plan_file, tree_file, gantt)):
+        check_writable(output)  # before the search, whose result would be lost
     if show_table and as_json:
         raise UsageError("--table prints text; it cannot be combined with --json")
     if anytime:
@@ -173,9 +175,11 @@ def tree(problem: str, file: str, domain_path: str | None, planner: str, heurist
       bwplan tree problems/experiment.pddl tree.html --heuristic blind
     """
     from ..search import Limits
+    from ..storage.files import check_writable
     from ..tree import check_path, export
 
     check_path(file)
+    check_writable(file)
     task, result, recorder = _search(problem, domain_path, planner, heuristic, weight,
                                      Limits(max_expansions, timeout, max_memory), record=True)
     assert recorder is not None  # record=True

@@ -36,5 +36,26 @@ def write_atomic(path: str | Path, data: str | bytes) -> None:
         raise
 
 
+def check_writable(path: str | Path) -> None:
+    """OutputError now when `path` plainly cannot be written (its folder missing or read-only,
+    a folder in its place): a command checks its outputs before a search whose result would
+    otherwise be lost. `write_atomic` still reports what only the write can tell (a full disk)."""
+    import errno
+
+    path = Path(path)
+    folder = path.parent
+    if path.is_dir():
+        code = errno.EISDIR
+    elif not folder.exists():
+        code = errno.ENOENT
+    elif not folder.is_dir():
+        code = errno.ENOTDIR
+    elif not os.access(folder, os.W_OK | os.X_OK):
+        code = errno.EACCES
+    else:
+        return
+    raise _cannot_write(path, OSError(code, os.strerror(code)))
+
+
 def _cannot_write(path: Path, err: OSError) -> OutputError:
     return OutputError(f"cannot write '{path}': {err.strerror or err}")

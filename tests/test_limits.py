@@ -64,6 +64,19 @@ def test_expansion_and_time_limits(name, limits, status, reason, hard):
 
 
 @pytest.mark.parametrize("name", SEARCHERS)
+def test_a_deadline_passed_before_the_first_state_is_a_timeout_not_a_proof(name, hard):
+    """Past the deadline the heuristic answers inf (so that a long expansion ends at once);
+    a search that then runs out of states has proven nothing."""
+    task = load_task(hard)
+    result = solve(task, name, None, Limits(timeout=1e-9))
+    if result.status == "solved":  # the anytime planner always has its first plan
+        assert validate_task(task, result.plan).valid
+        return
+    assert (result.status, result.plan) == ("timeout", None)
+    assert "--timeout" in result.reason
+
+
+@pytest.mark.parametrize("name", SEARCHERS)
 def test_max_memory(name, hard):
     task = load_task(hard)
     ceiling = _rss_mb() + 10  # ten more megabytes than the process holds now

@@ -96,6 +96,13 @@ class Guard:
             return "limit", f"reached --max-memory {limits.max_memory_mb:g} MB"
         return None
 
+    def exhausted(self) -> tuple[str, str]:
+        """How a search that ran out of states ended: "unsolvable", or "timeout" once the
+        deadline has passed, since past it `bounded` answers inf, which proves nothing."""
+        if self.out_of_time():
+            return "timeout", f"reached --timeout {self.limits.timeout:g} s"
+        return "unsolvable", ""
+
     def out_of_time(self) -> bool:
         return self.deadline is not None and time.perf_counter() >= self.deadline
 
@@ -169,7 +176,8 @@ def best_first(world: World, initial: State, goal: Goal, heuristic: Heuristic,
             if observer is not None:
                 node_ids[child_key] = generated
             frontier.push((*priority(child_g, h), child_g), child_key)
-    return SearchResult("unsolvable", None, expanded, generated, guard.elapsed(), len(table))
+    status, reason = guard.exhausted()
+    return SearchResult(status, None, expanded, generated, guard.elapsed(), len(table), reason)
 
 
 def breadth_first(world: World, initial: State, goal: Goal, limits: Limits = Limits(),

@@ -38,7 +38,8 @@ def ida_star(world: World, initial: State, goal: Goal, heuristic: Heuristic,
         if not isinstance(outcome, float):
             return outcome
         if outcome == math.inf:
-            return search.result("unsolvable", None)
+            status, reason = guard.exhausted()
+            return search.result(status, None, reason)
         threshold = outcome
 
 

@@ -80,7 +80,11 @@ def lazy_astar(world: World, initial: State, goal: Goal, heuristic: Callable[[St
     guard = Guard(limits)
     h0 = guard.bounded(heuristic)(initial)
     if h0 >= upper:
-        return SearchResult("unsolvable", None, 0, 0, guard.elapsed(), 1, extra={"lower_bound": h0})
+        if observer is not None:
+            observer.generated(0, None, None, initial, 0, h0, False)
+        status, reason = guard.exhausted()
+        return SearchResult(status, None, 0, 0, guard.elapsed(), 1, reason,
+                            {"lower_bound": h0 if status == "unsolvable" else 0})
     table = StateTable(world, initial)
     root = table.key(initial)
     table.record(root, 0, None)
@@ -172,5 +176,7 @@ def lazy_astar(world: World, initial: State, goal: Goal, heuristic: Callable[[St
             continue  # every child generated: the cursor is spent
         cursors[key] = cursor
         frontier.push(priority, key)
-    return SearchResult("unsolvable", None, expanded, generated, guard.elapsed(), len(table),
-                        extra={"lower_bound": upper} if weight == 1 else {})
+    status, reason = guard.exhausted()
+    bound = upper if status == "unsolvable" else lower
+    return SearchResult(status, None, expanded, generated, guard.elapsed(), len(table), reason,
+                        {"lower_bound": bound} if weight == 1 else {})

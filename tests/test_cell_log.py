@@ -32,17 +32,29 @@ def finished(tmp_path):
 
 
 def rechain(lines: list[bytes]) -> bytes:
-    """The lines with seq and prev made consistent again (what a careful forger does)."""
+    """The lines with seq, prev and digest made consistent again (what a careful forger does)."""
     from blockworld.cell.audit import line_hash
 
     out, previous = [], ""
     for k, raw in enumerate(lines, 1):
         event = json.loads(raw)
+        event.pop("digest", None)
         event["seq"], event["prev"] = k, previous
-        raw = json.dumps(event, separators=(",", ":")).encode()
+        body = json.dumps(event, separators=(",", ":")).encode()
+        raw = body[:-1] + b',"digest":"' + line_hash(body).encode() + b'"}'
         previous = line_hash(raw)
         out.append(raw)
     return b"\n".join(out) + b"\n"
+
+
+def _resealed(raw: bytes) -> bytes:
+    """An edited line sealed again (its own digest recomputed, the chain left alone)."""
+    from blockworld.cell.audit import line_hash
+
+    event = json.loads(raw)
+    event.pop("digest")
+    body = json.dumps(event, separators=(",", ":")).encode()
+    return body[:-1] + b',"digest":"' + line_hash(body).encode() + b'"}'
 
 
 def _edited(raw: bytes, **fields) -> bytes:
@@ -64,6 +76,9 @@ def test_every_line_is_numbered_and_chained(finished):
     assert [e["seq"] for e in events] == list(range(1, len(events) + 1))
     assert events[0]["prev"] == "" and all(len(e["prev"]) == 64 for e in events[1:])
     assert all(isinstance(e["wall"], float) for e in events)
+    # each line is sealed by its last field, and the events read back carry no seal
+    assert all(line.endswith(b'"}') and b',"digest":"' in line for line in lines_of(finished))
+    assert not any("digest" in e for e in events)
 
 
 @pytest.mark.parametrize("edit, line, match", [
@@ -71,7 +86,9 @@ def test_every_line_is_numbered_and_chained(finished):
     (lambda ls: ls[:5] + [ls[4]] + ls[5:], 6, "sequence number 5 on line 6"),  # a done twice
     (lambda ls: ls[:3] + ls[4:], 4, "sequence number"),                         # a dispatched removed
     (lambda ls: ls + [b'{"event":"done"}'], 11, "without its 'seq'"),
-    (lambda ls: ls[:2] + [ls[2].replace(b'"t":', b'"t":1')] + ls[3:], 4, "hash chain breaks"),
+    (lambda ls: ls[:2] + [ls[2].replace(b'"t":', b'"t":1')] + ls[3:], 3, "digest does not match"),
+    (lambda ls: ls[:-1] + [ls[-1].replace(b'"t":', b'"t":1')], 10, "digest does not match"),  # the last
+    (lambda ls: ls[:2] + [_resealed(ls[2].replace(b'"t":', b'"t":1'))] + ls[3:], 4, "hash chain breaks"),
 ])
 def test_a_tampered_log_is_refused_naming_the_line(finished, edit, line, match):
     finished.write_bytes(b"\n".join(edit(lines_of(finished))) + b"\n")

@@ -1,8 +1,11 @@
 """The event log: JSON Lines, one event a line, on disk before anyone hears of the change.
 
 `append` numbers each event (`seq`, from 1), links it to the line before (`prev`, that line's
-SHA-256) and writes, flushes and fsyncs; only then does the executive tell the doors, so after
-a crash the log holds every change anyone was told of. `read_events` believes a log only when
+SHA-256), seals it (`digest`, the last field: the SHA-256 of the line without it, so an edit
+of the last line, which no later `prev` covers, shows too) and writes, flushes and fsyncs;
+only then does the executive tell the doors, so after a crash the log holds every change
+anyone was told of. (The chain holds no secret: it shows edits, and a forger who recomputes
+it meets the physics check.) `read_events` believes a log only when
 the whole of it passes `cell.audit` (chain, schema, physics): anything else is an InputError
 naming FILE:LINE (exit 3). A crash while a line was being written leaves a torn last line (no
 newline, not JSON): `read_events` ignores it with a warning and `EventLog(resume_at=...)` cuts
@@ -26,8 +29,24 @@ Event = dict[str, Any]
 
 
 def _line(event: Event) -> bytes:
+    """The event as its sealed line: its JSON, then `"digest"`, the SHA-256 of that JSON."""
     # ensure_ascii: whatever text an event holds, the file is ASCII and every reader can print it
-    return json.dumps(event, separators=(",", ":"), ensure_ascii=True).encode()
+    body = json.dumps(event, separators=(",", ":"), ensure_ascii=True).encode()
+    return body[:-1] + b',"digest":"' + line_hash(body).encode() + b'"}'
+
+
+_SEAL = len(b',"digest":""}') + 64
+
+
+def _unsealed(raw: bytes, event: Event) -> None:
+    """Take the digest out of `event`; LogDamage unless it is the last field and the hash of
+    the rest of the line."""
+    digest = event.pop("digest", None)
+    body = raw[:-_SEAL] + b"}"
+    if not isinstance(digest, str) or raw[-_SEAL:] != b',"digest":"' + digest.encode() + b'"}' \
+            or line_hash(body) != digest:
+        raise LogDamage("the line is not the one that was written (its digest does not match: "
+                        "the log was edited)")
 
 
 def read_events(path: str | Path) -> tuple[list[Event], list[str], int]:
@@ -55,6 +74,7 @@ def read_events(path: str | Path) -> tuple[list[Event], list[str], int]:
                     break
                 raise LogDamage("not a JSON line") from None
             check_fields(event)
+            _unsealed(raw, event)
             if event["seq"] != number:
                 raise LogDamage(f"sequence number {event['seq']} on line {number}: a line was "
                                 "removed, repeated or moved")

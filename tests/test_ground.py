@@ -3,7 +3,8 @@ import pytest
 
 from blockworld.errors import StateError
 from blockworld.task.load import load_task
-from conftest import PROBLEMS
+from blockworld.bench.generate import generate
+from conftest import PROBLEMS, run_cli
 
 
 def vectors(task):
@@ -77,3 +78,28 @@ def test_impossible_states_are_rejected_with_the_facts_at_fault(write, init, goa
         load_task(path)
     assert message in caught.value.message
     assert (caught.value.line, caught.value.column) == (line, column)
+
+
+def test_more_blocks_than_a_state_entry_holds_is_an_input_error_at_the_first_one_over(monkeypatch, tmp_path):
+    # The real limit is 65,535 (16-bit entries); reading a problem that large takes half a
+    # minute, so the check runs here with the limit lowered to 3.
+    import blockworld.task.ground as ground_module
+    from blockworld.cli.group import MAX_BLOCKS as CLI_MAX_BLOCKS
+    from blockworld.task.world import MAX_BLOCKS
+
+    assert MAX_BLOCKS == CLI_MAX_BLOCKS == 2**16 - 1
+    monkeypatch.setattr(ground_module, "MAX_BLOCKS", 3)
+    path = tmp_path / "four.pddl"
+    path.write_text(generate(4, 2, 1))
+    with pytest.raises(StateError) as error:
+        load_task(path)
+    objects_line = path.read_text().splitlines().index(
+        next(line for line in path.read_text().splitlines() if "b4" in line)) + 1
+    assert error.value.line == objects_line
+    assert str(error.value).endswith("4 blocks: bwplan plans for at most 3 "
+                                     "(a state stores each block's number in 16 bits)")
+
+
+def test_generate_refuses_more_blocks_than_bwplan_plans_for():
+    result = run_cli("generate", "--blocks", "65536", "--places", "3")
+    assert result.returncode == 2 and "65536 is not in the range 1<=x<=65535" in result.stderr

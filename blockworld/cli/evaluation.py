@@ -8,13 +8,13 @@ import click
 
 from ..errors import ExitCode, UsageError
 from ..registry.entries import DEFAULT_HEURISTIC
-from .group import EXIT_CODES, main
+from .group import EXIT_CODES, MAX_BLOCKS, main
 
 
 @main.command(short_help="Benchmark planners, each run in its own process.", epilog=EXIT_CODES)
 @click.argument("paths", nargs=-1, type=click.Path())
-@click.option("--blocks", type=click.IntRange(min=1), help="Random suite: blocks per problem.")
-@click.option("--places", type=click.IntRange(min=1),
+@click.option("--blocks", type=click.IntRange(min=1, max=MAX_BLOCKS), help="Random suite: blocks per problem.")
+@click.option("--places", type=click.IntRange(min=1, max=MAX_BLOCKS),
               help="Random suite: places per problem (default: one per block); --ipc: places to convert to.")
 @click.option("--count", type=click.IntRange(min=1), default=10, show_default=True, help="Random suite: problems.")
 @click.option("--seed", type=int, default=1, show_default=True, help="Random suite: first seed.")

@@ -3,7 +3,7 @@ from __future__ import annotations
 
 import click
 
-from .group import EXIT_CODES, STRICT_HELP, echo_warnings, main
+from .group import EXIT_CODES, MAX_BLOCKS, STRICT_HELP, echo_warnings, main
 
 
 @main.command(short_help="Print a PDDL file in canonical form.", epilog=EXIT_CODES)
@@ -39,7 +39,7 @@ def fmt(file: str, in_place: bool, domain_path: str | None, strict: bool) -> Non
 
 @main.command("import-ipc", short_help="Convert an IPC blocks problem into this domain.", epilog=EXIT_CODES)
 @click.argument("file", type=click.Path(dir_okay=False))
-@click.option("--places", type=click.IntRange(min=1), help="Number of places (default: one per block).")
+@click.option("--places", type=click.IntRange(min=1, max=MAX_BLOCKS), help="Number of places (default: one per block).")
 @click.option("-o", "--output", type=click.Path(dir_okay=False), help="Write here instead of stdout.")
 def import_ipc(file: str, places: int | None, output: str | None) -> None:
     """Convert an IPC 4-operator blocks problem FILE into the blockworld domain.
@@ -76,8 +76,8 @@ uniformly random colour of nine. The same arguments always write the same text."
 
 
 @main.command(short_help="Write a random blockworld problem.", epilog=GENERATE_DISTRIBUTION + "\n\n" + EXIT_CODES)
-@click.option("--blocks", "-n", type=click.IntRange(min=1), required=True, help="Number of blocks N.")
-@click.option("--places", "-m", type=click.IntRange(min=1), required=True, help="Number of places M.")
+@click.option("--blocks", "-n", type=click.IntRange(min=1, max=MAX_BLOCKS), required=True, help="Number of blocks N.")
+@click.option("--places", "-m", type=click.IntRange(min=1, max=MAX_BLOCKS), required=True, help="Number of places M.")
 @click.option("--seed", type=int, default=0, show_default=True, help="Random seed.")
 @click.option("--partial", is_flag=True, help="Keep each goal fact with probability 1/2.")
 @click.option("-o", "--output", type=click.Path(dir_okay=False), help="Write here instead of stdout.")

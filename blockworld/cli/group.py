@@ -28,6 +28,9 @@ Exit codes:
   130 interrupted (Ctrl-C)
   141 standard output closed by its reader (as with | head)"""
 
+# task.world.MAX_BLOCKS, not imported from there: the CLI starts without the task model
+MAX_BLOCKS = 65_535
+
 STATUS_EXIT = {"solved": ExitCode.SOLVED, "unsolvable": ExitCode.UNSOLVABLE,
                "timeout": ExitCode.LIMIT, "limit": ExitCode.LIMIT}
 

@@ -17,7 +17,7 @@ from ..errors import DomainShapeError, StateError
 from ..pddl.check import InputWarning, TypeTable, check_domain, check_problem
 from ..pddl.model import Atom, Domain, Pos, Problem, conjuncts
 from ..pddl.syntax import parse_pddl
-from .world import OPEN, Goal, State, World
+from .world import MAX_BLOCKS, OPEN, Goal, State, World
 
 
 @functools.lru_cache(maxsize=1)
@@ -185,6 +185,10 @@ def ground(domain: Domain, problem: Problem, types: TypeTable | None = None,
     objects = list(domain.constants) + list(problem.objects)
     blocks = tuple(o.name for o in objects if types.is_subtype(o.type, "block"))
     places = tuple(o.name for o in objects if types.is_subtype(o.type, "place"))
+    if len(blocks) > MAX_BLOCKS:
+        first_over = next(o for o in objects if o.name == blocks[MAX_BLOCKS])
+        raise _error(problem, first_over.pos, f"{len(blocks):,} blocks: bwplan plans for at most "
+                     f"{MAX_BLOCKS:,} (a state stores each block's number in 16 bits)")
     colour_of = {a.args[0]: a.args[1] for a in problem.init if a.predicate == "has-colour"}
     world = World(blocks, places, tuple(colour_of.get(b) for b in blocks))
     return Task(domain, problem, world, _initial_state(problem, world), _goal(problem, world),

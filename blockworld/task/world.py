@@ -19,6 +19,7 @@ State = bytes
 # A move as location indices: (block's own location index, from, to).
 Move = tuple[int, int, int]
 OPEN = -1  # a goal entry the goal leaves open
+MAX_BLOCKS = 65_535  # the largest block number a state's 16-bit entries hold (`typecode`)
 
 
 @dataclass(frozen=True)

@@ -218,3 +218,18 @@ def test_outputs_are_checked_before_the_problem_is_read_or_searched(command, tmp
     result = _bwplan(*args, cwd=tmp_path)
     assert result.returncode == 2, result.stderr
     assert result.stderr.startswith("bwplan: error: cannot write ") and result.stdout == ""
+
+
+def test_a_file_rewritten_in_place_keeps_its_mode_and_its_symbolic_link(tmp_path):
+    source = (PROBLEMS / "paper-example.pddl").read_text()
+    target = tmp_path / "real.pddl"
+    target.write_text(source.replace("(define", "(DEFINE", 1))
+    target.chmod(0o640)
+    link = tmp_path / "link.pddl"
+    link.symlink_to(target)
+    result = _bwplan("fmt", link, "--in-place", cwd=tmp_path)
+    assert result.returncode == 0, result.stderr
+    assert link.is_symlink() and link.resolve() == target
+    assert "(define" in target.read_text() and "(DEFINE" not in target.read_text()
+    assert stat.S_IMODE(target.stat().st_mode) == 0o640
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["link.pddl", "real.pddl"]

@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import os
+import stat
 from pathlib import Path
 
 from ..errors import OutputError
@@ -18,14 +19,19 @@ def write_atomic(path: str | Path, data: str | bytes) -> None:
     import tempfile  # here: most runs write no file, and its imports cost ~4 ms
 
     path = Path(path)
+    if path.is_symlink():
+        path = path.resolve()  # rewrite the file the link names, and keep the link
     mode = "wb" if isinstance(data, bytes) else "w"
+    try:
+        permissions = stat.S_IMODE(path.stat().st_mode)  # a file rewritten keeps its mode
+    except OSError:
+        permissions = 0o666 & ~_umask()  # a new file gets the mode an ordinary open() gives
     try:
         fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent or ".")
     except OSError as err:
         raise _cannot_write(path, err) from None
     try:
-        # mkstemp makes the file owner-only; give it the mode an ordinary open() would.
-        os.fchmod(fd, 0o666 & ~_umask())
+        os.fchmod(fd, permissions)  # mkstemp makes the file owner-only
         with os.fdopen(fd, mode) as handle:
             handle.write(data)
         os.replace(tmp, path)

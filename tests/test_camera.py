@@ -21,7 +21,7 @@ from blockworld.observe.reader import Reader
 from blockworld.observe.steady import Steady
 from camera_helpers import CELL, PROBLEM, ROOT, experiment
 
-pytest.importorskip("cv2", reason="the camera extra (opencv-python-headless) is in the test extra")
+cv2 = pytest.importorskip("cv2", reason="the camera extra (opencv-python-headless) is in the test extra")
 
 CAMERA_TABLES = CELL.read_text()
 
@@ -188,9 +188,24 @@ def test_bwplan_observe_reads_the_sample_frames_as_their_truth(tmp_path):
     assert done.returncode == 0, done.stderr
     rows = json.loads(done.stdout)["images"]
     assert [{"B": r["B"], "P": r["P"]} for r in rows] == [truth[n] for n in stills]
-    assert len(list(tmp_path.glob("seen-*.png"))) == len(stills)
+    seen = sorted(tmp_path.glob("seen-*.png"))
+    assert len(seen) == len(stills)
+    assert all(cv2.imread(str(path)).shape == cv2.imread(str(frames / n)).shape
+               for path, n in zip(seen, stills))
     hidden = _observe(frames / "hand.jpg", "--problem", PROBLEM, "--cell", CELL)
     assert hidden.returncode == 10 and "cannot read: something hides the towers" in hidden.stdout
+
+
+@pytest.mark.parametrize("name, reason", [("no-such-folder/seen.png", "No such file or directory"),
+                                          ("seen.txt", "OpenCV writes no image of that name's extension"),
+                                          ("seen", "OpenCV writes no image of that name's extension")])
+def test_an_annotation_that_cannot_be_written_is_refused_before_any_image_is_read(tmp_path, name, reason):
+    done = _observe(ROOT / "docs" / "frames" / "initial.jpg", "--problem", PROBLEM, "--cell", CELL,
+                    "--annotate", tmp_path / name)
+    assert done.returncode == 2 and done.stdout == ""
+    assert done.stderr == f"bwplan: error: cannot write '{tmp_path / name}': {reason}" + (
+        " (give .png)\n" if "OpenCV" in reason else "\n")
+    assert list(tmp_path.iterdir()) == []
 
 
 def test_bwplan_observe_without_opencv_says_how_to_install_it():

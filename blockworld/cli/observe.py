@@ -54,7 +54,14 @@ def observe(images: tuple[str, ...], problem_path: str, cell_path: str, domain_p
     from ..observe.reader import Reader
     from ..api import load
     from ..hrc.cellfile import read_cell_file
+    from ..storage.files import check_writable, write_atomic
 
+    outputs = [_annotated(annotate_path, k, len(images)) for k in range(len(images))] if annotate_path else []
+    for output in outputs:
+        if not opencv().haveImageWriter(output):
+            raise UsageError(f"cannot write '{output}': OpenCV writes no image of that name's "
+                             "extension (give .png)")
+        check_writable(output)  # before the images are read
     task = load(problem_path, domain_path)
     echo_warnings(task.warnings)
     if task.world is None or task.initial is None:
@@ -65,8 +72,9 @@ def observe(images: tuple[str, ...], problem_path: str, cell_path: str, domain_p
     world, unread = task.world, 0
     rows: list[dict[str, object]] = []
     for k, (path, image, sight, reading) in enumerate(results):
-        if annotate_path:
-            opencv().imwrite(_annotated(annotate_path, k, len(results)), annotate(reader, image, sight, reading))
+        if outputs:
+            encoded = opencv().imencode(Path(outputs[k]).suffix, annotate(reader, image, sight, reading))[1]
+            write_atomic(outputs[k], encoded.tobytes())
         if reading.state is None:
             unread += 1
             rows.append({"image": path, "error": reading.reason, "ambiguous": reading.ambiguous,

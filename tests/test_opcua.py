@@ -446,6 +446,21 @@ def test_bwplan_execute_opcua_on_a_busy_port_is_one_line(tmp_path):
     assert "address already in use" in lines[0]
 
 
+@pytest.mark.parametrize("host", ["192.0.2.1", "no-such-host.invalid"])
+def test_bwplan_execute_opcua_on_an_address_not_of_this_machine_is_one_line(tmp_path, host):
+    # 192.0.2.1 is TEST-NET-1 (never a local address); .invalid never resolves
+    import subprocess
+    import sys
+
+    out = subprocess.run([sys.executable, "-m", "blockworld", "execute", EXPERIMENT, "--opcua",
+                          f"{host}:0", "--opcua-user", "u", "--opcua-password", "p", "--http",
+                          "127.0.0.1:0", "--exit-when-done", "--log", str(tmp_path / "run.jsonl")],
+                         capture_output=True, text=True, timeout=60)
+    assert out.returncode == 2, out.stderr
+    lines = out.stderr.strip().splitlines()
+    assert len(lines) == 1 and lines[0].startswith(f"bwplan: error: --opcua {host}:0: ")
+
+
 def test_a_second_ack_done_for_the_same_step_is_refused(tmp_path):
     async def main():
         executive = make_executive(tmp_path, speed=1.0)        # the robot's step then takes 3 s

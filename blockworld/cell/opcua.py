@@ -285,7 +285,10 @@ class TwinServer:
     async def start(self, tasks: asyncio.TaskGroup | None = None) -> "TwinServer":
         """Listen; the door's background work runs as tasks of `tasks` (default: the loop's)."""
         if self.port == 0:
-            self.port = _free_port(self.host)
+            try:
+                self.port = _free_port(self.host)
+            except OSError as err:  # an address not of this machine, a name that does not resolve
+                raise UsageError(f"--opcua {self.host}:{self.port}: {err.strerror or err}") from None
         server = Server()
         await server.init()
         server.set_endpoint(self.endpoint)

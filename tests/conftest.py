@@ -11,10 +11,10 @@ PROBLEMS = ROOT / "problems"
 DOMAIN = ROOT / "domain" / "blockworld.pddl"
 
 
-def run_cli(*args, cwd=None):
-    """Run `bwplan` as a user would, in a fresh process."""
+def run_cli(*args, cwd=None, timeout=None):
+    """Run `bwplan` as a user would, in a fresh process (a `timeout` makes a hang fail)."""
     return subprocess.run([sys.executable, "-m", "blockworld", *map(str, args)],
-                          capture_output=True, text=True, cwd=cwd)
+                          capture_output=True, text=True, cwd=cwd, timeout=timeout)
 
 
 @pytest.fixture

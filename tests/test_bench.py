@@ -37,6 +37,21 @@ def test_cli_bench_table_summary_and_files(tmp_path):
     assert "towers: solved 2/2" in out.stdout and "vs astar on 2 both solved" in out.stdout
 
 
+def test_bench_bad_reference_planners_and_timeout_are_usage_errors(tmp_path):
+    # as compare: an unknown reference or no planner stops before any run (they exited 0)
+    problem = PROBLEMS / "paper-example.pddl"
+    for args, message in [
+            (["--reference", "nope"], "bwplan: error: --reference: unknown planner 'nope' (known: "),
+            (["--reference", "astar,towers"], "bwplan: error: --reference names one planner, or 'none': got 'astar,towers'"),
+            (["--planners", ""], "bwplan: error: --planners names no planner"),
+            (["--planners", " , ", "--reference", "astar"], "bwplan: error: --planners names no planner"),
+            (["--timeout", "nan"], "Error: Invalid value for '--timeout': 'nan' is not a finite number.")]:
+        out = run_cli("bench", problem, *args, "--out", tmp_path / "out", timeout=120)
+        assert out.returncode == 2, out.stderr
+        assert out.stderr.strip().splitlines()[-1].startswith(message) and out.stdout == "", out.stderr
+    assert list(tmp_path.iterdir()) == []
+
+
 def test_a_failing_run_is_an_error_row_with_its_message():
     got = run(RunSpec("paper", (PROBLEMS / "paper-example.pddl").read_text(), "astar/nosuch", 10))
     assert got.status == "error" and "unknown heuristic 'nosuch'" in got.reason

@@ -110,6 +110,16 @@ def test_done_twice_then_sse_reports_the_change(screen_cell):
     assert [s["status"] for s in cell.state()["steps"]][0] == "done"
 
 
+def test_speed_is_a_finite_positive_number(tmp_path):
+    # --speed nan (or inf) ran the whole job and logged "t": NaN
+    for value in ("nan", "inf", "0"):
+        result = run_bwplan("execute", EXPERIMENT, "--operator", "sim", "--speed", value, "--exit-when-done",
+                            "--log", tmp_path / "run.jsonl", "--http", "127.0.0.1:0", timeout=60)
+        assert result.returncode == 2 and result.stdout == "", result.stderr
+        assert "Invalid value for '--speed'" in result.stderr
+    assert list(tmp_path.iterdir()) == []
+
+
 def test_headless_experiment_exits_0_with_the_timeline(tmp_path):
     log = tmp_path / "run.jsonl"
     result = run_bwplan("execute", EXPERIMENT, "--operator", "sim", "--speed", "20", "--exit-when-done",

@@ -82,6 +82,37 @@ def test_usage_errors_exit_2():
     assert run_cli("run", PROBLEMS / "paper-example.pddl", "--max-expansions", "0").returncode == 2
 
 
+def _usage_error(out, message):
+    assert out.returncode == 2, out.stderr
+    assert out.stderr.strip().splitlines()[-1].endswith(message), out.stderr
+
+
+def test_float_options_refuse_nan_and_inf():
+    # click.FloatRange lets nan through: --timeout nan ran with no time limit
+    for option, value in [("--timeout", "nan"), ("--timeout", "inf"), ("--timeout", "-inf"),
+                          ("--max-memory", "nan"), ("--max-memory", "inf")]:
+        out = run_cli("run", PROBLEMS / "experiment.pddl", option, value, timeout=60)
+        _usage_error(out, f"Invalid value for '{option}': '{value}' is not a finite number.")
+    out = run_cli("run", PROBLEMS / "experiment.pddl", "--timeout", "0")
+    _usage_error(out, "0.0 is not in the range x>0.")
+
+
+def test_weight_is_a_finite_number_of_at_least_1_for_wastar_only(tmp_path):
+    # --weight -1 searched forever; --weight with another planner was ignored
+    problem = PROBLEMS / "experiment.pddl"
+    for value in ("-1", "0.5", "nan", "inf"):
+        out = run_cli("run", problem, "--planner", "wastar", "--weight", value, timeout=60)
+        assert out.returncode == 2 and "Invalid value for '--weight'" in out.stderr, out.stderr
+    for command, planner in [(["run", problem], "astar"), (["run", problem, "--anytime"], "anytime"),
+                             (["tree", problem, tmp_path / "tree.json"], "astar")]:
+        out = run_cli(*command, "--weight", "2", timeout=60)
+        _usage_error(out, f"--weight is for --planner wastar, not {planner}")
+        assert len(out.stderr.splitlines()) == 1 and out.stdout == ""
+    assert list(tmp_path.iterdir()) == []
+    out = run_cli("run", problem, "--planner", "wastar", "--weight", "1", "--json", timeout=60)
+    assert out.returncode == 0 and json.loads(out.stdout)["length"] == 4  # W = 1 is A*
+
+
 def test_help_documents_exit_codes_and_examples():
     out = run_cli("run", "--help")
     assert "Exit codes:" in out.stdout and "11  stopped by a limit" in out.stdout

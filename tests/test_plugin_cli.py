@@ -132,6 +132,13 @@ def test_compare_unknown_names_are_usage_errors():
     assert out.returncode == 2 and "unknown heuristic 'nope'" in out.stderr and "blind" in out.stderr
 
 
+def test_compare_timeout_is_a_finite_number():
+    for value in ("nan", "inf"):
+        out = run_cli("compare", PROBLEMS / "paper-example.pddl", "--planners", "astar", "--timeout", value)
+        assert out.returncode == 2 and out.stdout == "", out.stderr
+        assert f"Invalid value for '--timeout': '{value}' is not a finite number." in out.stderr
+
+
 def _row(planner, status, length, optimal=True, valid=True):
     return ComparisonRow(planner, status, length, None, None, 0.0, valid if length else None, optimal)
 

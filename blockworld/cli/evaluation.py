@@ -8,7 +8,7 @@ import click
 
 from ..errors import ExitCode, UsageError
 from ..registry.entries import DEFAULT_HEURISTIC
-from .group import EXIT_CODES, main
+from .group import EXIT_CODES, FiniteRange, main
 
 
 @main.command(short_help="Benchmark planners, each run in its own process.", epilog=EXIT_CODES)
@@ -25,7 +25,7 @@ from .group import EXIT_CODES, main
 @click.option("--heuristic", help="Heuristic for planners given without one (default: bwplan run's, deadlocks).")
 @click.option("--reference", default="up:fast-downward-opt", show_default=True,
               help="Planner the others are compared with (run too if not listed); 'none' for no ratios.")
-@click.option("--timeout", type=click.FloatRange(min=0, min_open=True), default=60, show_default=True,
+@click.option("--timeout", type=FiniteRange(min=0, min_open=True), default=60, show_default=True,
               help="Seconds per run.")
 @click.option("--jobs", type=click.IntRange(min=1), default=2, show_default=True, help="Runs at a time.")
 @click.option("--executor", type=click.Choice(["local", "dask"]), default="local", show_default=True,
@@ -59,6 +59,19 @@ def bench(paths: tuple[str, ...], blocks: int | None, places: int | None, count:
 
     if plot_path:
         check_path(plot_path)  # a bad name must not cost the whole run
+    labels = planner_labels(planners, heuristic)  # unknown names fail now, not in every run
+    if not labels:
+        raise UsageError("--planners names no planner")
+    yardstick = None if reference == "none" else reference
+    if yardstick is not None:
+        try:
+            named = planner_labels(yardstick)
+        except UsageError as err:
+            raise UsageError(f"--reference: {err}; 'none' for no ratios") from None
+        if named != [yardstick]:
+            raise UsageError(f"--reference names one planner, or 'none': got {reference!r}")
+        if yardstick not in labels:
+            labels.append(yardstick)
 
     suite = folder_suite(paths) if paths else []
     if blocks:
@@ -67,10 +80,6 @@ def bench(paths: tuple[str, ...], blocks: int | None, places: int | None, count:
         suite += ipc_suite(ipc_paths, places)
     if not suite:
         raise UsageError("no problems: give PATHS, --blocks or --ipc")
-    labels = planner_labels(planners, heuristic)
-    yardstick = None if reference == "none" else reference
-    if yardstick is not None and yardstick not in labels:
-        labels.append(yardstick)
     records = run_suite(suite, labels, timeout, jobs, executor, scheduler)
     summary = summarize(records, labels, yardstick)
     click.echo(format_runs(records))
@@ -121,7 +130,7 @@ Exit codes (compare):
 @click.option("--heuristic", default=DEFAULT_HEURISTIC, show_default=True,
               help="Heuristic for the planners named without one.")
 @click.option("--domain", "domain_path", type=click.Path(dir_okay=False), help="Domain file.")
-@click.option("--timeout", type=click.FloatRange(min=0, min_open=True), help="Seconds per planner.")
+@click.option("--timeout", type=FiniteRange(min=0, min_open=True), help="Seconds per planner.")
 @click.option("--json", "as_json", is_flag=True, help="Print a JSON list of rows instead of a table.")
 def compare_command(problem: str, labels: str, heuristic: str, domain_path: str | None,
                     timeout: float | None, as_json: bool) -> None:

@@ -8,7 +8,7 @@ import os
 import click
 
 from ..registry.entries import DEFAULT_HEURISTIC
-from .group import EXIT_CODES, main
+from .group import EXIT_CODES, FiniteRange, main
 
 EXECUTE_EXITS = """\b
 Exit codes:
@@ -42,7 +42,7 @@ def _http(value: str) -> tuple[str, int]:
               help="screen: a person presses Done on the operator screen; sim: Done is pressed "
                    "after the cell's human time / --speed; twin: a person moves the blocks in the "
                    "digital twin (/twin, in a browser or a VR headset) and presses its button.")
-@click.option("--speed", type=click.FloatRange(min=0, min_open=True), default=1.0, show_default=True,
+@click.option("--speed", type=FiniteRange(min=0, min_open=True), default=1.0, show_default=True,
               help="Simulated durations (sim robot, sim operator) are divided by this.")
 @click.option("--seed", type=int, help="Seed of the simulated robot's drops.")
 @click.option("--http", "http", default="127.0.0.1:8080", show_default=True,

@@ -3,6 +3,7 @@ from __future__ import annotations
 
 from typing import TYPE_CHECKING, Any, Iterable
 
+import math
 import os
 import sys
 import traceback
@@ -87,6 +88,18 @@ def main(debug: bool) -> None:
       bwplan run problems/experiment.pddl --plan-file sas_plan
       bwplan validate problems/experiment.pddl sas_plan
     """
+
+
+class FiniteRange(click.FloatRange):
+    """A float option's type: a finite number within the range. click.FloatRange alone lets
+    nan through (every comparison with it is false) and inf past an open top; both are a
+    usage error here (exit 2), as a number out of the range is."""
+
+    def convert(self, value: Any, param: click.Parameter | None, ctx: click.Context | None) -> Any:
+        number = click.FLOAT.convert(value, param, ctx)
+        if not math.isfinite(number):
+            self.fail(f"{value!r} is not a finite number.", param, ctx)
+        return super().convert(number, param, ctx)
 
 
 STRICT_HELP = ("Make what is read with a warning an error: a feature used without its "

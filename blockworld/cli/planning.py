@@ -12,8 +12,8 @@ import click
 from ..errors import ExitCode, UsageError
 from ..registry.entries import DEFAULT_HEURISTIC
 from ..tree.table import TABLE_FORMATS
-from .group import (EXIT_CODES, STATUS_EXIT, STRICT_HELP, echo_warnings, load_cell_file, main,
-                    states_json, vector_text)
+from .group import (EXIT_CODES, STATUS_EXIT, STRICT_HELP, FiniteRange, echo_warnings, load_cell_file,
+                    main, states_json, vector_text)
 
 if TYPE_CHECKING:  # annotations only: `bwplan --help` starts without the task model
     from ..results import Result
@@ -32,7 +32,7 @@ if TYPE_CHECKING:  # annotations only: `bwplan --help` starts without the task m
                    "position + deadlocks; the fastest optimal search); 'paper' is the paper's eq. 7 "
                    "as written (admissible; Table I, Fig. 3); 'paper-printed' is eq. 7 without its "
                    "1/2, as the paper prints it (overestimates: plans may not be optimal).")
-@click.option("--weight", type=float, default=None, help="Weight W for --planner wastar.")
+@click.option("--weight", type=FiniteRange(min=1), help="Weight W of --planner wastar, f = g + W*h (default 2).")
 @click.option("--anytime", is_flag=True,
               help="A plan at once, then a search for a shorter one: at --timeout, the best plan "
                    "found and a proven lower bound on the optimum ('length L, optimum >= LB'; "
@@ -40,8 +40,8 @@ if TYPE_CHECKING:  # annotations only: `bwplan --help` starts without the task m
 @click.option("--json", "as_json", is_flag=True, help="Print one JSON object instead of text.")
 @click.option("--plan-file", type=click.Path(dir_okay=False), help="Write the plan as a sas_plan file.")
 @click.option("--max-expansions", type=click.IntRange(min=1), help="Stop after N expansions (status limit).")
-@click.option("--timeout", type=click.FloatRange(min=0, min_open=True), help="Stop after SECONDS (status timeout).")
-@click.option("--max-memory", type=click.FloatRange(min=1), help="Stop when the process uses MB of memory.")
+@click.option("--timeout", type=FiniteRange(min=0, min_open=True), help="Stop after SECONDS (status timeout).")
+@click.option("--max-memory", type=FiniteRange(min=1), help="Stop when the process uses MB of memory.")
 @click.option("--tree", "tree_file", type=click.Path(dir_okay=False),
               help="Write the search tree to FILE; the extension picks the format: .graphml, .gexf, "
                    ".json (node-link), .dot, a Fig. 3-like picture .svg / .png, or .html: one "
@@ -142,6 +142,8 @@ def _search(problem: str, domain_path: str | None, planner: str, heuristic: str,
     """Load and solve; with `record`, a TreeRecorder observes the search (else none: no cost)."""
     from ..api import load, solve
 
+    if weight is not None and planner != "wastar":
+        raise UsageError(f"--weight is for --planner wastar, not {planner}")
     task = load(problem, domain_path, strict=strict)
     echo_warnings(task.warnings)
     recorder = None

@@ -112,7 +112,7 @@ class IterativeDeepeningAStar(VectorPlanner):
 
 
 ASTAR = AStar("astar", "A* with f = g + h (the paper's planner)", True, True, True)
-WASTAR = WeightedAStar("wastar", "weighted A*, f = g + W*h (--weight, default 2)", False, True, True)
+WASTAR = WeightedAStar("wastar", "weighted A*, f = g + W*h (--weight W >= 1, default 2)", False, True, True)
 UCS = UniformCost("ucs", "uniform-cost search (Dijkstra), f = g", True, True, False)
 GBFS = GreedyBestFirst("gbfs", "greedy best-first search, f = h", False, True, True)
 BFS = BreadthFirst("bfs", "breadth-first search, goal test on generation", True, True, False)

@@ -64,6 +64,24 @@ def test_bad_initial_states_are_state_errors(old, new, message):
         convert(parse_pddl(IPC.replace(old, new), "bad.pddl"))
 
 
+@pytest.mark.parametrize("goal, message, column", [
+    ("(ON C B) (ON B C)", "goal: blocks c, b stand on each other in a cycle", 1),
+    ("(ON A B) (ON B C) (ON C A)", "goal: blocks a, b, c stand on each other in a cycle", 1),
+    ("(ON C C)", "goal: (on c c): a block cannot be on itself", 1),
+    ("(ON A C) (ON B C)", "goal: two blocks on 'c': (on a c) at 3:14 and (on b c)", 2),
+    ("(ON A B) (ON A C)", "goal: block 'a' on two blocks: (on a b) at 3:14 and (on a c)", 2),
+    ("(ON A B) (CLEAR B)", "goal: (clear b) contradicts (on a b) at 3:14", 2),
+])
+def test_a_goal_no_table_can_hold_is_a_state_error_at_its_fact(goal, message, column):
+    """bwplan would refuse the converted file, so the conversion refuses the goal, at the
+    fact that breaks it, before writing anything."""
+    text = IPC.replace("(:goal (AND (ON B C) (CLEAR A))))", f"(:goal (AND {goal})))")
+    with pytest.raises(StateError, match=re.escape(message)) as error:
+        convert(parse_pddl(text, "bad.pddl"))
+    facts = [m.start() + 2 for m in re.finditer(r"\(ON|\(CLEAR", text.splitlines()[2])]
+    assert (error.value.line, error.value.column) == (3, facts[column - 1])
+
+
 def test_cli_writes_a_file_or_reports_one_error_line(write, tmp_path):
     source = write("tiny.pddl", IPC)
     out = tmp_path / "converted.pddl"

@@ -107,19 +107,47 @@ def _check_clear(problem: Problem, blocks: list[str], on_top: dict[str, Atom]) -
 
 def _goal_facts(problem: Problem, blocks: set[str]) -> tuple[list[str], list[str]]:
     facts, warnings = [], []
+    below: dict[str, Atom] = {}   # goal (on x y) by x, and by y
+    on_top: dict[str, Atom] = {}
     for part in conjuncts(problem.goal):
         if not isinstance(part, Atom):
             raise _error(SemanticError, problem, None,
                          "goal: only a conjunction of on, ontable and clear facts can be converted")
         _check_atom(problem, part, blocks, "goal")
         if part.predicate == "on":
+            _check_goal_on(problem, part, below, on_top)
             facts.append(f"(above {part.args[1]} {part.args[0]})")
         elif part.predicate == "clear":
             facts.append(f"(free {part.args[0]})")
         elif part.predicate == "ontable":
             warnings.append(f"{problem.source}:{part.pos}: goal {part} left open: 'on some "
                             "place' cannot be stated as above/free facts")
+    for part in conjuncts(problem.goal):
+        if isinstance(part, Atom) and part.predicate == "clear" and part.args[0] in on_top:
+            first = on_top[part.args[0]]
+            raise _error(StateError, problem, part, f"goal: {part} contradicts {first} at {first.pos}")
+    for start in below:  # the goal's on facts must not stand on each other in a cycle
+        seen, block = [start], below[start].args[1]
+        while block in below and block not in seen:
+            seen.append(block)
+            block = below[block].args[1]
+        if block == start:
+            raise _error(StateError, problem, below[start],
+                         f"goal: blocks {', '.join(seen)} stand on each other in a cycle")
     return facts, warnings
+
+
+def _check_goal_on(problem: Problem, atom: Atom, below: dict[str, Atom], on_top: dict[str, Atom]) -> None:
+    """A goal the world can hold: no block on itself, on two blocks, or under two blocks."""
+    block, support = atom.args
+    if block == support:
+        raise _error(StateError, problem, atom, f"goal: {atom}: a block cannot be on itself")
+    for seen, key, what in ((below, block, f"block '{block}' on two blocks"),
+                            (on_top, support, f"two blocks on '{support}'")):
+        if key in seen and seen[key] != atom:
+            raise _error(StateError, problem, atom, f"goal: {what}: {seen[key]} at "
+                         f"{seen[key].pos} and {atom}")
+        seen[key] = atom
 
 
 def _place_names(count: int, blocks: set[str]) -> list[str]:

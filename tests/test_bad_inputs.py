@@ -113,3 +113,22 @@ def test_deep_nesting_in_a_domain_and_a_huge_plan_file(tmp_path):
     assert out.returncode == 3
     assert out.stderr.splitlines() == ["bwplan: error: huge.plan: file is larger than 8 MB, "
                                        "the most bwplan reads (is it the right file?)"]
+
+
+ENDLESS = "/dev/zero"  # an endless file: each reader must stop at its cap, not read it all
+
+
+@pytest.mark.skipif(not Path(ENDLESS).exists(), reason="no /dev/zero")
+@pytest.mark.parametrize("args, error", [
+    (["assign", "valid-towers.pddl", "--cell", ENDLESS], "cell file is larger than 1 MB"),
+    (["report", ENDLESS], "event log is larger than 64 MB"),
+    (["execute", "valid-towers.pddl", "--exit-when-done", "--cell", ENDLESS], "cell file is larger than 1 MB"),
+    (["execute", "valid-towers.pddl", "--exit-when-done", "--log", ENDLESS, "--resume"],
+     "event log is larger than 64 MB"),
+    (["execute", "valid-towers.pddl", "--exit-when-done", "--token-file", ENDLESS],
+     "token file is larger than 64 KB"),
+], ids=["assign-cell", "report-log", "execute-cell", "execute-resume-log", "execute-token-file"])
+def test_an_endless_cell_file_log_or_token_file_is_refused_by_its_size(args, error, tmp_path):
+    out = run_bad(args, CORPUS, tmp_path)
+    assert_clean_input_error(out, f"{ENDLESS}: {error}, the most bwplan reads (is it the right file?)",
+                             tmp_path)

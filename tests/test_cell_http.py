@@ -292,6 +292,26 @@ def test_the_token_from_the_environment_or_a_file_and_not_on_the_command_line(tm
     assert result.returncode == 0 and "visible to every local user" in result.stderr
 
 
+def test_a_token_file_is_utf8_with_or_without_a_byte_order_mark_and_at_most_64_kb(tmp_path):
+    secret = tmp_path / "token.txt"
+    secret.write_bytes(b"\xef\xbb\xbffrom-notepad-0123456789abcdef\r\n")   # as Windows Notepad saves it
+    secret.chmod(0o600)
+    result = run_bwplan("execute", EXPERIMENT, "--operator", "sim", "--speed", "1000", "--exit-when-done",
+                        "--http", "127.0.0.1:0", "--token-file", secret, "--log", tmp_path / "a.jsonl")
+    assert result.returncode == 0 and "?token=from-notepad-0123456789abcdef\n" in result.stdout, result.stderr
+    for name, data, error in [
+            ("latin1.txt", b"caf\xe9-0123456789abcdef\n", "latin1.txt:1:4: invalid UTF-8 byte 0xe9"),
+            ("huge.txt", b"x" * 2**16 + b"\n", "huge.txt: token file is larger than 64 KB, the most "
+                                              "bwplan reads (is it the right file?)")]:
+        (tmp_path / name).write_bytes(data)
+        (tmp_path / name).chmod(0o600)
+        log = tmp_path / f"{name}.jsonl"
+        result = run_bwplan("execute", EXPERIMENT, "--operator", "sim", "--speed", "1000", "--exit-when-done",
+                            "--http", "127.0.0.1:0", "--token-file", name, "--log", log, cwd=tmp_path)
+        assert result.returncode == 3 and "Traceback" not in result.stderr, result.stderr
+        assert result.stderr.strip() == f"bwplan: error: {error}" and not log.exists()
+
+
 def test_a_wildcard_address_is_printed_as_one_that_reaches_this_machine():
     import socket
 

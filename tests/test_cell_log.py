@@ -116,6 +116,33 @@ def test_a_torn_last_line_is_a_warning_and_resume_cuts_it_off(finished):
     assert finished.read_bytes() == whole
 
 
+def test_a_log_larger_than_the_cap_is_refused_and_one_at_the_cap_is_read(finished, monkeypatch):
+    from blockworld.cell import log as log_module
+
+    size = finished.stat().st_size
+    monkeypatch.setattr(log_module, "MAX_LOG_BYTES", size)
+    assert len(read_events(finished)[0]) == 10
+    monkeypatch.setattr(log_module, "MAX_LOG_BYTES", size - 1)
+    error = refused(finished, "event log is larger than")
+    assert (error.source, error.line) == (str(finished), 0)   # the file, not one of its lines
+    assert str(error).endswith("the most bwplan reads (is it the right file?)")
+
+
+def test_fit_cell_cuts_a_mean_longer_than_a_day_to_what_a_cell_file_allows():
+    # a step taken up again after a week's stop spans the downtime: the fitted file stays readable
+    from blockworld.cell.report import MeasuredStep, RunReport, fit_cell
+    from blockworld.hrc.cellfile import default_cell_file, parse_cell_file
+
+    week = MeasuredStep(1, 1, "human", "place", "Operator, move ...", 10.5, start=0.0, end=7 * 86400.0)
+    quick = MeasuredStep(1, 2, "robot", "stack", "Robot stacks ...", 3.0, start=7 * 86400.0, end=7 * 86400.0 + 3.5)
+    report = RunReport("experiment", "trial1", 13.5, 7 * 86400.0 + 3.5, "completed", [week, quick], [], [], [])
+    text = fit_cell(report, default_cell_file())
+    cell = parse_cell_file(text, "fitted.toml")
+    assert cell.agents["human"].durations["place"] == 86400.0
+    assert cell.agents["robot"].durations["stack"] == 3.5
+    assert "mean of 1 measured, 604800.0 s cut to the most a cell file allows" in text
+
+
 def _crash_during_a_robot_step(log):
     """Run until the robot's step 2 is under way, then stop as a crash does: no `stopped`."""
     async def main():

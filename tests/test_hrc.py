@@ -119,11 +119,57 @@ def test_an_impossible_operator_share_is_refused(experiment):
      "bad.toml: robot.cannot_reach: must be a list of names"),
     ("[human]\nplace = 1\nstack = \n", "bad.toml:3:9: TOML syntax: Invalid value"),
     ("[robot]\nplace = 1\nstack = 1\n", "bad.toml: human: missing table"),
+    # durations are at most a day: 1e308 s once overflowed the schedule's milliseconds
+    ("[human]\nplace = 1e308\nstack = 2\n[robot]\nplace = 1\nstack = 1\n",
+     "bad.toml: human.place: must be at most 86400 seconds (one day), got 1e+308"),
+    ("[human]\nplace = 1\nstack = 2\n[human.blocks]\nb1 = { stack = 86401 }\n[robot]\nplace = 1\nstack = 1\n",
+     "bad.toml: human.blocks.b1.stack: must be at most 86400 seconds (one day), got 86401"),
+    ("[human]\nplace = 1\nstack = 2\n[human.places]\np1 = 1e306\n[robot]\nplace = 1\nstack = 1\n",
+     "bad.toml: human.places.p1: must be at most 86400 seconds (one day), got 1e+306"),
+    ("[human]\nplace = 1\nstack = 2\n[robot]\nplace = 1\nstack = 1\nmistake_probability = 0.1\n"
+     "mistake_penalty = 1e300\n", "bad.toml: robot.mistake_penalty: must be at most 86400 seconds"),
 ])
 def test_bad_cell_files_name_the_key(text, message):
     with pytest.raises(InputError) as caught:
         parse_cell_file(text, "bad.toml")
     assert str(caught.value).startswith(message)
+
+
+def test_a_duration_of_a_day_is_the_most_and_a_layout_time_is_bounded_too(experiment):
+    task, plan = experiment
+    text = (CELLS / "default.toml").read_text().replace("place = 10.5", "place = 86400")
+    assert assembly(task, plan, parse_cell_file(text, "day.toml")).durations[0]["human"] == 86_400_000
+    ur3e = (CELLS / "ur3e.toml").read_text()
+    assert "step_timeout = 60.0" in ur3e
+    with pytest.raises(InputError, match="^ur.toml: layout.step_timeout: must be at most 86400 seconds"):
+        parse_cell_file(ur3e.replace("step_timeout = 60.0", "step_timeout = 1e308"), "ur.toml")
+
+
+def test_a_cell_file_is_read_as_utf8_with_a_byte_order_mark_and_within_1_mb(tmp_path):
+    text = (CELLS / "default.toml").read_bytes()
+    (tmp_path / "bom.toml").write_bytes(b"\xef\xbb\xbf" + text)    # as some Windows editors save it
+    assert read_cell_file(tmp_path / "bom.toml").agents == default_cell_file().agents
+    (tmp_path / "latin1.toml").write_bytes(text.replace(b"\n[human]\n", b"\n[human] # Bediener\xe9\n"))
+    line = text[:text.index(b"\n[human]\n")].count(b"\n") + 2
+    with pytest.raises(InputError) as caught:
+        read_cell_file(tmp_path / "latin1.toml")
+    assert str(caught.value) == f"{tmp_path / 'latin1.toml'}:{line}:19: invalid UTF-8 byte 0xe9"
+    # a comment padding the file past 1 MB: refused by size, before anything is parsed
+    (tmp_path / "big.toml").write_bytes(text + b"#" * 2**20 + b"\n")
+    with pytest.raises(InputError) as caught:
+        read_cell_file(tmp_path / "big.toml")
+    assert str(caught.value) == (f"{tmp_path / 'big.toml'}: cell file is larger than 1 MB, the most "
+                                 "bwplan reads (is it the right file?)")
+
+
+def test_cli_assign_with_a_huge_duration_is_an_input_error_not_an_overflow(write):
+    bad = write("huge.toml", (CELLS / "default.toml").read_text().replace("place = 10.5", "place = 1e308"))
+    for args in (["assign", PROBLEMS / "experiment.pddl"], ["run", PROBLEMS / "experiment.pddl", "--assign", "trial1"],
+                 ["export", "vc", PROBLEMS / "experiment.pddl"]):
+        out = run_cli(*args, "--cell", bad)
+        assert out.returncode == 3 and "Traceback" not in out.stderr, out.stderr
+        assert out.stderr.strip() == (f"bwplan: error: {bad}: human.place: must be at most 86400 seconds "
+                                      "(one day), got 1e+308")
 
 
 def test_cell_names_must_exist_in_the_problem(experiment):

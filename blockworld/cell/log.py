@@ -6,7 +6,10 @@ a crash the log holds every change anyone was told of. `read_events` believes a 
 the whole of it passes `cell.audit` (chain, schema, physics): anything else is an InputError
 naming FILE:LINE (exit 3). A crash while a line was being written leaves a torn last line (no
 newline, not JSON): `read_events` ignores it with a warning and `EventLog(resume_at=...)` cuts
-it off before appending, so the file stays one event a line.
+it off before appending, so the file stays one event a line. A log is read up to
+`MAX_LOG_BYTES`, line by line, so a larger file (or /dev/zero) is refused without holding more
+than that: 64 MB is some 200,000 events (about 300 bytes each), a thousand times the log of a
+long run, and its events take about 5 bytes of memory per byte of log.
 """
 from __future__ import annotations
 
@@ -16,6 +19,7 @@ from pathlib import Path
 from typing import Any, BinaryIO
 
 from ..errors import InputError
+from ..storage.files import too_large
 from .audit import KINDS, Audit, LogDamage, check_fields, line_hash
 
 __all__ = ["KINDS", "Event", "EventLog", "read_events"]
@@ -23,6 +27,7 @@ __all__ = ["KINDS", "Event", "EventLog", "read_events"]
 # One line of the log: a JSON object whose fields, by its kind, are `audit.FIELDS` (values of
 # JSON types, checked by `check_fields` before a log is believed; the executive writes them).
 Event = dict[str, Any]
+MAX_LOG_BYTES = 64 * 2**20    # the largest log read
 
 
 def _line(event: Event) -> bytes:
@@ -34,22 +39,29 @@ def read_events(path: str | Path) -> tuple[list[Event], list[str], int]:
     """(events, warnings, byte length of the good part); InputError for a log that is not a
     whole, consistent bwplan run."""
     try:
-        data = Path(path).read_bytes()
+        with open(path, "rb") as handle:
+            return _read_events(handle, str(path))
     except OSError as err:
         raise InputError(f"cannot read log: {err.strerror or err}", str(path)) from None
+
+
+def _read_events(handle: BinaryIO, path: str) -> tuple[list[Event], list[str], int]:
     events: list[Event] = []
     warnings: list[str] = []
-    good, previous, audit = 0, "", Audit()
-    lines = data.split(b"\n")
-    complete = not lines[-1]
-    if complete:
-        lines.pop()  # the file ends with a newline, as it should
-    for number, raw in enumerate(lines, 1):
+    good, size, previous, audit = 0, 0, "", Audit()
+    number = 0
+    while raw := handle.readline(MAX_LOG_BYTES + 1 - size):  # never more than the cap in all
+        size += len(raw)
+        if size > MAX_LOG_BYTES:
+            raise too_large(path, MAX_LOG_BYTES, "event log")
+        number += 1
+        complete = raw.endswith(b"\n")  # only the last line can lack its newline
+        raw = raw.removesuffix(b"\n")
         try:
             try:
                 event = json.loads(raw)
             except (ValueError, RecursionError):
-                if number == len(lines) and not complete and number > 1:
+                if not complete and number > 1:
                     warnings.append(f"{path}:{number}: torn last line ignored (the run was cut off "
                                     "while writing it)")
                     break
@@ -63,12 +75,12 @@ def read_events(path: str | Path) -> tuple[list[Event], list[str], int]:
                                 "(the hash chain breaks: the log was edited)")
             audit.check(event)
         except LogDamage as damage:
-            raise InputError(f"not a consistent bwplan event log: {damage}", str(path), number) from None
+            raise InputError(f"not a consistent bwplan event log: {damage}", path, number) from None
         events.append(event)
         previous = line_hash(raw)
-        good = min(good + len(raw) + 1, len(data))
+        good += len(raw) + complete
     if not events:
-        raise InputError("not a bwplan event log (it is empty)", str(path), 1)
+        raise InputError("not a bwplan event log (it is empty)", path, 1)
     return events, warnings, good
 
 

@@ -14,7 +14,7 @@ from typing import Any
 from dataclasses import dataclass, field
 from statistics import mean
 
-from ..hrc.cellfile import CellFile, camera_lines, layout_lines
+from ..hrc.cellfile import MAX_SECONDS, CellFile, camera_lines, layout_lines
 from .log import read_events
 
 
@@ -163,6 +163,8 @@ def fit_cell(report: RunReport, base: CellFile) -> str:
                       if m.seconds is not None and m.agent == agent and m.kind == kind and not m.failures]
             value = round(mean(values), 3) if values else spec.durations[kind]
             note = f"mean of {len(values)} measured" if values else "not measured: kept"
+            if value > MAX_SECONDS:  # a step left active over a stop: keep the file readable
+                value, note = MAX_SECONDS, f"{note}, {value} s cut to the most a cell file allows"
             lines.append(f"{kind} = {value}   # {note}")
         for key in ("drop_probability", "drop_penalty", "mistake_probability", "mistake_penalty"):
             if getattr(spec, key):

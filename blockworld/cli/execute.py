@@ -144,18 +144,24 @@ def execute(ctx: click.Context, problem: str, domain_path: str | None, policy: s
     raise SystemExit(code)
 
 
+MAX_TOKEN_BYTES = 64 * 2**10  # the largest token file read (a token is a line of tens of characters)
+
+
 def _read_token(path: str, warn: Callable[[str], None]) -> str:
+    """The token: the first line of the file, stripped (UTF-8, a byte-order mark dropped)."""
     import os
     import stat
 
     from ..errors import InputError
+    from ..storage.files import decode_utf8, read_bounded
 
     try:
-        with open(path, encoding="utf-8") as handle:
-            token = handle.readline().strip()
+        data = read_bounded(path, MAX_TOKEN_BYTES, "token file")
         mode = os.stat(path).st_mode
-    except (OSError, UnicodeDecodeError) as err:
-        raise InputError(f"cannot read the token: {getattr(err, 'strerror', None) or err}", path) from None
+    except OSError as err:
+        raise InputError(f"cannot read the token: {err.strerror or err}", path) from None
+    # the first line as a text-mode readline() gives it: \n, \r\n or \r ends it
+    token = decode_utf8(data, path).replace("\r\n", "\n").replace("\r", "\n").split("\n", 1)[0].strip()
     if mode & (stat.S_IRGRP | stat.S_IROTH):
         warn(f"{path}: the token file is readable by other users (chmod 600 {path})")
     return token

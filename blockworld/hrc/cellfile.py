@@ -23,6 +23,12 @@ ArUco markers of `dictionary`, `marker_size` metres wide, whose centres (`marker
 centres; `[camera.colours]` maps a `has-colour` name to RGB or an OpenCV HSV range; `backdrop`
 is the colour behind the towers. It needs `[layout]`, is validated here (the plane too) and is
 handed to observers as a plain dict (`CellFile.camera`, empty when the file has none).
+
+Bounds: a cell file is read up to `MAX_CELL_BYTES` (1 MB; real ones are a few KB), as UTF-8
+(a leading byte-order mark is accepted), and every duration — the action times, their
+overrides, the penalties, `suction_seconds`, `step_timeout` — is at most `MAX_SECONDS`
+(86,400 s, one day): a longer one is a typo or the wrong unit (and 1e308 s would overflow
+the schedule's integer milliseconds).
 """
 from __future__ import annotations
 
@@ -36,6 +42,7 @@ from importlib import resources
 from pathlib import Path
 
 from ..errors import InputError
+from ..storage.files import decode_utf8, read_bounded
 from ..task.world import World
 
 AGENTS = ("human", "robot")
@@ -63,6 +70,8 @@ LAYOUT_DEFAULTS = {
     "step_timeout": 60.0,
 }
 OUTPUT_TYPES = {"standard": 8, "configurable": 8, "tool": 2}   # type -> number of outputs
+MAX_CELL_BYTES = 2**20     # the largest cell file read
+MAX_SECONDS = 86_400.0     # the longest duration a cell file may give: one day
 
 
 @dataclass(frozen=True)
@@ -138,6 +147,8 @@ def _seconds(source: str, key: str, value: object, allow_zero: bool = False) -> 
             or value < 0 or (value == 0 and not allow_zero):
         bound = ">= 0" if allow_zero else "> 0"
         raise _fail(source, key, f"must be a number of seconds {bound}, got {value!r}")
+    if value > MAX_SECONDS:
+        raise _fail(source, key, f"must be at most {MAX_SECONDS:.0f} seconds (one day), got {value!r}")
     return float(value)
 
 
@@ -422,7 +433,7 @@ def camera_lines(camera: dict[str, Any]) -> list[str]:
 def parse_cell_file(text: str, source: str) -> CellFile:
     """A CellFile from TOML text; any error names the source and the key at fault."""
     try:
-        data = tomllib.loads(text)
+        data = tomllib.loads(text.removeprefix("\ufeff"))  # a byte-order mark is no statement
     except tomllib.TOMLDecodeError as err:
         message = str(err)
         at = re.search(r"\(at line (\d+), column (\d+)\)", message)
@@ -455,10 +466,10 @@ def parse_cell_file(text: str, source: str) -> CellFile:
 
 def read_cell_file(path: str | Path) -> CellFile:
     try:
-        text = Path(path).read_text(encoding="utf-8")
-    except (OSError, UnicodeDecodeError) as err:
-        raise InputError(f"cannot read cell file: {getattr(err, 'strerror', None) or err}", str(path))
-    return parse_cell_file(text, str(path))
+        data = read_bounded(path, MAX_CELL_BYTES, "cell file")
+    except OSError as err:
+        raise InputError(f"cannot read cell file: {err.strerror or err}", str(path)) from None
+    return parse_cell_file(decode_utf8(data, str(path)), str(path))
 
 
 def default_cell_file() -> CellFile:

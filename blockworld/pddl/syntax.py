@@ -18,6 +18,7 @@ from lark import Lark, Token, Transformer, v_args
 from lark.exceptions import UnexpectedCharacters, UnexpectedEOF, UnexpectedInput, UnexpectedToken
 
 from ..storage.cache import private_folder
+from ..storage.files import decode_utf8, read_bounded
 from ..errors import InputError, ParseError
 from .bounds import MAX_INPUT_BYTES, check_nesting, context_line, end_position, shown
 from .model import (Action, And, Atom, Derived, Domain, Equals, Exists, Forall, Function,
@@ -326,21 +327,8 @@ def parse_plan(text: str, source: str = "<string>") -> tuple[PlanStep, ...]:
 
 def read_text(path: str | Path) -> str:
     """Read an input file as UTF-8, turning OS and encoding failures into InputError."""
-    path = Path(path)
-    try:
-        with path.open("rb") as handle:  # read no more than the limit, whatever the file is
-            data = handle.read(MAX_INPUT_BYTES + 1)
+    try:  # read no more than the limit, whatever the file is
+        data = read_bounded(path, MAX_INPUT_BYTES)
     except OSError as err:
-        raise InputError(f"cannot read file: {err.strerror}", str(path)) from None
-    if len(data) > MAX_INPUT_BYTES:
-        raise InputError(f"file is larger than {MAX_INPUT_BYTES // 2**20} MB, the most bwplan "
-                         "reads (is it the right file?)", str(path))
-    data = data.removeprefix(b"\xef\xbb\xbf")  # the byte-order mark some Windows editors write
-    try:
-        return data.decode("utf-8")
-    except UnicodeDecodeError as err:
-        line = data[:err.start].count(b"\n") + 1
-        line_start = data.rfind(b"\n", 0, err.start) + 1
-        column = len(data[line_start:err.start].decode("utf-8", "replace")) + 1  # in characters
-        raise InputError(f"invalid UTF-8 byte 0x{data[err.start]:02x}", str(path), line,
-                         column) from None
+        raise InputError(f"cannot read file: {err.strerror or err}", str(path)) from None
+    return decode_utf8(data, str(path))

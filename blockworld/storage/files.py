@@ -1,10 +1,11 @@
-"""Writing the files a user asked for: whole or not at all (temporary file, then rename)."""
+"""Writing the files a user asked for: whole or not at all (temporary file, then rename); reading
+an input file no larger than its kind allows, as UTF-8 with positioned errors."""
 from __future__ import annotations
 
 import os
 from pathlib import Path
 
-from ..errors import OutputError
+from ..errors import InputError, OutputError
 
 
 def _umask() -> int:
@@ -59,3 +60,41 @@ def check_writable(path: str | Path) -> None:
 
 def _cannot_write(path: Path, err: OSError) -> OutputError:
     return OutputError(f"cannot write '{path}': {err.strerror or err}")
+
+
+BOM = b"\xef\xbb\xbf"  # the UTF-8 byte-order mark some Windows editors write
+
+
+def size_text(limit: int) -> str:
+    """A byte count as the messages give it: 8 MB, 64 KB."""
+    return f"{limit // 2**20} MB" if limit >= 2**20 else f"{limit // 2**10} KB"
+
+
+def too_large(source: str, limit: int, what: str = "file") -> InputError:
+    return InputError(f"{what} is larger than {size_text(limit)}, the most bwplan reads "
+                      "(is it the right file?)", source)
+
+
+def read_bounded(path: str | Path, limit: int, what: str = "file") -> bytes:
+    """The file's bytes; InputError when it holds more than `limit`, found by reading at most
+    limit + 1 bytes whatever it is (a device such as /dev/zero, a pipe, a huge file). An
+    OSError passes to the caller, which names what it could not read."""
+    with open(path, "rb") as handle:
+        data = handle.read(limit + 1)
+    if len(data) > limit:
+        raise too_large(str(path), limit, what)
+    return data
+
+
+def decode_utf8(data: bytes, source: str) -> str:
+    """`data` as UTF-8 text, a leading byte-order mark dropped; an invalid byte is an
+    InputError at its LINE:COL (the column in characters)."""
+    data = data.removeprefix(BOM)
+    try:
+        return data.decode("utf-8")
+    except UnicodeDecodeError as err:
+        line = data[:err.start].count(b"\n") + 1
+        line_start = data.rfind(b"\n", 0, err.start) + 1
+        column = len(data[line_start:err.start].decode("utf-8", "replace")) + 1
+        raise InputError(f"invalid UTF-8 byte 0x{data[err.start]:02x}", source, line,
+                         column) from None

@@ -31,30 +31,25 @@ def finished(tmp_path):
     return log
 
 
+def _sealed(event: dict) -> bytes:
+    """The event's line with its digest, as a forger who knows the format writes it."""
+    from blockworld.cell.audit import line_hash
+
+    event = {k: v for k, v in event.items() if k != "digest"}
+    body = json.dumps(event, separators=(",", ":")).encode()
+    return body[:-1] + b',"digest":"' + line_hash(body).encode() + b'"}'
+
+
 def rechain(lines: list[bytes]) -> bytes:
     """The lines with seq, prev and digest made consistent again (what a careful forger does)."""
     from blockworld.cell.audit import line_hash
 
     out, previous = [], ""
     for k, raw in enumerate(lines, 1):
-        event = json.loads(raw)
-        event.pop("digest", None)
-        event["seq"], event["prev"] = k, previous
-        body = json.dumps(event, separators=(",", ":")).encode()
-        raw = body[:-1] + b',"digest":"' + line_hash(body).encode() + b'"}'
+        raw = _sealed({**json.loads(raw), "seq": k, "prev": previous})
         previous = line_hash(raw)
         out.append(raw)
     return b"\n".join(out) + b"\n"
-
-
-def _resealed(raw: bytes) -> bytes:
-    """An edited line sealed again (its own digest recomputed, the chain left alone)."""
-    from blockworld.cell.audit import line_hash
-
-    event = json.loads(raw)
-    event.pop("digest")
-    body = json.dumps(event, separators=(",", ":")).encode()
-    return body[:-1] + b',"digest":"' + line_hash(body).encode() + b'"}'
 
 
 def _edited(raw: bytes, **fields) -> bytes:
@@ -88,7 +83,7 @@ def test_every_line_is_numbered_and_chained(finished):
     (lambda ls: ls + [b'{"event":"done"}'], 11, "without its 'seq'"),
     (lambda ls: ls[:2] + [ls[2].replace(b'"t":', b'"t":1')] + ls[3:], 3, "digest does not match"),
     (lambda ls: ls[:-1] + [ls[-1].replace(b'"t":', b'"t":1')], 10, "digest does not match"),  # the last
-    (lambda ls: ls[:2] + [_resealed(ls[2].replace(b'"t":', b'"t":1'))] + ls[3:], 4, "hash chain breaks"),
+    (lambda ls: ls[:2] + [_sealed(json.loads(ls[2].replace(b'"t":', b'"t":1')))] + ls[3:], 4, "hash chain breaks"),
 ])
 def test_a_tampered_log_is_refused_naming_the_line(finished, edit, line, match):
     finished.write_bytes(b"\n".join(edit(lines_of(finished))) + b"\n")

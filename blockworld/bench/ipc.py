@@ -109,6 +109,7 @@ def _goal_facts(problem: Problem, blocks: set[str]) -> tuple[list[str], list[str
     facts, warnings = [], []
     below: dict[str, Atom] = {}   # goal (on x y) by x, and by y
     on_top: dict[str, Atom] = {}
+    clears: list[Atom] = []
     for part in conjuncts(problem.goal):
         if not isinstance(part, Atom):
             raise _error(SemanticError, problem, None,
@@ -118,12 +119,13 @@ def _goal_facts(problem: Problem, blocks: set[str]) -> tuple[list[str], list[str
             _check_goal_on(problem, part, below, on_top)
             facts.append(f"(above {part.args[1]} {part.args[0]})")
         elif part.predicate == "clear":
+            clears.append(part)
             facts.append(f"(free {part.args[0]})")
         elif part.predicate == "ontable":
             warnings.append(f"{problem.source}:{part.pos}: goal {part} left open: 'on some "
                             "place' cannot be stated as above/free facts")
-    for part in conjuncts(problem.goal):
-        if isinstance(part, Atom) and part.predicate == "clear" and part.args[0] in on_top:
+    for part in clears:
+        if part.args[0] in on_top:
             first = on_top[part.args[0]]
             raise _error(StateError, problem, part, f"goal: {part} contradicts {first} at {first.pos}")
     for start in below:  # the goal's on facts must not stand on each other in a cycle

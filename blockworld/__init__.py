@@ -17,38 +17,104 @@ Importing `blockworld` is cheap: each public name is imported on first use (PEP 
 `bwplan run` starts as fast as before. No module of the package shares a name with a public
 function, so importing one never hides a function.
 """
+
 TYPE_CHECKING = False  # typing.TYPE_CHECKING without importing typing (type checkers read it)
 if TYPE_CHECKING:
     from .api import assign, compare, list_heuristics, list_planners, load, solve, validate
-    from .results import (AssignedStep, Assignment, Comparison, ComparisonRow, HeuristicInfo,
-                          PlannerInfo, Result, Status)
+    from .errors import (
+        BwplanError,
+        InputError,
+        MissingExtra,
+        OutputError,
+        ParseError,
+        SemanticError,
+        StateError,
+        UsageError,
+    )
+    from .registry.entries import PluginLoadError
+    from .results import (
+        AssignedStep,
+        Assignment,
+        Comparison,
+        ComparisonRow,
+        HeuristicInfo,
+        PlannerInfo,
+        Result,
+        Status,
+    )
     from .search import Limits
-    from .errors import (BwplanError, InputError, MissingExtra, OutputError, ParseError,
-                         SemanticError, StateError, UsageError)
     from .task.ground import Task
     from .task.plan import Plan, Validation
-    from .registry.entries import PluginLoadError
 
 # public name -> the module that defines it (imported on first use)
 _HOMES = {
-    **dict.fromkeys(("load", "solve", "validate", "compare", "assign", "list_planners",
-                     "list_heuristics"), "api"),
-    **dict.fromkeys(("Result", "Status", "Comparison", "ComparisonRow", "Assignment",
-                     "AssignedStep", "PlannerInfo", "HeuristicInfo"), "results"),
+    **dict.fromkeys(
+        ("load", "solve", "validate", "compare", "assign", "list_planners", "list_heuristics"),
+        "api",
+    ),
+    **dict.fromkeys(
+        (
+            "Result",
+            "Status",
+            "Comparison",
+            "ComparisonRow",
+            "Assignment",
+            "AssignedStep",
+            "PlannerInfo",
+            "HeuristicInfo",
+        ),
+        "results",
+    ),
     "Limits": "search",
     "Task": "task.ground",
     "Plan": "task.plan",
     "Validation": "task.plan",
-    **dict.fromkeys(("BwplanError", "UsageError", "MissingExtra", "OutputError", "InputError",
-                     "ParseError", "SemanticError", "StateError"), "errors"),
+    **dict.fromkeys(
+        (
+            "BwplanError",
+            "UsageError",
+            "MissingExtra",
+            "OutputError",
+            "InputError",
+            "ParseError",
+            "SemanticError",
+            "StateError",
+        ),
+        "errors",
+    ),
     "PluginLoadError": "registry.entries",
 }
 
-__all__ = ["load", "solve", "validate", "compare", "assign", "list_planners", "list_heuristics",
-           "Task", "Limits", "Result", "Status", "Plan", "Validation", "Comparison", "ComparisonRow",
-           "Assignment", "AssignedStep", "PlannerInfo", "HeuristicInfo",
-           "BwplanError", "UsageError", "MissingExtra", "PluginLoadError", "OutputError",
-           "InputError", "ParseError", "SemanticError", "StateError"]
+__all__ = [
+    "load",
+    "solve",
+    "validate",
+    "compare",
+    "assign",
+    "list_planners",
+    "list_heuristics",
+    "Task",
+    "Limits",
+    "Result",
+    "Status",
+    "Plan",
+    "Validation",
+    "Comparison",
+    "ComparisonRow",
+    "Assignment",
+    "AssignedStep",
+    "PlannerInfo",
+    "HeuristicInfo",
+    "BwplanError",
+    "UsageError",
+    "MissingExtra",
+    "PluginLoadError",
+    "OutputError",
+    "InputError",
+    "ParseError",
+    "SemanticError",
+    "StateError",
+]
 
 
 def __getattr__(name: str) -> object:

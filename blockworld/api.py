@@ -8,6 +8,7 @@ It stands on the parts below: `task` (reading, grounding, plans, the validator),
 `registry` (installed planners, heuristics and assigners) and `hrc` (assignment; OR-Tools
 and matplotlib only when a policy or a chart needs them).
 """
+
 from __future__ import annotations
 
 import os
@@ -16,10 +17,25 @@ from dataclasses import replace
 from typing import TYPE_CHECKING, Any, cast
 
 from .errors import UsageError
-from .registry.entries import (DEFAULT_HEURISTIC, DEFAULT_PLANNER, HEURISTICS, PLANNERS, Entry,
-                               is_family, planners_for)
-from .results import (AssignedStep, Assignment, Comparison, ComparisonRow, HeuristicInfo,
-                      PlannerInfo, Result, Status)
+from .registry.entries import (
+    DEFAULT_HEURISTIC,
+    DEFAULT_PLANNER,
+    HEURISTICS,
+    PLANNERS,
+    Entry,
+    is_family,
+    planners_for,
+)
+from .results import (
+    AssignedStep,
+    Assignment,
+    Comparison,
+    ComparisonRow,
+    HeuristicInfo,
+    PlannerInfo,
+    Result,
+    Status,
+)
 from .search import Limits, SearchObserver
 from .task.ground import Task
 from .task.load import load_task
@@ -56,10 +72,17 @@ def _positive(name: str, value: float | None) -> None:
         raise UsageError(f"{name} must be positive, got {value!r}")
 
 
-def solve(task: Task, planner: str = DEFAULT_PLANNER, heuristic: str | None = None,
-          limits: Limits | None = None, *, timeout: float | None = None,
-          max_expansions: int | None = None, observer: SearchObserver | None = None,
-          **options: float) -> Result:
+def solve(
+    task: Task,
+    planner: str = DEFAULT_PLANNER,
+    heuristic: str | None = None,
+    limits: Limits | None = None,
+    *,
+    timeout: float | None = None,
+    max_expansions: int | None = None,
+    observer: SearchObserver | None = None,
+    **options: float,
+) -> Result:
     """Plan with an installed planner.
 
     `heuristic=None` means the planner's default (the one `bwplan run` uses); planners that
@@ -92,8 +115,9 @@ def solve(task: Task, planner: str = DEFAULT_PLANNER, heuristic: str | None = No
     engine = PLANNERS.get(planner)
     reason = engine.supports(task)
     if reason:
-        raise UsageError(f"planner '{planner}' cannot take this problem: {reason}; "
-                         f"{_who_can(task)}")
+        raise UsageError(
+            f"planner '{planner}' cannot take this problem: {reason}; {_who_can(task)}"
+        )
     heuristic_fn, heuristic_name = None, None
     if engine.uses_heuristic:
         info = HEURISTICS.get(heuristic or DEFAULT_HEURISTIC)
@@ -105,9 +129,18 @@ def solve(task: Task, planner: str = DEFAULT_PLANNER, heuristic: str | None = No
         assert task.world is not None, "moves come from vector planners, which need a world"
         plan = Plan.from_moves(task.world, plan)
     proven = found.extra.get("proven_optimal")  # planners that prove a bound say both
-    return Result(cast(Status, found.status), planner, heuristic_name, plan, found.expanded,
-                  found.generated, found.seconds, found.reason,
-                  found.extra.get("lower_bound") if proven is not None else None, proven)
+    return Result(
+        cast(Status, found.status),
+        planner,
+        heuristic_name,
+        plan,
+        found.expanded,
+        found.generated,
+        found.seconds,
+        found.reason,
+        found.extra.get("lower_bound") if proven is not None else None,
+        proven,
+    )
 
 
 def _who_can(task: Task) -> str:
@@ -116,8 +149,10 @@ def _who_can(task: Task) -> str:
         return f"planners that can: {', '.join(able)}"
     if any(name.startswith("up:") for name in PLANNERS.names()):
         return "no installed planner can"
-    return ("no installed planner can; the up: planners (unified-planning) take most "
-            "STRIPS and ADL domains: pip install -e plugins/bwplan-up")
+    return (
+        "no installed planner can; the up: planners (unified-planning) take most "
+        "STRIPS and ADL domains: pip install -e plugins/bwplan-up"
+    )
 
 
 def validate(task: Task, plan: Plan | PathLike) -> Validation:
@@ -147,8 +182,13 @@ def validate(task: Task, plan: Plan | PathLike) -> Validation:
     return validate_task(task, plan)
 
 
-def compare(task: Task, planners: str | Iterable[str], heuristic: str | None = None, *,
-            timeout: float | None = None) -> Comparison:
+def compare(
+    task: Task,
+    planners: str | Iterable[str],
+    heuristic: str | None = None,
+    *,
+    timeout: float | None = None,
+) -> Comparison:
     """Run several planners on one task, one after another, and validate every plan.
 
     Planners are named `PLANNER` or `PLANNER/HEURISTIC` (a list, or one comma-separated
@@ -169,7 +209,7 @@ def compare(task: Task, planners: str | Iterable[str], heuristic: str | None = N
     None
 
     Raises `UsageError` for an unknown planner or heuristic, before anything runs.
-    """
+    """  # noqa: E501
     _positive("timeout", timeout)
     labels = planners.split(",") if isinstance(planners, str) else list(planners)
     labels = [label.strip() for label in labels if label.strip()]
@@ -181,13 +221,25 @@ def compare(task: Task, planners: str | Iterable[str], heuristic: str | None = N
         optimal = bool(engine.optimal and (info is None or info.admissible))
         reason = engine.supports(task)
         if reason:
-            rows.append(ComparisonRow(label, "unsupported", None, None, None, None, None,
-                                      optimal, reason))
+            rows.append(
+                ComparisonRow(label, "unsupported", None, None, None, None, None, optimal, reason)
+            )
             continue
         result = solve(task, name, info.name if info else heuristic, Limits(timeout=timeout))
         valid = None if result.plan is None else validate_task(task, result.plan).valid
-        rows.append(ComparisonRow(label, result.status, result.length, result.expanded,
-                                  result.generated, result.seconds, valid, optimal, result.reason))
+        rows.append(
+            ComparisonRow(
+                label,
+                result.status,
+                result.length,
+                result.expanded,
+                result.generated,
+                result.seconds,
+                valid,
+                optimal,
+                result.reason,
+            )
+        )
     return Comparison.of(rows)
 
 
@@ -202,9 +254,14 @@ def _configure(label: str, heuristic: str | None) -> tuple[str, Any, Any]:
     return name, engine, HEURISTICS.get(own or heuristic or DEFAULT_HEURISTIC)
 
 
-def assign(task: Task, plan: Plan, policy: str = "trial1",
-           cell: PathLike | CellFile | None = None, *, gantt: PathLike | None = None
-           ) -> Assignment:
+def assign(
+    task: Task,
+    plan: Plan,
+    policy: str = "trial1",
+    cell: PathLike | CellFile | None = None,
+    *,
+    gantt: PathLike | None = None,
+) -> Assignment:
     """Give every action of a valid plan to the operator or the robot, and time it.
 
     `policy` is an installed assigner (`trial1`: operator places, robot stacks, as in the
@@ -238,17 +295,33 @@ def assign(task: Task, plan: Plan, policy: str = "trial1",
         cell = default_cell_file() if cell is None else read_cell_file(os.fspath(cell))
     outcome = assign_plan(task, plan, policy, cell, None if gantt is None else os.fspath(gantt))
     work, timeline, chosen = outcome.assembly, outcome.timeline, outcome.assignment
-    steps = tuple(AssignedStep(number, entry.action.step, entry.action.notation,
-                               cast(Any, entry.agent), cast(Any, entry.action.kind),
-                               instruction(work.world, entry.action, entry.agent),
-                               entry.start / 1000, entry.end / 1000, tuple(entry.B),
-                               tuple(entry.P))
-                  for number, entry in enumerate(timeline.entries, 1))
-    return Assignment(chosen.policy, work.cell.source, chosen.status or "by rule", steps,
-                      timeline.total / 1000, timeline.makespan / 1000,
-                      round(timeline.expected_total) / 1000,
-                      round(timeline.expected_makespan) / 1000, "\n".join(text_lines(outcome)),
-                      tuple(chosen.vector(work)))
+    steps = tuple(
+        AssignedStep(
+            number,
+            entry.action.step,
+            entry.action.notation,
+            cast(Any, entry.agent),
+            cast(Any, entry.action.kind),
+            instruction(work.world, entry.action, entry.agent),
+            entry.start / 1000,
+            entry.end / 1000,
+            tuple(entry.B),
+            tuple(entry.P),
+        )
+        for number, entry in enumerate(timeline.entries, 1)
+    )
+    return Assignment(
+        chosen.policy,
+        work.cell.source,
+        chosen.status or "by rule",
+        steps,
+        timeline.total / 1000,
+        timeline.makespan / 1000,
+        round(timeline.expected_total) / 1000,
+        round(timeline.expected_makespan) / 1000,
+        "\n".join(text_lines(outcome)),
+        tuple(chosen.vector(work)),
+    )
 
 
 def list_planners() -> list[PlannerInfo]:
@@ -277,17 +350,26 @@ def _failed_planner(name: str, distribution: str, error: str) -> PlannerInfo:
 
 
 def _planner(name: str, entry: Entry, planner: Any) -> PlannerInfo:
-    return PlannerInfo(name, entry.distribution, planner.description, bool(planner.optimal),
-                       bool(planner.complete), bool(planner.uses_heuristic),
-                       str(planner.problems), None, name == DEFAULT_PLANNER)
+    return PlannerInfo(
+        name,
+        entry.distribution,
+        planner.description,
+        bool(planner.optimal),
+        bool(planner.complete),
+        bool(planner.uses_heuristic),
+        str(planner.problems),
+        None,
+        name == DEFAULT_PLANNER,
+    )
 
 
 def _members(entry: Entry) -> list[PlannerInfo]:
     members = PLANNERS.members(entry)
     if not members and entry.error is None:
         hint = getattr(entry.loaded, "install_hint", "a planner family; no members installed")
-        return [PlannerInfo(f"{entry.name}:*", entry.distribution, hint, False, False, False,
-                            "", None)]
+        return [
+            PlannerInfo(f"{entry.name}:*", entry.distribution, hint, False, False, False, "", None)
+        ]
     found = []
     for member in members:
         name = f"{entry.name}:{member}"
@@ -308,8 +390,11 @@ def list_heuristics() -> list[HeuristicInfo]:
     False
     """
     loaded = HEURISTICS.load_all()
-    canonical = {entry.name for entry in loaded
-                 if entry.error is None and entry.name == cast(Any, entry.loaded).name}
+    canonical = {
+        entry.name
+        for entry in loaded
+        if entry.error is None and entry.name == cast(Any, entry.loaded).name
+    }
     failed: list[HeuristicInfo] = []
     aliases: dict[str, list[str]] = {}
     own: dict[str, tuple[Entry, Any]] = {}
@@ -325,8 +410,16 @@ def list_heuristics() -> list[HeuristicInfo]:
         else:  # registered under aliases only: listed under its own name all the same
             own.setdefault(info.name, (entry, info))
             aliases.setdefault(info.name, []).append(entry.name)
-    found = failed + [HeuristicInfo(name, entry.distribution, info.description,
-                                    bool(info.admissible), None, name == DEFAULT_HEURISTIC,
-                                    tuple(aliases.get(name, ())))
-                      for name, (entry, info) in own.items()]
+    found = failed + [
+        HeuristicInfo(
+            name,
+            entry.distribution,
+            info.description,
+            bool(info.admissible),
+            None,
+            name == DEFAULT_HEURISTIC,
+            tuple(aliases.get(name, ())),
+        )
+        for name, (entry, info) in own.items()
+    ]
     return sorted(found, key=lambda heuristic: heuristic.name)

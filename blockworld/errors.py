@@ -1,26 +1,30 @@
 """One error hierarchy for the library; the CLI maps it to exit codes in one place."""
+
 from __future__ import annotations
 
 
 class ExitCode:
     """Process exit codes of `bwplan` (documented in the README and `bwplan --help`)."""
-    SOLVED = 0          # solved, or the plan is valid
-    INTERNAL = 1        # a bug in bwplan: please report it
-    USAGE = 2           # bad command line (click's own code for usage errors)
-    INPUT = 3           # syntax, semantic or physical-state error in an input file
-    UNSOLVABLE = 10     # proven unsolvable, or the plan is invalid
-    LIMIT = 11          # search stopped by --timeout, --max-expansions or --max-memory
-    INTERRUPTED = 130   # Ctrl-C
-    PIPE_CLOSED = 141   # standard output closed by its reader (`| head`), as 128 + SIGPIPE
+
+    SOLVED = 0  # solved, or the plan is valid
+    INTERNAL = 1  # a bug in bwplan: please report it
+    USAGE = 2  # bad command line (click's own code for usage errors)
+    INPUT = 3  # syntax, semantic or physical-state error in an input file
+    UNSOLVABLE = 10  # proven unsolvable, or the plan is invalid
+    LIMIT = 11  # search stopped by --timeout, --max-expansions or --max-memory
+    INTERRUPTED = 130  # Ctrl-C
+    PIPE_CLOSED = 141  # standard output closed by its reader (`| head`), as 128 + SIGPIPE
 
 
 class BwplanError(Exception):
     """Base class of every error bwplan reports to the user."""
+
     exit_code = ExitCode.INTERNAL
 
 
 class UsageError(BwplanError):
     """A request the library cannot honour as asked (unknown planner, unsupported problem)."""
+
     exit_code = ExitCode.USAGE
 
 
@@ -31,10 +35,12 @@ class OutputError(UsageError):
 
 class InputError(BwplanError):
     """Something wrong in an input file, with its position where there is one."""
+
     exit_code = ExitCode.INPUT
 
-    def __init__(self, message: str, source: str = "", line: int = 0, column: int = 0,
-                 context: str = "") -> None:
+    def __init__(
+        self, message: str, source: str = "", line: int = 0, column: int = 0, context: str = ""
+    ) -> None:
         super().__init__(message)
         self.message = message
         self.source = source
@@ -46,7 +52,7 @@ class InputError(BwplanError):
     def location(self) -> str:
         if self.line and self.column:
             return f"{self.source}:{self.line}:{self.column}"
-        if self.line:                       # a whole line is wrong (an event log's line)
+        if self.line:  # a whole line is wrong (an event log's line)
             return f"{self.source}:{self.line}"
         return self.source
 
@@ -74,8 +80,16 @@ class DomainShapeError(UsageError):
 
 
 # The heavy packages behind extras: top-level module -> the extra of `bwplan[...]` that brings it.
-EXTRAS = {"ortools": "hrc", "matplotlib": "plot", "starlette": "cell", "uvicorn": "cell",
-          "asyncua": "cell", "cv2": "camera", "dask": "bench", "distributed": "bench"}
+EXTRAS = {
+    "ortools": "hrc",
+    "matplotlib": "plot",
+    "starlette": "cell",
+    "uvicorn": "cell",
+    "asyncua": "cell",
+    "cv2": "camera",
+    "dask": "bench",
+    "distributed": "bench",
+}
 
 
 class MissingExtra(UsageError):

@@ -8,6 +8,7 @@ users' code gets them: there is no second copy below. All are frozen: a result i
 
 This module imports only the task model's `Plan`, so reading a result costs nothing.
 """
+
 from __future__ import annotations
 
 from collections.abc import Iterable
@@ -19,9 +20,11 @@ from .task.plan import Plan
 Status = Literal["solved", "unsolvable", "timeout", "limit"]
 """How a search ended: a plan found, the problem proven unsolvable, or a limit reached."""
 
+
 @dataclass(frozen=True)
 class Result:
     """What `solve` returns: how the search ended, the plan, and the planner's counts."""
+
     status: Status
     """`solved` (then `plan` is set), `unsolvable`, `timeout` or `limit` (the type
     `Status` names these four)."""
@@ -54,10 +57,15 @@ class Result:
     def as_json(self) -> dict[str, Any]:
         """The fields `bwplan run --json` prints (the plan as argument lists)."""
         found: dict[str, Any] = {
-            "status": self.status, "planner": self.planner, "heuristic": self.heuristic,
+            "status": self.status,
+            "planner": self.planner,
+            "heuristic": self.heuristic,
             "plan": [list(step.args) for step in self.plan.steps] if self.plan else [],
-            "length": self.length, "expanded": self.expanded, "generated": self.generated,
-            "seconds": round(self.seconds, 6)}
+            "length": self.length,
+            "expanded": self.expanded,
+            "generated": self.generated,
+            "seconds": round(self.seconds, 6),
+        }
         if self.reason:
             found["reason"] = self.reason
         if self.lower_bound is not None:
@@ -69,6 +77,7 @@ class Result:
 @dataclass(frozen=True)
 class ComparisonRow:
     """One planner's line in a `Comparison`."""
+
     planner: str
     """The label as given: `PLANNER` or `PLANNER/HEURISTIC`."""
     status: str
@@ -100,6 +109,7 @@ def _cell(value: object) -> str:
 @dataclass(frozen=True)
 class Comparison:
     """What `compare` returns: a row per planner, and what is wrong, if anything."""
+
     rows: tuple[ComparisonRow, ...]
     disagreement: str | None
     """None when every plan is valid and the optimal planners agree; else what is wrong."""
@@ -112,11 +122,16 @@ class Comparison:
         invalid = [row.planner for row in rows if row.valid is False]
         if invalid:
             return cls(rows, f"invalid plans from {', '.join(invalid)}")
-        answers = {row.planner: row.length for row in rows
-                   if row.optimal and row.status in ("solved", "unsolvable")}
+        answers = {
+            row.planner: row.length
+            for row in rows
+            if row.optimal and row.status in ("solved", "unsolvable")
+        }
         if len(set(answers.values())) > 1:
-            found = ", ".join(f"{planner} {'unsolvable' if length is None else length}"
-                              for planner, length in answers.items())
+            found = ", ".join(
+                f"{planner} {'unsolvable' if length is None else length}"
+                for planner, length in answers.items()
+            )
             return cls(rows, f"optimal planners disagree: {found}")
         return cls(rows, None)
 
@@ -124,14 +139,26 @@ class Comparison:
     def table(self) -> str:
         """The table `bwplan compare` prints: a line per row, then each row's reason."""
         header = ("planner", "status", "length", "expanded", "seconds", "optimal", "valid")
-        table = [header] + [(row.planner, row.status, _cell(row.length), _cell(row.expanded),
-                             _cell(row.seconds), "yes" if row.optimal else "no",
-                             {True: "yes", False: "NO", None: "-"}[row.valid])
-                            for row in self.rows]
+        table = [header] + [
+            (
+                row.planner,
+                row.status,
+                _cell(row.length),
+                _cell(row.expanded),
+                _cell(row.seconds),
+                "yes" if row.optimal else "no",
+                {True: "yes", False: "NO", None: "-"}[row.valid],
+            )
+            for row in self.rows
+        ]
         widths = [max(len(line[i]) for line in table) for i in range(len(header))]
-        lines = ["  ".join(cell.ljust(width) if i < 2 else cell.rjust(width)
-                           for i, (cell, width) in enumerate(zip(line, widths))).rstrip()
-                 for line in table]
+        lines = [
+            "  ".join(
+                cell.ljust(width) if i < 2 else cell.rjust(width)
+                for i, (cell, width) in enumerate(zip(line, widths, strict=False))
+            ).rstrip()
+            for line in table
+        ]
         lines += [f"  {row.planner}: {row.reason}" for row in self.rows if row.reason]
         return "\n".join(lines)
 
@@ -147,6 +174,7 @@ class Comparison:
 @dataclass(frozen=True)
 class AssignedStep:
     """One action of an `Assignment`, in the order it is executed."""
+
     step: int
     """Position in the execution order, from 1."""
     plan_step: int
@@ -175,6 +203,7 @@ class AssignedStep:
 @dataclass(frozen=True)
 class Assignment:
     """What `assign` returns: who does each action, when, and the times."""
+
     policy: str
     cell: str
     """Where the cell came from: its file, or `<default cell>`."""
@@ -196,12 +225,17 @@ class Assignment:
 
     def as_json(self) -> dict[str, Any]:
         """The fields `bwplan assign --policy P --json` prints."""
-        return {"policy": self.policy, "cell": self.cell, "schedule": self.schedule,
-                "vector": [[action, human] for action, human in self.vector],
-                "assignment": [step.as_json() for step in self.steps],
-                "total_seconds": self.total_seconds, "makespan_seconds": self.makespan_seconds,
-                "expected_total_seconds": self.expected_total_seconds,
-                "expected_makespan_seconds": self.expected_makespan_seconds}
+        return {
+            "policy": self.policy,
+            "cell": self.cell,
+            "schedule": self.schedule,
+            "vector": [[action, human] for action, human in self.vector],
+            "assignment": [step.as_json() for step in self.steps],
+            "total_seconds": self.total_seconds,
+            "makespan_seconds": self.makespan_seconds,
+            "expected_total_seconds": self.expected_total_seconds,
+            "expected_makespan_seconds": self.expected_makespan_seconds,
+        }
 
     def __str__(self) -> str:
         return self.text
@@ -213,6 +247,7 @@ class PlannerInfo:
 
     A planner family with no member installed (the `up` bridge without an engine) is one
     row `FAMILY:*` whose `description` says what to install and whose flags are False."""
+
     name: str
     distribution: str
     """The Python distribution that registers it (`bwplan`, `bwplan-up`, ...)."""
@@ -237,16 +272,26 @@ class PlannerInfo:
 
     def as_json(self) -> dict[str, Any]:
         """The planner as `bwplan planners --json` prints it."""
-        declared = {"optimal": self.optimal, "complete": self.complete,
-                    "uses_heuristic": self.uses_heuristic, "problems": self.problems,
-                    "default": self.default}
-        return _listed(self.name, self.distribution, self.description,
-                       declared if self.declared else {}, self.error)
+        declared = {
+            "optimal": self.optimal,
+            "complete": self.complete,
+            "uses_heuristic": self.uses_heuristic,
+            "problems": self.problems,
+            "default": self.default,
+        }
+        return _listed(
+            self.name,
+            self.distribution,
+            self.description,
+            declared if self.declared else {},
+            self.error,
+        )
 
 
 @dataclass(frozen=True)
 class HeuristicInfo:
     """An installed heuristic, as `bwplan planners` lists it."""
+
     name: str
     distribution: str
     description: str
@@ -261,15 +306,29 @@ class HeuristicInfo:
 
     def as_json(self) -> dict[str, Any]:
         """The heuristic as `bwplan planners --json` prints it."""
-        declared = {"admissible": self.admissible, "default": self.default,
-                    "aliases": list(self.aliases)}
-        return _listed(self.name, self.distribution, self.description,
-                       declared if self.error is None else {}, self.error)
+        declared = {
+            "admissible": self.admissible,
+            "default": self.default,
+            "aliases": list(self.aliases),
+        }
+        return _listed(
+            self.name,
+            self.distribution,
+            self.description,
+            declared if self.error is None else {},
+            self.error,
+        )
 
 
-def _listed(name: str, distribution: str, description: str, declared: dict[str, Any],
-            error: str | None) -> dict[str, Any]:
+def _listed(
+    name: str, distribution: str, description: str, declared: dict[str, Any], error: str | None
+) -> dict[str, Any]:
     """An installed plugin as `bwplan planners --json` prints it: what it declares, between
     where it comes from and its load error."""
-    return {"name": name, "distribution": distribution, "description": description,
-            **declared, "error": error}
+    return {
+        "name": name,
+        "distribution": distribution,
+        "description": description,
+        **declared,
+        "error": error,
+    }

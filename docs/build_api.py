@@ -6,6 +6,7 @@ Only the public names are documented (everything below `blockworld` is free to c
 Any warning pdoc gives (a name that does not resolve, an annotation it cannot read) is an
 error: the script prints it and exits 1.
 """
+
 import sys
 import warnings
 from pathlib import Path
@@ -22,8 +23,9 @@ def build(output: Path) -> list[str]:
     """Write the reference into `output`; return pdoc's warnings."""
     for name in blockworld.__all__:  # resolve the lazily imported names before pdoc reads them
         getattr(blockworld, name)
-    pdoc.render.configure(template_directory=HERE / "templates", docformat="markdown",
-                          footer_text="bwplan")
+    pdoc.render.configure(
+        template_directory=HERE / "templates", docformat="markdown", footer_text="bwplan"
+    )
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
         pdoc.pdoc("blockworld", "!blockworld.", output_directory=output)

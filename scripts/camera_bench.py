@@ -8,26 +8,27 @@ markers, homography, rectification, light, shades, identity), and how many frame
 exactly, were unsure (no state given), or were read wrong. One core: OpenCV and numpy are
 held to one thread. Timings depend on the machine and its load: say which when quoting them.
 """
+
 from __future__ import annotations
 
-import os
-
-for variable in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
-    os.environ.setdefault(variable, "1")
-
 import argparse
+import os
 import statistics
 import time
 from pathlib import Path
 
-import numpy as np
+for variable in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
+    os.environ.setdefault(variable, "1")
 
-import blockworld as bw
-from blockworld.hrc.cellfile import read_cell_file
-from blockworld.observe.camera import judge
-from blockworld.observe.frames import Painter, random_state, random_view
-from blockworld.observe.opencv import load
-from blockworld.observe.reader import Reader
+# numpy's BLAS and OpenCV read the thread variables when they load: imported after them
+import numpy as np  # noqa: E402
+
+import blockworld as bw  # noqa: E402
+from blockworld.hrc.cellfile import read_cell_file  # noqa: E402
+from blockworld.observe.camera import judge  # noqa: E402
+from blockworld.observe.frames import Painter, random_state, random_view  # noqa: E402
+from blockworld.observe.opencv import load  # noqa: E402
+from blockworld.observe.reader import Reader  # noqa: E402
 
 ROOT = Path(__file__).resolve().parent.parent
 
@@ -68,16 +69,28 @@ def main() -> None:
     def ms(values: list[float], q: float) -> str:
         return f"{np.percentile(values, q) * 1000:.1f}"
 
-    print(f"{args.frames} frames {width}x{height} of {Path(args.problem).name} in {Path(args.cell).name}, "
-          f"OpenCV {cv2.__version__}, one thread, seeds {args.seed}..{args.seed + args.frames - 1}")
+    print(
+        f"{args.frames} frames {width}x{height} of {Path(args.problem).name} "
+        f"in {Path(args.cell).name}, OpenCV {cv2.__version__}, one thread, "
+        f"seeds {args.seed}..{args.seed + args.frames - 1}"
+    )
     print(f"  markers+homography median {ms(detect, 50)} ms   p90 {ms(detect, 90)} ms (CPU time)")
     print(f"  whole reading      median {ms(total, 50)} ms   p90 {ms(total, 90)} ms (wall)")
-    print(f"  whole reading      median {ms(cpu, 50)} ms   p90 {ms(cpu, 90)} ms (CPU time of the process)")
-    print(f"  read exactly {exact} ({100 * exact / args.frames:.1f} %), unsure {len(unsure)}, wrong {wrong}")
-    for reason, count in sorted(((r, unsure.count(r)) for r in set(unsure)), key=lambda x: -x[1])[:5]:
+    print(
+        f"  whole reading      median {ms(cpu, 50)} ms   p90 {ms(cpu, 90)} ms "
+        "(CPU time of the process)"
+    )
+    print(
+        f"  read exactly {exact} ({100 * exact / args.frames:.1f} %), "
+        f"unsure {len(unsure)}, wrong {wrong}"
+    )
+    commonest = sorted(((r, unsure.count(r)) for r in set(unsure)), key=lambda x: -x[1])[:5]
+    for reason, count in commonest:
         print(f"    unsure x{count}: {reason}")
-    print(f"  load average {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores "
-          f"(median of {statistics.median(total) * 1000:.1f} ms)")
+    print(
+        f"  load average {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores "
+        f"(median of {statistics.median(total) * 1000:.1f} ms)"
+    )
 
 
 if __name__ == "__main__":

@@ -1,6 +1,7 @@
 """Writes the sample frames of docs/frames/ (and their truth, truth.json): problems/experiment.pddl
 seen by the camera of cells/camera.toml, drawn by the frame generator (blockworld.observe.frames)
 from fixed seeds. Run from the repository root: python scripts/camera_frames.py"""
+
 from __future__ import annotations
 
 import json
@@ -32,13 +33,19 @@ def main() -> None:
     OUT.mkdir(parents=True, exist_ok=True)
     truth = {}
     names = ["initial.jpg"] + [f"step-{k}.jpg" for k in range(1, len(states))]
-    for name, state in zip(names, states):
-        cv2.imwrite(str(OUT / name), painter.render(state, view, rng), [cv2.IMWRITE_JPEG_QUALITY, 85])
+    for name, state in zip(names, states, strict=False):
+        cv2.imwrite(
+            str(OUT / name), painter.render(state, view, rng), [cv2.IMWRITE_JPEG_QUALITY, 85]
+        )
         entries = list(world.decode(state))
-        truth[name] = {"B": entries[:world.n], "P": entries[world.n:]}
+        truth[name] = {"B": entries[: world.n], "P": entries[world.n :]}
     u, z = painter.place_uv[2]
     hand = Hand(u, z + 3 * painter.h, 0.1, painter.w * 1.1, SKIN[0])
-    cv2.imwrite(str(OUT / "hand.jpg"), painter.render(states[1], view, rng, hand), [cv2.IMWRITE_JPEG_QUALITY, 85])
+    cv2.imwrite(
+        str(OUT / "hand.jpg"),
+        painter.render(states[1], view, rng, hand),
+        [cv2.IMWRITE_JPEG_QUALITY, 85],
+    )
     truth["hand.jpg"] = {"hidden": True}
     (OUT / "truth.json").write_text(json.dumps(truth, indent=1) + "\n")
     print(f"wrote {len(truth)} frames to {OUT.relative_to(ROOT)}")

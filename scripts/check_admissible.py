@@ -1,12 +1,14 @@
-"""Exhaustive admissibility check: h(s) <= h*(s) on every reachable state of small random problems."""
+"""Exhaustive admissibility check: h(s) <= h*(s) on every reachable state of small random
+problems."""
+
 import sys
 
 from blockworld.bench.generate import generate
-from blockworld.task.ground import ground, builtin_domain
 from blockworld.pddl.check import check_domain
 from blockworld.pddl.syntax import parse_pddl
 from blockworld.registry.entries import HEURISTICS
 from blockworld.search.exact import distances_to_goal
+from blockworld.task.ground import builtin_domain, ground
 
 
 def task_for(blocks, places, seed, partial):
@@ -33,4 +35,10 @@ if __name__ == "__main__":
                             v = h(s)
                             assert v <= d, (name, blocks, places, seed, partial, s, v, d)
                             worst.setdefault(name, []).append(v / d if d else 1.0)
-            print(blocks, places, "ok", {k: round(sum(v) / len(v), 3) for k, v in worst.items()}, flush=True)
+            print(
+                blocks,
+                places,
+                "ok",
+                {k: round(sum(v) / len(v), 3) for k, v in worst.items()},
+                flush=True,
+            )

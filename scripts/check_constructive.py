@@ -7,11 +7,13 @@ fails where a plan parks another block on L or moves L, so bwplan only *orders* 
 first and prunes nothing on their account. This script checks h*(s) = 1 + h*(s after the
 move) on every reachable state of random problems (2-6 blocks, 2-4 places, complete and
 partial goals). Usage: python scripts/check_constructive.py [MAX_BLOCKS]"""
+
 import sys
+
+from check_admissible import task_for
 
 from blockworld.heuristics.deadlocks import PositionAnalysis
 from blockworld.search.exact import distances_to_goal
-from check_admissible import task_for
 
 
 def constructive(world, analysis, state):
@@ -41,6 +43,14 @@ for blocks in range(2, top + 1):
                         tested += 1
                         if dist.get(task.world.apply(state, move)) != optimum - 1:
                             failed += 1
-                            print("counterexample", blocks, places, seed, partial,
-                                  task.world.towers(state), move, flush=True)
+                            print(
+                                "counterexample",
+                                blocks,
+                                places,
+                                seed,
+                                partial,
+                                task.world.towers(state),
+                                move,
+                                flush=True,
+                            )
     print(f"up to {blocks} blocks: {tested} constructive moves, {failed} not optimal", flush=True)

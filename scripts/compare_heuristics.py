@@ -1,11 +1,13 @@
 """A* with each heuristic on seeded random problems: lengths must agree; prints medians."""
+
 import statistics
 import sys
 import time
 
-from blockworld.search import Limits
-from blockworld.api import solve
 from check_admissible import task_for
+
+from blockworld.api import solve
+from blockworld.search import Limits
 
 blocks, places, count = (int(a) for a in sys.argv[1:4])
 names = sys.argv[4:] or ["in-position", "deadlocks"]
@@ -21,5 +23,10 @@ for seed in range(count):
         print(seed, name, r.status, r.length, r.expanded, f"{rows[name][-1][0]:.3f}s", flush=True)
     assert len(lengths) == 1, lengths
 for name, values in rows.items():
-    print(name, "median s", round(statistics.median(v[0] for v in values), 4),
-          "median expanded", statistics.median(v[1] for v in values))
+    print(
+        name,
+        "median s",
+        round(statistics.median(v[0] for v in values), 4),
+        "median expanded",
+        statistics.median(v[1] for v in values),
+    )

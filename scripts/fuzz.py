@@ -6,6 +6,7 @@ else is a bug, printed (shrunk by hypothesis to a small input) with its tracebac
     python scripts/fuzz.py                      # 20,000 examples of each kind
     python scripts/fuzz.py --examples 100000 --seed 7
 """
+
 from __future__ import annotations
 
 import argparse
@@ -21,12 +22,15 @@ sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "tests"))
 from pddl_strategies import mutated_files, read_clean, tokens  # noqa: E402
 
 
-def run(name: str, strategy, examples: int, seed_value: int) -> tuple[int, collections.Counter, str]:
+def run(
+    name: str, strategy, examples: int, seed_value: int
+) -> tuple[int, collections.Counter, str]:
     outcomes: collections.Counter = collections.Counter()
 
     @seed(seed_value)
-    @settings(max_examples=examples, deadline=None, database=None,
-              suppress_health_check=list(HealthCheck))
+    @settings(
+        max_examples=examples, deadline=None, database=None, suppress_health_check=list(HealthCheck)
+    )
     @given(strategy)
     def fuzz(text):
         outcomes[read_clean(text)] += 1

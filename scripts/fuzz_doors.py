@@ -7,6 +7,7 @@ the log's bytes as they were. Prints the answers counted by status or code.
     python scripts/fuzz_doors.py                         # 5,000 HTTP requests, 2,000 OPC UA writes
     python scripts/fuzz_doors.py --http 20000 --opcua 5000 --seed 7
 """
+
 from __future__ import annotations
 
 import argparse
@@ -31,9 +32,13 @@ def main() -> int:
                 continue
             started = time.monotonic()
             answers = run(Path(folder), count, args.seed)
-            shown = ", ".join(f"{k}: {v}" for k, v in sorted(answers.items(), key=lambda kv: -kv[1]))
-            print(f"{name}: {sum(answers.values())} cases in {time.monotonic() - started:.0f} s, "
-                  f"no failure; answers {shown}")
+            shown = ", ".join(
+                f"{k}: {v}" for k, v in sorted(answers.items(), key=lambda kv: -kv[1])
+            )
+            print(
+                f"{name}: {sum(answers.values())} cases in {time.monotonic() - started:.0f} s, "
+                f"no failure; answers {shown}"
+            )
     return 0
 
 

@@ -8,6 +8,7 @@ Nagle's algorithm on, and each answer after the first waits for the client's del
 
 The server runs on its own thread and loop, the client (http.client, one connection) here.
 """
+
 from __future__ import annotations
 
 import argparse
@@ -80,11 +81,18 @@ def main() -> int:
     parser.add_argument("--requests", type=int, default=2000)
     args = parser.parse_args()
     with tempfile.TemporaryDirectory() as folder:
-        for name, sock in (("bwplan (TCP_NODELAY)", bind("127.0.0.1", 0)), ("reference (Nagle on)", nagle_socket())):
-            times = sorted(measure(sock, args.requests, Path(folder))[1:])   # the first opens the connection
+        for name, sock in (
+            ("bwplan (TCP_NODELAY)", bind("127.0.0.1", 0)),
+            ("reference (Nagle on)", nagle_socket()),
+        ):
+            times = sorted(
+                measure(sock, args.requests, Path(folder))[1:]
+            )  # the first opens the connection
             p50, p99 = statistics.median(times), times[int(0.99 * len(times))]
-            print(f"{name}: {args.requests} keep-alive GET /api/state, p50 {p50 * 1000:.2f} ms, "
-                  f"p99 {p99 * 1000:.2f} ms")
+            print(
+                f"{name}: {args.requests} keep-alive GET /api/state, p50 {p50 * 1000:.2f} ms, "
+                f"p99 {p99 * 1000:.2f} ms"
+            )
     return 0
 
 

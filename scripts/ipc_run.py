@@ -1,16 +1,17 @@
 """Solve the IPC-2000 blocks instances (one place per block) with A* + a heuristic; compare
 with half of OPTIMAL.md."""
+
 import statistics
 import sys
 import time
 from pathlib import Path
 
+from blockworld.api import solve
 from blockworld.bench.ipc import convert_file, read_optimal
-from blockworld.task.ground import builtin_domain, ground
 from blockworld.pddl.check import check_domain
 from blockworld.pddl.syntax import parse_pddl
 from blockworld.search import Limits
-from blockworld.api import solve
+from blockworld.task.ground import builtin_domain, ground
 
 FOLDER = Path(__file__).resolve().parent.parent / "problems" / "ipc2000-blocks"
 
@@ -28,7 +29,18 @@ if __name__ == "__main__":
         seconds = time.perf_counter() - start
         times.append(seconds)
         ok = r.length == best[name] // 2
-        print(f"{name:6} {r.status:8} {r.length} want {best[name] // 2} {'OK' if ok else 'MISMATCH'} "
-              f"expanded {r.expanded} {seconds:.3f}s", flush=True)
-    print("median", round(statistics.median(times), 4), "max", round(max(times), 3),
-          "under 1 s", sum(t < 1 for t in times), "of", len(times))
+        print(
+            f"{name:6} {r.status:8} {r.length} want {best[name] // 2} {'OK' if ok else 'MISMATCH'} "
+            f"expanded {r.expanded} {seconds:.3f}s",
+            flush=True,
+        )
+    print(
+        "median",
+        round(statistics.median(times), 4),
+        "max",
+        round(max(times), 3),
+        "under 1 s",
+        sum(t < 1 for t in times),
+        "of",
+        len(times),
+    )

@@ -6,6 +6,7 @@ problem, in the same run), and the resident memory of a running cell.
 
 Needs chromium and chromedriver (Debian's packages) and the test extras (selenium).
 """
+
 from __future__ import annotations
 
 import shutil
@@ -41,15 +42,22 @@ def latencies(runs: int) -> list[float]:
     try:
         for _ in range(runs):
             with tempfile.TemporaryDirectory() as tmp:
-                cell = Cell(EXPERIMENT, "--policy", "human", "--log", Path(tmp) / "run.jsonl", cwd=tmp)
+                cell = Cell(
+                    EXPERIMENT, "--policy", "human", "--log", Path(tmp) / "run.jsonl", cwd=tmp
+                )
                 try:
                     driver.get(cell.url)
                     for step in range(1, 5):
                         WebDriverWait(driver, 20).until(
-                            lambda d: d.find_element(By.ID, "done").get_attribute("data-step") == str(step))
+                            lambda d, step=step: (
+                                d.find_element(By.ID, "done").get_attribute("data-step")
+                                == str(step)
+                            )
+                        )
                         driver.find_element(By.ID, "done").click()
                     WebDriverWait(driver, 20).until(
-                        lambda d: d.find_element(By.ID, "instruction").text == "Task completed")
+                        lambda d: d.find_element(By.ID, "instruction").text == "Task completed"
+                    )
                     found += driver.execute_script("return window.bwplanLatencies")
                 finally:
                     cell.stop()
@@ -63,8 +71,13 @@ def wall(args: list[str], runs: int) -> list[float]:
     for _ in range(runs):
         with tempfile.TemporaryDirectory() as tmp:
             start = time.perf_counter()
-            subprocess.run([sys.executable, "-m", "blockworld", *args], cwd=tmp, check=True,
-                           stdout=subprocess.DEVNULL, timeout=120)
+            subprocess.run(
+                [sys.executable, "-m", "blockworld", *args],
+                cwd=tmp,
+                check=True,
+                stdout=subprocess.DEVNULL,
+                timeout=120,
+            )
             times.append(time.perf_counter() - start)
     return times
 
@@ -98,17 +111,37 @@ def memory() -> tuple[float, float]:
 def main() -> None:
     runs = int(sys.argv[1]) if len(sys.argv) > 1 else 5
     found = latencies(runs)
-    print(f"Done press -> next instruction shown: median {statistics.median(found):.1f} ms, "
-          f"max {max(found):.1f} ms over {len(found)} presses ({runs} runs, policy human)")
-    headless = wall(["execute", str(EXPERIMENT), "--operator", "sim", "--speed", "1000",
-                     "--exit-when-done", "--http", "127.0.0.1:0", "--log", "run.jsonl"], runs)
+    print(
+        f"Done press -> next instruction shown: median {statistics.median(found):.1f} ms, "
+        f"max {max(found):.1f} ms over {len(found)} presses ({runs} runs, policy human)"
+    )
+    headless = wall(
+        [
+            "execute",
+            str(EXPERIMENT),
+            "--operator",
+            "sim",
+            "--speed",
+            "1000",
+            "--exit-when-done",
+            "--http",
+            "127.0.0.1:0",
+            "--log",
+            "run.jsonl",
+        ],
+        runs,
+    )
     plain = wall(["run", str(EXPERIMENT)], runs)
-    print(f"headless experiment at --speed 1000: median {statistics.median(headless):.2f} s wall "
-          f"(bwplan run on it: {statistics.median(plain):.2f} s; ratio "
-          f"{statistics.median(headless) / statistics.median(plain):.1f}x), {runs} runs")
+    print(
+        f"headless experiment at --speed 1000: median {statistics.median(headless):.2f} s wall "
+        f"(bwplan run on it: {statistics.median(plain):.2f} s; ratio "
+        f"{statistics.median(headless) / statistics.median(plain):.1f}x), {runs} runs"
+    )
     idle, connected = memory()
-    print(f"resident memory of a running cell: {idle:.0f} MB waiting, {connected:.0f} MB with the "
-          f"screen connected (SSE)")
+    print(
+        f"resident memory of a running cell: {idle:.0f} MB waiting, {connected:.0f} MB with the "
+        f"screen connected (SSE)"
+    )
 
 
 if __name__ == "__main__":

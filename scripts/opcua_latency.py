@@ -8,6 +8,7 @@ ratio to a plain Read round trip of the same client in the same runs (the refere
 
     python scripts/opcua_latency.py [PROBLEM] [--runs N] [--publishing MS]
 """
+
 from __future__ import annotations
 
 import argparse
@@ -58,10 +59,13 @@ async def count_variables(client: Client, ns: int) -> int:
             else:
                 total += await walk(child)
         return total
+
     return await walk(await client.nodes.objects.get_child([f"{ns}:Cell"]))
 
 
-async def one_run(endpoint: str, publishing: float, latencies: list, reads: list, writes: list) -> int:
+async def one_run(
+    endpoint: str, publishing: float, latencies: list, reads: list, writes: list
+) -> int:
     async with Client(endpoint, timeout=10) as client:
         ns = await client.get_namespace_index("urn:bwplan:cell")
 
@@ -70,7 +74,7 @@ async def one_run(endpoint: str, publishing: float, latencies: list, reads: list
 
         handler = Handler()
         nodes = [node(f"Step/{name}") for name in STEP]
-        for name, n in zip(STEP, nodes):
+        for name, n in zip(STEP, nodes, strict=False):
             handler.names[n.nodeid] = f"Step/{name}"
         subscription = await client.create_subscription(publishing, handler)
         await subscription.subscribe_data_change(nodes)
@@ -78,12 +82,12 @@ async def one_run(endpoint: str, publishing: float, latencies: list, reads: list
         status, done = node("Status"), node("Ack/Done")
         finished = set()
         while True:
-            handler.arrived.clear()              # before reading: a change from now on wakes us
+            handler.arrived.clear()  # before reading: a change from now on wakes us
             if await status.read_value() != "running":
                 break
             index = await node("Step/Index").read_value()
             if not (await node("Step/Go").read_value() and index not in finished):
-                await asyncio.wait_for(handler.arrived.wait(), 20)   # nothing to press yet
+                await asyncio.wait_for(handler.arrived.wait(), 20)  # nothing to press yet
                 continue
             began = time.monotonic()
             await status.read_value()
@@ -100,8 +104,25 @@ async def one_run(endpoint: str, publishing: float, latencies: list, reads: list
 
 
 def start(problem: str, log: Path) -> tuple[subprocess.Popen, str]:
-    proc = subprocess.Popen([sys.executable, "-m", "blockworld", "execute", problem, "--policy", "human",
-                             "--opcua", "127.0.0.1:0", "--http", "127.0.0.1:0", "--log", str(log)], stdout=subprocess.PIPE, text=True)
+    proc = subprocess.Popen(
+        [
+            sys.executable,
+            "-m",
+            "blockworld",
+            "execute",
+            problem,
+            "--policy",
+            "human",
+            "--opcua",
+            "127.0.0.1:0",
+            "--http",
+            "127.0.0.1:0",
+            "--log",
+            str(log),
+        ],
+        stdout=subprocess.PIPE,
+        text=True,
+    )
     for line in proc.stdout:
         if line.startswith("opc ua: "):
             return proc, line.split(": ", 1)[1].strip()
@@ -112,16 +133,20 @@ async def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("problem", nargs="?", default=str(ROOT / "problems" / "experiment.pddl"))
     parser.add_argument("--runs", type=int, default=5)
-    parser.add_argument("--publishing", type=float, default=10.0, help="subscription publishing interval, ms")
+    parser.add_argument(
+        "--publishing", type=float, default=10.0, help="subscription publishing interval, ms"
+    )
     args = parser.parse_args()
-    logging.getLogger("asyncua").setLevel(logging.ERROR)   # revised session/subscription values
+    logging.getLogger("asyncua").setLevel(logging.ERROR)  # revised session/subscription values
     latencies, reads, writes, variables = [], [], [], 0
     with tempfile.TemporaryDirectory() as tmp:
         for run in range(args.runs):
             proc, endpoint = start(args.problem, Path(tmp) / f"run{run}.jsonl")
             try:
-                variables = await asyncio.wait_for(one_run(endpoint, args.publishing, latencies, reads, writes), 120)
-                proc.send_signal(signal.SIGINT)      # the run is over; the server stays up until Ctrl-C
+                variables = await asyncio.wait_for(
+                    one_run(endpoint, args.publishing, latencies, reads, writes), 120
+                )
+                proc.send_signal(signal.SIGINT)  # the run is over; the server stays up until Ctrl-C
                 proc.wait(30)
             finally:
                 if proc.poll() is None:
@@ -131,12 +156,20 @@ async def main() -> None:
     ms = sorted(1000 * v for v in latencies)
     q1, median, q3 = statistics.quantiles(ms, n=4) if len(ms) > 1 else (ms[0],) * 3
     read = statistics.median(reads) * 1000
-    print(f"problem {Path(args.problem).name}, policy human, {args.runs} runs, {len(ms)} Ack/Done writes, "
-          f"publishing interval {args.publishing:g} ms")
+    print(
+        f"problem {Path(args.problem).name}, policy human, {args.runs} runs, "
+        f"{len(ms)} Ack/Done writes, "
+        f"publishing interval {args.publishing:g} ms"
+    )
     print(f"OPC UA variables served: {variables}")
-    print(f"Ack/Done write -> next Step/* change: median {median:.1f} ms (quartiles {q1:.1f}, {q3:.1f})")
-    print(f"the Ack/Done write itself (answered Good after the log is fsynced): median "
-          f"{statistics.median(writes) * 1000:.1f} ms")
+    print(
+        f"Ack/Done write -> next Step/* change: median {median:.1f} ms "
+        f"(quartiles {q1:.1f}, {q3:.1f})"
+    )
+    print(
+        f"the Ack/Done write itself (answered Good after the log is fsynced): median "
+        f"{statistics.median(writes) * 1000:.1f} ms"
+    )
     print(f"reference, one Read round trip: median {read:.2f} ms; ratio {median / read:.1f}")
 
 

@@ -6,6 +6,7 @@ children. Prints the worst and the median overshoot (wall time of `solve` minus 
     python scripts/overshoot.py                 # timeout 0.5 s, sizes 12/4, 40/40, 100/100
     python scripts/overshoot.py --timeout 1 --sizes 12x4 200x200
 """
+
 from __future__ import annotations
 
 import argparse
@@ -14,11 +15,11 @@ import tempfile
 import time
 from pathlib import Path
 
+from blockworld.api import solve
 from blockworld.bench.generate import generate
 from blockworld.registry.entries import HEURISTICS, PLANNERS, is_family
 from blockworld.search import Limits
 from blockworld.task.load import load_task
-from blockworld.api import solve
 
 
 def configurations():
@@ -50,11 +51,16 @@ def main() -> None:
                 over = wall - args.timeout
                 if result.status == "timeout":
                     overshoots.append(over)
-                print(f"{size:>8} {planner:>8} {heuristic or '-':>12} {result.status:>10} "
-                      f"expanded {result.expanded:>7} wall {wall:6.3f} s  overshoot {over:+.3f} s")
+                print(
+                    f"{size:>8} {planner:>8} {heuristic or '-':>12} {result.status:>10} "
+                    f"expanded {result.expanded:>7} wall {wall:6.3f} s  overshoot {over:+.3f} s"
+                )
     if overshoots:
-        print(f"\n{len(overshoots)} timed-out runs: overshoot median {statistics.median(overshoots):.3f} s, "
-              f"worst {max(overshoots):.3f} s (timeout {args.timeout:g} s)")
+        print(
+            f"\n{len(overshoots)} timed-out runs: "
+            f"overshoot median {statistics.median(overshoots):.3f} s, "
+            f"worst {max(overshoots):.3f} s (timeout {args.timeout:g} s)"
+        )
 
 
 if __name__ == "__main__":

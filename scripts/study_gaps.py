@@ -9,6 +9,7 @@ optimal plan often moves blocks three times, to park them on towers that must ch
 
 --max-moving M shows only states with at most M blocks not in position (the simplest cases).
 """
+
 from __future__ import annotations
 
 import argparse
@@ -35,7 +36,9 @@ def optimal_plan(task: Task, dist: dict[State, int], state: State) -> list[tuple
     world, steps = task.world, []
     assert world is not None
     while dist[state]:
-        move, state = next((m, c) for m, c in world.successors(state) if dist.get(c) == dist[state] - 1)
+        move, state = next(
+            (m, c) for m, c in world.successors(state) if dist.get(c) == dist[state] - 1
+        )
         steps.append(world.move_names(move))
     return steps
 
@@ -48,8 +51,11 @@ def main() -> None:
     parser.add_argument("--partial", action="store_true")
     parser.add_argument("--heuristic", default="deadlocks")
     parser.add_argument("--show", type=int, default=4, help="states to show (default 4)")
-    parser.add_argument("--max-moving", type=int, help="show only states with at most this many "
-                        "blocks not in position")
+    parser.add_argument(
+        "--max-moving",
+        type=int,
+        help="show only states with at most this many blocks not in position",
+    )
     args = parser.parse_args()
     task = task_for(args.blocks, args.places, args.seed, args.partial)
     world, initial, goal = task.vectors()
@@ -61,24 +67,29 @@ def main() -> None:
         value = h(state)
         assert value <= optimum, ("not admissible", world.towers(state), value, optimum)
         short[int(optimum - value)].append(state)
-    print(f"{len(dist)} states; short by k moves: "
-          + ", ".join(f"{k}: {len(v)}" for k, v in sorted(short.items())))
+    print(
+        f"{len(dist)} states; short by k moves: "
+        + ", ".join(f"{k}: {len(v)}" for k, v in sorted(short.items()))
+    )
     print("goal", world.towers(next(s for s, d in dist.items() if d == 0)))
     rng = random.Random(0)
     shown = 0
     for k in sorted(short, reverse=True):
         if k == 0 or shown >= args.show:
             break
-        states = [s for s in short[k] if args.max_moving is None
-                  or analysis.count(s) <= args.max_moving]
+        states = [
+            s for s in short[k] if args.max_moving is None or analysis.count(s) <= args.max_moving
+        ]
         for state in rng.sample(states, min(args.show - shown, len(states))):
             shown += 1
             plan = optimal_plan(task, dist, state)
             moves = collections.Counter(step[0] for step in plan)
-            print(f"\nshort by {k}: {world.towers(state)}  optimum {dist[state]}, "
-                  f"{args.heuristic} {h(state)}, not in position {analysis.count(state)}")
+            print(
+                f"\nshort by {k}: {world.towers(state)}  optimum {dist[state]}, "
+                f"{args.heuristic} {h(state)}, not in position {analysis.count(state)}"
+            )
             for step in plan:
-                print("   MOVE(%s,%s,%s)" % step)
+                print("   MOVE({},{},{})".format(*step))
             print("   moves per block:", dict(sorted(moves.items())))
 
 

@@ -6,14 +6,15 @@ Runs blind A* on problems/larger.pddl until 10^4 expansions, alternating plain a
 runs so machine load hits both alike, and prints medians and their ratios: the search with
 the recorder attached, and the search plus building the networkx graph afterwards.
 """
+
 import argparse
 import statistics
 import time
 from pathlib import Path
 
+from blockworld.api import solve
 from blockworld.search import Limits
 from blockworld.task.load import load_task
-from blockworld.api import solve
 from blockworld.tree import TreeRecorder
 
 PROBLEM = Path(__file__).resolve().parent.parent / "problems" / "larger.pddl"
@@ -37,19 +38,28 @@ def main() -> None:
         seconds, result = timed(lambda: solve(task, "astar", "blind", limits))
         plain.append(seconds)
         recorder = TreeRecorder(task.world)
-        seconds, watched = timed(lambda: solve(task, "astar", "blind", limits, observer=recorder))
+        seconds, watched = timed(
+            lambda recorder=recorder: solve(task, "astar", "blind", limits, observer=recorder)
+        )
         recorded.append(seconds)
         assert (watched.expanded, watched.generated) == (result.expanded, result.generated)
         seconds, tree = timed(recorder.graph)
         built.append(seconds)
         assert tree.number_of_nodes() == result.generated + 1
     base = statistics.median(plain)
-    print(f"{PROBLEM.name}, astar/blind, {result.expanded} expansions, {result.generated} generated, "
-          f"median of {args.runs} runs")
+    print(
+        f"{PROBLEM.name}, astar/blind, {result.expanded} expansions, {result.generated} generated, "
+        f"median of {args.runs} runs"
+    )
     print(f"  no observer         {base:.3f} s   1.00")
-    print(f"  recorder            {statistics.median(recorded):.3f} s   {statistics.median(recorded) / base:.2f}")
-    print(f"  recorder + graph()  {statistics.median(recorded) + statistics.median(built):.3f} s   "
-          f"{(statistics.median(recorded) + statistics.median(built)) / base:.2f}")
+    print(
+        f"  recorder            {statistics.median(recorded):.3f} s   "
+        f"{statistics.median(recorded) / base:.2f}"
+    )
+    print(
+        f"  recorder + graph()  {statistics.median(recorded) + statistics.median(built):.3f} s   "
+        f"{(statistics.median(recorded) + statistics.median(built)) / base:.2f}"
+    )
 
 
 if __name__ == "__main__":

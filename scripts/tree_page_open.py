@@ -8,6 +8,7 @@ opened the same way in the same run as the reference.
 
 Usage: python scripts/tree_page_open.py [N] [MAX_EXPANSIONS]
 """
+
 import shutil
 import statistics
 import sys
@@ -18,9 +19,9 @@ from pathlib import Path
 from selenium import webdriver
 from selenium.webdriver.chrome.service import Service
 
+from blockworld.api import solve
 from blockworld.search import Limits
 from blockworld.task.load import load_task
-from blockworld.api import solve
 from blockworld.tree import TreeRecorder, export
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -84,13 +85,17 @@ with tempfile.TemporaryDirectory() as folder:
     small = write_page(ROOT / "problems" / "paper-example.pddl", "paper", Path(folder))
     driver = webdriver.Chrome(service=Service(shutil.which("chromedriver")), options=options)
     try:
-        results = {path.name: (nodes, written, path.stat().st_size, open_times(driver, path))
-                   for path, nodes, written in (big, small)}
+        results = {
+            path.name: (nodes, written, path.stat().st_size, open_times(driver, path))
+            for path, nodes, written in (big, small)
+        }
     finally:
         driver.quit()
 reference = results[small[0].name][3][0]
 for name, (nodes, written, size, (opened, wall, drawn, shown, parts, errors)) in results.items():
-    print(f"{name}: {nodes:,} nodes, {size / 1e6:.2f} MB written in {written:.2f} s; open (median "
-          f"of {count}) {opened:.3f} s, wall {wall:.3f} s, {opened / reference:.1f}x the paper "
-          f"example; {drawn:,} of {shown:,} nodes drawn in the first frame; "
-          f"{len(errors)} console errors\n  in the page: {parts}")
+    print(
+        f"{name}: {nodes:,} nodes, {size / 1e6:.2f} MB written in {written:.2f} s; open (median "
+        f"of {count}) {opened:.3f} s, wall {wall:.3f} s, {opened / reference:.1f}x the paper "
+        f"example; {drawn:,} of {shown:,} nodes drawn in the first frame; "
+        f"{len(errors)} console errors\n  in the page: {parts}"
+    )

@@ -2,6 +2,7 @@
 
 Usage: python scripts/tree_page_screenshot.py [OUT.png]   (default docs/tree-page.png)
 """
+
 import io
 import shutil
 import sys
@@ -13,9 +14,9 @@ from PIL import Image
 from selenium import webdriver
 from selenium.webdriver.chrome.service import Service
 
+from blockworld.api import solve
 from blockworld.search import Limits
 from blockworld.task.load import load_task
-from blockworld.api import solve
 from blockworld.tree import TreeRecorder, export
 
 ROOT = Path(__file__).resolve().parent.parent

@@ -9,6 +9,7 @@ OPTIMAL.md. With --repeat R each engine solves each instance R times and the med
 
     python scripts/up_bench.py [--timeout 30] [--repeat 1] [--markdown]
 """
+
 from __future__ import annotations
 
 import argparse
@@ -18,10 +19,11 @@ import time
 from pathlib import Path
 from typing import Any
 
-import bwplan_up  # noqa: F401  (adds the bwplan engine to unified-planning's factory)
 from unified_planning.engines import PlanGenerationResultStatus as Status
 from unified_planning.io import PDDLReader
 from unified_planning.shortcuts import OneshotPlanner, PlanValidator, get_environment
+
+import bwplan_up  # noqa: F401  (adds the bwplan engine to unified-planning's factory)
 
 FOLDER = Path(__file__).resolve().parent.parent / "problems" / "ipc2000-blocks"
 ENGINES = ("bwplan", "fast-downward-opt")
@@ -58,8 +60,9 @@ def main() -> None:
     times: dict[str, list[float]] = {e: [] for e in ENGINES}
     solved: dict[str, list[bool]] = {e: [] for e in ENGINES}
     for name in names:
-        problem = PDDLReader().parse_problem(str(FOLDER / "domain.pddl"),
-                                             str(FOLDER / f"probBLOCKS-{name}.pddl"))
+        problem = PDDLReader().parse_problem(
+            str(FOLDER / "domain.pddl"), str(FOLDER / f"probBLOCKS-{name}.pddl")
+        )
         row = [name, str(best[name])]
         for engine in ENGINES:
             runs = [run(problem, engine, args.timeout) for _ in range(args.repeat)]
@@ -68,29 +71,43 @@ def main() -> None:
             ok = length == best[name] and valid
             times[engine].append(seconds)
             solved[engine].append(ok)
-            verdict = (str(length) if ok else "timeout" if status == "TIMEOUT" else
-                       status if length is None else f"{length} ({'valid' if valid else 'INVALID'})")
+            verdict = (
+                str(length)
+                if ok
+                else "timeout"
+                if status == "TIMEOUT"
+                else status
+                if length is None
+                else f"{length} ({'valid' if valid else 'INVALID'})"
+            )
             row += [f"{seconds:.3f}", verdict]
         rows.append(row)
         if not args.markdown:
             print("  ".join(f"{cell:>10}" for cell in row), flush=True)
     if args.markdown:
-        print("| instance | optimal | bwplan s | bwplan length | fast-downward-opt s "
-              "| fast-downward-opt length |")
+        print(
+            "| instance | optimal | bwplan s | bwplan length | fast-downward-opt s "
+            "| fast-downward-opt length |"
+        )
         print("|---|---|---|---|---|---|")
         for row in rows:
             print("| " + " | ".join(row) + " |")
     print()
     for engine in ENGINES:
         capped = "" if all(solved[engine]) else f" (at least: timeouts count {args.timeout:g} s)"
-        print(f"{engine}: {sum(solved[engine])} of {len(names)} solved optimally, total "
-              f"{sum(times[engine]):.2f} s{capped}, median {statistics.median(times[engine]):.3f} s")
+        print(
+            f"{engine}: {sum(solved[engine])} of {len(names)} solved optimally, total "
+            f"{sum(times[engine]):.2f} s{capped}, median {statistics.median(times[engine]):.3f} s"
+        )
     both = [i for i in range(len(names)) if all(solved[e][i] for e in ENGINES)]
     if both:
         totals = {e: sum(times[e][i] for i in both) for e in ENGINES}
-        print(f"on the {len(both)} instances both solve: bwplan {totals['bwplan']:.2f} s, "
-              f"fast-downward-opt {totals['fast-downward-opt']:.2f} s "
-              f"({totals['fast-downward-opt'] / totals['bwplan']:.1f}x)")
+        print(
+            f"on the {len(both)} instances both solve: bwplan {totals['bwplan']:.2f} s, "
+            f"fast-downward-opt {totals['fast-downward-opt']:.2f} s "
+            f"({totals['fast-downward-opt'] / totals['bwplan']:.1f}x)"
+        )
+
 
 if __name__ == "__main__":
     main()

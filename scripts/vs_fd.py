@@ -1,7 +1,9 @@
-"""Whole-process time: `bwplan run` (its defaults: astar, deadlocks) vs `--planner up:fast-downward-opt`
-(Fast Downward astar(lmcut()) through unified-planning) on seeded random problems.
+"""Whole-process time: `bwplan run` (its defaults: astar, deadlocks) vs
+`--planner up:fast-downward-opt` (Fast Downward astar(lmcut()) through unified-planning) on
+seeded random problems.
 
 Usage: python scripts/vs_fd.py BLOCKS PLACES COUNT [SEED0]"""
+
 import json
 import statistics
 import subprocess
@@ -20,7 +22,9 @@ CONFIGS = {"bwplan run": [], "up:fast-downward-opt": ["--planner", "up:fast-down
 
 def run(path, options):
     start = time.perf_counter()
-    out = subprocess.run([BWPLAN, "run", str(path), "--json", *options], capture_output=True, text=True)
+    out = subprocess.run(
+        [BWPLAN, "run", str(path), "--json", *options], capture_output=True, text=True
+    )
     seconds = time.perf_counter() - start
     return seconds, json.loads(out.stdout)["length"]
 
@@ -36,8 +40,14 @@ with tempfile.TemporaryDirectory() as folder:
             times[name].append(seconds)
             lengths.append(length)
         assert lengths[0] == lengths[1], (seed, lengths)
-        print(f"seed {seed}: length {lengths[0]}, " +
-              ", ".join(f"{n} {t[-1]:.2f} s" for n, t in times.items()), flush=True)
+        print(
+            f"seed {seed}: length {lengths[0]}, "
+            + ", ".join(f"{n} {t[-1]:.2f} s" for n, t in times.items()),
+            flush=True,
+        )
 medians = {name: statistics.median(t) for name, t in times.items()}
-print("medians:", {n: round(m, 3) for n, m in medians.items()},
-      f"ratio FD / bwplan = {medians['up:fast-downward-opt'] / medians['bwplan run']:.1f}x")
+print(
+    "medians:",
+    {n: round(m, 3) for n, m in medians.items()},
+    f"ratio FD / bwplan = {medians['up:fast-downward-opt'] / medians['bwplan run']:.1f}x",
+)

@@ -1,6 +1,7 @@
 """Headless Chromium for the page tests: Debian's chromium and chromium-driver, driven by
 selenium. On a developer's machine without the two packages the page tests are skipped; in
 CI (.ci/run installs them) their absence is an error, never a skip."""
+
 import os
 import shutil
 
@@ -9,16 +10,21 @@ import pytest
 CHROMEDRIVER, CHROMIUM = shutil.which("chromedriver"), shutil.which("chromium")
 WEBGL = ("--use-angle=swiftshader", "--enable-unsafe-swiftshader")  # WebGL 2 on the CPU
 # a window nobody looks at still gets its timers and frames at full rate
-UNTHROTTLED = ("--disable-background-timer-throttling", "--disable-backgrounding-occluded-windows",
-               "--disable-renderer-backgrounding")
+UNTHROTTLED = (
+    "--disable-background-timer-throttling",
+    "--disable-backgrounding-occluded-windows",
+    "--disable-renderer-backgrounding",
+)
 
 
 def needs_chromium(what):
     """The mark of a page test (`what` names the page, for CI's error)."""
     if not (CHROMEDRIVER and CHROMIUM) and os.environ.get("CI"):
         raise RuntimeError(f"CI needs Debian's chromium and chromium-driver for {what}")
-    return pytest.mark.skipif(not (CHROMEDRIVER and CHROMIUM),
-                              reason="needs Debian's chromium and chromium-driver (.ci/run installs them)")
+    return pytest.mark.skipif(
+        not (CHROMEDRIVER and CHROMIUM),
+        reason="needs Debian's chromium and chromium-driver (.ci/run installs them)",
+    )
 
 
 def chromium(*flags, size=(1280, 720), console=False, timeout=20):

@@ -1,5 +1,6 @@
 """Frames of known truth for the camera tests: problems/experiment.pddl in cells/camera.toml,
 drawn small (CI time) by the frame generator."""
+
 from __future__ import annotations
 
 from pathlib import Path
@@ -26,12 +27,15 @@ def experiment():
 
 def moved(world, state, block: str, onto: str):
     """`state` with `block` (a free block) moved onto `onto`."""
-    return world.apply(state, (world.index(block), world.supports(state)[world.index(block) + 1],
-                               world.index(onto)))
+    return world.apply(
+        state,
+        (world.index(block), world.supports(state)[world.index(block) + 1], world.index(onto)),
+    )
 
 
-def write_frames(folder: Path, painter: Painter, runs: list[tuple[object, int]], seed: int = 7,
-                 distinct: int = 5) -> int:
+def write_frames(
+    folder: Path, painter: Painter, runs: list[tuple[object, int]], seed: int = 7, distinct: int = 5
+) -> int:
     """Frames 00000.jpg, 00001.jpg, ... of each (state, count) in turn, one camera throughout
     (`distinct` renderings of each state, each with its own noise, repeated in turn: CI time);
     the number written."""
@@ -41,8 +45,10 @@ def write_frames(folder: Path, painter: Painter, runs: list[tuple[object, int]],
     view = random_view(rng)
     index = 0
     for state, count in runs:
-        made = [cv2.imencode(".jpg", painter.render(state, view, rng))[1].tobytes()
-                for _ in range(min(count, distinct))]
+        made = [
+            cv2.imencode(".jpg", painter.render(state, view, rng))[1].tobytes()
+            for _ in range(min(count, distinct))
+        ]
         for k in range(count):
             (folder / f"{index:05d}.jpg").write_bytes(made[k % len(made)])
             index += 1

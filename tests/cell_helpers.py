@@ -1,5 +1,6 @@
 """Starting and stopping `bwplan execute` for the cell tests: free loopback ports, bounded
 waits, nothing left running."""
+
 from __future__ import annotations
 
 import json
@@ -21,9 +22,21 @@ class Cell:
     """A running `bwplan execute` process and its HTTP address."""
 
     def __init__(self, *args, cwd=None, timeout=30.0):
-        self.proc = subprocess.Popen([sys.executable, "-m", "blockworld", "execute", *map(str, args),
-                                      "--http", "127.0.0.1:0"], cwd=cwd, stdout=subprocess.PIPE,
-                                     stderr=subprocess.PIPE, text=True)
+        self.proc = subprocess.Popen(
+            [
+                sys.executable,
+                "-m",
+                "blockworld",
+                "execute",
+                *map(str, args),
+                "--http",
+                "127.0.0.1:0",
+            ],
+            cwd=cwd,
+            stdout=subprocess.PIPE,
+            stderr=subprocess.PIPE,
+            text=True,
+        )
         self.lines: queue.Queue = queue.Queue()
         self.output: list[str] = []
         self._reader = threading.Thread(target=self._read, daemon=True)
@@ -41,19 +54,25 @@ class Cell:
         while True:
             left = deadline - time.monotonic()
             if left <= 0:
-                raise AssertionError(f"no line starting {prefix!r} within {timeout} s: {self.output}")
+                raise AssertionError(
+                    f"no line starting {prefix!r} within {timeout} s: {self.output}"
+                )
             try:
                 line = self.lines.get(timeout=left)
             except queue.Empty:
                 continue
             if line is None:
-                raise AssertionError(f"bwplan execute ended ({self.proc.wait(5)}) before {prefix!r}: "
-                                     f"{self.output} {self.proc.stderr.read()}")
+                raise AssertionError(
+                    f"bwplan execute ended ({self.proc.wait(5)}) before {prefix!r}: "
+                    f"{self.output} {self.proc.stderr.read()}"
+                )
             self.output.append(line)
             if line.startswith(prefix):
                 return line
 
-    def request(self, method: str, path: str, body=None, token: str | None = "", raw: bytes | None = None):
+    def request(
+        self, method: str, path: str, body=None, token: str | None = "", raw: bytes | None = None
+    ):
         """(status, JSON answer); token "" means the right one, None none at all."""
         data = raw if raw is not None else (None if body is None else json.dumps(body).encode())
         request = urllib.request.Request(self.base + path, data=data, method=method)
@@ -109,8 +128,13 @@ class Cell:
 
 def run_bwplan(*args, cwd=None, timeout: float = 120.0) -> subprocess.CompletedProcess:
     """`bwplan ARGS` in a fresh process, bounded in time."""
-    return subprocess.run([sys.executable, "-m", "blockworld", *map(str, args)], capture_output=True,
-                          text=True, cwd=cwd, timeout=timeout)
+    return subprocess.run(
+        [sys.executable, "-m", "blockworld", *map(str, args)],
+        capture_output=True,
+        text=True,
+        cwd=cwd,
+        timeout=timeout,
+    )
 
 
 def events(log: Path) -> list[dict]:

@@ -13,17 +13,24 @@ DOMAIN = ROOT / "domain" / "blockworld.pddl"
 
 def run_cli(*args, cwd=None, timeout=None):
     """Run `bwplan` as a user would, in a fresh process (a `timeout` makes a hang fail)."""
-    return subprocess.run([sys.executable, "-m", "blockworld", *map(str, args)],
-                          capture_output=True, text=True, cwd=cwd, timeout=timeout)
+    return subprocess.run(
+        [sys.executable, "-m", "blockworld", *map(str, args)],
+        capture_output=True,
+        text=True,
+        cwd=cwd,
+        timeout=timeout,
+    )
 
 
 @pytest.fixture
 def write(tmp_path):
     """Write text to a file under tmp_path and return its path."""
+
     def _write(name: str, text: str) -> Path:
         path = tmp_path / name
         path.write_text(text)
         return path
+
     return _write
 
 

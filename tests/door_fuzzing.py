@@ -7,6 +7,7 @@ executive on the same loop); the OPC UA door is driven by a real asyncua client.
 The property of every refused request (status >= 400, or a Bad code): no 5xx, no exception
 out of the app, a one-line error, and the executive's state and the log's bytes unchanged.
 """
+
 from __future__ import annotations
 
 import asyncio
@@ -40,7 +41,9 @@ class StillRobot:
         pass
 
 
-def make_executive(log: Path, operator: str = "screen", speed: float = 1000.0, robot=None) -> Executive:
+def make_executive(
+    log: Path, operator: str = "screen", speed: float = 1000.0, robot=None
+) -> Executive:
     task = load_task(EXPERIMENT)
     cell = default_cell_file()
     settings = Settings(EXPERIMENT, sha256_of(EXPERIMENT), operator=operator, speed=speed)
@@ -50,20 +53,37 @@ def make_executive(log: Path, operator: str = "screen", speed: float = 1000.0, r
     return executive
 
 
-async def asgi(app, method: str, path: str, headers: dict[str, str] | None = None, body: bytes = b"",
-               query: bytes = b"", server=("127.0.0.1", 8080)) -> tuple[int, dict[str, str], bytes]:
+async def asgi(
+    app,
+    method: str,
+    path: str,
+    headers: dict[str, str] | None = None,
+    body: bytes = b"",
+    query: bytes = b"",
+    server=("127.0.0.1", 8080),
+) -> tuple[int, dict[str, str], bytes]:
     """One request through the app as uvicorn makes it: (status, headers, body)."""
     headers = {"host": "127.0.0.1:8080", **(headers or {})}
-    scope = {"type": "http", "asgi": {"version": "3.0"}, "http_version": "1.1", "method": method,
-             "scheme": "http", "path": path, "raw_path": path.encode("utf-8", "surrogateescape"),
-             "root_path": "", "query_string": query, "server": server, "client": ("127.0.0.1", 50000),
-             "headers": [(k.lower().encode("latin-1"), v.encode("latin-1")) for k, v in headers.items()]}
+    scope = {
+        "type": "http",
+        "asgi": {"version": "3.0"},
+        "http_version": "1.1",
+        "method": method,
+        "scheme": "http",
+        "path": path,
+        "raw_path": path.encode("utf-8", "surrogateescape"),
+        "root_path": "",
+        "query_string": query,
+        "server": server,
+        "client": ("127.0.0.1", 50000),
+        "headers": [(k.lower().encode("latin-1"), v.encode("latin-1")) for k, v in headers.items()],
+    }
     pending = [{"type": "http.request", "body": body, "more_body": False}]
 
     async def receive():
         if pending:
             return pending.pop(0)
-        await asyncio.Event().wait()      # the client stays connected until the answer is sent
+        await asyncio.Event().wait()  # the client stays connected until the answer is sent
 
     sent = []
 
@@ -87,37 +107,85 @@ def _deep(depth: int) -> bytes:
 
 _json_values = st.recursive(
     st.none() | st.booleans() | st.integers() | st.floats(allow_nan=False) | st.text(max_size=8),
-    lambda inner: st.lists(inner, max_size=4) | st.dictionaries(st.text(max_size=4), inner, max_size=4),
-    max_leaves=12)
+    lambda inner: (
+        st.lists(inner, max_size=4) | st.dictionaries(st.text(max_size=4), inner, max_size=4)
+    ),
+    max_leaves=12,
+)
 _bodies = st.one_of(
     st.binary(max_size=64),
     _json_values.map(lambda v: json.dumps(v).encode()),
-    st.fixed_dictionaries({"B": _json_values, "P": _json_values}).map(lambda v: json.dumps(v).encode()),
-    st.fixed_dictionaries({"B": st.lists(st.integers(-2, 12), max_size=10),
-                           "P": st.lists(st.integers(-2, 12), max_size=6)}).map(lambda v: json.dumps(v).encode()),
+    st.fixed_dictionaries({"B": _json_values, "P": _json_values}).map(
+        lambda v: json.dumps(v).encode()
+    ),
+    st.fixed_dictionaries(
+        {
+            "B": st.lists(st.integers(-2, 12), max_size=10),
+            "P": st.lists(st.integers(-2, 12), max_size=6),
+        }
+    ).map(lambda v: json.dumps(v).encode()),
     st.fixed_dictionaries({"reason": _json_values}).map(lambda v: json.dumps(v).encode()),
-    st.sampled_from([b'{"reason": "\\ud800"}', b'{"reason": "\\udfff x"}', b'{"B": NaN, "P": []}',
-                     b'{"B": [1e999], "P": []}', b'{"B": [' + b"9" * 5000 + b'], "P": []}',
-                     _deep(1000), _deep(60), b'{"reason": ' + b"[" * 500 + b"]" * 500 + b"}"]),
+    st.sampled_from(
+        [
+            b'{"reason": "\\ud800"}',
+            b'{"reason": "\\udfff x"}',
+            b'{"B": NaN, "P": []}',
+            b'{"B": [1e999], "P": []}',
+            b'{"B": [' + b"9" * 5000 + b'], "P": []}',
+            _deep(1000),
+            _deep(60),
+            b'{"reason": ' + b"[" * 500 + b"]" * 500 + b"}",
+        ]
+    ),
 )
-_indexes = st.one_of(st.integers(-3, 12).map(str), st.text(max_size=6), st.just("9" * 5000),
-                     st.just("1e3"), st.just("%00"), st.just(" 1"))
-_tokens = st.one_of(st.just(TOKEN), st.just(TOKEN), st.just(None), st.text(max_size=40), st.just(TOKEN + "x"))
-_hosts = st.one_of(st.just("127.0.0.1:8080"), st.just("localhost"),   # most cases pass the Host check
-                   st.sampled_from(["127.0.0.1:8080", "localhost", "[::1]:1", "evil.example",
-                                    "127.0.0.1.nip.io", "", "localhost.", "LOCALHOST:80"]),
-                   st.text(alphabet=st.characters(min_codepoint=32, max_codepoint=126), max_size=20))
+_indexes = st.one_of(
+    st.integers(-3, 12).map(str),
+    st.text(max_size=6),
+    st.just("9" * 5000),
+    st.just("1e3"),
+    st.just("%00"),
+    st.just(" 1"),
+)
+_tokens = st.one_of(
+    st.just(TOKEN), st.just(TOKEN), st.just(None), st.text(max_size=40), st.just(TOKEN + "x")
+)
+_hosts = st.one_of(
+    st.just("127.0.0.1:8080"),
+    st.just("localhost"),  # most cases pass the Host check
+    st.sampled_from(
+        [
+            "127.0.0.1:8080",
+            "localhost",
+            "[::1]:1",
+            "evil.example",
+            "127.0.0.1.nip.io",
+            "",
+            "localhost.",
+            "LOCALHOST:80",
+        ]
+    ),
+    st.text(alphabet=st.characters(min_codepoint=32, max_codepoint=126), max_size=20),
+)
 
 
 @st.composite
 def http_requests(draw) -> dict:
     """A request of the API's shape, mostly malformed in one or more ways."""
-    kind = draw(st.sampled_from(["done", "problem", "observed", "state", "page", "static", "other"]))
+    kind = draw(
+        st.sampled_from(["done", "problem", "observed", "state", "page", "static", "other"])
+    )
     index = draw(_indexes)
-    path = {"done": f"/api/steps/{index}/done", "problem": f"/api/steps/{index}/problem",
-            "observed": "/api/observed", "state": "/api/state", "page": "/",
-            "static": draw(st.sampled_from(["/static/screen.js", "/static/../http.py", "/static/nosuch"])),
-            "other": draw(st.sampled_from(["/twin", "/twin/static/x.js", "/api", "/api/events/x"]))}[kind]
+    path = {
+        "done": f"/api/steps/{index}/done",
+        "problem": f"/api/steps/{index}/problem",
+        "observed": "/api/observed",
+        "state": "/api/state",
+        "page": "/",
+        "static": draw(
+            st.sampled_from(["/static/screen.js", "/static/../http.py", "/static/nosuch"])
+        ),
+        "other": draw(st.sampled_from(["/twin", "/twin/static/x.js", "/api", "/api/events/x"])),
+    }[kind]
     method = draw(st.sampled_from(["POST", "POST", "GET", "PUT", "DELETE"]))
     token = draw(_tokens)
     headers = {"host": draw(_hosts)}
@@ -129,8 +197,9 @@ def http_requests(draw) -> dict:
 async def check_http(app, executive: Executive, log: Path, request: dict) -> int:
     """Send one request; assert the refusal property; the status."""
     before, log_before = stable(executive.snapshot()), log.read_bytes()
-    status, headers, body = await asgi(app, request["method"], request["path"], request["headers"],
-                                       request["body"])
+    status, headers, body = await asgi(
+        app, request["method"], request["path"], request["headers"], request["body"]
+    )
     assert status < 500, (status, request, body[:200])
     if status >= 400:
         if headers.get("content-type", "").startswith("application/json"):
@@ -151,7 +220,7 @@ def opcua_writes(draw) -> tuple[str, object, str]:
     path = draw(st.sampled_from(WRITABLE + ("Status", "State/B", "Step/Go")))
     kind = draw(st.sampled_from(["Int32", "Int32", "Boolean", "String", "Double", "Int64"]))
     if kind in ("Int32", "Int64"):
-        bound = 2 ** 31 - 1 if kind == "Int32" else 2 ** 63 - 1
+        bound = 2**31 - 1 if kind == "Int32" else 2**63 - 1
         scalar = st.integers(-bound - 1, bound) | st.integers(-2, 12)
         value = draw(st.lists(st.integers(-2, 12) | scalar, max_size=12) | scalar)
     elif kind == "Boolean":
@@ -163,7 +232,9 @@ def opcua_writes(draw) -> tuple[str, object, str]:
     return path, value, kind
 
 
-async def check_opcua_write(twin, executive: Executive, log: Path, write: tuple[str, object, str]) -> str:
+async def check_opcua_write(
+    twin, executive: Executive, log: Path, write: tuple[str, object, str]
+) -> str:
     """One client write; assert the refusal property on a Bad code; the code's name."""
     from asyncua import ua
 
@@ -174,7 +245,12 @@ async def check_opcua_write(twin, executive: Executive, log: Path, write: tuple[
         variant = ua.Variant(value, getattr(ua.VariantType, kind))
         data = ua.DataValue(variant)
         results = await twin.uaclient.write_attributes([node.nodeid], [data], ua.AttributeIds.Value)
-    except (ua.UaError, OverflowError, ValueError, TypeError) as err:  # the client refuses to encode it
+    except (
+        ua.UaError,
+        OverflowError,
+        ValueError,
+        TypeError,
+    ) as err:  # the client refuses to encode it
         return f"client: {type(err).__name__}"
     code = results[0]
     if not code.is_good():
@@ -203,8 +279,9 @@ def fuzz_http(folder: Path, examples: int, seed_value: int = 0) -> dict[int, int
     statuses: Counter = Counter()
 
     @seed(seed_value)
-    @settings(max_examples=examples, deadline=None, database=None,
-              suppress_health_check=list(HealthCheck))
+    @settings(
+        max_examples=examples, deadline=None, database=None, suppress_health_check=list(HealthCheck)
+    )
     @given(http_requests())
     def one(request):
         statuses[run_on(loop, check_http(app, executive, log, request))] += 1
@@ -234,7 +311,7 @@ def fuzz_opcua(folder: Path, examples: int, seed_value: int = 0) -> dict[str, in
             self.seen: list[str] = []
 
         def emit(self, record):
-            if record.exc_info:                       # an exception escaped a handler
+            if record.exc_info:  # an exception escaped a handler
                 self.seen.append(record.getMessage())
 
     loop = asyncio.new_event_loop()
@@ -254,8 +331,9 @@ def fuzz_opcua(folder: Path, examples: int, seed_value: int = 0) -> dict[str, in
     door, client = run_on(loop, open_door())
 
     @seed(seed_value)
-    @settings(max_examples=examples, deadline=None, database=None,
-              suppress_health_check=list(HealthCheck))
+    @settings(
+        max_examples=examples, deadline=None, database=None, suppress_health_check=list(HealthCheck)
+    )
     @given(opcua_writes())
     def one(write):
         code = run_on(loop, check_opcua_write(client, executive, log, write))
@@ -265,10 +343,12 @@ def fuzz_opcua(folder: Path, examples: int, seed_value: int = 0) -> dict[str, in
     try:
         one()
     finally:
+
         async def close():
             await client.disconnect()
             await door.close()
             await executive.close()
+
         run_on(loop, close())
         loop.close()
         logging.getLogger("asyncua").removeHandler(failures)

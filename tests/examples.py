@@ -4,6 +4,7 @@ appear.
 
 An example whose comment says `serves until Ctrl-C` starts a server: it must come up and
 keep running (the test stops it), rather than exit 0."""
+
 from __future__ import annotations
 
 import re

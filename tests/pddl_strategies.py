@@ -1,6 +1,7 @@
 """Hypothesis strategies for PDDL-ish text, and the one property every input must have:
 it reads as a model or is refused with an InputError, never with any other exception.
 Used by tests/test_properties.py and, with many more examples, by scripts/fuzz.py."""
+
 from __future__ import annotations
 
 from pathlib import Path
@@ -8,24 +9,88 @@ from pathlib import Path
 from hypothesis import strategies as st
 
 from blockworld.errors import InputError
-from blockworld.task.ground import builtin_domain, ground
 from blockworld.pddl.check import check_domain
 from blockworld.pddl.model import Domain
 from blockworld.pddl.syntax import parse_pddl, parse_plan
+from blockworld.task.ground import builtin_domain, ground
 
 ROOT = Path(__file__).resolve().parent.parent
 VALID_FILES = {p.name: p.read_text() for p in sorted((ROOT / "problems").glob("*.pddl"))}
 VALID_FILES["blockworld.pddl"] = (ROOT / "domain" / "blockworld.pddl").read_text()
 
 VOCABULARY = [
-    "(", ")", "(", ")", "define", "domain", "problem", ":domain", ":objects", ":init", ":goal",
-    ":requirements", ":strips", ":typing", ":equality", ":negative-preconditions", ":adl",
-    ":types", ":constants", ":predicates", ":action", ":parameters", ":precondition",
-    ":effect", ":functions", ":metric", ":derived", "minimize", "increase", "total-cost",
-    "and", "or", "not", "imply", "forall", "exists", "when", "either", "=", "-", "number",
-    "blockworld", "object", "location", "block", "place", "colour", "above", "free",
-    "has-colour", "move", "b1", "b2", "b3", "p1", "p2", "red", "?x", "?y", "?z", "0", "1",
-    "2.5", "-3", "; comment\n", "\n", "\t", " ", "#", "\x00", "é", "\ufeff",
+    "(",
+    ")",
+    "(",
+    ")",
+    "define",
+    "domain",
+    "problem",
+    ":domain",
+    ":objects",
+    ":init",
+    ":goal",
+    ":requirements",
+    ":strips",
+    ":typing",
+    ":equality",
+    ":negative-preconditions",
+    ":adl",
+    ":types",
+    ":constants",
+    ":predicates",
+    ":action",
+    ":parameters",
+    ":precondition",
+    ":effect",
+    ":functions",
+    ":metric",
+    ":derived",
+    "minimize",
+    "increase",
+    "total-cost",
+    "and",
+    "or",
+    "not",
+    "imply",
+    "forall",
+    "exists",
+    "when",
+    "either",
+    "=",
+    "-",
+    "number",
+    "blockworld",
+    "object",
+    "location",
+    "block",
+    "place",
+    "colour",
+    "above",
+    "free",
+    "has-colour",
+    "move",
+    "b1",
+    "b2",
+    "b3",
+    "p1",
+    "p2",
+    "red",
+    "?x",
+    "?y",
+    "?z",
+    "0",
+    "1",
+    "2.5",
+    "-3",
+    "; comment\n",
+    "\n",
+    "\t",
+    " ",
+    "#",
+    "\x00",
+    "é",
+    "\ufeff",
 ]
 
 tokens = st.lists(st.sampled_from(VOCABULARY) | st.text(max_size=3), max_size=60).map(" ".join)

@@ -2,10 +2,13 @@
 under an upper bound) and the plan shortening it starts from (planners/shorten.py): on
 small problems the bound never exceeds the exact optimum, a proof of optimality is right,
 and every plan is valid by bwplan's independent validator."""
+
 import json
 
 import pytest
+from conftest import run_cli
 
+from blockworld.api import solve
 from blockworld.bench.generate import generate
 from blockworld.pddl.check import check_domain
 from blockworld.pddl.syntax import parse_pddl
@@ -15,14 +18,20 @@ from blockworld.registry.entries import HEURISTICS
 from blockworld.search import Limits
 from blockworld.search.exact import distances_to_goal
 from blockworld.search.lazy import lazy_astar
-from blockworld.api import solve
 from blockworld.task.ground import builtin_domain, ground
 from blockworld.task.plan import validate_task
-from conftest import run_cli
 
 # (blocks, places, seed, partial): 3-6 blocks, 2-4 places, complete and partial goals
-SMALL = [(4, 2, 29, False), (4, 3, 3, True), (5, 3, 6, False), (5, 3, 7, True),
-         (5, 4, 8, False), (6, 2, 28, False), (6, 3, 11, False), (6, 4, 2, True)]
+SMALL = [
+    (4, 2, 29, False),
+    (4, 3, 3, True),
+    (5, 3, 6, False),
+    (5, 3, 7, True),
+    (5, 4, 8, False),
+    (6, 2, 28, False),
+    (6, 3, 11, False),
+    (6, 4, 2, True),
+]
 
 
 def task_for(blocks, places, seed, partial=False):
@@ -40,8 +49,15 @@ def test_lower_bound_never_exceeds_the_optimum_at_any_cut(blocks, places, seed, 
     for upper in (float("inf"), optimum + 1, optimum + 3):
         k = 1
         while True:
-            found = lazy_astar(task.world, task.initial, task.goal, h, h.ordered_successors,
-                               Limits(max_expansions=k), upper=upper)
+            found = lazy_astar(
+                task.world,
+                task.initial,
+                task.goal,
+                h,
+                h.ordered_successors,
+                Limits(max_expansions=k),
+                upper=upper,
+            )
             assert found.extra["lower_bound"] <= optimum
             if found.status == "solved":
                 assert len(found.plan) == optimum == found.extra["lower_bound"]
@@ -85,7 +101,9 @@ def test_anytime_at_a_limit_keeps_a_valid_plan_and_a_lower_bound(blocks, places,
     assert lower <= full.length <= result.length
 
 
-@pytest.mark.parametrize("blocks,places,seed,partial", SMALL + [(12, 4, 2, False), (16, 5, 3, True)])
+@pytest.mark.parametrize(
+    "blocks,places,seed,partial", SMALL + [(12, 4, 2, False), (16, 5, 3, True)]
+)
 def test_shortened_towers_plans_stay_plans(blocks, places, seed, partial):
     task = task_for(blocks, places, seed, partial)
     plan = tuple(towers_plan(task.world, task.initial, task.goal))
@@ -93,6 +111,7 @@ def test_shortened_towers_plans_stay_plans(blocks, places, seed, partial):
     assert len(short) <= len(plan)
     assert replay(task.world, task.initial, task.goal, list(short))
     from blockworld.task.plan import Plan
+
     assert validate_task(task, Plan.from_moves(task.world, short)).valid
 
 
@@ -111,10 +130,14 @@ def test_cli_anytime_prints_the_bound(tmp_path):
     assert wrong.returncode == 2 and "--anytime" in wrong.stderr
 
 
-# ------------------------------------------------------------------ the descent (planners/descent.py)
-@pytest.mark.parametrize("blocks,places,seed,partial", SMALL + [
-    (18, 4, 1, False), (18, 4, 2, True), (30, 8, 3, False), (40, 10, 4, True)])
-def test_the_descent_plan_is_valid_and_between_the_bound_and_the_towers_plan(blocks, places, seed, partial):
+# ---------------------------------------------------------------- the descent (planners/descent.py)
+@pytest.mark.parametrize(
+    "blocks,places,seed,partial",
+    SMALL + [(18, 4, 1, False), (18, 4, 2, True), (30, 8, 3, False), (40, 10, 4, True)],
+)
+def test_the_descent_plan_is_valid_and_between_the_bound_and_the_towers_plan(
+    blocks, places, seed, partial
+):
     from blockworld.planners.descent import descend
     from blockworld.task.plan import Plan
 
@@ -137,7 +160,11 @@ def test_the_descent_plan_is_valid_and_between_the_bound_and_the_towers_plan(blo
 
 def test_anytime_starts_from_the_shorter_of_the_towers_and_the_descent_plans():
     task = task_for(40, 10, 1)
-    towers = shorten(task.world, task.initial, task.goal, tuple(towers_plan(task.world, task.initial, task.goal)))
-    result = solve(task, "anytime", limits=Limits(max_expansions=1))  # the search phases barely start
+    towers = shorten(
+        task.world, task.initial, task.goal, tuple(towers_plan(task.world, task.initial, task.goal))
+    )
+    result = solve(
+        task, "anytime", limits=Limits(max_expansions=1)
+    )  # the search phases barely start
     assert result.plan is not None and validate_task(task, result.plan).valid
     assert result.length < len(towers)

@@ -1,5 +1,6 @@
 """The public API, `import blockworld as bw`: its docstring examples, lazy imports, errors,
 types (mypy --strict, also from a user's side) and the API reference (pdoc, no warnings)."""
+
 import doctest
 import inspect
 import json
@@ -8,19 +9,29 @@ import subprocess
 import sys
 
 import pytest
+from conftest import PROBLEMS, ROOT
 
 import blockworld as bw
 from blockworld import api
-from conftest import PROBLEMS, ROOT
 
 FUNCTIONS = ["load", "solve", "validate", "compare", "assign", "list_planners", "list_heuristics"]
-ERRORS = ["BwplanError", "UsageError", "MissingExtra", "PluginLoadError", "OutputError",
-          "InputError", "ParseError", "SemanticError", "StateError"]
+ERRORS = [
+    "BwplanError",
+    "UsageError",
+    "MissingExtra",
+    "PluginLoadError",
+    "OutputError",
+    "InputError",
+    "ParseError",
+    "SemanticError",
+    "StateError",
+]
 
 
 def _python(code: str, env=None) -> subprocess.CompletedProcess:
-    return subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=ROOT,
-                          env=env, timeout=120)
+    return subprocess.run(
+        [sys.executable, "-c", code], capture_output=True, text=True, cwd=ROOT, env=env, timeout=120
+    )
 
 
 @pytest.mark.parametrize("name", FUNCTIONS)
@@ -44,7 +55,9 @@ def test_all_lists_the_documented_names_and_each_resolves():
         if name != "Status":  # a type alias, Literal["solved", ...]: Result.status says it
             assert inspect.getdoc(value), f"bw.{name} has no docstring"
     assert all(issubclass(getattr(bw, name), bw.BwplanError) for name in ERRORS)
-    assert issubclass(bw.ParseError, bw.InputError) and issubclass(bw.PluginLoadError, bw.UsageError)
+    assert issubclass(bw.ParseError, bw.InputError) and issubclass(
+        bw.PluginLoadError, bw.UsageError
+    )
     assert "load" in dir(bw) and not hasattr(bw, "no_such_name")
 
 
@@ -76,9 +89,14 @@ print(sorted(set(api.__all__) & {m.name for m in pkgutil.iter_modules(bw.__path_
 def test_solve_and_compare_follow_the_planners_default_heuristic():
     """heuristic=None is whatever `bwplan run` uses, not a name fixed in the API."""
     task = bw.load(PROBLEMS / "paper-example.pddl")
-    cli = json.loads(subprocess.run([sys.executable, "-m", "blockworld", "run",
-                                     PROBLEMS / "paper-example.pddl", "--json"],
-                                    capture_output=True, text=True, timeout=120).stdout)
+    cli = json.loads(
+        subprocess.run(
+            [sys.executable, "-m", "blockworld", "run", PROBLEMS / "paper-example.pddl", "--json"],
+            capture_output=True,
+            text=True,
+            timeout=120,
+        ).stdout
+    )
     assert bw.solve(task).heuristic == cli["heuristic"]
     assert bw.solve(task, "bfs").heuristic is None
     assert bw.solve(task, heuristic="blind").heuristic == "blind"
@@ -94,15 +112,20 @@ def test_limits_end_the_search_cleanly():
     assert bw.solve(task, "bfs", timeout=0.01).status == "timeout"
 
 
-@pytest.mark.parametrize("call, message", [
-    (lambda task: bw.solve(task, "no-such-planner"), "unknown planner 'no-such-planner'"),
-    (lambda task: bw.solve(task, heuristic="no-such"), "unknown heuristic 'no-such'"),
-    (lambda task: bw.solve(task, timeout=0), "timeout must be positive"),
-    (lambda task: bw.compare(task, ["astar", "bfs/blind"]), "planner 'bfs' takes no heuristic"),
-    (lambda task: bw.assign(task, bw.Plan(bw.solve(task).plan.steps[::-1])),
-     "cannot assign an invalid plan: step 2"),
-    (lambda task: bw.assign(task, bw.solve(task).plan, "no-such-policy"), "unknown assigner"),
-])
+@pytest.mark.parametrize(
+    "call, message",
+    [
+        (lambda task: bw.solve(task, "no-such-planner"), "unknown planner 'no-such-planner'"),
+        (lambda task: bw.solve(task, heuristic="no-such"), "unknown heuristic 'no-such'"),
+        (lambda task: bw.solve(task, timeout=0), "timeout must be positive"),
+        (lambda task: bw.compare(task, ["astar", "bfs/blind"]), "planner 'bfs' takes no heuristic"),
+        (
+            lambda task: bw.assign(task, bw.Plan(bw.solve(task).plan.steps[::-1])),
+            "cannot assign an invalid plan: step 2",
+        ),
+        (lambda task: bw.assign(task, bw.solve(task).plan, "no-such-policy"), "unknown assigner"),
+    ],
+)
 def test_usage_errors(call, message):
     task = bw.load(PROBLEMS / "paper-example.pddl")
     with pytest.raises(bw.UsageError) as raised:
@@ -137,24 +160,45 @@ def test_validate_reads_plan_files(tmp_path):
 
 
 def test_listings_match_bwplan_planners():
-    listed = json.loads(subprocess.run([sys.executable, "-m", "blockworld", "planners", "--json"],
-                                       capture_output=True, text=True, timeout=120).stdout)
+    listed = json.loads(
+        subprocess.run(
+            [sys.executable, "-m", "blockworld", "planners", "--json"],
+            capture_output=True,
+            text=True,
+            timeout=120,
+        ).stdout
+    )
     assert [p.name for p in bw.list_planners()] == [p["name"] for p in listed["planners"]]
     assert {h.name: h.admissible for h in bw.list_heuristics()} == {
-        h["name"]: h["admissible"] for h in listed["heuristics"]}
+        h["name"]: h["admissible"] for h in listed["heuristics"]
+    }
 
 
 def test_assignment_matches_the_cli_report():
     task = bw.load(PROBLEMS / "experiment.pddl")
     assignment = bw.assign(task, bw.solve(task).plan, "trial2")
-    cli = subprocess.run([sys.executable, "-m", "blockworld", "run", PROBLEMS / "experiment.pddl",
-                          "--assign", "trial2"], capture_output=True, text=True, timeout=120)
+    cli = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "blockworld",
+            "run",
+            PROBLEMS / "experiment.pddl",
+            "--assign",
+            "trial2",
+        ],
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
     assert str(assignment) in cli.stdout
     assert assignment.total_seconds == 39.0 and assignment.schedule == "by rule"
-    assert [step.start for step in assignment.steps][1:] == [step.end for step in assignment.steps][:-1]
+    assert [step.start for step in assignment.steps][1:] == [step.end for step in assignment.steps][
+        :-1
+    ]
 
 
-USER_CODE = '''\
+USER_CODE = """\
 import blockworld as bw
 
 
@@ -178,7 +222,7 @@ def shortest(path: str) -> int:
         print(err.line, err.source)
     print(verdict.valid, row.optimal, step.agent, planners[0].optimal, heuristics[0].admissible)
     return result.length + (result.expanded or 0)
-'''
+"""
 
 
 # As for an installed bwplan: errors inside the package are its own business (silent), the
@@ -189,19 +233,34 @@ USER_FLAGS = ["--strict", "--follow-imports", "silent"]
 def test_the_public_api_passes_mypy_strict(tmp_path):
     """The whole package and the bridge (pyproject's [tool.mypy]), and a user's code that uses every
     public name, checked with --strict; a wrong use is caught, so the types are real."""
-    env = {**os.environ, "MYPYPATH": str(ROOT)}  # the editable install is an import hook mypy cannot follow
+    env = {
+        **os.environ,
+        "MYPYPATH": str(ROOT),
+    }  # the editable install is an import hook mypy cannot follow
     mypy = [sys.executable, "-m", "mypy", "--cache-dir", str(tmp_path / "cache")]
     own = subprocess.run(mypy, capture_output=True, text=True, cwd=ROOT, timeout=900)
     assert own.returncode == 0, own.stdout
     (tmp_path / "mypy.ini").write_text("[mypy]\n")  # not the repository's configuration
     user = tmp_path / "user.py"
     user.write_text(USER_CODE)
-    checked = subprocess.run(mypy + USER_FLAGS + [str(user)],
-                             capture_output=True, text=True, env=env, cwd=tmp_path, timeout=300)
+    checked = subprocess.run(
+        mypy + USER_FLAGS + [str(user)],
+        capture_output=True,
+        text=True,
+        env=env,
+        cwd=tmp_path,
+        timeout=300,
+    )
     assert checked.returncode == 0, checked.stdout
     user.write_text(USER_CODE + "\nlength: int = bw.solve(bw.load('x')).length\n")
-    wrong = subprocess.run(mypy + USER_FLAGS + [str(user)],
-                           capture_output=True, text=True, env=env, cwd=tmp_path, timeout=300)
+    wrong = subprocess.run(
+        mypy + USER_FLAGS + [str(user)],
+        capture_output=True,
+        text=True,
+        env=env,
+        cwd=tmp_path,
+        timeout=300,
+    )
     assert wrong.returncode == 1, wrong.stdout
     assert 'Incompatible types in assignment (expression has type "int | None"' in wrong.stdout
 
@@ -214,25 +273,34 @@ def test_py_typed_is_shipped():
 def test_api_reference_builds_without_warnings(tmp_path):
     """The API page's build command; pdoc's warnings (names that do not resolve, unreadable
     annotations) make it fail. Every public name gets its entry, and no internal module."""
-    done = subprocess.run([sys.executable, "docs/build_api.py", str(tmp_path)], capture_output=True,
-                          text=True, cwd=ROOT, timeout=300)
+    done = subprocess.run(
+        [sys.executable, "docs/build_api.py", str(tmp_path)],
+        capture_output=True,
+        text=True,
+        cwd=ROOT,
+        timeout=300,
+    )
     assert done.returncode == 0 and done.stderr == "", done.stderr
     page = (tmp_path / "blockworld.html").read_text()
     for name in bw.__all__:
         assert f'id="{name}"' in page, name
-    assert sorted(p.name for p in tmp_path.iterdir()) == ["blockworld.html", "index.html", "search.js"]
+    assert sorted(p.name for p in tmp_path.iterdir()) == [
+        "blockworld.html",
+        "index.html",
+        "search.js",
+    ]
     assert "Submodules" not in page and "plan valid: 2 steps reach the goal" in page
 
 
 def _api_section() -> str:
     """The API page's walk-through: its first part, up to the reference's build command."""
     text = (ROOT / "docs" / "api.md").read_text()
-    return text[:text.index("\n## Cross-checking planners")]
+    return text[: text.index("\n## Cross-checking planners")]
 
 
 def _plugin_section() -> str:
     text = (ROOT / "docs" / "api.md").read_text()
-    return text[text.index("\n## Cross-checking planners"):]
+    return text[text.index("\n## Cross-checking planners") :]
 
 
 def _fenced(section: str, language: str) -> list[str]:
@@ -250,22 +318,26 @@ def _fenced(section: str, language: str) -> list[str]:
 
 
 def test_the_api_page_python_example_runs_as_written(monkeypatch, capsys):
-    walk_through, = _fenced(_api_section(), "python")
+    (walk_through,) = _fenced(_api_section(), "python")
     monkeypatch.chdir(ROOT)
     exec(compile(walk_through, "docs/api.md", "exec"), {})
     printed = capsys.readouterr().out
-    for comment in ("solved 4 4", "plan valid: 4 steps reach the goal", "12.4",
-                    "['MOVE(b6,b3,p4)', 'MOVE(b8,b5,p5)'"):
+    for comment in (
+        "solved 4 4",
+        "plan valid: 4 steps reach the goal",
+        "12.4",
+        "['MOVE(b6,b3,p4)', 'MOVE(b8,b5,p5)'",
+    ):
         assert comment in printed
     assert "def test_mine(bwplan_crosscheck)" in _fenced(_plugin_section(), "python")[0]
 
 
-
 def test_the_readme_python_example_runs_as_written(monkeypatch, capsys):
-    example, = _fenced((ROOT / "README.md").read_text(), "python")
+    (example,) = _fenced((ROOT / "README.md").read_text(), "python")
     monkeypatch.chdir(ROOT)
     exec(compile(example, "README.md", "exec"), {})
     assert "['MOVE(b6,b3,p4)', 'MOVE(b8,b5,p5)'" in capsys.readouterr().out
+
 
 @pytest.mark.crosscheck
 def test_the_api_page_plugin_examples_run_as_written(pytester):
@@ -274,10 +346,12 @@ def test_the_api_page_plugin_examples_run_as_written(pytester):
     import shutil
 
     shutil.copytree(PROBLEMS, pytester.path / "problems")
-    fixture_example, = _fenced(_plugin_section(), "python")
+    (fixture_example,) = _fenced(_plugin_section(), "python")
     pytester.makepyfile(test_readme=fixture_example)
     pytester.runpytest_subprocess("test_readme.py", timeout=600).assert_outcomes(passed=1)
-    commands = [line.split("  #")[0].split() for line in _fenced(_plugin_section(), "sh")[0].splitlines()]
+    commands = [
+        line.split("  #")[0].split() for line in _fenced(_plugin_section(), "sh")[0].splitlines()
+    ]
     assert [command[:2] for command in commands] == [["pytest", "--bwplan-crosscheck"]] * 2
     for command in commands:
         pytester.runpytest_subprocess(*command[1:], timeout=600).assert_outcomes(passed=5)

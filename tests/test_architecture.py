@@ -5,6 +5,7 @@ edge; the walk reads the source with `ast`, so lazy imports count too (those und
 TYPE_CHECKING:` do not: they never run). The start-up rule
 reads module-level imports only: those are what `bwplan` pays for before a command runs.
 """
+
 import ast
 from pathlib import Path
 
@@ -41,8 +42,11 @@ def _imports(path: Path, top_level_only: bool = False) -> set[str]:
 
 
 def _is_type_checking(node: ast.AST) -> bool:
-    return (isinstance(node, ast.If) and isinstance(node.test, ast.Name)
-            and node.test.id == "TYPE_CHECKING")
+    return (
+        isinstance(node, ast.If)
+        and isinstance(node.test, ast.Name)
+        and node.test.id == "TYPE_CHECKING"
+    )
 
 
 def _run_time(tree: ast.Module):
@@ -65,8 +69,12 @@ def _top_level(tree: ast.Module):
             if not _is_type_checking(node):
                 pending += node.body + node.orelse
         elif isinstance(node, ast.Try):
-            pending += node.body + node.orelse + node.finalbody + [
-                statement for handler in node.handlers for statement in handler.body]
+            pending += (
+                node.body
+                + node.orelse
+                + node.finalbody
+                + [statement for handler in node.handlers for statement in handler.body]
+            )
         else:
             yield node
 
@@ -87,15 +95,30 @@ ON_IMPORT = {_module_name(p): _imports(p, top_level_only=True) for p in PACKAGE.
 
 # The heavy packages, each behind an extra, and the parts allowed to import them (lazily,
 # where a command needs them).
-HEAVY = {"ortools": ("blockworld.hrc",),
-         "matplotlib": ("blockworld.tree", "blockworld.hrc", "blockworld.bench",
-                        "blockworld.task.colours"),
-         "starlette": ("blockworld.cell",), "uvicorn": ("blockworld.cell",),
-         "asyncua": ("blockworld.cell",), "cv2": ("blockworld.observe",),
-         "dask": ("blockworld.bench",), "distributed": ("blockworld.bench",)}
+HEAVY = {
+    "ortools": ("blockworld.hrc",),
+    "matplotlib": (
+        "blockworld.tree",
+        "blockworld.hrc",
+        "blockworld.bench",
+        "blockworld.task.colours",
+    ),
+    "starlette": ("blockworld.cell",),
+    "uvicorn": ("blockworld.cell",),
+    "asyncua": ("blockworld.cell",),
+    "cv2": ("blockworld.observe",),
+    "dask": ("blockworld.bench",),
+    "distributed": ("blockworld.bench",),
+}
 # Parts that use the public layer (api, results); everything else lies beneath it.
-FRONT_ENDS = ("blockworld.cli", "blockworld.cell", "blockworld.testing", "blockworld.bench",
-              "blockworld.observe", "blockworld.__main__")
+FRONT_ENDS = (
+    "blockworld.cli",
+    "blockworld.cell",
+    "blockworld.testing",
+    "blockworld.bench",
+    "blockworld.observe",
+    "blockworld.__main__",
+)
 
 
 def test_the_root_holds_the_public_layer_and_the_parts_only():
@@ -108,7 +131,9 @@ def test_no_part_or_root_module_has_the_name_of_a_public_function():
     # importing it would rebind `bw.NAME` to the module
     import blockworld.api
 
-    names = {p.stem for p in PACKAGE.glob("*.py")} | {p.parent.name for p in PACKAGE.glob("*/__init__.py")}
+    names = {p.stem for p in PACKAGE.glob("*.py")} | {
+        p.parent.name for p in PACKAGE.glob("*/__init__.py")
+    }
     assert names & set(blockworld.api.__all__) == set()
 
 
@@ -118,8 +143,11 @@ def _public_types(path: Path) -> set[str]:
     for node in ast.parse(path.read_text()).body:
         if isinstance(node, ast.ClassDef):
             names.add(node.name)
-        elif isinstance(node, ast.Assign) and len(node.targets) == 1 \
-                and isinstance(node.targets[0], ast.Name):
+        elif (
+            isinstance(node, ast.Assign)
+            and len(node.targets) == 1
+            and isinstance(node.targets[0], ast.Name)
+        ):
             names.add(node.targets[0].id)
     return {n for n in names if n[:1].isupper() and not n.isupper()}
 
@@ -134,8 +162,14 @@ def test_one_word_one_thing_no_two_modules_define_a_type_of_one_name():
 
 def test_only_the_front_ends_use_the_public_layer():
     layer = ("blockworld.api", "blockworld.results")
-    users = sorted({a for a, b in GRAPH.edges if any(_within(b, x) for x in layer)
-                    and not any(_within(a, x) for x in layer + FRONT_ENDS + ("blockworld",))})
+    users = sorted(
+        {
+            a
+            for a, b in GRAPH.edges
+            if any(_within(b, x) for x in layer)
+            and not any(_within(a, x) for x in layer + FRONT_ENDS + ("blockworld",))
+        }
+    )
     assert users == []
 
 
@@ -147,9 +181,12 @@ def test_the_result_types_and_errors_stand_alone():
 
 @pytest.mark.parametrize("package", sorted(HEAVY))
 def test_a_heavy_package_is_imported_only_by_its_parts(package):
-    found = sorted(name for name, targets in RAW.items()
-                   if any(_within(t, package) for t in targets)
-                   and not any(_within(name, part) for part in HEAVY[package]))
+    found = sorted(
+        name
+        for name, targets in RAW.items()
+        if any(_within(t, package) for t in targets)
+        and not any(_within(name, part) for part in HEAVY[package])
+    )
     assert found == []
 
 
@@ -192,38 +229,113 @@ def test_no_circle_between_parts():
 
 def test_nothing_imports_cli():
     # `python -m blockworld` (__main__) is the command line's other door, not a library module
-    offenders = [a for a, b in GRAPH.edges if _within(b, "blockworld.cli")
-                 and not _within(a, "blockworld.cli") and a != "blockworld.__main__"]
+    offenders = [
+        a
+        for a, b in GRAPH.edges
+        if _within(b, "blockworld.cli")
+        and not _within(a, "blockworld.cli")
+        and a != "blockworld.__main__"
+    ]
     assert offenders == []
 
 
-@pytest.mark.parametrize("part, forbidden", [
-    ("blockworld.search", ("networkx", "matplotlib", "unified_planning", "blockworld.cell",
-                           "blockworld.tree", "blockworld.cli", "bwplan_up")),
-    ("blockworld.pddl", ("blockworld.task", "blockworld.search",
-                         "blockworld.heuristics", "blockworld.planners", "blockworld.tree",
-                         "blockworld.hrc", "blockworld.cell", "blockworld.bench", "blockworld.cli",
-                         "blockworld.api", "blockworld.registry")),
-    ("blockworld.hrc", ("blockworld.cell", "blockworld.cli", "blockworld.bench")),
-    ("blockworld.task", ("blockworld.search", "blockworld.heuristics", "blockworld.planners",
-                         "blockworld.tree", "blockworld.hrc", "blockworld.cell", "blockworld.bench",
-                         "blockworld.cli", "blockworld.registry")),
-    ("blockworld.storage", ("blockworld.task", "blockworld.pddl", "blockworld.search",
-                            "blockworld.hrc", "blockworld.cell", "blockworld.registry")),
-    ("blockworld.heuristics", ("blockworld.search", "blockworld.planners", "blockworld.cli",
-                               "networkx", "matplotlib")),
-    # observers know the task model and the cell file, not the executive
-    ("blockworld.observe", ("blockworld.cell", "blockworld.cli", "blockworld.search",
-                            "blockworld.planners", "blockworld.tree", "blockworld.bench")),
-])
+@pytest.mark.parametrize(
+    "part, forbidden",
+    [
+        (
+            "blockworld.search",
+            (
+                "networkx",
+                "matplotlib",
+                "unified_planning",
+                "blockworld.cell",
+                "blockworld.tree",
+                "blockworld.cli",
+                "bwplan_up",
+            ),
+        ),
+        (
+            "blockworld.pddl",
+            (
+                "blockworld.task",
+                "blockworld.search",
+                "blockworld.heuristics",
+                "blockworld.planners",
+                "blockworld.tree",
+                "blockworld.hrc",
+                "blockworld.cell",
+                "blockworld.bench",
+                "blockworld.cli",
+                "blockworld.api",
+                "blockworld.registry",
+            ),
+        ),
+        ("blockworld.hrc", ("blockworld.cell", "blockworld.cli", "blockworld.bench")),
+        (
+            "blockworld.task",
+            (
+                "blockworld.search",
+                "blockworld.heuristics",
+                "blockworld.planners",
+                "blockworld.tree",
+                "blockworld.hrc",
+                "blockworld.cell",
+                "blockworld.bench",
+                "blockworld.cli",
+                "blockworld.registry",
+            ),
+        ),
+        (
+            "blockworld.storage",
+            (
+                "blockworld.task",
+                "blockworld.pddl",
+                "blockworld.search",
+                "blockworld.hrc",
+                "blockworld.cell",
+                "blockworld.registry",
+            ),
+        ),
+        (
+            "blockworld.heuristics",
+            (
+                "blockworld.search",
+                "blockworld.planners",
+                "blockworld.cli",
+                "networkx",
+                "matplotlib",
+            ),
+        ),
+        # observers know the task model and the cell file, not the executive
+        (
+            "blockworld.observe",
+            (
+                "blockworld.cell",
+                "blockworld.cli",
+                "blockworld.search",
+                "blockworld.planners",
+                "blockworld.tree",
+                "blockworld.bench",
+            ),
+        ),
+    ],
+)
 def test_part_does_not_import(part, forbidden):
-    found = sorted((name, target) for name, targets in RAW.items() if _within(name, part)
-                   for target in targets if any(_within(target, f) for f in forbidden))
+    found = sorted(
+        (name, target)
+        for name, targets in RAW.items()
+        if _within(name, part)
+        for target in targets
+        if any(_within(target, f) for f in forbidden)
+    )
     assert found == []
 
 
 def test_blockworld_never_imports_plugins():
-    assert sorted(n for n, targets in RAW.items() if any(_within(t, "bwplan_up") for t in targets)) == []
+    assert (
+        sorted(n for n, targets in RAW.items() if any(_within(t, "bwplan_up") for t in targets))
+        == []
+    )
 
 
 def test_every_folder_says_what_it_is():
@@ -231,13 +343,18 @@ def test_every_folder_says_what_it_is():
         doc = ast.get_docstring(ast.parse(init.read_text()))
         assert doc, f"{init.relative_to(PACKAGE.parent)} has no docstring"
         if init.parent != PACKAGE:
-            assert "import" in doc, f"{init.relative_to(PACKAGE.parent)} does not say what it may import"
+            assert "import" in doc, (
+                f"{init.relative_to(PACKAGE.parent)} does not say what it may import"
+            )
 
 
 def test_nothing_in_the_library_imports_the_test_aids():
     # blockworld.testing (the cross-check, the pytest plugin) sits on the library, not in it
-    offenders = [a for a, b in GRAPH.edges if _within(b, "blockworld.testing")
-                 and not _within(a, "blockworld.testing")]
+    offenders = [
+        a
+        for a, b in GRAPH.edges
+        if _within(b, "blockworld.testing") and not _within(a, "blockworld.testing")
+    ]
     assert offenders == []
 
 

@@ -4,6 +4,7 @@ The static cases and their exact messages are in bad_inputs/expected.toml; the h
 (10 MB, 50,000-deep nesting) are generated here. Each runs in a fresh process with a memory
 ceiling and a time-out, so a hang or a memory blow-up fails the test instead of the machine.
 """
+
 import resource
 import subprocess
 import sys
@@ -26,9 +27,21 @@ def _ceiling():
 def run_bad(args, cwd, out_dir):
     """Run bwplan; for `run`, ask for a plan and a tree file in out_dir that must never appear."""
     if args[0] == "run":
-        args = [*args, "--plan-file", str(out_dir / "sas_plan"), "--tree", str(out_dir / "tree.json")]
-    return subprocess.run([sys.executable, "-m", "blockworld", *args], capture_output=True,
-                          text=True, cwd=cwd, timeout=120, preexec_fn=_ceiling)
+        args = [
+            *args,
+            "--plan-file",
+            str(out_dir / "sas_plan"),
+            "--tree",
+            str(out_dir / "tree.json"),
+        ]
+    return subprocess.run(
+        [sys.executable, "-m", "blockworld", *args],
+        capture_output=True,
+        text=True,
+        cwd=cwd,
+        timeout=120,
+        preexec_fn=_ceiling,
+    )
 
 
 def assert_clean_input_error(out, error, out_dir):
@@ -61,8 +74,10 @@ def test_the_valid_base_of_the_corpus_is_valid(tmp_path):
     assert sorted(p.name for p in tmp_path.iterdir()) == ["sas_plan", "tree.json"]
 
 
-HEAD = ("(define (problem deep)\n  (:domain blockworld)\n  (:objects b1 - block p1 - place)\n"
-        "  (:init (above p1 b1))\n  (:goal ")
+HEAD = (
+    "(define (problem deep)\n  (:domain blockworld)\n  (:objects b1 - block p1 - place)\n"
+    "  (:init (above p1 b1))\n  (:goal "
+)
 DEPTH = 50_000
 
 
@@ -76,12 +91,16 @@ def _deep(keyword: str) -> tuple[str, str]:
 GENERATED = {
     "deep-not.pddl": lambda: _deep("not"),
     "deep-and.pddl": lambda: _deep("and"),
-    "deep-brackets.pddl": lambda: ("(" * DEPTH + ")" * DEPTH,
-                                   f"1:{MAX_NESTING + 1}: brackets nested more than {MAX_NESTING} deep"),
+    "deep-brackets.pddl": lambda: (
+        "(" * DEPTH + ")" * DEPTH,
+        f"1:{MAX_NESTING + 1}: brackets nested more than {MAX_NESTING} deep",
+    ),
     # 10 MB of well-formed facts: refused by size before anything is parsed.
-    "ten-mb.pddl": lambda: (HEAD.replace("(above p1 b1)", "(above p1 b1)\n" + "(free p1)\n" * 1_000_000)
-                            + "(above p1 b1))\n", "file is larger than 8 MB, the most bwplan reads "
-                            "(is it the right file?)"),
+    "ten-mb.pddl": lambda: (
+        HEAD.replace("(above p1 b1)", "(above p1 b1)\n" + "(free p1)\n" * 1_000_000)
+        + "(above p1 b1))\n",
+        "file is larger than 8 MB, the most bwplan reads (is it the right file?)",
+    ),
 }
 
 
@@ -98,37 +117,64 @@ def test_generated_bad_input(name, tmp_path):
 
 def test_deep_nesting_in_a_domain_and_a_huge_plan_file(tmp_path):
     domain = (CORPUS.parent.parent / "domain" / "blockworld.pddl").read_text()
-    deep = domain.replace("(free ?x) (free ?z)", "(not " * DEPTH + "(free ?x)" + ")" * DEPTH + " (free ?z)")
+    deep = domain.replace(
+        "(free ?x) (free ?z)", "(not " * DEPTH + "(free ?x)" + ")" * DEPTH + " (free ?z)"
+    )
     (tmp_path / "deep-domain.pddl").write_text(deep)
-    line = deep[:deep.index("(not ")].count("\n") + 1
-    column = deep.index("(not ") - deep.rindex("\n", 0, deep.index("(not ")) + len("(not ") * (MAX_NESTING - 3)
+    line = deep[: deep.index("(not ")].count("\n") + 1
+    column = (
+        deep.index("(not ")
+        - deep.rindex("\n", 0, deep.index("(not "))
+        + len("(not ") * (MAX_NESTING - 3)
+    )
     (tmp_path / "out").mkdir()
-    out = run_bad(["run", str(CORPUS / "valid-towers.pddl"), "--domain", "deep-domain.pddl"],
-                  tmp_path, tmp_path / "out")
+    out = run_bad(
+        ["run", str(CORPUS / "valid-towers.pddl"), "--domain", "deep-domain.pddl"],
+        tmp_path,
+        tmp_path / "out",
+    )
     assert out.returncode == 3
-    assert out.stderr.splitlines()[0] == (f"bwplan: error: deep-domain.pddl:{line}:{column}: "
-                                          f"brackets nested more than {MAX_NESTING} deep")
+    assert out.stderr.splitlines()[0] == (
+        f"bwplan: error: deep-domain.pddl:{line}:{column}: "
+        f"brackets nested more than {MAX_NESTING} deep"
+    )
     (tmp_path / "huge.plan").write_text("(move b2 b1 p2)\n" * 700_000)
-    out = run_bad(["validate", str(CORPUS / "valid-towers.pddl"), "huge.plan"], tmp_path, tmp_path / "out")
+    out = run_bad(
+        ["validate", str(CORPUS / "valid-towers.pddl"), "huge.plan"], tmp_path, tmp_path / "out"
+    )
     assert out.returncode == 3
-    assert out.stderr.splitlines() == ["bwplan: error: huge.plan: file is larger than 8 MB, "
-                                       "the most bwplan reads (is it the right file?)"]
+    assert out.stderr.splitlines() == [
+        "bwplan: error: huge.plan: file is larger than 8 MB, "
+        "the most bwplan reads (is it the right file?)"
+    ]
 
 
 ENDLESS = "/dev/zero"  # an endless file: each reader must stop at its cap, not read it all
 
 
 @pytest.mark.skipif(not Path(ENDLESS).exists(), reason="no /dev/zero")
-@pytest.mark.parametrize("args, error", [
-    (["assign", "valid-towers.pddl", "--cell", ENDLESS], "cell file is larger than 1 MB"),
-    (["report", ENDLESS], "event log is larger than 64 MB"),
-    (["execute", "valid-towers.pddl", "--exit-when-done", "--cell", ENDLESS], "cell file is larger than 1 MB"),
-    (["execute", "valid-towers.pddl", "--exit-when-done", "--log", ENDLESS, "--resume"],
-     "event log is larger than 64 MB"),
-    (["execute", "valid-towers.pddl", "--exit-when-done", "--token-file", ENDLESS],
-     "token file is larger than 64 KB"),
-], ids=["assign-cell", "report-log", "execute-cell", "execute-resume-log", "execute-token-file"])
+@pytest.mark.parametrize(
+    "args, error",
+    [
+        (["assign", "valid-towers.pddl", "--cell", ENDLESS], "cell file is larger than 1 MB"),
+        (["report", ENDLESS], "event log is larger than 64 MB"),
+        (
+            ["execute", "valid-towers.pddl", "--exit-when-done", "--cell", ENDLESS],
+            "cell file is larger than 1 MB",
+        ),
+        (
+            ["execute", "valid-towers.pddl", "--exit-when-done", "--log", ENDLESS, "--resume"],
+            "event log is larger than 64 MB",
+        ),
+        (
+            ["execute", "valid-towers.pddl", "--exit-when-done", "--token-file", ENDLESS],
+            "token file is larger than 64 KB",
+        ),
+    ],
+    ids=["assign-cell", "report-log", "execute-cell", "execute-resume-log", "execute-token-file"],
+)
 def test_an_endless_cell_file_log_or_token_file_is_refused_by_its_size(args, error, tmp_path):
     out = run_bad(args, CORPUS, tmp_path)
-    assert_clean_input_error(out, f"{ENDLESS}: {error}, the most bwplan reads (is it the right file?)",
-                             tmp_path)
+    assert_clean_input_error(
+        out, f"{ENDLESS}: {error}, the most bwplan reads (is it the right file?)", tmp_path
+    )

@@ -1,15 +1,18 @@
 """The reader's bounds: nesting at the limit works everywhere, beyond it is a clean error."""
+
 import pytest
 
 from blockworld.errors import InputError, ParseError
-from blockworld.task.ground import builtin_domain
 from blockworld.pddl.bounds import MAX_INPUT_BYTES, MAX_NESTING, MAX_SHOWN, context_line
 from blockworld.pddl.check import check_problem
 from blockworld.pddl.syntax import parse_pddl, read_text
+from blockworld.task.ground import builtin_domain
 from blockworld.task.plan import Plan, validate
 
-HEAD = ("(define (problem deep) (:domain blockworld) (:objects b1 - block p1 p2 - place)\n"
-        " (:init (above p1 b1))\n (:goal ")
+HEAD = (
+    "(define (problem deep) (:domain blockworld) (:objects b1 - block p1 p2 - place)\n"
+    " (:init (above p1 b1))\n (:goal "
+)
 
 
 def nested(keyword: str, depth: int) -> str:
@@ -24,7 +27,9 @@ def test_nesting_at_the_limit_goes_through_every_stage(keyword):
     # Equality, hash and repr of the nested dataclasses recurse once or twice per level.
     assert problem == parse_pddl(nested(keyword, MAX_NESTING))
     assert hash(problem) == hash(parse_pddl(nested(keyword, MAX_NESTING)))
-    assert repr(problem).count(keyword.capitalize() + "(") == (MAX_NESTING - 3 if keyword == "not" else 1)
+    assert repr(problem).count(keyword.capitalize() + "(") == (
+        MAX_NESTING - 3 if keyword == "not" else 1
+    )
     check_problem(problem, builtin_domain())
     verdict = validate(builtin_domain(), problem, Plan(()))
     # An even number of negations of a true fact holds; an odd number does not.

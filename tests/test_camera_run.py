@@ -2,15 +2,15 @@
 
 Each test writes a folder of frames of known truth (the frame generator, 640 x 360), which the
 folder source plays at the cell's 10 frames per second, and runs `bwplan execute` on it."""
+
 from __future__ import annotations
 
 import time
 
 import pytest
-
+from browser_helpers import CHROMEDRIVER, CHROMIUM
 from camera_helpers import CELL, PROBLEM, experiment, moved, write_frames
 from cell_helpers import Cell, events, run_bwplan
-from browser_helpers import CHROMEDRIVER, CHROMIUM
 from test_cell_screen import browser, text  # noqa: F401  (the fixture)
 
 if CHROMIUM and CHROMEDRIVER:
@@ -39,8 +39,17 @@ def test_a_misplaced_block_is_flagged_and_replanned(tmp_path, request):
     wrong = moved(world, task.initial, "b6", "p5")
     write_frames(tmp_path / "frames", painter, [(task.initial, 20), (wrong, 60)])
     log = tmp_path / "run.jsonl"
-    cell = Cell(PROBLEM, "--cell", CELL, "--policy", "human", "--observe", f"camera:{tmp_path / 'frames'}",
-                "--log", log)
+    cell = Cell(
+        PROBLEM,
+        "--cell",
+        CELL,
+        "--policy",
+        "human",
+        "--observe",
+        f"camera:{tmp_path / 'frames'}",
+        "--log",
+        log,
+    )
     try:
         replanned = _wait_event(log, lambda e: e["event"] == "replanned")
         deviation = next(e for e in events(log) if e["event"] == "deviation")
@@ -51,14 +60,18 @@ def test_a_misplaced_block_is_flagged_and_replanned(tmp_path, request):
         if CHROMIUM and CHROMEDRIVER:
             browser = request.getfixturevalue("browser")
             browser.get(cell.url)
-            WebDriverWait(browser, 30).until(lambda d: "block b6 is on p5, not on p4" in text(d, "note"))
+            WebDriverWait(browser, 30).until(
+                lambda d: "block b6 is on p5, not on p4" in text(d, "note")
+            )
             assert "alert" in browser.find_element(By.ID, "note").get_attribute("class")
         observed = [e for e in events(log) if e["event"] == "observed"]
         assert [e["by"] for e in observed] == ["camera", "camera"] and observed[0]["matches"]
         latency = replanned["t"] - observed[-1]["seen_at"]
-        print(f"misplaced block: first frame showing it -> replanned: {latency * 1000:.0f} ms "
-              f"(seen {(observed[-1]['t'] - observed[-1]['seen_at']) * 1000:.0f} ms after it)")
-        assert 0 <= latency < 30      # bounded generously: the figure is reported, not asserted
+        print(
+            f"misplaced block: first frame showing it -> replanned: {latency * 1000:.0f} ms "
+            f"(seen {(observed[-1]['t'] - observed[-1]['seen_at']) * 1000:.0f} ms after it)"
+        )
+        assert 0 <= latency < 30  # bounded generously: the figure is reported, not asserted
     finally:
         cell.stop()
 
@@ -66,19 +79,32 @@ def test_a_misplaced_block_is_flagged_and_replanned(tmp_path, request):
 def test_a_done_press_counts_when_the_camera_sees_it(tmp_path):
     task, _, painter = experiment()
     world = task.world
-    after = moved(world, task.initial, "b6", "p4")      # step 1 of the plan, done
+    after = moved(world, task.initial, "b6", "p4")  # step 1 of the plan, done
     write_frames(tmp_path / "frames", painter, [(task.initial, 60), (after, 200)])
     log = tmp_path / "run.jsonl"
-    cell = Cell(PROBLEM, "--cell", CELL, "--policy", "human", "--observe", f"camera:{tmp_path / 'frames'}",
-                "--confirm", "camera", "--log", log)
+    cell = Cell(
+        PROBLEM,
+        "--cell",
+        CELL,
+        "--policy",
+        "human",
+        "--observe",
+        f"camera:{tmp_path / 'frames'}",
+        "--confirm",
+        "camera",
+        "--log",
+        log,
+    )
     try:
         _wait_event(log, lambda e: e["event"] == "observed")
-        if cell.state()["camera"] == dict(zip("BP", _vectors(world, task.initial))):
+        if cell.state()["camera"] == dict(zip("BP", _vectors(world, task.initial), strict=False)):
             status, body = cell.request("POST", "/api/steps/1/done", {})
             assert status == 409, body
-            assert body["error"] == "the camera does not see step 1 done: block b6 is on b3, not on p4"
+            assert (
+                body["error"] == "the camera does not see step 1 done: block b6 is on b3, not on p4"
+            )
         _wait_event(log, lambda e: e["event"] == "observed" and e.get("under_way"))
-        assert cell.state()["status"] == "running"       # under way is no deviation
+        assert cell.state()["status"] == "running"  # under way is no deviation
         status, body = cell.request("POST", "/api/steps/1/done", {})
         assert status == 200, body
         assert body["steps"][0]["status"] == "done" and body["plan_version"] == 1
@@ -89,19 +115,34 @@ def test_a_done_press_counts_when_the_camera_sees_it(tmp_path):
 
 def _vectors(world, state):
     entries = list(world.decode(state))
-    return entries[:world.n], entries[world.n:]
+    return entries[: world.n], entries[world.n :]
 
 
 def test_the_run_starts_from_what_the_camera_sees(tmp_path):
     task, _, painter = experiment()
     world = task.world
-    start = moved(world, moved(world, task.initial, "b6", "p4"), "b8", "p5")   # two moves done
+    start = moved(world, moved(world, task.initial, "b6", "p4"), "b8", "p5")  # two moves done
     write_frames(tmp_path / "frames", painter, [(start, 40)])
     log = tmp_path / "run.jsonl"
-    cell = Cell(PROBLEM, "--cell", CELL, "--observe", f"camera:{tmp_path / 'frames'}", "--start-from",
-                "camera", "--policy", "human", "--log", log, timeout=90)
+    cell = Cell(
+        PROBLEM,
+        "--cell",
+        CELL,
+        "--observe",
+        f"camera:{tmp_path / 'frames'}",
+        "--start-from",
+        "camera",
+        "--policy",
+        "human",
+        "--log",
+        log,
+        timeout=90,
+    )
     try:
-        assert "start from the camera: p1: b1 b4 b7 b9   p2: b2 b5   p3: b3   p4: b6   p5: b8" in cell.output
+        assert (
+            "start from the camera: p1: b1 b4 b7 b9   p2: b2 b5   p3: b3   p4: b6   p5: b8"
+            in cell.output
+        )
         assert any("(2 moves, planner astar)" in line for line in cell.output)
         started = events(log)[0]
         assert world.encode(started["B"] + started["P"]) == start
@@ -115,5 +156,7 @@ def test_the_run_starts_from_what_the_camera_sees(tmp_path):
 def test_confirm_and_start_from_need_an_observer():
     done = run_bwplan("execute", PROBLEM, "--confirm", "camera", "--http", "127.0.0.1:0")
     assert done.returncode == 2 and "--confirm camera needs --observe camera:SOURCE" in done.stderr
-    done = run_bwplan("execute", PROBLEM, "--observe", "camera:/no/such/folder", "--http", "127.0.0.1:0")
+    done = run_bwplan(
+        "execute", PROBLEM, "--observe", "camera:/no/such/folder", "--http", "127.0.0.1:0"
+    )
     assert done.returncode == 3 and "has no [camera] table" in done.stderr

@@ -1,9 +1,10 @@
 """The cell executive in process: dispatch, the log, deviations, refusals, problems, drops."""
+
 import asyncio
 import json
-from dataclasses import replace
 
 import pytest
+from cell_helpers import EXPERIMENT
 
 from blockworld.cell.errors import BadRequest, NotActive, NotPhysical, UnknownStep
 from blockworld.cell.executive import Executive, Settings, sha256_of
@@ -12,21 +13,28 @@ from blockworld.cell.planning import schedule_for
 from blockworld.cell.robots.base import RobotOptions
 from blockworld.cell.state import task_from
 from blockworld.hrc.cellfile import default_cell_file, parse_cell_file
-from blockworld.task.plan import Plan, validate_task
 from blockworld.pddl.model import PlanStep
 from blockworld.registry.entries import ROBOTS
 from blockworld.task.load import load_task
+from blockworld.task.plan import Plan, validate_task
 
-from cell_helpers import EXPERIMENT
 
-
-def make(tmp_path, policy="trial1", operator="sim", speed=200.0, cell=None, seed=None, name="run.jsonl"):
+def make(
+    tmp_path, policy="trial1", operator="sim", speed=200.0, cell=None, seed=None, name="run.jsonl"
+):
     task = load_task(EXPERIMENT)
     cell = cell or default_cell_file()
-    settings = Settings(str(EXPERIMENT), sha256_of(EXPERIMENT), policy=policy, operator=operator,
-                        speed=speed, seed=seed)
-    robot = ROBOTS.get("sim").create(RobotOptions(speed=speed, seed=seed,
-                                                  drop_probability=cell.agents["robot"].drop_probability))
+    settings = Settings(
+        str(EXPERIMENT),
+        sha256_of(EXPERIMENT),
+        policy=policy,
+        operator=operator,
+        speed=speed,
+        seed=seed,
+    )
+    robot = ROBOTS.get("sim").create(
+        RobotOptions(speed=speed, seed=seed, drop_probability=cell.agents["robot"].drop_probability)
+    )
     executive = Executive(task, cell, settings, robot, EventLog(tmp_path / name))
     executive.begin(schedule_for(task, "astar", "paper", policy, cell, 1))
     return executive
@@ -46,6 +54,7 @@ def test_sim_run_reaches_the_goal_each_step_once_in_order(tmp_path):
         status = await executive.run()
         await executive.close()
         return executive, status
+
     executive, status = run(main())
     assert status == "completed"
     assert executive.task.goal.satisfied_by(executive.world, executive.state)
@@ -65,9 +74,13 @@ def test_refusals_change_nothing_and_log_nothing(tmp_path):
         runner = asyncio.create_task(executive.run())
         while not executive.schedule.steps[0].status == "active":
             await asyncio.sleep(0.01)
-        before = (tmp_path / "run.jsonl").read_bytes(), executive.state, executive.snapshot()["steps"]
+        before = (
+            (tmp_path / "run.jsonl").read_bytes(),
+            executive.state,
+            executive.snapshot()["steps"],
+        )
         with pytest.raises(NotActive):
-            await executive.done(2)          # waiting, not active
+            await executive.done(2)  # waiting, not active
         with pytest.raises(NotActive):
             await executive.done(2)
         with pytest.raises(UnknownStep):
@@ -75,7 +88,7 @@ def test_refusals_change_nothing_and_log_nothing(tmp_path):
         with pytest.raises(BadRequest):
             await executive.done("1")
         with pytest.raises(BadRequest):
-            await executive.observe([0] * 8, [0] * 5)               # wrong length
+            await executive.observe([0] * 8, [0] * 5)  # wrong length
         with pytest.raises(BadRequest):
             await executive.observe([4, 5, 6, 7, 8, 0, 9, 0, True], [1, 2, 3, 0, 0])
         with pytest.raises(NotPhysical, match="stands on nothing"):
@@ -87,15 +100,20 @@ def test_refusals_change_nothing_and_log_nothing(tmp_path):
         with pytest.raises(BadRequest):
             await executive.problem(1, "")
         with pytest.raises(NotActive):
-            await executive.problem(2, "stuck")   # not active
-        after = (tmp_path / "run.jsonl").read_bytes(), executive.state, executive.snapshot()["steps"]
+            await executive.problem(2, "stuck")  # not active
+        after = (
+            (tmp_path / "run.jsonl").read_bytes(),
+            executive.state,
+            executive.snapshot()["steps"],
+        )
         assert after == before
         await executive.done(1)
         with pytest.raises(NotActive):
-            await executive.done(1)               # the second press
+            await executive.done(1)  # the second press
         assert dones(tmp_path / "run.jsonl") == [(1, 1)]
         runner.cancel()
         await executive.close()
+
     run(main())
 
 
@@ -109,6 +127,7 @@ def test_observed_equal_state_changes_nothing(tmp_path):
         assert state["plan_version"] == 1 and state["active"] == [1]
         runner.cancel()
         await executive.close()
+
     run(main())
     kinds = [e["event"] for e in read_events(tmp_path / "run.jsonl")[0]]
     assert "deviation" not in kinds and "observed" in kinds
@@ -116,48 +135,67 @@ def test_observed_equal_state_changes_nothing(tmp_path):
 
 def test_deviation_block_6_on_place_5_replans_and_completes(tmp_path):
     """The operator puts block 6 on place 5 instead of place 4; the observed state says so."""
+
     async def main():
         executive = make(tmp_path, operator="screen", speed=500)
         runner = asyncio.create_task(executive.run())
         while executive.schedule.steps[0].status != "active":
             await asyncio.sleep(0.01)
-        wrong_b = [4, 5, 0, 7, 8, 0, 9, 0, 0]   # b3 is free: b6 left it
-        wrong_p = [1, 2, 3, 0, 6]               # b6 on place 5
+        wrong_b = [4, 5, 0, 7, 8, 0, 9, 0, 0]  # b3 is free: b6 left it
+        wrong_p = [1, 2, 3, 0, 6]  # b6 on place 5
         state = await executive.observe(wrong_b, wrong_p)
         assert state["plan_version"] == 2 and state["B"] == wrong_b and state["P"] == wrong_p
         schedule = executive.schedule
-        plan = Plan(tuple(PlanStep("move", (s.action.block, s.action.source, s.action.target))
-                          for s in schedule.steps))
+        plan = Plan(
+            tuple(
+                PlanStep("move", (s.action.block, s.action.source, s.action.target))
+                for s in schedule.steps
+            )
+        )
         observed_task = task_from(executive.task, executive.world.encode(wrong_b + wrong_p))
         assert validate_task(observed_task, plan).valid
         while executive.status != "completed":
-            active = [s for s in executive.schedule.steps if s.status == "active" and s.agent == "human"]
+            active = [
+                s for s in executive.schedule.steps if s.status == "active" and s.agent == "human"
+            ]
             if active:
                 await executive.done(active[0].index)
             await asyncio.sleep(0.01)
         await runner
         await executive.close()
         return executive
+
     executive = run(main())
     assert executive.task.goal.satisfied_by(executive.world, executive.state)
     events = read_events(tmp_path / "run.jsonl")[0]
     kinds = [e["event"] for e in events]
-    assert kinds.count("deviation") == 1 and kinds.count("replanned") == 1 and kinds[-1] == "completed"
+    assert (
+        kinds.count("deviation") == 1 and kinds.count("replanned") == 1 and kinds[-1] == "completed"
+    )
     deviation = events[kinds.index("deviation")]
     assert deviation["expected"]["P"] == [1, 2, 3, 0, 0]
     assert all(v == 2 for v, _ in dones(tmp_path / "run.jsonl"))
 
 
 def test_unreachable_after_deviation_fails_the_run(tmp_path, write):
-    problem = write("two.pddl", """(define (problem two) (:domain blockworld)
+    problem = write(
+        "two.pddl",
+        """(define (problem two) (:domain blockworld)
       (:objects b1 b2 - block p1 p2 - place)
       (:init (above p1 b1) (above p2 b2))
-      (:goal (and (above p1 b1) (above b1 b2))))""")
+      (:goal (and (above p1 b1) (above b1 b2))))""",
+    )
+
     async def main():
         task = load_task(problem)
         settings = Settings(str(problem), sha256_of(problem), policy="human", operator="screen")
-        executive = Executive(task, default_cell_file(), settings,
-                              ROBOTS.get("sim").create(RobotOptions()), EventLog(tmp_path / "two.jsonl"))
+        executive = Executive(
+            task,
+            default_cell_file(),
+            settings,
+            ROBOTS.get("sim").create(RobotOptions()),
+            EventLog(tmp_path / "two.jsonl"),
+        )
         executive.begin(schedule_for(task, "astar", "paper", "human", default_cell_file(), 1))
         runner = asyncio.create_task(executive.run())
         await asyncio.sleep(0.05)
@@ -168,6 +206,7 @@ def test_unreachable_after_deviation_fails_the_run(tmp_path, write):
         with pytest.raises(NotActive):
             await executive.done(1)
         await executive.close()
+
     run(main())
 
 
@@ -181,12 +220,15 @@ def test_problem_hands_the_step_to_the_robot(tmp_path):
         assert state["steps"][0]["agent"] == "robot"
         assert state["steps"][0]["text"].startswith("Robot, move the green block 6")
         while executive.status != "completed":
-            active = [s for s in executive.schedule.steps if s.status == "active" and s.agent == "human"]
+            active = [
+                s for s in executive.schedule.steps if s.status == "active" and s.agent == "human"
+            ]
             if active:
                 await executive.done(active[0].index)
             await asyncio.sleep(0.01)
         await runner
         await executive.close()
+
     run(main())
     events = read_events(tmp_path / "run.jsonl")[0]
     first = [e for e in events if e.get("index") == 1]
@@ -195,8 +237,12 @@ def test_problem_hands_the_step_to_the_robot(tmp_path):
 
 
 def test_problem_pauses_when_the_robot_cannot_take_it(tmp_path):
-    cell = parse_cell_file("[human]\nplace = 10.5\nstack = 16.3\n[robot]\nplace = 3.2\nstack = 3.0\n"
-                      "cannot_handle = ['b6']\n", "test.toml")
+    cell = parse_cell_file(
+        "[human]\nplace = 10.5\nstack = 16.3\n[robot]\nplace = 3.2\nstack = 3.0\n"
+        "cannot_handle = ['b6']\n",
+        "test.toml",
+    )
+
     async def main():
         executive = make(tmp_path, operator="screen", speed=500, cell=cell)
         runner = asyncio.create_task(executive.run())
@@ -205,21 +251,27 @@ def test_problem_pauses_when_the_robot_cannot_take_it(tmp_path):
         state = await executive.problem(1, "the block is stuck")
         assert state["status"] == "paused" and "cannot handle b6" in state["reason"]
         assert state["active"] == [1]
-        state = await executive.done(1)        # someone did it after all: the run goes on
+        state = await executive.done(1)  # someone did it after all: the run goes on
         assert state["status"] == "running"
         runner.cancel()
         await executive.close()
+
     run(main())
 
 
 def test_drops_are_logged_and_retried(tmp_path):
-    cell = parse_cell_file("[human]\nplace = 10.5\nstack = 16.3\n[robot]\nplace = 3.2\nstack = 3.0\n"
-                      "drop_probability = 0.5\ndrop_penalty = 2.0\n", "drops.toml")
+    cell = parse_cell_file(
+        "[human]\nplace = 10.5\nstack = 16.3\n[robot]\nplace = 3.2\nstack = 3.0\n"
+        "drop_probability = 0.5\ndrop_penalty = 2.0\n",
+        "drops.toml",
+    )
+
     async def main():
         executive = make(tmp_path, speed=1000, cell=cell, seed=3)
         status = await executive.run()
         await executive.close()
         return status
+
     assert run(main()) == "completed"
     events = read_events(tmp_path / "run.jsonl")[0]
     failed = [e for e in events if e["event"] == "failed"]
@@ -235,12 +287,14 @@ def test_subscribers_see_every_change(tmp_path):
         async def listen():
             async for item in executive.subscribe():
                 seen.append(item["event"]["event"] if item["event"] else "now")
+
         listener = asyncio.create_task(listen())
         await asyncio.sleep(0)
         await executive.run()
         await executive.close()
         await asyncio.wait_for(listener, 5)
         return seen
+
     seen = run(main())
     assert seen == ["now"] + ["dispatched", "done"] * 4 + ["completed"]
 
@@ -253,7 +307,8 @@ def test_torn_last_line_is_ignored_with_a_warning_and_resume_goes_on(tmp_path):
             await asyncio.sleep(0.01)
         await executive.done(1)
         runner.cancel()
-        executive.log.close()   # as if killed: no `stopped` event
+        executive.log.close()  # as if killed: no `stopped` event
+
     run(first())
     log = tmp_path / "run.jsonl"
     with open(log, "ab") as f:
@@ -265,22 +320,29 @@ def test_torn_last_line_is_ignored_with_a_warning_and_resume_goes_on(tmp_path):
     async def resume():
         task = load_task(EXPERIMENT)
         settings = Settings(str(EXPERIMENT), sha256_of(EXPERIMENT), operator="sim", speed=500)
-        executive = Executive(task, default_cell_file(), settings,
-                              ROBOTS.get("sim").create(RobotOptions(speed=500)), EventLog(log, resume_at=good))
+        executive = Executive(
+            task,
+            default_cell_file(),
+            settings,
+            ROBOTS.get("sim").create(RobotOptions(speed=500)),
+            EventLog(log, resume_at=good),
+        )
         executive.replay(events)
         assert executive.schedule.steps[0].status == "done"
         status = await executive.run()
         await executive.close()
         return status
+
     assert run(resume()) == "completed"
     assert dones(log) == [(1, 1), (1, 2), (1, 3), (1, 4)]
     for line in log.read_text().splitlines():
-        json.loads(line)   # the torn line is gone: one event a line
+        json.loads(line)  # the torn line is gone: one event a line
 
 
 def test_a_log_is_never_overwritten(tmp_path):
     (tmp_path / "run.jsonl").write_text("precious\n")
     from blockworld.errors import InputError
+
     with pytest.raises(InputError, match="exists"):
         EventLog(tmp_path / "run.jsonl")
     assert (tmp_path / "run.jsonl").read_text() == "precious\n"
@@ -288,18 +350,25 @@ def test_a_log_is_never_overwritten(tmp_path):
 
 def test_robot_moves_carry_the_geometry(tmp_path):
     from blockworld.cell.schedule import robot_move
+
     executive = make(tmp_path)
     world, state = executive.world, executive.state
-    step = executive.schedule.steps[1]       # MOVE(b9, b7, b6) after step 1
+    step = executive.schedule.steps[1]  # MOVE(b9, b7, b6) after step 1
     state = world.apply(state, executive.schedule.steps[0].action.move)
     move = robot_move(world, state, step, 3.0)
-    assert (move.block, move.pick_place, move.pick_level, move.drop_place, move.drop_level) == \
-        ("b9", "p1", 3, "p4", 1)
+    assert (move.block, move.pick_place, move.pick_level, move.drop_place, move.drop_level) == (
+        "b9",
+        "p1",
+        3,
+        "p4",
+        1,
+    )
     executive.log.close()
 
 
 def test_report_tells_the_deviation_and_the_replan(tmp_path):
     from blockworld.cell.report import analyse, report_lines
+
     async def main():
         executive = make(tmp_path, speed=500)
         runner = asyncio.create_task(executive.run())
@@ -308,19 +377,24 @@ def test_report_tells_the_deviation_and_the_replan(tmp_path):
         await executive.observe([4, 5, 0, 7, 8, 0, 9, 0, 0], [1, 2, 3, 0, 6])
         await runner
         await executive.close()
+
     run(main())
     report = analyse(*read_events(tmp_path / "run.jsonl")[:2])
     lines = "\n".join(report_lines(report))
     assert report.status == "completed" and len(report.deviations) == 1 and len(report.replans) == 1
-    assert "deviation at" in lines and "expected B=[4, 5, 6, 7, 8, 0, 9, 0, 0] P=[1, 2, 3, 0, 0]" in lines
+    assert (
+        "deviation at" in lines
+        and "expected B=[4, 5, 6, 7, 8, 0, 9, 0, 0] P=[1, 2, 3, 0, 0]" in lines
+    )
     assert "replanned at" in lines and "plan version 2" in lines
-    assert "  v1     1  human     10.5         -" in lines   # dispatched, then replaced
-    assert "  v1     2" not in lines                          # replaced before it started
+    assert "  v1     1  human     10.5         -" in lines  # dispatched, then replaced
+    assert "  v1     2" not in lines  # replaced before it started
     assert all(f"  v2     {i}" in lines for i in range(1, 5))
 
 
 class StopsOnce:
     """A driver whose first move ends in a protective stop (not retried), then works."""
+
     def __init__(self):
         self.calls = 0
 
@@ -329,6 +403,7 @@ class StopsOnce:
 
     async def perform(self, move):
         from blockworld.cell.robots.base import Done, Failed
+
         self.calls += 1
         await asyncio.sleep(0.001)
         return Failed("protective stop", retry=False) if self.calls == 1 else Done(0.001)
@@ -340,8 +415,12 @@ class StopsOnce:
 def test_a_robot_stop_pauses_until_a_person_finishes_the_step(tmp_path):
     async def main():
         task = load_task(EXPERIMENT)
-        settings = Settings(str(EXPERIMENT), sha256_of(EXPERIMENT), policy="robot", operator="screen", speed=500)
-        executive = Executive(task, default_cell_file(), settings, StopsOnce(), EventLog(tmp_path / "r.jsonl"))
+        settings = Settings(
+            str(EXPERIMENT), sha256_of(EXPERIMENT), policy="robot", operator="screen", speed=500
+        )
+        executive = Executive(
+            task, default_cell_file(), settings, StopsOnce(), EventLog(tmp_path / "r.jsonl")
+        )
         executive.begin(schedule_for(task, "astar", "paper", "robot", default_cell_file(), 1))
         runner = asyncio.create_task(executive.run())
         while executive.status != "paused":
@@ -349,9 +428,10 @@ def test_a_robot_stop_pauses_until_a_person_finishes_the_step(tmp_path):
         state = executive.snapshot()
         assert state["reason"] == "protective stop" and state["steps"][0]["status"] == "failed"
         assert state["active"] == [1]
-        await executive.done(1)                  # the operator put the block in place
+        await executive.done(1)  # the operator put the block in place
         assert await runner == "completed"
         await executive.close()
+
     run(main())
     kinds = [(e["event"], e.get("index")) for e in read_events(tmp_path / "r.jsonl")[0]]
     assert ("failed", 1) in kinds and kinds.count(("done", 1)) == 1

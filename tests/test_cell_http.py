@@ -1,5 +1,7 @@
 """`bwplan execute` as users run it: a real process, its HTTP API and SSE on a free loopback
 port, kill -9 and --resume, the headless experiment, the makespan policy in parallel."""
+
+import itertools
 import json
 import os
 import signal
@@ -8,11 +10,10 @@ import time
 import urllib.request
 
 import pytest
-
-from blockworld.cell.report import analyse
-from blockworld.cell.log import read_events
-
 from cell_helpers import EXPERIMENT, Cell, events, run_bwplan
+
+from blockworld.cell.log import read_events
+from blockworld.cell.report import analyse
 
 GOAL_B, GOAL_P = [4, 5, 0, 0, 7, 9, 0, 0, 0], [1, 2, 3, 6, 8]
 
@@ -44,12 +45,32 @@ def test_every_route_needs_the_token_and_refusals_change_nothing(screen_cell, tm
         (400, cell.request("POST", "/api/observed", raw=b"[1, 2]")),
         (400, cell.request("POST", "/api/observed", {"B": "4,5", "P": []})),
         (400, cell.request("POST", "/api/observed", {"B": [0] * 8, "P": [0] * 5})),
-        (400, cell.request("POST", "/api/observed", {"B": [4, 5, 6, 7, 8, 0, 9, 0, 0.5], "P": [1, 2, 3, 0, 0]})),
-        (400, cell.request("POST", "/api/observed", {"B": [4, 5, 6, 7, 8, 0, 9, 0, 10], "P": [1, 2, 3, 0, 0]})),
-        (422, cell.request("POST", "/api/observed", {"B": [4, 5, 6, 7, 8, 0, 9, 0, 0], "P": [1, 2, 3, 6, 0]})),
+        (
+            400,
+            cell.request(
+                "POST", "/api/observed", {"B": [4, 5, 6, 7, 8, 0, 9, 0, 0.5], "P": [1, 2, 3, 0, 0]}
+            ),
+        ),
+        (
+            400,
+            cell.request(
+                "POST", "/api/observed", {"B": [4, 5, 6, 7, 8, 0, 9, 0, 10], "P": [1, 2, 3, 0, 0]}
+            ),
+        ),
+        (
+            422,
+            cell.request(
+                "POST", "/api/observed", {"B": [4, 5, 6, 7, 8, 0, 9, 0, 0], "P": [1, 2, 3, 6, 0]}
+            ),
+        ),
         (400, cell.request("POST", "/api/steps/1/problem", {"reason": 5})),
         (400, cell.request("POST", "/api/steps/1/problem", raw=b"")),
-        (400, cell.request("POST", "/api/observed", raw=b'{"B": [' + b"0, " * 40000 + b'0], "P": []}')),
+        (
+            400,
+            cell.request(
+                "POST", "/api/observed", raw=b'{"B": [' + b"0, " * 40000 + b'0], "P": []}'
+            ),
+        ),
     ]
     for expected, (status, body) in refused:
         assert status == expected, body
@@ -64,7 +85,9 @@ def test_refused_page_and_unchanged_state(screen_cell, tmp_path):
     log_before = (tmp_path / "run.jsonl").read_bytes()
     for _ in range(2):
         cell.request("POST", "/api/steps/3/done", {})
-        cell.request("POST", "/api/observed", {"B": [1, 1, 1, 1, 1, 1, 1, 1, 1], "P": [1, 2, 3, 0, 0]})
+        cell.request(
+            "POST", "/api/observed", {"B": [1, 1, 1, 1, 1, 1, 1, 1, 1], "P": [1, 2, 3, 0, 0]}
+        )
         cell.request("GET", "/api/state", token=None)
     assert stable(cell.state()) == before
     assert (tmp_path / "run.jsonl").read_bytes() == log_before
@@ -75,7 +98,7 @@ def test_refused_page_and_unchanged_state(screen_cell, tmp_path):
     with urllib.request.urlopen(cell.url, timeout=10) as page:
         assert b"Done" in page.read()
         cookie = page.headers["Set-Cookie"].split(";")[0]
-    with pytest.raises(urllib.error.HTTPError) as refused:       # static files need the token too
+    with pytest.raises(urllib.error.HTTPError) as refused:  # static files need the token too
         urllib.request.urlopen(cell.base + "/static/screen.js", timeout=10)
     assert refused.value.code == 401
     # ... which the page's own <script> and <link> send as the cookie the page set
@@ -83,15 +106,16 @@ def test_refused_page_and_unchanged_state(screen_cell, tmp_path):
     with urllib.request.urlopen(request, timeout=10) as script:
         assert b"EventSource" in script.read()
     evil = urllib.request.Request(cell.url, headers={"Host": "evil.example"})
-    with pytest.raises(urllib.error.HTTPError) as refused:       # DNS rebinding: another name
+    with pytest.raises(urllib.error.HTTPError) as refused:  # DNS rebinding: another name
         urllib.request.urlopen(evil, timeout=10)
     assert refused.value.code == 400
 
 
 def test_done_twice_then_sse_reports_the_change(screen_cell):
     cell = screen_cell
-    stream = urllib.request.urlopen(urllib.request.Request(
-        cell.base + f"/api/events?token={cell.token}"), timeout=10)
+    stream = urllib.request.urlopen(
+        urllib.request.Request(cell.base + f"/api/events?token={cell.token}"), timeout=10
+    )
     first = [stream.readline().decode().strip() for _ in range(3)]
     assert first[0] == "event: state" and first[1].startswith("data: ")
     assert json.loads(first[1][6:])["active"] == [1]
@@ -113,8 +137,20 @@ def test_done_twice_then_sse_reports_the_change(screen_cell):
 def test_speed_is_a_finite_positive_number(tmp_path):
     # --speed nan (or inf) ran the whole job and logged "t": NaN
     for value in ("nan", "inf", "0"):
-        result = run_bwplan("execute", EXPERIMENT, "--operator", "sim", "--speed", value, "--exit-when-done",
-                            "--log", tmp_path / "run.jsonl", "--http", "127.0.0.1:0", timeout=60)
+        result = run_bwplan(
+            "execute",
+            EXPERIMENT,
+            "--operator",
+            "sim",
+            "--speed",
+            value,
+            "--exit-when-done",
+            "--log",
+            tmp_path / "run.jsonl",
+            "--http",
+            "127.0.0.1:0",
+            timeout=60,
+        )
         assert result.returncode == 2 and result.stdout == "", result.stderr
         assert "Invalid value for '--speed'" in result.stderr
     assert list(tmp_path.iterdir()) == []
@@ -122,13 +158,26 @@ def test_speed_is_a_finite_positive_number(tmp_path):
 
 def test_headless_experiment_exits_0_with_the_timeline(tmp_path):
     log = tmp_path / "run.jsonl"
-    result = run_bwplan("execute", EXPERIMENT, "--operator", "sim", "--speed", "20", "--exit-when-done",
-                     "--log", log, "--http", "127.0.0.1:0")
+    result = run_bwplan(
+        "execute",
+        EXPERIMENT,
+        "--operator",
+        "sim",
+        "--speed",
+        "20",
+        "--exit-when-done",
+        "--log",
+        log,
+        "--http",
+        "127.0.0.1:0",
+    )
     assert result.returncode == 0, result.stderr
     assert "measured timeline (cell seconds):" in result.stdout
     assert "completed: measured" in result.stdout
-    assert any(line.startswith("operator screen: http://127.0.0.1:") and "?token=" in line
-               for line in result.stdout.splitlines())
+    assert any(
+        line.startswith("operator screen: http://127.0.0.1:") and "?token=" in line
+        for line in result.stdout.splitlines()
+    )
     kinds = [e["event"] for e in events(log)]
     assert kinds[0] == "started" and kinds[-1] == "completed" and kinds.count("done") == 4
     report = run_bwplan("report", log, "--fit-cell", tmp_path / "fitted.toml")
@@ -136,28 +185,32 @@ def test_headless_experiment_exits_0_with_the_timeline(tmp_path):
     assert "total: planned 27.0 s, measured" in report.stdout
     fitted = (tmp_path / "fitted.toml").read_text()
     from blockworld.hrc.cellfile import parse_cell_file
+
     cell = parse_cell_file(fitted, "fitted.toml")
     # measured in cell seconds: never under the plan, over it by the machine's overhead times
     # --speed (seconds on a busy machine), and nowhere near a unit error (20x off)
     assert 10.5 <= cell.agents["human"].durations["place"] < 10 * 10.5
-    assert cell.agents["human"].durations["stack"] == 16.3        # never measured: kept
+    assert cell.agents["human"].durations["stack"] == 16.3  # never measured: kept
     again = run_bwplan("run", EXPERIMENT, "--assign", "trial1", "--cell", tmp_path / "fitted.toml")
     assert again.returncode == 0, again.stderr
 
 
-@pytest.mark.parametrize("args, code, message", [
-    (["--http", "0.0.0.0:0"], 2, "needs --token"),
-    (["--http", "0.0.0.0:0", "--token", "a"], 2, "too weak off loopback"),
-    (["--http", "0.0.0.0:0", "--token", "x" * 64], 2, "too weak off loopback"),
-    (["--token", ""], 2, "--token: empty"),
-    (["--token", "   "], 2, "--token: empty"),
-    (["--token-file", "nosuch.txt"], 3, "cannot read the token"),
-    (["--tls-cert", "nosuch.pem"], 2, "go together"),
-    (["--tls-cert", "nosuch.pem", "--tls-key", "nosuch.key"], 2, "--tls-cert nosuch.pem"),
-    (["--resume"], 2, "--resume needs --log"),
-    (["--policy", "nosuch"], 2, "unknown assigner"),
-    (["--robot", "nosuch"], 2, "unknown robot"),
-])
+@pytest.mark.parametrize(
+    "args, code, message",
+    [
+        (["--http", "0.0.0.0:0"], 2, "needs --token"),
+        (["--http", "0.0.0.0:0", "--token", "a"], 2, "too weak off loopback"),
+        (["--http", "0.0.0.0:0", "--token", "x" * 64], 2, "too weak off loopback"),
+        (["--token", ""], 2, "--token: empty"),
+        (["--token", "   "], 2, "--token: empty"),
+        (["--token-file", "nosuch.txt"], 3, "cannot read the token"),
+        (["--tls-cert", "nosuch.pem"], 2, "go together"),
+        (["--tls-cert", "nosuch.pem", "--tls-key", "nosuch.key"], 2, "--tls-cert nosuch.pem"),
+        (["--resume"], 2, "--resume needs --log"),
+        (["--policy", "nosuch"], 2, "unknown assigner"),
+        (["--robot", "nosuch"], 2, "unknown robot"),
+    ],
+)
 def test_bad_options(args, code, message, tmp_path):
     result = run_bwplan("execute", EXPERIMENT, "--exit-when-done", *args, cwd=tmp_path)
     assert result.returncode == code and message in result.stderr, result.stderr
@@ -165,10 +218,17 @@ def test_bad_options(args, code, message, tmp_path):
 
 
 def test_bad_input_exits_3_and_writes_no_log(tmp_path, write):
-    bad = write("bad.pddl", "(define (problem x) (:domain blockworld) (:objects b1 - block p1 - place)"
-                            " (:init (above p1 b1) (above p1 b1)) (:goal (and (above p1 b1))))")
-    result = run_bwplan("execute", bad, "--exit-when-done", "--log", tmp_path / "x.jsonl", cwd=tmp_path)
-    assert result.returncode == 3 and "bad.pddl:" in result.stderr and "Traceback" not in result.stderr
+    bad = write(
+        "bad.pddl",
+        "(define (problem x) (:domain blockworld) (:objects b1 - block p1 - place)"
+        " (:init (above p1 b1) (above p1 b1)) (:goal (and (above p1 b1))))",
+    )
+    result = run_bwplan(
+        "execute", bad, "--exit-when-done", "--log", tmp_path / "x.jsonl", cwd=tmp_path
+    )
+    assert (
+        result.returncode == 3 and "bad.pddl:" in result.stderr and "Traceback" not in result.stderr
+    )
     assert not (tmp_path / "x.jsonl").exists()
     (tmp_path / "old.jsonl").write_text("not mine\n")
     result = run_bwplan("execute", EXPERIMENT, "--exit-when-done", "--log", tmp_path / "old.jsonl")
@@ -190,13 +250,15 @@ def test_kill_9_then_resume_does_every_step_exactly_once(tmp_path):
         cell.stop()
     before = [(e["plan_version"], e["index"]) for e in events(log) if e["event"] == "done"]
     assert 2 <= len(before) < 4 and events(log)[-1]["event"] != "stopped"
-    resumed = Cell(EXPERIMENT, "--operator", "sim", "--log", log, "--resume", "--exit-when-done", cwd=tmp_path)
+    resumed = Cell(
+        EXPERIMENT, "--operator", "sim", "--log", log, "--resume", "--exit-when-done", cwd=tmp_path
+    )
     assert resumed.wait(60) == 0
     out = "\n".join(resumed.rest())
     assert "resumed" in out
     done = [(e["plan_version"], e["index"]) for e in events(log) if e["event"] == "done"]
-    assert sorted(done) == [(1, 1), (1, 2), (1, 3), (1, 4)]   # each once: none lost, none twice
-    assert done[:len(before)] == before
+    assert sorted(done) == [(1, 1), (1, 2), (1, 3), (1, 4)]  # each once: none lost, none twice
+    assert done[: len(before)] == before
     assert events(log)[-1]["event"] == "completed"
     assert "resumed" in [e["event"] for e in events(log)]
 
@@ -208,12 +270,26 @@ def test_interrupt_closes_the_log_exit_130_and_resume_completes(tmp_path):
     cell.proc.send_signal(signal.SIGINT)
     assert cell.wait(20) == 130
     assert events(log)[-1]["event"] == "stopped"
-    result = run_bwplan("execute", EXPERIMENT, "--operator", "sim", "--speed", "1000", "--log", log, "--resume",
-                     "--exit-when-done", "--http", "127.0.0.1:0")
+    result = run_bwplan(
+        "execute",
+        EXPERIMENT,
+        "--operator",
+        "sim",
+        "--speed",
+        "1000",
+        "--log",
+        log,
+        "--resume",
+        "--exit-when-done",
+        "--http",
+        "127.0.0.1:0",
+    )
     assert result.returncode == 0, result.stderr
     other = tmp_path / "other.pddl"
     other.write_text(EXPERIMENT.read_text().replace("(problem experiment)", "(problem other)"))
-    result = run_bwplan("execute", other, "--log", log, "--resume", "--exit-when-done", "--http", "127.0.0.1:0")
+    result = run_bwplan(
+        "execute", other, "--log", log, "--resume", "--exit-when-done", "--http", "127.0.0.1:0"
+    )
     assert result.returncode == 3 and "another problem" in result.stderr
 
 
@@ -221,8 +297,9 @@ def test_deviation_over_http_replans_and_completes(tmp_path):
     cell = Cell(EXPERIMENT, "--speed", "1000", "--log", tmp_path / "run.jsonl", cwd=tmp_path)
     try:
         cell.wait_state(lambda s: s["active"] == [1])
-        status, state = cell.request("POST", "/api/observed", {"B": [4, 5, 0, 7, 8, 0, 9, 0, 0],
-                                                               "P": [1, 2, 3, 0, 6]})
+        status, state = cell.request(
+            "POST", "/api/observed", {"B": [4, 5, 0, 7, 8, 0, 9, 0, 0], "P": [1, 2, 3, 0, 6]}
+        )
         assert status == 200 and state["plan_version"] == 2 and state["status"] == "running"
         deadline = time.monotonic() + 30
         while state["status"] != "completed":
@@ -238,11 +315,22 @@ def test_deviation_over_http_replans_and_completes(tmp_path):
 
 
 def test_goal_unreachable_after_a_deviation_exits_10(tmp_path, write):
-    problem = write("two.pddl", """(define (problem two) (:domain blockworld)
+    problem = write(
+        "two.pddl",
+        """(define (problem two) (:domain blockworld)
       (:objects b1 b2 - block p1 p2 - place)
       (:init (above p1 b1) (above p2 b2))
-      (:goal (and (above p1 b1) (above b1 b2))))""")
-    cell = Cell(problem, "--policy", "human", "--exit-when-done", "--log", tmp_path / "two.jsonl", cwd=tmp_path)
+      (:goal (and (above p1 b1) (above b1 b2))))""",
+    )
+    cell = Cell(
+        problem,
+        "--policy",
+        "human",
+        "--exit-when-done",
+        "--log",
+        tmp_path / "two.jsonl",
+        cwd=tmp_path,
+    )
     cell.wait_state(lambda s: s["active"] == [1])
     status, state = cell.request("POST", "/api/observed", {"B": [0, 0], "P": [2, 1]})
     assert status == 200 and state["status"] == "failed"
@@ -263,20 +351,38 @@ stack = 9.0
 def test_makespan_runs_operator_and_robot_steps_in_parallel(tmp_path):
     (tmp_path / "cell.toml").write_text(PARALLEL_CELL)
     log = tmp_path / "run.jsonl"
-    result = run_bwplan("execute", EXPERIMENT, "--policy", "makespan", "--cell", tmp_path / "cell.toml",
-                     "--operator", "sim", "--speed", "50", "--exit-when-done", "--log", log,
-                     "--http", "127.0.0.1:0")
+    result = run_bwplan(
+        "execute",
+        EXPERIMENT,
+        "--policy",
+        "makespan",
+        "--cell",
+        tmp_path / "cell.toml",
+        "--operator",
+        "sim",
+        "--speed",
+        "50",
+        "--exit-when-done",
+        "--log",
+        log,
+        "--http",
+        "127.0.0.1:0",
+    )
     assert result.returncode == 0, result.stderr
     report = analyse(read_events(log)[0])
     # the schedule overlaps the two agents: its end comes before the sum of its steps
     assert report.planned < sum(m.planned for m in report.steps)
     spans = [(m.start, m.end, m.agent) for m in report.steps]
-    overlapping = [(a, b) for a in spans for b in spans
-                   if a[2] == "human" and b[2] == "robot" and a[0] < b[1] and b[0] < a[1]]
+    overlapping = [
+        (a, b)
+        for a in spans
+        for b in spans
+        if a[2] == "human" and b[2] == "robot" and a[0] < b[1] and b[0] < a[1]
+    ]
     assert overlapping, f"no operator step ran while a robot step did: {spans}"
     for agent in ("human", "robot"):  # each agent does one step at a time
         own = sorted(span for span in spans if span[2] == agent)
-        assert all(a[1] <= b[0] for a, b in zip(own, own[1:])), own
+        assert all(a[1] <= b[0] for a, b in itertools.pairwise(own)), own
     # a busy machine can only make the run slower than planned, never faster
     assert report.measured >= 0.9 * report.planned, (report.measured, report.planned)
 
@@ -285,39 +391,122 @@ def test_the_token_from_the_environment_or_a_file_and_not_on_the_command_line(tm
     import sys
 
     env = {**os.environ, "BWPLAN_TOKEN": "from-the-environment-0123456789"}
-    proc = subprocess.run([sys.executable, "-m", "blockworld", "execute", EXPERIMENT, "--operator", "sim",
-                           "--speed", "1000", "--exit-when-done", "--http", "127.0.0.1:0", "--log",
-                           tmp_path / "a.jsonl"], capture_output=True, text=True, env=env, timeout=120)
+    proc = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "blockworld",
+            "execute",
+            EXPERIMENT,
+            "--operator",
+            "sim",
+            "--speed",
+            "1000",
+            "--exit-when-done",
+            "--http",
+            "127.0.0.1:0",
+            "--log",
+            tmp_path / "a.jsonl",
+        ],
+        capture_output=True,
+        text=True,
+        env=env,
+        timeout=120,
+    )
     assert proc.returncode == 0, proc.stderr
     assert "?token=from-the-environment-0123456789" in proc.stdout and "warning" not in proc.stderr
     secret = tmp_path / "token.txt"
     secret.write_text("from-a-file-0123456789abcdef\n")
     secret.chmod(0o600)
-    result = run_bwplan("execute", EXPERIMENT, "--operator", "sim", "--speed", "1000", "--exit-when-done",
-                        "--http", "127.0.0.1:0", "--token-file", secret, "--log", tmp_path / "b.jsonl")
-    assert result.returncode == 0 and "?token=from-a-file-0123456789abcdef" in result.stdout, result.stderr
+    result = run_bwplan(
+        "execute",
+        EXPERIMENT,
+        "--operator",
+        "sim",
+        "--speed",
+        "1000",
+        "--exit-when-done",
+        "--http",
+        "127.0.0.1:0",
+        "--token-file",
+        secret,
+        "--log",
+        tmp_path / "b.jsonl",
+    )
+    assert result.returncode == 0 and "?token=from-a-file-0123456789abcdef" in result.stdout, (
+        result.stderr
+    )
     assert "warning" not in result.stderr
-    result = run_bwplan("execute", EXPERIMENT, "--operator", "sim", "--speed", "1000", "--exit-when-done",
-                        "--http", "127.0.0.1:0", "--token", "on-the-command-line", "--log", tmp_path / "c.jsonl")
+    result = run_bwplan(
+        "execute",
+        EXPERIMENT,
+        "--operator",
+        "sim",
+        "--speed",
+        "1000",
+        "--exit-when-done",
+        "--http",
+        "127.0.0.1:0",
+        "--token",
+        "on-the-command-line",
+        "--log",
+        tmp_path / "c.jsonl",
+    )
     assert result.returncode == 0 and "visible to every local user" in result.stderr
 
 
 def test_a_token_file_is_utf8_with_or_without_a_byte_order_mark_and_at_most_64_kb(tmp_path):
     secret = tmp_path / "token.txt"
-    secret.write_bytes(b"\xef\xbb\xbffrom-notepad-0123456789abcdef\r\n")   # as Windows Notepad saves it
+    secret.write_bytes(
+        b"\xef\xbb\xbffrom-notepad-0123456789abcdef\r\n"
+    )  # as Windows Notepad saves it
     secret.chmod(0o600)
-    result = run_bwplan("execute", EXPERIMENT, "--operator", "sim", "--speed", "1000", "--exit-when-done",
-                        "--http", "127.0.0.1:0", "--token-file", secret, "--log", tmp_path / "a.jsonl")
-    assert result.returncode == 0 and "?token=from-notepad-0123456789abcdef\n" in result.stdout, result.stderr
+    result = run_bwplan(
+        "execute",
+        EXPERIMENT,
+        "--operator",
+        "sim",
+        "--speed",
+        "1000",
+        "--exit-when-done",
+        "--http",
+        "127.0.0.1:0",
+        "--token-file",
+        secret,
+        "--log",
+        tmp_path / "a.jsonl",
+    )
+    assert result.returncode == 0 and "?token=from-notepad-0123456789abcdef\n" in result.stdout, (
+        result.stderr
+    )
     for name, data, error in [
-            ("latin1.txt", b"caf\xe9-0123456789abcdef\n", "latin1.txt:1:4: invalid UTF-8 byte 0xe9"),
-            ("huge.txt", b"x" * 2**16 + b"\n", "huge.txt: token file is larger than 64 KB, the most "
-                                              "bwplan reads (is it the right file?)")]:
+        ("latin1.txt", b"caf\xe9-0123456789abcdef\n", "latin1.txt:1:4: invalid UTF-8 byte 0xe9"),
+        (
+            "huge.txt",
+            b"x" * 2**16 + b"\n",
+            "huge.txt: token file is larger than 64 KB, the most "
+            "bwplan reads (is it the right file?)",
+        ),
+    ]:
         (tmp_path / name).write_bytes(data)
         (tmp_path / name).chmod(0o600)
         log = tmp_path / f"{name}.jsonl"
-        result = run_bwplan("execute", EXPERIMENT, "--operator", "sim", "--speed", "1000", "--exit-when-done",
-                            "--http", "127.0.0.1:0", "--token-file", name, "--log", log, cwd=tmp_path)
+        result = run_bwplan(
+            "execute",
+            EXPERIMENT,
+            "--operator",
+            "sim",
+            "--speed",
+            "1000",
+            "--exit-when-done",
+            "--http",
+            "127.0.0.1:0",
+            "--token-file",
+            name,
+            "--log",
+            log,
+            cwd=tmp_path,
+        )
         assert result.returncode == 3 and "Traceback" not in result.stderr, result.stderr
         assert result.stderr.strip() == f"bwplan: error: {error}" and not log.exists()
 
@@ -331,7 +520,7 @@ def test_a_wildcard_address_is_printed_as_one_that_reaches_this_machine():
         shown = reachable_host(wildcard)
         assert shown not in ("0.0.0.0", "::", "")
         with socket.socket(family, socket.SOCK_DGRAM) as probe:
-            probe.bind((shown, 0))                 # an address of this machine
+            probe.bind((shown, 0))  # an address of this machine
     assert reachable_host("127.0.0.1") == "127.0.0.1"
 
 
@@ -347,18 +536,31 @@ def _self_signed(folder):
 
     key = ec.generate_private_key(ec.SECP256R1())
     name = x509.Name([x509.NameAttribute(NameOID.COMMON_NAME, "bwplan test")])
-    now = datetime.datetime.now(datetime.timezone.utc)
-    cert = (x509.CertificateBuilder().subject_name(name).issuer_name(name).public_key(key.public_key())
-            .serial_number(x509.random_serial_number()).not_valid_before(now - datetime.timedelta(days=1))
-            .not_valid_after(now + datetime.timedelta(days=1))
-            .add_extension(x509.SubjectAlternativeName([x509.DNSName("localhost"),
-                                                        x509.IPAddress(ipaddress.ip_address("127.0.0.1"))]),
-                           critical=False)
-            .sign(key, hashes.SHA256()))
+    now = datetime.datetime.now(datetime.UTC)
+    cert = (
+        x509.CertificateBuilder()
+        .subject_name(name)
+        .issuer_name(name)
+        .public_key(key.public_key())
+        .serial_number(x509.random_serial_number())
+        .not_valid_before(now - datetime.timedelta(days=1))
+        .not_valid_after(now + datetime.timedelta(days=1))
+        .add_extension(
+            x509.SubjectAlternativeName(
+                [x509.DNSName("localhost"), x509.IPAddress(ipaddress.ip_address("127.0.0.1"))]
+            ),
+            critical=False,
+        )
+        .sign(key, hashes.SHA256())
+    )
     (folder / "cert.pem").write_bytes(cert.public_bytes(serialization.Encoding.PEM))
-    (folder / "key.pem").write_bytes(key.private_bytes(serialization.Encoding.PEM,
-                                                       serialization.PrivateFormat.PKCS8,
-                                                       serialization.NoEncryption()))
+    (folder / "key.pem").write_bytes(
+        key.private_bytes(
+            serialization.Encoding.PEM,
+            serialization.PrivateFormat.PKCS8,
+            serialization.NoEncryption(),
+        )
+    )
     return folder / "cert.pem", folder / "key.pem"
 
 
@@ -367,8 +569,18 @@ def test_tls_serves_https_with_the_given_certificate(tmp_path):
     import ssl
 
     cert, key = _self_signed(tmp_path)
-    cell = Cell(EXPERIMENT, "--speed", "1000", "--log", tmp_path / "run.jsonl", "--tls-cert", cert,
-                "--tls-key", key, cwd=tmp_path)
+    cell = Cell(
+        EXPERIMENT,
+        "--speed",
+        "1000",
+        "--log",
+        tmp_path / "run.jsonl",
+        "--tls-cert",
+        cert,
+        "--tls-key",
+        key,
+        cwd=tmp_path,
+    )
     try:
         assert cell.url.startswith("https://127.0.0.1:")
         host, port = cell.base.removeprefix("https://").rsplit(":", 1)
@@ -382,7 +594,7 @@ def test_tls_serves_https_with_the_given_certificate(tmp_path):
         page.read()
         assert "; Secure" in page.headers["Set-Cookie"]
         connection.close()
-        plain = http.client.HTTPConnection(host, int(port), timeout=10)   # no TLS: no answer
+        plain = http.client.HTTPConnection(host, int(port), timeout=10)  # no TLS: no answer
         with pytest.raises((http.client.HTTPException, ConnectionError, OSError)):
             plain.request("GET", "/api/state")
             plain.getresponse()

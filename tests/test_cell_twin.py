@@ -2,13 +2,14 @@
 two whole runs of the experiment in a real headless Chromium (WebGL through SwiftShader),
 the operator's steps done in the 3D scene: one with real mouse events (drag, drop, press),
 one in emulated VR (iwer's Quest 3) with the controller's ray and trigger, a wrong drop first."""
+
 import math
 import time
 
 import pytest
-
 from browser_helpers import UNTHROTTLED, WEBGL, chromium, needs_chromium
 from cell_helpers import EXPERIMENT, ROOT, Cell, events, run_bwplan
+
 from blockworld.cell.robots import kinematics
 from blockworld.cell.robots.base import RobotMove
 from blockworld.cell.scene import layout_for, scene, step_poses
@@ -33,14 +34,24 @@ def all_moves(world):
     state, names = bw.load(str(EXPERIMENT)).initial, world.locations
     supports, entries = world.supports(state), world.decode(state)
     moves = []
-    for b in (b for b in range(1, world.n + 1) if not entries[b - 1]):     # free blocks
+    for b in (b for b in range(1, world.n + 1) if not entries[b - 1]):  # free blocks
         y = supports[b]
         for z in range(world.n + world.m):
-            if z in (b - 1, y) or entries[z]:       # itself, where it stands, or not free
+            if z in (b - 1, y) or entries[z]:  # itself, where it stands, or not free
                 continue
-            moves.append(RobotMove(len(moves) + 1, world.blocks[b - 1], names[y], names[z],
-                                   names[base(world, state, y)], _level(world, state, y),
-                                   names[base(world, state, z)], _level(world, state, z), 3.0))
+            moves.append(
+                RobotMove(
+                    len(moves) + 1,
+                    world.blocks[b - 1],
+                    names[y],
+                    names[z],
+                    names[base(world, state, y)],
+                    _level(world, state, y),
+                    names[base(world, state, z)],
+                    _level(world, state, z),
+                    3.0,
+                )
+            )
     return moves
 
 
@@ -58,7 +69,7 @@ def test_tool_tip_reaches_every_pick_and_place_pose_within_1_mm(cell_path):
             tip = kinematics.forward(q)
             assert math.dist(tip[:3, 3], xyz) < 1e-3, (move, name)
             down = kinematics.rotation(layout["tool_orientation"]) @ [0, 0, 1]
-            assert (tip[:3, :3] @ [0, 0, 1]) @ down > 0.9999      # the cup points as the layout says
+            assert (tip[:3, :3] @ [0, 0, 1]) @ down > 0.9999  # the cup points as the layout says
 
 
 def test_every_solution_is_one_and_the_chosen_one_is_nearest():
@@ -72,7 +83,7 @@ def test_every_solution_is_one_and_the_chosen_one_is_nearest():
     for q in found:
         assert np.allclose(kinematics.forward(q), tip, atol=1e-9)
     assert kinematics.inverse([0.28, 0.05, 0.12], [0.0, 3.1416, 0.0]) in found
-    assert kinematics.inverse([2.0, 0.0, 0.1], [0.0, 3.1416, 0.0]) is None   # out of reach
+    assert kinematics.inverse([2.0, 0.0, 0.1], [0.0, 3.1416, 0.0]) is None  # out of reach
 
 
 def test_default_layout_is_the_ur3e_cells_row():
@@ -103,7 +114,9 @@ def browser():
 
 def open_twin(driver, cell, query=""):
     driver.get(f"{cell.base}/twin?token={cell.token}{query}")
-    WebDriverWait(driver, 30).until(lambda d: d.execute_script("return !!(window.bwtwin && bwtwin.ready())"))
+    WebDriverWait(driver, 30).until(
+        lambda d: d.execute_script("return !!(window.bwtwin && bwtwin.ready())")
+    )
 
 
 def js(driver, expression):
@@ -116,20 +129,29 @@ def until(driver, expression, timeout=30):
 
 
 def active_operator_step(driver):
-    return until(driver, "(() => { const s = bwtwin.state(); if (s.status === 'completed') return {done: true};"
-                         " const a = s.steps.find(x => x.agent === 'human' && x.status === 'active');"
-                         " return a && s.status === 'running' ? a : null; })()", 60)
+    return until(
+        driver,
+        "(() => { const s = bwtwin.state(); if (s.status === 'completed') return {done: true};"
+        " const a = s.steps.find(x => x.agent === 'human' && x.status === 'active');"
+        " return a && s.status === 'running' ? a : null; })()",
+        60,
+    )
 
 
 def drag(driver, source, target):
     """Real mouse events: press on `source`'s screen point, move in steps, release on `target`'s."""
     canvas = driver.find_element(By.TAG_NAME, "canvas")
     size = canvas.size
-    a, b = js(driver, f"bwtwin.screenPoint({source!r})"), js(driver, f"bwtwin.screenPoint({target!r})")
+    a, b = (
+        js(driver, f"bwtwin.screenPoint({source!r})"),
+        js(driver, f"bwtwin.screenPoint({target!r})"),
+    )
     chain = ActionChains(driver, duration=20)
-    chain.move_to_element_with_offset(canvas, a["x"] - size["width"] / 2, a["y"] - size["height"] / 2)
+    chain.move_to_element_with_offset(
+        canvas, a["x"] - size["width"] / 2, a["y"] - size["height"] / 2
+    )
     chain.click_and_hold()
-    for k in range(1, 6):
+    for _ in range(1, 6):
         chain.move_by_offset((b["x"] - a["x"]) / 5, (b["y"] - a["y"]) / 5)
     chain.release()
     chain.perform()
@@ -138,8 +160,9 @@ def drag(driver, source, target):
 def press_button(driver):
     canvas = driver.find_element(By.TAG_NAME, "canvas")
     p, size = js(driver, "bwtwin.screenPoint('button')"), canvas.size
-    ActionChains(driver).move_to_element_with_offset(canvas, p["x"] - size["width"] / 2,
-                                                     p["y"] - size["height"] / 2).click().perform()
+    ActionChains(driver).move_to_element_with_offset(
+        canvas, p["x"] - size["width"] / 2, p["y"] - size["height"] / 2
+    ).click().perform()
 
 
 def chroma(rgb):
@@ -150,18 +173,27 @@ def chroma(rgb):
 def check_robot_poses(driver, seen):
     """While a robot step runs: the page's tool tip at the end of each down phase (the pick
     and the place pose) is within 1 mm of the pose, and its joints are Python's IK's."""
-    at = js(driver, "(() => { const r = bwtwin.robot(); if (!r.poses) return null;"
-                    " const ph = bwtwin.robotAt(0).phases; return {r, ph}; })()")
+    at = js(
+        driver,
+        "(() => { const r = bwtwin.robot(); if (!r.poses) return null;"
+        " const ph = bwtwin.robotAt(0).phases; return {r, ph}; })()",
+    )
     if not at or at["r"]["step"] in seen:
         return
     seen.add(at["r"]["step"])
     downs = [p for p in at["ph"] if p["name"] == "down"]
-    for phase, pose in zip(downs, ("pick", "drop")):
+    for phase, pose in zip(downs, ("pick", "drop"), strict=False):
         page = js(driver, f"bwtwin.robotAt({phase['end']})")
         target = at["r"]["poses"][pose]
         assert math.dist(page["tip"], target) < 1e-3, (pose, page)
         q = kinematics.inverse(target, [0.0, 3.1416, 0.0], tuple(page["joints"]))
-        assert max(abs(math.remainder(a - b, 2 * math.pi)) for a, b in zip(q, page["joints"])) < 1e-6
+        assert (
+            max(
+                abs(math.remainder(a - b, 2 * math.pi))
+                for a, b in zip(q, page["joints"], strict=False)
+            )
+            < 1e-6
+        )
 
 
 def column(state, name):
@@ -190,9 +222,11 @@ def operate(driver, cell, act, seen, wrong_first=False, reload_at=None):
             return
         check_robot_poses(driver, seen)
         target = step["to"]
-        if not wrong_done:      # a place that is free and not the instruction's
+        if not wrong_done:  # a place that is free and not the instruction's
             state = js(driver, "bwtwin.state()")
-            target = next(p for k, p in enumerate(state["places"]) if not state["P"][k] and p != step["to"])
+            target = next(
+                p for k, p in enumerate(state["places"]) if not state["P"][k] and p != step["to"]
+            )
         act(step["block"], column(js(driver, "bwtwin.state()"), target))
         if not wrong_done:
             wrong_done = True
@@ -200,19 +234,24 @@ def operate(driver, cell, act, seen, wrong_first=False, reload_at=None):
             assert any("Mistake" in line for line in js(driver, "bwtwin.panel()"))
             continue
         until(driver, f"bwtwin.state().steps[{step['index'] - 1}].placed")
-        if not reloaded:        # placed, not yet Done: a reload shows the block where it was put
+        if not reloaded:  # placed, not yet Done: a reload shows the block where it was put
             reloaded = True
             before = js(driver, "bwtwin.blocks()")[step["block"]]["position"]
             driver.refresh()
-            WebDriverWait(driver, 30).until(lambda d: d.execute_script("return !!(window.bwtwin && bwtwin.ready())"))
+            WebDriverWait(driver, 30).until(
+                lambda d: d.execute_script("return !!(window.bwtwin && bwtwin.ready())")
+            )
             after = js(driver, "bwtwin.blocks()")[step["block"]]["position"]
             assert math.dist(before, after) < 1e-6
             assert "placed: press the button" in js(driver, "bwtwin.panel()")
         act.button()
         until(driver, f"bwtwin.state().steps[{step['index'] - 1}].status === 'done'")
         # the robot's step that follows (trial1: the robot works while the operator waits)
-        until(driver, "(() => { const s = bwtwin.state(); return s.status === 'completed' || "
-                      "s.steps.some(x => x.status === 'active'); })()")
+        until(
+            driver,
+            "(() => { const s = bwtwin.state(); return s.status === 'completed' || "
+            "s.steps.some(x => x.status === 'active'); })()",
+        )
         check_robot_poses(driver, seen)
     raise AssertionError("the run did not complete in time")
 
@@ -224,7 +263,9 @@ def console_errors(driver):
 @browser_test
 def test_whole_experiment_with_the_mouse(browser, tmp_path):
     log = tmp_path / "run.jsonl"
-    cell = Cell(EXPERIMENT, "--heuristic", "paper", "--operator", "twin", "--log", log, cwd=tmp_path)
+    cell = Cell(
+        EXPERIMENT, "--heuristic", "paper", "--operator", "twin", "--log", log, cwd=tmp_path
+    )
     seen: set[int] = set()
     try:
         assert cell.wait_for_line("digital twin: ").endswith(f"/twin?token={cell.token}")
@@ -233,19 +274,34 @@ def test_whole_experiment_with_the_mouse(browser, tmp_path):
         world = experiment_world()
         layout = layout_for(world, default_cell_file())
         targets = [xyz for move in all_moves(world) for xyz in step_poses(move, layout).values()]
-        page = browser.execute_script("return arguments[0].map(p => { const q = bwtwin.kinematics.inverse(p, "
-                                      "arguments[1]); return [q, bwtwin.kinematics.tipPosition(q)]; })",
-                                      targets, layout["tool_orientation"])
-        for xyz, (q, tip) in zip(targets, page):
-            assert max(abs(a - b) for a, b in zip(q, kinematics.inverse(xyz, layout["tool_orientation"]))) < 1e-9
+        page = browser.execute_script(
+            "return arguments[0].map(p => { const q = bwtwin.kinematics.inverse(p, "
+            "arguments[1]); return [q, bwtwin.kinematics.tipPosition(q)]; })",
+            targets,
+            layout["tool_orientation"],
+        )
+        for xyz, (q, tip) in zip(targets, page, strict=False):
+            assert (
+                max(
+                    abs(a - b)
+                    for a, b in zip(
+                        q, kinematics.inverse(xyz, layout["tool_orientation"]), strict=False
+                    )
+                )
+                < 1e-9
+            )
             assert math.dist(tip, kinematics.tip_position(q)) < 1e-9 and math.dist(tip, xyz) < 1e-3
         state = js(browser, "bwtwin.state()")
-        points = {b["name"]: js(browser, f"bwtwin.screenPoint({b['name']!r})") for b in state["blocks"]}
+        points = {
+            b["name"]: js(browser, f"bwtwin.screenPoint({b['name']!r})") for b in state["blocks"]
+        }
         from PIL import ImageColor
 
         palette = {b["name"]: chroma(ImageColor.getrgb(b["colour"])) for b in state["blocks"]}
-        drawn = browser.execute_script("return bwtwin.pixels(arguments[0])", [points[b["name"]] for b in state["blocks"]])
-        for block, rgb in zip(state["blocks"], drawn):
+        drawn = browser.execute_script(
+            "return bwtwin.pixels(arguments[0])", [points[b["name"]] for b in state["blocks"]]
+        )
+        for block, rgb in zip(state["blocks"], drawn, strict=False):
             seen_rgb = chroma(rgb)
             nearest = min(palette, key=lambda n: math.dist(palette[n], seen_rgb))
             assert palette[nearest] == palette[block["name"]], (block, seen_rgb)
@@ -257,11 +313,12 @@ def test_whole_experiment_with_the_mouse(browser, tmp_path):
 
         def act(source, target):
             drag(browser, source, target)
+
         act.button = lambda: press_button(browser)
         operate(browser, cell, act, seen, reload_at=1)
         assert until(browser, "bwtwin.panel()[1] === 'Task completed'")
         assert js(browser, "bwtwin.panel()[2]").startswith("measured ")
-        assert seen == {2, 4}                 # both robot steps' poses checked
+        assert seen == {2, 4}  # both robot steps' poses checked
         resources = js(browser, "performance.getEntriesByType('resource').map(e => e.name)")
         assert all(name.startswith(cell.base) for name in resources), resources
         assert console_errors(browser) == []
@@ -274,7 +331,18 @@ def test_whole_experiment_with_the_mouse(browser, tmp_path):
 @browser_test
 def test_emulated_vr_with_the_controller_and_a_wrong_drop(browser, tmp_path):
     log = tmp_path / "run.jsonl"
-    cell = Cell(EXPERIMENT, "--heuristic", "paper", "--operator", "twin", "--speed", "4", "--log", log, cwd=tmp_path)
+    cell = Cell(
+        EXPERIMENT,
+        "--heuristic",
+        "paper",
+        "--operator",
+        "twin",
+        "--speed",
+        "4",
+        "--log",
+        log,
+        cwd=tmp_path,
+    )
     seen: set[int] = set()
     try:
         open_twin(browser, cell, "&xr=emulate")
@@ -282,12 +350,14 @@ def test_emulated_vr_with_the_controller_and_a_wrong_drop(browser, tmp_path):
         browser.find_element(By.ID, "VRButton").click()
         assert until(browser, "bwtwin.xr().presenting && bwtwin.xr().controllers === 2")
 
-        def frames(n=2):            # the emulator reads the controller once a frame
+        def frames(n=2):  # the emulator reads the controller once a frame
             now = js(browser, "bwtwin.frames()")
             until(browser, f"bwtwin.frames() >= {now + n}", 60)
 
         def trigger(value):
-            browser.execute_script(f"bwtwin.emulator.controllers.right.updateButtonValue('trigger', {value})")
+            browser.execute_script(
+                f"bwtwin.emulator.controllers.right.updateButtonValue('trigger', {value})"
+            )
             frames()
 
         def aim(name):
@@ -304,6 +374,7 @@ def test_emulated_vr_with_the_controller_and_a_wrong_drop(browser, tmp_path):
             aim("button")
             trigger(1)
             trigger(0)
+
         act.button = button
         operate(browser, cell, act, seen, wrong_first=True)
         assert until(browser, "bwtwin.panel()[1] === 'Task completed'")

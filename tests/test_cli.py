@@ -1,4 +1,5 @@
 """`bwplan run` and `bwplan validate` as a user calls them: output, files, exit codes."""
+
 import json
 
 from conftest import PROBLEMS, run_cli
@@ -10,7 +11,9 @@ def test_run_prints_vectors_plan_and_statistics():
     assert "initial  B = (0,3,0)  P = (1,0,2,0)" in out.stdout
     assert "goal     B = (0,0,1)  P = (0,3,2,0)" in out.stdout
     assert "1. MOVE(b3,b2,p2)" in out.stdout and "2. MOVE(b1,p1,b3)" in out.stdout
-    assert "planner astar, heuristic deadlocks" in out.stdout  # the default: the fastest optimal search
+    assert (
+        "planner astar, heuristic deadlocks" in out.stdout
+    )  # the default: the fastest optimal search
     assert "expanded 2, generated 2" in out.stdout  # the lazy A*: the goal is its first child
 
 
@@ -61,13 +64,17 @@ def test_unsolvable_and_limit_exit_codes():
     assert unsolvable.returncode == 10
     data = json.loads(unsolvable.stdout)
     assert (data["status"], data["plan"], data["length"]) == ("unsolvable", [], None)
-    limited = run_cli("run", PROBLEMS / "larger.pddl", "--heuristic", "blind", "--max-expansions", "5", "--json")
+    limited = run_cli(
+        "run", PROBLEMS / "larger.pddl", "--heuristic", "blind", "--max-expansions", "5", "--json"
+    )
     assert limited.returncode == 11
     assert json.loads(limited.stdout)["status"] == "limit"
 
 
 def test_input_error_is_one_positioned_line_without_traceback(write):
-    path = write("bad.pddl", "(define (problem p)\n  (:domain blockworld)\n  (:objects b1 - block\n")
+    path = write(
+        "bad.pddl", "(define (problem p)\n  (:domain blockworld)\n  (:objects b1 - block\n"
+    )
     out = run_cli("run", path)
     assert out.returncode == 3
     first = out.stderr.splitlines()[0]
@@ -89,8 +96,13 @@ def _usage_error(out, message):
 
 def test_float_options_refuse_nan_and_inf():
     # click.FloatRange lets nan through: --timeout nan ran with no time limit
-    for option, value in [("--timeout", "nan"), ("--timeout", "inf"), ("--timeout", "-inf"),
-                          ("--max-memory", "nan"), ("--max-memory", "inf")]:
+    for option, value in [
+        ("--timeout", "nan"),
+        ("--timeout", "inf"),
+        ("--timeout", "-inf"),
+        ("--max-memory", "nan"),
+        ("--max-memory", "inf"),
+    ]:
         out = run_cli("run", PROBLEMS / "experiment.pddl", option, value, timeout=60)
         _usage_error(out, f"Invalid value for '{option}': '{value}' is not a finite number.")
     out = run_cli("run", PROBLEMS / "experiment.pddl", "--timeout", "0")
@@ -103,8 +115,11 @@ def test_weight_is_a_finite_number_of_at_least_1_for_wastar_only(tmp_path):
     for value in ("-1", "0.5", "nan", "inf"):
         out = run_cli("run", problem, "--planner", "wastar", "--weight", value, timeout=60)
         assert out.returncode == 2 and "Invalid value for '--weight'" in out.stderr, out.stderr
-    for command, planner in [(["run", problem], "astar"), (["run", problem, "--anytime"], "anytime"),
-                             (["tree", problem, tmp_path / "tree.json"], "astar")]:
+    for command, planner in [
+        (["run", problem], "astar"),
+        (["run", problem, "--anytime"], "anytime"),
+        (["tree", problem, tmp_path / "tree.json"], "astar"),
+    ]:
         out = run_cli(*command, "--weight", "2", timeout=60)
         _usage_error(out, f"--weight is for --planner wastar, not {planner}")
         assert len(out.stderr.splitlines()) == 1 and out.stdout == ""
@@ -135,8 +150,11 @@ def test_a_reader_that_stops_early_ends_the_output_quietly(tmp_path):
 
     path = tmp_path / "long.pddl"
     path.write_text(generate(300, 3, seed=7, colours=False))  # a plan of thousands of lines
-    proc = subprocess.Popen([sys.executable, "-m", "blockworld", "run", path, "--planner", "towers"],
-                            stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    proc = subprocess.Popen(
+        [sys.executable, "-m", "blockworld", "run", path, "--planner", "towers"],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+    )
     assert proc.stdout.read(100).startswith(b"initial")
     proc.stdout.close()  # as `| head -c 100` does
     err = proc.stderr.read()
@@ -159,11 +177,13 @@ def test_a_plain_run_imports_no_exporter_and_no_numeric_library(tmp_path):
         "except SystemExit as stop:\n"
         "    assert stop.code == 0, stop.code\n"
         "print(sorted(m for m in sys.modules if m.split('.')[0] in ('networkx', 'numpy')\n"
-        "             or m.startswith(('blockworld.tree.record', 'blockworld.tree.formats'))))\n")
+        "             or m.startswith(('blockworld.tree.record', 'blockworld.tree.formats'))))\n"
+    )
     for cache in ("warm", tmp_path):  # the user's entry-point cache, then a cold one
         env = dict(os.environ) if cache == "warm" else {**os.environ, "XDG_CACHE_HOME": str(cache)}
-        done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
-                              timeout=120, env=env)
+        done = subprocess.run(
+            [sys.executable, "-c", code], capture_output=True, text=True, timeout=120, env=env
+        )
         assert done.returncode == 0, done.stderr
         assert "MOVE(b3,b2,p2)" in done.stdout
         assert done.stdout.strip().splitlines()[-1] == "[]", cache

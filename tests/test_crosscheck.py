@@ -2,12 +2,12 @@
 pytest plugin that cross-checks planners (--bwplan-crosscheck, the bwplan_crosscheck
 fixture), run as a user runs it. Fast Downward's plans are compared with bwplan's in
 test_planners.py, through that plugin."""
+
 import shutil
 import subprocess
 import sys
 
 import pytest
-
 from conftest import DOMAIN, PROBLEMS
 
 up = pytest.importorskip("unified_planning", reason="cross-check needs unified-planning")
@@ -104,16 +104,32 @@ def test_one_item_per_problem_file_named_by_the_file(pytester):
     shutil.copy(DOMAIN, probs / "domain.pddl")  # a domain beside the problems is not an item
     _problems(pytester, "partial-goal.pddl", folder="probs/more")
     pytester.makepyfile(test_elsewhere="def test_elsewhere():\n    assert False\n")
-    alone = _run(pytester, "--bwplan-crosscheck", "probs", "-v",
-                 "--bwplan-planners", "astar,idastar/blind,towers,up:fast-downward-opt")
+    alone = _run(
+        pytester,
+        "--bwplan-crosscheck",
+        "probs",
+        "-v",
+        "--bwplan-planners",
+        "astar,idastar/blind,towers,up:fast-downward-opt",
+    )
     alone.assert_outcomes(passed=4)  # given alone, the option checks DIR only
-    alone.stdout.fnmatch_lines(["probs/experiment.pddl::experiment.pddl PASSED*",
-                                "probs/more/partial-goal.pddl::partial-goal.pddl PASSED*",
-                                "probs/paper-example.pddl::paper-example.pddl PASSED*",
-                                "probs/unsolvable.pddl::unsolvable.pddl PASSED*"])
+    alone.stdout.fnmatch_lines(
+        [
+            "probs/experiment.pddl::experiment.pddl PASSED*",
+            "probs/more/partial-goal.pddl::partial-goal.pddl PASSED*",
+            "probs/paper-example.pddl::paper-example.pddl PASSED*",
+            "probs/unsolvable.pddl::unsolvable.pddl PASSED*",
+        ]
+    )
     assert "domain.pddl::" not in alone.stdout.str()
-    both = _run(pytester, "test_elsewhere.py", "--bwplan-crosscheck", "probs/more",
-                "--bwplan-planners", "astar")
+    both = _run(
+        pytester,
+        "test_elsewhere.py",
+        "--bwplan-crosscheck",
+        "probs/more",
+        "--bwplan-planners",
+        "astar",
+    )
     both.assert_outcomes(passed=1, failed=1)
 
 
@@ -121,13 +137,16 @@ def test_a_planner_claiming_optimality_with_a_longer_plan_fails_with_a_report(py
     _problems(pytester, "paper-example.pddl")
     result = _run(pytester, "--bwplan-crosscheck", "probs", "--bwplan-planners", "astar,liar")
     result.assert_outcomes(failed=1)
-    result.stdout.re_match_lines([
-        r"bwplan cross-check of probs/paper-example.pddl: FAILED, 1 problem$",
-        r"  planner +status +length +expanded +seconds +optimal +plan$",
-        r"  astar +solved +2 +\d+ +[\d.]+ +yes +valid$",
-        r"  liar +solved +4 +1 +[\d.]+ +yes +valid$",
-        r"  - liar claims to be optimal but its plan has 4 moves, and astar found a valid plan of 2$",
-    ])
+    result.stdout.re_match_lines(
+        [
+            r"bwplan cross-check of probs/paper-example.pddl: FAILED, 1 problem$",
+            r"  planner +status +length +expanded +seconds +optimal +plan$",
+            r"  astar +solved +2 +\d+ +[\d.]+ +yes +valid$",
+            r"  liar +solved +4 +1 +[\d.]+ +yes +valid$",
+            r"  - liar claims to be optimal but its plan has 4 moves, "
+            r"and astar found a valid plan of 2$",
+        ]
+    )
     assert "Traceback" not in result.stdout.str() and "def runtest" not in result.stdout.str()
 
 
@@ -135,32 +154,44 @@ def test_an_invalid_plan_names_the_first_bad_step_for_both_validators(pytester, 
     _problems(pytester, "paper-example.pddl")
     result = _run(pytester, "--bwplan-crosscheck", "probs", "--bwplan-planners", "astar,scrambler")
     result.assert_outcomes(failed=1)
-    result.stdout.re_match_lines([
-        r"  scrambler +solved +2 +1 +[\d.]+ +no +INVALID$",
-        r"  - scrambler: invalid plan \(bwplan's validator\): step 2 \(move b3 b2 p2\): "
-        r"precondition \(free b3\) is false$",
-        r"  - scrambler: invalid plan \(unified-planning's validator\): step 2 move\(b3, b2, p2\) "
-        r"is not applicable$",
-    ])
+    result.stdout.re_match_lines(
+        [
+            r"  scrambler +solved +2 +1 +[\d.]+ +no +INVALID$",
+            r"  - scrambler: invalid plan \(bwplan's validator\): step 2 \(move b3 b2 p2\): "
+            r"precondition \(free b3\) is false$",
+            r"  - scrambler: invalid plan \(unified-planning's validator\): "
+            r"step 2 move\(b3, b2, p2\) is not applicable$",
+        ]
+    )
 
 
 def test_a_timeout_fails_the_item_naming_the_planner(pytester, planted):
     """A planner that honours the limit ends with `timeout`; one that ignores it is caught by
     the clock. Either fails the item with the planner named."""
     _problems(pytester, "larger.pddl")
-    result = _run(pytester, "--bwplan-crosscheck", "probs", "--bwplan-planners",
-                  "astar/blind,sleeper,towers", "--bwplan-timeout", "0.05")
+    result = _run(
+        pytester,
+        "--bwplan-crosscheck",
+        "probs",
+        "--bwplan-planners",
+        "astar/blind,sleeper,towers",
+        "--bwplan-timeout",
+        "0.05",
+    )
     result.assert_outcomes(failed=1)
-    result.stdout.re_match_lines([
-        r"  astar/blind +timeout +- .*",
-        r"  - astar/blind timed out: no answer within --bwplan-timeout 0.05 s$",
-        r"  - sleeper timed out: it returned after 1.\d s, beyond --bwplan-timeout 0.05 s$",
-    ])
+    result.stdout.re_match_lines(
+        [
+            r"  astar/blind +timeout +- .*",
+            r"  - astar/blind timed out: no answer within --bwplan-timeout 0.05 s$",
+            r"  - sleeper timed out: it returned after 1.\d s, beyond --bwplan-timeout 0.05 s$",
+        ]
+    )
     assert "towers timed out" not in result.stdout.str()
 
 
 def test_the_fixture_for_hand_written_tests(pytester, planted):
-    pytester.makepyfile(test_mine=f'''
+    pytester.makepyfile(
+        test_mine=f"""
 PROBLEM = {str(PROBLEMS / "paper-example.pddl")!r}
 
 def test_agreeing(bwplan_crosscheck):
@@ -174,11 +205,16 @@ def test_lying(bwplan_crosscheck):
 
 def test_misspelt(bwplan_crosscheck):
     bwplan_crosscheck(PROBLEM, planners="astar,no-such")
-''')
+"""
+    )
     result = _run(pytester, "test_mine.py")
     result.assert_outcomes(passed=1, failed=2)
-    result.stdout.re_match_lines([r"  - liar claims to be optimal but its plan has 4 moves, .*",
-                                  r".*unknown planner 'no-such' \(known: .*"])
+    result.stdout.re_match_lines(
+        [
+            r"  - liar claims to be optimal but its plan has 4 moves, .*",
+            r".*unknown planner 'no-such' \(known: .*",
+        ]
+    )
     assert "pytest.fail" not in result.stdout.str()  # the report, not the fixture's code
 
 
@@ -194,10 +230,14 @@ def test_option_errors_are_usage_errors(pytester):
 
 def test_the_plugin_imports_nothing_of_bwplan_until_a_cross_check_runs():
     """pytest imports the plugin in every session wherever bwplan is installed."""
-    code = ("import sys, pytest; before = set(sys.modules); import blockworld.testing.plugin; "
-            "print(sorted(set(sys.modules) - before))")
+    code = (
+        "import sys, pytest; before = set(sys.modules); import blockworld.testing.plugin; "
+        "print(sorted(set(sys.modules) - before))"
+    )
     done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
-    assert done.stdout.strip() == "['blockworld', 'blockworld.testing', 'blockworld.testing.plugin']"
+    assert (
+        done.stdout.strip() == "['blockworld', 'blockworld.testing', 'blockworld.testing.plugin']"
+    )
 
 
 def test_the_second_validator_reads_repeated_parameter_names_as_the_bridge_does():
@@ -207,8 +247,17 @@ def test_the_second_validator_reads_repeated_parameter_names_as_the_bridge_does(
     from blockworld.testing.crosscheck import crosscheck
 
     fixtures = PROBLEMS.parent / "tests" / "pddl_fixtures"
-    report = crosscheck(fixtures / "logistics-problem.pddl", ["up:fast-downward-opt"],
-                        timeout=120, domain=fixtures / "logistics-domain.pddl")
+    report = crosscheck(
+        fixtures / "logistics-problem.pddl",
+        ["up:fast-downward-opt"],
+        timeout=120,
+        domain=fixtures / "logistics-domain.pddl",
+    )
     assert report.failures == ()
     [run] = report.runs
-    assert (run.status, run.length, run.bwplan_verdict, run.up_verdict) == ("solved", 10, "valid", "valid")
+    assert (run.status, run.length, run.bwplan_verdict, run.up_verdict) == (
+        "solved",
+        10,
+        "valid",
+        "valid",
+    )

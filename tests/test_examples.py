@@ -4,6 +4,7 @@ frames (exit code 0);
 each document gets its own scratch folder, so a page's examples may build on each other but
 not on another page's. The user documents name no path outside the repository and no internal
 issue number, and their links resolve."""
+
 import os
 import re
 import shutil
@@ -14,16 +15,20 @@ from pathlib import Path
 
 import pytest
 from click.testing import CliRunner
+from examples import ROOT, SERVES, commands, document_examples, help_examples, user_documents
 
 from blockworld.cli import main
-from examples import ROOT, SERVES, commands, help_examples, document_examples, user_documents
 
 DOCUMENTS = {str(path.relative_to(ROOT)): path for path in user_documents()}
-EXAMPLES = ([(source, command) for source, path in DOCUMENTS.items()
-             for command in document_examples(path.read_text())]
-            + [("--help", command) for _, command in help_examples(main)])
-HELP = {name: CliRunner().invoke(main, [*name.split()[1:], "--help"]).output
-        for name, _ in commands(main)}
+EXAMPLES = [
+    (source, command)
+    for source, path in DOCUMENTS.items()
+    for command in document_examples(path.read_text())
+] + [("--help", command) for _, command in help_examples(main)]
+HELP = {
+    name: CliRunner().invoke(main, [*name.split()[1:], "--help"]).output
+    for name, _ in commands(main)
+}
 
 
 @pytest.fixture(scope="module")
@@ -35,10 +40,11 @@ def scratches(tmp_path_factory):
         if source not in made:
             work = tmp_path_factory.mktemp("examples") / "repo"
             work.mkdir()
-            for folder in ("problems", "cells", "domain", "docs/frames"):   # docs/frames: observe's
+            for folder in ("problems", "cells", "domain", "docs/frames"):  # docs/frames: observe's
                 shutil.copytree(ROOT / folder, work / folder)
             made[source] = work
         return made[source]
+
     return scratch
 
 
@@ -46,7 +52,9 @@ def test_there_are_examples():
     sources = {source for source, _ in EXAMPLES}
     assert {"README.md", "--help"} <= sources and len(EXAMPLES) > 30
     assert sum(name.startswith("docs/") for name in DOCUMENTS) >= 9
-    assert any(c.startswith("bwplan export vc") for s, c in EXAMPLES if s == "--help")  # subcommands too
+    assert any(
+        c.startswith("bwplan export vc") for s, c in EXAMPLES if s == "--help"
+    )  # subcommands too
 
 
 @pytest.mark.parametrize("source, command", EXAMPLES, ids=[f"{s}: {c}" for s, c in EXAMPLES])
@@ -54,18 +62,34 @@ def test_example_runs(scratches, source, command):
     scratch = scratches(source)
     env = dict(os.environ, PATH=str(Path(sys.executable).parent) + os.pathsep + os.environ["PATH"])
     if command.startswith(SERVES):
-        _serves(scratch, env, source, command[len(SERVES):])
+        _serves(scratch, env, source, command[len(SERVES) :])
         return
-    done = subprocess.run(["bash", "-o", "pipefail", "-c", command], cwd=scratch, env=env,
-                          capture_output=True, text=True, timeout=600, stdin=subprocess.DEVNULL)
-    assert done.returncode == 0, f"{source}: `{command}` exited {done.returncode}:\n{done.stderr[-2000:]}"
+    done = subprocess.run(
+        ["bash", "-o", "pipefail", "-c", command],
+        cwd=scratch,
+        env=env,
+        capture_output=True,
+        text=True,
+        timeout=600,
+        stdin=subprocess.DEVNULL,
+    )
+    assert done.returncode == 0, (
+        f"{source}: `{command}` exited {done.returncode}:\n{done.stderr[-2000:]}"
+    )
 
 
 def _serves(scratch, env, source, command):
     """A server example: still running after 8 s (it came up and did not fail), then stopped."""
-    server = subprocess.Popen(["bash", "-c", "exec " + command], cwd=scratch, env=env, text=True,
-                              stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                              stdin=subprocess.DEVNULL, start_new_session=True)
+    server = subprocess.Popen(
+        ["bash", "-c", "exec " + command],
+        cwd=scratch,
+        env=env,
+        text=True,
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        stdin=subprocess.DEVNULL,
+        start_new_session=True,
+    )
     try:
         server.wait(timeout=8)
     except subprocess.TimeoutExpired:
@@ -79,7 +103,9 @@ def _serves(scratch, env, source, command):
                 os.killpg(server.pid, signal.SIGKILL)
                 server.wait(timeout=10)
     out, err = server.communicate(timeout=10)
-    pytest.fail(f"{source}: `{command}` should keep serving but exited {server.returncode}:\n{err[-2000:]}")
+    pytest.fail(
+        f"{source}: `{command}` should keep serving but exited {server.returncode}:\n{err[-2000:]}"
+    )
 
 
 # "issue 14", "issues 3 and 4", "#14", "GH-14": how an internal tracker number is written.
@@ -88,15 +114,23 @@ OUTSIDE = re.compile(r"\.\./shared|/work/|(?<![\w.])\.\./(?!README\.md|docs/)")
 
 
 def _user_texts() -> dict[str, str]:
-    return {**{name: path.read_text() for name, path in DOCUMENTS.items()},
-            **{f"{name} --help": text for name, text in HELP.items()}}
+    return {
+        **{name: path.read_text() for name, path in DOCUMENTS.items()},
+        **{f"{name} --help": text for name, text in HELP.items()},
+    }
 
 
 def test_the_issue_number_pattern_finds_what_it_should():
     for text in ("see issue 14", "Issue #3", "(#14)", "GH-7", "issues 12"):
         assert ISSUE_NUMBER.search(text), text
-    for text in ("`#k` marks the k-th expansion", "## Search", "# serves until Ctrl-C", "n9*",
-                 "&#8722;", "colour #1f77b4"):
+    for text in (
+        "`#k` marks the k-th expansion",
+        "## Search",
+        "# serves until Ctrl-C",
+        "n9*",
+        "&#8722;",
+        "colour #1f77b4",
+    ):
         assert not ISSUE_NUMBER.search(text), text
 
 
@@ -128,6 +162,6 @@ def test_the_readme_lists_the_exit_codes_of_the_one_table():
     from blockworld.errors import ExitCode
 
     text = (ROOT / "README.md").read_text()
-    section = text[text.index("## Exit codes"):text.index("\n## ", text.index("## Exit codes"))]
+    section = text[text.index("## Exit codes") : text.index("\n## ", text.index("## Exit codes"))]
     listed = {int(code) for code in re.findall(r"^\| (\d+) \|", section, re.MULTILINE)}
     assert listed == {value for name, value in vars(ExitCode).items() if name.isupper()}

@@ -1,11 +1,11 @@
 """bwplan export urscript / vc: what a twin author pastes into a model."""
+
 import ast
 import re
 
-from typed_ast import ast27
-
 from conftest import PROBLEMS, ROOT, run_cli
 from test_ur import events
+from typed_ast import ast27
 
 EXPERIMENT = PROBLEMS / "experiment.pddl"
 UR3E = ROOT / "cells" / "ur3e.toml"
@@ -21,21 +21,29 @@ def test_vc_script_is_python_2_7_and_3_with_the_plan_and_the_variables():
     out = run_cli("export", "vc", EXPERIMENT, "--opcua", "127.0.0.1:4841", "--heuristic", "paper")
     assert out.returncode == 0, out.stderr
     text = out.stdout
-    ast27.parse(text)                        # Visual Components' Python 2.7
-    ast.parse(text)                          # and Python 3
+    ast27.parse(text)  # Visual Components' Python 2.7
+    ast.parse(text)  # and Python 3
     data = _namespace(text)
     assert data["INITIAL_B"] == [4, 5, 6, 7, 8, 0, 9, 0, 0] and data["INITIAL_P"] == [1, 2, 3, 0, 0]
     assert data["GOAL_B"] == [4, 5, 0, 0, 7, 9, 0, 0, 0] and data["GOAL_P"] == [1, 2, 3, 6, 8]
     assert data["COLOURS"]["b6"] == "green" and len(data["PLAN"]) == 4
-    assert [h for _, h in data["ASSIGNMENT"]] == [True, False, True, False]   # trial1: place / stack
+    assert [h for _, h in data["ASSIGNMENT"]] == [True, False, True, False]  # trial1: place / stack
     # replaying the plan with the script's own function ends at the goal
     last = data["states"]()[-1]
     assert (last[1], last[2]) == (data["GOAL_B"], data["GOAL_P"])
     opcua = data["OPC_UA"]
-    assert opcua["endpoint"] == "opc.tcp://127.0.0.1:4841/bwplan/" and opcua["namespace"] == "urn:bwplan:cell"
+    assert (
+        opcua["endpoint"] == "opc.tcp://127.0.0.1:4841/bwplan/"
+        and opcua["namespace"] == "urn:bwplan:cell"
+    )
     names = {v["path"]: v for v in opcua["variables"]}
-    assert names["Objects/Cell/Ack/Done"]["writable"] and not names["Objects/Cell/Step/Go"]["writable"]
-    assert names["Objects/Cell/Blocks/b9/Colour"]["node_id"] == "nsu=urn:bwplan:cell;s=Cell/Blocks/b9/Colour"
+    assert (
+        names["Objects/Cell/Ack/Done"]["writable"] and not names["Objects/Cell/Step/Go"]["writable"]
+    )
+    assert (
+        names["Objects/Cell/Blocks/b9/Colour"]["node_id"]
+        == "nsu=urn:bwplan:cell;s=Cell/Blocks/b9/Colour"
+    )
     assert len(names) == 46
 
 
@@ -51,21 +59,31 @@ def test_urscript_waits_for_the_operator_before_each_robot_step():
     out = run_cli("export", "urscript", EXPERIMENT, "--cell", UR3E, "--heuristic", "paper")
     assert out.returncode == 0, out.stderr
     text = out.stdout
-    body = [line.strip() for line in text.splitlines() if line.strip() and not line.strip().startswith("#")]
-    waits = [int(m.group(1)) for m in re.finditer(r"wait_for_operator\(operator_done, (\d+)\)", text)]
-    assert waits == [1, 2]                   # the paper's order, trial1: operator, robot, operator, robot
+    body = [
+        line.strip()
+        for line in text.splitlines()
+        if line.strip() and not line.strip().startswith("#")
+    ]
+    waits = [
+        int(m.group(1)) for m in re.finditer(r"wait_for_operator\(operator_done, (\d+)\)", text)
+    ]
+    assert waits == [1, 2]  # the paper's order, trial1: operator, robot, operator, robot
     # the robot's two stacks, in order, each after its wait: 2 x (6 moves, 2 suction switches)
     moves = events(text)
     assert [e for e in moves if e[0] == "suction"] == [("suction", 0, False)] + [
-        ("suction", 0, True), ("suction", 0, False)] * 2
+        ("suction", 0, True),
+        ("suction", 0, False),
+    ] * 2
     assert sum(e[0] == "move" for e in moves) == 12
-    first_wait = next(i for i, line in enumerate(body) if "wait_for_operator(operator_done, 1)" in line)
+    first_wait = next(
+        i for i, line in enumerate(body) if "wait_for_operator(operator_done, 1)" in line
+    )
     first_move = next(i for i, line in enumerate(body) if line.startswith("movel("))
     assert first_wait < first_move
     # b9 picked from p1 on top of three blocks: its top at 4 x 0.05
     assert moves[2] == ("move", 0.30, -0.16, 0.20)
     openers = sum(line.split("(")[0].split()[0] in ("def", "while", "if") for line in body)
-    assert openers == sum(line == "end" for line in body)     # every block closed
+    assert openers == sum(line == "end" for line in body)  # every block closed
     assert body[-1] == "end"
 
 
@@ -82,7 +100,9 @@ def test_urscript_waits_cover_every_operator_step_a_robot_step_depends_on():
     from blockworld.task.load import load_task
 
     task = load_task(EXPERIMENT)
-    cell = read_cell_file(ROOT / "cells" / "constrained.toml")    # at least half for the operator, in parallel
+    cell = read_cell_file(
+        ROOT / "cells" / "constrained.toml"
+    )  # at least half for the operator, in parallel
     schedule = schedule_for(task, "astar", "paper", "makespan", cell, 1)
     agents = [s.agent for s in schedule.steps]
     assert "human" in agents and "robot" in agents
@@ -95,4 +115,6 @@ def test_urscript_waits_cover_every_operator_step_a_robot_step_depends_on():
                 assert rank[before] <= waits[step.index]
             else:
                 assert before in [r.index for r in robot[:position]]
-    assert [waits[s.index] for s in robot] == sorted(waits[s.index] for s in robot)   # never fewer later
+    assert [waits[s.index] for s in robot] == sorted(
+        waits[s.index] for s in robot
+    )  # never fewer later

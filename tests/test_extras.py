@@ -3,13 +3,13 @@
 A fresh venv (no system site-packages) gets `pip install .` of a copy of the repository, as a
 user who only plans would install bwplan; pip's cache makes it quick after the first time.
 """
+
 import shutil
 import subprocess
 import sys
 from pathlib import Path
 
 import pytest
-
 from conftest import ROOT
 
 HEAVY = ("ortools", "matplotlib", "starlette", "uvicorn", "asyncua")
@@ -19,8 +19,13 @@ PIP_TIMEOUT = 1800  # seconds: a cold pip cache on a loaded machine; a warm one 
 def _copy_of_the_repository(target: Path) -> Path:
     """The repository as a clone has it, without the venvs and build output (`pip install .`
     writes build/ and *.egg-info beside the sources, which must not touch the worktree)."""
-    shutil.copytree(ROOT, target, ignore=shutil.ignore_patterns(
-        ".git", ".venv", "build", "*.egg-info", "__pycache__", ".pytest_cache", ".hypothesis"))
+    shutil.copytree(
+        ROOT,
+        target,
+        ignore=shutil.ignore_patterns(
+            ".git", ".venv", "build", "*.egg-info", "__pycache__", ".pytest_cache", ".hypothesis"
+        ),
+    )
     return target
 
 
@@ -31,29 +36,52 @@ def core(tmp_path_factory) -> Path:
     source = _copy_of_the_repository(base / "bwplan")
     venv = base / "venv"
     subprocess.run([sys.executable, "-m", "venv", str(venv)], check=True, timeout=300)
-    installed = subprocess.run([str(venv / "bin" / "python"), "-m", "pip", "install", "-q",
-                                "--disable-pip-version-check", str(source)],
-                               capture_output=True, text=True, timeout=PIP_TIMEOUT)
+    installed = subprocess.run(
+        [
+            str(venv / "bin" / "python"),
+            "-m",
+            "pip",
+            "install",
+            "-q",
+            "--disable-pip-version-check",
+            str(source),
+        ],
+        capture_output=True,
+        text=True,
+        timeout=PIP_TIMEOUT,
+    )
     assert installed.returncode == 0, installed.stderr[-3000:]
     return venv / "bin"
 
 
 def _run(bin_dir: Path, *args: str) -> subprocess.CompletedProcess:
-    return subprocess.run([str(bin_dir / "bwplan"), *args], capture_output=True, text=True,
-                          cwd=ROOT, timeout=300)
+    return subprocess.run(
+        [str(bin_dir / "bwplan"), *args], capture_output=True, text=True, cwd=ROOT, timeout=300
+    )
 
 
 def test_the_core_installs_none_of_the_heavy_packages(core):
-    found = subprocess.run([str(core / "python"), "-c",
-                            "import importlib.util, sys; print(' '.join(m for m in sys.argv[1:]"
-                            " if importlib.util.find_spec(m)))", *HEAVY],
-                           capture_output=True, text=True, timeout=120)
+    found = subprocess.run(
+        [
+            str(core / "python"),
+            "-c",
+            "import importlib.util, sys; print(' '.join(m for m in sys.argv[1:]"
+            " if importlib.util.find_spec(m)))",
+            *HEAVY,
+        ],
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
     assert found.returncode == 0, found.stderr
     assert found.stdout.split() == []
     # and it is the core it should be: the design's five are there
-    five = subprocess.run([str(core / "python"), "-c",
-                           "import unified_planning, lark, networkx, numpy, click"],
-                          capture_output=True, text=True, timeout=120)
+    five = subprocess.run(
+        [str(core / "python"), "-c", "import unified_planning, lark, networkx, numpy, click"],
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
     assert five.returncode == 0, five.stderr
 
 
@@ -62,31 +90,50 @@ def test_the_core_plans_the_papers_example(core):
     assert done.returncode == 0, done.stderr
     assert "MOVE(b3,b2,p2)" in done.stdout and "MOVE(b1,p1,b3)" in done.stdout
     assert done.stderr == ""
-    tree = _run(core, "run", "problems/paper-example.pddl", "--json", "--tree", str(
-        Path(core).parent / "tree.graphml"))
+    tree = _run(
+        core,
+        "run",
+        "problems/paper-example.pddl",
+        "--json",
+        "--tree",
+        str(Path(core).parent / "tree.graphml"),
+    )
     assert tree.returncode == 0, tree.stderr
 
 
-@pytest.mark.parametrize("args, extra", [
-    (["execute", str(Path("problems") / "experiment.pddl")], "cell"),
-    (["run", "problems/experiment.pddl", "--assign", "makespan"], "hrc"),
-    (["run", "problems/paper-example.pddl", "--tree", "fig3.png"], "plot"),
-], ids=["execute", "makespan", "picture"])
+@pytest.mark.parametrize(
+    "args, extra",
+    [
+        (["execute", str(Path("problems") / "experiment.pddl")], "cell"),
+        (["run", "problems/experiment.pddl", "--assign", "makespan"], "hrc"),
+        (["run", "problems/paper-example.pddl", "--tree", "fig3.png"], "plot"),
+    ],
+    ids=["execute", "makespan", "picture"],
+)
 def test_a_command_whose_extra_is_missing_exits_2_naming_it(core, args, extra):
     done = _run(core, *args)
     command = args[0]
     assert done.returncode == 2, done.stdout + done.stderr
     assert done.stderr.splitlines() == [
-        f"bwplan: error: bwplan {command} needs the {extra} extra: pip install 'bwplan[{extra}]'"]
+        f"bwplan: error: bwplan {command} needs the {extra} extra: pip install 'bwplan[{extra}]'"
+    ]
     assert not (ROOT / "fig3.png").exists()
 
 
 def test_the_camera_without_opencv_exits_2_naming_its_extra(core):
-    done = _run(core, "observe", "docs/frames/initial.jpg", "--problem", "problems/experiment.pddl",
-                "--cell", "cells/camera.toml")
+    done = _run(
+        core,
+        "observe",
+        "docs/frames/initial.jpg",
+        "--problem",
+        "problems/experiment.pddl",
+        "--cell",
+        "cells/camera.toml",
+    )
     assert done.returncode == 2, done.stdout + done.stderr
     assert done.stderr.splitlines() == [
-        "bwplan: error: reading camera frames needs the camera extra: pip install 'bwplan[camera]'"]
+        "bwplan: error: reading camera frames needs the camera extra: pip install 'bwplan[camera]'"
+    ]
 
 
 def test_the_policy_comparison_reports_the_missing_extra_on_its_row(core):
@@ -100,13 +147,16 @@ def test_the_policy_comparison_reports_the_missing_extra_on_its_row(core):
 def test_bwplan_run_imports_no_heavy_package():
     """Start-up: with every extra installed (this venv), `bwplan run` still imports none of
     them, nor unified-planning (the bridge loads it only for an `up:` planner)."""
-    code = ("import sys\nfrom blockworld.cli import main\n"
-            "try:\n    main(['run', 'problems/paper-example.pddl', '--json'])\n"
-            "except SystemExit as stop:\n    assert stop.code == 0, stop.code\n"
-            "heavy = ('ortools', 'matplotlib', 'starlette', 'uvicorn', 'asyncua', 'cv2', "
-            "'unified_planning', 'networkx', 'dask')\n"
-            "print(' '.join(sorted({m.split('.')[0] for m in sys.modules} & set(heavy))))\n")
-    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
-                          cwd=ROOT, timeout=120)
+    code = (
+        "import sys\nfrom blockworld.cli import main\n"
+        "try:\n    main(['run', 'problems/paper-example.pddl', '--json'])\n"
+        "except SystemExit as stop:\n    assert stop.code == 0, stop.code\n"
+        "heavy = ('ortools', 'matplotlib', 'starlette', 'uvicorn', 'asyncua', 'cv2', "
+        "'unified_planning', 'networkx', 'dask')\n"
+        "print(' '.join(sorted({m.split('.')[0] for m in sys.modules} & set(heavy))))\n"
+    )
+    done = subprocess.run(
+        [sys.executable, "-c", code], capture_output=True, text=True, cwd=ROOT, timeout=120
+    )
     assert done.returncode == 0, done.stderr
     assert done.stdout.splitlines()[-1] == ""  # the line after the JSON: no heavy module

@@ -1,4 +1,5 @@
 """Minimum feedback vertex sets (heuristics/feedback.py) against brute force."""
+
 import itertools
 import random
 
@@ -37,9 +38,14 @@ def test_minimum_and_a_set_that_breaks_every_cycle(seed):
     rng = random.Random(seed)
     for _ in range(250):
         n, density = rng.randint(1, 9), rng.choice([0.1, 0.2, 0.3, 0.5])
-        edges = {v: sum(1 << (w - 1) for w in range(1, n + 1)
-                        if (w != v and rng.random() < density) or (w == v and rng.random() < 0.05))
-                 for v in range(1, n + 1)}
+        edges = {
+            v: sum(
+                1 << (w - 1)
+                for w in range(1, n + 1)
+                if (w != v and rng.random() < density) or (w == v and rng.random() < 0.05)
+            )
+            for v in range(1, n + 1)
+        }
         chosen = min_feedback(edges, (1 << n) - 1)
         assert chosen.bit_count() == smallest(edges, n), edges
         assert acyclic(edges, ((1 << n) - 1) & ~chosen), edges
@@ -48,10 +54,10 @@ def test_minimum_and_a_set_that_breaks_every_cycle(seed):
 def test_a_long_cycle_of_two_cycles():
     # Like the deadlock graphs of 100-block problems: ~40 vertices, ~2 edges each.
     n = 40
-    edges = {v: 1 << (v % n) for v in range(1, n + 1)}            # the long cycle
+    edges = {v: 1 << (v % n) for v in range(1, n + 1)}  # the long cycle
     for v in range(1, n + 1, 2):
-        edges[v] |= 1 << v                                         # v -> v+1
-        edges[v + 1] |= 1 << (v - 1)                               # v+1 -> v
+        edges[v] |= 1 << v  # v -> v+1
+        edges[v + 1] |= 1 << (v - 1)  # v+1 -> v
     assert min_feedback(edges, (1 << n) - 1).bit_count() == n // 2
 
 
@@ -60,7 +66,7 @@ def is_cycle(edges, vertices):
     members = [v for v in edges if vertices >> (v - 1) & 1]
     for order in itertools.permutations(members[1:]):
         ring = [members[0], *order]
-        if all(edges[u] >> (w - 1) & 1 for u, w in zip(ring, ring[1:] + ring[:1])):
+        if all(edges[u] >> (w - 1) & 1 for u, w in zip(ring, ring[1:] + ring[:1], strict=False)):
             return True
     return False
 
@@ -84,9 +90,14 @@ def test_a_cycle_packing_is_disjoint_cycles_and_at_most_the_minimum(seed):
     rng = random.Random(seed)
     for _ in range(150):
         n, density = rng.randint(1, 7), rng.choice([0.1, 0.2, 0.3, 0.5])
-        edges = {v: sum(1 << (w - 1) for w in range(1, n + 1)
-                        if (w != v and rng.random() < density) or (w == v and rng.random() < 0.05))
-                 for v in range(1, n + 1)}
+        edges = {
+            v: sum(
+                1 << (w - 1)
+                for w in range(1, n + 1)
+                if (w != v and rng.random() < density) or (w == v and rng.random() < 0.05)
+            )
+            for v in range(1, n + 1)
+        }
         within = rng.randrange(1 << n)
         count, used = cycle_packing(edges, within)
         assert used & ~within == 0
@@ -112,8 +123,10 @@ def test_fits_decides_a_set_of_k_on_a_strong_component(seed):
     rng = random.Random(100 + seed)
     for _ in range(150):
         n, density = rng.randint(2, 8), rng.choice([0.2, 0.3, 0.5])
-        edges = {v: sum(1 << (w - 1) for w in range(1, n + 1)
-                        if w != v and rng.random() < density) for v in range(1, n + 1)}
+        edges = {
+            v: sum(1 << (w - 1) for w in range(1, n + 1) if w != v and rng.random() < density)
+            for v in range(1, n + 1)
+        }
         full = (1 << n) - 1
         v = rng.randint(1, n)
         component = component_of(edges, v, full)

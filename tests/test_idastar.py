@@ -1,11 +1,15 @@
 """IDA*: optimal in linear memory, the observer protocol, limits."""
+
+import itertools
+
+from conftest import PROBLEMS
+
+from blockworld.api import solve
 from blockworld.bench.generate import generate
 from blockworld.heuristics.paper import make_paper
 from blockworld.search import Limits
 from blockworld.search.idastar import ida_star
 from blockworld.task.load import load_task
-from blockworld.api import solve
-from conftest import PROBLEMS
 
 
 class Recorder:
@@ -34,13 +38,14 @@ def test_plan_is_optimal_and_memory_is_the_path(write):
 def test_observer_hears_a_tree_whose_solution_is_a_chain_of_parents():
     task = load_task(PROBLEMS / "experiment.pddl")
     recorder = Recorder()
-    result = ida_star(task.world, task.initial, task.goal, make_paper(task.world, task.goal),
-                      observer=recorder)
+    result = ida_star(
+        task.world, task.initial, task.goal, make_paper(task.world, task.goal), observer=recorder
+    )
     assert recorder.parents[0] is None and len(recorder.parents) == result.generated + 1
     assert [order for _, order in recorder.expansions] == list(range(1, result.expanded + 1))
     path = recorder.path
     assert path[0] == 0 and len(path) == len(result.plan) + 1
-    assert all(recorder.parents[child] == parent for parent, child in zip(path, path[1:]))
+    assert all(recorder.parents[child] == parent for parent, child in itertools.pairwise(path))
 
 
 def test_expansion_limit_and_unsolvable():

@@ -1,17 +1,17 @@
 """The in-position and deadlock (st) heuristics: admissible against true optima, equal lengths."""
 
 import pytest
+from conftest import IPC_DIR
 
+from blockworld.api import solve
 from blockworld.bench.generate import generate
-from blockworld.task.ground import builtin_domain, ground
 from blockworld.bench.ipc import convert_file, instance_name, read_optimal
 from blockworld.pddl.check import check_domain
 from blockworld.pddl.syntax import parse_pddl
-from blockworld.task.plan import validate
 from blockworld.registry.entries import HEURISTICS
 from blockworld.search.exact import distances_to_goal
-from blockworld.api import solve
-from conftest import IPC_DIR
+from blockworld.task.ground import builtin_domain, ground
+from blockworld.task.plan import validate
 
 ORDERED = ["paper", "in-position", "st"]  # each dominates the one before
 
@@ -21,9 +21,18 @@ def task_for(text):
     return ground(domain, parse_pddl(text), check_domain(domain))
 
 
-@pytest.mark.parametrize("blocks,places,seed,partial", [
-    (3, 3, 0, False), (4, 3, 1, False), (4, 3, 2, False), (4, 3, 3, True),
-    (5, 3, 4, False), (5, 3, 5, True), (3, 4, 6, True)])
+@pytest.mark.parametrize(
+    "blocks,places,seed,partial",
+    [
+        (3, 3, 0, False),
+        (4, 3, 1, False),
+        (4, 3, 2, False),
+        (4, 3, 3, True),
+        (5, 3, 4, False),
+        (5, 3, 5, True),
+        (3, 4, 6, True),
+    ],
+)
 def test_admissible_and_dominating_on_every_reachable_state(blocks, places, seed, partial):
     task = task_for(generate(blocks, places, seed, partial))
     dist = distances_to_goal(task.world, task.initial, task.goal)

@@ -1,14 +1,15 @@
 """`bwplan import-ipc`: IPC 4-operator blocks problems in the blockworld domain."""
+
 import re
 
 import pytest
-
-from blockworld.errors import StateError, UsageError
-from blockworld.task.ground import builtin_domain, ground
-from blockworld.bench.ipc import convert, convert_file, instance_name, read_optimal
-from blockworld.pddl.syntax import parse_pddl
-from blockworld.api import solve
 from conftest import IPC_DIR, run_cli
+
+from blockworld.api import solve
+from blockworld.bench.ipc import convert, convert_file, instance_name, read_optimal
+from blockworld.errors import StateError, UsageError
+from blockworld.pddl.syntax import parse_pddl
+from blockworld.task.ground import builtin_domain, ground
 
 SMALL = sorted(IPC_DIR.glob("probBLOCKS-[456]-*.pddl"))
 
@@ -52,26 +53,36 @@ def test_place_names_avoid_block_names():
     assert places == ("place-1", "place-2", "place-3")
 
 
-@pytest.mark.parametrize("old, new, message", [
-    ("(CLEAR C) (ONTABLE C) (HANDEMPTY)", "(HOLDING C)", "(holding c): this domain has no hand"),
-    ("(ONTABLE B)", "", "block 'b' is neither on the table nor on a block"),
-    ("(ONTABLE B)", "(ON B A)", "blocks a, b stand on each other in a cycle"),
-    ("(CLEAR C)", "", "nothing is on 'c', but (clear c) is missing"),
-    ("(CLEAR C)", "(CLEAR C) (ON C B)", "two blocks on 'b'"),
-])
+@pytest.mark.parametrize(
+    "old, new, message",
+    [
+        (
+            "(CLEAR C) (ONTABLE C) (HANDEMPTY)",
+            "(HOLDING C)",
+            "(holding c): this domain has no hand",
+        ),
+        ("(ONTABLE B)", "", "block 'b' is neither on the table nor on a block"),
+        ("(ONTABLE B)", "(ON B A)", "blocks a, b stand on each other in a cycle"),
+        ("(CLEAR C)", "", "nothing is on 'c', but (clear c) is missing"),
+        ("(CLEAR C)", "(CLEAR C) (ON C B)", "two blocks on 'b'"),
+    ],
+)
 def test_bad_initial_states_are_state_errors(old, new, message):
     with pytest.raises(StateError, match=re.escape(message)):
         convert(parse_pddl(IPC.replace(old, new), "bad.pddl"))
 
 
-@pytest.mark.parametrize("goal, message, column", [
-    ("(ON C B) (ON B C)", "goal: blocks c, b stand on each other in a cycle", 1),
-    ("(ON A B) (ON B C) (ON C A)", "goal: blocks a, b, c stand on each other in a cycle", 1),
-    ("(ON C C)", "goal: (on c c): a block cannot be on itself", 1),
-    ("(ON A C) (ON B C)", "goal: two blocks on 'c': (on a c) at 3:14 and (on b c)", 2),
-    ("(ON A B) (ON A C)", "goal: block 'a' on two blocks: (on a b) at 3:14 and (on a c)", 2),
-    ("(ON A B) (CLEAR B)", "goal: (clear b) contradicts (on a b) at 3:14", 2),
-])
+@pytest.mark.parametrize(
+    "goal, message, column",
+    [
+        ("(ON C B) (ON B C)", "goal: blocks c, b stand on each other in a cycle", 1),
+        ("(ON A B) (ON B C) (ON C A)", "goal: blocks a, b, c stand on each other in a cycle", 1),
+        ("(ON C C)", "goal: (on c c): a block cannot be on itself", 1),
+        ("(ON A C) (ON B C)", "goal: two blocks on 'c': (on a c) at 3:14 and (on b c)", 2),
+        ("(ON A B) (ON A C)", "goal: block 'a' on two blocks: (on a b) at 3:14 and (on a c)", 2),
+        ("(ON A B) (CLEAR B)", "goal: (clear b) contradicts (on a b) at 3:14", 2),
+    ],
+)
 def test_a_goal_no_table_can_hold_is_a_state_error_at_its_fact(goal, message, column):
     """bwplan would refuse the converted file, so the conversion refuses the goal, at the
     fact that breaks it, before writing anything."""

@@ -2,10 +2,12 @@
 on every reachable state of small problems, incremental values equal full ones (and
 estimates are exact or a lower bound at most 1 below), the children offered keep an
 optimal move, and the search returns the exact optimum."""
-import pytest
 
+import pytest
+from conftest import PROBLEMS
+
+from blockworld.api import solve
 from blockworld.bench.generate import generate
-from blockworld.task.ground import builtin_domain, ground
 from blockworld.heuristics.deadlocks import PositionAnalysis
 from blockworld.pddl.check import check_domain
 from blockworld.pddl.syntax import parse_pddl
@@ -13,11 +15,10 @@ from blockworld.registry.entries import HEURISTICS
 from blockworld.search import Limits
 from blockworld.search.exact import distances_to_goal
 from blockworld.search.lazy import lazy_astar
+from blockworld.task.ground import builtin_domain, ground
 from blockworld.task.load import load_task
-from blockworld.api import solve
-from blockworld.tree import TreeRecorder
 from blockworld.task.world import OPEN
-from conftest import PROBLEMS
+from blockworld.tree import TreeRecorder
 
 
 def task_for(blocks, places, seed, partial=False):
@@ -27,9 +28,20 @@ def task_for(blocks, places, seed, partial=False):
 
 # (blocks, places, seed, partial): 3-6 blocks, 2-4 places, complete and partial goals (on
 # two places most random goals cannot be reached; these seeds can)
-SMALL = [(3, 2, 7, False), (3, 4, 1, True), (4, 2, 29, False), (4, 3, 3, True), (4, 4, 4, False),
-         (5, 2, 12, True), (5, 3, 6, False), (5, 3, 7, True), (5, 4, 8, False), (6, 2, 28, False),
-         (6, 2, 9, True), (6, 3, 11, False)]
+SMALL = [
+    (3, 2, 7, False),
+    (3, 4, 1, True),
+    (4, 2, 29, False),
+    (4, 3, 3, True),
+    (4, 4, 4, False),
+    (5, 2, 12, True),
+    (5, 3, 6, False),
+    (5, 3, 7, True),
+    (5, 4, 8, False),
+    (6, 2, 28, False),
+    (6, 2, 9, True),
+    (6, 3, 11, False),
+]
 
 
 @pytest.mark.parametrize("blocks,places,seed,partial", SMALL)
@@ -80,7 +92,9 @@ def _random_walk(task, analysis, seed, steps):
         state = rng.choice(moves)[1]
 
 
-@pytest.mark.parametrize("blocks,places,seed,partial", SMALL[6:] + [(12, 5, 3, False), (14, 4, 2, False)])
+@pytest.mark.parametrize(
+    "blocks,places,seed,partial", SMALL[6:] + [(12, 5, 3, False), (14, 4, 2, False)]
+)
 def test_the_sets_handed_to_children_are_minimum_feedback_sets(blocks, places, seed, partial):
     # every child's value comes with a set its own expansion starts from: a feedback set of
     # the child's deadlock graph, as small as the minimum (the bound less the must-move count)
@@ -129,13 +143,22 @@ def test_children_offered_keep_an_optimal_move(blocks, places, seed, partial):
             assert min(dist[c] for c in offered.values()) == optimum - 1
 
 
-LAZY = [(3, 2, 7, False), (4, 3, 3, True), (4, 4, 4, False), (5, 2, 12, True), (5, 3, 6, False),
-        (6, 2, 28, False), (6, 2, 9, True)]
+LAZY = [
+    (3, 2, 7, False),
+    (4, 3, 3, True),
+    (4, 4, 4, False),
+    (5, 2, 12, True),
+    (5, 3, 6, False),
+    (6, 2, 28, False),
+    (6, 2, 9, True),
+]
 
 
 @pytest.mark.parametrize("heuristic", ["deadlocks", "in-position"])
 @pytest.mark.parametrize("blocks,places,seed,partial", LAZY)
-def test_lazy_search_is_optimal_from_every_reachable_state(blocks, places, seed, partial, heuristic):
+def test_lazy_search_is_optimal_from_every_reachable_state(
+    blocks, places, seed, partial, heuristic
+):
     task = task_for(blocks, places, seed, partial)
     h = HEURISTICS.get(heuristic).make(task.world, task.goal)
     dist = distances_to_goal(task.world, task.initial, task.goal)
@@ -159,15 +182,19 @@ def test_large_problems_get_optimal_plans_from_few_children():
     assert result.generated < 1000
 
 
-@pytest.mark.parametrize("path", ["paper-example.pddl", "experiment.pddl", "partial-goal.pddl",
-                                  "larger.pddl"])
+@pytest.mark.parametrize(
+    "path", ["paper-example.pddl", "experiment.pddl", "partial-goal.pddl", "larger.pddl"]
+)
 def test_the_tree_holds_every_node_the_lazy_search_generated(path):
     task = load_task(PROBLEMS / path)
     plain = solve(task, "astar", "deadlocks")
     recorder = TreeRecorder(task.world)
     watched = solve(task, "astar", "deadlocks", observer=recorder)
-    assert (plain.plan, plain.expanded, plain.generated) == \
-           (watched.plan, watched.expanded, watched.generated)
+    assert (plain.plan, plain.expanded, plain.generated) == (
+        watched.plan,
+        watched.expanded,
+        watched.generated,
+    )
     tree = recorder.graph()
     assert tree.number_of_nodes() == watched.generated + 1
     expanded = sorted(d["expanded"] for _, d in tree.nodes(data=True) if d["expanded"])
@@ -182,9 +209,13 @@ def test_paper_heuristic_keeps_the_eager_search_and_table_one():
     assert result.generated == 18  # every child of every expansion: Table I's rows and more
 
 
-@pytest.mark.parametrize("limits,status,reason", [
-    (Limits(max_expansions=20), "limit", "--max-expansions 20"),
-    (Limits(timeout=0.2), "timeout", "--timeout 0.2 s")])
+@pytest.mark.parametrize(
+    "limits,status,reason",
+    [
+        (Limits(max_expansions=20), "limit", "--max-expansions 20"),
+        (Limits(timeout=0.2), "timeout", "--timeout 0.2 s"),
+    ],
+)
 def test_limits_stop_the_lazy_search(limits, status, reason):
     task = task_for(16, 6, 10)  # takes thousands of expansions and seconds
     result = solve(task, "astar", "deadlocks", limits)

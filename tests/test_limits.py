@@ -2,10 +2,12 @@
 
 Every registered planner is tried (families, such as up:, keep their own engines' limits and
 are tried with --timeout only); `towers`, which solves the shared problem at once, is also
-tried on problems it works on for seconds, in both of its regimes. A limit must end the run with status limit or timeout, the
-statistics so far and exit 11, or with a plan that validates; an optimal planner cannot
-solve the problem below within the limits, so for those the limit must be what ended it.
+tried on problems it works on for seconds, in both of its regimes. A limit must end the run
+with status limit or timeout, the statistics so far and exit 11, or with a plan that
+validates; an optimal planner cannot solve the problem below within the limits, so for those
+the limit must be what ended it.
 """
+
 import json
 import os
 import signal
@@ -14,15 +16,15 @@ import sys
 import time
 
 import pytest
+from conftest import run_cli
 
+from blockworld.api import solve
 from blockworld.bench.generate import generate
-from blockworld.task.plan import validate_task
 from blockworld.registry.entries import PLANNERS
 from blockworld.search import Limits
 from blockworld.search.core import _rss_mb
 from blockworld.task.load import load_task
-from blockworld.api import solve
-from conftest import run_cli
+from blockworld.task.plan import validate_task
 
 SEARCHERS = [name for name in PLANNERS.names() if ":" not in name]
 FAMILY_MEMBERS = [name for name in PLANNERS.names() if ":" in name]
@@ -49,9 +51,14 @@ def _check_stopped(task, name, result, status, reason):
     assert reason in result.reason
 
 
-@pytest.mark.parametrize("limits, status, reason", [
-    (Limits(max_expansions=50), "limit", "--max-expansions 50"),
-    (Limits(timeout=0.3), "timeout", "--timeout 0.3 s")], ids=["max-expansions", "timeout"])
+@pytest.mark.parametrize(
+    "limits, status, reason",
+    [
+        (Limits(max_expansions=50), "limit", "--max-expansions 50"),
+        (Limits(timeout=0.3), "timeout", "--timeout 0.3 s"),
+    ],
+    ids=["max-expansions", "timeout"],
+)
 @pytest.mark.parametrize("name", SEARCHERS)
 def test_expansion_and_time_limits(name, limits, status, reason, hard):
     task = load_task(hard)
@@ -95,11 +102,19 @@ def test_family_members_honour_the_timeout(name, tmp_path):
     path.write_text(generate(12, 4, seed=5))
     out = run_cli("run", path, "--planner", name, "--timeout", "1", "--json")
     data = json.loads(out.stdout)
-    assert (out.returncode, data["status"]) in ((11, "timeout"), (11, "limit"), (0, "solved")), out.stderr
+    assert (out.returncode, data["status"]) in ((11, "timeout"), (11, "limit"), (0, "solved")), (
+        out.stderr
+    )
 
 
-@pytest.mark.parametrize("option, value, status", [
-    ("--max-expansions", "100", "limit"), ("--timeout", "0.5", "timeout"), ("--max-memory", "1", "limit")])
+@pytest.mark.parametrize(
+    "option, value, status",
+    [
+        ("--max-expansions", "100", "limit"),
+        ("--timeout", "0.5", "timeout"),
+        ("--max-memory", "1", "limit"),
+    ],
+)
 def test_a_limit_exits_11_with_the_statistics_so_far(option, value, status, hard, tmp_path):
     plan = tmp_path / "sas_plan"
     out = run_cli("run", hard, "--heuristic", "blind", option, value, "--json", "--plan-file", plan)
@@ -117,18 +132,27 @@ def test_a_limit_exits_11_with_the_statistics_so_far(option, value, status, hard
 def towers_tasks():
     """Problems `towers` works on for a second or more: 2,000 blocks on 5 places (375,799
     moves), and 4,000 blocks on 2 places (4,001 states of the path examined, O(n) each)."""
-    from blockworld.task.ground import builtin_domain, ground
     from blockworld.pddl.syntax import parse_pddl
+    from blockworld.task.ground import builtin_domain, ground
 
-    return {places: ground(builtin_domain(), parse_pddl(generate(blocks, places, seed=1,
-                                                                 colours=False), "<generated>"))
-            for blocks, places in ((2000, 5), (4000, 2))}
+    return {
+        places: ground(
+            builtin_domain(),
+            parse_pddl(generate(blocks, places, seed=1, colours=False), "<generated>"),
+        )
+        for blocks, places in ((2000, 5), (4000, 2))
+    }
 
 
 @pytest.mark.parametrize("places", [5, 2], ids=["builder", "two-places"])
-@pytest.mark.parametrize("limits, status, reason", [
-    (Limits(max_expansions=1000), "limit", "--max-expansions 1000"),
-    (Limits(timeout=0.2), "timeout", "--timeout 0.2 s")], ids=["max-expansions", "timeout"])
+@pytest.mark.parametrize(
+    "limits, status, reason",
+    [
+        (Limits(max_expansions=1000), "limit", "--max-expansions 1000"),
+        (Limits(timeout=0.2), "timeout", "--timeout 0.2 s"),
+    ],
+    ids=["max-expansions", "timeout"],
+)
 def test_towers_honours_expansion_and_time_limits(towers_tasks, places, limits, status, reason):
     result = solve(towers_tasks[places], "towers", None, limits)
     assert (result.status, result.plan) == (status, None) and reason in result.reason
@@ -157,8 +181,9 @@ json.dump({"ceiling": ceiling, "status": result.status, "plan": result.plan is n
 def test_towers_honours_the_memory_limit(towers_tasks):
     # In a process of its own: after hundreds of tests this one's heap holds freed memory
     # that a 375,799-move plan can fill without the resident size growing at all.
-    done = subprocess.run([sys.executable, "-c", _MEMORY_PROBE], capture_output=True,
-                          text=True, timeout=600)
+    done = subprocess.run(
+        [sys.executable, "-c", _MEMORY_PROBE], capture_output=True, text=True, timeout=600
+    )
     assert done.returncode == 0, done.stderr[-2000:]
     data = json.loads(done.stdout)  # the plan alone takes several times the ten megabytes
     assert (data["status"], data["plan"]) == ("limit", False)
@@ -179,9 +204,14 @@ def test_towers_limit_from_the_command_line(tmp_path):
 
 def _interrupted(args, cwd):
     """Start bwplan, let it search, press Ctrl-C (SIGINT to its process group)."""
-    process = subprocess.Popen([sys.executable, "-m", "blockworld", *map(str, args)], cwd=cwd,
-                               stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
-                               start_new_session=True)
+    process = subprocess.Popen(
+        [sys.executable, "-m", "blockworld", *map(str, args)],
+        cwd=cwd,
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+        start_new_session=True,
+    )
     time.sleep(4)  # start-up, parsing and grounding take well under a second
     assert process.poll() is None, process.communicate()
     os.killpg(process.pid, signal.SIGINT)
@@ -194,7 +224,21 @@ def test_ctrl_c_exits_130_with_a_message_and_no_partial_files(planner, hard, tmp
     out = tmp_path / "out"
     out.mkdir()
     code, stdout, stderr = _interrupted(
-        ["run", hard, "--planner", planner, "--heuristic", "blind", "--timeout", "120",
-         "--plan-file", out / "sas_plan", "--tree", out / "tree.json"], tmp_path)
+        [
+            "run",
+            hard,
+            "--planner",
+            planner,
+            "--heuristic",
+            "blind",
+            "--timeout",
+            "120",
+            "--plan-file",
+            out / "sas_plan",
+            "--tree",
+            out / "tree.json",
+        ],
+        tmp_path,
+    )
     assert (code, stderr) == (130, "bwplan: interrupted\n")
     assert stdout == "" and list(out.iterdir()) == []

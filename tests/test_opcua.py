@@ -1,4 +1,5 @@
 """The OPC UA door, driven by a real asyncua client as a twin would drive it."""
+
 import asyncio
 import contextlib
 import json
@@ -7,6 +8,7 @@ import time
 
 import pytest
 from asyncua import Client, ua
+from conftest import PROBLEMS
 
 from blockworld.cell.executive import Executive, Settings, sha256_of
 from blockworld.cell.log import EventLog
@@ -17,8 +19,6 @@ from blockworld.errors import UsageError
 from blockworld.hrc.cellfile import default_cell_file
 from blockworld.registry.entries import ROBOTS
 from blockworld.task.load import load_task
-
-from conftest import PROBLEMS
 
 EXPERIMENT = str(PROBLEMS / "experiment.pddl")
 TIMEOUT = 60
@@ -64,8 +64,9 @@ class Twin:
     async def write(self, path, value, kind):
         """The write's status code (Good or Bad), as the server answered it."""
         data = ua.DataValue(ua.Variant(value, kind))
-        results = await self.client.uaclient.write_attributes([self.node(path).nodeid], [data],
-                                                              ua.AttributeIds.Value)
+        results = await self.client.uaclient.write_attributes(
+            [self.node(path).nodeid], [data], ua.AttributeIds.Value
+        )
         return results[0]
 
 
@@ -73,7 +74,7 @@ class Changes:
     """asyncua subscription handler: every data change, with the time it arrived."""
 
     def __init__(self):
-        self.seen = []           # (monotonic time, path, value)
+        self.seen = []  # (monotonic time, path, value)
         self.arrived = asyncio.Event()
         self.paths = {}
 
@@ -85,7 +86,7 @@ class Changes:
 async def subscribe(twin, paths, handler):
     subscription = await twin.client.create_subscription(10, handler)
     nodes = [twin.node(p) for p in paths]
-    for path, node in zip(paths, nodes):
+    for path, node in zip(paths, nodes, strict=False):
         handler.paths[node.nodeid] = path
     await subscription.subscribe_data_change(nodes)
     return subscription
@@ -159,11 +160,15 @@ def test_whole_experiment_run_driven_only_by_an_opcua_client(tmp_path):
     state, goal, done, status, support, colour, final = run(main())
     assert status == "completed" and final == "completed"
     assert state == goal == ([4, 5, 0, 0, 7, 9, 0, 0, 0], [1, 2, 3, 6, 8])
-    assert done == {1, 3}                      # trial1: the operator places, the robot stacks
+    assert done == {1, 3}  # trial1: the operator places, the robot stacks
     assert (support, colour) == ("b6", "pink")
     events = [json.loads(line) for line in (tmp_path / "run.jsonl").read_text().splitlines()]
     assert [(e["index"], e["by"]) for e in events if e["event"] == "done"] == [
-        (1, "opcua"), (2, "robot"), (3, "opcua"), (4, "robot")]
+        (1, "opcua"),
+        (2, "robot"),
+        (3, "opcua"),
+        (4, "robot"),
+    ]
 
 
 def test_variable_tree_and_types(tmp_path):
@@ -179,13 +184,16 @@ def test_variable_tree_and_types(tmp_path):
                     for child in await node.get_children():
                         name = (await child.read_browse_name()).Name
                         if await child.read_node_class() == ua.NodeClass.Variable:
-                            found.append((prefix + name, (await child.read_data_type_as_variant_type()).name))
+                            found.append(
+                                (prefix + name, (await child.read_data_type_as_variant_type()).name)
+                            )
                         else:
                             await walk(child, prefix + name + "/")
 
                 await walk(cell, "")
                 step_go = await twin.client.nodes.objects.get_child(
-                    [f"{twin.ns}:Cell", f"{twin.ns}:Step", f"{twin.ns}:Go"])
+                    [f"{twin.ns}:Cell", f"{twin.ns}:Step", f"{twin.ns}:Go"]
+                )
                 return dict(found), await step_go.read_value(), await twin.read("Step/Text")
         finally:
             await door.close()
@@ -193,10 +201,16 @@ def test_variable_tree_and_types(tmp_path):
 
     tree, go, text = run(main())
     assert len(tree) == 46
-    assert tree["Status"] == "String" and tree["StepCount"] == "Int32" and tree["Elapsed"] == "Double"
-    assert tree["State/B"] == "Int32" and tree["Step/Go"] == "Boolean" and tree["Robot/Vacuum"] == "Boolean"
+    assert (
+        tree["Status"] == "String" and tree["StepCount"] == "Int32" and tree["Elapsed"] == "Double"
+    )
+    assert (
+        tree["State/B"] == "Int32"
+        and tree["Step/Go"] == "Boolean"
+        and tree["Robot/Vacuum"] == "Boolean"
+    )
     assert tree["Blocks/b1/Support"] == "String" and tree["Observed/Commit"] == "Boolean"
-    assert go is False and text == ""          # nothing dispatched before the run starts
+    assert go is False and text == ""  # nothing dispatched before the run starts
 
 
 def test_non_loopback_address_without_security_is_refused(tmp_path):
@@ -205,7 +219,7 @@ def test_non_loopback_address_without_security_is_refused(tmp_path):
         TwinServer(executive, "0.0.0.0", 4840)
     with pytest.raises(UsageError, match="non-loopback"):
         TwinServer(executive, "192.168.1.20", 4840)
-    TwinServer(executive, "::1", 0)           # loopback in any spelling is fine
+    TwinServer(executive, "::1", 0)  # loopback in any spelling is fine
     TwinServer(executive, "localhost", 0)
     executive.log.close()
 
@@ -217,16 +231,16 @@ def _frozen(view):
 def test_every_bad_write_is_refused_with_a_bad_code_and_changes_nothing(tmp_path):
     I32, STR, BOOL = ua.VariantType.Int32, ua.VariantType.String, ua.VariantType.Boolean
     bad = [
-        ("Ack/Done", 99, I32, "BadOutOfRange"),              # no such step
+        ("Ack/Done", 99, I32, "BadOutOfRange"),  # no such step
         ("Ack/Done", 0, I32, "BadOutOfRange"),
-        ("Ack/Done", 2, I32, "BadInvalidArgument"),          # a real step, still waiting
+        ("Ack/Done", 2, I32, "BadInvalidArgument"),  # a real step, still waiting
         ("Ack/Done", "1", STR, "BadTypeMismatch"),
         ("Ack/Problem", 7, I32, "BadOutOfRange"),
         ("Ack/Problem", 2, I32, "BadInvalidArgument"),
         ("Observed/B", [0, 0, 0], I32, "BadInvalidArgument"),  # wrong length
         ("Observed/B", [4, 5, 6, 7, 8, 0, 9, 0, 99], I32, "BadInvalidArgument"),  # no block 99
         ("Observed/P", [1, 2], I32, "BadInvalidArgument"),
-        ("Step/Go", True, BOOL, "BadUserAccessDenied"),     # read-only
+        ("Step/Go", True, BOOL, "BadUserAccessDenied"),  # read-only
         ("State/B", [0] * 9, I32, "BadUserAccessDenied"),
     ]
 
@@ -235,25 +249,52 @@ def test_every_bad_write_is_refused_with_a_bad_code_and_changes_nothing(tmp_path
         door, running = await serve(executive)
         try:
             async with Twin(door.endpoint) as twin:
-                while await twin.read("Step/Index") != 1:           # step 1 active
+                while await twin.read("Step/Index") != 1:  # step 1 active
                     await asyncio.sleep(0.02)
-                before, log_before = _frozen(executive.snapshot()), (tmp_path / "run.jsonl").read_text()
-                reads_before = {p: await twin.read(p) for p in ("Ack/Done", "Observed/B", "Observed/P", "Step/Go")}
-                codes = [(path, (await twin.write(path, value, kind)).name) for path, value, kind, _ in bad]
+                before, log_before = (
+                    _frozen(executive.snapshot()),
+                    (tmp_path / "run.jsonl").read_text(),
+                )
+                reads_before = {
+                    p: await twin.read(p)
+                    for p in ("Ack/Done", "Observed/B", "Observed/P", "Step/Go")
+                }
+                codes = [
+                    (path, (await twin.write(path, value, kind)).name)
+                    for path, value, kind, _ in bad
+                ]
                 # staged, then committed: b1 and b2 both on place 1 is no table at all
-                codes.append(("Observed/B", (await twin.write("Observed/B", [4, 5, 6, 7, 8, 0, 9, 0, 0], I32)).name))
-                codes.append(("Observed/P", (await twin.write("Observed/P", [1, 1, 3, 0, 0], I32)).name))
-                codes.append(("Observed/Commit", (await twin.write("Observed/Commit", True, BOOL)).name))
-                after, log_after = _frozen(executive.snapshot()), (tmp_path / "run.jsonl").read_text()
-                reads_after = {p: await twin.read(p) for p in ("Ack/Done", "Step/Go", "Observed/Commit")}
+                codes.append(
+                    (
+                        "Observed/B",
+                        (await twin.write("Observed/B", [4, 5, 6, 7, 8, 0, 9, 0, 0], I32)).name,
+                    )
+                )
+                codes.append(
+                    ("Observed/P", (await twin.write("Observed/P", [1, 1, 3, 0, 0], I32)).name)
+                )
+                codes.append(
+                    ("Observed/Commit", (await twin.write("Observed/Commit", True, BOOL)).name)
+                )
+                after, log_after = (
+                    _frozen(executive.snapshot()),
+                    (tmp_path / "run.jsonl").read_text(),
+                )
+                reads_after = {
+                    p: await twin.read(p) for p in ("Ack/Done", "Step/Go", "Observed/Commit")
+                }
                 return codes, before, after, log_before, log_after, reads_before, reads_after
         finally:
             await stop(executive, door, running)
 
     codes, before, after, log_before, log_after, reads_before, reads_after = run(main())
-    assert codes[:len(bad)] == [(path, code) for path, _, _, code in bad]
-    assert codes[len(bad):] == [("Observed/B", "Good"), ("Observed/P", "Good"), ("Observed/Commit", "BadOutOfRange")]
-    assert after == before and log_after == log_before       # the executive changed nothing
+    assert codes[: len(bad)] == [(path, code) for path, _, _, code in bad]
+    assert codes[len(bad) :] == [
+        ("Observed/B", "Good"),
+        ("Observed/P", "Good"),
+        ("Observed/Commit", "BadOutOfRange"),
+    ]
+    assert after == before and log_after == log_before  # the executive changed nothing
     assert reads_after["Ack/Done"] == reads_before["Ack/Done"] == 0
     assert reads_after["Step/Go"] is True and reads_after["Observed/Commit"] is False
 
@@ -264,9 +305,11 @@ def test_a_deviation_written_over_opcua_replans(tmp_path):
 
     async def main():
         async with step_one_active(tmp_path) as (executive, door, twin):
-            codes = [(await twin.write("Observed/B", [4, 5, 0, 7, 8, 0, 9, 0, 0], I32)).name,
-                     (await twin.write("Observed/P", [1, 2, 3, 0, 6], I32)).name,
-                     (await twin.write("Observed/Commit", True, ua.VariantType.Boolean)).name]
+            codes = [
+                (await twin.write("Observed/B", [4, 5, 0, 7, 8, 0, 9, 0, 0], I32)).name,
+                (await twin.write("Observed/P", [1, 2, 3, 0, 6], I32)).name,
+                (await twin.write("Observed/Commit", True, ua.VariantType.Boolean)).name,
+            ]
             version = await twin.read("PlanVersion")
             state, done = await drive_by_opcua(door.endpoint)
             return codes, version, state
@@ -291,8 +334,12 @@ def test_both_doors_at_once_done_over_http_shows_on_opcua(tmp_path):
         base = f"http://{address(sock)}"
 
         def press(index):
-            request = urllib.request.Request(f"{base}/api/steps/{index}/done", data=b"", method="POST",
-                                             headers={"Authorization": "Bearer secret"})
+            request = urllib.request.Request(
+                f"{base}/api/steps/{index}/done",
+                data=b"",
+                method="POST",
+                headers={"Authorization": "Bearer secret"},
+            )
             with urllib.request.urlopen(request, timeout=10) as answer:
                 return answer.status
 
@@ -306,10 +353,12 @@ def test_both_doors_at_once_done_over_http_shows_on_opcua(tmp_path):
                 await subscribe(twin, ["Step/Index"], changes)
                 while await twin.read("Step/Index") != 1:
                     await asyncio.sleep(0.02)
-                status = await asyncio.to_thread(press, 1)          # Done over HTTP
-                await asyncio.wait_for(_until(changes, "Step/Index", 0), 10)   # step 1 gone
-                await asyncio.wait_for(_until(changes, "Step/Index", 3), 10)   # after the robot, step 3
-                ack = await twin.write("Ack/Done", 3, ua.VariantType.Int32)    # Done over OPC UA
+                status = await asyncio.to_thread(press, 1)  # Done over HTTP
+                await asyncio.wait_for(_until(changes, "Step/Index", 0), 10)  # step 1 gone
+                await asyncio.wait_for(
+                    _until(changes, "Step/Index", 3), 10
+                )  # after the robot, step 3
+                ack = await twin.write("Ack/Done", 3, ua.VariantType.Int32)  # Done over OPC UA
                 await asyncio.wait_for(executive.finished.wait(), 20)
                 state = await asyncio.to_thread(read_state)
                 return status, ack.name, [v for _, p, v in changes.seen], state
@@ -336,23 +385,41 @@ async def _until(changes, path, value):
 
 
 def test_security_off_loopback_needs_basic256sha256_and_a_user(tmp_path):
-    """Secure mode, as a non-loopback address gets it, tried on loopback (tests bind nothing else)."""
+    """Secure mode, as a non-loopback address gets it, tried on loopback (tests bind nothing
+    else)."""
     from asyncua.crypto.cert_gen import setup_self_signed_certificate
     from asyncua.crypto.security_policies import SecurityPolicyBasic256Sha256
     from cryptography.x509.oid import ExtendedKeyUsageOID
 
     from blockworld.cell.opcua import certificate_paths
 
-    async def client_for(endpoint, user=None, password=None, secure=True,
-                         mode=ua.MessageSecurityMode.SignAndEncrypt, server_certificate=None):
-        client = Client(endpoint, timeout=30)    # a refusal must come at once, not as a timeout
+    async def client_for(
+        endpoint,
+        user=None,
+        password=None,
+        secure=True,
+        mode=ua.MessageSecurityMode.SignAndEncrypt,
+        server_certificate=None,
+    ):
+        client = Client(endpoint, timeout=30)  # a refusal must come at once, not as a timeout
         client.application_uri = "urn:bwplan:test-twin"
         if secure:
             key, cert = tmp_path / "client-key.pem", tmp_path / "client-cert.der"
-            await setup_self_signed_certificate(key, cert, client.application_uri, "localhost",
-                                                [ExtendedKeyUsageOID.CLIENT_AUTH], {"commonName": "twin"})
-            await client.set_security(SecurityPolicyBasic256Sha256, str(cert), str(key),
-                                      mode=mode, server_certificate=server_certificate)
+            await setup_self_signed_certificate(
+                key,
+                cert,
+                client.application_uri,
+                "localhost",
+                [ExtendedKeyUsageOID.CLIENT_AUTH],
+                {"commonName": "twin"},
+            )
+            await client.set_security(
+                SecurityPolicyBasic256Sha256,
+                str(cert),
+                str(key),
+                mode=mode,
+                server_certificate=server_certificate,
+            )
         if user:
             client.set_user(user)
             client.set_password(password)
@@ -362,7 +429,7 @@ def test_security_off_loopback_needs_basic256sha256_and_a_user(tmp_path):
         client = await client_for(endpoint, **kwargs)
         try:
             await client.connect()
-        except Exception as err:                # asyncua raises its own or the OS's errors
+        except Exception as err:  # asyncua raises its own or the OS's errors
             return type(err).__name__
         try:
             ns = await client.get_namespace_index("urn:bwplan:cell")
@@ -376,20 +443,31 @@ def test_security_off_loopback_needs_basic256sha256_and_a_user(tmp_path):
         door = await TwinServer(executive, "127.0.0.1", 0, security).start()
         try:
             endpoints = await Client(door.endpoint, timeout=5).connect_and_get_server_endpoints()
-            offered = {(e.SecurityPolicyUri.rsplit("#", 1)[-1], e.SecurityMode.name,
-                        tuple(t.TokenType.name for t in e.UserIdentityTokens)) for e in endpoints}
+            offered = {
+                (
+                    e.SecurityPolicyUri.rsplit("#", 1)[-1],
+                    e.SecurityMode.name,
+                    tuple(t.TokenType.name for t in e.UserIdentityTokens),
+                )
+                for e in endpoints
+            }
             results = {
                 "no security": await attempt(door.endpoint, secure=False),
                 "anonymous": await attempt(door.endpoint),
                 "wrong password": await attempt(door.endpoint, user="twin", password="guess"),
                 "right": await attempt(door.endpoint, user="twin", password="s3cret"),
                 # the password would travel in clear: a None channel serves discovery only
-                "none channel, right user": await attempt(door.endpoint, secure=False, user="twin",
-                                                          password="s3cret"),
+                "none channel, right user": await attempt(
+                    door.endpoint, secure=False, user="twin", password="s3cret"
+                ),
                 # a client that knows the server's certificate asks for Sign without looking
-                "sign only": await attempt(door.endpoint, user="twin", password="s3cret",
-                                           mode=ua.MessageSecurityMode.Sign,
-                                           server_certificate=str(door.certificate)),
+                "sign only": await attempt(
+                    door.endpoint,
+                    user="twin",
+                    password="s3cret",
+                    mode=ua.MessageSecurityMode.Sign,
+                    server_certificate=str(door.certificate),
+                ),
             }
             key = certificate_paths(security)[0]
             modes = (stat.S_IMODE(key.stat().st_mode), stat.S_IMODE(key.parent.stat().st_mode))
@@ -403,7 +481,7 @@ def test_security_off_loopback_needs_basic256sha256_and_a_user(tmp_path):
     assert results["right"] == "running"
     assert results["anonymous"] == "BadIdentityTokenRejected"
     assert results["wrong password"] == "BadUserAccessDenied"
-    assert results["no security"] != "running"         # no endpoint without security at all
+    assert results["no security"] != "running"  # no endpoint without security at all
     assert results["none channel, right user"] == "BadSecurityPolicyRejected"
     assert results["sign only"] == "BadSecurityModeRejected"
     assert modes == (0o600, 0o700)
@@ -411,20 +489,30 @@ def test_security_off_loopback_needs_basic256sha256_and_a_user(tmp_path):
 
 
 def test_bwplan_execute_opcua_is_driven_by_a_twin(tmp_path):
-    """The command line: `bwplan execute --opcua 127.0.0.1:0` prints its endpoint; a twin runs it."""
+    """The command line: `bwplan execute --opcua 127.0.0.1:0` prints its endpoint; a twin runs
+    it."""
     from cell_helpers import Cell
 
     # no --exit-when-done: the server stays up after the run, so the twin reads "completed"
-    cell = Cell(EXPERIMENT, "--opcua", "127.0.0.1:0", "--heuristic", "paper", "--speed", "100",
-                "--log", tmp_path / "run.jsonl")
+    cell = Cell(
+        EXPERIMENT,
+        "--opcua",
+        "127.0.0.1:0",
+        "--heuristic",
+        "paper",
+        "--speed",
+        "100",
+        "--log",
+        tmp_path / "run.jsonl",
+    )
     try:
         endpoint = cell.wait_for_line("opc ua: ").split(": ", 1)[1]
         assert endpoint.startswith("opc.tcp://127.0.0.1:") and endpoint.endswith("/bwplan/")
         state, done = run(drive_by_opcua(endpoint))
         cell.wait_for_line("run completed")
     finally:
-        cell.stop()                          # Ctrl-C
-    assert cell.proc.returncode == 0         # the goal holds
+        cell.stop()  # Ctrl-C
+    assert cell.proc.returncode == 0  # the goal holds
     assert state == ([4, 5, 0, 0, 7, 9, 0, 0, 0], [1, 2, 3, 6, 8]) and done == {1, 3}
 
 
@@ -437,9 +525,25 @@ def test_bwplan_execute_opcua_on_a_busy_port_is_one_line(tmp_path):
         busy.bind(("127.0.0.1", 0))
         busy.listen()
         port = busy.getsockname()[1]
-        out = subprocess.run([sys.executable, "-m", "blockworld", "execute", EXPERIMENT, "--opcua",
-                              f"127.0.0.1:{port}", "--http", "127.0.0.1:0", "--exit-when-done",
-                              "--log", str(tmp_path / "run.jsonl")], capture_output=True, text=True, timeout=60)
+        out = subprocess.run(
+            [
+                sys.executable,
+                "-m",
+                "blockworld",
+                "execute",
+                EXPERIMENT,
+                "--opcua",
+                f"127.0.0.1:{port}",
+                "--http",
+                "127.0.0.1:0",
+                "--exit-when-done",
+                "--log",
+                str(tmp_path / "run.jsonl"),
+            ],
+            capture_output=True,
+            text=True,
+            timeout=60,
+        )
     assert out.returncode == 2
     lines = out.stderr.strip().splitlines()
     assert len(lines) == 1 and lines[0].startswith(f"bwplan: error: --opcua 127.0.0.1:{port}: ")
@@ -452,10 +556,29 @@ def test_bwplan_execute_opcua_on_an_address_not_of_this_machine_is_one_line(tmp_
     import subprocess
     import sys
 
-    out = subprocess.run([sys.executable, "-m", "blockworld", "execute", EXPERIMENT, "--opcua",
-                          f"{host}:0", "--opcua-user", "u", "--opcua-password", "p", "--http",
-                          "127.0.0.1:0", "--exit-when-done", "--log", str(tmp_path / "run.jsonl")],
-                         capture_output=True, text=True, timeout=60)
+    out = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "blockworld",
+            "execute",
+            EXPERIMENT,
+            "--opcua",
+            f"{host}:0",
+            "--opcua-user",
+            "u",
+            "--opcua-password",
+            "p",
+            "--http",
+            "127.0.0.1:0",
+            "--exit-when-done",
+            "--log",
+            str(tmp_path / "run.jsonl"),
+        ],
+        capture_output=True,
+        text=True,
+        timeout=60,
+    )
     assert out.returncode == 2, out.stderr
     lines = out.stderr.strip().splitlines()
     assert len(lines) == 1 and lines[0].startswith(f"bwplan: error: --opcua {host}:0: ")
@@ -463,7 +586,7 @@ def test_bwplan_execute_opcua_on_an_address_not_of_this_machine_is_one_line(tmp_
 
 def test_a_second_ack_done_for_the_same_step_is_refused(tmp_path):
     async def main():
-        executive = make_executive(tmp_path, speed=1.0)        # the robot's step then takes 3 s
+        executive = make_executive(tmp_path, speed=1.0)  # the robot's step then takes 3 s
         door, running = await serve(executive)
         try:
             async with Twin(door.endpoint) as twin:
@@ -473,13 +596,19 @@ def test_a_second_ack_done_for_the_same_step_is_refused(tmp_path):
                 log = (tmp_path / "run.jsonl").read_text()
                 second = (await twin.write("Ack/Done", 1, ua.VariantType.Int32)).name
                 unchanged = (tmp_path / "run.jsonl").read_text() == log
-                return first, second, unchanged, await twin.read("Robot/Index"), await twin.read("Robot/Busy")
+                return (
+                    first,
+                    second,
+                    unchanged,
+                    await twin.read("Robot/Index"),
+                    await twin.read("Robot/Busy"),
+                )
         finally:
             await stop(executive, door, running)
 
     first, second, unchanged, robot_index, busy = run(main())
     assert (first, second, unchanged) == ("Good", "BadInvalidArgument", True)
-    assert (robot_index, busy) == (2, True)                   # the robot took over step 2
+    assert (robot_index, busy) == (2, True)  # the robot took over step 2
 
 
 def test_ack_problem_hands_the_operator_step_to_the_robot(tmp_path):
@@ -495,8 +624,13 @@ def test_ack_problem_hands_the_operator_step_to_the_robot(tmp_path):
                     if await twin.read("Robot/Index") == 1:
                         break
                     await asyncio.sleep(0.02)
-                return code, await twin.read("Robot/Index"), await twin.read("Step/Index"), \
-                    await twin.read("Step/Go"), executive.snapshot()["steps"][0]["agent"]
+                return (
+                    code,
+                    await twin.read("Robot/Index"),
+                    await twin.read("Step/Index"),
+                    await twin.read("Step/Go"),
+                    executive.snapshot()["steps"][0]["agent"],
+                )
         finally:
             await stop(executive, door, running)
 
@@ -525,21 +659,28 @@ def test_an_observed_vector_not_written_is_the_current_state(tmp_path):
     async def main():
         async with step_one_active(tmp_path) as (executive, door, twin):
             view = executive.snapshot()
-            codes = [(await twin.write("Observed/B", view["B"], I32)).name,
-                     (await twin.write("Observed/Commit", True, BOOL)).name]
+            codes = [
+                (await twin.write("Observed/B", view["B"], I32)).name,
+                (await twin.write("Observed/Commit", True, BOOL)).name,
+            ]
             version = executive.snapshot()["plan_version"]
             # the operator put b6 on p5; the twin sees only P change (B: b3 is free now)
             codes.append((await twin.write("Observed/B", [4, 5, 0, 7, 8, 0, 9, 0, 0], I32)).name)
-            codes.append((await twin.write("Observed/Commit", True, BOOL)).name)   # P not written
+            codes.append((await twin.write("Observed/Commit", True, BOOL)).name)  # P not written
             after_half = executive.snapshot()["plan_version"]
             codes.append((await twin.write("Observed/P", [1, 2, 3, 0, 6], I32)).name)
             codes.append((await twin.write("Observed/B", [4, 5, 0, 7, 8, 0, 9, 0, 0], I32)).name)
             codes.append((await twin.write("Observed/Commit", True, BOOL)).name)
-            return codes, version, after_half, executive.snapshot()["plan_version"], \
-                await twin.read("Observed/P")
+            return (
+                codes,
+                version,
+                after_half,
+                executive.snapshot()["plan_version"],
+                await twin.read("Observed/P"),
+            )
 
     codes, version, after_half, final, shown = run(main())
     # B alone with b3 free and b6 nowhere is no table: refused, and the staging starts afresh
     assert codes == ["Good", "Good", "Good", "BadOutOfRange", "Good", "Good", "Good"]
     assert version == 1 and after_half == 1 and final == 2
-    assert list(shown) == [1, 2, 3, 0, 6]                  # read back: what the next commit starts from
+    assert list(shown) == [1, 2, 3, 0, 6]  # read back: what the next commit starts from

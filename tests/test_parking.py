@@ -1,6 +1,7 @@
 """The `parking` bound (heuristics/parking.py): never above the exact distance on every
 reachable state of small problems, never below `deadlocks`, above it where a block has
 nowhere to wait; its lazy children's values equal the full bound; the search is optimal."""
+
 import pytest
 
 from blockworld.api import solve
@@ -20,12 +21,20 @@ def task_for(text):
 
 
 # (blocks, places, seed, partial, states it raises above `deadlocks`, measured)
-EXACT = [(5, 3, 4, False, 440), (5, 4, 3, False, 264), (5, 3, 5, True, 24), (4, 3, 3, True, 0),
-         (3, 4, 6, True, 0), (6, 3, 1, False, 7727)]
+EXACT = [
+    (5, 3, 4, False, 440),
+    (5, 4, 3, False, 264),
+    (5, 3, 5, True, 24),
+    (4, 3, 3, True, 0),
+    (3, 4, 6, True, 0),
+    (6, 3, 1, False, 7727),
+]
 
 
 @pytest.mark.parametrize("blocks,places,seed,partial,raised", EXACT)
-def test_admissible_and_above_deadlocks_on_every_reachable_state(blocks, places, seed, partial, raised):
+def test_admissible_and_above_deadlocks_on_every_reachable_state(
+    blocks, places, seed, partial, raised
+):
     task = task_for(generate(blocks, places, seed, partial))
     dist = distances_to_goal(task.world, task.initial, task.goal)
     assert len(dist) > 1
@@ -56,8 +65,9 @@ def test_a_block_with_nowhere_to_wait_moves_three_times_or_another_moves_twice()
     assert solve(task, "bfs").length == solve(task, "astar", "parking").length == 6
 
 
-@pytest.mark.parametrize("blocks,places,seed,partial", [(5, 3, 4, False), (5, 4, 3, False),
-                                                        (5, 3, 5, True)])
+@pytest.mark.parametrize(
+    "blocks,places,seed,partial", [(5, 3, 4, False), (5, 4, 3, False), (5, 3, 5, True)]
+)
 def test_lazy_children_values_equal_the_full_bound(blocks, places, seed, partial):
     task = task_for(generate(blocks, places, seed, partial))
     analysis = ParkingAnalysis(task.world, task.goal)
@@ -70,8 +80,10 @@ def test_lazy_children_values_equal_the_full_bound(blocks, places, seed, partial
             assert children.evaluate(move, child) == value, (state, move)
 
 
-@pytest.mark.parametrize("blocks,places,seed,partial", [(5, 3, 4, False), (5, 4, 3, False),
-                                                        (4, 3, 3, True), (5, 3, 5, True)])
+@pytest.mark.parametrize(
+    "blocks,places,seed,partial",
+    [(5, 3, 4, False), (5, 4, 3, False), (4, 3, 3, True), (5, 3, 5, True)],
+)
 def test_lazy_search_is_optimal_from_every_reachable_state(blocks, places, seed, partial):
     task = task_for(generate(blocks, places, seed, partial))
     h = HEURISTICS.get("parking").make(task.world, task.goal)
@@ -83,6 +95,7 @@ def test_lazy_search_is_optimal_from_every_reachable_state(blocks, places, seed,
 @pytest.mark.parametrize("seed", range(4))
 def test_optimal_lengths_agree_with_deadlocks_on_larger_problems(seed):
     task = task_for(generate(12, 4, seed))
-    lengths = {name: solve(task, "astar", name, timeout=120).length for name in ("parking", "deadlocks")}
+    lengths = {
+        name: solve(task, "astar", name, timeout=120).length for name in ("parking", "deadlocks")
+    }
     assert len(set(lengths.values())) == 1 and None not in lengths.values(), lengths
-

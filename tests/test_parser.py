@@ -1,12 +1,13 @@
 """The lark parser and the semantic checker: models built, errors at their exact positions."""
+
 import pytest
+from conftest import DOMAIN, PROBLEMS
 
 from blockworld.errors import ParseError, SemanticError
-from blockworld.task.ground import builtin_domain, builtin_domain_text
 from blockworld.pddl.check import check_domain, check_problem
 from blockworld.pddl.model import And, Atom, Equals, Not
 from blockworld.pddl.syntax import parse_pddl, parse_plan
-from conftest import DOMAIN, PROBLEMS
+from blockworld.task.ground import builtin_domain, builtin_domain_text
 
 
 def test_shipped_domain_is_the_repository_domain():
@@ -16,15 +17,32 @@ def test_shipped_domain_is_the_repository_domain():
 def test_domain_model():
     domain = builtin_domain()
     assert domain.name == "blockworld"
-    assert [r.name for r in domain.requirements] == [":strips", ":typing", ":equality",
-                                                     ":negative-preconditions"]
+    assert [r.name for r in domain.requirements] == [
+        ":strips",
+        ":typing",
+        ":equality",
+        ":negative-preconditions",
+    ]
     assert {(t.name, t.type) for t in domain.types} == {
-        ("location", "object"), ("colour", "object"), ("block", "location"), ("place", "location")}
+        ("location", "object"),
+        ("colour", "object"),
+        ("block", "location"),
+        ("place", "location"),
+    }
     (move,) = domain.actions
-    assert [(p.name, p.type) for p in move.parameters] == [("?x", "block"), ("?y", "location"),
-                                                           ("?z", "location")]
-    assert move.precondition == And((Atom("free", ("?x",)), Atom("free", ("?z",)),
-                                     Atom("above", ("?y", "?x")), Not(Equals("?x", "?z"))))
+    assert [(p.name, p.type) for p in move.parameters] == [
+        ("?x", "block"),
+        ("?y", "location"),
+        ("?z", "location"),
+    ]
+    assert move.precondition == And(
+        (
+            Atom("free", ("?x",)),
+            Atom("free", ("?z",)),
+            Atom("above", ("?y", "?x")),
+            Not(Equals("?x", "?z")),
+        )
+    )
     assert move.effect.parts[0] == Atom("above", ("?z", "?x"))
 
 
@@ -45,14 +63,17 @@ def test_plan_file_grammar():
     assert [str(s) for s in steps] == ["(move b3 b2 p2)", "(move b1 p1 b3)"]
 
 
-@pytest.mark.parametrize("text, line, column, message", [
-    ("(define (domain d)\n  (:predicates (p ?x)\n", 2, 22, "unexpected end of file"),
-    ("(define (domain d) (:requirements :strips)) )", 1, 45, "unexpected ')'"),
-    ("(define (domain d)\n  (:predicate (p))\n)", 2, 4, "unexpected ':predicate'"),
-    ("(define (domain d) (:types - t))", 1, 28, "'- t' follows no name"),
-    ("(define (problem p) (:domain d) (:init (free a)))", 1, 18, "no (:goal"),
-    ("(define (domain d) (:types a # b))", 1, 30, "unexpected character '#'"),
-])
+@pytest.mark.parametrize(
+    "text, line, column, message",
+    [
+        ("(define (domain d)\n  (:predicates (p ?x)\n", 2, 22, "unexpected end of file"),
+        ("(define (domain d) (:requirements :strips)) )", 1, 45, "unexpected ')'"),
+        ("(define (domain d)\n  (:predicate (p))\n)", 2, 4, "unexpected ':predicate'"),
+        ("(define (domain d) (:types - t))", 1, 28, "'- t' follows no name"),
+        ("(define (problem p) (:domain d) (:init (free a)))", 1, 18, "no (:goal"),
+        ("(define (domain d) (:types a # b))", 1, 30, "unexpected character '#'"),
+    ],
+)
 def test_syntax_errors_at_their_position(text, line, column, message):
     with pytest.raises(ParseError) as caught:
         parse_pddl(text, "bad.pddl")
@@ -69,17 +90,31 @@ PROBLEM = """(define (problem p) (:domain blockworld)
   (:goal (and (above p1 b2))))"""
 
 
-@pytest.mark.parametrize("old, new, line, column, message", [
-    ("(above b1 b2) (free b2)", "(above b1 b2) (free b3)", 3, 44, "undeclared object or constant 'b3'"),
-    ("(free b2))", "(clear b2))", 3, 39, "undeclared predicate 'clear'"),
-    ("(above b1 b2) (free", "(above b1) (free", 3, 25, "takes 2 argument(s), 1 given"),
-    ("(above p1 b1) (above", "(above b1 p1) (above", 3, 20, "'p1' is of type 'place'"),
-    ("b1 b2 - block", "b1 b1 - block", 2, 16, "object 'b1' is declared twice"),
-    ("p1 - place", "p1 - table", 2, 27, "undeclared type 'table'"),
-    ("(:domain blockworld)", "(:domain blocks)", 1, 30, "problem is for domain 'blocks'"),
-    ("(:goal (and (above p1 b2)))", "(:goal (and (above p1 b2) (above p1 b9)))", 4, 39,
-     "undeclared object or constant 'b9'"),
-])
+@pytest.mark.parametrize(
+    "old, new, line, column, message",
+    [
+        (
+            "(above b1 b2) (free b2)",
+            "(above b1 b2) (free b3)",
+            3,
+            44,
+            "undeclared object or constant 'b3'",
+        ),
+        ("(free b2))", "(clear b2))", 3, 39, "undeclared predicate 'clear'"),
+        ("(above b1 b2) (free", "(above b1) (free", 3, 25, "takes 2 argument(s), 1 given"),
+        ("(above p1 b1) (above", "(above b1 p1) (above", 3, 20, "'p1' is of type 'place'"),
+        ("b1 b2 - block", "b1 b1 - block", 2, 16, "object 'b1' is declared twice"),
+        ("p1 - place", "p1 - table", 2, 27, "undeclared type 'table'"),
+        ("(:domain blockworld)", "(:domain blocks)", 1, 30, "problem is for domain 'blocks'"),
+        (
+            "(:goal (and (above p1 b2)))",
+            "(:goal (and (above p1 b2) (above p1 b9)))",
+            4,
+            39,
+            "undeclared object or constant 'b9'",
+        ),
+    ],
+)
 def test_semantic_errors_at_their_position(old, new, line, column, message):
     assert old in PROBLEM
     problem = parse_pddl(PROBLEM.replace(old, new), "p.pddl")

@@ -1,18 +1,24 @@
 """The canonical writer: parse -> write -> parse gives an equal model; `bwplan fmt`."""
+
 from pathlib import Path
 
 import pytest
-from hypothesis import given, settings, strategies as st
+from conftest import DOMAIN, PROBLEMS, run_cli
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from blockworld.bench.generate import generate
 from blockworld.pddl.syntax import parse_pddl, read_text
 from blockworld.pddl.write import write_pddl
-from conftest import DOMAIN, PROBLEMS, run_cli
 
 FIXTURES = Path(__file__).parent / "pddl_fixtures"
 IPC2000 = Path(__file__).resolve().parent.parent / "problems" / "ipc2000-blocks"
-FILES = [DOMAIN, *sorted(PROBLEMS.glob("*.pddl")), *sorted(FIXTURES.glob("*.pddl")),
-         *sorted(IPC2000.glob("*.pddl"))]
+FILES = [
+    DOMAIN,
+    *sorted(PROBLEMS.glob("*.pddl")),
+    *sorted(FIXTURES.glob("*.pddl")),
+    *sorted(IPC2000.glob("*.pddl")),
+]
 
 
 def round_trip(text: str):
@@ -34,8 +40,13 @@ def test_every_ipc2000_file_is_in_the_round_trip():
 
 
 @settings(max_examples=40, deadline=None)
-@given(blocks=st.integers(1, 30), places=st.integers(1, 8), seed=st.integers(0, 10**6),
-       partial=st.booleans(), colours=st.booleans())
+@given(
+    blocks=st.integers(1, 30),
+    places=st.integers(1, 8),
+    seed=st.integers(0, 10**6),
+    partial=st.booleans(),
+    colours=st.booleans(),
+)
 def test_round_trip_of_generated_problems(blocks, places, seed, partial, colours):
     model, written = round_trip(generate(blocks, places, seed, partial, colours))
     assert len(model.objects) >= blocks + places
@@ -43,22 +54,28 @@ def test_round_trip_of_generated_problems(blocks, places, seed, partial, colours
 
 
 def test_canonical_layout():
-    _, written = round_trip("(DEFINE (PROBLEM P) (:DOMAIN D) (:OBJECTS A B - T C)"
-                            "(:INIT (ON A B) (= (COST A) 2)) (:GOAL (AND (ON B A) (NOT (ON A B)))))")
-    assert written == ("(define (problem p)\n"
-                       "  (:domain d)\n"
-                       "  (:objects\n"
-                       "    a b - t\n"
-                       "    c)\n"
-                       "  (:init\n"
-                       "    (on a b)\n"
-                       "    (= (cost a) 2))\n"
-                       "  (:goal (and (on b a) (not (on a b)))))\n")
+    _, written = round_trip(
+        "(DEFINE (PROBLEM P) (:DOMAIN D) (:OBJECTS A B - T C)"
+        "(:INIT (ON A B) (= (COST A) 2)) (:GOAL (AND (ON B A) (NOT (ON A B)))))"
+    )
+    assert written == (
+        "(define (problem p)\n"
+        "  (:domain d)\n"
+        "  (:objects\n"
+        "    a b - t\n"
+        "    c)\n"
+        "  (:init\n"
+        "    (on a b)\n"
+        "    (= (cost a) 2))\n"
+        "  (:goal (and (on b a) (not (on a b)))))\n"
+    )
 
 
 def test_numbers_keep_their_value():
-    model, written = round_trip("(define (problem p) (:domain d) (:init (= (f) -2) (= (g) 0.25) "
-                                "(= (h) 3.0)) (:goal (and)) (:metric maximize (f)))")
+    model, written = round_trip(
+        "(define (problem p) (:domain d) (:init (= (f) -2) (= (g) 0.25) "
+        "(= (h) 3.0)) (:goal (and)) (:metric maximize (f)))"
+    )
     assert [fact.value for fact in model.numeric_init] == [-2, 0.25, 3]
     assert "(= (f) -2)\n    (= (g) 0.25)\n    (= (h) 3))" in written
     assert written.endswith("(:goal (and))\n  (:metric maximize (f)))\n")
@@ -82,8 +99,9 @@ def test_fmt_prints_and_rewrites_in_place(tmp_path):
     assert printed.returncode == 0, printed.stderr
     assert parse_pddl(printed.stdout) == parse_pddl(read_text(source))
     copy = tmp_path / "paper-example.pddl"
-    shouting = [line if line.startswith(";") else line.upper()
-                for line in source.read_text().splitlines()]
+    shouting = [
+        line if line.startswith(";") else line.upper() for line in source.read_text().splitlines()
+    ]
     copy.write_text("\n".join(shouting).replace("PAPER-EXAMPLE", "Paper-Example"))
     rewritten = run_cli("fmt", copy, "--in-place", "--domain", DOMAIN)
     assert (rewritten.returncode, rewritten.stdout) == (0, "")

@@ -4,19 +4,22 @@ blockworld/testing/crosscheck.py): on the problem files and on seeded random pro
 every planner solves each problem or proves it unsolvable, every plan passes bwplan's
 validator and unified-planning's, the optimal ones (with an admissible heuristic) agree on
 the length and the others are no shorter. Admissible heuristics never exceed the optimum."""
-import pytest
 
+import pytest
+from conftest import PROBLEMS
+
+from blockworld.api import solve
 from blockworld.bench.generate import generate
 from blockworld.registry.entries import HEURISTICS, PLANNERS
 from blockworld.task.load import load_task
-from blockworld.api import solve
-from conftest import PROBLEMS
 
 pytestmark = pytest.mark.crosscheck
 
 PLANNER_NAMES = PLANNERS.names()
 # keyed by the heuristic's own name, so an alias (st for deadlocks) is tested once
-HEURISTIC_INFOS = {entry.loaded.name: entry.loaded for entry in HEURISTICS.load_all() if entry.loaded}
+HEURISTIC_INFOS = {
+    entry.loaded.name: entry.loaded for entry in HEURISTICS.load_all() if entry.loaded
+}
 PROBLEM_FILES = sorted(PROBLEMS.glob("*.pddl"))
 # Small enough that IDA* with the blind heuristic stays quick; every third goal is partial.
 SIZES = [(4, 3), (5, 3), (4, 4), (3, 3), (3, 2)]
@@ -29,7 +32,7 @@ def configurations(optimal: bool | None = None) -> list[str]:
     found = []
     for name in PLANNER_NAMES:
         planner = PLANNERS.get(name)
-        for heuristic in (HEURISTIC_INFOS.values() if planner.uses_heuristic else [None]):
+        for heuristic in HEURISTIC_INFOS.values() if planner.uses_heuristic else [None]:
             admissible = heuristic is None or heuristic.admissible
             if optimal is None or (planner.optimal and admissible) == optimal:
                 found.append(name if heuristic is None else f"{name}/{heuristic.name}")
@@ -67,8 +70,9 @@ def test_every_configuration_on_random_problems(seed, random_problems, bwplan_cr
     assert check.optimum == optimum
 
 
-@pytest.mark.parametrize("heuristic", [h for h in HEURISTIC_INFOS.values() if h.admissible],
-                         ids=lambda h: h.name)
+@pytest.mark.parametrize(
+    "heuristic", [h for h in HEURISTIC_INFOS.values() if h.admissible], ids=lambda h: h.name
+)
 def test_admissible_heuristics_never_exceed_the_optimum(heuristic, random_problems):
     """Along an optimal plan, h of every state is at most the moves still to go."""
     for path, optimum in (pair for pair in random_problems if pair[1] is not None):

@@ -1,4 +1,6 @@
-"""`bwplan planners`, `generate` and `compare`; an outside plugin distribution, working and broken."""
+"""`bwplan planners`, `generate` and `compare`; an outside plugin distribution, working and
+broken."""
+
 import json
 import os
 import shutil
@@ -6,11 +8,11 @@ import subprocess
 import sys
 
 import pytest
-
-from blockworld.results import Comparison, ComparisonRow
-from blockworld.registry.entries import HEURISTICS, PLANNERS
-from blockworld.task.load import load_task
 from conftest import PROBLEMS, run_cli
+
+from blockworld.registry.entries import HEURISTICS, PLANNERS
+from blockworld.results import Comparison, ComparisonRow
+from blockworld.task.load import load_task
 
 ENTRY_POINTS = """[bwplan.planners]
 broken = bwplan_broken_plugin:PLANNER
@@ -27,18 +29,28 @@ def outside_plugins(tmp_path):
     one heuristic whose module does not exist. Returns a runner for `bwplan` with it."""
     info = tmp_path / "bwplan_test_plugins-0.1.dist-info"
     info.mkdir()
-    (info / "METADATA").write_text("Metadata-Version: 2.1\nName: bwplan-test-plugins\nVersion: 0.1\n")
+    (info / "METADATA").write_text(
+        "Metadata-Version: 2.1\nName: bwplan-test-plugins\nVersion: 0.1\n"
+    )
     (info / "entry_points.txt").write_text(ENTRY_POINTS)
     (tmp_path / "bwplan_broken_plugin.py").write_text("raise ImportError('needs libfoo')\n")
     (tmp_path / "bwplan_good_plugin.py").write_text(
         "from blockworld.planners.builtin import AStar\n"
-        "PLANNER = AStar('mine', 'an outside A*', True, True, True)\n")
-    env = {**os.environ, "PYTHONPATH": os.pathsep.join(filter(None, [str(tmp_path),
-                                                                     os.environ.get("PYTHONPATH")]))}
+        "PLANNER = AStar('mine', 'an outside A*', True, True, True)\n"
+    )
+    env = {
+        **os.environ,
+        "PYTHONPATH": os.pathsep.join(filter(None, [str(tmp_path), os.environ.get("PYTHONPATH")])),
+    }
 
     def run(*args):
-        return subprocess.run([sys.executable, "-m", "blockworld", *map(str, args)],
-                              capture_output=True, text=True, env=env)
+        return subprocess.run(
+            [sys.executable, "-m", "blockworld", *map(str, args)],
+            capture_output=True,
+            text=True,
+            env=env,
+        )
+
     return run
 
 
@@ -71,7 +83,8 @@ def test_planners_lists_every_registered_name_with_its_properties():
     listed = {h["name"]: h for h in data["heuristics"]}
     # every entry point is listed, under its heuristic's own name or as one of its aliases
     assert set(listed) | {a for h in listed.values() for a in h["aliases"]} == {
-        e.name for e in HEURISTICS.load_all()}
+        e.name for e in HEURISTICS.load_all()
+    }
     assert listed["deadlocks"]["aliases"] == ["st"] and listed["deadlocks"]["default"]
     assert [name for name, h in listed.items() if h["default"]] == ["deadlocks"]
     assert [name for name, p in planners.items() if p["default"]] == ["astar"]
@@ -80,7 +93,10 @@ def test_planners_lists_every_registered_name_with_its_properties():
     for name, listing in planners.items():
         planner = PLANNERS.get(name)
         assert (listing["optimal"], listing["complete"], listing["uses_heuristic"]) == (
-            planner.optimal, planner.complete, planner.uses_heuristic)
+            planner.optimal,
+            planner.complete,
+            planner.uses_heuristic,
+        )
         assert listing["problems"] == planner.problems
     assert planners["up:fast-downward-opt"]["distribution"] == "bwplan-up"
 
@@ -100,18 +116,28 @@ def test_generate_is_seeded_and_writes_a_loadable_problem(tmp_path):
 
 
 def test_compare_table_and_json():
-    out = run_cli("compare", PROBLEMS / "experiment.pddl",
-                  "--planners", "astar,idastar/blind,towers,up:fast-downward-opt")
+    out = run_cli(
+        "compare",
+        PROBLEMS / "experiment.pddl",
+        "--planners",
+        "astar,idastar/blind,towers,up:fast-downward-opt",
+    )
     assert out.returncode == 0, out.stderr
     header, *rows = out.stdout.splitlines()
     assert header.split()[:5] == ["planner", "status", "length", "expanded", "seconds"]
     assert [row.split()[:3] for row in rows] == [
-        ["astar", "solved", "4"], ["idastar/blind", "solved", "4"], ["towers", "solved", rows[2].split()[2]],
-        ["up:fast-downward-opt", "solved", "4"]]
-    data = json.loads(run_cli("compare", PROBLEMS / "unsolvable.pddl", "--planners", "astar,bfs",
-                              "--json").stdout)
+        ["astar", "solved", "4"],
+        ["idastar/blind", "solved", "4"],
+        ["towers", "solved", rows[2].split()[2]],
+        ["up:fast-downward-opt", "solved", "4"],
+    ]
+    data = json.loads(
+        run_cli("compare", PROBLEMS / "unsolvable.pddl", "--planners", "astar,bfs", "--json").stdout
+    )
     assert [(r["planner"], r["status"], r["length"], r["optimal"]) for r in data] == [
-        ("astar", "unsolvable", None, True), ("bfs", "unsolvable", None, True)]
+        ("astar", "unsolvable", None, True),
+        ("bfs", "unsolvable", None, True),
+    ]
     assert {"expanded", "generated", "seconds", "valid"} <= data[0].keys()
 
 
@@ -119,28 +145,43 @@ def test_compare_marks_planners_that_cannot_take_the_problem(write):
     from test_up_bridge import HAND_DOMAIN, HAND_PROBLEM
 
     write("domain.pddl", HAND_DOMAIN)
-    data = json.loads(run_cli("compare", write("swap.pddl", HAND_PROBLEM), "--planners",
-                              "astar,up:fast-downward-opt", "--json").stdout)
+    data = json.loads(
+        run_cli(
+            "compare",
+            write("swap.pddl", HAND_PROBLEM),
+            "--planners",
+            "astar,up:fast-downward-opt",
+            "--json",
+        ).stdout
+    )
     assert (data[0]["status"], data[1]["status"], data[1]["length"]) == ("unsupported", "solved", 6)
     assert "not the blockworld shape" in data[0]["reason"]
 
 
 def test_compare_unknown_names_are_usage_errors():
     out = run_cli("compare", PROBLEMS / "paper-example.pddl", "--planners", "astar,nope")
-    assert out.returncode == 2 and "unknown planner 'nope'" in out.stderr and "idastar" in out.stderr
+    assert (
+        out.returncode == 2 and "unknown planner 'nope'" in out.stderr and "idastar" in out.stderr
+    )
     out = run_cli("compare", PROBLEMS / "paper-example.pddl", "--planners", "astar/nope")
-    assert out.returncode == 2 and "unknown heuristic 'nope'" in out.stderr and "blind" in out.stderr
+    assert (
+        out.returncode == 2 and "unknown heuristic 'nope'" in out.stderr and "blind" in out.stderr
+    )
 
 
 def test_compare_timeout_is_a_finite_number():
     for value in ("nan", "inf"):
-        out = run_cli("compare", PROBLEMS / "paper-example.pddl", "--planners", "astar", "--timeout", value)
+        out = run_cli(
+            "compare", PROBLEMS / "paper-example.pddl", "--planners", "astar", "--timeout", value
+        )
         assert out.returncode == 2 and out.stdout == "", out.stderr
         assert f"Invalid value for '--timeout': '{value}' is not a finite number." in out.stderr
 
 
 def _row(planner, status, length, optimal=True, valid=True):
-    return ComparisonRow(planner, status, length, None, None, 0.0, valid if length else None, optimal)
+    return ComparisonRow(
+        planner, status, length, None, None, 0.0, valid if length else None, optimal
+    )
 
 
 def disagreement(rows):
@@ -148,11 +189,20 @@ def disagreement(rows):
 
 
 def test_disagreements_are_found():
-    assert disagreement([_row("a", "solved", 4), _row("b", "solved", 4), _row("c", "solved", 6, False)]) is None
-    assert disagreement([_row("a", "solved", 4), _row("b", "solved", 5)]) == \
-        "optimal planners disagree: a 4, b 5"
-    assert disagreement([_row("a", "unsolvable", None), _row("b", "solved", 5)]) == \
-        "optimal planners disagree: a unsolvable, b 5"
+    assert (
+        disagreement(
+            [_row("a", "solved", 4), _row("b", "solved", 4), _row("c", "solved", 6, False)]
+        )
+        is None
+    )
+    assert (
+        disagreement([_row("a", "solved", 4), _row("b", "solved", 5)])
+        == "optimal planners disagree: a 4, b 5"
+    )
+    assert (
+        disagreement([_row("a", "unsolvable", None), _row("b", "solved", 5)])
+        == "optimal planners disagree: a unsolvable, b 5"
+    )
     assert disagreement([_row("a", "timeout", None), _row("b", "solved", 5)]) is None
     assert disagreement([_row("a", "solved", 4, valid=False)]) == "invalid plans from a"
 
@@ -162,12 +212,19 @@ def test_the_entry_point_scan_is_cached_and_redone_when_an_install_changes(tmp_p
     (its mtime changes) is seen by the next run, one removed is gone."""
     cache, site = tmp_path / "cache", tmp_path / "site"
     site.mkdir()
-    env = {**os.environ, "XDG_CACHE_HOME": str(cache),
-           "PYTHONPATH": os.pathsep.join(filter(None, [str(site), os.environ.get("PYTHONPATH")]))}
+    env = {
+        **os.environ,
+        "XDG_CACHE_HOME": str(cache),
+        "PYTHONPATH": os.pathsep.join(filter(None, [str(site), os.environ.get("PYTHONPATH")])),
+    }
 
     def planners():
-        out = subprocess.run([sys.executable, "-m", "blockworld", "planners", "--json"],
-                             capture_output=True, text=True, env=env)
+        out = subprocess.run(
+            [sys.executable, "-m", "blockworld", "planners", "--json"],
+            capture_output=True,
+            text=True,
+            env=env,
+        )
         assert out.returncode == 0, out.stderr
         return {p["name"] for p in json.loads(out.stdout)["planners"]}
 
@@ -178,8 +235,12 @@ def test_the_entry_point_scan_is_cached_and_redone_when_an_install_changes(tmp_p
     (info / "METADATA").write_text("Metadata-Version: 2.1\nName: bwplan-late\nVersion: 0.1\n")
     (info / "entry_points.txt").write_text("[bwplan.planners]\nlate = bwplan_late:PLANNER\n")
     (site / "bwplan_late.py").write_text(
-        "from blockworld.planners.builtin import AStar\nPLANNER = AStar('late', 'installed later', True, True, True)\n")
-    os.utime(site, ns=(os.stat(site).st_atime_ns, os.stat(site).st_mtime_ns + 10**9))  # coarse clocks
+        "from blockworld.planners.builtin import AStar\n"
+        "PLANNER = AStar('late', 'installed later', True, True, True)\n"
+    )
+    os.utime(
+        site, ns=(os.stat(site).st_atime_ns, os.stat(site).st_mtime_ns + 10**9)
+    )  # coarse clocks
     assert planners() == before | {"late"}
     shutil.rmtree(info)
     os.utime(site, ns=(os.stat(site).st_atime_ns, os.stat(site).st_mtime_ns + 2 * 10**9))
@@ -196,8 +257,14 @@ def test_the_entry_point_cache_is_one_bounded_file_per_environment(tmp_path):
     for k in range(PATH_SETS_KEPT + 2):
         here = tmp_path / f"folder{k}"
         here.mkdir()
-        out = subprocess.run([sys.executable, "-m", "blockworld", "planners", "--json"], cwd=here,
-                             capture_output=True, text=True, env=env, timeout=120)
+        out = subprocess.run(
+            [sys.executable, "-m", "blockworld", "planners", "--json"],
+            cwd=here,
+            capture_output=True,
+            text=True,
+            env=env,
+            timeout=120,
+        )
         assert out.returncode == 0, out.stderr
     files = list((cache / "bwplan").glob("entry-points-*.json"))
     assert len(files) == 1, files

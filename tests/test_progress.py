@@ -1,11 +1,13 @@
 """The progress line: fed by the limit checks, shown only on a terminal after a second."""
+
 import io
 
+from conftest import PROBLEMS, run_cli
+
+from blockworld.api import solve
 from blockworld.cli.progress import ProgressLine, progress_line
 from blockworld.search import Limits, core
 from blockworld.task.load import load_task
-from blockworld.api import solve
-from conftest import PROBLEMS, run_cli
 
 
 class Terminal(io.StringIO):
@@ -16,8 +18,10 @@ class Terminal(io.StringIO):
 def test_search_reports_progress_through_limits(monkeypatch):
     monkeypatch.setattr(core, "_PROGRESS_EVERY", 0.0)
     reports = []
-    result = solve(load_task(PROBLEMS / "experiment.pddl"),
-                   limits=Limits(progress=lambda expanded, seconds: reports.append(expanded)))
+    result = solve(
+        load_task(PROBLEMS / "experiment.pddl"),
+        limits=Limits(progress=lambda expanded, seconds: reports.append(expanded)),
+    )
     assert result.status == "solved"
     assert reports == list(range(len(reports))) and len(reports) == result.expanded
 

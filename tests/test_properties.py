@@ -4,17 +4,18 @@ same with many more examples). Planning: on random problems every plan returned 
 the optimal planners agree on the length, and on problems that cannot be solved every
 complete planner says so. Planners are found through the registry; families (up:, run by
 external engines) are left to the cross-check tests."""
+
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
+from pddl_strategies import mutated_files, read_clean, tokens
 
+from blockworld.api import solve
 from blockworld.bench.generate import generate, problem_text
-from blockworld.task.ground import builtin_domain, ground
 from blockworld.pddl.syntax import parse_pddl
-from blockworld.task.plan import validate_task
 from blockworld.registry.entries import PLANNERS
 from blockworld.search import Limits
-from blockworld.api import solve
-from pddl_strategies import mutated_files, read_clean, tokens
+from blockworld.task.ground import builtin_domain, ground
+from blockworld.task.plan import validate_task
 
 READING = settings(max_examples=150, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 PLANNING = settings(max_examples=20, deadline=None, suppress_health_check=[HealthCheck.too_slow])
@@ -73,12 +74,16 @@ def unsolvable_problems(draw):
         order = draw(st.permutations(blocks))
         goal = draw(st.permutations(blocks).filter(lambda g: g != order))
         below = ["p1", *goal[:-1]]
-        facts = [f"(above {lower} {block})" for lower, block in zip(below, goal)]
+        facts = [f"(above {lower} {block})" for lower, block in zip(below, goal, strict=False)]
         return problem_text("one-place", [list(order)], facts, blocks, ["p1"])
     first, second, third = draw(st.permutations(["b1", "b2", "b3"]))
-    return problem_text("two-places", [[first, second], [third]],
-                        [f"(above p1 {third})", f"(above {third} {second})"],
-                        ["b1", "b2", "b3"], ["p1", "p2"])
+    return problem_text(
+        "two-places",
+        [[first, second], [third]],
+        [f"(above p1 {third})", f"(above {third} {second})"],
+        ["b1", "b2", "b3"],
+        ["p1", "p2"],
+    )
 
 
 @PLANNING

@@ -1,6 +1,7 @@
 """Safety of the tool itself: a bug is reported briefly, no input is run as code, plugins come
 only from installed entry points, reading writes nothing, and only named outputs are written.
 """
+
 import ast
 import os
 import shutil
@@ -10,10 +11,9 @@ import sys
 from pathlib import Path
 
 import pytest
-
 from conftest import PROBLEMS, ROOT
 
-PLUGIN = '''
+PLUGIN = """
 from dataclasses import dataclass
 
 @dataclass(frozen=True)
@@ -31,7 +31,7 @@ class Boom:
         raise ZeroDivisionError("the bug")
 
 BOOM = Boom()
-'''
+"""
 
 
 def _install_buggy_plugin(folder: Path) -> dict:
@@ -45,8 +45,14 @@ def _install_buggy_plugin(folder: Path) -> dict:
 
 
 def _bwplan(*args, cwd=None, env=None):
-    return subprocess.run([sys.executable, "-m", "blockworld", *map(str, args)],
-                          capture_output=True, text=True, cwd=cwd, env=env, timeout=120)
+    return subprocess.run(
+        [sys.executable, "-m", "blockworld", *map(str, args)],
+        capture_output=True,
+        text=True,
+        cwd=cwd,
+        env=env,
+        timeout=120,
+    )
 
 
 def test_an_internal_error_asks_for_a_report_and_shows_the_traceback_only_with_debug(tmp_path):
@@ -58,7 +64,8 @@ def test_an_internal_error_asks_for_a_report_and_shows_the_traceback_only_with_d
     assert out.stderr.splitlines() == [
         "bwplan: internal error: ZeroDivisionError: the bug",
         "This is a bug in bwplan; please report it with the input and the command (run again "
-        "with --debug for the traceback)."]
+        "with --debug for the traceback).",
+    ]
     debug = _bwplan("--debug", *args, env=env)
     assert debug.returncode == 1
     assert debug.stderr.startswith("Traceback (most recent call last):")
@@ -107,9 +114,11 @@ def _only_parser_tables(home: Path) -> bool:
     written = {str(p.relative_to(home)) for p in home.rglob("*")}
     scans = list(cache.glob("entry-points-*.json"))
     caches = {str(p.relative_to(home)) for p in [*cache.glob("lark-*.pickle"), *scans]}
-    return (written - caches <= {".cache", ".cache/bwplan"}
-            and all(stat.S_IMODE(p.stat().st_mode) == 0o600 for p in scans)
-            and (not cache.exists() or stat.S_IMODE(cache.stat().st_mode) == 0o700))
+    return (
+        written - caches <= {".cache", ".cache/bwplan"}
+        and all(stat.S_IMODE(p.stat().st_mode) == 0o600 for p in scans)
+        and (not cache.exists() or stat.S_IMODE(cache.stat().st_mode) == 0o700)
+    )
 
 
 def test_reading_a_problem_writes_nothing(tmp_path):
@@ -126,17 +135,27 @@ def test_reading_a_problem_writes_nothing(tmp_path):
     home.mkdir(), temp.mkdir()
     for path in [problems, *problems.iterdir(), plan.parent, plan]:
         path.chmod(path.stat().st_mode & ~(stat.S_IWUSR | stat.S_IWGRP | stat.S_IWOTH))
-    env = {**os.environ, "HOME": str(home), "TMPDIR": str(temp), "XDG_CACHE_HOME": str(home / ".cache")}
+    env = {
+        **os.environ,
+        "HOME": str(home),
+        "TMPDIR": str(temp),
+        "XDG_CACHE_HOME": str(home / ".cache"),
+    }
     before = _tree_listing(tmp_path)
     try:
-        for args in (["run", problems / "paper-example.pddl"],
-                     ["run", problems / "experiment.pddl", "--table"],
-                     ["run", problems / "partial-goal.pddl", "--json"],
-                     ["run", problems / "unsolvable.pddl"],
-                     ["validate", problems / "paper-example.pddl", plan]):
+        for args in (
+            ["run", problems / "paper-example.pddl"],
+            ["run", problems / "experiment.pddl", "--table"],
+            ["run", problems / "partial-goal.pddl", "--json"],
+            ["run", problems / "unsolvable.pddl"],
+            ["validate", problems / "paper-example.pddl", plan],
+        ):
             out = _bwplan(*args, cwd=problems, env=env)
             assert out.returncode in (0, 10), out.stderr
-        outside_home = lambda listing: {k: v for k, v in listing.items() if not k.startswith("home")}
+
+        def outside_home(listing):
+            return {k: v for k, v in listing.items() if not k.startswith("home")}
+
         assert outside_home(_tree_listing(tmp_path)) == outside_home(before)
         assert _only_parser_tables(home)
     finally:
@@ -148,8 +167,16 @@ def test_only_the_named_output_paths_are_written(tmp_path):
     work, out = tmp_path / "work", tmp_path / "out"
     work.mkdir(), out.mkdir()
     env = {**os.environ, "HOME": str(tmp_path / "home"), "TMPDIR": str(work)}
-    result = _bwplan("run", PROBLEMS / "paper-example.pddl", "--plan-file", out / "sas_plan",
-                     "--tree", out / "tree.graphml", cwd=work, env=env)
+    result = _bwplan(
+        "run",
+        PROBLEMS / "paper-example.pddl",
+        "--plan-file",
+        out / "sas_plan",
+        "--tree",
+        out / "tree.graphml",
+        cwd=work,
+        env=env,
+    )
     assert result.returncode == 0, result.stderr
     assert sorted(p.name for p in out.iterdir()) == ["sas_plan", "tree.graphml"]
     assert list(work.iterdir()) == [] and _only_parser_tables(tmp_path / "home")
@@ -157,7 +184,12 @@ def test_only_the_named_output_paths_are_written(tmp_path):
 
 def test_the_parser_tables_are_never_read_from_the_shared_temp_dir(tmp_path):
     # lark unpickles its cache file: one planted in /tmp would run as code.
-    env = {**os.environ, "HOME": str(tmp_path / "home"), "XDG_CACHE_HOME": "", "TMPDIR": str(tmp_path)}
+    env = {
+        **os.environ,
+        "HOME": str(tmp_path / "home"),
+        "XDG_CACHE_HOME": "",
+        "TMPDIR": str(tmp_path),
+    }
     out = _bwplan("run", PROBLEMS / "paper-example.pddl", env=env)
     assert out.returncode == 0
     assert [p.name for p in tmp_path.iterdir()] == ["home"]
@@ -175,14 +207,18 @@ def test_output_files_get_the_ordinary_mode(tmp_path):
     assert stat.S_IMODE((tmp_path / "sas_plan").stat().st_mode) == 0o644
 
 
-@pytest.mark.parametrize("command", [
-    ["run", "{problem}", "--plan-file", "{out}/sas_plan"],
-    ["run", "{problem}", "--tree", "{out}/tree.graphml"],
-    ["tree", "{problem}", "{out}/tree.png"],
-    ["generate", "--blocks", "3", "--places", "2", "-o", "{out}/random.pddl"],
-    ["export", "vc", "{problem}", "-o", "{out}/vc.py"],
-    ["assign", "{problem}", "--policy", "trial1", "--gantt", "{out}/trial1.png"],
-], ids=["run-plan-file", "run-tree", "tree", "generate", "export", "assign-gantt"])
+@pytest.mark.parametrize(
+    "command",
+    [
+        ["run", "{problem}", "--plan-file", "{out}/sas_plan"],
+        ["run", "{problem}", "--tree", "{out}/tree.graphml"],
+        ["tree", "{problem}", "{out}/tree.png"],
+        ["generate", "--blocks", "3", "--places", "2", "-o", "{out}/random.pddl"],
+        ["export", "vc", "{problem}", "-o", "{out}/vc.py"],
+        ["assign", "{problem}", "--policy", "trial1", "--gantt", "{out}/trial1.png"],
+    ],
+    ids=["run-plan-file", "run-tree", "tree", "generate", "export", "assign-gantt"],
+)
 def test_an_output_that_cannot_be_written_is_a_usage_error_and_leaves_nothing(command, tmp_path):
     missing = tmp_path / "no-such-folder"
     args = [a.format(problem=PROBLEMS / "paper-example.pddl", out=missing) for a in command]
@@ -204,17 +240,23 @@ def test_a_write_over_a_folder_fails_whole_and_leaves_no_temporary_file(tmp_path
     assert list((tmp_path / "sas_plan").iterdir()) == []
 
 
-@pytest.mark.parametrize("command", [
-    ["run", "{problem}", "--plan-file", "{out}/sas_plan"],
-    ["run", "{problem}", "--assign", "trial1", "--gantt", "{out}/trial1.png"],
-    ["tree", "{problem}", "{out}/tree.png"],
-    ["assign", "{problem}", "--policy", "trial1", "--gantt", "{out}/trial1.png"],
-], ids=["run", "run-gantt", "tree", "assign"])
+@pytest.mark.parametrize(
+    "command",
+    [
+        ["run", "{problem}", "--plan-file", "{out}/sas_plan"],
+        ["run", "{problem}", "--assign", "trial1", "--gantt", "{out}/trial1.png"],
+        ["tree", "{problem}", "{out}/tree.png"],
+        ["assign", "{problem}", "--policy", "trial1", "--gantt", "{out}/trial1.png"],
+    ],
+    ids=["run", "run-gantt", "tree", "assign"],
+)
 def test_outputs_are_checked_before_the_problem_is_read_or_searched(command, tmp_path):
     """A search can be long, and its result would be lost to a mistyped folder: the output
     path is refused first (here the problem does not even exist)."""
-    args = [a.format(problem=tmp_path / "no-such-problem.pddl", out=tmp_path / "no-such-folder")
-            for a in command]
+    args = [
+        a.format(problem=tmp_path / "no-such-problem.pddl", out=tmp_path / "no-such-folder")
+        for a in command
+    ]
     result = _bwplan(*args, cwd=tmp_path)
     assert result.returncode == 2, result.stderr
     assert result.stderr.startswith("bwplan: error: cannot write ") and result.stdout == ""

@@ -1,15 +1,16 @@
 """The paper's A*: Table I's neighbours, eq. 7, the worked example, the experiment."""
+
 from fractions import Fraction
 
 import pytest
+from conftest import PROBLEMS
 
+from blockworld.api import solve
 from blockworld.bench.generate import generate
 from blockworld.heuristics.paper import make_paper, make_paper_printed
-from blockworld.task.plan import Plan, validate
 from blockworld.search import Limits
 from blockworld.task.load import load_task
-from blockworld.api import solve
-from conftest import PROBLEMS
+from blockworld.task.plan import Plan, validate
 
 # Table I, row n6 corrected from the misprint P = (0,1,2,0) to (0,0,2,1).
 TABLE_I = {
@@ -67,15 +68,18 @@ def test_unsolvable_is_proven():
 
 
 def test_expansion_limit_stops_cleanly():
-    result = solve(load_task(PROBLEMS / "larger.pddl"), heuristic="blind",
-                   limits=Limits(max_expansions=10))
+    result = solve(
+        load_task(PROBLEMS / "larger.pddl"), heuristic="blind", limits=Limits(max_expansions=10)
+    )
     assert (result.status, result.expanded, result.plan) == ("limit", 10, None)
 
 
 def test_timeout_stops_cleanly(write):
     path = write("big.pddl", generate(12, 4, seed=3))
     result = solve(load_task(path), heuristic="blind", limits=Limits(timeout=0.2))
-    assert result.status == "timeout" and 0.2 <= result.seconds < 30  # not a timing test: blind search here runs for hours
+    assert (
+        result.status == "timeout" and 0.2 <= result.seconds < 30
+    )  # not a timing test: blind search here runs for hours
 
 
 @pytest.mark.parametrize("seed", range(20))

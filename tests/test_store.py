@@ -1,18 +1,21 @@
 """The compact state table and open list behind the searches."""
+
 import random
 
 import pytest
 
 from blockworld.bench.generate import generate
-from blockworld.task.ground import builtin_domain, ground
 from blockworld.pddl.check import check_domain
 from blockworld.pddl.syntax import parse_pddl
 from blockworld.search.store import OpenList, StateTable
+from blockworld.task.ground import builtin_domain, ground
 
 
 def task_for(blocks, places, seed):
     domain = builtin_domain()
-    return ground(domain, parse_pddl(generate(blocks, places, seed, colours=False)), check_domain(domain))
+    return ground(
+        domain, parse_pddl(generate(blocks, places, seed, colours=False)), check_domain(domain)
+    )
 
 
 @pytest.mark.parametrize("blocks,places", [(3, 4), (10, 5), (15, 15), (300, 4)])

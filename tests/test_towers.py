@@ -1,16 +1,18 @@
 """The `towers` planner: valid plans whenever a plan exists, honest failure otherwise."""
+
 import random
 
 import pytest
-from hypothesis import given, settings, strategies as st
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
-from blockworld.bench.suite import plan_is_valid
-from blockworld.bench.generate import generate
-from blockworld.task.ground import builtin_domain, ground
-from blockworld.pddl.syntax import parse_pddl
-from blockworld.search import breadth_first
 from blockworld.api import solve
+from blockworld.bench.generate import generate
+from blockworld.bench.suite import plan_is_valid
+from blockworld.pddl.syntax import parse_pddl
 from blockworld.planners.towers import Unsolvable, out_of_position, towers_plan
+from blockworld.search import breadth_first
+from blockworld.task.ground import builtin_domain, ground
 from blockworld.task.world import OPEN, Goal, World
 
 
@@ -28,8 +30,11 @@ def problems(draw):
     make them unreachable)."""
     n, m = draw(st.integers(1, 5)), draw(st.integers(1, 4))
     rng = random.Random(draw(st.integers(0, 2**32)))
-    world = World(tuple(f"b{i}" for i in range(1, n + 1)), tuple(f"p{i}" for i in range(1, m + 1)),
-                  (None,) * n)
+    world = World(
+        tuple(f"b{i}" for i in range(1, n + 1)),
+        tuple(f"p{i}" for i in range(1, m + 1)),
+        (None,) * n,
+    )
     goal = random_entries(rng, n, m)
     keep = draw(st.sampled_from([1.0, 0.6, 0.3]))
     goal = [v if rng.random() < keep else (0 if rng.random() < 0.2 else OPEN) for v in goal]

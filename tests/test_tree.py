@@ -1,18 +1,19 @@
 """The search tree recorder, its exports, Table I, and the Fig. 3 pictures."""
+
 import csv
 import io
 import json
 
 import networkx as nx
 import pytest
+from conftest import PROBLEMS, run_cli
 
+from blockworld.api import solve
 from blockworld.bench.generate import generate
 from blockworld.search import Limits
 from blockworld.task.load import load_task
-from blockworld.api import solve
 from blockworld.tree import TreeRecorder, export, format_table, read_tree, table_rows
 from blockworld.tree.record import vector_text
-from conftest import PROBLEMS, run_cli
 
 PAPER = PROBLEMS / "paper-example.pddl"
 # Table I by rule: B, P, parent (row n6 corrected from the misprint P = (0,1,2,0)), and the
@@ -61,7 +62,7 @@ def test_table_one_is_reproduced(heuristic):
 def test_table_one_from_the_command_line():
     out = run_cli("run", PAPER, "--table", "--heuristic", "paper-printed", "--table-format", "csv")
     assert out.returncode == 0, out.stderr
-    table = out.stdout[out.stdout.index("Rule,"):]
+    table = out.stdout[out.stdout.index("Rule,") :]
     header, *rows = list(csv.reader(io.StringIO(table)))
     assert header == ["Rule", "Node Name", "B", "P", "Parent Node", "g", "h", "f"]
     assert by_rule(rows) == expected_rows("paper-printed")
@@ -74,30 +75,42 @@ def test_table_formats_hold_the_same_rows():
     assert any(row[1].endswith("*") for row in rows)  # depth 2 holds re-generated duplicates
     markdown = format_table(rows, "markdown").splitlines()
     assert markdown[0] == "| Rule | Node Name | B | P | Parent Node | g | h | f |"
-    assert markdown[2:2 + len(rows)] == ["| " + " | ".join(row) + " |" for row in rows]
+    assert markdown[2 : 2 + len(rows)] == ["| " + " | ".join(row) + " |" for row in rows]
     latex = format_table(rows, "latex")
     assert latex.startswith(r"\begin{tabular}") and latex.count(r" \\") == len(rows) + 1
     text = format_table(rows, "text").splitlines()
-    assert [line.split()[:2] for line in text[2:2 + len(rows)]] == [
-        (["Parent", "Node"] if row[0] == "Parent Node" else [row[0], row[1]]) for row in rows]
+    assert [line.split()[:2] for line in text[2 : 2 + len(rows)]] == [
+        (["Parent", "Node"] if row[0] == "Parent Node" else [row[0], row[1]]) for row in rows
+    ]
     assert text[-1].startswith("* re-generated duplicate")
 
 
-@pytest.mark.parametrize("path,planner,heuristic", [
-    (PAPER, "astar", "paper"), (PROBLEMS / "experiment.pddl", "astar", "paper"),
-    (PROBLEMS / "experiment.pddl", "gbfs", "paper"), (PROBLEMS / "partial-goal.pddl", "bfs", "paper"),
-    (PROBLEMS / "larger.pddl", "astar", "paper-printed"), (PROBLEMS / "unsolvable.pddl", "astar", "blind")])
+@pytest.mark.parametrize(
+    "path,planner,heuristic",
+    [
+        (PAPER, "astar", "paper"),
+        (PROBLEMS / "experiment.pddl", "astar", "paper"),
+        (PROBLEMS / "experiment.pddl", "gbfs", "paper"),
+        (PROBLEMS / "partial-goal.pddl", "bfs", "paper"),
+        (PROBLEMS / "larger.pddl", "astar", "paper-printed"),
+        (PROBLEMS / "unsolvable.pddl", "astar", "blind"),
+    ],
+)
 def test_one_node_per_generated_node_plus_the_root(path, planner, heuristic):
     task, result, recorder = record(path, planner, heuristic)
     check_counts(result, recorder.graph())
 
 
 def test_a_search_stopped_by_a_limit_keeps_its_tree():
-    _, result, recorder = record(PROBLEMS / "larger.pddl", "astar", "blind", Limits(max_expansions=40))
+    _, result, recorder = record(
+        PROBLEMS / "larger.pddl", "astar", "blind", Limits(max_expansions=40)
+    )
     assert result.status == "limit"
     tree = recorder.graph()
     check_counts(result, tree)
-    assert "plan_length" not in tree.graph and not any(d["on_path"] for _, d in tree.nodes(data=True))
+    assert "plan_length" not in tree.graph and not any(
+        d["on_path"] for _, d in tree.nodes(data=True)
+    )
 
 
 def check_counts(result, tree):
@@ -109,7 +122,9 @@ def check_counts(result, tree):
     if result.status == "solved":
         path_nodes = [n for n, d in tree.nodes(data=True) if d["on_path"]]
         assert len(path_nodes) == result.length + 1
-        rules = [tree.nodes[n]["rule"] for n in sorted(path_nodes, key=lambda n: tree.nodes[n]["g"])]
+        rules = [
+            tree.nodes[n]["rule"] for n in sorted(path_nodes, key=lambda n: tree.nodes[n]["g"])
+        ]
         assert [r.upper() for r in rules[1:]] == [s.upper() for s in result.plan.paper_notation()]
 
 
@@ -132,8 +147,12 @@ def test_the_observer_changes_nothing(write, planner):
         task = load_task(write("r.pddl", generate(5, 3, seed, partial=seed % 2 == 1)))
         plain = solve(task, planner)
         watched = solve(task, planner, observer=TreeRecorder(task.world))
-        assert (plain.status, plain.plan, plain.expanded, plain.generated) == \
-               (watched.status, watched.plan, watched.expanded, watched.generated)
+        assert (plain.status, plain.plan, plain.expanded, plain.generated) == (
+            watched.status,
+            watched.plan,
+            watched.expanded,
+            watched.generated,
+        )
 
 
 def as_text(data):
@@ -160,14 +179,16 @@ def test_exports_read_back_by_networkx(tmp_path, suffix):
         if suffix == ".dot":  # DOT has only strings, kept in their quotes by pydot
             assert {k: stored[k] for k in data} == {k: f'"{v}"' for k, v in as_text(data).items()}
         elif suffix == ".json":
-            assert {k: stored[k] for k in data} == {k: list(v) if isinstance(v, tuple) else v
-                                                    for k, v in data.items()}
+            assert {k: stored[k] for k in data} == {
+                k: list(v) if isinstance(v, tuple) else v for k, v in data.items()
+            }
         else:
             assert {k: stored[k] for k in data} == as_text(data)
     back = read_tree(path)
     assert dict(back.nodes(data=True)) == dict(tree.nodes(data=True))
-    assert {(u, v): d for u, v, d in back.edges(data=True)} == \
-           {(u, v): d for u, v, d in tree.edges(data=True)}
+    assert {(u, v): d for u, v, d in back.edges(data=True)} == {
+        (u, v): d for u, v, d in tree.edges(data=True)
+    }
 
 
 def test_tree_command_exports_with_depth_limit(tmp_path):
@@ -205,12 +226,14 @@ def test_pictures_are_written_and_valid(tmp_path, suffix):
     data = path.read_bytes()
     if suffix == ".png":
         from PIL import Image
+
         assert data.startswith(b"\x89PNG\r\n\x1a\n")
         with Image.open(path) as image:
             image.verify()
             assert image.size[0] > 1000 and image.size[1] > 300
     else:
         import xml.etree.ElementTree as ET
+
         assert ET.fromstring(data).tag == "{http://www.w3.org/2000/svg}svg"
 
 
@@ -230,15 +253,21 @@ def test_a_wide_tree_is_cut_around_the_solution_path():
     cut = recorder.graph(max_depth=1)
     assert _notes(cut, select(cut, 18)) == [
         f"Cut at depth 1 (--tree-depth): {result.generated + 1 - cut.number_of_nodes()} "
-        "deeper nodes not drawn."]
+        "deeper nodes not drawn."
+    ]
 
 
 @pytest.mark.parametrize("planner", ["bfs", "astar"])
 def test_root_is_on_the_solution_path_when_it_is_the_goal(write, planner):
-    task = load_task(write("done.pddl", """(define (problem done) (:domain blockworld)
+    task = load_task(
+        write(
+            "done.pddl",
+            """(define (problem done) (:domain blockworld)
       (:objects b1 - block p1 p2 - place)
       (:init (above p1 b1) (free b1) (free p2))
-      (:goal (above p1 b1)))"""))
+      (:goal (above p1 b1)))""",
+        )
+    )
     recorder = TreeRecorder(task.world)
     result = solve(task, planner, observer=recorder)
     assert (result.status, result.length) == ("solved", 0)
@@ -254,8 +283,9 @@ def _svg_blocks(data: bytes) -> dict[str, dict[str, str]]:
     for group in ET.fromstring(data).iter(f"{svg}g"):
         if group.get("id", "").startswith("block-"):
             (square,) = group.iter(f"{svg}path")
-            blocks[group.get("id")] = dict(part.strip().split(": ")
-                                           for part in square.get("style").split(";"))
+            blocks[group.get("id")] = dict(
+                part.strip().split(": ") for part in square.get("style").split(";")
+            )
     return blocks
 
 
@@ -268,24 +298,36 @@ def test_blocks_are_painted_in_their_colours_and_the_moved_one_outlined(tmp_path
     assert len(blocks) == 21
     paint = {"b1": "#008000", "b2": "#00ffff", "b3": "#ff0000"}
     assert all(style["fill"] == paint[gid.rsplit("-", 1)[1]] for gid, style in blocks.items())
-    outlined = sorted(gid for gid, style in blocks.items()
-                      if (style["stroke"], style["stroke-width"]) == ("#111111", "2"))
+    outlined = sorted(
+        gid
+        for gid, style in blocks.items()
+        if (style["stroke"], style["stroke-width"]) == ("#111111", "2")
+    )
     # n1-n3 move b1, n4-n6 move b3; the root moves nothing
-    assert outlined == sorted(["block-n1-b1", "block-n2-b1", "block-n3-b1",
-                               "block-n4-b3", "block-n5-b3", "block-n6-b3"])
-    assert all(style["stroke-width"] == "0.5" for gid, style in blocks.items() if gid not in outlined)
+    assert outlined == sorted(
+        ["block-n1-b1", "block-n2-b1", "block-n3-b1", "block-n4-b3", "block-n5-b3", "block-n6-b3"]
+    )
+    assert all(
+        style["stroke-width"] == "0.5" for gid, style in blocks.items() if gid not in outlined
+    )
 
 
 def test_blocks_without_a_colour_matplotlib_knows_are_grey(write):
-    task = load_task(write("plain.pddl", """(define (problem plain) (:domain blockworld)
+    task = load_task(
+        write(
+            "plain.pddl",
+            """(define (problem plain) (:domain blockworld)
       (:objects b1 b2 - block p1 p2 - place teal-ish - colour)
       (:init (above p1 b1) (above b1 b2) (has-colour b2 teal-ish))
-      (:goal (above p2 b2)))"""))
+      (:goal (above p2 b2)))""",
+        )
+    )
     recorder = TreeRecorder(task.world)
     solve(task, "astar", observer=recorder)
     tree = recorder.graph()
     assert tree.graph["colours"] == ["", "teal-ish"]
     from blockworld.tree.render import draw_tree
+
     blocks = _svg_blocks(draw_tree(tree, "svg"))
     assert blocks and {style["fill"] for style in blocks.values()} == {"#d9d9d9"}
 
@@ -301,7 +343,10 @@ def test_graph_attributes_read_back(tmp_path, suffix):
     picture = tmp_path / "again.svg"
     export(read_tree(path), picture)  # a tree read back draws in its colours again
     assert {style["fill"] for style in _svg_blocks(picture.read_bytes()).values()} == {
-        "#008000", "#00ffff", "#ff0000"}
+        "#008000",
+        "#00ffff",
+        "#ff0000",
+    }
 
 
 def test_gexf_keeps_no_graph_attributes(tmp_path):

@@ -1,17 +1,18 @@
 """The search tree as an HTML page: its data, the CLI, and the page itself in headless Chromium."""
+
 import json
 import re
 import time
 
 import pytest
-
-from blockworld.search import Limits
-from blockworld.task.load import load_task
-from blockworld.api import solve
-from blockworld.tree import TreeRecorder, export, table_rows
-from blockworld.tree.page import DUPLICATE, ON_PATH, page_data, page_html
 from browser_helpers import chromium, needs_chromium
 from conftest import PROBLEMS, run_cli
+
+from blockworld.api import solve
+from blockworld.search import Limits
+from blockworld.task.load import load_task
+from blockworld.tree import TreeRecorder, export, table_rows
+from blockworld.tree.page import DUPLICATE, ON_PATH, page_data, page_html
 
 PAPER = PROBLEMS / "paper-example.pddl"
 LARGER = PROBLEMS / "larger.pddl"
@@ -48,7 +49,11 @@ def test_data_rebuilds_every_node_of_the_tree():
         node = tree.nodes[name]
         assert (tuple(entries[i][:n]), tuple(entries[i][n:])) == (node["B"], node["P"])
         assert data["parent"][i] == (names.index(node["parent"]) if node["parent"] else -1)
-        assert (data["g"][i], data["h"][i], data["expanded"][i]) == (node["g"], node["h"], node["expanded"])
+        assert (data["g"][i], data["h"][i], data["expanded"][i]) == (
+            node["g"],
+            node["h"],
+            node["expanded"],
+        )
         assert bool(data["flags"][i] & ON_PATH) == node["on_path"]
         assert bool(data["flags"][i] & DUPLICATE) == node["duplicate"]
     assert data["colours"] == ["green", "cyan", "red"] and data["plan_length"] == 2
@@ -75,7 +80,9 @@ def test_page_is_self_contained():
     assert "<title>a &lt;b&gt;title&lt;/b&gt; &amp; more — bwplan</title>" in html
     assert not re.search(r"<(script|link|img|iframe)[^>]*\s(src|href)=[\"']?(https?:)?//", html)
     assert "{{" not in html.split("<script>", 1)[0]  # every placeholder of the template filled
-    raw = html.split('<script type="application/json" id="tree-data">', 1)[1].split("</script>", 1)[0]
+    raw = html.split('<script type="application/json" id="tree-data">', 1)[1].split("</script>", 1)[
+        0
+    ]
     assert json.loads(raw) == json.loads(json.dumps(page_data(tree, task.world)))
     assert html.count("</script>") == 3  # d3, the data, the page: nothing inside ends them early
 
@@ -119,7 +126,9 @@ def open_page(driver, path):
 def settle(driver):
     """Wait for the frame the last action asked for (the page draws on animation frames)."""
     driver.execute_async_script(
-        "const done = arguments[0]; requestAnimationFrame(() => requestAnimationFrame(() => done()));")
+        "const done = arguments[0];"
+        " requestAnimationFrame(() => requestAnimationFrame(() => done()));"
+    )
 
 
 def console_errors(driver):
@@ -132,7 +141,8 @@ def click_at(driver, element, x, y, double=False):
 
     size = element.size
     actions = ActionChains(driver).move_to_element_with_offset(
-        element, int(x - size["width"] / 2), int(y - size["height"] / 2))
+        element, int(x - size["width"] / 2), int(y - size["height"] / 2)
+    )
     (actions.double_click() if double else actions.click()).perform()
 
 
@@ -155,9 +165,11 @@ def test_paper_page_draws_every_node_without_errors(browser, paper_page):
     assert counts == [tree.number_of_nodes()] * 3  # the whole tree fits the window
     assert "19 of 19 nodes drawn" in browser.find_element("id", "status").text
     vectors = browser.execute_script(
-        "return Object.fromEntries(arguments[0].map(n => [n, bwtree.vectors(n)]))", list(tree))
+        "return Object.fromEntries(arguments[0].map(n => [n, bwtree.vectors(n)]))", list(tree)
+    )
     assert {n: (tuple(v["B"]), tuple(v["P"])) for n, v in vectors.items()} == {
-        n: (d["B"], d["P"]) for n, d in tree.nodes(data=True)}
+        n: (d["B"], d["P"]) for n, d in tree.nodes(data=True)
+    }
 
 
 @browser_test
@@ -170,7 +182,7 @@ def test_clicking_the_solutions_last_node_shows_the_goal(browser, paper_page):
     click_at(browser, browser.find_element("id", "tree"), point["x"], point["y"])
     details = browser.find_element("id", "details")
     assert browser.find_element("id", "node-name").text.startswith(goal)
-    assert browser.find_element("id", "vector-b").text == "(0,0,1)"   # BG of eq. 10
+    assert browser.find_element("id", "vector-b").text == "(0,0,1)"  # BG of eq. 10
     assert browser.find_element("id", "vector-p").text == "(0,3,2,0)"  # PG
     assert "the goal" in browser.find_element("id", "expansion").text
     assert "solution path" in details.text and "No children." in details.text
@@ -184,7 +196,8 @@ def test_table_one_for_the_root_matches_bwplans_table(browser, paper_page):
     browser.find_element("id", "goto-root").click()
     rows = browser.execute_script(
         "return [...document.querySelectorAll('#table tr')].slice(1)"
-        ".map(tr => [...tr.children].map(td => td.textContent))")
+        ".map(tr => [...tr.children].map(td => td.textContent))"
+    )
     assert [tuple(row) for row in rows] == table_rows(tree, depth=1)
     assert "for pn" in browser.find_element("id", "table-for").text
 
@@ -241,7 +254,10 @@ def test_a_depth_cut_tree_keeps_its_names(browser, tmp_path):
     export(recorder.graph(max_depth=2), tmp_path / "cut.html", task.world)
     open_page(browser, tmp_path / "cut.html")
     left_out = len(recorder.nodes) - 41
-    assert f"cut at depth 2: {left_out} deeper nodes left out" in browser.find_element("id", "summary").text
+    assert (
+        f"cut at depth 2: {left_out} deeper nodes left out"
+        in browser.find_element("id", "summary").text
+    )
     browser.find_element("id", "find").send_keys("n45\n")
     settle(browser)
     assert browser.find_element("id", "node-name").text.startswith("n45")
@@ -263,21 +279,27 @@ def test_a_large_tree_draws_only_what_is_in_view(browser, tmp_path):
     canvas = browser.find_element("id", "tree")
     start = browser.execute_script("return bwtree.view.t.k")
     for _ in range(20):  # zoom in on the middle of the window with the wheel, up to boxes
-        ActionChains(browser).scroll_from_origin(ScrollOrigin.from_element(canvas), 0, -200).perform()
+        ActionChains(browser).scroll_from_origin(
+            ScrollOrigin.from_element(canvas), 0, -200
+        ).perform()
         settle(browser)
         if browser.execute_script("return bwtree.view.mode") == "rect":
             break
-    zoom, drawn, mode = browser.execute_script("return [bwtree.view.t.k, bwtree.drawn(), bwtree.view.mode]")
+    zoom, drawn, mode = browser.execute_script(
+        "return [bwtree.view.t.k, bwtree.drawn(), bwtree.view.mode]"
+    )
     assert zoom > start and 0 < drawn < tree.number_of_nodes() / 10 and mode == "rect"
     name = browser.execute_script("return bwtree.model.name(bwtree.view.nearCentre())")
     point = browser.execute_script("return bwtree.screenPoint(arguments[0])", name)
     size = canvas.size
     ActionChains(browser).move_to_element_with_offset(
-        canvas, int(point["x"] - size["width"] / 2), int(point["y"] - size["height"] / 2)).perform()
+        canvas, int(point["x"] - size["width"] / 2), int(point["y"] - size["height"] / 2)
+    ).perform()
     assert browser.find_element("id", "tip").text.startswith(name + " ")  # boxes too small to read
     browser.find_element("id", "find").send_keys("n5000\n")
     settle(browser)
     assert browser.find_element("id", "node-name").text.startswith("n5000")
     assert browser.execute_script("return bwtree.view.selected") == browser.execute_script(
-        "return bwtree.index('n5000')")
+        "return bwtree.index('n5000')"
+    )
     assert console_errors(browser) == []

@@ -1,16 +1,18 @@
-"""The unified-planning bridge (plugins/bwplan-up): members, conversion, grounding, other domains."""
-import pytest
+"""The unified-planning bridge (plugins/bwplan-up): members, conversion, grounding, other
+domains."""
 
-from blockworld.errors import UsageError
+import pytest
+from conftest import PROBLEMS
+
+from blockworld.api import solve
 from blockworld.bench.generate import generate
-from blockworld.task.plan import validate_task
+from blockworld.errors import UsageError
 from blockworld.registry.entries import PLANNERS
 from blockworld.search import Limits
 from blockworld.task.load import load_task
-from blockworld.api import solve
-from bwplan_up.convert import engine_counts
+from blockworld.task.plan import validate_task
 from blockworld.task.unified import domain_text
-from conftest import PROBLEMS
+from bwplan_up.convert import engine_counts
 
 pytestmark = pytest.mark.crosscheck
 
@@ -81,7 +83,9 @@ def test_engines_lacking_equality_get_the_problem_grounded(monkeypatch):
     assert compiled and not problem.kind.has_equalities()
     result = planner.solve(task)
     assert result.status == "solved" and len(result.plan.steps) == 3
-    assert {step.action for step in result.plan.steps} == {"move"}  # mapped back to the lifted action
+    assert {step.action for step in result.plan.steps} == {
+        "move"
+    }  # mapped back to the lifted action
     assert validate_task(task, result.plan).valid
 
 
@@ -101,8 +105,10 @@ def test_limits_the_engine_cannot_honour_are_usage_errors():
 
 
 def test_statistics_come_from_the_engine_log():
-    log = ("[t=0.01s, 11404 KB] Expanded until last jump: 0 state(s).\n"
-           "[t=0.02s, 11404 KB] Expanded 6 state(s).\n[t=0.02s, 11404 KB] Generated 89 state(s).\n")
+    log = (
+        "[t=0.01s, 11404 KB] Expanded until last jump: 0 state(s).\n"
+        "[t=0.02s, 11404 KB] Expanded 6 state(s).\n[t=0.02s, 11404 KB] Generated 89 state(s).\n"
+    )
     assert engine_counts(log) == {"expanded": 6, "generated": 89}
     assert engine_counts("solution found") == {"expanded": None, "generated": None}
 
@@ -128,7 +134,10 @@ def test_the_plugin_brings_an_optimal_and_a_satisficing_engine():
     assert any(r.startswith("up-fast-downward") for r in requires)
     names = PLANNERS.names()
     assert {"up:fast-downward-opt", "up:fast-downward"} <= set(names)
-    assert PLANNERS.get("up:fast-downward-opt").optimal and not PLANNERS.get("up:fast-downward").optimal
+    assert (
+        PLANNERS.get("up:fast-downward-opt").optimal
+        and not PLANNERS.get("up:fast-downward").optimal
+    )
 
 
 def test_with_no_engine_installed_the_listing_and_the_error_name_the_package(monkeypatch):
@@ -147,8 +156,9 @@ def test_repeated_predicate_parameter_names_reach_the_engine_as_distinct_names()
     # IPC-2000 Logistics' declaration, as unary; the bridge renames the second one.
     fixtures = PROBLEMS.parent / "tests" / "pddl_fixtures"
     task = load_task(fixtures / "logistics-problem.pddl", fixtures / "logistics-domain.pddl")
-    assert [w.message for w in task.warnings] == ["parameter '?obj' of predicate 'in' is "
-                                                  "declared twice"]
+    assert [w.message for w in task.warnings] == [
+        "parameter '?obj' of predicate 'in' is declared twice"
+    ]
     assert "(in ?obj ?obj-2)" in domain_text(task)
     result = solve(task, "up:fast-downward-opt", limits=Limits(timeout=60))
     assert result.status == "solved" and len(result.plan.steps) == 10

@@ -2,6 +2,8 @@
 unified-planning's own PDDL reader, solved through `OneshotPlanner(name="bwplan")`, every
 plan checked by unified-planning's validator, lengths against independent optima (the
 IPC-2000 table, bwplan's own A*, Fast Downward)."""
+
+import itertools
 import random
 import re
 import subprocess
@@ -9,6 +11,7 @@ import sys
 from pathlib import Path
 
 import pytest
+from conftest import PROBLEMS, ROOT
 from unified_planning.engines import PlanGenerationResultStatus as Status
 from unified_planning.environment import Environment
 from unified_planning.exceptions import UPUnsupportedProblemTypeError
@@ -18,7 +21,6 @@ from unified_planning.shortcuts import OneshotPlanner, PlanValidator, get_enviro
 import blockworld as bw
 import bwplan_up  # noqa: F401  (adds the engine to the factory)
 from bwplan_up.engine import BwplanEngine
-from conftest import PROBLEMS, ROOT
 
 IPC = PROBLEMS / "ipc2000-blocks"
 FIXTURES = ROOT / "tests" / "pddl_fixtures"
@@ -63,7 +65,12 @@ def test_ipc2000_instances_are_solved_optimally(name):
     result = solve(problem)
     assert result.status == Status.SOLVED_OPTIMALLY
     assert len(result.plan.actions) == OPTIMAL[name]
-    assert {a.action.name for a in result.plan.actions} <= {"pick-up", "put-down", "stack", "unstack"}
+    assert {a.action.name for a in result.plan.actions} <= {
+        "pick-up",
+        "put-down",
+        "stack",
+        "unstack",
+    }
     assert_valid(problem, result.plan)
 
 
@@ -85,10 +92,24 @@ def test_project_problems_match_bwplan_run(path):
 
 
 def generated(blocks, places, seed, partial):
-    out = subprocess.run([sys.executable, "-m", "blockworld", "generate", "--blocks", str(blocks),
-                          "--places", str(places), "--seed", str(seed),
-                          *(["--partial"] if partial else [])],
-                         capture_output=True, text=True, check=True)
+    out = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "blockworld",
+            "generate",
+            "--blocks",
+            str(blocks),
+            "--places",
+            str(places),
+            "--seed",
+            str(seed),
+            *(["--partial"] if partial else []),
+        ],
+        capture_output=True,
+        text=True,
+        check=True,
+    )
     return out.stdout
 
 
@@ -106,9 +127,13 @@ RENAMED_MOVE_DOMAIN = """(define (domain stacking)
 def renamed(text):
     text = re.sub(r"\(above ([^\s()]+) ([^\s()]+)\)", r"(rests \2 \1)", text)
     text = re.sub(r"\(has-colour ([^\s()]+) ([^\s()]+)\)", r"(tint \1 \2)", text)
-    return (text.replace("(free ", "(open ").replace("- block", "- cube")
-            .replace("- place", "- site").replace("- colour", "- hue")
-            .replace("(:domain blockworld)", "(:domain stacking)"))
+    return (
+        text.replace("(free ", "(open ")
+        .replace("- block", "- cube")
+        .replace("- place", "- site")
+        .replace("- colour", "- hue")
+        .replace("(:domain blockworld)", "(:domain stacking)")
+    )
 
 
 @pytest.mark.parametrize("seed", range(8))
@@ -156,21 +181,23 @@ def hand_problem(rng, n):
     init = ["(free-hand)"]
     for tower in filter(None, towers):
         init += [f"(floor {tower[0]})", f"(top {tower[-1]})"]
-        init += [f"(under {low} {high})" for low, high in zip(tower, tower[1:])]
+        init += [f"(under {low} {high})" for low, high in itertools.pairwise(tower)]
     goal_towers = [[] for _ in range(n)]
     for block in rng.sample(blocks, n):
         goal_towers[rng.randrange(n)].append(block)
     facts = []
     for tower in filter(None, goal_towers):
         facts += [f"(floor {tower[0]})", f"(top {tower[-1]})"]
-        facts += [f"(under {low} {high})" for low, high in zip(tower, tower[1:])]
+        facts += [f"(under {low} {high})" for low, high in itertools.pairwise(tower)]
     goal = rng.sample(facts, rng.randint(1, min(4, len(facts))))
     if rng.random() < 0.25:
         goal.append("(free-hand)")
     elif rng.random() < 0.2:
         goal = [f for f in goal if "k0" not in f] + ["(carries k0)"]
-    return (f"(define (problem g) (:domain gripping) (:objects {' '.join(blocks)} - brick)"
-            f" (:init {' '.join(init)}) (:goal (and {' '.join(goal)})))")
+    return (
+        f"(define (problem g) (:domain gripping) (:objects {' '.join(blocks)} - brick)"
+        f" (:init {' '.join(init)}) (:goal (and {' '.join(goal)})))"
+    )
 
 
 @pytest.mark.parametrize("seed", range(12))
@@ -196,20 +223,26 @@ HAND_TEXT = (IPC / "domain.pddl").read_text()
 
 
 def small_hand(goal, init="(clear a) (on a b) (ontable b) (clear c) (ontable c) (handempty)"):
-    return read(HAND_TEXT, f"(define (problem t) (:domain BLOCKS) (:objects a b c) "
-                           f"(:init {init}) (:goal (and {goal})))")
+    return read(
+        HAND_TEXT,
+        f"(define (problem t) (:domain BLOCKS) (:objects a b c) "
+        f"(:init {init}) (:goal (and {goal})))",
+    )
 
 
-@pytest.mark.parametrize("goal, length", [
-    ("(clear b)", 1),                    # unstack a, and keep it
-    ("(clear b) (handempty)", 2),        # unstack a, put it down
-    ("(holding b)", 3),                  # a off b, then pick b up
-    ("(ontable a)", 2),
-    ("(on b c) (ontable a)", 4),
-    ("(on a c) (on c b)", 6),
-    ("(holding a) (handempty)", None),   # one hand cannot do both
-    ("(on a b) (on c b)", None),
-])
+@pytest.mark.parametrize(
+    "goal, length",
+    [
+        ("(clear b)", 1),  # unstack a, and keep it
+        ("(clear b) (handempty)", 2),  # unstack a, put it down
+        ("(holding b)", 3),  # a off b, then pick b up
+        ("(ontable a)", 2),
+        ("(on b c) (ontable a)", 4),
+        ("(on a c) (on c b)", 6),
+        ("(holding a) (handempty)", None),  # one hand cannot do both
+        ("(on a b) (on c b)", None),
+    ],
+)
 def test_four_operator_goal_kinds(goal, length):
     problem = small_hand(goal)
     result = solve(problem)
@@ -220,12 +253,15 @@ def test_four_operator_goal_kinds(goal, length):
     assert_valid(problem, result.plan)
 
 
-@pytest.mark.parametrize("init, message", [
-    ("(clear a) (on a b) (ontable b) (clear c) (ontable c)", "hand is not empty"),
-    ("(holding c) (clear a) (on a b) (ontable b)", "hand is not empty"),
-    ("(clear a) (on a b) (clear c) (ontable c) (handempty)", "block b stands on nothing"),
-    ("(clear a) (on a b) (ontable b) (ontable c) (handempty)", r"clear\(c\) is false"),
-])
+@pytest.mark.parametrize(
+    "init, message",
+    [
+        ("(clear a) (on a b) (ontable b) (clear c) (ontable c)", "hand is not empty"),
+        ("(holding c) (clear a) (on a b) (ontable b)", "hand is not empty"),
+        ("(clear a) (on a b) (clear c) (ontable c) (handempty)", "block b stands on nothing"),
+        ("(clear a) (on a b) (ontable b) (ontable c) (handempty)", r"clear\(c\) is false"),
+    ],
+)
 def test_states_that_are_not_physical_are_refused(init, message):
     problem = small_hand("(on b c)", init)
     assert not BwplanEngine.supports(problem)
@@ -245,8 +281,10 @@ def logistics():
     """IPC-2000 Logistics; the competition's domain declares `(in ?obj ?obj)`, which
     unified-planning's reader misreads, so it is read as the bridge gives it."""
     text = (FIXTURES / "logistics-domain.pddl").read_text()
-    return read(text.replace("(in ?obj ?obj)", "(in ?obj ?in)"),
-                (FIXTURES / "logistics-problem.pddl").read_text())
+    return read(
+        text.replace("(in ?obj ?obj)", "(in ?obj ?in)"),
+        (FIXTURES / "logistics-problem.pddl").read_text(),
+    )
 
 
 def test_logistics_is_not_supported_and_the_factory_choice_is_unchanged():
@@ -259,8 +297,10 @@ def test_logistics_is_not_supported_and_the_factory_choice_is_unchanged():
     factory = get_environment().factory
     assert factory.preference_list.index("bwplan") > factory.preference_list.index("fast-downward")
     without = Environment().factory  # a factory bwplan was never added to
-    with factory.OneshotPlanner(problem_kind=problem.kind) as chosen, \
-            without.OneshotPlanner(problem_kind=problem.kind) as reference:
+    with (
+        factory.OneshotPlanner(problem_kind=problem.kind) as chosen,
+        without.OneshotPlanner(problem_kind=problem.kind) as reference,
+    ):
         assert chosen.name == reference.name != "bwplan"
     with factory.OneshotPlanner(problem_kind=problem.kind) as chosen:
         result = chosen.solve(problem)
@@ -278,9 +318,11 @@ def test_importing_the_plugin_first_registers_the_engine_when_unified_planning_c
     """This module imports unified-planning first (the engine is added at once); the
     other order, in a fresh process: the engine is added once unified-planning is imported."""
     assert get_environment().factory.engines.count("bwplan") == 1
-    code = ("import bwplan_up, sys; assert 'unified_planning' not in sys.modules; "
-            "from unified_planning.shortcuts import get_environment; "
-            "print(get_environment().factory.engines.count('bwplan'))")
+    code = (
+        "import bwplan_up, sys; assert 'unified_planning' not in sys.modules; "
+        "from unified_planning.shortcuts import get_environment; "
+        "print(get_environment().factory.engines.count('bwplan'))"
+    )
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=300)
     assert out.stdout.strip() == "1", out.stderr
 
@@ -297,7 +339,8 @@ def test_the_docs_page_example_runs_and_prints_what_it_says():
     assert blocks
     for code in blocks:
         shown = [m.group(1) for m in re.finditer(r"^\s*print\(.*\)\s+#\s(.*)$", code, re.M)]
-        out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
-                             cwd=ROOT, timeout=300)
+        out = subprocess.run(
+            [sys.executable, "-c", code], capture_output=True, text=True, cwd=ROOT, timeout=300
+        )
         assert out.returncode == 0, out.stderr
         assert out.stdout.splitlines() == shown

@@ -1,21 +1,30 @@
 """The `ur` driver against a stand-in controller: the URScript it sends and how it ends a step."""
+
 import asyncio
 import re
 
 import pytest
+from conftest import ROOT
+from ur_standin import StandIn
 
 from blockworld.cell.robots.base import Done, Failed, RobotMove, RobotOptions
 from blockworld.cell.robots.ur import UR, parse_host, step_program
 from blockworld.errors import InputError, UsageError
 from blockworld.hrc.cellfile import parse_cell_file, read_cell_file
 
-from conftest import ROOT
-from ur_standin import StandIn
-
 LAYOUT = read_cell_file(ROOT / "cells" / "ur3e.toml").layout
 # The experiment's first move: green b6 from purple b3 (on p3) to the empty place p4.
-FIRST = RobotMove(index=1, block="b6", source="b3", target="p4", pick_place="p3", pick_level=1,
-                  drop_place="p4", drop_level=0, seconds=3.2)
+FIRST = RobotMove(
+    index=1,
+    block="b6",
+    source="b3",
+    target="p4",
+    pick_place="p3",
+    pick_level=1,
+    drop_place="p4",
+    drop_level=0,
+    seconds=3.2,
+)
 NUMBER = r"(-?\d+\.\d+)"
 MOVEL = re.compile(rf"movel\(p\[{NUMBER}, {NUMBER}, {NUMBER}, {NUMBER}, {NUMBER}, {NUMBER}\]")
 SUCTION = re.compile(r"set_standard_digital_out\((\d+), (True|False)\)")
@@ -46,7 +55,7 @@ async def with_driver(body, standin=None, layout=LAYOUT):
         return standin, await body(driver, standin)
     finally:
         await driver.stop()
-        await driver.stop()          # safe twice
+        await driver.stop()  # safe twice
         await standin.stop()
 
 
@@ -62,15 +71,23 @@ def test_known_move_poses_order_and_suction():
     # block height 0.05: b6 (one block under it) has its top at 0.10, on p4 at 0.05;
     # travel height = the higher touch height + approach 0.10 = 0.20.
     assert events(program) == [
-        ("move", 0.30, 0.00, 0.20), ("move", 0.30, 0.00, 0.10), ("suction", 0, True),
-        ("move", 0.30, 0.00, 0.20), ("move", 0.30, 0.08, 0.20), ("move", 0.30, 0.08, 0.05),
-        ("suction", 0, False), ("move", 0.30, 0.08, 0.20)]
-    assert all(f"{v:.5f}" in program for v in (0.0, 3.1416))     # tool orientation, pointing down
+        ("move", 0.30, 0.00, 0.20),
+        ("move", 0.30, 0.00, 0.10),
+        ("suction", 0, True),
+        ("move", 0.30, 0.00, 0.20),
+        ("move", 0.30, 0.08, 0.20),
+        ("move", 0.30, 0.08, 0.05),
+        ("suction", 0, False),
+        ("move", 0.30, 0.08, 0.20),
+    ]
+    assert all(f"{v:.5f}" in program for v in (0.0, 3.1416))  # tool orientation, pointing down
     assert "programState" in standin.commands and "safetystatus" in standin.commands
 
 
 def test_speeds_outputs_and_stacking_levels():
-    layout = dict(LAYOUT, suction_output_type="tool", suction_output=1, speed=0.5, approach_speed=0.02)
+    layout = dict(
+        LAYOUT, suction_output_type="tool", suction_output=1, speed=0.5, approach_speed=0.02
+    )
     stack = RobotMove(2, "b9", "b7", "b6", "p1", 3, "p4", 1, 3.0)
     program = step_program(stack, layout)
     assert program.count("set_tool_digital_out(1, True)") == 1
@@ -92,7 +109,7 @@ def test_protective_stop_fails_the_step_with_the_reason():
     standin, outcome = run(with_driver(body, standin))
     assert isinstance(outcome, Failed) and not outcome.retry
     assert "protective stop" in outcome.reason and "step 1" in outcome.reason
-    assert "stop" in standin.commands             # the paused program was stopped
+    assert "stop" in standin.commands  # the paused program was stopped
     assert standin.state == "STOPPED"
 
 
@@ -147,16 +164,21 @@ def test_host_forms():
             parse_host(bad)
 
 
-@pytest.mark.parametrize("line, message", [
-    ("block_height = 0", "layout.block_height: must be a number > 0"),
-    ("suction_output = 9", "layout.suction_output: must be an integer from 0 to 7"),
-    ("suction_output_type = \"air\"", "layout.suction_output_type: must be one of"),
-    ("suction_output_type = [\"tool\"]", "layout.suction_output_type: must be one of"),
-    ("speed = \"fast\"", "layout.speed: must be a number > 0"),
-    ("colour = 1", "layout.colour: unknown key"),
-])
+@pytest.mark.parametrize(
+    "line, message",
+    [
+        ("block_height = 0", "layout.block_height: must be a number > 0"),
+        ("suction_output = 9", "layout.suction_output: must be an integer from 0 to 7"),
+        ('suction_output_type = "air"', "layout.suction_output_type: must be one of"),
+        ('suction_output_type = ["tool"]', "layout.suction_output_type: must be one of"),
+        ('speed = "fast"', "layout.speed: must be a number > 0"),
+        ("colour = 1", "layout.colour: unknown key"),
+    ],
+)
 def test_layout_errors_name_file_and_key(line, message):
-    text = re.sub(rf"^{line.split()[0]} = .*\n", "", (ROOT / "cells" / "ur3e.toml").read_text(), flags=re.M)
+    text = re.sub(
+        rf"^{line.split()[0]} = .*\n", "", (ROOT / "cells" / "ur3e.toml").read_text(), flags=re.M
+    )
     text = text.replace("[layout]\n", f"[layout]\n{line}\n", 1)
     with pytest.raises(InputError) as err:
         parse_cell_file(text, "my.toml")
@@ -165,8 +187,14 @@ def test_layout_errors_name_file_and_key(line, message):
 
 
 def test_layout_place_position_must_be_three_numbers():
-    text = (ROOT / "cells" / "ur3e.toml").read_text().replace("p5 = [0.30, 0.16, 0.0]", "p5 = [0.3, 0.16]")
-    with pytest.raises(InputError, match=r"^my.toml: layout.places.p5: must be a list of 3 numbers"):
+    text = (
+        (ROOT / "cells" / "ur3e.toml")
+        .read_text()
+        .replace("p5 = [0.30, 0.16, 0.0]", "p5 = [0.3, 0.16]")
+    )
+    with pytest.raises(
+        InputError, match=r"^my.toml: layout.places.p5: must be a list of 3 numbers"
+    ):
         parse_cell_file(text, "my.toml")
     text = (ROOT / "cells" / "ur3e.toml").read_text().replace("block_height = 0.05", "")
     with pytest.raises(InputError, match=r"^my.toml: layout.block_height: missing"):

@@ -1,7 +1,9 @@
 """Re-planning windows of a plan (planners/windows.py): never longer, always valid by bwplan's
 independent validator, never below the exact optimum, optimal when one window is the whole
 plan, and shorter than its input where a window has a shortcut."""
+
 import pytest
+from test_anytime import SMALL, task_for
 
 from blockworld.heuristics.deadlocks import PositionAnalysis
 from blockworld.planners.descent import descend
@@ -10,7 +12,6 @@ from blockworld.planners.towers import towers_plan
 from blockworld.planners.windows import improve
 from blockworld.search.exact import distances_to_goal
 from blockworld.task.plan import Plan, validate_task
-from test_anytime import SMALL, task_for
 
 
 def _valid(task, moves):

@@ -11,6 +11,7 @@ and `safetystatus` says PROTECTIVE_STOP until `clear()`.
     ... RobotOptions(host=standin.host, layout=...) ...
     await standin.stop()
 """
+
 from __future__ import annotations
 
 import asyncio
@@ -22,7 +23,7 @@ class StandIn:
         self.remote_control = remote_control
         self.protective_stop_on: int | None = None
         self.programs: list[str] = []
-        self.commands: list[str] = []          # dashboard commands, in order
+        self.commands: list[str] = []  # dashboard commands, in order
         self.state = "STOPPED"
         self.safety = "NORMAL"
         self._servers: list[asyncio.base_events.Server] = []
@@ -34,7 +35,7 @@ class StandIn:
     def host(self) -> str:
         return f"127.0.0.1:{self.secondary_port}:{self.dashboard_port}"
 
-    async def start(self) -> "StandIn":
+    async def start(self) -> StandIn:
         secondary = await asyncio.start_server(self._secondary, "127.0.0.1", 0)
         dashboard = await asyncio.start_server(self._dashboard, "127.0.0.1", 0)
         self._servers = [secondary, dashboard]
@@ -62,7 +63,7 @@ class StandIn:
         while line := await reader.readline():
             text = line.decode().rstrip("\n")
             lines.append(text)
-            if text == "end":                   # a top-level block closes at column 0
+            if text == "end":  # a top-level block closes at column 0
                 self.programs.append("\n".join(lines) + "\n")
                 lines = []
                 self._play = asyncio.create_task(self._run(len(self.programs)))

@@ -6,9 +6,8 @@ kernel's accounting of the finished child (`os.wait4`), which also covers the pr
 child ran and waited for (Fast Downward under unified-planning). The problem travels as text,
 so a run needs no shared file system (the dask executor may run it on another machine).
 """
-from __future__ import annotations
 
-from typing import Any
+from __future__ import annotations
 
 import json
 import os
@@ -19,6 +18,7 @@ import tempfile
 import threading
 import time
 from dataclasses import dataclass
+from typing import Any
 
 # A run that ignores its --timeout is killed this long after it.
 GRACE_SECONDS = 10.0
@@ -26,21 +26,21 @@ GRACE_SECONDS = 10.0
 
 @dataclass(frozen=True)
 class RunSpec:
-    problem: str          # name
-    text: str             # PDDL problem text (blockworld domain)
-    planner: str          # label: planner or planner/heuristic
+    problem: str  # name
+    text: str  # PDDL problem text (blockworld domain)
+    planner: str  # label: planner or planner/heuristic
     timeout: float
 
 
 @dataclass
 class Measured:
-    status: str           # solved | unsolvable | timeout | limit | error
-    plan: list[list[str]] | None     # [[block, from, to], ...] by name
+    status: str  # solved | unsolvable | timeout | limit | error
+    plan: list[list[str]] | None  # [[block, from, to], ...] by name
     expanded: int | None
     generated: int | None
-    seconds: float        # whole-process wall time
-    cpu: float            # user + system CPU time of the process and its waited-for children
-    memory_mb: float      # peak resident set size
+    seconds: float  # whole-process wall time
+    cpu: float  # user + system CPU time of the process and its waited-for children
+    memory_mb: float  # peak resident set size
     reason: str = ""
 
 
@@ -52,8 +52,18 @@ def planner_and_heuristic(label: str) -> tuple[str, str | None]:
 
 def command(label: str, problem_path: str, timeout: float) -> list[str]:
     planner, heuristic = planner_and_heuristic(label)
-    args = [sys.executable, "-m", "blockworld", "run", problem_path, "--planner", planner,
-            "--json", "--timeout", f"{timeout:g}"]
+    args = [
+        sys.executable,
+        "-m",
+        "blockworld",
+        "run",
+        problem_path,
+        "--planner",
+        planner,
+        "--json",
+        "--timeout",
+        f"{timeout:g}",
+    ]
     return args + (["--heuristic", heuristic] if heuristic else [])
 
 
@@ -70,10 +80,18 @@ def run(spec: RunSpec) -> Measured:
         problem_path = os.path.join(tmp, f"{spec.problem}.pddl")
         with open(problem_path, "w") as handle:
             handle.write(spec.text)
-        with open(os.path.join(tmp, "out"), "w+") as out, open(os.path.join(tmp, "err"), "w+") as err:
+        with (
+            open(os.path.join(tmp, "out"), "w+") as out,
+            open(os.path.join(tmp, "err"), "w+") as err,
+        ):
             start = time.perf_counter()
-            process = subprocess.Popen(command(spec.planner, problem_path, spec.timeout),
-                                       stdout=out, stderr=err, start_new_session=True, cwd=tmp)
+            process = subprocess.Popen(
+                command(spec.planner, problem_path, spec.timeout),
+                stdout=out,
+                stderr=err,
+                start_new_session=True,
+                cwd=tmp,
+            )
             killer = threading.Timer(spec.timeout + GRACE_SECONDS, _kill_group, (process,))
             killer.start()
             try:
@@ -87,13 +105,28 @@ def run(spec: RunSpec) -> Measured:
     cpu = usage.ru_utime + usage.ru_stime
     memory = usage.ru_maxrss / 1024  # kilobytes on Linux
     if process.returncode < 0:
-        return Measured("timeout", None, None, None, seconds, cpu, memory,
-                        f"killed {GRACE_SECONDS:g} s after its --timeout")
+        return Measured(
+            "timeout",
+            None,
+            None,
+            None,
+            seconds,
+            cpu,
+            memory,
+            f"killed {GRACE_SECONDS:g} s after its --timeout",
+        )
     try:
         data = json.loads(stdout)
     except json.JSONDecodeError:
         lines = stderr.strip().splitlines() or [f"exit code {process.returncode}, no output"]
         return Measured("error", None, None, None, seconds, cpu, memory, lines[0])
-    return Measured(data["status"], data["plan"] if data["status"] == "solved" else None,
-                    data.get("expanded"), data.get("generated"), seconds, cpu, memory,
-                    data.get("reason", ""))
+    return Measured(
+        data["status"],
+        data["plan"] if data["status"] == "solved" else None,
+        data.get("expanded"),
+        data.get("generated"),
+        seconds,
+        cpu,
+        memory,
+        data.get("reason", ""),
+    )

@@ -8,13 +8,13 @@ planners (optimal with an admissible heuristic, or with none) all found — else
 bound (blocks that must move at least once, a lower bound on the optimum); points on the
 diagonal are optimal (or meet the bound), points above it are longer.
 """
-from __future__ import annotations
 
-from typing import Any
+from __future__ import annotations
 
 import io
 import math
 from pathlib import Path
+from typing import Any
 
 from ..errors import UsageError
 from ..storage.files import write_atomic
@@ -58,23 +58,41 @@ def optima(records: Any) -> dict[str, int]:
 
 
 def _solved(records: Any, planner: str) -> list[Any]:
-    return [r for r in records if r.planner == planner and r.status == "solved"
-            and r.valid is not False and r.length is not None]
+    return [
+        r
+        for r in records
+        if r.planner == planner
+        and r.status == "solved"
+        and r.valid is not False
+        and r.length is not None
+    ]
 
 
 def _cactus(ax: Any, records: Any, planners: list[str], problems: int, colours: Any) -> None:
     longest = max((r.seconds for r in records), default=1.0)
-    for planner, colour, marker in zip(planners, colours, MARKERS * len(planners)):
+    for planner, colour, marker in zip(planners, colours, MARKERS * len(planners), strict=False):
         times = sorted(r.seconds for r in _solved(records, planner))
         label = f"{planner} ({len(times)}/{problems})"
         if not times:
             ax.plot([], [], color=colour, marker=marker, label=label)
             continue
         # a step up at each solved problem's time, held to the longest run of the bench
-        ax.step([*times, longest], [*range(1, len(times) + 1), len(times)], where="post",
-                color=colour, linewidth=1.6, label=label)
-        ax.plot(times, range(1, len(times) + 1), linestyle="none", marker=marker, markersize=4,
-                color=colour)
+        ax.step(
+            [*times, longest],
+            [*range(1, len(times) + 1), len(times)],
+            where="post",
+            color=colour,
+            linewidth=1.6,
+            label=label,
+        )
+        ax.plot(
+            times,
+            range(1, len(times) + 1),
+            linestyle="none",
+            marker=marker,
+            markersize=4,
+            color=colour,
+        )
     ax.axhline(problems, color="#999999", linestyle=":", linewidth=1)
     ax.set_xscale("log")
     _plain_seconds(ax, min((r.seconds for r in records if r.seconds > 0), default=longest), longest)
@@ -96,6 +114,7 @@ def _plain_seconds(ax: Any, shortest: float, longest: float) -> None:
     def minor(value: Any, _: Any) -> Any:
         leading = round(value / 10 ** math.floor(math.log10(value) + 1e-9))
         return f"{value:g}" if few_decades and leading in (2, 5) else ""
+
     ax.xaxis.set_major_formatter(FuncFormatter(lambda value, _: f"{value:g}"))
     ax.xaxis.set_minor_formatter(FuncFormatter(minor))
 
@@ -106,19 +125,29 @@ def _quality(ax: Any, records: Any, planners: list[str], colours: Any) -> None:
     known_optima = optima(records)
     spread = 0.5 / max(len(planners), 1)  # side by side, so equal points stay visible
     largest, any_bound = 1, False
-    for number, (planner, colour, marker) in enumerate(zip(planners, colours, MARKERS * len(planners))):
+    for number, (planner, colour, marker) in enumerate(
+        zip(planners, colours, MARKERS * len(planners), strict=False)
+    ):
         offset = (number - (len(planners) - 1) / 2) * spread
         for known in (True, False):
-            points = [(known_optima[r.problem] if known else r.bound, r.length)
-                      for r in _solved(records, planner)
-                      if (r.problem in known_optima) == known and (known or r.bound is not None)]
+            points = [
+                (known_optima[r.problem] if known else r.bound, r.length)
+                for r in _solved(records, planner)
+                if (r.problem in known_optima) == known and (known or r.bound is not None)
+            ]
             if not points:
                 continue
             any_bound |= not known
             largest = max(largest, *(max(x, y) for x, y in points))
-            ax.plot([x + offset for x, _ in points], [y for _, y in points], linestyle="none",
-                    marker=marker, markersize=5, color=colour,
-                    markerfacecolor=colour if known else "none")
+            ax.plot(
+                [x + offset for x, _ in points],
+                [y for _, y in points],
+                linestyle="none",
+                marker=marker,
+                markersize=5,
+                color=colour,
+                markerfacecolor=colour if known else "none",
+            )
     ax.plot([0, largest + 1], [0, largest + 1], color="#999999", linestyle="--", linewidth=1)
     ax.set_xlim(0, largest + 1)
     ax.set_ylim(0, largest + 1)
@@ -126,9 +155,14 @@ def _quality(ax: Any, records: Any, planners: list[str], colours: Any) -> None:
     ax.set_ylabel("plan length (moves)")
     ax.set_title("Plan length against the optimum", fontsize=10, loc="left")
     ax.grid(linestyle=":", linewidth=0.5)
-    ax.legend(handles=[Line2D([], [], color=c, marker=m, linestyle="none", label=p)
-                       for p, c, m in zip(planners, colours, MARKERS * len(planners))],
-              fontsize=8, loc="upper left")
+    ax.legend(
+        handles=[
+            Line2D([], [], color=c, marker=m, linestyle="none", label=p)
+            for p, c, m in zip(planners, colours, MARKERS * len(planners), strict=False)
+        ],
+        fontsize=8,
+        loc="upper left",
+    )
 
 
 def figure(records: Any, planners: list[str], title: str = "") -> Any:

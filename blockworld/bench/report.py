@@ -1,7 +1,6 @@
 """The bench's output: the per-run table, the summary (medians, ratios), CSV and JSON."""
-from __future__ import annotations
 
-from typing import Any
+from __future__ import annotations
 
 import csv
 import io
@@ -9,11 +8,22 @@ import json
 import statistics
 from dataclasses import asdict, fields
 from pathlib import Path
+from typing import Any
 
 from ..storage.files import write_atomic
 
-RUN_COLUMNS = [("problem", 24), ("planner", 22), ("status", 10), ("length", 6), ("bound", 5),
-               ("optimum", 7), ("expanded", 9), ("generated", 10), ("seconds", 8), ("memory_mb", 9)]
+RUN_COLUMNS = [
+    ("problem", 24),
+    ("planner", 22),
+    ("status", 10),
+    ("length", 6),
+    ("bound", 5),
+    ("optimum", 7),
+    ("expanded", 9),
+    ("generated", 10),
+    ("seconds", 8),
+    ("memory_mb", 9),
+]
 
 
 def _median(values: Any) -> Any:
@@ -33,30 +43,43 @@ def _ratio(a: Any, b: Any) -> Any:
 def summarize(records: Any, planners: list[str], reference: str | None) -> list[dict[str, Any]]:
     """Per planner: counts and medians; against the reference, over the problems both
     solved: the speed-up (median per-problem ratio of the reference's whole-process time to
-    this planner's; above 1 is faster) and how often the lengths agree. Plan quality against the lower bound and the optimum where known."""
+    this planner's; above 1 is faster) and how often the lengths agree. Plan quality against
+    the lower bound and the optimum where known."""
     by_key = {(r.problem, r.planner): r for r in records}
     problems = list(dict.fromkeys(r.problem for r in records))
     summary = []
     for planner in planners:
         mine = [by_key[p, planner] for p in problems]
         solved = [r for r in mine if r.status == "solved"]
-        row = {"planner": planner, "runs": len(mine), "solved": len(solved),
-               "invalid": sum(r.valid is False for r in mine),
-               "median_seconds": _median(r.seconds for r in mine),
-               "median_cpu": _median(r.cpu for r in mine),
-               "median_memory_mb": _median(r.memory_mb for r in mine),
-               "median_expanded": _median(r.expanded for r in solved),
-               "median_length_over_bound": _median(_ratio(r.length, r.bound) for r in solved),
-               "max_length_over_bound": _max(_ratio(r.length, r.bound) for r in solved),
-               "median_length_over_optimum": _median(_ratio(r.length, r.optimum) for r in solved),
-               "max_length_over_optimum": _max(_ratio(r.length, r.optimum) for r in solved)}
+        row = {
+            "planner": planner,
+            "runs": len(mine),
+            "solved": len(solved),
+            "invalid": sum(r.valid is False for r in mine),
+            "median_seconds": _median(r.seconds for r in mine),
+            "median_cpu": _median(r.cpu for r in mine),
+            "median_memory_mb": _median(r.memory_mb for r in mine),
+            "median_expanded": _median(r.expanded for r in solved),
+            "median_length_over_bound": _median(_ratio(r.length, r.bound) for r in solved),
+            "max_length_over_bound": _max(_ratio(r.length, r.bound) for r in solved),
+            "median_length_over_optimum": _median(_ratio(r.length, r.optimum) for r in solved),
+            "max_length_over_optimum": _max(_ratio(r.length, r.optimum) for r in solved),
+        }
         if reference is not None:
-            both = [(r, by_key[r.problem, reference]) for r in solved
-                    if by_key[r.problem, reference].status == "solved"]
-            row.update({"reference": reference, "both_solved": len(both),
-                        "same_length": sum(r.length == ref.length for r, ref in both),
-                        "speedup": _median(_ratio(ref.seconds, r.seconds) for r, ref in both),
-                        "cpu_speedup": _median(_ratio(ref.cpu, r.cpu) for r, ref in both)})
+            both = [
+                (r, by_key[r.problem, reference])
+                for r in solved
+                if by_key[r.problem, reference].status == "solved"
+            ]
+            row.update(
+                {
+                    "reference": reference,
+                    "both_solved": len(both),
+                    "same_length": sum(r.length == ref.length for r, ref in both),
+                    "speedup": _median(_ratio(ref.seconds, r.seconds) for r, ref in both),
+                    "cpu_speedup": _median(_ratio(ref.cpu, r.cpu) for r, ref in both),
+                }
+            )
         summary.append(row)
     return summary
 
@@ -73,32 +96,44 @@ def format_runs(records: Any) -> str:
     lines = ["  ".join(f"{name:<{width}}" for name, width in RUN_COLUMNS)]
     for record in records:
         values = asdict(record)
-        lines.append("  ".join(f"{_cell(values[name])[:width]:<{width}}" for name, width in RUN_COLUMNS))
+        lines.append(
+            "  ".join(f"{_cell(values[name])[:width]:<{width}}" for name, width in RUN_COLUMNS)
+        )
     return "\n".join(lines)
 
 
 def format_summary(summary: list[dict[str, Any]]) -> str:
     lines = []
     for row in summary:
-        text = (f"{row['planner']}: solved {row['solved']}/{row['runs']}"
-                + (f", INVALID PLANS {row['invalid']}" if row["invalid"] else "")
-                + f"; median {_cell(row['median_seconds'])} s wall, {_cell(row['median_cpu'])} s cpu, "
-                f"{_cell(row['median_memory_mb'])} MB, {_cell(row['median_expanded'])} expanded")
+        text = (
+            f"{row['planner']}: solved {row['solved']}/{row['runs']}"
+            + (f", INVALID PLANS {row['invalid']}" if row["invalid"] else "")
+            + f"; median {_cell(row['median_seconds'])} s wall, {_cell(row['median_cpu'])} s cpu, "
+            f"{_cell(row['median_memory_mb'])} MB, {_cell(row['median_expanded'])} expanded"
+        )
         if row["median_length_over_bound"] is not None:
-            text += (f"; length/bound median {_cell(row['median_length_over_bound'])}"
-                     f" max {_cell(row['max_length_over_bound'])}")
+            text += (
+                f"; length/bound median {_cell(row['median_length_over_bound'])}"
+                f" max {_cell(row['max_length_over_bound'])}"
+            )
         if row["median_length_over_optimum"] is not None:
-            text += (f"; length/optimum median {_cell(row['median_length_over_optimum'])}"
-                     f" max {_cell(row['max_length_over_optimum'])}")
+            text += (
+                f"; length/optimum median {_cell(row['median_length_over_optimum'])}"
+                f" max {_cell(row['max_length_over_optimum'])}"
+            )
         if row.get("reference") and row["reference"] != row["planner"]:
-            text += (f"; vs {row['reference']} on {row['both_solved']} both solved: speed-up x"
-                     f"{_cell(row['speedup'])} (cpu x{_cell(row['cpu_speedup'])}), "
-                     f"same length {row['same_length']}/{row['both_solved']}")
+            text += (
+                f"; vs {row['reference']} on {row['both_solved']} both solved: speed-up x"
+                f"{_cell(row['speedup'])} (cpu x{_cell(row['cpu_speedup'])}), "
+                f"same length {row['same_length']}/{row['both_solved']}"
+            )
         lines.append(text)
     return "\n".join(lines)
 
 
-def write_outputs(directory: str | Path, records: Any, summary: Any, config: dict[str, Any]) -> None:
+def write_outputs(
+    directory: str | Path, records: Any, summary: Any, config: dict[str, Any]
+) -> None:
     directory = Path(directory)
     directory.mkdir(parents=True, exist_ok=True)
     names = [f.name for f in fields(records[0])] if records else []

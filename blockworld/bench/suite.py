@@ -6,31 +6,31 @@ compared with two references where known: a lower bound (blocks out of position,
 and the optimum (the IPC instances' OPTIMAL.md, halved). The summary gives medians per
 planner and ratios to a reference planner over the problems both solved.
 """
-from __future__ import annotations
 
-from typing import Any, TextIO, cast
+from __future__ import annotations
 
 import re
 import sys
 from concurrent.futures import ThreadPoolExecutor, as_completed
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Any, TextIO, cast
 
 from ..errors import UsageError
-from .generate import generate
-from ..task.ground import Task, builtin_domain, ground
-from .measure import Measured, RunSpec, planner_and_heuristic, run
 from ..pddl.model import Problem
 from ..pddl.syntax import parse_pddl, read_text
 from ..planners.towers import out_of_position
+from ..task.ground import Task, builtin_domain, ground
 from ..task.world import Goal, State, World
+from .generate import generate
+from .measure import Measured, RunSpec, planner_and_heuristic, run
 
 
 @dataclass(frozen=True)
 class BenchProblem:
     name: str
     text: str
-    optimum: int | None = None   # optimal number of moves, where known
+    optimum: int | None = None  # optimal number of moves, where known
 
 
 @dataclass
@@ -52,8 +52,10 @@ class Record:
 
 # ------------------------------------------------------------------ suites
 def random_suite(blocks: int, places: int, count: int, seed: int) -> list[BenchProblem]:
-    return [BenchProblem(f"random-{blocks}-{places}-{s}", generate(blocks, places, s, colours=False))
-            for s in range(seed, seed + count)]
+    return [
+        BenchProblem(f"random-{blocks}-{places}-{s}", generate(blocks, places, s, colours=False))
+        for s in range(seed, seed + count)
+    ]
 
 
 def _pddl_files(paths: Any) -> list[Path]:
@@ -97,7 +99,9 @@ def ipc_suite(paths: Any, places: int | None = None) -> list[BenchProblem]:
         name = instance_name(path)
         four_op = None if name is None else optimal.get(name)
         # Half the 4-operator optimum is the optimum only when the table never runs short.
-        optimum = four_op // 2 if four_op is not None and conversion.places >= conversion.blocks else None
+        optimum = (
+            four_op // 2 if four_op is not None and conversion.places >= conversion.blocks else None
+        )
         suite.append(BenchProblem(path.stem, conversion.text, optimum))
     return suite
 
@@ -124,15 +128,28 @@ def plan_is_valid(world: World, initial: State, goal: Goal, plan: list[list[str]
 def _record(problem: BenchProblem, task: Task, bound: int, spec: RunSpec, got: Measured) -> Record:
     length = None if got.plan is None else len(got.plan)
     valid = None if got.plan is None else plan_is_valid(*task.vectors(), got.plan)
-    return Record(problem.name, spec.planner, got.status, length, valid, got.expanded,
-                  got.generated, round(got.seconds, 4), round(got.cpu, 4),
-                  round(got.memory_mb, 1), bound, problem.optimum, got.reason)
+    return Record(
+        problem.name,
+        spec.planner,
+        got.status,
+        length,
+        valid,
+        got.expanded,
+        got.generated,
+        round(got.seconds, 4),
+        round(got.cpu, 4),
+        round(got.memory_mb, 1),
+        bound,
+        problem.optimum,
+        got.reason,
+    )
 
 
 # ------------------------------------------------------------------ running
 @dataclass
 class Progress:
     """A one-line bar on stderr, only on a terminal."""
+
     total: int
     stream: TextIO = field(default_factory=lambda: sys.stderr)
     done: int = 0
@@ -145,8 +162,10 @@ class Progress:
         self.done += 1
         if self.enabled:
             filled = 30 * self.done // max(self.total, 1)
-            self.stream.write(f"\rbench [{'#' * filled}{'.' * (30 - filled)}] "
-                              f"{self.done}/{self.total} {label[:40]:<40}")
+            self.stream.write(
+                f"\rbench [{'#' * filled}{'.' * (30 - filled)}] "
+                f"{self.done}/{self.total} {label[:40]:<40}"
+            )
             self.stream.flush()
 
     def close(self) -> None:
@@ -164,12 +183,20 @@ def _local(specs: Any, jobs: int) -> Any:
 
 def _dask(specs: Any, jobs: int, scheduler: str | None) -> Any:
     try:
-        from dask.distributed import Client, LocalCluster, as_completed as dask_completed
+        from dask.distributed import Client, LocalCluster
+        from dask.distributed import as_completed as dask_completed
     except ImportError:
-        raise UsageError("--executor dask needs dask.distributed: pip install 'bwplan[bench]'") from None
+        raise UsageError(
+            "--executor dask needs dask.distributed: pip install 'bwplan[bench]'"
+        ) from None
     # Each run is its own process, so local workers can be threads of this one.
-    cluster = None if scheduler else LocalCluster(n_workers=jobs, threads_per_worker=1,
-                                                  processes=False, dashboard_address=None)
+    cluster = (
+        None
+        if scheduler
+        else LocalCluster(
+            n_workers=jobs, threads_per_worker=1, processes=False, dashboard_address=None
+        )
+    )
     with Client(scheduler or cluster) as client:
         futures = client.map(run, specs, pure=False)
         index = {future.key: i for i, future in enumerate(futures)}
@@ -197,7 +224,15 @@ def planner_labels(planners: str, heuristic: str | None = None) -> list[str]:
     return labels
 
 
-def run_suite(suite: list[BenchProblem], planners: list[str], timeout: float, jobs: int = 2, executor: str = "local", scheduler: str | None = None, progress: Progress | None = None) -> list[Record]:
+def run_suite(
+    suite: list[BenchProblem],
+    planners: list[str],
+    timeout: float,
+    jobs: int = 2,
+    executor: str = "local",
+    scheduler: str | None = None,
+    progress: Progress | None = None,
+) -> list[Record]:
     tasks = [_task(p) for p in suite]
     bounds = [out_of_position(*t.vectors()) for t in tasks]
     pairs = [(i, planner) for i in range(len(suite)) for planner in planners]

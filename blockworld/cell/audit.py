@@ -13,6 +13,7 @@ Three layers, each line in order (a failure names the line: `FILE:LINE: what is 
    observed or deviating state is one a real table can be in, plan versions go up by one,
    nothing follows the end of a run, cell time never goes back.
 """
+
 from __future__ import annotations
 
 import hashlib
@@ -25,10 +26,26 @@ from .state import why_not_physical
 NUMBER, TEXT, FLAG, WHOLE = "number", "text", "flag", "whole"
 VECTOR, OBJECT, MAYBE_TEXT, MAYBE_WHOLE, ANY = "vector", "object", "text|null", "whole|null", "any"
 FIELDS: dict[str, dict[str, str]] = {
-    "started": {"problem": TEXT, "problem_sha256": TEXT, "name": TEXT, "domain": MAYBE_TEXT,
-                "planner": TEXT, "heuristic": TEXT, "policy": TEXT, "cell": TEXT, "robot": TEXT,
-                "operator": TEXT, "speed": NUMBER, "seed": MAYBE_WHOLE, "blocks": "names",
-                "places": "names", "B": VECTOR, "P": VECTOR, "schedule": OBJECT, "planned": NUMBER},
+    "started": {
+        "problem": TEXT,
+        "problem_sha256": TEXT,
+        "name": TEXT,
+        "domain": MAYBE_TEXT,
+        "planner": TEXT,
+        "heuristic": TEXT,
+        "policy": TEXT,
+        "cell": TEXT,
+        "robot": TEXT,
+        "operator": TEXT,
+        "speed": NUMBER,
+        "seed": MAYBE_WHOLE,
+        "blocks": "names",
+        "places": "names",
+        "B": VECTOR,
+        "P": VECTOR,
+        "schedule": OBJECT,
+        "planned": NUMBER,
+    },
     "resumed": {"downtime": NUMBER, "overrides": OBJECT},
     "dispatched": {"plan_version": WHOLE, "index": WHOLE, "agent": TEXT},
     "done": {"plan_version": WHOLE, "index": WHOLE, "by": TEXT},
@@ -45,8 +62,15 @@ FIELDS: dict[str, dict[str, str]] = {
 }
 KINDS = tuple(FIELDS)
 COMMON = {"event": TEXT, "seq": WHOLE, "prev": TEXT, "t": NUMBER, "wall": NUMBER}
-STEP_FIELDS = {"index": WHOLE, "agent": TEXT, "block": TEXT, "from": TEXT, "to": TEXT,
-               "planned_start": NUMBER, "planned_end": NUMBER}
+STEP_FIELDS = {
+    "index": WHOLE,
+    "agent": TEXT,
+    "block": TEXT,
+    "from": TEXT,
+    "to": TEXT,
+    "planned_start": NUMBER,
+    "planned_end": NUMBER,
+}
 
 
 class LogDamage(Exception):
@@ -62,12 +86,16 @@ def _fits(value: Any, kind: str) -> bool:
     text = isinstance(value, str)
     return {
         NUMBER: (whole or isinstance(value, float)) and value == value and abs(value) < 1e12,
-        TEXT: text, FLAG: isinstance(value, bool), WHOLE: whole,
-        MAYBE_TEXT: value is None or text, MAYBE_WHOLE: value is None or whole,
-        VECTOR: isinstance(value, list) and all(isinstance(v, int) and not isinstance(v, bool)
-                                                for v in value),
+        TEXT: text,
+        FLAG: isinstance(value, bool),
+        WHOLE: whole,
+        MAYBE_TEXT: value is None or text,
+        MAYBE_WHOLE: value is None or whole,
+        VECTOR: isinstance(value, list)
+        and all(isinstance(v, int) and not isinstance(v, bool) for v in value),
         "names": isinstance(value, list) and all(isinstance(v, str) for v in value),
-        OBJECT: isinstance(value, dict), ANY: True,
+        OBJECT: isinstance(value, dict),
+        ANY: True,
     }[kind]
 
 
@@ -85,7 +113,9 @@ def check_fields(event: Any) -> None:
                 continue
             raise LogDamage(f"{kind} event without its {name!r} field")
         if not _fits(event[name], wanted):
-            raise LogDamage(f"{kind} event: {name!r} must be {wanted}, got {str(event[name])[:40]!r}")
+            raise LogDamage(
+                f"{kind} event: {name!r} must be {wanted}, got {str(event[name])[:40]!r}"
+            )
 
 
 @dataclass
@@ -94,7 +124,7 @@ class _Step:
     block: str
     source: str
     target: str
-    status: str = "waiting"        # waiting | active | done | failed
+    status: str = "waiting"  # waiting | active | done | failed
 
 
 def _steps(schedule: dict[str, Any]) -> dict[int, _Step]:
@@ -103,10 +133,14 @@ def _steps(schedule: dict[str, Any]) -> dict[int, _Step]:
         raise LogDamage("schedule without steps")
     steps: dict[int, _Step] = {}
     for row in rows:
-        if not isinstance(row, dict) or not all(k in row and _fits(row[k], t) for k, t in STEP_FIELDS.items()):
+        if not isinstance(row, dict) or not all(
+            k in row and _fits(row[k], t) for k, t in STEP_FIELDS.items()
+        ):
             raise LogDamage("schedule step without index, agent, block, from, to or planned times")
         if row["agent"] not in ("human", "robot") or row["index"] != len(steps) + 1:
-            raise LogDamage(f"schedule step {row['index']}: agent {row['agent']!r} or index out of order")
+            raise LogDamage(
+                f"schedule step {row['index']}: agent {row['agent']!r} or index out of order"
+            )
         steps[row["index"]] = _Step(row["agent"], row["block"], row["from"], row["to"])
     return steps
 
@@ -114,12 +148,13 @@ def _steps(schedule: dict[str, Any]) -> dict[int, _Step]:
 @dataclass
 class Audit:
     """The run as far as the log has gone; `check(event)` takes the next line or raises."""
+
     world: World | None = None
     entries: list[int] = field(default_factory=list)
     version: int = 0
     steps: dict[int, _Step] = field(default_factory=dict)
     t: float = 0.0
-    ended: str | None = None       # "completed" or "failed": nothing may follow
+    ended: str | None = None  # "completed" or "failed": nothing may follow
 
     def check(self, event: dict[str, Any]) -> None:
         kind = event["event"]
@@ -134,8 +169,11 @@ class Audit:
 
     # ---------------------------------------------------------------- per kind
     def _started(self, e: dict[str, Any]) -> None:
-        if not e["blocks"] or not e["places"] or len(set(e["blocks"] + e["places"])) != \
-                len(e["blocks"]) + len(e["places"]):
+        if (
+            not e["blocks"]
+            or not e["places"]
+            or len(set(e["blocks"] + e["places"])) != len(e["blocks"]) + len(e["places"])
+        ):
             raise LogDamage("started: blocks and places must be distinct names")
         self.world = World(tuple(e["blocks"]), tuple(e["places"]), (None,) * len(e["blocks"]))
         self.entries = self._physical(e["B"], e["P"], "started")
@@ -145,7 +183,9 @@ class Audit:
         world = self.world
         assert world is not None
         if len(b) != world.n or len(p) != world.m or not all(0 <= v <= world.n for v in b + p):
-            raise LogDamage(f"{kind}: B must have {world.n} and P {world.m} entries, each 0..{world.n}")
+            raise LogDamage(
+                f"{kind}: B must have {world.n} and P {world.m} entries, each 0..{world.n}"
+            )
         why = why_not_physical(world, b + p)
         if why:
             raise LogDamage(f"{kind}: no table is in that state: {why}")
@@ -153,11 +193,16 @@ class Audit:
 
     def _step(self, e: dict[str, Any], *allowed: str) -> _Step:
         if e["plan_version"] != self.version:
-            raise LogDamage(f"{e['event']} for plan version {e['plan_version']}, the current one is {self.version}")
+            raise LogDamage(
+                f"{e['event']} for plan version {e['plan_version']}, "
+                f"the current one is {self.version}"
+            )
         step = self.steps.get(e["index"])
         if step is None:
-            raise LogDamage(f"{e['event']} for step {e['index']}: plan version {self.version} has "
-                            f"steps 1..{len(self.steps)}")
+            raise LogDamage(
+                f"{e['event']} for step {e['index']}: plan version {self.version} has "
+                f"steps 1..{len(self.steps)}"
+            )
         if step.status not in allowed:
             raise LogDamage(f"{e['event']} for step {e['index']}, which is {step.status}")
         return step
@@ -165,7 +210,9 @@ class Audit:
     def _dispatched(self, e: dict[str, Any]) -> None:
         step = self._step(e, "waiting", "failed")
         if e["agent"] != step.agent:
-            raise LogDamage(f"dispatched step {e['index']} to {e['agent']}, it is the {step.agent}'s")
+            raise LogDamage(
+                f"dispatched step {e['index']} to {e['agent']}, it is the {step.agent}'s"
+            )
         step.status = "active"
 
     def _done(self, e: dict[str, Any]) -> None:
@@ -177,8 +224,10 @@ class Audit:
         except KeyError as err:
             raise LogDamage(f"step {e['index']} names {err}, which the run does not have") from None
         if self.entries[y] != x + 1 or self.entries[x] != 0 or self.entries[z] != 0 or x == z:
-            raise LogDamage(f"done for step {e['index']}: moving {step.block} from {step.source} to "
-                            f"{step.target} is not possible in the state the log has reached")
+            raise LogDamage(
+                f"done for step {e['index']}: moving {step.block} from {step.source} to "
+                f"{step.target} is not possible in the state the log has reached"
+            )
         self.entries[y], self.entries[z] = 0, x + 1
         step.status = "done"
 
@@ -205,7 +254,9 @@ class Audit:
 
     def _mistake(self, e: dict[str, Any]) -> None:
         if e["plan_version"] != self.version:
-            raise LogDamage(f"mistake in plan version {e['plan_version']}, the current one is {self.version}")
+            raise LogDamage(
+                f"mistake in plan version {e['plan_version']}, the current one is {self.version}"
+            )
 
     def _observed(self, e: dict[str, Any]) -> None:
         self._physical(e["B"], e["P"], "observed")
@@ -215,7 +266,9 @@ class Audit:
 
     def _replanned(self, e: dict[str, Any]) -> None:
         if e["plan_version"] != self.version + 1:
-            raise LogDamage(f"replanned to version {e['plan_version']} after version {self.version}")
+            raise LogDamage(
+                f"replanned to version {e['plan_version']} after version {self.version}"
+            )
         self.version, self.steps = e["plan_version"], _steps(e["schedule"])
 
     def _completed(self, e: dict[str, Any]) -> None:

@@ -6,6 +6,7 @@ so a body nested a thousand deep or a 5,000-digit number would end in an interna
 they are refused (400) before or while parsing. Text must be Unicode that UTF-8 can encode
 (JSON's `\\ud800` escape gives a lone surrogate, which no log or page can write).
 """
+
 from __future__ import annotations
 
 import itertools
@@ -16,9 +17,9 @@ from typing import Any
 
 from .errors import BadRequest
 
-MAX_BODY = 64 * 1024      # bytes
-MAX_DEPTH = 8             # nesting of arrays and objects: the API needs 2
-MAX_DIGITS = 18           # an integer's digits: any step or block number fits in far fewer
+MAX_BODY = 64 * 1024  # bytes
+MAX_DEPTH = 8  # nesting of arrays and objects: the API needs 2
+MAX_DIGITS = 18  # an integer's digits: any step or block number fits in far fewer
 _STRINGS = re.compile(rb'"(?:[^"\\]|\\.)*"', re.DOTALL)
 _BRACKETS = re.compile(rb"[\[\]{}]")
 _INDEX = re.compile(r"[0-9]{1,9}")
@@ -26,7 +27,9 @@ _INDEX = re.compile(r"[0-9]{1,9}")
 
 def _integer(text: str) -> int:
     if len(text.lstrip("-")) > MAX_DIGITS:
-        raise BadRequest(f"body holds an integer of {len(text.lstrip('-'))} digits (at most {MAX_DIGITS})")
+        raise BadRequest(
+            f"body holds an integer of {len(text.lstrip('-'))} digits (at most {MAX_DIGITS})"
+        )
     return int(text)
 
 
@@ -60,7 +63,9 @@ def _check_text(data: object) -> None:
             try:
                 item.encode("utf-8")
             except UnicodeEncodeError:
-                raise BadRequest("body holds a lone surrogate (a \\ud800-\\udfff escape): not text") from None
+                raise BadRequest(
+                    "body holds a lone surrogate (a \\ud800-\\udfff escape): not text"
+                ) from None
 
 
 def parse_object(raw: bytes) -> dict[str, Any]:
@@ -70,8 +75,9 @@ def parse_object(raw: bytes) -> dict[str, Any]:
     if _depth(raw) > MAX_DEPTH:
         raise BadRequest(f"body is nested deeper than {MAX_DEPTH} levels")
     try:
-        data = json.loads(raw.decode("utf-8"), parse_int=_integer, parse_float=_number,
-                          parse_constant=_constant)
+        data = json.loads(
+            raw.decode("utf-8"), parse_int=_integer, parse_float=_number, parse_constant=_constant
+        )
     except UnicodeDecodeError as err:
         raise BadRequest(f"body is not UTF-8: {err.reason} at byte {err.start}") from None
     except (ValueError, RecursionError) as err:
@@ -85,6 +91,8 @@ def parse_object(raw: bytes) -> dict[str, Any]:
 def step_index(text: str) -> int:
     """A step number from a path: 1 to 9 digits, else BadRequest."""
     if not _INDEX.fullmatch(text):
-        shown = text[:20].encode("ascii", "backslashreplace").decode() + ("..." if len(text) > 20 else "")
+        shown = text[:20].encode("ascii", "backslashreplace").decode() + (
+            "..." if len(text) > 20 else ""
+        )
         raise BadRequest(f"step index must be a whole number, got {shown!r}")
     return int(text)

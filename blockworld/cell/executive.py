@@ -9,6 +9,7 @@ All public methods run on the executive's asyncio loop; each holds the lock from
 to announcement, so two doors never interleave. A door in another thread must go through
 `asyncio.run_coroutine_threadsafe`.
 """
+
 from __future__ import annotations
 
 import asyncio
@@ -19,17 +20,17 @@ from collections.abc import AsyncIterator
 from dataclasses import dataclass
 from typing import Any, TypedDict
 
-from ..task.ground import Task
 from ..hrc.cellfile import CellFile
 from ..hrc.instructions import instruction
 from ..registry.entries import DEFAULT_HEURISTIC, DEFAULT_PLANNER
+from ..task.ground import Task
 from ..task.world import State
 from .errors import BadRequest, NotActive, NotSeen, UnknownStep
 from .log import Event, EventLog
 from .planning import Unreachable, replan
 from .robots.base import Done, RobotDriver
-from .schedule import Schedule, Step, rebuild_schedule, robot_move
 from .scene import scene
+from .schedule import Schedule, Step, rebuild_schedule, robot_move
 from .state import differences, entries_from, task_from, vectors
 from .view import Snapshot, snapshot
 
@@ -41,6 +42,7 @@ AGENTS = ("human", "robot")
 class Announcement(TypedDict):
     """What a subscriber hears: the event (None for the state it starts from) and the state
     after it."""
+
     event: Event | None
     state: Snapshot
 
@@ -48,6 +50,7 @@ class Announcement(TypedDict):
 @dataclass(frozen=True)
 class Settings:
     """What a run was started with; the `started` event records it."""
+
     problem: str
     problem_sha256: str
     domain: str | None = None
@@ -56,12 +59,12 @@ class Settings:
     policy: str = "trial1"
     cell: str | None = None
     robot: str = "sim"
-    operator: str = "screen"       # "screen": a person presses Done; "sim": pressed by itself;
-                                   # "twin": a person moves the blocks in the digital twin
+    operator: str = "screen"  # "screen": a person presses Done; "sim": pressed by itself;
+    # "twin": a person moves the blocks in the digital twin
     speed: float = 1.0
     seed: int | None = None
-    observe: str | None = None     # "camera:SOURCE": an observer watches the cell
-    confirm: str | None = None     # "camera": a Done press counts when the camera sees it
+    observe: str | None = None  # "camera:SOURCE": an observer watches the cell
+    confirm: str | None = None  # "camera": a Done press counts when the camera sees it
 
 
 def sha256_of(path: str) -> str:
@@ -70,16 +73,17 @@ def sha256_of(path: str) -> str:
 
 
 class Executive:
-    def __init__(self, task: Task, cell: CellFile, settings: Settings, robot: RobotDriver,
-                 log: EventLog) -> None:
+    def __init__(
+        self, task: Task, cell: CellFile, settings: Settings, robot: RobotDriver, log: EventLog
+    ) -> None:
         self.task, self.cell = task, cell
         # a DomainShapeError (usage) unless the problem is in the blockworld shape
         self.world, self.state, self.goal = task.vectors()
         self.settings, self.robot, self.log = settings, robot, log
-        self._schedule: Schedule | None = None   # from begin() or replay() on
+        self._schedule: Schedule | None = None  # from begin() or replay() on
         self.status: str = "running"
         self.reason: str | None = None
-        self.version_started = 0.0       # cell seconds when the current plan began
+        self.version_started = 0.0  # cell seconds when the current plan began
         # the clock runs from run() on (not while the plan is printed and the server starts)
         self._offset = 0.0
         self._t0: float | None = None
@@ -87,13 +91,13 @@ class Executive:
         self._lock = asyncio.Lock()
         # None in a queue ends its stream
         self._subscribers: set[asyncio.Queue[Announcement | None]] = set()
-        self._workers: dict[int, asyncio.Task[None]] = {}   # step index -> its robot or sim task
+        self._workers: dict[int, asyncio.Task[None]] = {}  # step index -> its robot or sim task
         self.finished = asyncio.Event()
-        self.seq = 0                     # events applied: orders the snapshots a door sends
+        self.seq = 0  # events applied: orders the snapshots a door sends
         self._pending: list[Event] = []  # committed, not yet on disk nor announced
         self._starting: list[Step] = []  # dispatched, to start once the log has it
-        self.seen: State | None = None   # the camera's last reading (observed events by camera)
-        self.note: str | None = None     # how the cell differed from the plan, for the screens
+        self.seen: State | None = None  # the camera's last reading (observed events by camera)
+        self.note: str | None = None  # how the cell differed from the plan, for the screens
         self._interrupted: set[int] = set()  # robot steps cut off by a crash, awaiting a person
         self.mistakes: list[Event] = []  # the twin's placements the instruction did not ask for
 
@@ -117,7 +121,12 @@ class Executive:
     def _commit(self, kind: str, **fields: Any) -> Event:
         """Apply an event; it reaches the log, the doors and the agents at `_flush`."""
         # wall: the machine's clock, so a resume can tell how long the cell was down
-        event = {"event": kind, "t": round(self.elapsed(), 4), "wall": round(time.time(), 3), **fields}
+        event = {
+            "event": kind,
+            "t": round(self.elapsed(), 4),
+            "wall": round(time.time(), 3),
+            **fields,
+        }
         self.seq += 1
         self._apply(event)
         self._pending.append(event)
@@ -171,8 +180,10 @@ class Executive:
             step = self._planned_step(e["index"])
             step.status, step.started = "active", e["t"]
             self._interrupted.discard(step.index)
-            if self.status == "paused" and not any(s.status == "failed" for s in self.schedule.steps):
-                self.status, self.reason = "running", None   # an interrupted step taken up again
+            if self.status == "paused" and not any(
+                s.status == "failed" for s in self.schedule.steps
+            ):
+                self.status, self.reason = "running", None  # an interrupted step taken up again
         elif kind == "interrupted":
             step = self._planned_step(e["index"])
             if e["then"] == "ask":
@@ -186,10 +197,16 @@ class Executive:
             self._interrupted.discard(step.index)
             self.state = self.world.apply(self.state, step.action.move)
             self.note = None
-            if self.status == "paused" and not any(s.status == "failed" for s in self.schedule.steps):
+            if self.status == "paused" and not any(
+                s.status == "failed" for s in self.schedule.steps
+            ):
                 self.status, self.reason = "running", None
         elif kind == "failed" and not e["retry"]:
-            self._planned_step(e["index"]).status, self.status, self.reason = "failed", "paused", e["reason"]
+            self._planned_step(e["index"]).status, self.status, self.reason = (
+                "failed",
+                "paused",
+                e["reason"],
+            )
         elif kind == "problem":
             if e["to"] == "robot":
                 step = self._planned_step(e["index"])
@@ -209,8 +226,9 @@ class Executive:
             self.status, self.reason = "replanning", None
             self.note = e.get("note")
         elif kind == "replanned":
-            self._schedule = rebuild_schedule(task_from(self.task, self.state), e["schedule"],
-                                             self.cell, e["plan_version"])
+            self._schedule = rebuild_schedule(
+                task_from(self.task, self.state), e["schedule"], self.cell, e["plan_version"]
+            )
             self.status, self.version_started = "running", e["t"]
             self._interrupted.clear()
         elif kind == "completed":
@@ -246,24 +264,50 @@ class Executive:
         for step in self.schedule.steps:
             if step.agent == "robot" and step.status == "active":
                 what = f"{step.action.block} from {step.action.source} to {step.action.target}"
-                reason = (f"robot step {step.index} ({what}) was under way when the run stopped: "
-                          "the simulation does it again" if atomic else
-                          f"robot step {step.index} ({what}) was under way when the run stopped: "
-                          f"press Done if {step.action.block} is on {step.action.target}, else "
-                          "send the state the cell is in")
-                self._commit("interrupted", plan_version=self.schedule.version, index=step.index,
-                             reason=reason, then="redo" if atomic else "ask")
+                reason = (
+                    f"robot step {step.index} ({what}) was under way when the run stopped: "
+                    "the simulation does it again"
+                    if atomic
+                    else f"robot step {step.index} ({what}) was under way when the run stopped: "
+                    f"press Done if {step.action.block} is on {step.action.target}, else "
+                    "send the state the cell is in"
+                )
+                self._commit(
+                    "interrupted",
+                    plan_version=self.schedule.version,
+                    index=step.index,
+                    reason=reason,
+                    then="redo" if atomic else "ask",
+                )
         self._flush()
 
     def begin(self, first: Schedule) -> None:
         """Log the `started` event of a new run."""
         s = self.settings
         b, p = vectors(self.world, self.state)
-        self._commit("started", problem=s.problem, problem_sha256=s.problem_sha256,
-                     name=self.task.problem.name, domain=s.domain, planner=s.planner,
-                     heuristic=s.heuristic, policy=s.policy, cell=s.cell or "<default cell>",
-                     robot=s.robot, operator=s.operator, speed=s.speed, seed=s.seed,
-                     observe=s.observe, confirm=s.confirm, blocks=list(self.world.blocks), places=list(self.world.places), B=b, P=p, schedule=first.record(), planned=first.makespan)
+        self._commit(
+            "started",
+            problem=s.problem,
+            problem_sha256=s.problem_sha256,
+            name=self.task.problem.name,
+            domain=s.domain,
+            planner=s.planner,
+            heuristic=s.heuristic,
+            policy=s.policy,
+            cell=s.cell or "<default cell>",
+            robot=s.robot,
+            operator=s.operator,
+            speed=s.speed,
+            seed=s.seed,
+            observe=s.observe,
+            confirm=s.confirm,
+            blocks=list(self.world.blocks),
+            places=list(self.world.places),
+            B=b,
+            P=p,
+            schedule=first.record(),
+            planned=first.makespan,
+        )
         self._flush()
 
     # ------------------------------------------------------------ the doors' API
@@ -301,8 +345,10 @@ class Executive:
             raise BadRequest(f"step index must be an integer, got {index!r}")
         step = self.schedule.step(index)
         if step is None:
-            raise UnknownStep(f"plan version {self.schedule.version} has no step {index} "
-                              f"(steps 1..{len(self.schedule.steps)})")
+            raise UnknownStep(
+                f"plan version {self.schedule.version} has no step {index} "
+                f"(steps 1..{len(self.schedule.steps)})"
+            )
         if self.status in FINAL or self.status == "replanning":
             raise NotActive(f"the run is {self.status}")
         if step.status != "active" and not (step.status == "failed"):
@@ -330,17 +376,24 @@ class Executive:
         try:
             reason.encode("utf-8")
         except UnicodeEncodeError:
-            raise BadRequest("reason holds a lone surrogate (a \\ud800-\\udfff escape): not text") from None
+            raise BadRequest(
+                "reason holds a lone surrogate (a \\ud800-\\udfff escape): not text"
+            ) from None
         async with self._changing():
             step = self._step(index)
             if step.agent != "human" or step.status != "active":
                 raise NotActive(f"step {index} is not an active operator step")
             refusal = self.schedule.assembly.refusal(step.action.step - 1, "robot")
             self._stop_worker(index)
-            self._commit("problem", plan_version=self.schedule.version, index=index,
-                         reason=reason.strip() if refusal is None else
-                         f"{reason.strip()} (the robot cannot take it: {refusal})",
-                         to=None if refusal else "robot")
+            self._commit(
+                "problem",
+                plan_version=self.schedule.version,
+                index=index,
+                reason=reason.strip()
+                if refusal is None
+                else f"{reason.strip()} (the robot cannot take it: {refusal})",
+                to=None if refusal else "robot",
+            )
             self._advance()
             return snapshot(self)
 
@@ -350,7 +403,9 @@ class Executive:
         if self.seen == expected:
             return
         if self.seen is None:
-            raise NotSeen(f"the camera has not read the cell yet: step {step.index} is not confirmed")
+            raise NotSeen(
+                f"the camera has not read the cell yet: step {step.index} is not confirmed"
+            )
         seen = "; ".join(differences(self.world, self.seen, expected)) or "the cell as before"
         raise NotSeen(f"the camera does not see step {step.index} done: {seen}")
 
@@ -363,8 +418,9 @@ class Executive:
                 state = self.world.apply(state, step.action.move)
         return result + [state]
 
-    async def observe(self, B: object, P: object, by: str = "door",
-                      seen_at: float | None = None) -> Snapshot:
+    async def observe(
+        self, B: object, P: object, by: str = "door", seen_at: float | None = None
+    ) -> Snapshot:
         """What the cell really looks like. Equal to the state: nothing changes. Different:
         a deviation, then a new plan from it (plan_version + 1), or the run fails when the
         goal cannot be reached from there. BadRequest, NotPhysical, NotActive otherwise.
@@ -384,8 +440,9 @@ class Executive:
             if observed == self.state:
                 # an interrupted robot step whose block is still where it was: do it again
                 for index in sorted(self._interrupted):
-                    self._commit("dispatched", plan_version=self.schedule.version, index=index,
-                                 agent="robot")
+                    self._commit(
+                        "dispatched", plan_version=self.schedule.version, index=index, agent="robot"
+                    )
                     self._start_worker(self._planned_step(index))
             elif not under_way:
                 await self._deviate(observed)
@@ -402,19 +459,30 @@ class Executive:
             for step in steps:
                 if observed == self.world.apply(self.state, step.action.move):
                     if not step.placed:
-                        self._commit("placed", plan_version=self.schedule.version, index=step.index,
-                                     placed=True)
+                        self._commit(
+                            "placed",
+                            plan_version=self.schedule.version,
+                            index=step.index,
+                            placed=True,
+                        )
                     return snapshot(self)
             if observed == self.state:
                 for step in steps:
                     if step.placed:
-                        self._commit("placed", plan_version=self.schedule.version,
-                                     index=step.index, placed=False)
+                        self._commit(
+                            "placed",
+                            plan_version=self.schedule.version,
+                            index=step.index,
+                            placed=False,
+                        )
                 return snapshot(self)
-            self._commit("mistake", plan_version=self.schedule.version,
-                         index=steps[0].index if steps else None,
-                         expected=[[s.action.block, s.action.target] for s in steps],
-                         moved=self._moved(observed))
+            self._commit(
+                "mistake",
+                plan_version=self.schedule.version,
+                index=steps[0].index if steps else None,
+                expected=[[s.action.block, s.action.target] for s in steps],
+                moved=self._moved(observed),
+            )
             await self._deviate(observed)
             return snapshot(self)
 
@@ -429,9 +497,16 @@ class Executive:
 
     def _moved(self, observed: State) -> list[list[str]]:
         """[block, from, to] for each block whose support differs between state and observed."""
-        names, was, now = self.world.locations, self.world.supports(self.state), self.world.supports(observed)
-        return [[self.world.blocks[b - 1], names[was[b]], names[now[b]]]
-                for b in range(1, self.world.n + 1) if was[b] != now[b]]
+        names, was, now = (
+            self.world.locations,
+            self.world.supports(self.state),
+            self.world.supports(observed),
+        )
+        return [
+            [self.world.blocks[b - 1], names[was[b]], names[now[b]]]
+            for b in range(1, self.world.n + 1)
+            if was[b] != now[b]
+        ]
 
     async def _deviate(self, observed: State) -> None:
         """The cell is not as believed: stop the agents, log the deviation (with how the cell
@@ -441,8 +516,13 @@ class Executive:
         for index in list(self._workers):
             self._stop_worker(index)
         b, p = vectors(self.world, observed)
-        self._commit("deviation", B=b, P=p, expected={"B": expected_b, "P": expected_p},
-                     note=f"the cell differs from the plan: {note}")
+        self._commit(
+            "deviation",
+            B=b,
+            P=p,
+            expected={"B": expected_b, "P": expected_p},
+            note=f"the cell differs from the plan: {note}",
+        )
         self._flush()  # the doors show "replanning" while the planner works
         await self._replan()
 
@@ -451,13 +531,15 @@ class Executive:
         s, version = self.settings, self.schedule.version
         task = task_from(self.task, self.state)
         try:
-            fresh = await asyncio.to_thread(replan, task, s.planner, s.heuristic, s.policy,
-                                            self.cell, version + 1)
+            fresh = await asyncio.to_thread(
+                replan, task, s.planner, s.heuristic, s.policy, self.cell, version + 1
+            )
         except Unreachable as err:
             self._commit("stopped", status="failed", reason=str(err))
             return
-        self._commit("replanned", plan_version=version + 1, schedule=fresh.record(),
-                     planned=fresh.makespan)
+        self._commit(
+            "replanned", plan_version=version + 1, schedule=fresh.record(), planned=fresh.makespan
+        )
         self._advance()
 
     # ------------------------------------------------------------ dispatch
@@ -468,10 +550,15 @@ class Executive:
         steps = self.schedule.steps
         if all(s.status == "done" for s in steps):
             if self.goal.satisfied_by(self.world, self.state):
-                self._commit("completed", measured=round(self.elapsed(), 4),
-                             planned=round(self.version_started + self.schedule.makespan, 4))
+                self._commit(
+                    "completed",
+                    measured=round(self.elapsed(), 4),
+                    planned=round(self.version_started + self.schedule.makespan, 4),
+                )
             else:
-                self._commit("stopped", status="failed", reason="the plan ended but the goal does not hold")
+                self._commit(
+                    "stopped", status="failed", reason="the plan ended but the goal does not hold"
+                )
             return
         for agent in AGENTS:
             mine = [s for s in steps if s.agent == agent and s.status != "done"]
@@ -479,8 +566,9 @@ class Executive:
                 continue  # the agent is busy (or has nothing left)
             step = mine[0]
             if all(steps[w - 1].status == "done" for w in step.waits_for):
-                self._commit("dispatched", plan_version=self.schedule.version, index=step.index,
-                             agent=agent)
+                self._commit(
+                    "dispatched", plan_version=self.schedule.version, index=step.index, agent=agent
+                )
                 self._start_worker(step)
 
     def _start_worker(self, step: Step) -> None:
@@ -505,7 +593,9 @@ class Executive:
         version = self.schedule.version
         while True:
             step = self._planned_step(index)
-            outcome = await self.robot.perform(robot_move(self.world, self.state, step, self.nominal(step)))
+            outcome = await self.robot.perform(
+                robot_move(self.world, self.state, step, self.nominal(step))
+            )
             async with self._changing():
                 if self.schedule.version != version or step.status != "active":
                     return
@@ -514,8 +604,13 @@ class Executive:
                     self._commit("done", plan_version=version, index=index, by="robot")
                     self._advance()
                     return
-                self._commit("failed", plan_version=version, index=index, reason=outcome.reason,
-                             retry=outcome.retry)
+                self._commit(
+                    "failed",
+                    plan_version=version,
+                    index=index,
+                    reason=outcome.reason,
+                    retry=outcome.retry,
+                )
                 if not outcome.retry:
                     self._workers.pop(index, None)
                     return
@@ -525,8 +620,12 @@ class Executive:
         await asyncio.sleep(self.nominal(step) / self.settings.speed)
         async with self._changing():
             # a deviation or a problem press may have replaced the step while it slept
-            if self.schedule.version != version or step.status != "active" or \
-                    self.status in FINAL or self.status == "replanning":
+            if (
+                self.schedule.version != version
+                or step.status != "active"
+                or self.status in FINAL
+                or self.status == "replanning"
+            ):
                 return
             self._workers.pop(index, None)
             self._commit("done", plan_version=version, index=index, by="sim")

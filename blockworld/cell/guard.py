@@ -16,6 +16,7 @@ Two checks, in this order, before the request reaches a route:
 
 Both refusals are one-line JSON `{"error": ...}`, the same shape as the executive's.
 """
+
 from __future__ import annotations
 
 import hashlib
@@ -23,8 +24,9 @@ import ipaddress
 import math
 import secrets
 import string
+from collections.abc import Awaitable, Callable, MutableMapping
 from dataclasses import dataclass
-from typing import Any, Awaitable, Callable, MutableMapping
+from typing import Any
 
 from starlette.datastructures import Headers, MutableHeaders, QueryParams
 from starlette.responses import JSONResponse
@@ -35,7 +37,7 @@ Receive = Callable[[], Awaitable[Message]]
 Send = Callable[[Message], Awaitable[None]]
 App = Callable[[Scope, Receive, Send], Awaitable[None]]
 
-MIN_TOKEN_BITS = 128      # off loopback: as many as `secrets.token_urlsafe(16)` gives
+MIN_TOKEN_BITS = 128  # off loopback: as many as `secrets.token_urlsafe(16)` gives
 WILDCARDS = ("0.0.0.0", "::", "")
 
 
@@ -44,8 +46,14 @@ def token_bits(token: str) -> float:
     usual alphabets (hex, base64url, printable ASCII, any Unicode) that holds every character;
     a token of fewer than 8 distinct characters counts only those (`aaaa...` is no secret)."""
     alphabets = (string.hexdigits, string.ascii_letters + string.digits + "-_", string.printable)
-    size = next((size for size, alphabet in zip((16, 64, 95), alphabets)
-                 if all(c in alphabet for c in token)), 65536)
+    size = next(
+        (
+            size
+            for size, alphabet in zip((16, 64, 95), alphabets, strict=False)
+            if all(c in alphabet for c in token)
+        ),
+        65536,
+    )
     length = len(token) if len(set(token)) >= 8 else len(set(token))
     return length * math.log2(size)
 
@@ -54,7 +62,7 @@ def split_host(header: str) -> str:
     """The name or address of a Host header, without its port, lower case: `[::1]:80` -> `::1`."""
     header = header.strip().lower()
     if header.startswith("["):
-        return header[1:header.find("]")] if "]" in header else ""
+        return header[1 : header.find("]")] if "]" in header else ""
     if header.count(":") == 1:
         header = header.split(":", 1)[0]
     return header.rstrip(".")
@@ -63,8 +71,9 @@ def split_host(header: str) -> str:
 @dataclass(frozen=True)
 class HostPolicy:
     """Which Host headers a server bound to `bound` answers."""
+
     bound: str
-    names: tuple[str, ...] = ()          # --allow-host values (a leading `*.`: any name under it)
+    names: tuple[str, ...] = ()  # --allow-host values (a leading `*.`: any name under it)
 
     def allows(self, header: str) -> bool:
         host = split_host(header)
@@ -79,7 +88,7 @@ class HostPolicy:
         try:
             address = ipaddress.ip_address(host)
         except ValueError:
-            return False                 # a name nobody allowed
+            return False  # a name nobody allowed
         return address.is_loopback or self.bound in WILDCARDS
 
 
@@ -98,14 +107,19 @@ class AccessGuard:
 
     async def __call__(self, scope: Scope, receive: Receive, send: Send) -> None:
         if scope["type"] not in ("http", "websocket"):
-            await self.app(scope, receive, send)     # lifespan: nothing to guard
+            await self.app(scope, receive, send)  # lifespan: nothing to guard
             return
         headers = Headers(scope=scope)
         if not self.hosts.allows(headers.get("host", "")):
             shown = headers.get("host", "")[:80].encode("ascii", "backslashreplace").decode()
-            await self._refuse(scope, receive, send, 400,
-                               f"Host {shown!r} is not this server's name: use the address it "
-                               "printed, localhost, or start it with --allow-host NAME")
+            await self._refuse(
+                scope,
+                receive,
+                send,
+                400,
+                f"Host {shown!r} is not this server's name: use the address it "
+                "printed, localhost, or start it with --allow-host NAME",
+            )
             return
         query = QueryParams(scope.get("query_string", b"").decode("latin-1"))
         given = query.get("token")
@@ -117,8 +131,13 @@ class AccessGuard:
         else:
             ok = self._has_cookie(headers)
         if not ok:
-            await self._refuse(scope, receive, send, 401,
-                               "missing or wrong token: send Authorization: Bearer TOKEN or ?token=TOKEN")
+            await self._refuse(
+                scope,
+                receive,
+                send,
+                401,
+                "missing or wrong token: send Authorization: Bearer TOKEN or ?token=TOKEN",
+            )
             return
         if given is None or scope["type"] != "http":
             await self.app(scope, receive, send)
@@ -128,7 +147,9 @@ class AccessGuard:
         async def send_with_cookie(message: Message) -> None:
             if message["type"] == "http.response.start":
                 MutableHeaders(scope=message).append(
-                    "set-cookie", f"{name}={self._cookie.decode()}; Path=/; HttpOnly; SameSite=Strict{secure}")
+                    "set-cookie",
+                    f"{name}={self._cookie.decode()}; Path=/; HttpOnly; SameSite=Strict{secure}",
+                )
             await send(message)
 
         await self.app(scope, receive, send_with_cookie)
@@ -145,7 +166,9 @@ class AccessGuard:
                 found |= secrets.compare_digest(value.encode("latin-1", "replace"), self._cookie)
         return found
 
-    async def _refuse(self, scope: Scope, receive: Receive, send: Send, status: int, error: str) -> None:
+    async def _refuse(
+        self, scope: Scope, receive: Receive, send: Send, status: int, error: str
+    ) -> None:
         if scope["type"] == "websocket":
             await send({"type": "websocket.close", "code": 1008})
             return

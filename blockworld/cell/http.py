@@ -7,6 +7,7 @@ status codes in `_refused`, the one place. Starlette + uvicorn: asyncio-native (
 executive's loop serves the page, the SSE streams and the OPC UA server), small, well kept,
 and StreamingResponse is all SSE needs.
 """
+
 from __future__ import annotations
 
 import asyncio
@@ -14,9 +15,10 @@ import contextlib
 import json
 import socket
 import ssl
+from collections.abc import AsyncIterator, Iterator
 from dataclasses import dataclass
 from pathlib import Path
-from typing import TYPE_CHECKING, Any, AsyncIterator, Iterator, Protocol
+from typing import TYPE_CHECKING, Any, Protocol
 
 from starlette.applications import Starlette
 from starlette.middleware import Middleware
@@ -34,15 +36,16 @@ if TYPE_CHECKING:
     from .executive import Executive
 
 SCREEN = Path(__file__).with_name("screen")
-TWIN = Path(__file__).with_name("twin")     # the digital twin's page, its scripts, three.js, iwer
+TWIN = Path(__file__).with_name("twin")  # the digital twin's page, its scripts, three.js, iwer
 KEEPALIVE = 15.0  # seconds between SSE comments on a quiet run (proxies drop idle streams)
 LOOPBACK = ("127.0.0.1", "::1", "localhost")
-STOP_WAIT = 5.0   # seconds the server gets to finish its requests once told to stop
+STOP_WAIT = 5.0  # seconds the server gets to finish its requests once told to stop
 
 
 @dataclass(frozen=True)
 class Tls:
     """A certificate chain and its private key (PEM files) for https."""
+
     cert: str
     key: str
 
@@ -79,6 +82,7 @@ async def _vectors(request: Request) -> tuple[object, object]:
 
 def make_app(executive: Executive, token: str, hosts: HostPolicy | None = None) -> Starlette:
     """The door's app. `hosts`: which Host headers it answers (default: a loopback server's)."""
+
     async def page(request: Request) -> Response:
         return FileResponse(SCREEN / "index.html", headers={"Cache-Control": "no-store"})
 
@@ -114,8 +118,11 @@ def make_app(executive: Executive, token: str, hosts: HostPolicy | None = None) 
                 kind = item["event"]["event"] if item["event"] else "state"
                 yield f"event: {kind}\ndata: {json.dumps(item['state'], separators=(',', ':'))}\n\n"
 
-        return StreamingResponse(stream(), media_type="text/event-stream",
-                                 headers={"Cache-Control": "no-store", "X-Accel-Buffering": "no"})
+        return StreamingResponse(
+            stream(),
+            media_type="text/event-stream",
+            headers={"Cache-Control": "no-store", "X-Accel-Buffering": "no"},
+        )
 
     routes = [
         Route("/", page),
@@ -131,8 +138,7 @@ def make_app(executive: Executive, token: str, hosts: HostPolicy | None = None) 
         Mount("/twin/static", StaticFiles(directory=TWIN), name="twin"),
     ]
     guard = Middleware(AccessGuard, token=token, hosts=hosts or HostPolicy("127.0.0.1"))
-    return Starlette(routes=routes, middleware=[guard],
-                     exception_handlers={CellError: _refused})
+    return Starlette(routes=routes, middleware=[guard], exception_handlers={CellError: _refused})
 
 
 def bind(host: str, port: int) -> socket.socket:
@@ -157,7 +163,9 @@ def reachable_host(host: str) -> str:
     sent: connecting a UDP socket only picks the route), else the host name's address."""
     if host not in WILDCARDS:
         return host
-    family, probe = (socket.AF_INET6, "2001:db8::1") if host == "::" else (socket.AF_INET, "192.0.2.1")
+    family, probe = (
+        (socket.AF_INET6, "2001:db8::1") if host == "::" else (socket.AF_INET, "192.0.2.1")
+    )
     try:
         with socket.socket(family, socket.SOCK_DGRAM) as udp:
             udp.connect((probe, 9))
@@ -180,14 +188,20 @@ def address(sock: socket.socket, host: str | None = None) -> str:
 class Listening(Protocol):
     """The uvicorn server `make_server` gives (its class is made there: uvicorn is imported
     only when a server starts), as `serving` drives it."""
-    listening: asyncio.Event         # set once the socket accepts connections
+
+    listening: asyncio.Event  # set once the socket accepts connections
     should_exit: bool
 
     async def serve(self, sockets: list[socket.socket] | None = None) -> None: ...
 
 
-def make_server(executive: Executive, token: str, sock: socket.socket, hosts: HostPolicy | None = None,
-                tls: Tls | None = None) -> Listening:
+def make_server(
+    executive: Executive,
+    token: str,
+    sock: socket.socket,
+    hosts: HostPolicy | None = None,
+    tls: Tls | None = None,
+) -> Listening:
     """A uvicorn server for the app (`serving` runs it). Signals stay with the caller (it
     closes the log first)."""
     import uvicorn
@@ -206,15 +220,22 @@ def make_server(executive: Executive, token: str, sock: socket.socket, hosts: Ho
             self.listening.set()
 
     bound = sock.getsockname()[0]
-    config = uvicorn.Config(make_app(executive, token, hosts or HostPolicy(bound)), log_level="warning",
-                            access_log=False, lifespan="off", timeout_graceful_shutdown=1,
-                            ssl_certfile=tls.cert if tls else None, ssl_keyfile=tls.key if tls else None)
+    config = uvicorn.Config(
+        make_app(executive, token, hosts or HostPolicy(bound)),
+        log_level="warning",
+        access_log=False,
+        lifespan="off",
+        timeout_graceful_shutdown=1,
+        ssl_certfile=tls.cert if tls else None,
+        ssl_keyfile=tls.key if tls else None,
+    )
     return Server(config)
 
 
 @contextlib.asynccontextmanager
-async def serving(server: Listening, sock: socket.socket,
-                  tasks: asyncio.TaskGroup) -> AsyncIterator[Listening]:
+async def serving(
+    server: Listening, sock: socket.socket, tasks: asyncio.TaskGroup
+) -> AsyncIterator[Listening]:
     """Run `server` on `sock` as a task of `tasks`; inside, it listens; on the way out it is
     told to stop and given STOP_WAIT seconds to finish its requests."""
     serve = tasks.create_task(server.serve(sockets=[sock]))

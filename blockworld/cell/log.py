@@ -14,6 +14,7 @@ it off before appending, so the file stays one event a line. A log is read up to
 than that: 64 MB is some 200,000 events (about 300 bytes each), a thousand times the log of a
 long run, and its events take about 5 bytes of memory per byte of log.
 """
+
 from __future__ import annotations
 
 import json
@@ -30,7 +31,7 @@ __all__ = ["KINDS", "Event", "EventLog", "read_events"]
 # One line of the log: a JSON object whose fields, by its kind, are `audit.FIELDS` (values of
 # JSON types, checked by `check_fields` before a log is believed; the executive writes them).
 Event = dict[str, Any]
-MAX_LOG_BYTES = 64 * 2**20    # the largest log read
+MAX_LOG_BYTES = 64 * 2**20  # the largest log read
 
 
 def _line(event: Event) -> bytes:
@@ -48,10 +49,15 @@ def _unsealed(raw: bytes, event: Event) -> None:
     the rest of the line."""
     digest = event.pop("digest", None)
     body = raw[:-_SEAL] + b"}"
-    if not isinstance(digest, str) or raw[-_SEAL:] != b',"digest":"' + digest.encode() + b'"}' \
-            or line_hash(body) != digest:
-        raise LogDamage("the line is not the one that was written (its digest does not match: "
-                        "the log was edited)")
+    if (
+        not isinstance(digest, str)
+        or raw[-_SEAL:] != b',"digest":"' + digest.encode() + b'"}'
+        or line_hash(body) != digest
+    ):
+        raise LogDamage(
+            "the line is not the one that was written (its digest does not match: "
+            "the log was edited)"
+        )
 
 
 def read_events(path: str | Path) -> tuple[list[Event], list[str], int]:
@@ -81,18 +87,24 @@ def _read_events(handle: BinaryIO, path: str) -> tuple[list[Event], list[str], i
                 event = json.loads(raw)
             except (ValueError, RecursionError):
                 if not complete and number > 1:
-                    warnings.append(f"{path}:{number}: torn last line ignored (the run was cut off "
-                                    "while writing it)")
+                    warnings.append(
+                        f"{path}:{number}: torn last line ignored (the run was cut off "
+                        "while writing it)"
+                    )
                     break
                 raise LogDamage("not a JSON line") from None
             check_fields(event)
             _unsealed(raw, event)
             if event["seq"] != number:
-                raise LogDamage(f"sequence number {event['seq']} on line {number}: a line was "
-                                "removed, repeated or moved")
+                raise LogDamage(
+                    f"sequence number {event['seq']} on line {number}: a line was "
+                    "removed, repeated or moved"
+                )
             if event["prev"] != previous:
-                raise LogDamage("the line before is not the one this line was written after "
-                                "(the hash chain breaks: the log was edited)")
+                raise LogDamage(
+                    "the line before is not the one this line was written after "
+                    "(the hash chain breaks: the log was edited)"
+                )
             audit.check(event)
         except LogDamage as damage:
             raise InputError(f"not a consistent bwplan event log: {damage}", path, number) from None
@@ -120,8 +132,9 @@ class EventLog:
                 self._file.truncate(resume_at)  # drop a torn last line
                 self._continue(resume_at)
         except FileExistsError:
-            raise InputError("log file exists: give --resume to continue that run, or another "
-                             "--log", str(path)) from None
+            raise InputError(
+                "log file exists: give --resume to continue that run, or another --log", str(path)
+            ) from None
         except OSError as err:
             raise InputError(f"cannot open log: {err.strerror or err}", str(path)) from None
 

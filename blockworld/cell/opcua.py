@@ -15,6 +15,7 @@ Security: a loopback address serves anonymous clients without security. Any othe
 needs a user name and password and serves only Basic256Sha256 with SignAndEncrypt, with a
 certificate made on first use in the user's config directory (`certificate_paths`).
 """
+
 from __future__ import annotations
 
 import asyncio
@@ -29,12 +30,12 @@ from pathlib import Path
 from typing import TYPE_CHECKING
 
 from asyncua import Server, ua
+from asyncua.common.utils import Buffer
 from asyncua.crypto.permission_rules import User, UserRole
 from asyncua.crypto.security_policies import SecurityPolicyNone
 from asyncua.server import binary_server_asyncio
 from asyncua.server.address_space import AttributeService
 from asyncua.server.uaprocessor import UaProcessor
-from asyncua.common.utils import Buffer
 from asyncua.ua.ua_binary import nodeid_from_binary, struct_from_binary, uatcp_to_binary
 
 from ..errors import UsageError
@@ -55,15 +56,19 @@ BAD_OUT_OF_RANGE: int = ua.StatusCodes.BadOutOfRange
 
 # The executive's refusals as OPC UA status codes: the only place they are mapped.
 BAD_CODES: dict[type[CellError], int] = {
-    UnknownStep: BAD_OUT_OF_RANGE,        # no such step in the current plan
-    NotActive: BAD_INVALID_ARGUMENT,      # a real step, but not one that takes this now
-    BadRequest: BAD_INVALID_ARGUMENT,     # wrong type, length or value
-    NotPhysical: BAD_OUT_OF_RANGE,        # a state no table can be in
+    UnknownStep: BAD_OUT_OF_RANGE,  # no such step in the current plan
+    NotActive: BAD_INVALID_ARGUMENT,  # a real step, but not one that takes this now
+    BadRequest: BAD_INVALID_ARGUMENT,  # wrong type, length or value
+    NotPhysical: BAD_OUT_OF_RANGE,  # a state no table can be in
 }
-VARIANTS = {INT32: ua.VariantType.Int32, DOUBLE: ua.VariantType.Double,
-            STRING: ua.VariantType.String, BOOLEAN: ua.VariantType.Boolean}
+VARIANTS = {
+    INT32: ua.VariantType.Int32,
+    DOUBLE: ua.VariantType.Double,
+    STRING: ua.VariantType.String,
+    BOOLEAN: ua.VariantType.Boolean,
+}
 LOOPBACK_NAMES = {"localhost"}
-ELAPSED_PERIOD = 0.5      # s between Elapsed updates
+ELAPSED_PERIOD = 0.5  # s between Elapsed updates
 _log = logging.getLogger(__name__)
 # asyncua logs its own warnings and tracebacks (a busy port, a client's odd request); keep them
 # off bwplan's stderr unless the user configures logging (bwplan reports errors in one line).
@@ -89,9 +94,10 @@ def is_loopback(host: str) -> bool:
 @dataclass(frozen=True)
 class Security:
     """What a non-loopback address needs: one user and the directory of the certificate."""
+
     user: str
     password: str
-    directory: Path | None = None     # default: the user's config directory
+    directory: Path | None = None  # default: the user's config directory
 
 
 def config_directory() -> Path:
@@ -110,11 +116,20 @@ class _OneUser:
     def __init__(self, security: Security) -> None:
         self.security = security
 
-    def get_user(self, iserver: object, username: str | None = None, password: str | None = None,
-                 certificate: object = None) -> User | None:
+    def get_user(
+        self,
+        iserver: object,
+        username: str | None = None,
+        password: str | None = None,
+        certificate: object = None,
+    ) -> User | None:
         if username == self.security.user and password == self.security.password:
             return User(role=UserRole.User, name=username)
         return None
+
+
+# AttributeService.write's default user, the same as asyncua's.
+_SERVER_USER = User(role=UserRole.Admin)
 
 
 # The two subclasses ignore [misc]: asyncua's classes are untyped to mypy (see above).
@@ -122,13 +137,18 @@ class _GuardedWrites(AttributeService):  # type: ignore[misc]
     """Client writes to the door's writable variables go to `handler` (async, returns a
     status code); every other write takes asyncua's ordinary path."""
 
-    def __init__(self, aspace: object, handled: dict[ua.NodeId, Variable],
-                 handler: Callable[[Variable, ua.DataValue], Awaitable[int]]) -> None:
+    def __init__(
+        self,
+        aspace: object,
+        handled: dict[ua.NodeId, Variable],
+        handler: Callable[[Variable, ua.DataValue], Awaitable[int]],
+    ) -> None:
         super().__init__(aspace)
         self._handled, self._handler = handled, handler
 
-    async def write(self, params: ua.WriteParameters,
-                    user: User = User(role=UserRole.Admin)) -> list[ua.StatusCode]:
+    async def write(
+        self, params: ua.WriteParameters, user: User = _SERVER_USER
+    ) -> list[ua.StatusCode]:
         results: list[ua.StatusCode] = []
         for item in params.NodesToWrite:
             variable = self._handled.get(item.NodeId)
@@ -140,8 +160,10 @@ class _GuardedWrites(AttributeService):  # type: ignore[misc]
         return results
 
 
-DISCOVERY = (ua.NodeId(ua.ObjectIds.GetEndpointsRequest_Encoding_DefaultBinary),
-             ua.NodeId(ua.ObjectIds.FindServersRequest_Encoding_DefaultBinary))
+DISCOVERY = (
+    ua.NodeId(ua.ObjectIds.GetEndpointsRequest_Encoding_DefaultBinary),
+    ua.NodeId(ua.ObjectIds.FindServersRequest_Encoding_DefaultBinary),
+)
 
 
 class _SecureChannels(UaProcessor):  # type: ignore[misc]
@@ -159,15 +181,19 @@ class _SecureChannels(UaProcessor):  # type: ignore[misc]
     def _offers(self, uri: str, mode: int | None = None) -> bool:
         return any(policy.matches(uri, mode) for policy in self._connection._policies)
 
-    def open_secure_channel(self, algohdr: ua.AsymmetricAlgorithmHeader, seqhdr: ua.SequenceHeader,
-                            body: Buffer) -> None:
+    def open_secure_channel(
+        self, algohdr: ua.AsymmetricAlgorithmHeader, seqhdr: ua.SequenceHeader, body: Buffer
+    ) -> None:
         if not self._connection.is_open():
             request = struct_from_binary(ua.OpenSecureChannelRequest, body.copy())
             uri, mode = algohdr.SecurityPolicyURI, request.Parameters.SecurityMode
             none = uri == SecurityPolicyNone.URI and mode == ua.MessageSecurityMode.None_
             if not none and not self._offers(uri, mode):
-                code = ua.StatusCodes.BadSecurityModeRejected if self._offers(uri) else \
-                    ua.StatusCodes.BadSecurityPolicyRejected
+                code = (
+                    ua.StatusCodes.BadSecurityModeRejected
+                    if self._offers(uri)
+                    else ua.StatusCodes.BadSecurityPolicyRejected
+                )
                 error = ua.ErrorMessage(ua.StatusCode(code), f"not offered: {uri} {mode.name}")
                 self._transport.write(uatcp_to_binary(ua.MessageType.Error, error))
                 self._transport.close()
@@ -175,15 +201,18 @@ class _SecureChannels(UaProcessor):  # type: ignore[misc]
         super().open_secure_channel(algohdr, seqhdr, body)
 
     async def process_message(self, seqhdr: ua.SequenceHeader, body: Buffer) -> bool:
-        if self._connection.security_policy.URI == SecurityPolicyNone.URI \
-                and not self._offers(SecurityPolicyNone.URI):
+        if self._connection.security_policy.URI == SecurityPolicyNone.URI and not self._offers(
+            SecurityPolicyNone.URI
+        ):
             peek = body.copy()
             if nodeid_from_binary(peek) not in DISCOVERY:
                 header = struct_from_binary(ua.RequestHeader, peek)
                 fault = ua.ServiceFault()
-                fault.ResponseHeader.ServiceResult = ua.StatusCode(ua.StatusCodes.BadSecurityPolicyRejected)
+                fault.ResponseHeader.ServiceResult = ua.StatusCode(
+                    ua.StatusCodes.BadSecurityPolicyRejected
+                )
                 self.send_response(header.RequestHandle, seqhdr, fault)
-                return False                    # and close the connection
+                return False  # and close the connection
         handled: bool = await super().process_message(seqhdr, body)
         return handled
 
@@ -201,10 +230,17 @@ def _values(view: Snapshot) -> dict[str, object]:
     for location, number in enumerate(view["B"] + view["P"]):
         if number:
             supports[blocks[number - 1]] = names[location]
-    values: dict[str, object] = {"Status": view["status"], "PlanVersion": view["plan_version"], "StepCount": len(steps),
-              "Makespan": float(view["planned"]), "Elapsed": float(view["elapsed"]),
-              "State/B": view["B"], "State/P": view["P"],
-              "Goal/B": view["goal"]["B"], "Goal/P": view["goal"]["P"]}
+    values: dict[str, object] = {
+        "Status": view["status"],
+        "PlanVersion": view["plan_version"],
+        "StepCount": len(steps),
+        "Makespan": float(view["planned"]),
+        "Elapsed": float(view["elapsed"]),
+        "State/B": view["B"],
+        "State/P": view["P"],
+        "Goal/B": view["goal"]["B"],
+        "Goal/P": view["goal"]["P"],
+    }
     for block in view["blocks"]:
         values[f"Blocks/{block['name']}/Support"] = supports.get(block["name"], "")
         values[f"Blocks/{block['name']}/Colour"] = block["colour"] or ""
@@ -222,7 +258,7 @@ def _values(view: Snapshot) -> dict[str, object]:
     moving = bool(robot and robot["status"] == "active")
     values["Robot/Go"] = moving and view["status"] == "running"
     values["Robot/Busy"] = moving
-    values["Robot/Vacuum"] = moving     # commanded for the whole pick-and-place
+    values["Robot/Vacuum"] = moving  # commanded for the whole pick-and-place
     return values
 
 
@@ -231,14 +267,17 @@ def check_address(host: str, port: int, user: str | None, password: str | None) 
     if user is None and password is None and is_loopback(host):
         return None
     if not user or not password:
-        raise UsageError(f"--opcua {host}:{port}: a non-loopback address needs security: give "
-                         "--opcua-user and --opcua-password (Basic256Sha256, SignAndEncrypt)")
+        raise UsageError(
+            f"--opcua {host}:{port}: a non-loopback address needs security: give "
+            "--opcua-user and --opcua-password (Basic256Sha256, SignAndEncrypt)"
+        )
     return Security(user, password)
 
 
 def door(host: str, port: int, security: Security | None, say: Callable[[str], None]) -> Door:
     """`bwplan execute --opcua HOST:PORT`: a door for `cell.run`: `door(executive, tasks)` is
     an async context manager that listens inside (its work a task of `tasks`) and says where."""
+
     @contextlib.asynccontextmanager
     async def opened(executive: Executive, tasks: asyncio.TaskGroup) -> AsyncIterator[TwinServer]:
         twin = await TwinServer(executive, host, port, security).start(tasks)
@@ -249,6 +288,7 @@ def door(host: str, port: int, security: Security | None, say: Callable[[str], N
             yield twin
         finally:
             await twin.close()
+
     return opened
 
 
@@ -256,11 +296,18 @@ class TwinServer:
     """`async with TwinServer(executive, host, port) as twin:` serves inside (or `await
     start()` ... `await close()`)."""
 
-    def __init__(self, executive: Executive, host: str = "127.0.0.1", port: int = 4840,
-                 security: Security | None = None) -> None:
+    def __init__(
+        self,
+        executive: Executive,
+        host: str = "127.0.0.1",
+        port: int = 4840,
+        security: Security | None = None,
+    ) -> None:
         if not is_loopback(host) and security is None:
-            raise UsageError(f"--opcua {host}:{port}: a non-loopback address needs security: give "
-                             "--opcua-user and --opcua-password (Basic256Sha256, SignAndEncrypt)")
+            raise UsageError(
+                f"--opcua {host}:{port}: a non-loopback address needs security: give "
+                "--opcua-user and --opcua-password (Basic256Sha256, SignAndEncrypt)"
+            )
         self.executive, self.host, self.port, self.security = executive, host, port, security
         self.tree = variables(executive.world.blocks)
         self._kinds = {v.path: VARIANTS[v.type] for v in self.tree}
@@ -276,19 +323,21 @@ class TwinServer:
         host = f"[{self.host}]" if ":" in self.host else self.host
         return f"opc.tcp://{host}:{self.port}{PATH}"
 
-    async def __aenter__(self) -> "TwinServer":
+    async def __aenter__(self) -> TwinServer:
         return await self.start()
 
     async def __aexit__(self, *exc: object) -> None:
         await self.close()
 
-    async def start(self, tasks: asyncio.TaskGroup | None = None) -> "TwinServer":
+    async def start(self, tasks: asyncio.TaskGroup | None = None) -> TwinServer:
         """Listen; the door's background work runs as tasks of `tasks` (default: the loop's)."""
         if self.port == 0:
             try:
                 self.port = _free_port(self.host)
             except OSError as err:  # an address not of this machine, a name that does not resolve
-                raise UsageError(f"--opcua {self.host}:{self.port}: {err.strerror or err}") from None
+                raise UsageError(
+                    f"--opcua {self.host}:{self.port}: {err.strerror or err}"
+                ) from None
         server = Server()
         await server.init()
         server.set_endpoint(self.endpoint)
@@ -302,7 +351,9 @@ class TwinServer:
         namespace = await server.register_namespace(NAMESPACE)
         await self._build(server, namespace)
         handled = {self.nodes[v.path]: v for v in self.tree if v.writable}
-        server.iserver.attribute_service = _GuardedWrites(server.iserver.aspace, handled, self._write)
+        server.iserver.attribute_service = _GuardedWrites(
+            server.iserver.aspace, handled, self._write
+        )
         self.server = server
         view = self.executive.snapshot()
         self._staged = {}
@@ -322,9 +373,15 @@ class TwinServer:
 
         key, cert = certificate_paths(security)
         private_folder(key.parent)
-        await setup_self_signed_certificate(key, cert, "urn:bwplan:server", socket.gethostname(),
-                                            [ExtendedKeyUsageOID.SERVER_AUTH], {"commonName": "bwplan cell"})
-        key.chmod(0o600)     # inside a 0700 folder, so never readable by others even before
+        await setup_self_signed_certificate(
+            key,
+            cert,
+            "urn:bwplan:server",
+            socket.gethostname(),
+            [ExtendedKeyUsageOID.SERVER_AUTH],
+            {"commonName": "bwplan cell"},
+        )
+        key.chmod(0o600)  # inside a 0700 folder, so never readable by others even before
         await server.load_certificate(str(cert))
         await server.load_private_key(str(key))
         self.certificate = cert
@@ -340,18 +397,33 @@ class TwinServer:
             for depth in range(1, len(parts)):
                 path = "/".join(parts[:depth])
                 if path not in folders:
-                    folders[path] = await folders[parent].add_folder(ua.NodeId(f"{ROOT}/{path}", ns),
-                                                                     f"{ns}:{parts[depth - 1]}")
+                    folders[path] = await folders[parent].add_folder(
+                        ua.NodeId(f"{ROOT}/{path}", ns), f"{ns}:{parts[depth - 1]}"
+                    )
                 parent = path
             kind = VARIANTS[variable.type]
-            initial = [] if variable.array else {INT32: 0, DOUBLE: 0.0, STRING: "", BOOLEAN: False}[variable.type]
-            node = await folders[parent].add_variable(ua.NodeId(variable.node_id, ns), f"{ns}:{parts[-1]}",
-                                                      ua.Variant(initial, kind), varianttype=kind)
+            initial = (
+                []
+                if variable.array
+                else {INT32: 0, DOUBLE: 0.0, STRING: "", BOOLEAN: False}[variable.type]
+            )
+            node = await folders[parent].add_variable(
+                ua.NodeId(variable.node_id, ns),
+                f"{ns}:{parts[-1]}",
+                ua.Variant(initial, kind),
+                varianttype=kind,
+            )
             if variable.array:
-                await node.write_attribute(ua.AttributeIds.ValueRank, ua.DataValue(ua.Variant(1, ua.VariantType.Int32)))
+                await node.write_attribute(
+                    ua.AttributeIds.ValueRank, ua.DataValue(ua.Variant(1, ua.VariantType.Int32))
+                )
             if variable.meaning:
-                await node.write_attribute(ua.AttributeIds.Description, ua.DataValue(
-                    ua.Variant(ua.LocalizedText(variable.meaning), ua.VariantType.LocalizedText)))
+                await node.write_attribute(
+                    ua.AttributeIds.Description,
+                    ua.DataValue(
+                        ua.Variant(ua.LocalizedText(variable.meaning), ua.VariantType.LocalizedText)
+                    ),
+                )
             if variable.writable:
                 await node.set_writable()
             self.nodes[variable.path] = node.nodeid
@@ -360,7 +432,8 @@ class TwinServer:
         if self.server is None:
             raise RuntimeError("the OPC UA door is not started")
         await self.server.write_attribute_value(
-            self.nodes[path], ua.DataValue(ua.Variant(value, self._kinds[path])))
+            self.nodes[path], ua.DataValue(ua.Variant(value, self._kinds[path]))
+        )
 
     async def _publish(self, view: Snapshot) -> None:
         """Write every read-only value that changed (unchanged ones notify nobody)."""
@@ -371,7 +444,7 @@ class TwinServer:
 
     async def _follow(self) -> None:
         async for item in self.executive.subscribe():
-            if item is not None:     # None is a keepalive, never sent without one asked
+            if item is not None:  # None is a keepalive, never sent without one asked
                 await self._publish(item["state"])
 
     async def _tick(self) -> None:
@@ -384,8 +457,11 @@ class TwinServer:
     async def _write(self, variable: Variable, value: ua.DataValue) -> int:
         """One client write: through the executive, Good or a Bad code; nothing changes on Bad."""
         variant = value.Value
-        if variant is None or variant.VariantType != VARIANTS[variable.type] \
-                or isinstance(variant.Value, list) != variable.array:
+        if (
+            variant is None
+            or variant.VariantType != VARIANTS[variable.type]
+            or isinstance(variant.Value, list) != variable.array
+        ):
             return BAD_TYPE_MISMATCH
         data = variant.Value
         try:
@@ -401,7 +477,7 @@ class TwinServer:
         except CellError as error:
             _log.info("OPC UA write to %s refused: %s", variable.path, error)
             return bad_code(error)
-        if variable.path != "Observed/Commit":      # a trigger reads back false
+        if variable.path != "Observed/Commit":  # a trigger reads back false
             await self._set(variable.path, data)
         return GOOD
 
@@ -411,8 +487,9 @@ class TwinServer:
         view = self.executive.snapshot()
         staged, self._staged = self._staged, {}
         try:
-            await self.executive.observe(staged.get("Observed/B", view["B"]),
-                                         staged.get("Observed/P", view["P"]))
+            await self.executive.observe(
+                staged.get("Observed/B", view["B"]), staged.get("Observed/P", view["P"])
+            )
         finally:
             await self._show_observed(self.executive.snapshot())
 

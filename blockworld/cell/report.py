@@ -5,14 +5,14 @@ seconds: wall seconds x --speed, so comparable with the plan), failures; then th
 as Table II gives them, and the deviations and replans. `fit_cell` turns the measured means
 per agent and action kind into a cell file, so the next plan uses this cell's times.
 """
+
 from __future__ import annotations
 
 from collections.abc import Sequence
-from pathlib import Path
-from typing import Any
-
 from dataclasses import dataclass, field
+from pathlib import Path
 from statistics import mean
+from typing import Any
 
 from ..hrc.cellfile import MAX_SECONDS, CellFile, camera_lines, layout_lines
 from .log import read_events
@@ -40,34 +40,44 @@ class MeasuredStep:
 class RunReport:
     name: str
     policy: str
-    planned: float                      # the current plan's end: when it began + its total or makespan
-    measured: float | None              # end of the run, None when it did not end
+    planned: float  # the current plan's end: when it began + its total or makespan
+    measured: float | None  # end of the run, None when it did not end
     status: str
     steps: list[MeasuredStep]
     deviations: list[dict[str, Any]]
     replans: list[dict[str, Any]]
     warnings: list[str]
-    downtime: float = 0.0               # wall seconds the run was down between a stop and --resume
-    interrupted: int = 0                # robot steps cut off by a stop, marked on --resume
-    mistakes: list[dict[str, Any]] = field(default_factory=list)   # the digital twin's wrong placements
+    downtime: float = 0.0  # wall seconds the run was down between a stop and --resume
+    interrupted: int = 0  # robot steps cut off by a stop, marked on --resume
+    mistakes: list[dict[str, Any]] = field(
+        default_factory=list
+    )  # the digital twin's wrong placements
 
 
 def analyse(events: list[dict[str, Any]], warnings: Sequence[str] = ()) -> RunReport:
     started = events[0]
-    steps: dict[tuple[int | None, int | None], MeasuredStep] = {}  # (plan version, step index) as logged
+    steps: dict[
+        tuple[int | None, int | None], MeasuredStep
+    ] = {}  # (plan version, step index) as logged
     deviations, replans, mistakes, status, measured = [], [], [], "running", None
     planned, downtime, interrupted = started["schedule"]["makespan"], 0.0, 0
 
     def add_schedule(version: int, schedule: dict[str, Any]) -> None:
         for s in schedule["steps"]:
-            steps[version, s["index"]] = MeasuredStep(version, s["index"], s["agent"], s["kind"], s["text"],
-                                                  s["planned_end"] - s["planned_start"])
+            steps[version, s["index"]] = MeasuredStep(
+                version,
+                s["index"],
+                s["agent"],
+                s["kind"],
+                s["text"],
+                s["planned_end"] - s["planned_start"],
+            )
 
     add_schedule(1, started["schedule"])
     for e in events[1:]:
         kind, key = e["event"], (e.get("plan_version"), e.get("index"))
         if kind == "dispatched":
-            if steps[key].start is None:     # taken up again after an interruption: from the first
+            if steps[key].start is None:  # taken up again after an interruption: from the first
                 steps[key].start = e["t"]
             steps[key].agent = e["agent"]
         elif kind == "interrupted":
@@ -92,9 +102,20 @@ def analyse(events: list[dict[str, Any]], warnings: Sequence[str] = ()) -> RunRe
             status, measured = e["status"], e["t"]
         elif kind == "resumed":
             status, downtime = "running", downtime + e.get("downtime", 0.0)
-    return RunReport(started["name"], started["policy"], planned, measured, status,
-                     list(steps.values()), deviations, replans, list(warnings), downtime, interrupted,
-                     mistakes)
+    return RunReport(
+        started["name"],
+        started["policy"],
+        planned,
+        measured,
+        status,
+        list(steps.values()),
+        deviations,
+        replans,
+        list(warnings),
+        downtime,
+        interrupted,
+        mistakes,
+    )
 
 
 def _s(value: float | None) -> str:
@@ -102,29 +123,41 @@ def _s(value: float | None) -> str:
 
 
 def report_lines(report: RunReport) -> list[str]:
-    lines = [f"run of {report.name}, policy {report.policy}: {report.status}",
-             "  plan step  agent  planned  measured  fails  instruction"]
+    lines = [
+        f"run of {report.name}, policy {report.policy}: {report.status}",
+        "  plan step  agent  planned  measured  fails  instruction",
+    ]
     for m in report.steps:
         if m.start is None and m.end is None and m.version < len(report.replans) + 1:
             continue  # a step of a plan that was replaced before it started
-        lines.append(f"  v{m.version:<2} {m.index:>4}  {m.agent:<5} {_s(m.planned):>8} {_s(m.seconds):>9}"
-                     f" {m.failures:>6}  {m.text}" + "".join(f" [problem: {p}]" for p in m.problems))
+        lines.append(
+            f"  v{m.version:<2} {m.index:>4}  {m.agent:<5} {_s(m.planned):>8} {_s(m.seconds):>9}"
+            f" {m.failures:>6}  {m.text}" + "".join(f" [problem: {p}]" for p in m.problems)
+        )
     done = [m for m in report.steps if m.seconds is not None]
-    lines.append(f"total: planned {_s(report.planned)} s, measured {_s(report.measured)} s"
-                 f" ({len(done)} steps done, sum of step times {_s(sum(m.seconds or 0.0 for m in done))} s)")
+    lines.append(
+        f"total: planned {_s(report.planned)} s, measured {_s(report.measured)} s"
+        f" ({len(done)} steps done, sum of step times {_s(sum(m.seconds or 0.0 for m in done))} s)"
+    )
     if report.downtime or report.interrupted:
-        lines.append(f"down {report.downtime:.1f} s (wall) between stops and resumes, counted in the "
-                     f"measured time; {report.interrupted} robot step(s) interrupted")
+        lines.append(
+            f"down {report.downtime:.1f} s (wall) between stops and resumes, counted in the "
+            f"measured time; {report.interrupted} robot step(s) interrupted"
+        )
     if report.mistakes:
         lines.append(f"mistakes: {len(report.mistakes)}")
     for mistake in report.mistakes:
         lines.append("  " + mistake_text(mistake))
     for d in report.deviations:
-        lines.append(f"deviation at {d['t']:.1f} s: observed B={d['B']} P={d['P']}, "
-                     f"expected B={d['expected']['B']} P={d['expected']['P']}")
+        lines.append(
+            f"deviation at {d['t']:.1f} s: observed B={d['B']} P={d['P']}, "
+            f"expected B={d['expected']['B']} P={d['expected']['P']}"
+        )
     for r in report.replans:
-        lines.append(f"replanned at {r['t']:.1f} s: plan version {r['plan_version']}, "
-                     f"{len(r['schedule']['steps'])} moves, planned {r['planned']:.1f} s more")
+        lines.append(
+            f"replanned at {r['t']:.1f} s: plan version {r['plan_version']}, "
+            f"{len(r['schedule']['steps'])} moves, planned {r['planned']:.1f} s more"
+        )
     return lines
 
 
@@ -132,7 +165,11 @@ def mistake_text(m: dict[str, Any]) -> str:
     """One wrong placement in words: when, at which step, what moved, what was asked."""
     moved = "; ".join(f"{block} from {source} to {target}" for block, source, target in m["moved"])
     asked = " or ".join(f"{block} to {target}" for block, target in m["expected"]) or "nothing"
-    step = f"plan v{m['plan_version']} step {m['index']}" if m["index"] else f"plan v{m['plan_version']}"
+    step = (
+        f"plan v{m['plan_version']} step {m['index']}"
+        if m["index"]
+        else f"plan v{m['plan_version']}"
+    )
     return f"mistake at {m['t']:.1f} s ({step}): moved {moved}; the instruction was {asked}"
 
 
@@ -141,26 +178,38 @@ def timeline_lines(path: str | Path) -> list[str]:
     report = analyse(events, warnings)
     lines = ["measured timeline (cell seconds):"]
     for m in sorted((m for m in report.steps if m.end is not None), key=lambda m: m.start or 0.0):
-        lines.append(f"  v{m.version} {m.index:>3}. {m.agent:<5} {m.start:7.1f} {m.end:7.1f}  {m.text}")
-    lines.append(f"{report.status}: measured {_s(report.measured)} s, planned {_s(report.planned)} s"
-                 + (f", {len(report.deviations)} deviation(s), {len(report.replans)} replan(s)"
-                    if report.deviations else "")
-                 + (f", {len(report.mistakes)} mistake(s)" if report.mistakes else ""))
+        lines.append(
+            f"  v{m.version} {m.index:>3}. {m.agent:<5} {m.start:7.1f} {m.end:7.1f}  {m.text}"
+        )
+    lines.append(
+        f"{report.status}: measured {_s(report.measured)} s, planned {_s(report.planned)} s"
+        + (
+            f", {len(report.deviations)} deviation(s), {len(report.replans)} replan(s)"
+            if report.deviations
+            else ""
+        )
+        + (f", {len(report.mistakes)} mistake(s)" if report.mistakes else "")
+    )
     return lines
 
 
 def fit_cell(report: RunReport, base: CellFile) -> str:
     """A cell file (TOML text) with the measured mean seconds per agent and kind; kinds this
     run never measured keep the base cell's value, constraints are the base cell's."""
-    lines = [f"# bwplan cell file fitted by `bwplan report --fit-cell` from a run of {report.name}",
-             f"# (policy {report.policy}): measured means per agent and action kind; the rest is "
-             f"from {base.source}."]
+    lines = [
+        f"# bwplan cell file fitted by `bwplan report --fit-cell` from a run of {report.name}",
+        f"# (policy {report.policy}): measured means per agent and action kind; the rest is "
+        f"from {base.source}.",
+    ]
     for agent in ("human", "robot"):
         spec = base.agents[agent]
         lines += ["", f"[{agent}]"]
         for kind in ("place", "stack"):
-            values = [m.seconds for m in report.steps
-                      if m.seconds is not None and m.agent == agent and m.kind == kind and not m.failures]
+            values = [
+                m.seconds
+                for m in report.steps
+                if m.seconds is not None and m.agent == agent and m.kind == kind and not m.failures
+            ]
             value = round(mean(values), 3) if values else spec.durations[kind]
             note = f"mean of {len(values)} measured" if values else "not measured: kept"
             if value > MAX_SECONDS:  # a step left active over a stop: keep the file readable
@@ -172,8 +221,12 @@ def fit_cell(report: RunReport, base: CellFile) -> str:
         for key in ("cannot_handle", "cannot_reach"):
             if getattr(spec, key):
                 lines.append(f"{key} = [{', '.join(repr(v) for v in sorted(getattr(spec, key)))}]")
-    lines += ["", "[constraints]", f"one_agent_per_tower = {str(base.one_agent_per_tower).lower()}",
-              f"min_operator_share = {base.min_operator_share}"]
-    lines += layout_lines(base.layout)      # a real robot's poses stay with the cell
-    lines += camera_lines(base.camera)      # and so does its camera
+    lines += [
+        "",
+        "[constraints]",
+        f"one_agent_per_tower = {str(base.one_agent_per_tower).lower()}",
+        f"min_operator_share = {base.min_operator_share}",
+    ]
+    lines += layout_lines(base.layout)  # a real robot's poses stay with the cell
+    lines += camera_lines(base.camera)  # and so does its camera
     return "\n".join(lines) + "\n"

@@ -1,6 +1,7 @@
 """A whole cell run, as `bwplan execute` does it: plan (or resume from the log), serve the
 operator screen, drive the executive until the goal holds, close the log. No click here: the
 CLI passes options in and gets an exit code back."""
+
 from __future__ import annotations
 
 import asyncio
@@ -8,26 +9,26 @@ import contextlib
 import secrets
 import signal
 import time
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Callable
+from typing import Any
 
 from ..errors import BwplanError, ExitCode, InputError, UsageError
 from ..hrc.report import load_cell
 from ..registry.entries import ROBOTS
 from ..task.load import load_task
+from ..task.world import State, World
 from .executive import Executive, Settings, sha256_of
 from .guard import MIN_TOKEN_BITS, HostPolicy, token_bits
 from .http import LOOPBACK, Tls, address, bind, make_server, reachable_host, serving
-from .log import EventLog, read_events
+from .log import Event, EventLog, read_events
 from .planning import schedule_for
 from .report import timeline_lines
-from .state import task_from
-from .watch import door as watch_door, first_state, open_observer
-from .log import Event
 from .robots.base import RobotOptions
-from .watch import Feed
-from ..task.world import State, World
+from .state import task_from
+from .watch import Feed, first_state, open_observer
+from .watch import door as watch_door
 
 # A door of `serve_and_run`: `door(executive, tasks)` is an async context manager that
 # listens inside (its background work a task of `tasks`) and has stopped once left.
@@ -39,7 +40,11 @@ def world_state(world: World, started: Event) -> State:
     return world.encode(started["B"] + started["P"])
 
 
-EXIT = {"completed": ExitCode.SOLVED, "failed": ExitCode.UNSOLVABLE, "stopped": ExitCode.INTERRUPTED}
+EXIT = {
+    "completed": ExitCode.SOLVED,
+    "failed": ExitCode.UNSOLVABLE,
+    "stopped": ExitCode.INTERRUPTED,
+}
 # what --resume takes from the log; the ones --override may change (the rest change the
 # meaning of the log itself: another domain, other durations)
 RESUMED = ("domain", "cell", "planner", "heuristic", "policy", "robot", "speed", "seed")
@@ -50,6 +55,7 @@ OVERRIDABLE = ("planner", "heuristic", "policy", "robot", "speed", "seed")
 class Options:
     """What `bwplan execute` was asked for, every field given (the defaults live in the click
     options and, for what the log records, in `executive.Settings`)."""
+
     problem: str
     domain: str | None
     planner: str
@@ -67,13 +73,13 @@ class Options:
     log: str | None
     resume: bool
     exit_when_done: bool
-    observe: str | None = None       # "camera:SOURCE"
-    confirm: str | None = None       # "camera"
-    start_from: str | None = None    # "camera"
+    observe: str | None = None  # "camera:SOURCE"
+    confirm: str | None = None  # "camera"
+    start_from: str | None = None  # "camera"
     allow_hosts: tuple[str, ...] = ()
     tls: Tls | None = None
-    override: bool = False               # --resume with other settings than the log's, logged
-    given: frozenset[str] = field(default_factory=frozenset)   # options set on the command line
+    override: bool = False  # --resume with other settings than the log's, logged
+    given: frozenset[str] = field(default_factory=frozenset)  # options set on the command line
 
 
 def default_log(problem: str) -> str:
@@ -87,19 +93,35 @@ def default_log(problem: str) -> str:
 
 
 def _settings(options: Options) -> Settings:
-    return Settings(options.problem, sha256_of(options.problem), options.domain, options.planner,
-                    options.heuristic, options.policy, options.cell, options.robot,
-                    options.operator, options.speed, options.seed, options.observe, options.confirm)
+    return Settings(
+        options.problem,
+        sha256_of(options.problem),
+        options.domain,
+        options.planner,
+        options.heuristic,
+        options.policy,
+        options.cell,
+        options.robot,
+        options.operator,
+        options.speed,
+        options.seed,
+        options.observe,
+        options.confirm,
+    )
 
 
-def _resumed_settings(options: Options, events: list[Event],
-                      log: str) -> tuple[Settings, dict[str, Any]]:
+def _resumed_settings(
+    options: Options, events: list[Event], log: str
+) -> tuple[Settings, dict[str, Any]]:
     """The log's settings (with the overrides of earlier resumes), and what this resume
     overrides; UsageError naming each option given that differs from the log's."""
     started = events[0]
     if started["problem_sha256"] != sha256_of(options.problem):
-        raise InputError(f"the log is of another problem ({started['problem']}, a different "
-                         f"text from {options.problem})", log)
+        raise InputError(
+            f"the log is of another problem ({started['problem']}, a different "
+            f"text from {options.problem})",
+            log,
+        )
     values = {k: started[k] for k in RESUMED}
     values["cell"] = None if values["cell"] == "<default cell>" else values["cell"]
     for event in events:
@@ -110,13 +132,22 @@ def _resumed_settings(options: Options, events: list[Event],
     fixed = [k for k in differing if k not in OVERRIDABLE]
     if differing and (fixed or not options.override):
         shown = ", ".join(f"--{k} {v} (the log has {values[k]})" for k, v in differing.items())
-        hint = (f"--{fixed[0]} cannot change within a run" if fixed else
-                "leave them out to continue as logged, or add --override to use them (logged)")
+        hint = (
+            f"--{fixed[0]} cannot change within a run"
+            if fixed
+            else "leave them out to continue as logged, or add --override to use them (logged)"
+        )
         raise UsageError(f"--resume {log}: {shown}: {hint}")
     values.update(differing)
     # the operator may change on resume (a person takes over from the simulation)
-    return Settings(options.problem, started["problem_sha256"], operator=options.operator,
-                    observe=options.observe, confirm=started.get("confirm"), **values), differing
+    return Settings(
+        options.problem,
+        started["problem_sha256"],
+        operator=options.operator,
+        observe=options.observe,
+        confirm=started.get("confirm"),
+        **values,
+    ), differing
 
 
 def _check_token(options: Options) -> None:
@@ -125,12 +156,16 @@ def _check_token(options: Options) -> None:
     if options.host in LOOPBACK:
         return
     if options.token is None:
-        raise UsageError(f"--http {options.host}: binding a non-loopback address needs --token, "
-                         "--token-file or BWPLAN_TOKEN")
+        raise UsageError(
+            f"--http {options.host}: binding a non-loopback address needs --token, "
+            "--token-file or BWPLAN_TOKEN"
+        )
     if token_bits(options.token) < MIN_TOKEN_BITS:
-        raise UsageError(f"--http {options.host}: the token is too weak off loopback "
-                         f"(about {token_bits(options.token):.0f} bits, at least {MIN_TOKEN_BITS}): "
-                         "make one with `python3 -c 'import secrets; print(secrets.token_urlsafe(16))'`")
+        raise UsageError(
+            f"--http {options.host}: the token is too weak off loopback "
+            f"(about {token_bits(options.token):.0f} bits, at least {MIN_TOKEN_BITS}): "
+            "make one with `python3 -c 'import secrets; print(secrets.token_urlsafe(16))'`"
+        )
 
 
 def prepare(options: Options, say: Callable[[str], None], warn: Callable[[str], None]) -> Executive:
@@ -138,8 +173,9 @@ def prepare(options: Options, say: Callable[[str], None], warn: Callable[[str], 
     return prepare_watched(options, say, warn)[0]
 
 
-def prepare_watched(options: Options, say: Callable[[str], None],
-                    warn: Callable[[str], None]) -> tuple[Executive, Feed | None]:
+def prepare_watched(
+    options: Options, say: Callable[[str], None], warn: Callable[[str], None]
+) -> tuple[Executive, Feed | None]:
     """`prepare`, and the observer's open feed when --observe asks for one."""
     _check_token(options)
     if options.tls is not None:
@@ -174,22 +210,35 @@ def prepare_watched(options: Options, say: Callable[[str], None],
     feed = open_observer(options.observe, world, cell) if options.observe else None
     if resumed_log is not None:
         started = world_state(world, events[0])
-        if started != initial:      # the run started from what a camera saw
+        if started != initial:  # the run started from what a camera saw
             task = task_from(task, started)
-    elif options.start_from == "camera" and feed is not None:   # --observe camera:, checked above
+    elif options.start_from == "camera" and feed is not None:  # --observe camera:, checked above
         initial = first_state(feed, initial)
         task = task_from(task, initial)
-        say("start from the camera: " + "   ".join(
-            f"{p}: {' '.join(t) or '-'}" for p, t in zip(world.places, world.towers(initial))))
-    robot = ROBOTS.get(settings.robot).create(RobotOptions(
-        speed=settings.speed, seed=settings.seed, host=options.robot_host,
-        drop_probability=cell.agents["robot"].drop_probability, layout=cell.layout))
+        say(
+            "start from the camera: "
+            + "   ".join(
+                f"{p}: {' '.join(t) or '-'}"
+                for p, t in zip(world.places, world.towers(initial), strict=False)
+            )
+        )
+    robot = ROBOTS.get(settings.robot).create(
+        RobotOptions(
+            speed=settings.speed,
+            seed=settings.seed,
+            host=options.robot_host,
+            drop_probability=cell.agents["robot"].drop_probability,
+            layout=cell.layout,
+        )
+    )
     if resumed_log is not None:
         executive = Executive(task, cell, settings, robot, EventLog(resumed_log, resume_at=good))
         executive.replay(events, overrides)
-        say(f"resumed {resumed_log}: plan version {executive.schedule.version}, "
+        say(
+            f"resumed {resumed_log}: plan version {executive.schedule.version}, "
             f"{sum(s.status == 'done' for s in executive.schedule.steps)} of "
-            f"{len(executive.schedule.steps)} steps done, status {executive.status}")
+            f"{len(executive.schedule.steps)} steps done, status {executive.status}"
+        )
         return executive, feed
     first = schedule_for(task, settings.planner, settings.heuristic, settings.policy, cell, 1)
     log_path = options.log or default_log(options.problem)
@@ -200,19 +249,25 @@ def prepare_watched(options: Options, say: Callable[[str], None],
 
 def plan_lines(executive: Executive) -> list[str]:
     schedule = executive.schedule
-    lines = [f"plan version {schedule.version} ({len(schedule.steps)} moves, planner "
-             f"{executive.settings.planner}), policy {schedule.assignment.policy}:"]
+    lines = [
+        f"plan version {schedule.version} ({len(schedule.steps)} moves, planner "
+        f"{executive.settings.planner}), policy {schedule.assignment.policy}:"
+    ]
     for step in schedule.steps:
         after = f" after {','.join(map(str, step.waits_for))}" if step.waits_for else ""
-        lines.append(f"  {step.index:>3}. {step.agent:<5} {step.planned_start:7.1f} {step.planned_end:7.1f}"
-                     f"  {step.text}{after}")
-    lines.append(f"planned {'makespan' if schedule.assignment.starts else 'total'} "
-                 f"{schedule.makespan:.1f} s")
+        lines.append(
+            f"  {step.index:>3}. {step.agent:<5} {step.planned_start:7.1f} {step.planned_end:7.1f}"
+            f"  {step.text}{after}"
+        )
+    lines.append(
+        f"planned {'makespan' if schedule.assignment.starts else 'total'} {schedule.makespan:.1f} s"
+    )
     return lines
 
 
-async def serve_and_run(executive: Executive, options: Options, say: Callable[[str], None],
-                        doors: tuple[Door, ...] = ()) -> int:
+async def serve_and_run(
+    executive: Executive, options: Options, say: Callable[[str], None], doors: tuple[Door, ...] = ()
+) -> int:
     """Serve HTTP (and each extra door) while the executive runs, all under one TaskGroup.
 
     A door is a callable `door(executive, tasks)` giving an async context manager: entered,
@@ -249,7 +304,7 @@ async def serve_and_run(executive: Executive, options: Options, say: Callable[[s
             say(f"log: {executive.log.path}")
             for door in doors:
                 await stack.enter_async_context(door(executive, tasks))
-            stack.push_async_callback(close_executive)   # first out: before the doors stop
+            stack.push_async_callback(close_executive)  # first out: before the doors stop
             running = tasks.create_task(executive.run())
             waiting = tasks.create_task(interrupted.wait())
             await asyncio.wait({running, waiting}, return_when=asyncio.FIRST_COMPLETED)
@@ -264,7 +319,7 @@ async def serve_and_run(executive: Executive, options: Options, say: Callable[[s
     finally:
         for sig in (signal.SIGINT, signal.SIGTERM):
             loop.remove_signal_handler(sig)
-        await close_executive()                   # when a door failed before the callback
+        await close_executive()  # when a door failed before the callback
         sock.close()
     for line in timeline_lines(executive.log.path):
         say(line)
@@ -283,13 +338,21 @@ def _reason(group: BaseExceptionGroup) -> BaseException:
     return group
 
 
-def execute(options: Options, say: Callable[[str], None], warn: Callable[[str], None],
-            doors: tuple[Door, ...] = ()) -> int:
+def execute(
+    options: Options,
+    say: Callable[[str], None],
+    warn: Callable[[str], None],
+    doors: tuple[Door, ...] = (),
+) -> int:
     """Run the cell; the exit code (0 goal holds, 10 unreachable, 130 interrupted)."""
+
     async def main() -> int:
         executive, feed = prepare_watched(options, say, warn)
         if feed is not None:
-            say(f"observer: {options.observe} (a state counts after {feed.steady_frames} equal frames)")
+            say(
+                f"observer: {options.observe} "
+                f"(a state counts after {feed.steady_frames} equal frames)"
+            )
             doors_ = (*doors, watch_door(feed, say))
         else:
             doors_ = doors

@@ -7,6 +7,7 @@ a `[layout]` gets a row of places 0.30 m in front of the robot, 0.08 m apart (ce
 five places for problems/experiment.pddl), narrower for many places so the row stays within
 the UR3e's reach; places a layout leaves out go on with that row.
 """
+
 from __future__ import annotations
 
 from typing import Any
@@ -17,18 +18,20 @@ from .robots import kinematics
 from .robots.base import RobotMove
 from .robots.ur import poses
 
-ROW_X = 0.30          # m, the default row's distance in front of the robot
-ROW_SPACING = 0.08    # m, between neighbouring places of the default row
-ROW_SPAN = 0.60       # m, the longest default row (its ends stay within reach)
-BLOCK_HEIGHT = 0.05   # m, the default block height
-HOME = (0.20, 0.0, 0.28)   # m, where the tool waits between steps (between the robot and the places)
+ROW_X = 0.30  # m, the default row's distance in front of the robot
+ROW_SPACING = 0.08  # m, between neighbouring places of the default row
+ROW_SPAN = 0.60  # m, the longest default row (its ends stay within reach)
+BLOCK_HEIGHT = 0.05  # m, the default block height
+HOME = (0.20, 0.0, 0.28)  # m, where the tool waits between steps (between the robot and the places)
 
 
 def default_places(names: tuple[str, ...] | list[str]) -> dict[str, list[float]]:
     """A row of places along y, centred in front of the robot."""
     m = len(names)
     spacing = min(ROW_SPACING, ROW_SPAN / (m - 1)) if m > 1 else ROW_SPACING
-    return {name: [ROW_X, round((k - (m - 1) / 2) * spacing, 4), 0.0] for k, name in enumerate(names)}
+    return {
+        name: [ROW_X, round((k - (m - 1) / 2) * spacing, 4), 0.0] for k, name in enumerate(names)
+    }
 
 
 def layout_for(world: World, cell: CellFile) -> dict[str, Any]:
@@ -48,16 +51,31 @@ def layout_for(world: World, cell: CellFile) -> dict[str, Any]:
 def scene(world: World, cell: CellFile) -> dict[str, Any]:
     """Everything the twin's page draws that does not change during a run."""
     layout = layout_for(world, cell)
-    keys = ("block_height", "block_width", "approach_height", "tool_orientation", "speed",
-            "approach_speed", "suction_seconds")
+    keys = (
+        "block_height",
+        "block_width",
+        "approach_height",
+        "tool_orientation",
+        "speed",
+        "approach_speed",
+        "suction_seconds",
+    )
     return {
-        "places": [{"name": p, "number": k + 1, "position": layout["places"][p]}
-                   for k, p in enumerate(world.places)],
+        "places": [
+            {"name": p, "number": k + 1, "position": layout["places"][p]}
+            for k, p in enumerate(world.places)
+        ],
         **{key: layout[key] for key in keys},
         "layout": "cell file" if cell.layout else "default",
-        "robot": {"model": "UR3e", "d": list(kinematics.D), "a": list(kinematics.A),
-                  "alpha": list(kinematics.ALPHA), "tool": kinematics.TOOL,
-                  "rest": list(kinematics.REST), "home": list(HOME)},
+        "robot": {
+            "model": "UR3e",
+            "d": list(kinematics.D),
+            "a": list(kinematics.A),
+            "alpha": list(kinematics.ALPHA),
+            "tool": kinematics.TOOL,
+            "rest": list(kinematics.REST),
+            "home": list(HOME),
+        },
     }
 
 

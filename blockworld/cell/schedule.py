@@ -6,45 +6,58 @@ before; parallel ones (`makespan`) wait only for the earlier steps that read or 
 common S(x) entry: moves that share none commute, so any order that honours these waits is
 a valid plan (see `hrc.makespan`). The clock never starts a step.
 """
+
 from __future__ import annotations
 
+from dataclasses import dataclass, field
 from typing import Any, TypedDict
 
-from dataclasses import dataclass, field
-
-from ..task.ground import Task
 from ..hrc.actions import Assembly, AssemblyAction, assembly, base
 from ..hrc.assign import Allocation
 from ..hrc.cellfile import CellFile
 from ..hrc.instructions import instruction
 from ..hrc.report import run_policy
 from ..hrc.timeline import Timeline, execute
-from ..task.plan import Plan
 from ..pddl.model import PlanStep
+from ..task.ground import Task
+from ..task.plan import Plan
 from ..task.world import State, World
 from .robots.base import RobotMove
 
-
 # A step as the doors show it (GET /api/state's `steps`; "from" is a keyword, hence this form)
-StepView = TypedDict("StepView", {
-    "index": int, "agent": str, "block": str, "from": str, "to": str, "kind": str, "text": str,
-    "status": str, "planned_start": float, "planned_end": float, "started": float | None,
-    "ended": float | None, "placed": bool})
+StepView = TypedDict(
+    "StepView",
+    {
+        "index": int,
+        "agent": str,
+        "block": str,
+        "from": str,
+        "to": str,
+        "kind": str,
+        "text": str,
+        "status": str,
+        "planned_start": float,
+        "planned_end": float,
+        "started": float | None,
+        "ended": float | None,
+        "placed": bool,
+    },
+)
 
 
 @dataclass
 class Step:
-    index: int                    # 1-based, execution order
-    agent: str                    # "human" | "robot"
+    index: int  # 1-based, execution order
+    agent: str  # "human" | "robot"
     action: AssemblyAction
     text: str
-    planned_start: float          # seconds, as scheduled
+    planned_start: float  # seconds, as scheduled
     planned_end: float
     waits_for: tuple[int, ...]
-    status: str = "waiting"       # waiting | active | done | failed
+    status: str = "waiting"  # waiting | active | done | failed
     started: float | None = None  # cell seconds, when dispatched
     ended: float | None = None
-    placed: bool = False          # the twin shows an operator step's block put as instructed
+    placed: bool = False  # the twin shows an operator step's block put as instructed
 
     @property
     def planned(self) -> float:
@@ -52,10 +65,21 @@ class Step:
 
     def as_json(self) -> StepView:
         a = self.action
-        return {"index": self.index, "agent": self.agent, "block": a.block, "from": a.source,
-                "to": a.target, "kind": a.kind, "text": self.text, "status": self.status,
-                "planned_start": self.planned_start, "planned_end": self.planned_end,
-                "started": self.started, "ended": self.ended, "placed": self.placed}
+        return {
+            "index": self.index,
+            "agent": self.agent,
+            "block": a.block,
+            "from": a.source,
+            "to": a.target,
+            "kind": a.kind,
+            "text": self.text,
+            "status": self.status,
+            "planned_start": self.planned_start,
+            "planned_end": self.planned_end,
+            "started": self.started,
+            "ended": self.ended,
+            "placed": self.placed,
+        }
 
 
 @dataclass
@@ -76,13 +100,22 @@ class Schedule:
     def record(self) -> dict[str, Any]:
         """What the log keeps to rebuild this schedule exactly (no planner, no solver), and the
         planned steps for `bwplan report`."""
-        return {"plan": [list(s.args) for s in self.assembly.plan.steps],
-                "human": list(self.assignment.human),
-                "starts": None if self.assignment.starts is None else list(self.assignment.starts),
-                "policy": self.assignment.policy, "schedule": self.assignment.status,
-                "makespan": self.makespan,
-                "steps": [{k: v for k, v in s.as_json().items() if k not in ("status", "started", "ended", "placed")}
-                          for s in self.steps]}
+        return {
+            "plan": [list(s.args) for s in self.assembly.plan.steps],
+            "human": list(self.assignment.human),
+            "starts": None if self.assignment.starts is None else list(self.assignment.starts),
+            "policy": self.assignment.policy,
+            "schedule": self.assignment.status,
+            "makespan": self.makespan,
+            "steps": [
+                {
+                    k: v
+                    for k, v in s.as_json().items()
+                    if k not in ("status", "started", "ended", "placed")
+                }
+                for s in self.steps
+            ],
+        }
 
 
 def _steps(outcome_assembly: Assembly, assignment: Allocation, timeline: Timeline) -> list[Step]:
@@ -94,17 +127,30 @@ def _steps(outcome_assembly: Assembly, assignment: Allocation, timeline: Timelin
             waits: tuple[int, ...] = (k,) if k else ()
         else:
             waits = tuple(j + 1 for j in range(k) if touches[j] & touches[k])
-        steps.append(Step(k + 1, entry.agent, entry.action,
-                          instruction(world, entry.action, entry.agent),
-                          entry.start / 1000, entry.end / 1000, waits))
+        steps.append(
+            Step(
+                k + 1,
+                entry.agent,
+                entry.action,
+                instruction(world, entry.action, entry.agent),
+                entry.start / 1000,
+                entry.end / 1000,
+                waits,
+            )
+        )
     return steps
 
 
 def plan_schedule(task: Task, plan: Plan, policy: str, cell: CellFile, version: int) -> Schedule:
     """Assign a fresh plan with the policy (its timeline checked) and make the steps."""
     outcome = run_policy(task, plan, policy, cell)
-    return Schedule(version, outcome.assembly, outcome.assignment, outcome.timeline,
-                    _steps(outcome.assembly, outcome.assignment, outcome.timeline))
+    return Schedule(
+        version,
+        outcome.assembly,
+        outcome.assignment,
+        outcome.timeline,
+        _steps(outcome.assembly, outcome.assignment, outcome.timeline),
+    )
 
 
 def rebuild_schedule(task: Task, record: dict[str, Any], cell: CellFile, version: int) -> Schedule:
@@ -112,8 +158,12 @@ def rebuild_schedule(task: Task, record: dict[str, Any], cell: CellFile, version
     plan = Plan(tuple(PlanStep("move", tuple(args)) for args in record["plan"]))
     work = assembly(task, plan, cell)
     starts = record["starts"]
-    assignment = Allocation(record["policy"], tuple(record["human"]),
-                            None if starts is None else tuple(starts), record.get("schedule", ""))
+    assignment = Allocation(
+        record["policy"],
+        tuple(record["human"]),
+        None if starts is None else tuple(starts),
+        record.get("schedule", ""),
+    )
     timeline = execute(work, assignment).check()
     return Schedule(version, work, assignment, timeline, _steps(work, assignment, timeline))
 
@@ -130,7 +180,14 @@ def robot_move(world: World, state: State, step: Step, seconds: float) -> RobotM
     """The geometry a driver needs for `step`, taken in `state` (before the move)."""
     x, y, z = step.action.move
     names = world.locations
-    return RobotMove(step.index, step.action.block, step.action.source, step.action.target,
-                     names[base(world, state, y)], _level(world, state, y),
-                     names[base(world, state, z)], _level(world, state, z),
-                     seconds)
+    return RobotMove(
+        step.index,
+        step.action.block,
+        step.action.source,
+        step.action.target,
+        names[base(world, state, y)],
+        _level(world, state, y),
+        names[base(world, state, z)],
+        _level(world, state, z),
+        seconds,
+    )

@@ -4,13 +4,14 @@ An observed state comes from a door (the operator, a camera, the digital twin); 
 here, in one place, before the executive believes it. A Task from it has the observed facts
 as its init, so planning, the timeline and the independent validator all start from it.
 """
+
 from __future__ import annotations
 
 from dataclasses import replace
 
 from ..errors import StateError
-from ..task.ground import Task, ground
 from ..pddl.model import Atom
+from ..task.ground import Task, ground
 from ..task.world import State, World
 from .errors import BadRequest, NotPhysical
 
@@ -22,8 +23,10 @@ def entries_from(world: World, B: object, P: object) -> list[int]:
         if not isinstance(vector, list):
             raise BadRequest(f"{name} must be a list of {size} integers")
         if len(vector) != size:
-            raise BadRequest(f"{name} must have {size} entries (one per "
-                             f"{'block' if name == 'B' else 'place'}), got {len(vector)}")
+            raise BadRequest(
+                f"{name} must have {size} entries (one per "
+                f"{'block' if name == 'B' else 'place'}), got {len(vector)}"
+            )
         for k, value in enumerate(vector):
             if isinstance(value, bool) or not isinstance(value, int):
                 raise BadRequest(f"{name}[{k}] must be an integer, got {value!r}")
@@ -77,11 +80,14 @@ def task_from(task: Task, state: State) -> Task:
 
 def vectors(world: World, state: State) -> tuple[list[int], list[int]]:
     entries = list(world.decode(state))
-    return entries[:world.n], entries[world.n:]
+    return entries[: world.n], entries[world.n :]
 
 
 def differences(world: World, seen: State, expected: State) -> list[str]:
     """Each block that stands elsewhere than expected: "block b6 is on p5, not on p4"."""
     names, now, then = world.locations, world.supports(seen), world.supports(expected)
-    return [f"block {world.blocks[b - 1]} is on {names[now[b]]}, not on {names[then[b]]}"
-            for b in range(1, world.n + 1) if now[b] != then[b]]
+    return [
+        f"block {world.blocks[b - 1]} is on {names[now[b]]}, not on {names[then[b]]}"
+        for b in range(1, world.n + 1)
+        if now[b] != then[b]
+    ]

@@ -5,23 +5,23 @@ and docs/opcua.md, so the names a twin author pairs are the names the server ser
 variables (and four Int32 arrays), because that is what twin tools pair with signals.
 Light on purpose: no asyncua here, so the export needs no OPC UA stack.
 """
+
 from __future__ import annotations
 
 from collections.abc import Sequence
-
 from dataclasses import dataclass
 
 NAMESPACE = "urn:bwplan:cell"
 PATH = "/bwplan/"
-ROOT = "Cell"              # under Objects
+ROOT = "Cell"  # under Objects
 INT32, DOUBLE, STRING, BOOLEAN = "Int32", "Double", "String", "Boolean"
 
 
 @dataclass(frozen=True)
 class Variable:
-    path: str              # relative to Objects/Cell, '/'-separated: "Step/Index"
-    type: str              # INT32, DOUBLE, STRING or BOOLEAN
-    array: bool = False    # a one-dimensional array of `type`
+    path: str  # relative to Objects/Cell, '/'-separated: "Step/Index"
+    type: str  # INT32, DOUBLE, STRING or BOOLEAN
+    array: bool = False  # a one-dimensional array of `type`
     writable: bool = False
     meaning: str = ""
 
@@ -34,7 +34,9 @@ class Variable:
 def variables(blocks: Sequence[str]) -> tuple[Variable, ...]:
     """Every variable served for a problem with these block names, in browse order."""
     found = [
-        Variable("Status", STRING, meaning="running, replanning, paused, completed, failed or stopped"),
+        Variable(
+            "Status", STRING, meaning="running, replanning, paused, completed, failed or stopped"
+        ),
         Variable("PlanVersion", INT32, meaning="1, then + 1 at each replan"),
         Variable("StepCount", INT32, meaning="steps of the current plan"),
         Variable("Makespan", DOUBLE, meaning="planned seconds of the current plan"),
@@ -63,10 +65,19 @@ def variables(blocks: Sequence[str]) -> tuple[Variable, ...]:
         Variable("Robot/Busy", BOOLEAN, meaning="the robot is moving"),
         Variable("Robot/Vacuum", BOOLEAN, meaning="the suction cup holds the block"),
         Variable("Ack/Done", INT32, writable=True, meaning="write a step's index when it is done"),
-        Variable("Ack/Problem", INT32, writable=True, meaning="write a step's index the operator cannot do"),
+        Variable(
+            "Ack/Problem",
+            INT32,
+            writable=True,
+            meaning="write a step's index the operator cannot do",
+        ),
         Variable("Observed/B", INT32, True, True, meaning="the B vector the twin sees"),
         Variable("Observed/P", INT32, True, True, meaning="the P vector the twin sees"),
-        Variable("Observed/Commit", BOOLEAN, writable=True,
-                 meaning="write true: compare Observed/B, Observed/P with the cell and replan"),
+        Variable(
+            "Observed/Commit",
+            BOOLEAN,
+            writable=True,
+            meaning="write true: compare Observed/B, Observed/P with the cell and replan",
+        ),
     ]
     return tuple(found)

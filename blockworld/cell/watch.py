@@ -6,18 +6,19 @@ which) is with the camera's last posted reading, or the executive's state before
 the door keeps no state of the cell of its own. A frame where something hides the towers
 yields no reading, and breaks the run of K.
 """
+
 from __future__ import annotations
 
 import asyncio
 import contextlib
 import time
-from collections.abc import AsyncIterator
-from typing import TYPE_CHECKING, Callable, Protocol
+from collections.abc import AsyncIterator, Callable
+from typing import TYPE_CHECKING, Protocol
 
 from ..errors import UsageError
+from ..hrc.cellfile import CellFile
 from ..observe.steady import Steady
 from ..registry.entries import OBSERVERS
-from ..hrc.cellfile import CellFile
 from ..task.world import State, World
 from .errors import CellError
 from .state import vectors
@@ -27,12 +28,13 @@ if TYPE_CHECKING:
     from .executive import Executive
     from .run import Door
 
-START_TIMEOUT = 30.0   # seconds --start-from waits for a steady reading
+START_TIMEOUT = 30.0  # seconds --start-from waits for a steady reading
 
 
 class Feed(Protocol):
     """What an observer's `open(source, world, cell)` gives (the camera's `Camera`)."""
-    steady_frames: int     # K: equal readings in a row before one counts
+
+    steady_frames: int  # K: equal readings in a row before one counts
 
     def look(self, last: State) -> Observation | None:
         """The next frame's observation (blocks until it comes); None when the source ends."""
@@ -44,8 +46,10 @@ def open_observer(spec: str, world: World, cell: CellFile) -> Feed:
     """`camera:SOURCE` -> the observer's open feed (UsageError, InputError before anything runs)."""
     name, sep, source = spec.partition(":")
     if not sep or not source:
-        raise UsageError(f"--observe {spec}: give OBSERVER:SOURCE, such as camera:0 (a device), "
-                         "camera:rtsp://HOST/stream or camera:FOLDER (frames read in name order)")
+        raise UsageError(
+            f"--observe {spec}: give OBSERVER:SOURCE, such as camera:0 (a device), "
+            "camera:rtsp://HOST/stream or camera:FOLDER (frames read in name order)"
+        )
     feed: Feed = OBSERVERS.get(name).open(source, world, cell)
     return feed
 
@@ -69,6 +73,7 @@ def door(feed: Feed, say: Callable[[str], None]) -> Door:
     """A door for `serve_and_run`: `door(executive, tasks)` is an async context manager whose
     watch runs as a task of `tasks` until the run ends or the source does (the run then goes
     on without it); leaving it stops the watch and closes the feed."""
+
     async def watch(executive: Executive) -> None:
         world, posted = executive.world, None
         steady = Steady(feed.steady_frames)
@@ -87,7 +92,7 @@ def door(feed: Feed, say: Callable[[str], None]) -> Door:
             try:
                 await executive.observe(b, p, by="camera", seen_at=max(0.0, seen_at))
                 posted = state
-            except CellError:          # replanning or ended: read it again K frames on
+            except CellError:  # replanning or ended: read it again K frames on
                 steady = Steady(feed.steady_frames)
 
     @contextlib.asynccontextmanager

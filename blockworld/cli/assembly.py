@@ -1,10 +1,10 @@
 """Commands for the human-robot cell: assign."""
-from __future__ import annotations
 
-from typing import TYPE_CHECKING
+from __future__ import annotations
 
 import json
 import sys
+from typing import TYPE_CHECKING
 
 import click
 
@@ -17,21 +17,47 @@ if TYPE_CHECKING:
     from ..task.plan import Plan
 
 
-@main.command("assign", epilog=EXIT_CODES, short_help="Assign a plan's moves to the operator and the robot.")
+@main.command(
+    "assign", epilog=EXIT_CODES, short_help="Assign a plan's moves to the operator and the robot."
+)
 @click.argument("problem", type=click.Path(dir_okay=False))
 @click.option("--domain", "domain_path", type=click.Path(dir_okay=False), help="Domain file.")
-@click.option("--plan", "plan_path", type=click.Path(dir_okay=False),
-              help="Assign this plan (a sas_plan file, validated first) instead of planning.")
-@click.option("--policy", help="Assign with this policy and print the instructions "
-              "(default: every policy side by side, as --compare).")
-@click.option("--compare", is_flag=True, help="Every policy side by side: total, makespan, "
-              "operator share, expected time with drops and mistakes (the default).")
+@click.option(
+    "--plan",
+    "plan_path",
+    type=click.Path(dir_okay=False),
+    help="Assign this plan (a sas_plan file, validated first) instead of planning.",
+)
+@click.option(
+    "--policy",
+    help="Assign with this policy and print the instructions "
+    "(default: every policy side by side, as --compare).",
+)
+@click.option(
+    "--compare",
+    is_flag=True,
+    help="Every policy side by side: total, makespan, "
+    "operator share, expected time with drops and mistakes (the default).",
+)
 @click.option("--cell", "cell_path", type=click.Path(dir_okay=False), help="Cell file (TOML).")
 @click.option("--json", "as_json", is_flag=True, help="Print one JSON object instead of text.")
-@click.option("--gantt", type=click.Path(dir_okay=False), help="With --policy: draw the timeline to FILE.png|svg.")
-def assign_command(problem: str, domain_path: str | None, plan_path: str | None, policy: str | None,
-                   compare: bool, cell_path: str | None, as_json: bool, gantt: str | None,
-                   planner: str, heuristic: str) -> None:
+@click.option(
+    "--gantt",
+    type=click.Path(dir_okay=False),
+    help="With --policy: draw the timeline to FILE.png|svg.",
+)
+def assign_command(
+    problem: str,
+    domain_path: str | None,
+    plan_path: str | None,
+    policy: str | None,
+    compare: bool,
+    cell_path: str | None,
+    as_json: bool,
+    gantt: str | None,
+    planner: str,
+    heuristic: str,
+) -> None:
     """Plan for PROBLEM (or take --plan FILE) and assign the moves to the operator and the
     robot: every policy side by side, or one with --policy.
 
@@ -60,8 +86,11 @@ def assign_command(problem: str, domain_path: str | None, plan_path: str | None,
     plan = _given_plan(task, plan_path) if plan_path else _planned(task, planner, heuristic)
     if not policy:
         rows = compare_policies(task, plan, cell)
-        click.echo(json.dumps({"cell": cell.source, "length": plan.cost, "policies": rows}) if as_json
-                   else "\n".join(compare_lines(rows, cell)))
+        click.echo(
+            json.dumps({"cell": cell.source, "length": plan.cost, "policies": rows})
+            if as_json
+            else "\n".join(compare_lines(rows, cell))
+        )
         return
     assignment = assign(task, plan, policy, cell, gantt=gantt)
     click.echo(json.dumps(assignment.as_json()) if as_json else assignment.text)

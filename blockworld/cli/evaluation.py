@@ -1,4 +1,5 @@
 """Commands that compare planners: bench, compare, planners."""
+
 from __future__ import annotations
 
 import json
@@ -13,32 +14,93 @@ from .group import EXIT_CODES, MAX_BLOCKS, FiniteRange, main
 
 @main.command(short_help="Benchmark planners, each run in its own process.", epilog=EXIT_CODES)
 @click.argument("paths", nargs=-1, type=click.Path())
-@click.option("--blocks", type=click.IntRange(min=1, max=MAX_BLOCKS), help="Random suite: blocks per problem.")
-@click.option("--places", type=click.IntRange(min=1, max=MAX_BLOCKS),
-              help="Random suite: places per problem (default: one per block); --ipc: places to convert to.")
-@click.option("--count", type=click.IntRange(min=1), default=10, show_default=True, help="Random suite: problems.")
+@click.option(
+    "--blocks", type=click.IntRange(min=1, max=MAX_BLOCKS), help="Random suite: blocks per problem."
+)
+@click.option(
+    "--places",
+    type=click.IntRange(min=1, max=MAX_BLOCKS),
+    help="Random suite: places per problem (default: one per block); --ipc: places to convert to.",
+)
+@click.option(
+    "--count",
+    type=click.IntRange(min=1),
+    default=10,
+    show_default=True,
+    help="Random suite: problems.",
+)
 @click.option("--seed", type=int, default=1, show_default=True, help="Random suite: first seed.")
-@click.option("--ipc", "ipc_paths", multiple=True, type=click.Path(),
-              help="IPC 4-operator blocks files or folders, converted (repeatable).")
-@click.option("--planners", default="astar", show_default=True,
-              help="Comma-separated planners, PLANNER or PLANNER/HEURISTIC (astar/paper, towers, up:fast-downward-opt).")
-@click.option("--heuristic", help="Heuristic for planners given without one (default: bwplan run's, deadlocks).")
-@click.option("--reference", default="up:fast-downward-opt", show_default=True,
-              help="Planner the others are compared with (run too if not listed); 'none' for no ratios.")
-@click.option("--timeout", type=FiniteRange(min=0, min_open=True), default=60, show_default=True,
-              help="Seconds per run.")
-@click.option("--jobs", type=click.IntRange(min=1), default=2, show_default=True, help="Runs at a time.")
-@click.option("--executor", type=click.Choice(["local", "dask"]), default="local", show_default=True,
-              help="Local processes, or a dask.distributed cluster (pip install 'bwplan[bench]').")
-@click.option("--scheduler", help="Dask scheduler address (default: a LocalCluster of --jobs workers).")
-@click.option("--out", "out_dir", type=click.Path(file_okay=False), help="Write runs.csv and bench.json here.")
-@click.option("--plot", "plot_path", type=click.Path(dir_okay=False),
-              help="Draw FILE.png or FILE.svg: problems solved against time (a cactus plot) and "
-                   "plan length against the optimum (or the bound where none is known).")
-def bench(paths: tuple[str, ...], blocks: int | None, places: int | None, count: int, seed: int,
-          ipc_paths: tuple[str, ...], planners: str, heuristic: str | None, reference: str,
-          timeout: float, jobs: int, executor: str, scheduler: str | None, out_dir: str | None,
-          plot_path: str | None) -> None:
+@click.option(
+    "--ipc",
+    "ipc_paths",
+    multiple=True,
+    type=click.Path(),
+    help="IPC 4-operator blocks files or folders, converted (repeatable).",
+)
+@click.option(
+    "--planners",
+    default="astar",
+    show_default=True,
+    help="Comma-separated planners, PLANNER or PLANNER/HEURISTIC "
+    "(astar/paper, towers, up:fast-downward-opt).",
+)
+@click.option(
+    "--heuristic",
+    help="Heuristic for planners given without one (default: bwplan run's, deadlocks).",
+)
+@click.option(
+    "--reference",
+    default="up:fast-downward-opt",
+    show_default=True,
+    help="Planner the others are compared with (run too if not listed); 'none' for no ratios.",
+)
+@click.option(
+    "--timeout",
+    type=FiniteRange(min=0, min_open=True),
+    default=60,
+    show_default=True,
+    help="Seconds per run.",
+)
+@click.option(
+    "--jobs", type=click.IntRange(min=1), default=2, show_default=True, help="Runs at a time."
+)
+@click.option(
+    "--executor",
+    type=click.Choice(["local", "dask"]),
+    default="local",
+    show_default=True,
+    help="Local processes, or a dask.distributed cluster (pip install 'bwplan[bench]').",
+)
+@click.option(
+    "--scheduler", help="Dask scheduler address (default: a LocalCluster of --jobs workers)."
+)
+@click.option(
+    "--out", "out_dir", type=click.Path(file_okay=False), help="Write runs.csv and bench.json here."
+)
+@click.option(
+    "--plot",
+    "plot_path",
+    type=click.Path(dir_okay=False),
+    help="Draw FILE.png or FILE.svg: problems solved against time (a cactus plot) and "
+    "plan length against the optimum (or the bound where none is known).",
+)
+def bench(
+    paths: tuple[str, ...],
+    blocks: int | None,
+    places: int | None,
+    count: int,
+    seed: int,
+    ipc_paths: tuple[str, ...],
+    planners: str,
+    heuristic: str | None,
+    reference: str,
+    timeout: float,
+    jobs: int,
+    executor: str,
+    scheduler: str | None,
+    out_dir: str | None,
+    plot_path: str | None,
+) -> None:
     """Run a suite of problems through planners, each run in its own process, and compare.
 
     Suites (combine freely): PATHS (blockworld problem files or folders), --blocks with
@@ -54,8 +116,8 @@ def bench(paths: tuple[str, ...], blocks: int | None, places: int | None, count:
       bwplan bench problems --planners astar,towers --reference astar --plot bench.svg
     """
     from ..bench.plot import check_path
-    from ..bench.suite import folder_suite, ipc_suite, planner_labels, random_suite, run_suite
     from ..bench.report import format_runs, format_summary, summarize, write_outputs
+    from ..bench.suite import folder_suite, ipc_suite, planner_labels, random_suite, run_suite
 
     if plot_path:
         check_path(plot_path)  # a bad name must not cost the whole run
@@ -86,17 +148,29 @@ def bench(paths: tuple[str, ...], blocks: int | None, places: int | None, count:
     click.echo()
     click.echo(format_summary(summary))
     if out_dir:
-        config = {"problems": len(suite), "planners": labels, "reference": yardstick,
-                  "timeout": timeout, "jobs": jobs, "executor": executor}
+        config = {
+            "problems": len(suite),
+            "planners": labels,
+            "reference": yardstick,
+            "timeout": timeout,
+            "jobs": jobs,
+            "executor": executor,
+        }
         write_outputs(out_dir, records, summary, config)
     if plot_path:
         from ..bench.plot import draw
-        draw(records, labels, plot_path, f"bwplan bench: {len(suite)} problems, "
-             f"--timeout {timeout:g} s, --jobs {jobs}")
+
+        draw(
+            records,
+            labels,
+            plot_path,
+            f"bwplan bench: {len(suite)} problems, --timeout {timeout:g} s, --jobs {jobs}",
+        )
 
 
-@main.command("planners", short_help="List the installed planners and heuristics.",
-              epilog=EXIT_CODES)
+@main.command(
+    "planners", short_help="List the installed planners and heuristics.", epilog=EXIT_CODES
+)
 @click.option("--json", "as_json", is_flag=True, help="Print one JSON object instead of tables.")
 def planners_command(as_json: bool) -> None:
     """List every installed planner and heuristic: what each declares, its distribution, and
@@ -112,28 +186,55 @@ def planners_command(as_json: bool) -> None:
 
     found, heuristics = list_planners(), list_heuristics()
     if as_json:
-        click.echo(json.dumps({"planners": [p.as_json() for p in found],
-                               "heuristics": [h.as_json() for h in heuristics]}))
+        click.echo(
+            json.dumps(
+                {
+                    "planners": [p.as_json() for p in found],
+                    "heuristics": [h.as_json() for h in heuristics],
+                }
+            )
+        )
     else:
         click.echo(listing_tables(found, heuristics))
 
 
-@main.command("compare", short_help="Solve a problem with several planners side by side.", epilog="""\b
+@main.command(
+    "compare",
+    short_help="Solve a problem with several planners side by side.",
+    epilog="""\b
 Exit codes (compare):
   0   the table is printed and the optimal planners agree
   1   an optimal planner disagrees with another, or a plan is invalid (a bug somewhere)
   2   usage error (unknown planner or heuristic)
-  3   input error in the problem or domain file""")
+  3   input error in the problem or domain file""",
+)
 @click.argument("problem", type=click.Path(dir_okay=False))
-@click.option("--planners", "labels", default="astar,idastar,up:fast-downward-opt", show_default=True,
-              help="Comma-separated PLANNER or PLANNER/HEURISTIC (astar/paper, bfs, up:fast-downward).")
-@click.option("--heuristic", default=DEFAULT_HEURISTIC, show_default=True,
-              help="Heuristic for the planners named without one.")
+@click.option(
+    "--planners",
+    "labels",
+    default="astar,idastar,up:fast-downward-opt",
+    show_default=True,
+    help="Comma-separated PLANNER or PLANNER/HEURISTIC (astar/paper, bfs, up:fast-downward).",
+)
+@click.option(
+    "--heuristic",
+    default=DEFAULT_HEURISTIC,
+    show_default=True,
+    help="Heuristic for the planners named without one.",
+)
 @click.option("--domain", "domain_path", type=click.Path(dir_okay=False), help="Domain file.")
 @click.option("--timeout", type=FiniteRange(min=0, min_open=True), help="Seconds per planner.")
-@click.option("--json", "as_json", is_flag=True, help="Print a JSON list of rows instead of a table.")
-def compare_command(problem: str, labels: str, heuristic: str, domain_path: str | None,
-                    timeout: float | None, as_json: bool) -> None:
+@click.option(
+    "--json", "as_json", is_flag=True, help="Print a JSON list of rows instead of a table."
+)
+def compare_command(
+    problem: str,
+    labels: str,
+    heuristic: str,
+    domain_path: str | None,
+    timeout: float | None,
+    as_json: bool,
+) -> None:
     """Solve PROBLEM with several planners; print planner, status, length, expanded, seconds.
 
     Each plan is checked by bwplan's validator (column valid); planners that are optimal with

@@ -1,9 +1,9 @@
 """Commands that run the plan in the cell: execute, report."""
+
 from __future__ import annotations
 
-from typing import Callable
-
 import os
+from collections.abc import Callable
 
 import click
 
@@ -30,66 +30,170 @@ def _http(value: str) -> tuple[str, int]:
 @main.command(epilog=EXECUTE_EXITS)
 @click.argument("problem", type=click.Path(dir_okay=False))
 @click.option("--domain", "domain_path", type=click.Path(dir_okay=False), help="Domain file.")
-@click.option("--policy", default="trial1", show_default=True,
-              help="Assignment policy (trial1, trial2, human, robot, alternate, fastest, makespan).")
-@click.option("--cell", "cell_path", type=click.Path(dir_okay=False),
-              help="Cell file (TOML): durations, drop probabilities, constraints (default: Table II's means).")
+@click.option(
+    "--policy",
+    default="trial1",
+    show_default=True,
+    help="Assignment policy (trial1, trial2, human, robot, alternate, fastest, makespan).",
+)
+@click.option(
+    "--cell",
+    "cell_path",
+    type=click.Path(dir_okay=False),
+    help="Cell file (TOML): durations, drop probabilities, constraints "
+    "(default: Table II's means).",
+)
 @click.option("--planner", default="astar", show_default=True, help="Planner, also for replanning.")
-@click.option("--heuristic", default=DEFAULT_HEURISTIC, show_default=True, help="Heuristic, also for replanning.")
-@click.option("--robot", default="sim", show_default=True, help="Robot driver (entry-point group bwplan.robots).")
-@click.option("--robot-host", help="Address of a real robot's controller (for drivers that need one).")
-@click.option("--operator", type=click.Choice(["screen", "sim", "twin"]), default="screen", show_default=True,
-              help="screen: a person presses Done on the operator screen; sim: Done is pressed "
-                   "after the cell's human time / --speed; twin: a person moves the blocks in the "
-                   "digital twin (/twin, in a browser or a VR headset) and presses its button.")
-@click.option("--speed", type=FiniteRange(min=0, min_open=True), default=1.0, show_default=True,
-              help="Simulated durations (sim robot, sim operator) are divided by this.")
+@click.option(
+    "--heuristic",
+    default=DEFAULT_HEURISTIC,
+    show_default=True,
+    help="Heuristic, also for replanning.",
+)
+@click.option(
+    "--robot",
+    default="sim",
+    show_default=True,
+    help="Robot driver (entry-point group bwplan.robots).",
+)
+@click.option(
+    "--robot-host", help="Address of a real robot's controller (for drivers that need one)."
+)
+@click.option(
+    "--operator",
+    type=click.Choice(["screen", "sim", "twin"]),
+    default="screen",
+    show_default=True,
+    help="screen: a person presses Done on the operator screen; sim: Done is pressed "
+    "after the cell's human time / --speed; twin: a person moves the blocks in the "
+    "digital twin (/twin, in a browser or a VR headset) and presses its button.",
+)
+@click.option(
+    "--speed",
+    type=FiniteRange(min=0, min_open=True),
+    default=1.0,
+    show_default=True,
+    help="Simulated durations (sim robot, sim operator) are divided by this.",
+)
 @click.option("--seed", type=int, help="Seed of the simulated robot's drops.")
-@click.option("--http", "http", default="127.0.0.1:8080", show_default=True,
-              help="Where the operator screen and the API listen; port 0 picks a free port.")
-@click.option("--token", envvar="BWPLAN_TOKEN", show_envvar=True,
-              help="API token (default: a random one, printed with the screen's address); required "
-                   "to bind a non-loopback address, then at least 128 bits. Prefer BWPLAN_TOKEN or "
-                   "--token-file: a command line is visible to every local user.")
-@click.option("--token-file", type=click.Path(dir_okay=False),
-              help="Read the API token from the first line of this file.")
-@click.option("--allow-host", "allow_hosts", multiple=True, metavar="NAME",
-              help="Also answer requests whose Host header is NAME (*.example.com: any name under "
-                   "it); repeatable. Default: localhost and the bound address only.")
-@click.option("--tls-cert", type=click.Path(dir_okay=False), help="Serve https with this certificate (PEM).")
-@click.option("--tls-key", type=click.Path(dir_okay=False), help="The private key of --tls-cert (PEM).")
-@click.option("--log", "log_path", type=click.Path(dir_okay=False),
-              help="Event log (JSON Lines; default PROBLEM-DATE-TIME.jsonl here). Never overwritten.")
-@click.option("--resume", is_flag=True, help="Continue the run of --log: its steps done stay done; "
-              "its settings are kept (an option that differs is an error, unless --override).")
-@click.option("--override", is_flag=True,
-              help="With --resume: use the planner, heuristic, policy, robot, speed or seed given "
-                   "instead of the log's (the change is logged).")
-@click.option("--exit-when-done", is_flag=True, help="Exit when the run ends (else the screen stays up).")
-@click.option("--opcua", help="Also serve the cell over OPC UA at opc.tcp://HOST:PORT/bwplan/ (the digital "
-              "twin's link; port 0 picks a free one). Anonymous on loopback only.")
+@click.option(
+    "--http",
+    "http",
+    default="127.0.0.1:8080",
+    show_default=True,
+    help="Where the operator screen and the API listen; port 0 picks a free port.",
+)
+@click.option(
+    "--token",
+    envvar="BWPLAN_TOKEN",
+    show_envvar=True,
+    help="API token (default: a random one, printed with the screen's address); required "
+    "to bind a non-loopback address, then at least 128 bits. Prefer BWPLAN_TOKEN or "
+    "--token-file: a command line is visible to every local user.",
+)
+@click.option(
+    "--token-file",
+    type=click.Path(dir_okay=False),
+    help="Read the API token from the first line of this file.",
+)
+@click.option(
+    "--allow-host",
+    "allow_hosts",
+    multiple=True,
+    metavar="NAME",
+    help="Also answer requests whose Host header is NAME (*.example.com: any name under "
+    "it); repeatable. Default: localhost and the bound address only.",
+)
+@click.option(
+    "--tls-cert", type=click.Path(dir_okay=False), help="Serve https with this certificate (PEM)."
+)
+@click.option(
+    "--tls-key", type=click.Path(dir_okay=False), help="The private key of --tls-cert (PEM)."
+)
+@click.option(
+    "--log",
+    "log_path",
+    type=click.Path(dir_okay=False),
+    help="Event log (JSON Lines; default PROBLEM-DATE-TIME.jsonl here). Never overwritten.",
+)
+@click.option(
+    "--resume",
+    is_flag=True,
+    help="Continue the run of --log: its steps done stay done; "
+    "its settings are kept (an option that differs is an error, unless --override).",
+)
+@click.option(
+    "--override",
+    is_flag=True,
+    help="With --resume: use the planner, heuristic, policy, robot, speed or seed given "
+    "instead of the log's (the change is logged).",
+)
+@click.option(
+    "--exit-when-done", is_flag=True, help="Exit when the run ends (else the screen stays up)."
+)
+@click.option(
+    "--opcua",
+    help="Also serve the cell over OPC UA at opc.tcp://HOST:PORT/bwplan/ (the digital "
+    "twin's link; port 0 picks a free one). Anonymous on loopback only.",
+)
 @click.option("--opcua-user", help="OPC UA user name (required, with the password, off loopback).")
-@click.option("--opcua-password", envvar="BWPLAN_OPCUA_PASSWORD",
-              help="OPC UA password (or the environment variable BWPLAN_OPCUA_PASSWORD).")
-@click.option("--observe", "observe", metavar="OBSERVER:SOURCE",
-              help="Watch the cell (entry-point group bwplan.observers): camera:0 (a device), "
-                   "camera:URL (a video stream), camera:FOLDER (frames in name order, at the cell "
-                   "file's [camera] fps). Needs a cell file with a [camera] table; a state read in "
-                   "steady_frames frames in a row that differs from the plan is replanned.")
-@click.option("--confirm", type=click.Choice(["camera"]),
-              help="A Done press counts only when the camera sees the step's expected state.")
-@click.option("--start-from", "start_from", type=click.Choice(["camera"]),
-              help="Take the initial state from the camera (checked against the problem's blocks), "
-                   "not from the problem file.")
+@click.option(
+    "--opcua-password",
+    envvar="BWPLAN_OPCUA_PASSWORD",
+    help="OPC UA password (or the environment variable BWPLAN_OPCUA_PASSWORD).",
+)
+@click.option(
+    "--observe",
+    "observe",
+    metavar="OBSERVER:SOURCE",
+    help="Watch the cell (entry-point group bwplan.observers): camera:0 (a device), "
+    "camera:URL (a video stream), camera:FOLDER (frames in name order, at the cell "
+    "file's [camera] fps). Needs a cell file with a [camera] table; a state read in "
+    "steady_frames frames in a row that differs from the plan is replanned.",
+)
+@click.option(
+    "--confirm",
+    type=click.Choice(["camera"]),
+    help="A Done press counts only when the camera sees the step's expected state.",
+)
+@click.option(
+    "--start-from",
+    "start_from",
+    type=click.Choice(["camera"]),
+    help="Take the initial state from the camera (checked against the problem's blocks), "
+    "not from the problem file.",
+)
 @click.pass_context
-def execute(ctx: click.Context, problem: str, domain_path: str | None, policy: str,
-            cell_path: str | None, planner: str, heuristic: str, robot: str,
-            robot_host: str | None, operator: str, speed: float, seed: int | None, http: str,
-            token: str | None, token_file: str | None, allow_hosts: tuple[str, ...],
-            tls_cert: str | None, tls_key: str | None, log_path: str | None, resume: bool,
-            override: bool, exit_when_done: bool, opcua: str | None, opcua_user: str | None,
-            opcua_password: str | None, observe: str | None, confirm: str | None,
-            start_from: str | None) -> None:
+def execute(
+    ctx: click.Context,
+    problem: str,
+    domain_path: str | None,
+    policy: str,
+    cell_path: str | None,
+    planner: str,
+    heuristic: str,
+    robot: str,
+    robot_host: str | None,
+    operator: str,
+    speed: float,
+    seed: int | None,
+    http: str,
+    token: str | None,
+    token_file: str | None,
+    allow_hosts: tuple[str, ...],
+    tls_cert: str | None,
+    tls_key: str | None,
+    log_path: str | None,
+    resume: bool,
+    override: bool,
+    exit_when_done: bool,
+    opcua: str | None,
+    opcua_user: str | None,
+    opcua_password: str | None,
+    observe: str | None,
+    confirm: str | None,
+    start_from: str | None,
+) -> None:
     """Run the plan in the cell: screen, robot, event log.
 
     Prints the plan, the assignment and the operator screen's address
@@ -105,9 +209,10 @@ def execute(ctx: click.Context, problem: str, domain_path: str | None, policy: s
       bwplan execute problems/experiment.pddl --operator twin --http 127.0.0.1:0  # serves until Ctrl-C
       bwplan execute problems/experiment.pddl --log run.jsonl --resume
       bwplan execute problems/experiment.pddl --opcua 127.0.0.1:0 --http 127.0.0.1:0  # serves until Ctrl-C
-    """
+    """  # noqa: E501
     from ..cell.http import Tls
-    from ..cell.run import Door, Options, execute as run_cell
+    from ..cell.run import Door, Options
+    from ..cell.run import execute as run_cell
     from ..errors import UsageError
 
     host, port = _http(http)
@@ -119,19 +224,48 @@ def execute(ctx: click.Context, problem: str, domain_path: str | None, policy: s
         if token is not None:
             raise UsageError("give the token once: --token (or BWPLAN_TOKEN) or --token-file")
         token = _read_token(token_file, warn)
-    elif token is not None and ctx.get_parameter_source("token") == click.core.ParameterSource.COMMANDLINE:
-        warn("--token on the command line is visible to every local user (ps); "
-             "prefer BWPLAN_TOKEN or --token-file")
+    elif (
+        token is not None
+        and ctx.get_parameter_source("token") == click.core.ParameterSource.COMMANDLINE
+    ):
+        warn(
+            "--token on the command line is visible to every local user (ps); "
+            "prefer BWPLAN_TOKEN or --token-file"
+        )
     if (tls_cert is None) != (tls_key is None):
         raise UsageError("--tls-cert and --tls-key go together")
-    given = frozenset(name for name in ("domain", "cell", "planner", "heuristic", "policy", "robot", "speed", "seed")
-                      if ctx.get_parameter_source({"domain": "domain_path", "cell": "cell_path"}.get(name, name))
-                      == click.core.ParameterSource.COMMANDLINE)
-    options = Options(problem, domain_path, planner, heuristic, policy, cell_path, robot, robot_host,
-                      operator, speed, seed, host, port, token, log_path, resume, exit_when_done,
-                      observe=observe, confirm=confirm, start_from=start_from,
-                      allow_hosts=tuple(allow_hosts), tls=Tls(tls_cert, tls_key) if tls_cert and tls_key else None,
-                      override=override, given=given)
+    given = frozenset(
+        name
+        for name in ("domain", "cell", "planner", "heuristic", "policy", "robot", "speed", "seed")
+        if ctx.get_parameter_source({"domain": "domain_path", "cell": "cell_path"}.get(name, name))
+        == click.core.ParameterSource.COMMANDLINE
+    )
+    options = Options(
+        problem,
+        domain_path,
+        planner,
+        heuristic,
+        policy,
+        cell_path,
+        robot,
+        robot_host,
+        operator,
+        speed,
+        seed,
+        host,
+        port,
+        token,
+        log_path,
+        resume,
+        exit_when_done,
+        observe=observe,
+        confirm=confirm,
+        start_from=start_from,
+        allow_hosts=tuple(allow_hosts),
+        tls=Tls(tls_cert, tls_key) if tls_cert and tls_key else None,
+        override=override,
+        given=given,
+    )
     doors: tuple[Door, ...] = ()
     if opcua:
         from ..cell.opcua import check_address, door
@@ -144,7 +278,9 @@ def execute(ctx: click.Context, problem: str, domain_path: str | None, policy: s
     raise SystemExit(code)
 
 
-MAX_TOKEN_BYTES = 64 * 2**10  # the largest token file read (a token is a line of tens of characters)
+MAX_TOKEN_BYTES = (
+    64 * 2**10
+)  # the largest token file read (a token is a line of tens of characters)
 
 
 def _read_token(path: str, warn: Callable[[str], None]) -> str:
@@ -161,7 +297,9 @@ def _read_token(path: str, warn: Callable[[str], None]) -> str:
     except OSError as err:
         raise InputError(f"cannot read the token: {err.strerror or err}", path) from None
     # the first line as a text-mode readline() gives it: \n, \r\n or \r ends it
-    token = decode_utf8(data, path).replace("\r\n", "\n").replace("\r", "\n").split("\n", 1)[0].strip()
+    token = (
+        decode_utf8(data, path).replace("\r\n", "\n").replace("\r", "\n").split("\n", 1)[0].strip()
+    )
     if mode & (stat.S_IRGRP | stat.S_IROTH):
         warn(f"{path}: the token file is readable by other users (chmod 600 {path})")
     return token
@@ -169,8 +307,12 @@ def _read_token(path: str, warn: Callable[[str], None]) -> str:
 
 @main.command(epilog=EXIT_CODES)
 @click.argument("log", type=click.Path(dir_okay=False))
-@click.option("--fit-cell", "fit", type=click.Path(dir_okay=False),
-              help="Write a cell file with the measured mean times per agent and action kind.")
+@click.option(
+    "--fit-cell",
+    "fit",
+    type=click.Path(dir_okay=False),
+    help="Write a cell file with the measured mean times per agent and action kind.",
+)
 @click.option("--force", is_flag=True, help="Let --fit-cell overwrite an existing file.")
 def report(log: str, fit: str | None, force: bool) -> None:
     """Planned against measured times of a cell run's log.
@@ -184,8 +326,8 @@ def report(log: str, fit: str | None, force: bool) -> None:
     """
     from ..cell.log import read_events
     from ..cell.report import analyse, fit_cell, report_lines
-    from ..hrc.report import load_cell
     from ..errors import UsageError
+    from ..hrc.report import load_cell
     from ..storage.files import write_atomic
 
     if fit and os.path.exists(fit) and not force:

@@ -1,7 +1,9 @@
 """Commands that export a planned run for the digital twin: export urscript, export vc."""
+
 from __future__ import annotations
 
-from typing import TYPE_CHECKING, Callable, TypeVar
+from collections.abc import Callable
+from typing import TYPE_CHECKING, TypeVar
 
 import click
 
@@ -29,23 +31,49 @@ def export() -> None:
 
 
 def _options(command: Command) -> Command:
-    for option in reversed([
-        click.argument("problem", type=click.Path(dir_okay=False)),
-        click.option("--domain", "domain_path", type=click.Path(dir_okay=False), help="Domain file."),
-        click.option("--policy", default="trial1", show_default=True, help="Assignment policy (see `bwplan assign --compare`)."),
-        click.option("--cell", "cell_path", type=click.Path(dir_okay=False), help="Cell file (TOML)."),
-        click.option("--planner", default=DEFAULT_PLANNER, show_default=True, help="Planner name."),
-        click.option("--heuristic", default=DEFAULT_HEURISTIC, show_default=True, help="Heuristic name."),
-        click.option("-o", "--output", type=click.Path(dir_okay=False), help="Write here instead of stdout."),
-    ]):
+    for option in reversed(
+        [
+            click.argument("problem", type=click.Path(dir_okay=False)),
+            click.option(
+                "--domain", "domain_path", type=click.Path(dir_okay=False), help="Domain file."
+            ),
+            click.option(
+                "--policy",
+                default="trial1",
+                show_default=True,
+                help="Assignment policy (see `bwplan assign --compare`).",
+            ),
+            click.option(
+                "--cell", "cell_path", type=click.Path(dir_okay=False), help="Cell file (TOML)."
+            ),
+            click.option(
+                "--planner", default=DEFAULT_PLANNER, show_default=True, help="Planner name."
+            ),
+            click.option(
+                "--heuristic", default=DEFAULT_HEURISTIC, show_default=True, help="Heuristic name."
+            ),
+            click.option(
+                "-o",
+                "--output",
+                type=click.Path(dir_okay=False),
+                help="Write here instead of stdout.",
+            ),
+        ]
+    ):
         command = option(command)
     return command
 
 
-def _schedule(problem: str, domain_path: str | None, policy: str, cell_path: str | None, planner: str,
-              heuristic: str) -> tuple[CellFile, Schedule]:
-    from ..cell.planning import schedule_for
+def _schedule(
+    problem: str,
+    domain_path: str | None,
+    policy: str,
+    cell_path: str | None,
+    planner: str,
+    heuristic: str,
+) -> tuple[CellFile, Schedule]:
     from ..api import load
+    from ..cell.planning import schedule_for
 
     task = load(problem, domain_path)
     echo_warnings(task.warnings)
@@ -56,6 +84,7 @@ def _schedule(problem: str, domain_path: str | None, policy: str, cell_path: str
 def _emit(text: str, output: str | None) -> None:
     if output:
         from ..storage.files import write_atomic
+
         write_atomic(output, text)
     else:
         click.echo(text, nl=False)
@@ -63,18 +92,26 @@ def _emit(text: str, output: str | None) -> None:
 
 @export.command(epilog=EXIT_CODES)
 @_options
-def urscript(problem: str, domain_path: str | None, policy: str, cell_path: str | None, planner: str,
-             heuristic: str, output: str | None) -> None:
+def urscript(
+    problem: str,
+    domain_path: str | None,
+    policy: str,
+    cell_path: str | None,
+    planner: str,
+    heuristic: str,
+    output: str | None,
+) -> None:
     """The robot's part as one URScript program.
 
-    For the teach pendant, URSim or the controller's port 30002. The poses come from the cell file's [layout] table; wherever the robot must wait for the
-    operator, the program waits for the operator's button on a digital input.
+    For the teach pendant, URSim or the controller's port 30002. The poses come from the cell
+    file's [layout] table; wherever the robot must wait for the operator, the program waits for
+    the operator's button on a digital input.
 
     \b
     Examples:
       bwplan export urscript problems/experiment.pddl --cell cells/ur3e.toml
       bwplan export urscript problems/experiment.pddl --policy makespan --cell cells/ur3e.toml -o plan.script
-    """
+    """  # noqa: E501
     from pathlib import Path
 
     from ..cell.export.urscript import program
@@ -85,14 +122,28 @@ def urscript(problem: str, domain_path: str | None, policy: str, cell_path: str 
 
 @export.command(epilog=EXIT_CODES)
 @_options
-@click.option("--opcua", "address", default="127.0.0.1:4840", show_default=True,
-              help="HOST:PORT of `bwplan execute --opcua`, written into the script's endpoint.")
-def vc(problem: str, domain_path: str | None, policy: str, cell_path: str | None, planner: str,
-       heuristic: str, output: str | None, address: str) -> None:
+@click.option(
+    "--opcua",
+    "address",
+    default="127.0.0.1:4840",
+    show_default=True,
+    help="HOST:PORT of `bwplan execute --opcua`, written into the script's endpoint.",
+)
+def vc(
+    problem: str,
+    domain_path: str | None,
+    policy: str,
+    cell_path: str | None,
+    planner: str,
+    heuristic: str,
+    output: str | None,
+    address: str,
+) -> None:
     """A Python 2.7 script for Visual Components.
 
-    For a Python Script behaviour (Python 2.7, as the paper used). It holds the initial and goal B and P vectors, the colours, the plan, the assignment, the
-    steps and the OPC UA variable names that `bwplan execute --opcua` serves.
+    For a Python Script behaviour (Python 2.7, as the paper used). It holds the initial and goal
+    B and P vectors, the colours, the plan, the assignment, the steps and the OPC UA variable
+    names that `bwplan execute --opcua` serves.
 
     \b
     Examples:

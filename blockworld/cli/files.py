@@ -1,4 +1,5 @@
 """Commands that write problem files: fmt, import-ipc, generate."""
+
 from __future__ import annotations
 
 import click
@@ -8,9 +9,15 @@ from .group import EXIT_CODES, MAX_BLOCKS, STRICT_HELP, echo_warnings, main
 
 @main.command(short_help="Print a PDDL file in canonical form.", epilog=EXIT_CODES)
 @click.argument("file", type=click.Path(dir_okay=False))
-@click.option("--in-place", is_flag=True, help="Rewrite FILE (through a temporary file) instead of printing.")
-@click.option("--domain", "domain_path", type=click.Path(dir_okay=False),
-              help="Domain of a problem FILE (found as `bwplan run` finds it by default).")
+@click.option(
+    "--in-place", is_flag=True, help="Rewrite FILE (through a temporary file) instead of printing."
+)
+@click.option(
+    "--domain",
+    "domain_path",
+    type=click.Path(dir_okay=False),
+    help="Domain of a problem FILE (found as `bwplan run` finds it by default).",
+)
 @click.option("--strict", is_flag=True, help=STRICT_HELP)
 def fmt(file: str, in_place: bool, domain_path: str | None, strict: bool) -> None:
     """Print FILE, a domain or a problem, as canonical PDDL (checked first).
@@ -24,8 +31,8 @@ def fmt(file: str, in_place: bool, domain_path: str | None, strict: bool) -> Non
       bwplan fmt problems/paper-example.pddl
       cp problems/paper-example.pddl mine.pddl && bwplan fmt mine.pddl --in-place
     """
-    from ..storage.files import write_atomic
     from ..pddl.write import write_pddl
+    from ..storage.files import write_atomic
     from ..task.load import read_checked
 
     model, warnings = read_checked(file, domain_path, strict)
@@ -37,10 +44,18 @@ def fmt(file: str, in_place: bool, domain_path: str | None, strict: bool) -> Non
         click.echo(text, nl=False)
 
 
-@main.command("import-ipc", short_help="Convert an IPC blocks problem into this domain.", epilog=EXIT_CODES)
+@main.command(
+    "import-ipc", short_help="Convert an IPC blocks problem into this domain.", epilog=EXIT_CODES
+)
 @click.argument("file", type=click.Path(dir_okay=False))
-@click.option("--places", type=click.IntRange(min=1, max=MAX_BLOCKS), help="Number of places (default: one per block).")
-@click.option("-o", "--output", type=click.Path(dir_okay=False), help="Write here instead of stdout.")
+@click.option(
+    "--places",
+    type=click.IntRange(min=1, max=MAX_BLOCKS),
+    help="Number of places (default: one per block).",
+)
+@click.option(
+    "-o", "--output", type=click.Path(dir_okay=False), help="Write here instead of stdout."
+)
 def import_ipc(file: str, places: int | None, output: str | None) -> None:
     """Convert an IPC 4-operator blocks problem FILE into the blockworld domain.
 
@@ -75,12 +90,29 @@ alike). The goal is a second, independent draw of the same kind; with --partial 
 uniformly random colour of nine. The same arguments always write the same text."""
 
 
-@main.command(short_help="Write a random blockworld problem.", epilog=GENERATE_DISTRIBUTION + "\n\n" + EXIT_CODES)
-@click.option("--blocks", "-n", type=click.IntRange(min=1, max=MAX_BLOCKS), required=True, help="Number of blocks N.")
-@click.option("--places", "-m", type=click.IntRange(min=1, max=MAX_BLOCKS), required=True, help="Number of places M.")
+@main.command(
+    short_help="Write a random blockworld problem.",
+    epilog=GENERATE_DISTRIBUTION + "\n\n" + EXIT_CODES,
+)
+@click.option(
+    "--blocks",
+    "-n",
+    type=click.IntRange(min=1, max=MAX_BLOCKS),
+    required=True,
+    help="Number of blocks N.",
+)
+@click.option(
+    "--places",
+    "-m",
+    type=click.IntRange(min=1, max=MAX_BLOCKS),
+    required=True,
+    help="Number of places M.",
+)
 @click.option("--seed", type=int, default=0, show_default=True, help="Random seed.")
 @click.option("--partial", is_flag=True, help="Keep each goal fact with probability 1/2.")
-@click.option("-o", "--output", type=click.Path(dir_okay=False), help="Write here instead of stdout.")
+@click.option(
+    "-o", "--output", type=click.Path(dir_okay=False), help="Write here instead of stdout."
+)
 def generate(blocks: int, places: int, seed: int, partial: bool, output: str | None) -> None:
     """Write a random blockworld problem (see the distribution below).
 

@@ -1,12 +1,13 @@
 """The click group `bwplan`, its exit codes, and what the command modules share."""
-from __future__ import annotations
 
-from typing import TYPE_CHECKING, Any, Iterable
+from __future__ import annotations
 
 import math
 import os
 import sys
 import traceback
+from collections.abc import Iterable
+from typing import TYPE_CHECKING, Any
 
 import click
 
@@ -32,8 +33,12 @@ Exit codes:
 # task.world.MAX_BLOCKS, not imported from there: the CLI starts without the task model
 MAX_BLOCKS = 65_535
 
-STATUS_EXIT = {"solved": ExitCode.SOLVED, "unsolvable": ExitCode.UNSOLVABLE,
-               "timeout": ExitCode.LIMIT, "limit": ExitCode.LIMIT}
+STATUS_EXIT = {
+    "solved": ExitCode.SOLVED,
+    "unsolvable": ExitCode.UNSOLVABLE,
+    "timeout": ExitCode.LIMIT,
+    "limit": ExitCode.LIMIT,
+}
 
 
 class _Group(click.Group):
@@ -71,14 +76,18 @@ class _Group(click.Group):
         except Exception as err:  # a bug: say so briefly, the traceback only with --debug
             if debug:
                 traceback.print_exc()
-            click.echo(f"bwplan: internal error: {type(err).__name__}: {err}\n"
-                       "This is a bug in bwplan; please report it with the input and the "
-                       "command (run again with --debug for the traceback).", err=True)
+            click.echo(
+                f"bwplan: internal error: {type(err).__name__}: {err}\n"
+                "This is a bug in bwplan; please report it with the input and the "
+                "command (run again with --debug for the traceback).",
+                err=True,
+            )
             ctx.exit(ExitCode.INTERNAL)
 
 
-@click.group(cls=_Group, epilog=EXIT_CODES,
-             context_settings={"help_option_names": ["-h", "--help"]})
+@click.group(
+    cls=_Group, epilog=EXIT_CODES, context_settings={"help_option_names": ["-h", "--help"]}
+)
 @click.option("--debug", is_flag=True, help="Show the traceback of internal errors.")
 @click.version_option(package_name="bwplan")
 def main(debug: bool) -> None:
@@ -105,8 +114,10 @@ class FiniteRange(click.FloatRange):
         return super().convert(number, param, ctx)
 
 
-STRICT_HELP = ("Make what is read with a warning an error: a feature used without its "
-               ":requirements declared, a type listed twice, a repeated predicate parameter name.")
+STRICT_HELP = (
+    "Make what is read with a warning an error: a feature used without its "
+    ":requirements declared, a type listed twice, a repeated predicate parameter name."
+)
 
 
 def echo_warnings(warnings: Iterable[InputWarning]) -> None:
@@ -122,10 +133,13 @@ def states_json(task: Task) -> dict[str, Any]:
     world, initial, goal = task.vectors()
     entries = list(world.decode(initial))  # not world.vectors: numpy is slow to import
     bg, pg = goal.vectors(world)
-    return {"initial": {"B": entries[:world.n], "P": entries[world.n:]},
-            "goal": {"B": bg, "P": pg}}
+    return {
+        "initial": {"B": entries[: world.n], "P": entries[world.n :]},
+        "goal": {"B": bg, "P": pg},
+    }
 
 
 def load_cell_file(path: str | None) -> CellFile:
     from ..hrc.report import load_cell
+
     return load_cell(path)

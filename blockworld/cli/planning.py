@@ -1,72 +1,160 @@
 """Planning commands: run, tree, validate."""
-from __future__ import annotations
 
-from typing import TYPE_CHECKING
+from __future__ import annotations
 
 import json
 import sys
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import click
 
 from ..errors import ExitCode, UsageError
 from ..registry.entries import DEFAULT_HEURISTIC
 from ..tree.table import TABLE_FORMATS
-from .group import (EXIT_CODES, STATUS_EXIT, STRICT_HELP, FiniteRange, echo_warnings, load_cell_file,
-                    main, states_json, vector_text)
+from .group import (
+    EXIT_CODES,
+    STATUS_EXIT,
+    STRICT_HELP,
+    FiniteRange,
+    echo_warnings,
+    load_cell_file,
+    main,
+    states_json,
+    vector_text,
+)
 
 if TYPE_CHECKING:  # annotations only: `bwplan --help` starts without the task model
     from ..results import Result
-    from ..tree import TreeRecorder
     from ..search import Limits
     from ..task.ground import Task
+    from ..tree import TreeRecorder
 
 
 @main.command(short_help="Plan for PROBLEM and print the plan.", epilog=EXIT_CODES)
 @click.argument("problem", type=click.Path(dir_okay=False))
-@click.option("--domain", "domain_path", type=click.Path(dir_okay=False),
-              help="Domain file (default: domain.pddl beside the problem, else the built-in blockworld).")
-@click.option("--planner", default="astar", show_default=True, help="Planner name (see `bwplan planners`).")
-@click.option("--heuristic", default=DEFAULT_HEURISTIC, show_default=True,
-              help="Heuristic name: 'deadlocks' is the strongest admissible one (blocks not in "
-                   "position + deadlocks; the fastest optimal search); 'paper' is the paper's eq. 7 "
-                   "as written (admissible; Table I, Fig. 3); 'paper-printed' is eq. 7 without its "
-                   "1/2, as the paper prints it (overestimates: plans may not be optimal).")
-@click.option("--weight", type=FiniteRange(min=1), help="Weight W of --planner wastar, f = g + W*h (default 2).")
-@click.option("--anytime", is_flag=True,
-              help="A plan at once, then a search for a shorter one: at --timeout, the best plan "
-                   "found and a proven lower bound on the optimum ('length L, optimum >= LB'; "
-                   "JSON lower_bound, optimal). Same as --planner anytime.")
+@click.option(
+    "--domain",
+    "domain_path",
+    type=click.Path(dir_okay=False),
+    help="Domain file (default: domain.pddl beside the problem, else the built-in blockworld).",
+)
+@click.option(
+    "--planner", default="astar", show_default=True, help="Planner name (see `bwplan planners`)."
+)
+@click.option(
+    "--heuristic",
+    default=DEFAULT_HEURISTIC,
+    show_default=True,
+    help="Heuristic name: 'deadlocks' is the strongest admissible one (blocks not in "
+    "position + deadlocks; the fastest optimal search); 'paper' is the paper's eq. 7 "
+    "as written (admissible; Table I, Fig. 3); 'paper-printed' is eq. 7 without its "
+    "1/2, as the paper prints it (overestimates: plans may not be optimal).",
+)
+@click.option(
+    "--weight",
+    type=FiniteRange(min=1),
+    help="Weight W of --planner wastar, f = g + W*h (default 2).",
+)
+@click.option(
+    "--anytime",
+    is_flag=True,
+    help="A plan at once, then a search for a shorter one: at --timeout, the best plan "
+    "found and a proven lower bound on the optimum ('length L, optimum >= LB'; "
+    "JSON lower_bound, optimal). Same as --planner anytime.",
+)
 @click.option("--json", "as_json", is_flag=True, help="Print one JSON object instead of text.")
-@click.option("--plan-file", type=click.Path(dir_okay=False), help="Write the plan as a sas_plan file.")
-@click.option("--max-expansions", type=click.IntRange(min=1), help="Stop after N expansions (status limit).")
-@click.option("--timeout", type=FiniteRange(min=0, min_open=True), help="Stop after SECONDS (status timeout).")
-@click.option("--max-memory", type=FiniteRange(min=1), help="Stop when the process uses MB of memory.")
-@click.option("--tree", "tree_file", type=click.Path(dir_okay=False),
-              help="Write the search tree to FILE; the extension picks the format: .graphml, .gexf, "
-                   ".json (node-link), .dot, a Fig. 3-like picture .svg / .png, or .html: one "
-                   "self-contained page to explore it in a browser (zoom, details, replay).")
-@click.option("--tree-depth", type=click.IntRange(min=0), help="Levels below the root kept in the tree file (default: all).")
-@click.option("--table", "show_table", is_flag=True, help="Print Table I: the root and its children, with g, h, f (the paper's printed "
-                   "h values need --heuristic paper-printed, which overestimates).")
-@click.option("--table-depth", type=click.IntRange(min=0), default=1, show_default=True,
-              help="Levels below the root shown by --table.")
-@click.option("--table-format", type=click.Choice(TABLE_FORMATS), default="text", show_default=True,
-              help="How --table is printed.")
+@click.option(
+    "--plan-file", type=click.Path(dir_okay=False), help="Write the plan as a sas_plan file."
+)
+@click.option(
+    "--max-expansions", type=click.IntRange(min=1), help="Stop after N expansions (status limit)."
+)
+@click.option(
+    "--timeout", type=FiniteRange(min=0, min_open=True), help="Stop after SECONDS (status timeout)."
+)
+@click.option(
+    "--max-memory", type=FiniteRange(min=1), help="Stop when the process uses MB of memory."
+)
+@click.option(
+    "--tree",
+    "tree_file",
+    type=click.Path(dir_okay=False),
+    help="Write the search tree to FILE; the extension picks the format: .graphml, .gexf, "
+    ".json (node-link), .dot, a Fig. 3-like picture .svg / .png, or .html: one "
+    "self-contained page to explore it in a browser (zoom, details, replay).",
+)
+@click.option(
+    "--tree-depth",
+    type=click.IntRange(min=0),
+    help="Levels below the root kept in the tree file (default: all).",
+)
+@click.option(
+    "--table",
+    "show_table",
+    is_flag=True,
+    help="Print Table I: the root and its children, with g, h, f (the paper's printed "
+    "h values need --heuristic paper-printed, which overestimates).",
+)
+@click.option(
+    "--table-depth",
+    type=click.IntRange(min=0),
+    default=1,
+    show_default=True,
+    help="Levels below the root shown by --table.",
+)
+@click.option(
+    "--table-format",
+    type=click.Choice(TABLE_FORMATS),
+    default="text",
+    show_default=True,
+    help="How --table is printed.",
+)
 @click.option("--strict", is_flag=True, help=STRICT_HELP)
-@click.option("--quiet", "-q", is_flag=True,
-              help="No progress line (shown on a terminal when a search lasts over a second).")
-@click.option("--assign", "policy", help="Assign the actions to operator and robot with this policy "
-              "(trial1, trial2, human, robot, alternate, fastest, makespan) and print the instructions.")
-@click.option("--cell", "cell_path", type=click.Path(dir_okay=False),
-              help="Cell file (TOML) with durations and constraints (default: Table II's means).")
-@click.option("--gantt", type=click.Path(dir_okay=False), help="Draw the timeline to FILE.png or FILE.svg.")
-def run(problem: str, domain_path: str | None, planner: str, heuristic: str, weight: float | None,
-        anytime: bool, as_json: bool, plan_file: str | None, max_expansions: int | None,
-        timeout: float | None, max_memory: float | None, tree_file: str | None,
-        tree_depth: int | None, show_table: bool, table_depth: int, table_format: str,
-        strict: bool, quiet: bool, policy: str | None, cell_path: str | None,
-        gantt: str | None) -> None:
+@click.option(
+    "--quiet",
+    "-q",
+    is_flag=True,
+    help="No progress line (shown on a terminal when a search lasts over a second).",
+)
+@click.option(
+    "--assign",
+    "policy",
+    help="Assign the actions to operator and robot with this policy "
+    "(trial1, trial2, human, robot, alternate, fastest, makespan) and print the instructions.",
+)
+@click.option(
+    "--cell",
+    "cell_path",
+    type=click.Path(dir_okay=False),
+    help="Cell file (TOML) with durations and constraints (default: Table II's means).",
+)
+@click.option(
+    "--gantt", type=click.Path(dir_okay=False), help="Draw the timeline to FILE.png or FILE.svg."
+)
+def run(
+    problem: str,
+    domain_path: str | None,
+    planner: str,
+    heuristic: str,
+    weight: float | None,
+    anytime: bool,
+    as_json: bool,
+    plan_file: str | None,
+    max_expansions: int | None,
+    timeout: float | None,
+    max_memory: float | None,
+    tree_file: str | None,
+    tree_depth: int | None,
+    show_table: bool,
+    table_depth: int,
+    table_format: str,
+    strict: bool,
+    quiet: bool,
+    policy: str | None,
+    cell_path: str | None,
+    gantt: str | None,
+) -> None:
     """Plan for PROBLEM and print the plan.
 
     \b
@@ -90,7 +178,9 @@ def run(problem: str, domain_path: str | None, planner: str, heuristic: str, wei
         raise UsageError("--table prints text; it cannot be combined with --json")
     if anytime:
         if planner not in ("astar", "anytime"):
-            raise UsageError(f"--anytime is its own planner; it cannot be combined with --planner {planner}")
+            raise UsageError(
+                f"--anytime is its own planner; it cannot be combined with --planner {planner}"
+            )
         planner = "anytime"
     if tree_file:
         from ..tree import check_path  # the tree's modules only when a run asks for them
@@ -100,9 +190,16 @@ def run(problem: str, domain_path: str | None, planner: str, heuristic: str, wei
         raise click.UsageError("--cell and --gantt need --assign POLICY")
     cell = load_cell_file(cell_path) if policy else None
     with progress_line(not (quiet or as_json)) as progress:
-        task, result, recorder = _search(problem, domain_path, planner, heuristic, weight,
-                                         Limits(max_expansions, timeout, max_memory, progress),
-                                         record=bool(tree_file or show_table), strict=strict)
+        task, result, recorder = _search(
+            problem,
+            domain_path,
+            planner,
+            heuristic,
+            weight,
+            Limits(max_expansions, timeout, max_memory, progress),
+            record=bool(tree_file or show_table),
+            strict=strict,
+        )
     if tree_file and recorder is not None:
         from ..tree import export
 
@@ -112,6 +209,7 @@ def run(problem: str, domain_path: str | None, planner: str, heuristic: str, wei
     assignment = None
     if policy and result.plan is not None:
         from ..api import assign
+
         assignment = assign(task, result.plan, policy, cell, gantt=gantt)
     if as_json:
         payload = result.as_json()
@@ -127,18 +225,27 @@ def run(problem: str, domain_path: str | None, planner: str, heuristic: str, wei
     if show_table and recorder is not None:
         from ..tree import format_table, table_rows
 
-        click.echo(format_table(table_rows(recorder.graph(table_depth), table_depth), table_format), nl=False)
+        click.echo(
+            format_table(table_rows(recorder.graph(table_depth), table_depth), table_format),
+            nl=False,
+        )
     sys.exit(STATUS_EXIT[result.status])
-
 
 
 def _tree_title(problem: str, result: Result) -> str:
     return f"{Path(problem).name} · {result.planner}, h = {result.heuristic}"
 
 
-def _search(problem: str, domain_path: str | None, planner: str, heuristic: str,
-            weight: float | None, limits: Limits, record: bool,
-            strict: bool = False) -> tuple[Task, Result, TreeRecorder | None]:
+def _search(
+    problem: str,
+    domain_path: str | None,
+    planner: str,
+    heuristic: str,
+    weight: float | None,
+    limits: Limits,
+    record: bool,
+    strict: bool = False,
+) -> tuple[Task, Result, TreeRecorder | None]:
     """Load and solve; with `record`, a TreeRecorder observes the search (else none: no cost)."""
     from ..api import load, solve
 
@@ -165,9 +272,18 @@ def _search(problem: str, domain_path: str | None, planner: str, heuristic: str,
 @main.command(short_help="Write the search tree of PROBLEM to FILE.", epilog=EXIT_CODES)
 @click.argument("problem", type=click.Path(dir_okay=False))
 @click.argument("file", type=click.Path(dir_okay=False))
-def tree(problem: str, file: str, domain_path: str | None, planner: str, heuristic: str,
-         weight: float | None, max_expansions: int | None, timeout: float | None,
-         max_memory: float | None, tree_depth: int | None) -> None:
+def tree(
+    problem: str,
+    file: str,
+    domain_path: str | None,
+    planner: str,
+    heuristic: str,
+    weight: float | None,
+    max_expansions: int | None,
+    timeout: float | None,
+    max_memory: float | None,
+    tree_depth: int | None,
+) -> None:
     """Search PROBLEM and write its search tree to FILE (format by extension); no plan printed.
 
     \b
@@ -182,8 +298,15 @@ def tree(problem: str, file: str, domain_path: str | None, planner: str, heurist
 
     check_path(file)
     check_writable(file)
-    task, result, recorder = _search(problem, domain_path, planner, heuristic, weight,
-                                     Limits(max_expansions, timeout, max_memory), record=True)
+    task, result, recorder = _search(
+        problem,
+        domain_path,
+        planner,
+        heuristic,
+        weight,
+        Limits(max_expansions, timeout, max_memory),
+        record=True,
+    )
     assert recorder is not None  # record=True
     graph = recorder.graph(tree_depth)
     export(graph, file, task.world, _tree_title(problem, result))
@@ -192,24 +315,44 @@ def tree(problem: str, file: str, domain_path: str | None, planner: str, heurist
 
 
 # `tree` takes the same search options as `run`, defined once there.
-tree.params.extend(p for p in run.params if p.name in {
-    "domain_path", "planner", "heuristic", "weight", "max_expansions", "timeout", "max_memory",
-    "tree_depth"})
+tree.params.extend(
+    p
+    for p in run.params
+    if p.name
+    in {
+        "domain_path",
+        "planner",
+        "heuristic",
+        "weight",
+        "max_expansions",
+        "timeout",
+        "max_memory",
+        "tree_depth",
+    }
+)
 
 
 def _print_run(task: Task, result: Result) -> None:
     if task.world is not None:
         states = states_json(task)
-        click.echo(f"initial  B = {vector_text(states['initial']['B'])}  P = {vector_text(states['initial']['P'])}")
-        click.echo(f"goal     B = {vector_text(states['goal']['B'])}  P = {vector_text(states['goal']['P'])}"
-                   + ("   (* = left open)" if None in states["goal"]["B"] + states["goal"]["P"] else ""))
+        click.echo(
+            f"initial  B = {vector_text(states['initial']['B'])}  "
+            f"P = {vector_text(states['initial']['P'])}"
+        )
+        click.echo(
+            f"goal     B = {vector_text(states['goal']['B'])}  "
+            f"P = {vector_text(states['goal']['P'])}"
+            + ("   (* = left open)" if None in states["goal"]["B"] + states["goal"]["P"] else "")
+        )
     heuristic = f", heuristic {result.heuristic}" if result.heuristic else ""
     if result.plan is not None:
         click.echo(f"plan ({result.length} moves, planner {result.planner}{heuristic}):")
         for number, step in enumerate(result.plan.paper_notation(), 1):
             click.echo(f"  {number:>3}. {step}")
     elif result.status == "unsolvable":
-        click.echo("no plan: the goal cannot be reached from the initial state (search space exhausted)")
+        click.echo(
+            "no plan: the goal cannot be reached from the initial state (search space exhausted)"
+        )
     else:
         click.echo(f"stopped ({result.status}): {result.reason}")
     if result.lower_bound is not None:

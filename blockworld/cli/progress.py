@@ -1,9 +1,11 @@
 """A one-line progress display on stderr for searches that last more than a second."""
+
 from __future__ import annotations
 
 import contextlib
 import sys
-from typing import Callable, Iterator, TextIO
+from collections.abc import Callable, Iterator
+from typing import TextIO
 
 _QUIET_FOR = 1.0  # seconds: short searches print nothing
 
@@ -30,7 +32,9 @@ class ProgressLine:
 
 
 @contextlib.contextmanager
-def progress_line(enabled: bool, stream: TextIO | None = None) -> Iterator[Callable[[int, float], None] | None]:
+def progress_line(
+    enabled: bool, stream: TextIO | None = None
+) -> Iterator[Callable[[int, float], None] | None]:
     """A progress callback for `Limits(progress=...)` when enabled and stderr is a terminal."""
     stream = stream or sys.stderr
     if not enabled or not stream.isatty():

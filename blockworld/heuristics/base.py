@@ -1,8 +1,9 @@
 """What a heuristic is: a factory `make(world, goal)` -> h(state), and its declaration."""
+
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Callable
 
 from ..task.world import Goal, State, World
 
@@ -12,6 +13,7 @@ HeuristicFn = Callable[[State], float]
 @dataclass(frozen=True)
 class HeuristicSpec:
     """An entry of the `bwplan.heuristics` group; `admissible`: never above the moves left."""
+
     name: str
     admissible: bool
     description: str

@@ -34,18 +34,19 @@ Thiébaux's "blocks not in position + minimum hitting set of deadlocks". The loo
 named-place refinement: a block standing above its own goal chain (say, above the place
 its tower must be built on) must leave and come back.
 """
+
 from __future__ import annotations
 
-from typing import Any, Callable
+from collections.abc import Callable
+from typing import Any
 
+from ..task.world import OPEN, Goal, State, World
 from .base import HeuristicFn, HeuristicSpec
 from .feedback import kernel_feedback, reduce
 from .successors import RankedChildren
-from ..task.world import OPEN, Goal, State, World
-
 
 _KERNELS_KEPT = 20_000  # answers kept (~100 B each); most searches need a few thousand
-_SETS_KEPT = 100_000   # minimum sets handed to children (~150 B each) until they are expanded
+_SETS_KEPT = 100_000  # minimum sets handed to children (~150 B each) until they are expanded
 
 
 class PositionAnalysis:
@@ -55,7 +56,7 @@ class PositionAnalysis:
         self.world = world
         n = world.n
         self.wanted = list(goal.entries)
-        self.has_target = [False] * (n + 1)          # t(b) exists, by block number
+        self.has_target = [False] * (n + 1)  # t(b) exists, by block number
         target: list[int | None] = [None] * (n + 1)
         for location, block in enumerate(goal.entries):
             if block > 0:
@@ -136,7 +137,7 @@ class PositionAnalysis:
         deadlock graph: out[b], for every must-move block b, the blocks b has an edge to
         (b itself for a loop)."""
         n, target, chain_masks = self.world.n, self.target, self.chain_blocks
-        above = [0] * (n + 1)       # blocks now above block b
+        above = [0] * (n + 1)  # blocks now above block b
         place_tower = [0] * self.world.m
         for p, tower in enumerate(towers):
             mask = 0
@@ -198,10 +199,12 @@ class PositionAnalysis:
 
 class OrderedHeuristic:
     """h(state), with the successor order it suggests (the lazy A* of `search.lazy` uses it)."""
+
     __slots__ = ("evaluate", "ordered_successors")
 
-    def __init__(self, evaluate: Callable[[State], int],
-                 ordered_successors: Callable[..., Any]) -> None:
+    def __init__(
+        self, evaluate: Callable[[State], int], ordered_successors: Callable[..., Any]
+    ) -> None:
         self.evaluate, self.ordered_successors = evaluate, ordered_successors
 
     def __call__(self, state: State) -> int:
@@ -226,8 +229,13 @@ def make_deadlock_bound(world: World, goal: Goal) -> HeuristicFn:
     return OrderedHeuristic(analysis.bound, analysis.children)
 
 
-IN_POSITION = HeuristicSpec("in-position", True,
-                            "blocks not in position (must move at least once)", make_in_position)
-DEADLOCK = HeuristicSpec("deadlocks", True, "Slaney & Thiebaux: blocks not in position + minimum "
-                         "hitting set of deadlocks (the strongest admissible one)",
-                         make_deadlock_bound)
+IN_POSITION = HeuristicSpec(
+    "in-position", True, "blocks not in position (must move at least once)", make_in_position
+)
+DEADLOCK = HeuristicSpec(
+    "deadlocks",
+    True,
+    "Slaney & Thiebaux: blocks not in position + minimum "
+    "hitting set of deadlocks (the strongest admissible one)",
+    make_deadlock_bound,
+)

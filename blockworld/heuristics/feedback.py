@@ -17,6 +17,7 @@ shortest cycle, one of its vertices must go; iterative deepening on the answer k
 when k is below a lower bound (vertex-disjoint cycles, found greedily, each need a vertex
 of their own).
 """
+
 from __future__ import annotations
 
 import math
@@ -37,7 +38,7 @@ class _Graph:
         self.out, self.into = out, into
 
     @classmethod
-    def of(cls, edges: dict[int, int]) -> "_Graph":
+    def of(cls, edges: dict[int, int]) -> _Graph:
         """The graph on the vertices `edges` names (edges to other vertices are left out)."""
         vertices = 0
         for v in edges:
@@ -52,7 +53,7 @@ class _Graph:
                 succ ^= low
         return cls(out, into)
 
-    def copy(self) -> "_Graph":
+    def copy(self) -> _Graph:
         return _Graph(dict(self.out), dict(self.into))
 
     def remove(self, v: int) -> int:

@@ -1,7 +1,8 @@
 """The paper's heuristics: eq. 7 (`paper`), its printed values (`paper-printed`), and `blind`."""
+
 from __future__ import annotations
 
-from typing import Callable
+from collections.abc import Callable
 
 from ..task.world import Goal, State, World
 from .base import HeuristicFn, HeuristicSpec
@@ -11,10 +12,12 @@ def _mismatches(world: World, goal: Goal) -> Callable[[State], int]:
     """Number of fixed goal entries the state gets wrong (the sum inside eq. 7)."""
     fixed = goal.fixed
     wanted = [goal.entries[i] for i in fixed]
-    pairs = list(zip(fixed, wanted))
+    pairs = list(zip(fixed, wanted, strict=False))
     if world.typecode == "B":
         return lambda state: sum(state[i] != v for i, v in pairs)
-    return lambda state: sum(entries[i] != v for entries in (world.decode(state),) for i, v in pairs)
+    return lambda state: sum(
+        entries[i] != v for entries in (world.decode(state),) for i, v in pairs
+    )
 
 
 def make_paper(world: World, goal: Goal) -> HeuristicFn:
@@ -42,9 +45,13 @@ def make_blind(world: World, goal: Goal) -> HeuristicFn:
     return lambda state: 0
 
 
-PAPER = HeuristicSpec("paper", True, "eq. 7 of the paper: half the mismatched S(x) entries",
-                      make_paper)
-PAPER_PRINTED = HeuristicSpec("paper-printed", False,
-                              "eq. 7 without the 1/2, as the paper prints it (overestimates)",
-                              make_paper_printed)
+PAPER = HeuristicSpec(
+    "paper", True, "eq. 7 of the paper: half the mismatched S(x) entries", make_paper
+)
+PAPER_PRINTED = HeuristicSpec(
+    "paper-printed",
+    False,
+    "eq. 7 without the 1/2, as the paper prints it (overestimates)",
+    make_paper_printed,
+)
 BLIND = HeuristicSpec("blind", True, "always 0", make_blind)

@@ -54,15 +54,16 @@ as a lower bound for each child and pays for the rule only on the children it po
 tests/test_parking.py checks the bound against exact distances on every reachable state
 of small problems.
 """
+
 from __future__ import annotations
 
-from typing import Callable
+from collections.abc import Callable
 
+from ..task.world import Goal, Move, State, World
 from .base import HeuristicFn, HeuristicSpec
 from .deadlocks import OrderedHeuristic, PositionAnalysis
 from .feedback import bits, component_of, cycle_packing, fits
 from .successors import RankedChildren
-from ..task.world import Goal, Move, State, World
 
 
 class ParkingAnalysis(PositionAnalysis):
@@ -85,8 +86,9 @@ class ParkingAnalysis(PositionAnalysis):
                 goal_support = self.target[x + 1]
                 if goal_support is None:
                     return 0  # its last move may go anywhere: (2) fails
-                if not entries[goal_support] and (goal_support >= n
-                                                  or not moving >> goal_support & 1):
+                if not entries[goal_support] and (
+                    goal_support >= n or not moving >> goal_support & 1
+                ):
                     return 0  # a constructive move: (1) fails
         cover, out = self.graph(towers, moving)
         chosen = self.minimum_set(out)
@@ -116,7 +118,10 @@ class ParkingAnalysis(PositionAnalysis):
                     if component is None:
                         component = component_of(out, block, within)
                         components.update(dict.fromkeys(bits(component), component))
-                    answer = fits(out, component & ~bit, (chosen & component).bit_count() - 1) is not None
+                    answer = (
+                        fits(out, component & ~bit, (chosen & component).bit_count() - 1)
+                        is not None
+                    )
                 known[block] = answer
             return answer
 
@@ -147,8 +152,15 @@ class ParkingAnalysis(PositionAnalysis):
                 return 0  # h, which may be the first to wait, has a spot
         return 1
 
-    def _cannot_wait(self, h: int, spots: list[int], moving: int, cover: list[int],
-                     above: list[int], in_o: Callable[[int], bool]) -> bool:
+    def _cannot_wait(
+        self,
+        h: int,
+        spots: list[int],
+        moving: int,
+        cover: list[int],
+        above: list[int],
+        in_o: Callable[[int], bool],
+    ) -> bool:
         """Does every spot's stack hold a block of NeedF or a goal support of a block of
         NeedL (module docstring)? The sets grow until they do; the blocks of NeedF known to
         be in O (`in_o`, whose test may cost a graph search) join NeedL only when the rest
@@ -216,5 +228,10 @@ def make_parking_bound(world: World, goal: Goal) -> HeuristicFn:
     return OrderedHeuristic(analysis.parking_bound, lambda state: ParkingChildren(analysis, state))
 
 
-PARKING = HeuristicSpec("parking", True, "deadlocks + 1 when the first move of every plan that "
-                        "short would park a block where it cannot wait", make_parking_bound)
+PARKING = HeuristicSpec(
+    "parking",
+    True,
+    "deadlocks + 1 when the first move of every plan that "
+    "short would park a block where it cannot wait",
+    make_parking_bound,
+)

@@ -74,6 +74,7 @@ x's edges in G': out to its chain's must-move blocks and to the blocks above its
 the must-move blocks under z, those whose chain holds x, and those whose chain meets the
 stack x now stands on. tests/test_lazy.py checks every value against `bound`.
 """
+
 from __future__ import annotations
 
 from array import array
@@ -103,7 +104,9 @@ class RankedChildren:
         for location, block in enumerate(self.entries):
             if block:
                 self.support[block] = location
-        self._graph: tuple[list[int], dict[int, int]] | None = None  # (cover, out), made on the first deadlock value
+        self._graph: tuple[list[int], dict[int, int]] | None = (
+            None  # (cover, out), made on the first deadlock value
+        )
         self._without: dict[int, tuple[int, int]] = {}  # x -> fvs(G - x): size, a set
         self._stacks: dict[int, tuple[int, int, int]] = {}  # z -> `_stack(z)`
         self._packings: dict[int, tuple[int, int]] = {}  # x -> `_packing(x)`
@@ -142,9 +145,11 @@ class RankedChildren:
         x, _, z = move
         analysis, block, bit = self.analysis, x + 1, 1 << x
         want = analysis.wanted[z]
-        must = ((want != OPEN and want != block)
-                or (analysis.has_target[block] and analysis.target[block] != z)
-                or (z < self.n and self.moving >> z & 1))
+        must = (
+            (want != OPEN and want != block)
+            or (analysis.has_target[block] and analysis.target[block] != z)
+            or (z < self.n and self.moving >> z & 1)
+        )
         moving = self.moving | bit if must else self.moving & ~bit
         count = moving.bit_count()
         if not self.deadlocks or not moving:
@@ -193,8 +198,9 @@ class RankedChildren:
                     within |= 1 << (b - 1)
                 component = component_of(out, block, within)
                 smaller = fits(out, component & ~bit, (chosen & component).bit_count() - 1)
-                known = ((size, chosen) if smaller is None
-                         else (size - 1, chosen & ~component | smaller))
+                known = (
+                    (size, chosen) if smaller is None else (size - 1, chosen & ~component | smaller)
+                )
             self._without[block] = known
         return known
 
@@ -221,8 +227,11 @@ class RankedChildren:
         _, under, covering = self._stack(z)
         out_x = (analysis.chain_blocks[block] | cover[block] & ~bit) & moving
         in_x = (under | analysis.chain_into[block] | covering) & moving & ~bit
-        graph = {b: succ & ~bit | (bit if in_x >> (b - 1) & 1 else 0)
-                 for b, succ in out.items() if b != block}
+        graph = {
+            b: succ & ~bit | (bit if in_x >> (b - 1) & 1 else 0)
+            for b, succ in out.items()
+            if b != block
+        }
         graph[block] = out_x
         rest, chosen = self._without[block]
         within = 0
@@ -279,8 +288,9 @@ class RankedChildren:
         return known
 
 
-def _ordered(analysis: PositionAnalysis, entries: array[int], moving: int, support: list[int]
-             ) -> Iterator[Child]:
+def _ordered(
+    analysis: PositionAnalysis, entries: array[int], moving: int, support: list[int]
+) -> Iterator[Child]:
     """The children in the order of the module docstring, symmetric places once."""
     n, wanted, target = analysis.world.n, analysis.wanted, analysis.target
     clear: list[int] = []
@@ -300,12 +310,19 @@ def _ordered(analysis: PositionAnalysis, entries: array[int], moving: int, suppo
     done: set[int] = set()
     for x in movers:
         goal_support = target[x + 1]
-        if (goal_support is not None and not entries[goal_support]
-                and (goal_support >= n or not moving >> goal_support & 1)):
+        if (
+            goal_support is not None
+            and not entries[goal_support]
+            and (goal_support >= n or not moving >> goal_support & 1)
+        ):
             done.add(x)
             yield _child(entries, x, support[x + 1], goal_support)
-    for group, destinations in ((movers, places), (movers, clear), (settled, places),
-                                (settled, clear)):
+    for group, destinations in (
+        (movers, places),
+        (movers, clear),
+        (settled, places),
+        (settled, clear),
+    ):
         for x in group:
             skip = target[x + 1] if x in done else None
             y = support[x + 1]

@@ -2,10 +2,11 @@
 
 Times are kept in integer milliseconds so that sums are exact (Table II's 27.0 s is 27000).
 """
+
 from __future__ import annotations
 
-from dataclasses import dataclass
 from collections.abc import Iterable
+from dataclasses import dataclass
 from functools import cached_property
 
 from ..errors import UsageError
@@ -19,9 +20,9 @@ PLACE, STACK = "place", "stack"
 
 @dataclass(frozen=True)
 class AssemblyAction:
-    step: int        # 1-based position in the plan
-    move: Move       # location indices (block, from, to)
-    kind: str        # "place" (onto a place) or "stack" (onto a block)
+    step: int  # 1-based position in the plan
+    move: Move  # location indices (block, from, to)
+    kind: str  # "place" (onto a place) or "stack" (onto a block)
     block: str
     source: str
     target: str
@@ -59,6 +60,7 @@ def ms(seconds: float) -> int:
 @dataclass(frozen=True)
 class Assembly:
     """Everything an assigner needs: the task, the plan's actions and the cell."""
+
     task: Task
     plan: Plan
     cell: CellFile
@@ -84,14 +86,21 @@ class Assembly:
     @cached_property
     def durations(self) -> list[dict[str, int]]:
         """Nominal milliseconds per action and agent."""
-        return [{name: ms(self.cell.agents[name].duration(a.kind, a.block, a.target)) for name in AGENTS}
-                for a in self.actions]
+        return [
+            {
+                name: ms(self.cell.agents[name].duration(a.kind, a.block, a.target))
+                for name in AGENTS
+            }
+            for a in self.actions
+        ]
 
     @cached_property
     def expected(self) -> list[dict[str, float]]:
         """Expected milliseconds with drops and mistakes, per action and agent."""
-        return [{name: self.cell.agents[name].expected(d[name]) for name in AGENTS}
-                for d in self.durations]
+        return [
+            {name: self.cell.agents[name].expected(d[name]) for name in AGENTS}
+            for d in self.durations
+        ]
 
     @cached_property
     def towers(self) -> list[frozenset[int]]:
@@ -110,7 +119,9 @@ class Assembly:
         if action.block in spec.cannot_handle:
             return f"the {spec.label.lower()} cannot handle {action.block}"
         touched = self.towers[index] if towers is None else towers
-        out = sorted(self.world.locations[p] for p in touched if self.world.locations[p] in spec.cannot_reach)
+        out = sorted(
+            self.world.locations[p] for p in touched if self.world.locations[p] in spec.cannot_reach
+        )
         if out:
             return f"the {spec.label.lower()} cannot reach {', '.join(out)}"
         return None

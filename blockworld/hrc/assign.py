@@ -5,10 +5,11 @@ the plan one action after another, as the paper's trials do; `makespan` lets the
 and the robot work at the same time and may reorder the moves (see `hrc.makespan`). Every
 policy honours the cell's constraints or raises a UsageError that says which one it breaks.
 """
+
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Callable
 
 from ..errors import UsageError
 from .actions import PLACE, STACK, Assembly, AssemblyAction
@@ -18,17 +19,18 @@ from .actions import PLACE, STACK, Assembly, AssemblyAction
 class Allocation:
     """What a policy decides: who does each action (H_i) and, for a parallel policy, when it
     starts. `bw.assign` times it on the cell and returns the public `Assignment`."""
+
     policy: str
-    human: tuple[bool, ...]            # H_i by plan step: True = operator, False = robot
-    starts: tuple[int, ...] | None     # ms by plan step; None = one after another, plan order
-    status: str = ""                   # how good: "optimal", "greedy", ... ("" when by rule)
+    human: tuple[bool, ...]  # H_i by plan step: True = operator, False = robot
+    starts: tuple[int, ...] | None  # ms by plan step; None = one after another, plan order
+    status: str = ""  # how good: "optimal", "greedy", ... ("" when by rule)
 
     def agent(self, index: int) -> str:
         return "human" if self.human[index] else "robot"
 
     def vector(self, assembly: Assembly) -> list[tuple[str, bool]]:
         """The paper's {(A1,H1) ... (Aw,Hw)}, actions in MOVE(x,y,z) notation."""
-        return [(a.notation, h) for a, h in zip(assembly.actions, self.human)]
+        return [(a.notation, h) for a, h in zip(assembly.actions, self.human, strict=False)]
 
 
 def _cannot(policy: str, message: str) -> UsageError:
@@ -45,14 +47,18 @@ def check_constraints(assembly: Assembly, policy: str, human: tuple[bool, ...]) 
             raise _cannot(policy, f"step {action.step} {action.notation}: {reason}")
     need = assembly.min_operator_actions
     if sum(human) < need:
-        raise _cannot(policy, f"the operator must do at least {need} of the {assembly.n} actions "
-                              f"(min_operator_share {assembly.cell.min_operator_share:g}), "
-                              f"this policy gives {sum(human)}")
+        raise _cannot(
+            policy,
+            f"the operator must do at least {need} of the {assembly.n} actions "
+            f"(min_operator_share {assembly.cell.min_operator_share:g}), "
+            f"this policy gives {sum(human)}",
+        )
 
 
 @dataclass(frozen=True)
 class RulePolicy:
     """A fixed rule: H_i from the action and its plan position (0-based)."""
+
     name: str
     description: str
     rule: Callable[[AssemblyAction, int], bool]
@@ -71,6 +77,7 @@ class Fastest:
     Exact: the total is a sum over actions, so the choices are independent; a minimum
     operator share moves the actions whose switch costs least (ties: plan order).
     """
+
     name: str = "fastest"
     description: str = "least total time, one action after another, plan order"
     parallel: bool = False
@@ -82,8 +89,12 @@ class Fastest:
             human.append(min(agents, key=lambda a: (assembly.durations[i][a], a)) == "human")
         need = assembly.min_operator_actions - sum(human)
         if need > 0:
-            switchable = [i for i in range(assembly.n) if not human[i] and "human" in assembly.allowed(i)]
-            switchable.sort(key=lambda i: (assembly.durations[i]["human"] - assembly.durations[i]["robot"], i))
+            switchable = [
+                i for i in range(assembly.n) if not human[i] and "human" in assembly.allowed(i)
+            ]
+            switchable.sort(
+                key=lambda i: (assembly.durations[i]["human"] - assembly.durations[i]["robot"], i)
+            )
             for i in switchable[:need]:
                 human[i] = True
         check_constraints(assembly, self.name, tuple(human))
@@ -106,13 +117,20 @@ class Makespan:
         return Allocation(self.name, schedule.human, schedule.starts, schedule.status)
 
 
-TRIAL1 = RulePolicy("trial1", "the paper's trial 1: the operator places, the robot stacks",
-                    lambda action, i: action.kind == PLACE)
-TRIAL2 = RulePolicy("trial2", "the paper's trial 2: the operator stacks, the robot places",
-                    lambda action, i: action.kind == STACK)
+TRIAL1 = RulePolicy(
+    "trial1",
+    "the paper's trial 1: the operator places, the robot stacks",
+    lambda action, i: action.kind == PLACE,
+)
+TRIAL2 = RulePolicy(
+    "trial2",
+    "the paper's trial 2: the operator stacks, the robot places",
+    lambda action, i: action.kind == STACK,
+)
 HUMAN = RulePolicy("human", "the operator does everything", lambda action, i: True)
 ROBOT = RulePolicy("robot", "the robot does everything", lambda action, i: False)
-ALTERNATE = RulePolicy("alternate", "operator and robot take turns, the operator first",
-                       lambda action, i: i % 2 == 0)
+ALTERNATE = RulePolicy(
+    "alternate", "operator and robot take turns, the operator first", lambda action, i: i % 2 == 0
+)
 FASTEST = Fastest()
 MAKESPAN = Makespan()

@@ -30,9 +30,8 @@ overrides, the penalties, `suction_seconds`, `step_timeout` — is at most `MAX_
 (86,400 s, one day): a longer one is a typo or the wrong unit (and 1e308 s would overflow
 the schedule's integer milliseconds).
 """
-from __future__ import annotations
 
-from typing import Any, TypedDict
+from __future__ import annotations
 
 import math
 import re
@@ -40,6 +39,7 @@ import tomllib
 from dataclasses import dataclass, field
 from importlib import resources
 from pathlib import Path
+from typing import Any, TypedDict
 
 from ..errors import InputError
 from ..storage.files import decode_utf8, read_bounded
@@ -48,15 +48,25 @@ from ..task.world import World
 AGENTS = ("human", "robot")
 KINDS = ("place", "stack")
 LABELS = {"human": "Operator", "robot": "Robot"}
-_AGENT_KEYS = {"place", "stack", "blocks", "places", "cannot_handle", "cannot_reach",
-               "drop_probability", "drop_penalty", "mistake_probability", "mistake_penalty"}
+_AGENT_KEYS = {
+    "place",
+    "stack",
+    "blocks",
+    "places",
+    "cannot_handle",
+    "cannot_reach",
+    "drop_probability",
+    "drop_penalty",
+    "mistake_probability",
+    "mistake_penalty",
+}
 _CONSTRAINT_KEYS = {"one_agent_per_tower", "min_operator_share"}
 # [layout] keys with their defaults (None: required). Lengths in metres, speeds in m/s,
 # accelerations in m/s^2, the tool orientation as a rotation vector in radians.
 LAYOUT_DEFAULTS = {
     "places": None,
     "block_height": None,
-    "block_width": None,          # optional: 0.75 x the nearest two places' distance (0.05 alone)
+    "block_width": None,  # optional: 0.75 x the nearest two places' distance (0.05 alone)
     "approach_height": 0.10,
     "tool_orientation": [0.0, 3.1416, 0.0],
     "suction_output": 0,
@@ -69,19 +79,19 @@ LAYOUT_DEFAULTS = {
     "approach_acceleration": 0.5,
     "step_timeout": 60.0,
 }
-OUTPUT_TYPES = {"standard": 8, "configurable": 8, "tool": 2}   # type -> number of outputs
-MAX_CELL_BYTES = 2**20     # the largest cell file read
-MAX_SECONDS = 86_400.0     # the longest duration a cell file may give: one day
+OUTPUT_TYPES = {"standard": 8, "configurable": 8, "tool": 2}  # type -> number of outputs
+MAX_CELL_BYTES = 2**20  # the largest cell file read
+MAX_SECONDS = 86_400.0  # the longest duration a cell file may give: one day
 
 
 @dataclass(frozen=True)
 class Agent:
-    name: str                                   # "human" or "robot"
-    durations: dict[str, float]                 # kind -> seconds
+    name: str  # "human" or "robot"
+    durations: dict[str, float]  # kind -> seconds
     block_durations: dict[str, dict[str, float]] = field(default_factory=dict)  # block -> kind -> s
     place_durations: dict[str, float] = field(default_factory=dict)  # place -> s (place kind)
     cannot_handle: frozenset[str] = frozenset()  # blocks
-    cannot_reach: frozenset[str] = frozenset()   # places (and every tower standing on them)
+    cannot_reach: frozenset[str] = frozenset()  # places (and every tower standing on them)
     drop_probability: float = 0.0
     drop_penalty: float = 0.0
     mistake_probability: float = 0.0
@@ -103,7 +113,10 @@ class Agent:
     def expected(self, seconds: float) -> float:
         """Expected seconds with drops and mistakes (geometric number of attempts)."""
         fail = self.drop_probability + self.mistake_probability
-        penalty = self.drop_probability * self.drop_penalty + self.mistake_probability * self.mistake_penalty
+        penalty = (
+            self.drop_probability * self.drop_penalty
+            + self.mistake_probability * self.mistake_penalty
+        )
         return (seconds + penalty) / (1.0 - fail)
 
 
@@ -113,8 +126,12 @@ class CellFile:
     agents: dict[str, Agent]
     one_agent_per_tower: bool = True
     min_operator_share: float = 0.0
-    layout: dict[str, Any] = field(default_factory=dict, compare=False)   # [layout], normalised; {} if none
-    camera: dict[str, Any] = field(default_factory=dict, compare=False)   # [camera], normalised; {} if none
+    layout: dict[str, Any] = field(
+        default_factory=dict, compare=False
+    )  # [layout], normalised; {} if none
+    camera: dict[str, Any] = field(
+        default_factory=dict, compare=False
+    )  # [camera], normalised; {} if none
 
     @property
     def has_failures(self) -> bool:
@@ -130,8 +147,9 @@ class CellFile:
             for key, name, known in named:
                 if name not in known:
                     what = "block" if known is world.blocks else "place"
-                    raise InputError(f"{agent.name}.{key}: the problem has no {what} '{name}'",
-                                     self.source)
+                    raise InputError(
+                        f"{agent.name}.{key}: the problem has no {what} '{name}'", self.source
+                    )
 
 
 def _fail(source: str, key: str, message: str) -> InputError:
@@ -143,12 +161,19 @@ def _fail(source: str, key: str, message: str) -> InputError:
 
 
 def _seconds(source: str, key: str, value: object, allow_zero: bool = False) -> float:
-    if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value) \
-            or value < 0 or (value == 0 and not allow_zero):
+    if (
+        isinstance(value, bool)
+        or not isinstance(value, (int, float))
+        or not math.isfinite(value)
+        or value < 0
+        or (value == 0 and not allow_zero)
+    ):
         bound = ">= 0" if allow_zero else "> 0"
         raise _fail(source, key, f"must be a number of seconds {bound}, got {value!r}")
     if value > MAX_SECONDS:
-        raise _fail(source, key, f"must be at most {MAX_SECONDS:.0f} seconds (one day), got {value!r}")
+        raise _fail(
+            source, key, f"must be at most {MAX_SECONDS:.0f} seconds (one day), got {value!r}"
+        )
     return float(value)
 
 
@@ -170,7 +195,11 @@ def _table(source: str, key: str, value: object, allowed: set[str] | None = None
     if allowed is not None:
         for name in value:
             if name not in allowed:
-                raise _fail(source, f"{key}.{name}", "unknown key (known: " + ", ".join(sorted(allowed)) + ")")
+                raise _fail(
+                    source,
+                    f"{key}.{name}",
+                    "unknown key (known: " + ", ".join(sorted(allowed)) + ")",
+                )
     return value
 
 
@@ -189,24 +218,39 @@ def _agent(source: str, name: str, raw: object) -> Agent:
         else:
             seconds = _seconds(source, key, value)
             blocks[block] = {kind: seconds for kind in KINDS}
-    places = {place: _seconds(source, f"{name}.places.{place}", value)
-              for place, value in _table(source, f"{name}.places", data.get("places", {})).items()}
+    places = {
+        place: _seconds(source, f"{name}.places.{place}", value)
+        for place, value in _table(source, f"{name}.places", data.get("places", {})).items()
+    }
     numbers = {}
     for failure in ("drop", "mistake"):
         p_key, t_key = f"{failure}_probability", f"{failure}_penalty"
         numbers[p_key] = _probability(source, f"{name}.{p_key}", data.get(p_key, 0.0))
         numbers[t_key] = _seconds(source, f"{name}.{t_key}", data.get(t_key, 0.0), allow_zero=True)
     if numbers["drop_probability"] + numbers["mistake_probability"] >= 1:
-        raise _fail(source, f"{name}.mistake_probability",
-                    "drop_probability + mistake_probability must be below 1")
-    return Agent(name, durations, blocks, places,
-                 _names(source, f"{name}.cannot_handle", data.get("cannot_handle", [])),
-                 _names(source, f"{name}.cannot_reach", data.get("cannot_reach", [])), **numbers)
+        raise _fail(
+            source,
+            f"{name}.mistake_probability",
+            "drop_probability + mistake_probability must be below 1",
+        )
+    return Agent(
+        name,
+        durations,
+        blocks,
+        places,
+        _names(source, f"{name}.cannot_handle", data.get("cannot_handle", [])),
+        _names(source, f"{name}.cannot_reach", data.get("cannot_reach", [])),
+        **numbers,
+    )
 
 
 def _length(source: str, key: str, value: object, positive: bool = True) -> float:
-    if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value) \
-            or (positive and value <= 0):
+    if (
+        isinstance(value, bool)
+        or not isinstance(value, (int, float))
+        or not math.isfinite(value)
+        or (positive and value <= 0)
+    ):
         raise _fail(source, key, f"must be a number{' > 0' if positive else ''}, got {value!r}")
     return float(value)
 
@@ -232,41 +276,74 @@ def _layout(source: str, raw: object) -> dict[str, Any]:
     places = _table(source, "layout.places", data["places"])
     if not places:
         raise _fail(source, "layout.places", "must give the position of at least one place")
-    layout: dict[str, Any] = {"places": {name: _vector(source, f"layout.places.{name}", value)
-                         for name, value in places.items()}}
+    layout: dict[str, Any] = {
+        "places": {
+            name: _vector(source, f"layout.places.{name}", value) for name, value in places.items()
+        }
+    }
 
     def value(key: str) -> object:
         return data.get(key, LAYOUT_DEFAULTS[key])
 
     layout["block_height"] = _length(source, "layout.block_height", value("block_height"))
-    layout["block_width"] = (_length(source, "layout.block_width", data["block_width"])
-                             if "block_width" in data else block_width(layout["places"]))
-    layout["tool_orientation"] = _vector(source, "layout.tool_orientation", value("tool_orientation"))
+    layout["block_width"] = (
+        _length(source, "layout.block_width", data["block_width"])
+        if "block_width" in data
+        else block_width(layout["places"])
+    )
+    layout["tool_orientation"] = _vector(
+        source, "layout.tool_orientation", value("tool_orientation")
+    )
     kind = value("suction_output_type")
     if not isinstance(kind, str) or kind not in OUTPUT_TYPES:
-        raise _fail(source, "layout.suction_output_type",
-                    f"must be one of {', '.join(sorted(OUTPUT_TYPES))}, got {kind!r}")
+        raise _fail(
+            source,
+            "layout.suction_output_type",
+            f"must be one of {', '.join(sorted(OUTPUT_TYPES))}, got {kind!r}",
+        )
     layout["suction_output_type"] = kind
-    layout["suction_output"] = _index(source, "layout.suction_output", value("suction_output"),
-                                      OUTPUT_TYPES[kind])
+    layout["suction_output"] = _index(
+        source, "layout.suction_output", value("suction_output"), OUTPUT_TYPES[kind]
+    )
     layout["operator_input"] = _index(source, "layout.operator_input", value("operator_input"), 8)
-    layout["suction_seconds"] = _seconds(source, "layout.suction_seconds", value("suction_seconds"),
-                                         allow_zero=True)
+    layout["suction_seconds"] = _seconds(
+        source, "layout.suction_seconds", value("suction_seconds"), allow_zero=True
+    )
     layout["step_timeout"] = _seconds(source, "layout.step_timeout", value("step_timeout"))
-    for key in ("approach_height", "speed", "acceleration", "approach_speed", "approach_acceleration"):
+    for key in (
+        "approach_height",
+        "speed",
+        "acceleration",
+        "approach_speed",
+        "approach_acceleration",
+    ):
         layout[key] = _length(source, f"layout.{key}", value(key))
     return layout
 
 
 # OpenCV's predefined ArUco dictionaries and their sizes (the ids they hold)
-DICTIONARIES = {f"DICT_{bits}X{bits}_{size}": size for bits in (4, 5, 6, 7)
-                for size in (50, 100, 250, 1000)}
-DICTIONARIES.update({"DICT_ARUCO_ORIGINAL": 1024, "DICT_APRILTAG_16h5": 30,
-                     "DICT_APRILTAG_25h9": 35, "DICT_APRILTAG_36h10": 2320,
-                     "DICT_APRILTAG_36h11": 587})
-CAMERA_DEFAULTS: dict[str, Any] = {"dictionary": "DICT_4X4_50", "marker_size": None, "markers": None,
-                   "colours": {}, "backdrop": "white", "steady_frames": 3, "fps": 10.0}
-PLANE_TOLERANCE = 0.01   # m: how far a marker or a place may lie off the camera's plane
+DICTIONARIES = {
+    f"DICT_{bits}X{bits}_{size}": size for bits in (4, 5, 6, 7) for size in (50, 100, 250, 1000)
+}
+DICTIONARIES.update(
+    {
+        "DICT_ARUCO_ORIGINAL": 1024,
+        "DICT_APRILTAG_16h5": 30,
+        "DICT_APRILTAG_25h9": 35,
+        "DICT_APRILTAG_36h10": 2320,
+        "DICT_APRILTAG_36h11": 587,
+    }
+)
+CAMERA_DEFAULTS: dict[str, Any] = {
+    "dictionary": "DICT_4X4_50",
+    "marker_size": None,
+    "markers": None,
+    "colours": {},
+    "backdrop": "white",
+    "steady_frames": 3,
+    "fps": 10.0,
+}
+PLANE_TOLERANCE = 0.01  # m: how far a marker or a place may lie off the camera's plane
 
 
 def camera_plane(points: list[list[float]]) -> tuple[list[float], list[float]]:
@@ -296,16 +373,25 @@ def plane_offset(origin: list[float], axis: list[float], point: list[float]) -> 
 
 class ColourSpec(TypedDict, total=False):
     """A [camera.colours] entry, checked: one of the two keys."""
-    rgb: list[int]                # [r, g, b], 0-255
-    hsv: list[list[int]]          # [[h, s, v] low, [h, s, v] high], OpenCV's ranges
+
+    rgb: list[int]  # [r, g, b], 0-255
+    hsv: list[list[int]]  # [[h, s, v] low, [h, s, v] high], OpenCV's ranges
 
 
 def _colour_spec(source: str, key: str, value: object) -> ColourSpec:
     """RGB [r, g, b] (0-255), or {hsv = [[h, s, v], [h, s, v]]} (OpenCV's H 0-179, S, V 0-255;
     a low hue above the high one wraps through red)."""
+
     def triple(v: object, top: tuple[int, int, int]) -> bool:
-        return isinstance(v, list) and len(v) == 3 and all(
-            isinstance(c, int) and not isinstance(c, bool) and 0 <= c <= t for c, t in zip(v, top))
+        return (
+            isinstance(v, list)
+            and len(v) == 3
+            and all(
+                isinstance(c, int) and not isinstance(c, bool) and 0 <= c <= t
+                for c, t in zip(v, top, strict=False)
+            )
+        )
+
     if isinstance(value, list):
         if not triple(value, (255, 255, 255)):
             raise _fail(source, key, f"must be [r, g, b] with integers 0-255, got {value!r}")
@@ -313,13 +399,20 @@ def _colour_spec(source: str, key: str, value: object) -> ColourSpec:
     if isinstance(value, dict):
         _table(source, key, value, {"hsv"})
         hsv = value.get("hsv")
-        if not (isinstance(hsv, list) and len(hsv) == 2 and all(triple(v, (179, 255, 255)) for v in hsv)):
-            raise _fail(source, f"{key}.hsv", "must be [[h, s, v], [h, s, v]] (low, high; H 0-179, "
-                        f"S and V 0-255), got {hsv!r}")
-        if any(lo > hi for lo, hi in zip(hsv[0][1:], hsv[1][1:])):
+        if not (
+            isinstance(hsv, list) and len(hsv) == 2 and all(triple(v, (179, 255, 255)) for v in hsv)
+        ):
+            raise _fail(
+                source,
+                f"{key}.hsv",
+                f"must be [[h, s, v], [h, s, v]] (low, high; H 0-179, S and V 0-255), got {hsv!r}",
+            )
+        if any(lo > hi for lo, hi in zip(hsv[0][1:], hsv[1][1:], strict=False)):
             raise _fail(source, f"{key}.hsv", "the low S and V must not be above the high ones")
         return {"hsv": [list(hsv[0]), list(hsv[1])]}
-    raise _fail(source, key, f"must be [r, g, b] or {{hsv = [[h, s, v], [h, s, v]]}}, got {value!r}")
+    raise _fail(
+        source, key, f"must be [r, g, b] or {{hsv = [[h, s, v], [h, s, v]]}}, got {value!r}"
+    )
 
 
 def _camera(source: str, raw: object, layout: dict[str, Any]) -> dict[str, Any]:
@@ -332,16 +425,24 @@ def _camera(source: str, raw: object, layout: dict[str, Any]) -> dict[str, Any]:
     camera: dict[str, Any] = {}
     dictionary = data.get("dictionary", CAMERA_DEFAULTS["dictionary"])
     if not isinstance(dictionary, str) or dictionary not in DICTIONARIES:
-        raise _fail(source, "camera.dictionary", f"unknown ArUco dictionary {dictionary!r} "
-                    "(known: DICT_4X4_50 ... DICT_7X7_1000, DICT_ARUCO_ORIGINAL, DICT_APRILTAG_*)")
+        raise _fail(
+            source,
+            "camera.dictionary",
+            f"unknown ArUco dictionary {dictionary!r} "
+            "(known: DICT_4X4_50 ... DICT_7X7_1000, DICT_ARUCO_ORIGINAL, DICT_APRILTAG_*)",
+        )
     camera["dictionary"] = dictionary
     camera["marker_size"] = _length(source, "camera.marker_size", data["marker_size"])
     markers = {}
     for name, xyz in _table(source, "camera.markers", data["markers"]).items():
         key = f"camera.markers.{name}"
         if not name.isdigit() or int(name) >= DICTIONARIES[dictionary]:
-            raise _fail(source, key, f"a marker id must be an integer 0-{DICTIONARIES[dictionary] - 1} "
-                        f"of {dictionary}, got {name!r}")
+            raise _fail(
+                source,
+                key,
+                f"a marker id must be an integer 0-{DICTIONARIES[dictionary] - 1} "
+                f"of {dictionary}, got {name!r}",
+            )
         markers[int(name)] = _vector(source, key, xyz)
     if len(markers) < 4:
         raise _fail(source, "camera.markers", f"needs at least 4 markers, got {len(markers)}")
@@ -352,26 +453,37 @@ def _camera(source: str, raw: object, layout: dict[str, Any]) -> dict[str, Any]:
         for named_as, xyz in named.items():
             off = plane_offset(origin, axis, xyz)[1]
             if abs(off) > PLANE_TOLERANCE:
-                raise _fail(source, f"{'layout' if what == 'places' else 'camera'}.{what}.{named_as}",
-                            f"lies {abs(off) * 1000:.0f} mm off the vertical plane through the "
-                            f"places and markers (at most {PLANE_TOLERANCE * 1000:.0f} mm)")
+                raise _fail(
+                    source,
+                    f"{'layout' if what == 'places' else 'camera'}.{what}.{named_as}",
+                    f"lies {abs(off) * 1000:.0f} mm off the vertical plane through the "
+                    f"places and markers (at most {PLANE_TOLERANCE * 1000:.0f} mm)",
+                )
     # at least one marker off the line through two others: else no homography of the plane
     flat = [(plane_offset(origin, axis, xyz)[0], xyz[2]) for xyz in markers.values()]
     (u0, v0), spread = flat[0], 0.0
     far = max(flat, key=lambda p: (p[0] - u0) ** 2 + (p[1] - v0) ** 2)
     length = math.hypot(far[0] - u0, far[1] - v0)
     if length > 0:
-        spread = max(abs((p[0] - u0) * (far[1] - v0) - (p[1] - v0) * (far[0] - u0)) / length
-                     for p in flat)
+        spread = max(
+            abs((p[0] - u0) * (far[1] - v0) - (p[1] - v0) * (far[0] - u0)) / length for p in flat
+        )
     if spread < camera["marker_size"]:
-        raise _fail(source, "camera.markers", "the markers lie on one line: put at least one "
-                    "above or below the others (a plane needs four markers not on a line)")
+        raise _fail(
+            source,
+            "camera.markers",
+            "the markers lie on one line: put at least one "
+            "above or below the others (a plane needs four markers not on a line)",
+        )
     colours = _table(source, "camera.colours", data.get("colours", {}))
-    camera["colours"] = {name: _colour_spec(source, f"camera.colours.{name}", value)
-                         for name, value in colours.items()}
+    camera["colours"] = {
+        name: _colour_spec(source, f"camera.colours.{name}", value)
+        for name, value in colours.items()
+    }
     backdrop = data.get("backdrop", CAMERA_DEFAULTS["backdrop"])
-    camera["backdrop"] = backdrop if isinstance(backdrop, str) else \
-        _colour_spec(source, "camera.backdrop", backdrop)
+    camera["backdrop"] = (
+        backdrop if isinstance(backdrop, str) else _colour_spec(source, "camera.backdrop", backdrop)
+    )
     frames = data.get("steady_frames", CAMERA_DEFAULTS["steady_frames"])
     if isinstance(frames, bool) or not isinstance(frames, int) or not 1 <= frames <= 100:
         raise _fail(source, "camera.steady_frames", f"must be an integer 1-100, got {frames!r}")
@@ -384,7 +496,7 @@ def block_width(places: dict[str, list[float]]) -> float:
     """The default block width: 0.75 x the horizontal distance of the nearest two places, so
     neighbouring towers keep a gap; 0.05 m for a single place."""
     xy = [v[:2] for v in places.values()]
-    gaps = [math.dist(a, b) for i, a in enumerate(xy) for b in xy[i + 1:]]
+    gaps = [math.dist(a, b) for i, a in enumerate(xy) for b in xy[i + 1 :]]
     return round(0.75 * min(gaps), 4) if gaps and min(gaps) > 0 else 0.05
 
 
@@ -410,8 +522,13 @@ def layout_lines(layout: dict[str, Any]) -> list[str]:
 
 
 def _spec_value(spec: str | ColourSpec) -> str:
-    return _toml_value(spec) if isinstance(spec, str) else \
-        _toml_value(spec["rgb"]) if "rgb" in spec else f"{{ hsv = {_toml_value(spec['hsv'])} }}"
+    return (
+        _toml_value(spec)
+        if isinstance(spec, str)
+        else _toml_value(spec["rgb"])
+        if "rgb" in spec
+        else f"{{ hsv = {_toml_value(spec['hsv'])} }}"
+    )
 
 
 def camera_lines(camera: dict[str, Any]) -> list[str]:
@@ -419,8 +536,11 @@ def camera_lines(camera: dict[str, Any]) -> list[str]:
     if not camera:
         return []
     lines = ["", "[camera]"]
-    lines += [f"{key} = {_toml_value(value)}" for key, value in camera.items()
-              if key not in ("markers", "colours", "backdrop")]
+    lines += [
+        f"{key} = {_toml_value(value)}"
+        for key, value in camera.items()
+        if key not in ("markers", "colours", "backdrop")
+    ]
     lines.append(f"backdrop = {_spec_value(camera['backdrop'])}")
     lines += ["", "[camera.markers]"]
     lines += [f"{name} = {_toml_value(xyz)}" for name, xyz in camera["markers"].items()]
@@ -438,28 +558,37 @@ def parse_cell_file(text: str, source: str) -> CellFile:
         message = str(err)
         at = re.search(r"\(at line (\d+), column (\d+)\)", message)
         if at:
-            message = message[:at.start()].strip()
-            raise InputError(f"TOML syntax: {message}", source, int(at.group(1)), int(at.group(2)))
-        raise InputError(f"TOML syntax: {message}", source)
+            message = message[: at.start()].strip()
+            raise InputError(
+                f"TOML syntax: {message}", source, int(at.group(1)), int(at.group(2))
+            ) from None
+        raise InputError(f"TOML syntax: {message}", source) from None
     _table(source, "the file", data, {*AGENTS, "constraints", "layout", "camera"})
     agents = {}
     for name in AGENTS:
         if name not in data:
-            raise _fail(source, name, "missing table (durations of the " + LABELS[name].lower() + ")")
+            raise _fail(
+                source, name, "missing table (durations of the " + LABELS[name].lower() + ")"
+            )
         agents[name] = _agent(source, name, data[name])
     constraints = _table(source, "constraints", data.get("constraints", {}), _CONSTRAINT_KEYS)
     exclusive = constraints.get("one_agent_per_tower", True)
     if not isinstance(exclusive, bool):
-        raise _fail(source, "constraints.one_agent_per_tower", f"must be true or false, got {exclusive!r}")
+        raise _fail(
+            source, "constraints.one_agent_per_tower", f"must be true or false, got {exclusive!r}"
+        )
     share = constraints.get("min_operator_share", 0.0)
     if isinstance(share, bool) or not isinstance(share, (int, float)) or not 0 <= share <= 1:
-        raise _fail(source, "constraints.min_operator_share", f"must be a fraction in [0, 1], got {share!r}")
+        raise _fail(
+            source, "constraints.min_operator_share", f"must be a fraction in [0, 1], got {share!r}"
+        )
     layout = _layout(source, data["layout"]) if "layout" in data else {}
     camera = {}
     if "camera" in data:
         if not layout:
-            raise _fail(source, "camera", "needs a [layout] table (the places' positions and "
-                        "block_height)")
+            raise _fail(
+                source, "camera", "needs a [layout] table (the places' positions and block_height)"
+            )
         camera = _camera(source, data["camera"], layout)
     return CellFile(source, agents, exclusive, float(share), layout, camera)
 
@@ -473,5 +602,7 @@ def read_cell_file(path: str | Path) -> CellFile:
 
 
 def default_cell_file() -> CellFile:
-    text = resources.files("blockworld").joinpath("data/default-cell.toml").read_text(encoding="utf-8")
+    text = (
+        resources.files("blockworld").joinpath("data/default-cell.toml").read_text(encoding="utf-8")
+    )
     return parse_cell_file(text, "<default cell>")

@@ -5,6 +5,7 @@ block 9 on top of the green block 6" (onto a block). The colour comes from the p
 `has-colour` facts (a block without one is just "block 6"); numbers are the 1-based
 declaration numbers, which are also the S(x) values.
 """
+
 from __future__ import annotations
 
 from ..task.world import World

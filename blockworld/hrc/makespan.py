@@ -27,8 +27,10 @@ when the time limit stops it first, the best schedule found is used and reported
 proven optimal; if it found none, the greedy schedule below is used (plan order, each move to
 the agent that finishes it first, as early as the resources allow).
 """
+
 from __future__ import annotations
 
+import itertools
 from dataclasses import dataclass
 from typing import Any
 
@@ -42,17 +44,23 @@ TIME_LIMIT = 10.0  # seconds per CP-SAT solve
 @dataclass(frozen=True)
 class MakespanSolution:
     """CP-SAT's (or the greedy fallback's) answer: agents and start times by plan index."""
-    human: tuple[bool, ...]      # by plan index
-    starts: tuple[int, ...]      # milliseconds, by plan index
-    status: str                  # "optimal", "feasible (time limit)", "greedy"
+
+    human: tuple[bool, ...]  # by plan index
+    starts: tuple[int, ...]  # milliseconds, by plan index
+    status: str  # "optimal", "feasible (time limit)", "greedy"
 
 
-def _structure(assembly: Assembly) -> tuple[dict[int, list[tuple[int | None, int | None]]],
-                                            dict[int, list[int]], dict[int, list[int]]]:
+def _structure(
+    assembly: Assembly,
+) -> tuple[
+    dict[int, list[tuple[int | None, int | None]]], dict[int, list[int]], dict[int, list[int]]
+]:
     """Per block its moves in plan order; per location its visits [arrival, departure]."""
     entries = assembly.world.decode(assembly.task.vectors()[1])
     # the move that brought each location's block, None: there from the start, or "empty"
-    arrival: dict[int, Any] = {loc: (None if entries[loc] else "empty") for loc in range(len(entries))}
+    arrival: dict[int, Any] = {
+        loc: (None if entries[loc] else "empty") for loc in range(len(entries))
+    }
     visits: dict[int, list[tuple[int | None, int | None]]] = {loc: [] for loc in arrival}
     own: dict[int, list[int]] = {loc: [] for loc in arrival}
     for i, action in enumerate(assembly.actions):
@@ -92,7 +100,8 @@ def _choices(assembly: Assembly) -> list[list[str]]:
 
 
 def greedy(assembly: Assembly) -> MakespanSolution:
-    """Plan order; each move to the allowed agent that ends it first; starts as early as possible."""
+    """Plan order; each move to the allowed agent that ends it first; starts as early as
+    possible."""
     visits, own, chains = _structure(assembly)
     choices = _choices(assembly)
     touches = [set(a.move) for a in assembly.actions]
@@ -119,9 +128,11 @@ def greedy(assembly: Assembly) -> MakespanSolution:
 
 
 def _share_error(assembly: Assembly) -> UsageError:
-    return UsageError(f"the cell asks the operator to do at least {assembly.min_operator_actions} "
-                      f"of the {assembly.n} actions (min_operator_share "
-                      f"{assembly.cell.min_operator_share:g}), but the operator may do fewer")
+    return UsageError(
+        f"the cell asks the operator to do at least {assembly.min_operator_actions} "
+        f"of the {assembly.n} actions (min_operator_share "
+        f"{assembly.cell.min_operator_share:g}), but the operator may do fewer"
+    )
 
 
 def optimise(assembly: Assembly, time_limit: float = TIME_LIMIT) -> MakespanSolution:
@@ -150,13 +161,16 @@ def optimise(assembly: Assembly, time_limit: float = TIME_LIMIT) -> MakespanSolu
         if len(choice) == 1:
             model.Add(is_human[i] == (choice[0] == "human"))
         for agent, present in (("human", is_human[i]), ("robot", is_human[i].Not())):
-            lanes[agent].append(model.NewOptionalFixedSizeIntervalVar(
-                start[i], durations[i][agent], present, f"{agent}{i}"))
+            lanes[agent].append(
+                model.NewOptionalFixedSizeIntervalVar(
+                    start[i], durations[i][agent], present, f"{agent}{i}"
+                )
+            )
     for lane in lanes.values():
         model.AddNoOverlap(lane)
     visits, own, chains = _structure(assembly)
     for moves in chains.values():
-        for before, after in zip(moves, moves[1:]):
+        for before, after in itertools.pairwise(moves):
             model.Add(start[after] >= end[before])
     for loc, stays in visits.items():
         intervals = [span[i] for i in own[loc]]
@@ -164,7 +178,9 @@ def optimise(assembly: Assembly, time_limit: float = TIME_LIMIT) -> MakespanSolu
             begin = 0 if arrive is None else start[arrive]
             finish = horizon if leave is None else end[leave]
             length = model.NewIntVar(0, horizon, f"stay{loc}_{arrive}_{leave}")
-            intervals.append(model.NewIntervalVar(begin, length, finish, f"visit{loc}_{arrive}_{leave}"))
+            intervals.append(
+                model.NewIntervalVar(begin, length, finish, f"visit{loc}_{arrive}_{leave}")
+            )
         if len(intervals) > 1:
             model.AddNoOverlap(intervals)
     if assembly.has_reach_limits:
@@ -196,6 +212,8 @@ def optimise(assembly: Assembly, time_limit: float = TIME_LIMIT) -> MakespanSolu
         again = solver.Solve(model)
         if again not in (cp_model.OPTIMAL, cp_model.FEASIBLE):
             raise AssertionError("CP-SAT lost the schedule it had just found")
-    return MakespanSolution(tuple(bool(solver.Value(h)) for h in is_human),
-                    tuple(solver.Value(s) for s in start),
-                    "optimal" if proven else "feasible (time limit)")
+    return MakespanSolution(
+        tuple(bool(solver.Value(h)) for h in is_human),
+        tuple(solver.Value(s) for s in start),
+        "optimal" if proven else "feasible (time limit)",
+    )

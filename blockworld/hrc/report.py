@@ -1,14 +1,15 @@
 """Assigning a solved plan and reporting it: instruction lines, the policy comparison, the
 Gantt chart. `bw.assign` turns a `PolicyRun` into the public `Assignment`."""
+
 from __future__ import annotations
 
 from dataclasses import dataclass
 from typing import Any
 
 from ..errors import MissingExtra, UsageError
+from ..registry.entries import ASSIGNERS
 from ..task.ground import Task
 from ..task.plan import Plan
-from ..registry.entries import ASSIGNERS
 from .actions import Assembly, assembly
 from .assign import Allocation
 from .cellfile import CellFile, default_cell_file, read_cell_file
@@ -29,6 +30,7 @@ def load_cell(path: str | None) -> CellFile:
 @dataclass(frozen=True)
 class PolicyRun:
     """One policy applied to a plan: the assembly, who does what, and the checked timeline."""
+
     assembly: Assembly
     assignment: Allocation
     timeline: Timeline
@@ -50,25 +52,32 @@ def _how(outcome: PolicyRun) -> str:
 
 def text_lines(outcome: PolicyRun) -> list[str]:
     work, timeline = outcome.assembly, outcome.timeline
-    lines = [f"assignment {outcome.assignment.policy} (cell {work.cell.source}): {_how(outcome)}",
-             "  step  agent   start     end  instruction"]
+    lines = [
+        f"assignment {outcome.assignment.policy} (cell {work.cell.source}): {_how(outcome)}",
+        "  step  agent   start     end  instruction",
+    ]
     for number, entry in enumerate(timeline.entries, 1):
-        lines.append(f"  {number:>4}. {entry.agent:<5} {seconds(entry.start):>7} {seconds(entry.end):>7}"
-                     f"  {instruction(work.world, entry.action, entry.agent)}")
+        lines.append(
+            f"  {number:>4}. {entry.agent:<5} {seconds(entry.start):>7} {seconds(entry.end):>7}"
+            f"  {instruction(work.world, entry.action, entry.agent)}"
+        )
     lines.append(f"total {seconds(timeline.total)} s")
     if outcome.assignment.starts is not None:
         lines.append(f"makespan {seconds(timeline.makespan)} s")
     if work.cell.has_failures:
-        lines.append(f"expected with drops and mistakes: total {seconds(timeline.expected_total)} s, "
-                     f"makespan {seconds(timeline.expected_makespan)} s")
+        lines.append(
+            f"expected with drops and mistakes: total {seconds(timeline.expected_total)} s, "
+            f"makespan {seconds(timeline.expected_makespan)} s"
+        )
     return lines
 
 
 PAPER_ORDER = ("trial1", "trial2", "human", "robot", "alternate", "fastest", "makespan")
 
 
-def compare_policies(task: Task, plan: Plan, cell: CellFile, policies: list[str] | None = None
-                     ) -> list[dict[str, Any]]:
+def compare_policies(
+    task: Task, plan: Plan, cell: CellFile, policies: list[str] | None = None
+) -> list[dict[str, Any]]:
     """One row per policy (the built-ins first, then plugins): its numbers, or why it cannot."""
     rows: list[dict[str, Any]] = []
     names = policies or sorted(ASSIGNERS.names(), key=lambda n: (PAPER_ORDER + (n,)).index(n))
@@ -76,8 +85,12 @@ def compare_policies(task: Task, plan: Plan, cell: CellFile, policies: list[str]
         try:
             outcome = run_policy(task, plan, name, cell)
         except UsageError as err:
-            rows.append({"policy": name, "error": str(err).removeprefix(
-                f"policy '{name}' cannot honour the cell: ")})
+            rows.append(
+                {
+                    "policy": name,
+                    "error": str(err).removeprefix(f"policy '{name}' cannot honour the cell: "),
+                }
+            )
             continue
         except ImportError as err:  # a policy whose extra is missing: the others still compare
             missing = MissingExtra.of(err, f"policy '{name}'")
@@ -87,37 +100,51 @@ def compare_policies(task: Task, plan: Plan, cell: CellFile, policies: list[str]
             continue
         timeline = outcome.timeline
         share = sum(outcome.assignment.human) / max(outcome.assembly.n, 1)
-        rows.append({"policy": name, "total_seconds": timeline.total / 1000,
-                     "makespan_seconds": timeline.makespan / 1000, "operator_share": round(share, 3),
-                     "expected_total_seconds": round(timeline.expected_total) / 1000,
-                     "expected_makespan_seconds": round(timeline.expected_makespan) / 1000,
-                     "schedule": outcome.assignment.status or "by rule"})
+        rows.append(
+            {
+                "policy": name,
+                "total_seconds": timeline.total / 1000,
+                "makespan_seconds": timeline.makespan / 1000,
+                "operator_share": round(share, 3),
+                "expected_total_seconds": round(timeline.expected_total) / 1000,
+                "expected_makespan_seconds": round(timeline.expected_makespan) / 1000,
+                "schedule": outcome.assignment.status or "by rule",
+            }
+        )
     return rows
 
 
 def compare_lines(rows: list[dict[str, Any]], cell: CellFile) -> list[str]:
-    lines = [f"cell {cell.source}; seconds; expected = with drops and mistakes",
-             f"  {'policy':<10} {'total':>7} {'makespan':>9} {'operator':>9} {'expected':>9}"
-             f" {'expected':>9}  schedule",
-             f"  {'':<10} {'':>7} {'':>9} {'share':>9} {'total':>9} {'makespan':>9}"]
+    lines = [
+        f"cell {cell.source}; seconds; expected = with drops and mistakes",
+        f"  {'policy':<10} {'total':>7} {'makespan':>9} {'operator':>9} {'expected':>9}"
+        f" {'expected':>9}  schedule",
+        f"  {'':<10} {'':>7} {'':>9} {'share':>9} {'total':>9} {'makespan':>9}",
+    ]
     for row in rows:
         if "error" in row:
             lines.append(f"  {row['policy']:<10} cannot: {row['error']}")
             continue
-        lines.append(f"  {row['policy']:<10} {seconds(row['total_seconds'] * 1000):>7}"
-                     f" {seconds(row['makespan_seconds'] * 1000):>9} {row['operator_share']:>9.0%}"
-                     f" {row['expected_total_seconds']:>9.1f} {row['expected_makespan_seconds']:>9.1f}"
-                     f"  {row['schedule']}")
+        lines.append(
+            f"  {row['policy']:<10} {seconds(row['total_seconds'] * 1000):>7}"
+            f" {seconds(row['makespan_seconds'] * 1000):>9} {row['operator_share']:>9.0%}"
+            f" {row['expected_total_seconds']:>9.1f} {row['expected_makespan_seconds']:>9.1f}"
+            f"  {row['schedule']}"
+        )
     return lines
 
 
 def gantt_title(task: Task, outcome: PolicyRun) -> str:
     timeline = outcome.timeline
-    return (f"{task.problem.name}: policy {outcome.assignment.policy}, {_how(outcome)}\n"
-            f"total {seconds(timeline.total)} s, makespan {seconds(timeline.makespan)} s")
+    return (
+        f"{task.problem.name}: policy {outcome.assignment.policy}, {_how(outcome)}\n"
+        f"total {seconds(timeline.total)} s, makespan {seconds(timeline.makespan)} s"
+    )
 
 
-def assign_plan(task: Task, plan: Plan, policy: str, cell: CellFile, gantt: str | None = None) -> PolicyRun:
+def assign_plan(
+    task: Task, plan: Plan, policy: str, cell: CellFile, gantt: str | None = None
+) -> PolicyRun:
     """run_policy, then the Gantt chart when a file is asked for."""
     outcome = run_policy(task, plan, policy, cell)
     if gantt:

@@ -7,6 +7,7 @@ earlier one ends. The checks: no agent does two things at once; no action starts
 actions it depends on have ended; every intermediate state is physical; the executed order is
 a valid plan for the independent validator; the cell's constraints hold.
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass
@@ -24,29 +25,31 @@ class TimelineError(BwplanError):
 
 @dataclass(frozen=True)
 class ScheduledAction:
-    index: int                 # plan index (0-based) of the action
+    index: int  # plan index (0-based) of the action
     action: AssemblyAction
     agent: str
-    start: int                 # ms
-    end: int                   # ms
-    B: tuple[int, ...]         # the paper's vectors after the action
+    start: int  # ms
+    end: int  # ms
+    B: tuple[int, ...]  # the paper's vectors after the action
     P: tuple[int, ...]
-    towers: frozenset[int]     # places whose towers the action touched
+    towers: frozenset[int]  # places whose towers the action touched
 
 
 @dataclass(frozen=True)
 class Timeline:
     policy: str
     entries: tuple[ScheduledAction, ...]  # in execution order
-    total: int                  # ms, sum of the durations (sequential execution)
-    makespan: int               # ms, end of the last action as scheduled
-    expected_total: float       # ms, with drops and mistakes
-    expected_makespan: float    # ms, the same order re-timed with expected durations
+    total: int  # ms, sum of the durations (sequential execution)
+    makespan: int  # ms, end of the last action as scheduled
+    expected_total: float  # ms, with drops and mistakes
+    expected_makespan: float  # ms, the same order re-timed with expected durations
     violations: tuple[str, ...]
 
-    def check(self) -> "Timeline":
+    def check(self) -> Timeline:
         if self.violations:
-            raise TimelineError(f"schedule of policy '{self.policy}' is invalid: " + "; ".join(self.violations))
+            raise TimelineError(
+                f"schedule of policy '{self.policy}' is invalid: " + "; ".join(self.violations)
+            )
         return self
 
 
@@ -76,8 +79,9 @@ def _inapplicable(world: World, state: State, action: AssemblyAction) -> str | N
     return None
 
 
-def _early_starts(order: list[int], agents: list[str], durations: list[float],
-                  touches: list[set[int]]) -> list[float]:
+def _early_starts(
+    order: list[int], agents: list[str], durations: list[float], touches: list[set[int]]
+) -> list[float]:
     """Each action as early as its agent and its dependencies allow, keeping `order`."""
     start = [0.0] * len(order)
     end = [0.0] * len(order)
@@ -118,12 +122,24 @@ def execute(assembly: Assembly, assignment: Allocation) -> Timeline:
         if broken:
             violations.append(f"after step {action.step}: {broken}")
         b, p = world.vectors(state)
-        entries.append(ScheduledAction(i, action, agents[i], starts[i], starts[i] + durations[i],
-                             tuple(int(v) for v in b), tuple(int(v) for v in p), touched))
+        entries.append(
+            ScheduledAction(
+                i,
+                action,
+                agents[i],
+                starts[i],
+                starts[i] + durations[i],
+                tuple(int(v) for v in b),
+                tuple(int(v) for v in p),
+                touched,
+            )
+        )
     violations += _overlaps(assembly, entries, touches)
     if sum(agent == "human" for agent in agents) < assembly.min_operator_actions:
         violations.append(f"the operator does fewer than {assembly.min_operator_actions} actions")
-    verdict = validate_task(assembly.task, Plan(tuple(assembly.plan.steps[e.index] for e in entries)))
+    verdict = validate_task(
+        assembly.task, Plan(tuple(assembly.plan.steps[e.index] for e in entries))
+    )
     if not verdict.valid:
         violations.append(f"the executed order is not a valid plan: {verdict.message}")
     expected = [assembly.expected[i][agents[i]] for i in range(n)]
@@ -132,24 +148,34 @@ def execute(assembly: Assembly, assignment: Allocation) -> Timeline:
     else:
         early = _early_starts(order, agents, expected, touches)
         expected_makespan = max((early[i] + expected[i] for i in range(n)), default=0.0)
-    return Timeline(assignment.policy, tuple(entries), sum(durations),
-                    max((e.end for e in entries), default=0), sum(expected), expected_makespan,
-                    tuple(violations))
+    return Timeline(
+        assignment.policy,
+        tuple(entries),
+        sum(durations),
+        max((e.end for e in entries), default=0),
+        sum(expected),
+        expected_makespan,
+        tuple(violations),
+    )
 
 
-def _overlaps(assembly: Assembly, entries: list[ScheduledAction], touches: list[set[int]]) -> list[str]:
+def _overlaps(
+    assembly: Assembly, entries: list[ScheduledAction], touches: list[set[int]]
+) -> list[str]:
     """Pairs of actions that run at the same time although they must not."""
     found = []
     for k, first in enumerate(entries):
-        for second in entries[k + 1:]:
+        for second in entries[k + 1 :]:
             if second.start >= first.end:
                 break  # entries are in start order: no later one overlaps `first`
             pair = f"steps {first.action.step} and {second.action.step}"
             if first.agent == second.agent:
                 found.append(f"{pair}: the {first.agent} does two things at once")
             if touches[first.index] & touches[second.index]:
-                found.append(f"{pair}: step {second.action.step} starts before step "
-                             f"{first.action.step}, which it depends on, has ended")
+                found.append(
+                    f"{pair}: step {second.action.step} starts before step "
+                    f"{first.action.step}, which it depends on, has ended"
+                )
             if assembly.cell.one_agent_per_tower and first.towers & second.towers:
                 found.append(f"{pair}: two agents at one tower at once")
     return found

@@ -1,5 +1,6 @@
 """What the camera found, drawn on the frame: the markers, each place's column and cells,
 the block read in each, and the verdict on top."""
+
 from __future__ import annotations
 
 from typing import Any
@@ -20,33 +21,71 @@ def annotate(reader: Reader, image: Any, sight: Sight, reading: Reading) -> Any:
     good, bad = (40, 200, 40), (30, 30, 230)
     towers = world.towers(reading.state) if reading.state is not None else None
     if sight.homography is not None:
+
         def project(points: list[tuple[float, float]]) -> Any:
             array = np.array(points, dtype=np.float64).reshape(-1, 1, 2)
-            return np.round(cv2.perspectiveTransform(array, sight.homography).reshape(-1, 2)).astype(np.int32)
+            return np.round(
+                cv2.perspectiveTransform(array, sight.homography).reshape(-1, 2)
+            ).astype(np.int32)
 
         s = reader.size / 2
         for i in sight.markers:
             u, v = reader.marker_uv[i]
             square = project([(u - s, v + s), (u + s, v + s), (u + s, v - s), (u - s, v - s)])
             cv2.polylines(out, [square], True, (255, 160, 0), 2)
-            cv2.putText(out, str(i), tuple(int(c) for c in square[0]), cv2.FONT_HERSHEY_SIMPLEX, 0.6,
-                        (255, 160, 0), 2)
+            cv2.putText(
+                out,
+                str(i),
+                tuple(int(c) for c in square[0]),
+                cv2.FONT_HERSHEY_SIMPLEX,
+                0.6,
+                (255, 160, 0),
+                2,
+            )
         for p, (u, z) in enumerate(reader.place_uv):
             base = project([(u - w / 2, z), (u + w / 2, z)])
             cv2.line(out, tuple(int(c) for c in base[0]), tuple(int(c) for c in base[1]), good, 2)
-            cv2.putText(out, world.places[p], tuple(int(c) for c in project([(u - w / 2, z - h * 0.6)])[0]),
-                        cv2.FONT_HERSHEY_SIMPLEX, 0.5, good, 1)
+            cv2.putText(
+                out,
+                world.places[p],
+                tuple(int(c) for c in project([(u - w / 2, z - h * 0.6)])[0]),
+                cv2.FONT_HERSHEY_SIMPLEX,
+                0.5,
+                good,
+                1,
+            )
             shown = towers[p] if towers is not None else (sight.towers[p] if sight.towers else ())
             for level, name in enumerate(shown):
                 k = INNER / 2
-                cell = project([(u - w * k, z + (level + 0.5 - k) * h), (u + w * k, z + (level + 0.5 - k) * h),
-                                (u + w * k, z + (level + 0.5 + k) * h), (u - w * k, z + (level + 0.5 + k) * h)])
+                cell = project(
+                    [
+                        (u - w * k, z + (level + 0.5 - k) * h),
+                        (u + w * k, z + (level + 0.5 - k) * h),
+                        (u + w * k, z + (level + 0.5 + k) * h),
+                        (u - w * k, z + (level + 0.5 + k) * h),
+                    ]
+                )
                 cv2.polylines(out, [cell], True, (255, 255, 255), 1)
-                cv2.putText(out, name, tuple(int(c) for c in cell[0] + np.array([2, -3])),
-                            cv2.FONT_HERSHEY_SIMPLEX, 0.4, (0, 0, 0), 1)
+                cv2.putText(
+                    out,
+                    name,
+                    tuple(int(c) for c in cell[0] + np.array([2, -3])),
+                    cv2.FONT_HERSHEY_SIMPLEX,
+                    0.4,
+                    (0, 0, 0),
+                    1,
+                )
     text = reading.reason or "read: " + "  ".join(
-        f"{p}: {' '.join(t) or '-'}" for p, t in zip(world.places, towers or []))
+        f"{p}: {' '.join(t) or '-'}" for p, t in zip(world.places, towers or [], strict=False)
+    )
     cv2.rectangle(out, (0, 0), (out.shape[1], 26), (255, 255, 255), -1)
-    cv2.putText(out, text[:150], (6, 18), cv2.FONT_HERSHEY_SIMPLEX, 0.5,
-                good if reading.state is not None else bad, 1)
+    cv2.putText(
+        out,
+        text[:150],
+        (6, 18),
+        cv2.FONT_HERSHEY_SIMPLEX,
+        0.5,
+        good if reading.state is not None else bad,
+        1,
+    )
     return out

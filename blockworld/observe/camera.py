@@ -1,6 +1,7 @@
 """The built-in observer `camera` (entry-point group `bwplan.observers`): frames from a
 source, each read into the towers it shows, then into a state by continuity with the state
 the caller last knew."""
+
 from __future__ import annotations
 
 from dataclasses import dataclass
@@ -18,6 +19,7 @@ from .sources import Frame, open_source
 @dataclass(frozen=True)
 class Observation:
     """One frame and its verdict: what it shows (`sight`) and the state it is (`reading`)."""
+
     frame: Frame
     sight: Sight
     reading: Reading
@@ -64,6 +66,7 @@ class Camera:
 
 class CameraObserver:
     """The plugin: `open(source, world, cell)` -> a Camera."""
+
     name = "camera"
 
     def open(self, source: str, world: World, cell: CellFile) -> Camera:
@@ -73,7 +76,9 @@ class CameraObserver:
 CAMERA = CameraObserver()
 
 
-def read_images(reader: Reader, paths: list[str], last: State) -> list[tuple[str, Any, Sight, Reading]]:
+def read_images(
+    reader: Reader, paths: list[str], last: State
+) -> list[tuple[str, Any, Sight, Reading]]:
     """(path, image, sight, reading) for each image in order; each reading's continuity is
     with the state read last (at first `last`: the problem's initial state)."""
     result = []

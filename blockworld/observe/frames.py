@@ -10,11 +10,14 @@ and forearm in a skin tone, shaded) may pass in front, carrying a block.
 What is not modelled: the blocks' depth (their faces are drawn in the markers' plane),
 shadows, a sleeve of a block's colour, lens distortion.
 """
+
 from __future__ import annotations
 
+import itertools
 import math
+from collections.abc import Iterator
 from dataclasses import dataclass, field
-from typing import Any, Iterator
+from typing import Any
 
 from ..hrc.cellfile import CellFile, camera_plane, plane_offset
 from ..task.world import State, World
@@ -27,32 +30,41 @@ SKIN = [(224, 172, 140), (198, 134, 96), (160, 105, 75), (236, 192, 164), (120, 
 @dataclass(frozen=True)
 class View:
     """One camera and its light: drawn once per run, or once per still frame."""
-    yaw: float            # radians, about the vertical
-    pitch: float          # radians, the camera above (+) or below the plane's centre
+
+    yaw: float  # radians, about the vertical
+    pitch: float  # radians, the camera above (+) or below the plane's centre
     roll: float
-    distance: float       # m from the plane's centre
-    fill: float           # share of the image width the region takes
-    shift: tuple[float, float]            # where the centre falls, as shares of the image
-    light: tuple[float, float, float]     # base, x gradient, y gradient
-    tint: tuple[float, float, float]      # per channel gain (B, G, R)
-    noise: float          # sigma of the Gaussian noise (0-255 levels)
-    blur: float           # sigma of the Gaussian blur (pixels at 1280 wide)
-    quality: int          # JPEG quality
+    distance: float  # m from the plane's centre
+    fill: float  # share of the image width the region takes
+    shift: tuple[float, float]  # where the centre falls, as shares of the image
+    light: tuple[float, float, float]  # base, x gradient, y gradient
+    tint: tuple[float, float, float]  # per channel gain (B, G, R)
+    noise: float  # sigma of the Gaussian noise (0-255 levels)
+    blur: float  # sigma of the Gaussian blur (pixels at 1280 wide)
+    quality: int  # JPEG quality
 
 
 def random_view(rng: Any) -> View:
-    return View(yaw=rng.uniform(-0.45, 0.45), pitch=rng.uniform(-0.15, 0.45), roll=rng.uniform(-0.08, 0.08),
-                distance=rng.uniform(0.9, 1.6), fill=rng.uniform(0.7, 0.95),
-                shift=(rng.uniform(-0.08, 0.08), rng.uniform(-0.06, 0.06)),
-                light=(rng.uniform(0.72, 0.95), rng.uniform(-0.25, 0.25), rng.uniform(-0.2, 0.2)),
-                tint=(rng.uniform(0.9, 1.05), rng.uniform(0.95, 1.03), rng.uniform(0.9, 1.05)),
-                noise=rng.uniform(1.0, 5.0), blur=rng.uniform(0.0, 1.2), quality=int(rng.integers(55, 96)))
+    return View(
+        yaw=rng.uniform(-0.45, 0.45),
+        pitch=rng.uniform(-0.15, 0.45),
+        roll=rng.uniform(-0.08, 0.08),
+        distance=rng.uniform(0.9, 1.6),
+        fill=rng.uniform(0.7, 0.95),
+        shift=(rng.uniform(-0.08, 0.08), rng.uniform(-0.06, 0.06)),
+        light=(rng.uniform(0.72, 0.95), rng.uniform(-0.25, 0.25), rng.uniform(-0.2, 0.2)),
+        tint=(rng.uniform(0.9, 1.05), rng.uniform(0.95, 1.03), rng.uniform(0.9, 1.05)),
+        noise=rng.uniform(1.0, 5.0),
+        blur=rng.uniform(0.0, 1.2),
+        quality=int(rng.integers(55, 96)),
+    )
 
 
 @dataclass(frozen=True)
 class Hand:
     """A hand in front of the plane: its palm centre (u, v, metres), angle, size and tone,
     and the block it carries (a block number, 0 for none)."""
+
     u: float
     v: float
     angle: float
@@ -64,6 +76,7 @@ class Hand:
 @dataclass
 class Painter:
     """Draws frames of one cell for one world."""
+
     world: World
     cell: CellFile
     size: tuple[int, int] = (1280, 720)
@@ -76,16 +89,31 @@ class Painter:
         self.colour = {s.name: s for s in self.palette}
         places = layout["places"]
         origin, axis = camera_plane(list(places.values()) + list(camera["markers"].values()))
-        self.place_uv = [(plane_offset(origin, axis, places[p])[0], places[p][2]) for p in self.world.places]
-        self.marker_uv = {i: (plane_offset(origin, axis, xyz)[0], xyz[2]) for i, xyz in camera["markers"].items()}
-        self.w, self.h, self.s = layout["block_width"], layout["block_height"], camera["marker_size"]
+        self.place_uv = [
+            (plane_offset(origin, axis, places[p])[0], places[p][2]) for p in self.world.places
+        ]
+        self.marker_uv = {
+            i: (plane_offset(origin, axis, xyz)[0], xyz[2]) for i, xyz in camera["markers"].items()
+        }
+        self.w, self.h, self.s = (
+            layout["block_width"],
+            layout["block_height"],
+            camera["marker_size"],
+        )
         us = [u for u, _ in self.place_uv] + [u for u, _ in self.marker_uv.values()]
         vs = [v for _, v in self.place_uv] + [v for _, v in self.marker_uv.values()]
         top = max(max(v for _, v in self.place_uv) + (self.world.n + 1) * self.h, max(vs) + self.s)
         pad = 1.5 * max(self.w, self.s)
-        self.u0, self.u1, self.v0, self.v1 = min(us) - pad, max(us) + pad, min(vs) - 3 * self.s, top + pad
+        self.u0, self.u1, self.v0, self.v1 = (
+            min(us) - pad,
+            max(us) + pad,
+            min(vs) - 3 * self.s,
+            top + pad,
+        )
         # about 1.5 texture pixels a frame pixel where the region fills the frame
-        self._texture_scale = 1.5 * min(self.size[0] / (self.u1 - self.u0), self.size[1] / (self.v1 - self.v0))
+        self._texture_scale = 1.5 * min(
+            self.size[0] / (self.u1 - self.u0), self.size[1] / (self.v1 - self.v0)
+        )
 
     # ------------------------------------------------------------ the plane's texture
     def _px(self, u: float, v: float) -> tuple[int, int]:
@@ -97,7 +125,7 @@ class Painter:
         block `hidden` (a number) left out: it is in a hand."""
         import numpy as np
 
-        cv2 = load()
+        load()  # MissingExtra here when OpenCV is not installed
         if self._base is None:
             self._base = self._paper()
         image = self._base * np.float32(rng.uniform(0.93, 1.0))
@@ -107,7 +135,7 @@ class Painter:
             for name in tower:
                 block = self.world.index(name) + 1
                 if block == hidden:
-                    break   # what stood on it went with it: never drawn floating
+                    break  # what stood on it went with it: never drawn floating
                 self._block(image, rng, block, u, z + level * self.h)
                 level += 1
         return image
@@ -123,15 +151,19 @@ class Painter:
         image = np.empty((height, width, 3), dtype=np.float32)
         image[:] = paper
         _, y = self._px(0.0, min(v for _, v in self.place_uv))
-        image[y:] = np.array([95, 120, 140], dtype=np.float32)   # the table: wood, BGR
-        dictionary = cv2.aruco.getPredefinedDictionary(getattr(cv2.aruco, self.cell.camera["dictionary"]))
+        image[y:] = np.array([95, 120, 140], dtype=np.float32)  # the table: wood, BGR
+        dictionary = cv2.aruco.getPredefinedDictionary(
+            getattr(cv2.aruco, self.cell.camera["dictionary"])
+        )
         side = max(8, int(round(self.s * k)))
         for i, (u, v) in self.marker_uv.items():
             quiet = int(round(side * 0.25))
             x0, y0 = self._px(u - self.s / 2, v + self.s / 2)
-            image[y0 - quiet:y0 + side + quiet, x0 - quiet:x0 + side + quiet] = paper
+            image[y0 - quiet : y0 + side + quiet, x0 - quiet : x0 + side + quiet] = paper
             marker = cv2.aruco.generateImageMarker(dictionary, i, side)
-            image[y0:y0 + side, x0:x0 + side] = np.where(marker[..., None] > 127, paper, np.float32(25.0))
+            image[y0 : y0 + side, x0 : x0 + side] = np.where(
+                marker[..., None] > 127, paper, np.float32(25.0)
+            )
         return image
 
     def _block(self, image: Any, rng: Any, block: int, u: float, bottom: float) -> None:
@@ -154,8 +186,13 @@ class Painter:
 
         width, height = self.size
         centre = np.array([(self.u0 + self.u1) / 2, (self.v0 + self.v1) / 2, 0.0])
-        direction = np.array([math.sin(view.yaw) * math.cos(view.pitch), math.sin(view.pitch),
-                              math.cos(view.yaw) * math.cos(view.pitch)])
+        direction = np.array(
+            [
+                math.sin(view.yaw) * math.cos(view.pitch),
+                math.sin(view.pitch),
+                math.cos(view.yaw) * math.cos(view.pitch),
+            ]
+        )
         eye = centre + view.distance * direction
         forward = (centre - eye) / np.linalg.norm(centre - eye)
         right = np.cross(forward, [0.0, 1.0, 0.0])
@@ -164,9 +201,18 @@ class Painter:
         c, s = math.cos(view.roll), math.sin(view.roll)
         right, down = c * right + s * down, -s * right + c * down
         rotation = np.vstack([right, down, forward])
-        focal = view.fill * view.distance * min(width / (self.u1 - self.u0), height / (self.v1 - self.v0))
-        camera = np.array([[focal, 0, width * (0.5 + view.shift[0])],
-                           [0, focal, height * (0.5 + view.shift[1])], [0, 0, 1]])
+        focal = (
+            view.fill
+            * view.distance
+            * min(width / (self.u1 - self.u0), height / (self.v1 - self.v0))
+        )
+        camera = np.array(
+            [
+                [focal, 0, width * (0.5 + view.shift[0])],
+                [0, focal, height * (0.5 + view.shift[1])],
+                [0, 0, 1],
+            ]
+        )
         return camera @ np.column_stack([rotation[:, 0], rotation[:, 1], -rotation @ eye])
 
     def render(self, state: State, view: View, rng: Any, hand: Hand | None = None) -> Any:
@@ -180,8 +226,14 @@ class Painter:
         plane = self.homography(view)
         room = rng.uniform(40, 110, 3).astype(np.float32)
         texture = self.texture(state, rng, hand.carries if hand else 0)
-        frame = cv2.warpPerspective(texture, plane @ from_texture, (width, height), flags=cv2.INTER_LINEAR,
-                                    borderMode=cv2.BORDER_CONSTANT, borderValue=tuple(float(c) for c in room))
+        frame = cv2.warpPerspective(
+            texture,
+            plane @ from_texture,
+            (width, height),
+            flags=cv2.INTER_LINEAR,
+            borderMode=cv2.BORDER_CONSTANT,
+            borderValue=tuple(float(c) for c in room),
+        )
         if hand is not None:
             self._hand(frame, plane, hand, rng)
         # the light: a plane over the image (drawn small, stretched: it is smooth)
@@ -209,24 +261,40 @@ class Painter:
         def poly(points: list[tuple[float, float]]) -> Any:
             c, s = math.cos(hand.angle), math.sin(hand.angle)
             placed = [(hand.u + c * x - s * y, hand.v + s * x + c * y) for x, y in points]
-            image = cv2.perspectiveTransform(np.array(placed, dtype=np.float64).reshape(-1, 1, 2), plane)
+            image = cv2.perspectiveTransform(
+                np.array(placed, dtype=np.float64).reshape(-1, 1, 2), plane
+            )
             return np.round(image.reshape(-1, 2)).astype(np.int32)
 
         r = hand.size
         if hand.carries:
             shade = self.colour[self.world.colours[hand.carries - 1] or ""]
             rgb = shade.rgb if shade.rgb is not None else _hsv_centre(shade)
-            block = [(-self.w / 2, -r * 0.9 - self.h), (self.w / 2, -r * 0.9 - self.h),
-                     (self.w / 2, -r * 0.9), (-self.w / 2, -r * 0.9)]
+            block = [
+                (-self.w / 2, -r * 0.9 - self.h),
+                (self.w / 2, -r * 0.9 - self.h),
+                (self.w / 2, -r * 0.9),
+                (-self.w / 2, -r * 0.9),
+            ]
             cv2.fillPoly(frame, [poly(block)], tuple(float(c) for c in rgb[::-1]))
         tone = np.array(hand.tone[::-1], dtype=np.float32)
-        parts = [[(r * math.cos(a), r * 0.8 * math.sin(a)) for a in np.linspace(0, 2 * math.pi, 24)]]
+        parts = [
+            [(r * math.cos(a), r * 0.8 * math.sin(a)) for a in np.linspace(0, 2 * math.pi, 24)]
+        ]
         for offset in (-0.6, -0.2, 0.2, 0.6):
-            parts.append([(offset * r - 0.12 * r, -0.5 * r), (offset * r + 0.12 * r, -0.5 * r),
-                          (offset * r + 0.1 * r, -1.6 * r), (offset * r - 0.1 * r, -1.6 * r)])
+            parts.append(
+                [
+                    (offset * r - 0.12 * r, -0.5 * r),
+                    (offset * r + 0.12 * r, -0.5 * r),
+                    (offset * r + 0.1 * r, -1.6 * r),
+                    (offset * r - 0.1 * r, -1.6 * r),
+                ]
+            )
         parts.append([(0.8 * r, 0.1 * r), (1.0 * r, 0.0), (1.6 * r, -0.7 * r), (1.4 * r, -0.8 * r)])
-        parts.append([(-0.55 * r, 0.3 * r), (0.55 * r, 0.3 * r), (0.7 * r, 8 * r), (-0.7 * r, 8 * r)])
-        for k, part in enumerate(parts):
+        parts.append(
+            [(-0.55 * r, 0.3 * r), (0.55 * r, 0.3 * r), (0.7 * r, 8 * r), (-0.7 * r, 8 * r)]
+        )
+        for part in parts:
             shade = tone * rng.uniform(0.8, 1.1)
             cv2.fillPoly(frame, [poly(part)], tuple(float(c) for c in shade))
 
@@ -248,7 +316,7 @@ def random_state(world: World, rng: Any) -> State:
     """A uniformly shuffled order of blocks dealt into random towers (every place may be used)."""
     order = [int(b) for b in rng.permutation(world.n) + 1]
     entries = [0] * (world.n + world.m)
-    tops = list(range(world.n, world.n + world.m))       # location each tower's top is
+    tops = list(range(world.n, world.n + world.m))  # location each tower's top is
     for block in order:
         p = int(rng.integers(world.m))
         entries[tops[p]] = block
@@ -260,12 +328,15 @@ def random_state(world: World, rng: Any) -> State:
 class Shot:
     """One frame of a sequence: the image, the true state (None while a block is in the
     hand), and whether a hand is in the frame."""
+
     image: Any
     state: State | None
     hand: bool
 
 
-def sequence(painter: Painter, states: list[State], rng: Any, idle: tuple[int, int] = (6, 14)) -> Iterator[Shot]:
+def sequence(
+    painter: Painter, states: list[State], rng: Any, idle: tuple[int, int] = (6, 14)
+) -> Iterator[Shot]:
     """A run filmed: between each state and the next (one MOVE apart), a hand comes down to the
     moved block, lifts it (the block leaves its tower), carries it over the towers to its new
     place, lets go and leaves; `idle` frames (a range) of the still cell between moves."""
@@ -288,18 +359,30 @@ def sequence(painter: Painter, states: list[State], rng: Any, idle: tuple[int, i
             yield Shot(painter.render(state, view, rng), state, False)
 
     yield from still(states[0])
-    for before, after in zip(states, states[1:]):
-        moved = next(b for b in range(1, world.n + 1) if world.supports(before)[b] != world.supports(after)[b])
+    for before, after in itertools.pairwise(states):
+        moved = next(
+            b
+            for b in range(1, world.n + 1)
+            if world.supports(before)[b] != world.supports(after)[b]
+        )
         source = top_of(before, world.supports(before)[moved])
         target = top_of(after, world.supports(after)[moved])
         above = (source[0], painter.v1)
         # (from, to, the block in the hand, frames, the state the towers show, the truth)
-        path = [(above, source, 0, int(rng.integers(4, 8)), before, before),
-                (source, source, moved, 2, after, None),
-                (source, target, moved, int(rng.integers(4, 9)), after, None),
-                (target, target, 0, 2, after, after),
-                (target, (target[0] + rng.uniform(-0.1, 0.1), painter.v1), 0, int(rng.integers(4, 8)),
-                 after, after)]
+        path = [
+            (above, source, 0, int(rng.integers(4, 8)), before, before),
+            (source, source, moved, 2, after, None),
+            (source, target, moved, int(rng.integers(4, 9)), after, None),
+            (target, target, 0, 2, after, after),
+            (
+                target,
+                (target[0] + rng.uniform(-0.1, 0.1), painter.v1),
+                0,
+                int(rng.integers(4, 8)),
+                after,
+                after,
+            ),
+        ]
         for start, end, carries, frames, shown, truth in path:
             for f in range(frames):
                 t = (f + 1) / frames

@@ -5,6 +5,7 @@ compared by CIE Lab distance (Delta E), or an OpenCV HSV range (H 0-179, S and V
 hue above the high one wraps through red) that a colour is inside or not. Defaults cover the
 common names; `[camera.colours]` overrides any name.
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass
@@ -16,14 +17,22 @@ from .opencv import load
 
 # Painted-block colours as a camera sees them against white paper (reflectance x 255).
 DEFAULTS: dict[str, tuple[int, int, int]] = {
-    "green": (40, 165, 60), "cyan": (0, 185, 205), "red": (205, 30, 35),
-    "pink": (240, 130, 180), "grey": (125, 125, 125), "gray": (125, 125, 125),
-    "orange": (245, 125, 20), "yellow": (240, 205, 20), "blue": (30, 65, 185),
-    "purple": (115, 45, 155), "white": (240, 240, 240), "black": (30, 30, 30),
+    "green": (40, 165, 60),
+    "cyan": (0, 185, 205),
+    "red": (205, 30, 35),
+    "pink": (240, 130, 180),
+    "grey": (125, 125, 125),
+    "gray": (125, 125, 125),
+    "orange": (245, 125, 20),
+    "yellow": (240, 205, 20),
+    "blue": (30, 65, 185),
+    "purple": (115, 45, 155),
+    "white": (240, 240, 240),
+    "black": (30, 30, 30),
 }
-BACKDROP_RGB = (255, 255, 255)   # the backdrop named "white": the paper itself
-ALIKE = 12.0      # Delta E below which two shades cannot be told apart reliably
-OUTSIDE = 100.0   # the distance of a colour outside an HSV range
+BACKDROP_RGB = (255, 255, 255)  # the backdrop named "white": the paper itself
+ALIKE = 12.0  # Delta E below which two shades cannot be told apart reliably
+OUTSIDE = 100.0  # the distance of a colour outside an HSV range
 
 
 @dataclass(frozen=True)
@@ -59,10 +68,13 @@ def shades(world: World, camera: dict[str, Any], source: str) -> tuple[list[Shad
     InputError (the cell file's) when a block has no colour, a name has no shade, or two
     shades look alike."""
     found: list[Shade] = []
-    for block, colour in zip(world.blocks, world.colours):
+    for block, colour in zip(world.blocks, world.colours, strict=False):
         if not colour:
-            raise InputError(f"camera: block '{block}' has no has-colour in the problem, and "
-                             "the camera tells blocks by colour", source)
+            raise InputError(
+                f"camera: block '{block}' has no has-colour in the problem, and "
+                "the camera tells blocks by colour",
+                source,
+            )
         if any(s.name == colour for s in found):
             continue
         if colour in camera["colours"]:
@@ -70,25 +82,34 @@ def shades(world: World, camera: dict[str, Any], source: str) -> tuple[list[Shad
         elif colour in DEFAULTS:
             found.append(Shade(colour, rgb=DEFAULTS[colour]))
         else:
-            raise InputError(f"camera.colours.{colour}: the problem's colour '{colour}' has no "
-                             "default shade: give it as [r, g, b] or {hsv = [[h, s, v], [h, s, v]]}",
-                             source)
+            raise InputError(
+                f"camera.colours.{colour}: the problem's colour '{colour}' has no "
+                "default shade: give it as [r, g, b] or {hsv = [[h, s, v], [h, s, v]]}",
+                source,
+            )
     spec = camera["backdrop"]
     if isinstance(spec, str):
         if spec not in DEFAULTS:
-            raise InputError(f"camera.backdrop: no default shade for {spec!r}: give [r, g, b]", source)
+            raise InputError(
+                f"camera.backdrop: no default shade for {spec!r}: give [r, g, b]", source
+            )
         backdrop = Shade("backdrop", rgb=BACKDROP_RGB if spec == "white" else DEFAULTS[spec])
     else:
         backdrop = _shade("backdrop", spec)
     everything = found + [backdrop]
     for i, one in enumerate(everything):
-        for other in everything[i + 1:]:
+        for other in everything[i + 1 :]:
             if one.rgb and other.rgb:
-                distance = sum((a - b) ** 2 for a, b in zip(one.lab, other.lab)) ** 0.5
+                distance = (
+                    sum((a - b) ** 2 for a, b in zip(one.lab, other.lab, strict=False)) ** 0.5
+                )
                 if distance < ALIKE:
-                    raise InputError(f"camera.colours: '{one.name}' and '{other.name}' look alike "
-                                     f"(Delta E {distance:.0f} < {ALIKE:.0f}): the camera cannot "
-                                     "tell them apart", source)
+                    raise InputError(
+                        f"camera.colours: '{one.name}' and '{other.name}' look alike "
+                        f"(Delta E {distance:.0f} < {ALIKE:.0f}): the camera cannot "
+                        "tell them apart",
+                        source,
+                    )
     return found, backdrop
 
 
@@ -106,7 +127,7 @@ def distances(lab: Any, hsv: Any, palette: list[Shade]) -> Any:
         else:
             assert shade.hsv is not None
             (h0, s0, v0), (h1, s1, v1) = shade.hsv
-            h = hsv[:, 0] / 2.0            # to OpenCV's 8-bit units: H 0-179
+            h = hsv[:, 0] / 2.0  # to OpenCV's 8-bit units: H 0-179
             s, v = hsv[:, 1] * 255.0, hsv[:, 2] * 255.0
             hue = (h >= h0) & (h <= h1) if h0 <= h1 else (h >= h0) | (h <= h1)
             inside = hue & (s >= s0) & (s <= s1) & (v >= v0) & (v <= v1)

@@ -2,6 +2,7 @@
 VideoCapture opens them), or a folder of frames read in name order at the cell's `fps` (a
 replay: frame i is shown i / fps seconds after the first, and a frame whose time has passed
 while the previous one was read is skipped)."""
+
 from __future__ import annotations
 
 import os
@@ -17,16 +18,17 @@ IMAGES = (".png", ".jpg", ".jpeg", ".bmp", ".tif", ".tiff", ".webp")
 
 @dataclass(frozen=True)
 class Frame:
-    index: int        # 0, 1, 2, ... in the order the source gave them
-    image: Any        # BGR uint8, or None when the frame could not be decoded
-    time: float       # time.monotonic() when it was captured (a folder: when it is due)
-    name: str = ""    # a folder's file name
+    index: int  # 0, 1, 2, ... in the order the source gave them
+    image: Any  # BGR uint8, or None when the frame could not be decoded
+    time: float  # time.monotonic() when it was captured (a folder: when it is due)
+    name: str = ""  # a folder's file name
 
 
 class Folder:
     def __init__(self, folder: str, fps: float):
-        self.paths = sorted(os.path.join(folder, f) for f in os.listdir(folder)
-                            if f.lower().endswith(IMAGES))
+        self.paths = sorted(
+            os.path.join(folder, f) for f in os.listdir(folder) if f.lower().endswith(IMAGES)
+        )
         if not self.paths:
             raise UsageError(f"camera source {folder}: no image files ({', '.join(IMAGES)})")
         self.fps, self.index = fps, 0
@@ -43,7 +45,9 @@ class Folder:
         due = start + self.index / self.fps
         time.sleep(max(0.0, due - time.monotonic()))
         path = self.paths[self.index]
-        frame = Frame(self.index, load().imread(path, load().IMREAD_COLOR), due, os.path.basename(path))
+        frame = Frame(
+            self.index, load().imread(path, load().IMREAD_COLOR), due, os.path.basename(path)
+        )
         self.index += 1
         return frame
 
@@ -56,8 +60,10 @@ class Capture:
         cv2 = load()
         self.capture = cv2.VideoCapture(int(source) if source.isdigit() else source)
         if not self.capture.isOpened():
-            raise UsageError(f"camera source {source}: OpenCV cannot open it (a device number, "
-                             "a video URL or file, or a folder of frames)")
+            raise UsageError(
+                f"camera source {source}: OpenCV cannot open it (a device number, "
+                "a video URL or file, or a folder of frames)"
+            )
         self.index = 0
 
     def next(self) -> Frame | None:

@@ -3,6 +3,7 @@
 An unsure frame (a hand over the towers, markers hidden) breaks the run: what is posted has
 been seen, unhidden, K times in a row.
 """
+
 from __future__ import annotations
 
 from ..task.world import State

@@ -9,6 +9,7 @@
   deep. Refusing deeper text here keeps every later stage safe from RecursionError.
 - Messages quote at most `MAX_SHOWN` characters of the input, and never a control character.
 """
+
 from __future__ import annotations
 
 import re
@@ -35,16 +36,21 @@ def check_nesting(text: str, source: str) -> None:
                 start = match.start()
                 line = text.count("\n", 0, start) + 1
                 column = start - (text.rfind("\n", 0, start) + 1) + 1
-                raise ParseError(f"brackets nested more than {MAX_NESTING} deep",
-                                 source, line, column, context_line(text, line, column))
+                raise ParseError(
+                    f"brackets nested more than {MAX_NESTING} deep",
+                    source,
+                    line,
+                    column,
+                    context_line(text, line, column),
+                )
         elif char == ")":
             depth -= 1
 
 
 def shown(text: str, limit: int = MAX_SHOWN) -> str:
     """`text` safe to print in one line: control characters as '?', long text cut short."""
-    text = "".join(c if c.isprintable() else "?" for c in text[:limit + 1])
-    return text if len(text) <= limit else text[:limit - 3] + "..."
+    text = "".join(c if c.isprintable() else "?" for c in text[: limit + 1])
+    return text if len(text) <= limit else text[: limit - 3] + "..."
 
 
 def _lines(text: str) -> list[str]:
@@ -68,7 +74,7 @@ def context_line(text: str, line: int, column: int) -> str:
         return ""
     full = lines[line - 1].expandtabs(1)
     start = max(0, min(column - 1 - MAX_SHOWN // 2, len(full) - MAX_SHOWN))
-    window = "".join(c if c.isprintable() else "?" for c in full[start:start + MAX_SHOWN])
+    window = "".join(c if c.isprintable() else "?" for c in full[start : start + MAX_SHOWN])
     prefix = "..." if start else ""
     suffix = "..." if start + MAX_SHOWN < len(full) else ""
     return f"{prefix}{window}{suffix}\n{' ' * (len(prefix) + column - 1 - start)}^"

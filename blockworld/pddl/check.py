@@ -5,6 +5,7 @@ the wild need (many omit :typing or :negative-preconditions); with `strict` it i
 So are two things readers differ on: a type listed twice, a predicate declaring one parameter
 name twice.
 """
+
 from __future__ import annotations
 
 from collections.abc import Iterable
@@ -12,25 +13,74 @@ from dataclasses import dataclass
 from typing import Any, cast
 
 from ..errors import SemanticError
-from .model import (Action, And, Atom, Domain, Equals, Exists, Expression, Forall, Formula,
-                    Function, FunctionTerm, Imply, Increase, Not, Or, Pos, Predicate, Problem, Requirement,
-                    TypedName, When)
+from .model import (
+    Action,
+    And,
+    Atom,
+    Domain,
+    Equals,
+    Exists,
+    Expression,
+    Forall,
+    Formula,
+    Function,
+    FunctionTerm,
+    Imply,
+    Increase,
+    Not,
+    Or,
+    Pos,
+    Predicate,
+    Problem,
+    Requirement,
+    TypedName,
+    When,
+)
 
 KNOWN_REQUIREMENTS = {
-    ":strips", ":typing", ":equality", ":negative-preconditions", ":disjunctive-preconditions",
-    ":existential-preconditions", ":universal-preconditions", ":quantified-preconditions",
-    ":conditional-effects", ":adl", ":derived-predicates", ":action-costs", ":fluents",
-    ":numeric-fluents", ":object-fluents", ":durative-actions", ":constraints", ":preferences",
-    ":timed-initial-literals", ":duration-inequalities", ":continuous-effects",
+    ":strips",
+    ":typing",
+    ":equality",
+    ":negative-preconditions",
+    ":disjunctive-preconditions",
+    ":existential-preconditions",
+    ":universal-preconditions",
+    ":quantified-preconditions",
+    ":conditional-effects",
+    ":adl",
+    ":derived-predicates",
+    ":action-costs",
+    ":fluents",
+    ":numeric-fluents",
+    ":object-fluents",
+    ":durative-actions",
+    ":constraints",
+    ":preferences",
+    ":timed-initial-literals",
+    ":duration-inequalities",
+    ":continuous-effects",
     # PDDL 1.2 (IPC 1998) names that old files still declare.
-    ":domain-axioms", ":subgoals-through-axioms", ":safety-constraints", ":expression-evaluation",
-    ":open-world", ":true-negation", ":ucpop",
+    ":domain-axioms",
+    ":subgoals-through-axioms",
+    ":safety-constraints",
+    ":expression-evaluation",
+    ":open-world",
+    ":true-negation",
+    ":ucpop",
 }
 # What a declared requirement brings with it (PDDL 3.1).
 _IMPLIES = {
-    ":adl": {":strips", ":typing", ":equality", ":negative-preconditions",
-             ":disjunctive-preconditions", ":quantified-preconditions", ":conditional-effects",
-             ":existential-preconditions", ":universal-preconditions"},
+    ":adl": {
+        ":strips",
+        ":typing",
+        ":equality",
+        ":negative-preconditions",
+        ":disjunctive-preconditions",
+        ":quantified-preconditions",
+        ":conditional-effects",
+        ":existential-preconditions",
+        ":universal-preconditions",
+    },
     ":quantified-preconditions": {":existential-preconditions", ":universal-preconditions"},
     ":fluents": {":numeric-fluents", ":object-fluents"},
     # Not so in the standard, but numeric fluents can say everything action costs say.
@@ -55,6 +105,7 @@ def declared_requirements(*requirement_lists: Iterable[Requirement]) -> set[str]
 @dataclass(frozen=True)
 class InputWarning:
     """Something accepted in an input file that a stricter reader would reject."""
+
     message: str
     source: str
     line: int
@@ -69,8 +120,9 @@ class Requirements:
     does something else that readers differ on): warn, once per requirement and file at its
     first use, or with `strict` fail at that position."""
 
-    def __init__(self, declared: set[str], strict: bool = False,
-                 warnings: list[InputWarning] | None = None) -> None:
+    def __init__(
+        self, declared: set[str], strict: bool = False, warnings: list[InputWarning] | None = None
+    ) -> None:
         self.declared = declared
         self.strict = strict
         self.warnings = warnings if warnings is not None else []
@@ -78,8 +130,12 @@ class Requirements:
 
     def need(self, requirement: str, source: str, pos: Pos, what: str) -> None:
         if requirement not in self.declared:
-            self.tolerate(source, pos, f"{what} needs requirement {requirement}, which is not "
-                          "declared", requirement)
+            self.tolerate(
+                source,
+                pos,
+                f"{what} needs requirement {requirement}, which is not declared",
+                requirement,
+            )
 
     def tolerate(self, source: str, pos: Pos, message: str, kind: str = "") -> None:
         """Warn about something files in the wild do (once per kind and file), or fail."""
@@ -93,7 +149,7 @@ class Requirements:
 class TypeTable:
     """The type hierarchy of a domain; `object` is the implicit root."""
 
-    def __init__(self, domain: Domain, leniency: "Requirements | None" = None) -> None:
+    def __init__(self, domain: Domain, leniency: Requirements | None = None) -> None:
         self.parent: dict[str, str] = {"object": "object"}
         source = domain.source
         leniency = leniency or Requirements(set())
@@ -103,8 +159,11 @@ class TypeTable:
                 # IPC-2006 Storage lists `area - object` and later `area - surface`: a type
                 # given a parent after its first, parentless mention is read as a subtype.
                 if previous not in ("object", t.type):
-                    raise _fail(source, t.pos, f"type '{t.name}' is declared twice, under "
-                                f"'{previous}' and '{t.type}'")
+                    raise _fail(
+                        source,
+                        t.pos,
+                        f"type '{t.name}' is declared twice, under '{previous}' and '{t.type}'",
+                    )
                 leniency.tolerate(source, t.pos, f"type '{t.name}' is declared twice")
                 if t.type == "object":
                     continue
@@ -112,7 +171,9 @@ class TypeTable:
         for t in domain.types:
             for parent in self.members(t.type):
                 if parent not in self.parent:
-                    raise _fail(source, t.pos, f"type '{t.name}' has undeclared parent type '{parent}'")
+                    raise _fail(
+                        source, t.pos, f"type '{t.name}' has undeclared parent type '{parent}'"
+                    )
         for t in domain.types:  # a chain that never reaches `object` is a cycle
             seen, current = set(), t.name
             while current != "object":
@@ -125,7 +186,7 @@ class TypeTable:
     def members(type_name: str) -> list[str]:
         """The alternatives of an `(either a b)` type, or the type itself."""
         if type_name.startswith("(either "):
-            return type_name[len("(either "):-1].split()
+            return type_name[len("(either ") : -1].split()
         return [type_name]
 
     def ancestors(self, type_name: str) -> set[str]:
@@ -140,18 +201,22 @@ class TypeTable:
         known: dict[tuple[str, str], bool] = self.__dict__.setdefault("_subtype", {})
         if (actual, wanted) not in known:
             wanted_members = set(self.members(wanted))
-            known[actual, wanted] = all(bool(self.ancestors(a) & wanted_members)
-                                        for a in self.members(actual))
+            known[actual, wanted] = all(
+                bool(self.ancestors(a) & wanted_members) for a in self.members(actual)
+            )
         return known[actual, wanted]
 
     def require_declared(self, source: str, typed: TypedName, what: str) -> None:
         for member in self.members(typed.type):
             if member not in self.parent:
-                raise _fail(source, typed.pos, f"{what} '{typed.name}' has undeclared type '{member}'")
+                raise _fail(
+                    source, typed.pos, f"{what} '{typed.name}' has undeclared type '{member}'"
+                )
 
 
-def _check_unique(source: str, names: Iterable[TypedName | Function | Predicate | Action],
-                  what: str) -> None:
+def _check_unique(
+    source: str, names: Iterable[TypedName | Function | Predicate | Action], what: str
+) -> None:
     seen: set[str] = set()
     for typed in names:
         if typed.name in seen:
@@ -166,8 +231,11 @@ def _check_placeholders(source: str, predicate: Predicate, leniency: Requirement
     seen: set[str] = set()
     for typed in predicate.parameters:
         if typed.name in seen:
-            leniency.tolerate(source, typed.pos, f"parameter '{typed.name}' of predicate "
-                              f"'{predicate.name}' is declared twice")
+            leniency.tolerate(
+                source,
+                typed.pos,
+                f"parameter '{typed.name}' of predicate '{predicate.name}' is declared twice",
+            )
         seen.add(typed.name)
 
 
@@ -184,7 +252,9 @@ class _FormulaChecker:
     """Checks formulas against declared predicates and functions, terms against a scope of
     typed names; quantifiers extend the scope for their body."""
 
-    def __init__(self, domain: Domain, types: TypeTable, source: str, requirements: Requirements) -> None:
+    def __init__(
+        self, domain: Domain, types: TypeTable, source: str, requirements: Requirements
+    ) -> None:
         self.predicates = {p.name: p for p in domain.predicates}
         self.functions = {f.name: f for f in domain.functions}
         self.derived = {d.predicate.name for d in domain.derived}
@@ -201,30 +271,46 @@ class _FormulaChecker:
             raise _fail(self.source, pos, f"undeclared {kind} '{term}'")
         return scope[term]
 
-    def _applied(self, what: str, declarations: dict[str, Any], name: str, args: tuple[str, ...],
-                 arg_pos: tuple[Pos, ...], pos: Pos,
-                 scope: dict[str, str]) -> None:
+    def _applied(
+        self,
+        what: str,
+        declarations: dict[str, Any],
+        name: str,
+        args: tuple[str, ...],
+        arg_pos: tuple[Pos, ...],
+        pos: Pos,
+        scope: dict[str, str],
+    ) -> None:
         """A predicate or function applied to terms: declared, arity, argument types."""
         declared = declarations.get(name)
         if declared is None:
             raise _fail(self.source, pos, f"undeclared {what} '{name}'")
         parameters = declared.parameters
         if len(args) != len(parameters):
-            raise _fail(self.source, pos, f"{what} '{name}' takes {len(parameters)} "
-                        f"argument(s), {len(args)} given")
-        for arg, where, param in zip(args, arg_pos or [pos] * len(args), parameters):
+            raise _fail(
+                self.source,
+                pos,
+                f"{what} '{name}' takes {len(parameters)} argument(s), {len(args)} given",
+            )
+        for arg, where, param in zip(args, arg_pos or [pos] * len(args), parameters, strict=False):
             actual = self.term_type(arg, where, scope)
             if not self.types.is_subtype(actual, param.type):
-                raise _fail(self.source, where, f"'{arg}' is of type '{actual}', but {what} "
-                            f"'{name}' wants '{param.type}' there")
+                raise _fail(
+                    self.source,
+                    where,
+                    f"'{arg}' is of type '{actual}', but {what} "
+                    f"'{name}' wants '{param.type}' there",
+                )
 
     def atom(self, atom: Atom, scope: dict[str, str]) -> None:
-        self._applied("predicate", self.predicates, atom.predicate, atom.args, atom.arg_pos,
-                      atom.pos, scope)
+        self._applied(
+            "predicate", self.predicates, atom.predicate, atom.args, atom.arg_pos, atom.pos, scope
+        )
 
     def function_term(self, term: FunctionTerm, scope: dict[str, str]) -> None:
-        self._applied("function", self.functions, term.name, term.args, term.arg_pos, term.pos,
-                      scope)
+        self._applied(
+            "function", self.functions, term.name, term.args, term.arg_pos, term.pos, scope
+        )
 
     def expression(self, value: Expression, scope: dict[str, str]) -> None:
         if isinstance(value, FunctionTerm):
@@ -247,35 +333,50 @@ class _FormulaChecker:
             self.condition(formula.formula, scope)
         elif isinstance(formula, Equals):
             self._need(":equality", formula.pos, "'='")
-            for term, pos in zip((formula.left, formula.right), formula.arg_pos):
+            for term, pos in zip((formula.left, formula.right), formula.arg_pos, strict=False):
                 self.term_type(term, pos, scope)
         elif isinstance(formula, (Or, Imply)):
-            self._need(":disjunctive-preconditions", formula.pos,
-                       "'or'" if isinstance(formula, Or) else "'imply'")
-            parts = formula.parts if isinstance(formula, Or) else (formula.condition,
-                                                                   formula.consequence)
+            self._need(
+                ":disjunctive-preconditions",
+                formula.pos,
+                "'or'" if isinstance(formula, Or) else "'imply'",
+            )
+            parts = (
+                formula.parts
+                if isinstance(formula, Or)
+                else (formula.condition, formula.consequence)
+            )
             for part in parts:
                 self.condition(part, scope)
         elif isinstance(formula, (Exists, Forall)):
             existential = isinstance(formula, Exists)
-            self._need(":existential-preconditions" if existential else ":universal-preconditions",
-                       formula.pos, "'exists'" if existential else "'forall' in a condition")
+            self._need(
+                ":existential-preconditions" if existential else ":universal-preconditions",
+                formula.pos,
+                "'exists'" if existential else "'forall' in a condition",
+            )
             self.condition(formula.formula, self.quantified(formula.variables, scope))
         else:
             keyword = "when" if isinstance(formula, When) else "increase"
-            raise _fail(self.source, formula.pos, f"'{keyword}' belongs in an effect, not a condition")
+            raise _fail(
+                self.source, formula.pos, f"'{keyword}' belongs in an effect, not a condition"
+            )
 
     def effect(self, formula: Formula, scope: dict[str, str]) -> None:
         if isinstance(formula, And):
             for part in formula.parts:
                 self.effect(part, scope)
-        elif isinstance(formula, Atom) or (isinstance(formula, Not)
-                                           and isinstance(formula.formula, Atom)):
+        elif isinstance(formula, Atom) or (
+            isinstance(formula, Not) and isinstance(formula.formula, Atom)
+        ):
             atom = cast(Atom, formula if isinstance(formula, Atom) else formula.formula)
             self.atom(atom, scope)
             if atom.predicate in self.derived:
-                raise _fail(self.source, atom.pos, f"derived predicate '{atom.predicate}' "
-                            "cannot be changed by an effect")
+                raise _fail(
+                    self.source,
+                    atom.pos,
+                    f"derived predicate '{atom.predicate}' cannot be changed by an effect",
+                )
         elif isinstance(formula, When):
             self._need(":conditional-effects", formula.pos, "'when'")
             self.condition(formula.condition, scope)
@@ -288,17 +389,26 @@ class _FormulaChecker:
             self.function_term(formula.function, scope)
             self.expression(formula.value, scope)
         else:
-            raise _fail(self.source, formula.pos, "an effect must be a conjunction of literals, "
-                        "'when', 'forall' and 'increase' effects")
+            raise _fail(
+                self.source,
+                formula.pos,
+                "an effect must be a conjunction of literals, "
+                "'when', 'forall' and 'increase' effects",
+            )
 
 
-def _check_functions(source: str, domain: Domain, types: TypeTable,
-                     requirements: Requirements) -> None:
+def _check_functions(
+    source: str, domain: Domain, types: TypeTable, requirements: Requirements
+) -> None:
     _check_unique(source, domain.functions, "function")
     for function in domain.functions:
         if function.type != "number":
-            raise _fail(source, function.pos, f"function '{function.name}' is of type "
-                        f"'{function.type}': only numeric functions are supported")
+            raise _fail(
+                source,
+                function.pos,
+                f"function '{function.name}' is of type "
+                f"'{function.type}': only numeric functions are supported",
+            )
         _check_unique(source, function.parameters, "parameter")
         for p in function.parameters:
             types.require_declared(source, p, "parameter")
@@ -306,18 +416,28 @@ def _check_functions(source: str, domain: Domain, types: TypeTable,
         requirements.need(_NUMERIC, source, domain.functions[0].pos, "':functions'")
 
 
-def _check_derived(source: str, domain: Domain, checker: _FormulaChecker, constants: dict[str, str],
-                   requirements: Requirements) -> None:
+def _check_derived(
+    source: str,
+    domain: Domain,
+    checker: _FormulaChecker,
+    constants: dict[str, str],
+    requirements: Requirements,
+) -> None:
     for rule in domain.derived:
         requirements.need(":derived-predicates", source, rule.pos, "':derived'")
         head = rule.predicate
         declared = checker.predicates.get(head.name)
         if declared is None:
-            raise _fail(source, head.pos, f"derived predicate '{head.name}' is not declared "
-                        "in :predicates")
+            raise _fail(
+                source, head.pos, f"derived predicate '{head.name}' is not declared in :predicates"
+            )
         if len(declared.parameters) != len(head.parameters):
-            raise _fail(source, head.pos, f"predicate '{head.name}' takes "
-                        f"{len(declared.parameters)} argument(s), {len(head.parameters)} given")
+            raise _fail(
+                source,
+                head.pos,
+                f"predicate '{head.name}' takes "
+                f"{len(declared.parameters)} argument(s), {len(head.parameters)} given",
+            )
         scope = checker.quantified(head.parameters, constants)
         checker.condition(rule.formula, scope)
 
@@ -326,15 +446,18 @@ def _uses_types(domain: Domain) -> TypedName | None:
     """The first type or typed declaration of the domain, or None when it uses no types."""
     if domain.types:
         return domain.types[0]
-    declarations = [*domain.constants,
-                    *(p for pred in domain.predicates for p in pred.parameters),
-                    *(p for f in domain.functions for p in f.parameters),
-                    *(p for a in domain.actions for p in a.parameters)]
+    declarations = [
+        *domain.constants,
+        *(p for pred in domain.predicates for p in pred.parameters),
+        *(p for f in domain.functions for p in f.parameters),
+        *(p for a in domain.actions for p in a.parameters),
+    ]
     return next((d for d in declarations if d.type != "object"), None)
 
 
-def check_domain(domain: Domain, strict: bool = False,
-                 warnings: list[InputWarning] | None = None) -> TypeTable:
+def check_domain(
+    domain: Domain, strict: bool = False, warnings: list[InputWarning] | None = None
+) -> TypeTable:
     """Check the domain; warnings about undeclared requirements go to `warnings`."""
     source = domain.source
     _check_requirements(source, domain.requirements)
@@ -366,16 +489,25 @@ def check_domain(domain: Domain, strict: bool = False,
     return types
 
 
-def check_problem(problem: Problem, domain: Domain, types: TypeTable | None = None,
-                  strict: bool = False, warnings: list[InputWarning] | None = None) -> None:
+def check_problem(
+    problem: Problem,
+    domain: Domain,
+    types: TypeTable | None = None,
+    strict: bool = False,
+    warnings: list[InputWarning] | None = None,
+) -> None:
     types = types or check_domain(domain, strict, warnings)
     source = problem.source
     if problem.domain_name != domain.name:
-        raise _fail(source, problem.domain_pos, f"problem is for domain '{problem.domain_name}', "
-                    f"but the domain is '{domain.name}'")
+        raise _fail(
+            source,
+            problem.domain_pos,
+            f"problem is for domain '{problem.domain_name}', but the domain is '{domain.name}'",
+        )
     _check_requirements(source, problem.requirements)
-    requirements = Requirements(declared_requirements(domain.requirements, problem.requirements),
-                                strict, warnings)
+    requirements = Requirements(
+        declared_requirements(domain.requirements, problem.requirements), strict, warnings
+    )
     _check_unique(source, tuple(domain.constants) + tuple(problem.objects), "object")
     for obj in problem.objects:
         types.require_declared(source, obj, "object")

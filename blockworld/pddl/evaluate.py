@@ -4,17 +4,34 @@ A state is a set of ground facts `(predicate, arg, ...)`. Quantifiers range over
 and constants of their type; derived predicates hold in the least fixpoint of their rules
 (rules that negate a derived predicate would need stratification, and are refused).
 """
+
 from __future__ import annotations
 
 import itertools
 from collections.abc import Iterator
-from typing import cast
 from dataclasses import dataclass, field
+from typing import cast
 
 from ..errors import UsageError
 from .check import TypeTable
-from .model import (And, Atom, Domain, Equals, Exists, Expression, Forall, Formula,
-                    FunctionTerm, Imply, Increase, Not, Or, Problem, TypedName, When)
+from .model import (
+    And,
+    Atom,
+    Domain,
+    Equals,
+    Exists,
+    Expression,
+    Forall,
+    Formula,
+    FunctionTerm,
+    Imply,
+    Increase,
+    Not,
+    Or,
+    Problem,
+    TypedName,
+    When,
+)
 from .write import formula_text
 
 Fact = tuple[str, ...]
@@ -28,6 +45,7 @@ class Undefined(Exception):
 @dataclass
 class Change:
     """What one action does to a state, all read from the state before it."""
+
     adds: set[Fact] = field(default_factory=set)
     deletes: set[Fact] = field(default_factory=set)
     cost: float = 0
@@ -63,20 +81,23 @@ class Semantics:
         names = {rule.predicate.name for rule in self.rules}
         for rule in self.rules:
             for name in set(_negated_atoms(rule.formula)) & names:
-                raise UsageError(f"the validator does not evaluate derived predicate '{name}', "
-                                 "which a derived rule negates (that needs stratification)")
+                raise UsageError(
+                    f"the validator does not evaluate derived predicate '{name}', "
+                    "which a derived rule negates (that needs stratification)"
+                )
         self._objects: dict[str, list[str]] = {}
 
     def objects(self, type_name: str) -> list[str]:
         if type_name not in self._objects:
-            self._objects[type_name] = [o for o, t in self.object_type.items()
-                                        if self.types.is_subtype(t, type_name)]
+            self._objects[type_name] = [
+                o for o, t in self.object_type.items() if self.types.is_subtype(t, type_name)
+            ]
         return self._objects[type_name]
 
     def bindings(self, variables: tuple[TypedName, ...], bind: Bind) -> Iterator[Bind]:
         choices = [self.objects(v.type) for v in variables]
         for values in itertools.product(*choices):
-            yield bind | {v.name: value for v, value in zip(variables, values)}
+            yield bind | {v.name: value for v, value in zip(variables, values, strict=False)}
 
     def value(self, expression: Expression, bind: Bind) -> float:
         if not isinstance(expression, FunctionTerm):
@@ -126,12 +147,16 @@ class Semantics:
                 return None
             return self.holds(formula.consequence, facts, bind)
         if isinstance(formula, Exists):
-            held = any(self.holds(formula.formula, facts, b) is None
-                       for b in self.bindings(formula.variables, bind))
+            held = any(
+                self.holds(formula.formula, facts, b) is None
+                for b in self.bindings(formula.variables, bind)
+            )
             return None if held else formula
         assert isinstance(formula, Forall), formula
-        held = all(self.holds(formula.formula, facts, b) is None
-                   for b in self.bindings(formula.variables, bind))
+        held = all(
+            self.holds(formula.formula, facts, b) is None
+            for b in self.bindings(formula.variables, bind)
+        )
         return None if held else formula
 
     def change(self, effect: Formula, facts: set[Fact], bind: Bind, into: Change) -> Change:
@@ -142,7 +167,9 @@ class Semantics:
         elif isinstance(effect, Atom):
             into.adds.add(ground(effect, bind))
         elif isinstance(effect, Not):
-            into.deletes.add(ground(cast(Atom, effect.formula), bind))  # the checker allows atoms only
+            into.deletes.add(
+                ground(cast(Atom, effect.formula), bind)
+            )  # the checker allows atoms only
         elif isinstance(effect, When):
             if self.holds(effect.condition, facts, bind) is None:
                 self.change(effect.effect, facts, bind, into)
@@ -153,8 +180,9 @@ class Semantics:
             if effect.function.name == "total-cost":
                 into.cost += self.value(effect.value, bind)
             else:
-                raise UsageError(f"the validator tracks only total-cost, not "
-                                 f"'{effect.function.name}'")
+                raise UsageError(
+                    f"the validator tracks only total-cost, not '{effect.function.name}'"
+                )
         return into
 
 
@@ -165,7 +193,9 @@ def show(formula: Formula, bind: Bind) -> str:
     if isinstance(formula, Not):
         return f"(not {show(formula.formula, bind)})"
     if isinstance(formula, Equals):
-        return f"(= {bind.get(formula.left, formula.left)} {bind.get(formula.right, formula.right)})"
+        return (
+            f"(= {bind.get(formula.left, formula.left)} {bind.get(formula.right, formula.right)})"
+        )
     free = {k: v for k, v in bind.items() if k in formula_text(formula)}
     given = ", ".join(f"{k} = {v}" for k, v in free.items())
     return formula_text(formula) + (f" with {given}" if given else "")

@@ -3,14 +3,16 @@
 Every node keeps the source position of the token that names it (`pos`), excluded from
 equality, so that a model parsed from two differently formatted files compares equal.
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import NamedTuple, Union
+from typing import NamedTuple
 
 
 class Pos(NamedTuple):
     """LINE:COL of a token (a tuple: the parser makes one per token, and tuples are cheap)."""
+
     line: int
     column: int
 
@@ -28,6 +30,7 @@ def _pos() -> Pos:
 @dataclass(frozen=True)
 class TypedName:
     """A declared object, constant, parameter or type: `name - type`."""
+
     name: str
     type: str = "object"
     pos: Pos = _pos()
@@ -54,54 +57,56 @@ class Equals:
 
 @dataclass(frozen=True)
 class Not:
-    formula: "Formula"
+    formula: Formula
     pos: Pos = _pos()
 
 
 @dataclass(frozen=True)
 class And:
-    parts: tuple["Formula", ...]
+    parts: tuple[Formula, ...]
     pos: Pos = _pos()
 
 
 @dataclass(frozen=True)
 class Or:
-    parts: tuple["Formula", ...]
+    parts: tuple[Formula, ...]
     pos: Pos = _pos()
 
 
 @dataclass(frozen=True)
 class Imply:
-    condition: "Formula"
-    consequence: "Formula"
+    condition: Formula
+    consequence: Formula
     pos: Pos = _pos()
 
 
 @dataclass(frozen=True)
 class Exists:
-    variables: tuple["TypedName", ...]
-    formula: "Formula"
+    variables: tuple[TypedName, ...]
+    formula: Formula
     pos: Pos = _pos()
 
 
 @dataclass(frozen=True)
 class Forall:
     """A universal condition, or (in an effect) an effect for every binding."""
-    variables: tuple["TypedName", ...]
-    formula: "Formula"
+
+    variables: tuple[TypedName, ...]
+    formula: Formula
     pos: Pos = _pos()
 
 
 @dataclass(frozen=True)
 class When:
-    condition: "Formula"
-    effect: "Formula"
+    condition: Formula
+    effect: Formula
     pos: Pos = _pos()
 
 
 @dataclass(frozen=True)
 class FunctionTerm:
     """`(f a b)`: a numeric function applied to terms (`total-cost` takes none)."""
+
     name: str
     args: tuple[str, ...] = ()
     pos: Pos = _pos()
@@ -111,24 +116,26 @@ class FunctionTerm:
         return f"({' '.join((self.name, *self.args))})"
 
 
-Number = Union[int, float]
-Expression = Union[Number, FunctionTerm]
+Number = int | float
+Expression = Number | FunctionTerm
 
 
 @dataclass(frozen=True)
 class Increase:
     """`(increase (total-cost) N)` or `(increase (total-cost) (fluent args))`."""
+
     function: FunctionTerm
     value: Expression
     pos: Pos = _pos()
 
 
-Formula = Union[Atom, Equals, Not, And, Or, Imply, Exists, Forall, When, Increase]
+Formula = Atom | Equals | Not | And | Or | Imply | Exists | Forall | When | Increase
 
 
 @dataclass(frozen=True)
 class NumericFact:
     """`(= (f args) N)` in a problem's :init."""
+
     function: FunctionTerm
     value: Number
     pos: Pos = _pos()
@@ -159,6 +166,7 @@ class Function:
 @dataclass(frozen=True)
 class Derived:
     """`(:derived (p ?x) formula)`: p holds exactly where the formula does."""
+
     predicate: Predicate
     formula: Formula
     pos: Pos = _pos()

@@ -3,6 +3,7 @@
 The transformer runs as the parser reduces, so no parse tree is kept and deep nesting costs
 no recursion. Syntax errors become `ParseError` with FILE:LINE:COL, the line and a caret.
 """
+
 from __future__ import annotations
 
 import dataclasses
@@ -10,20 +11,42 @@ import functools
 import hashlib
 import os
 import sys
-from pathlib import Path
 from collections.abc import Iterable
+from pathlib import Path
 from typing import Any, cast
 
 from lark import Lark, Token, Transformer, v_args
 from lark.exceptions import UnexpectedCharacters, UnexpectedEOF, UnexpectedInput, UnexpectedToken
 
+from ..errors import InputError, ParseError
 from ..storage.cache import private_folder
 from ..storage.files import decode_utf8, read_bounded
-from ..errors import InputError, ParseError
 from .bounds import MAX_INPUT_BYTES, check_nesting, context_line, end_position, shown
-from .model import (Action, And, Atom, Derived, Domain, Equals, Exists, Forall, Function,
-                    FunctionTerm, Imply, Increase, Metric, Not, NumericFact, Or, PlanStep, Pos,
-                    Predicate, Problem, Requirement, TypedName, When)
+from .model import (
+    Action,
+    And,
+    Atom,
+    Derived,
+    Domain,
+    Equals,
+    Exists,
+    Forall,
+    Function,
+    FunctionTerm,
+    Imply,
+    Increase,
+    Metric,
+    Not,
+    NumericFact,
+    Or,
+    PlanStep,
+    Pos,
+    Predicate,
+    Problem,
+    Requirement,
+    TypedName,
+    When,
+)
 
 
 def _pos(token: Token) -> Pos:
@@ -36,7 +59,6 @@ def _number(token: Token) -> int | float:
 
 @v_args(inline=True)
 class _Builder(Transformer[Token, Any]):
-
     @staticmethod
     def _error(message: str, token: Token | None) -> InputError:
         # The source is filled in by _parse: one parser (and builder) serves every file.
@@ -120,17 +142,31 @@ class _Builder(Transformer[Token, Any]):
         return ("action", Action(name.lower(), pos=_pos(name), **fields))
 
     def domain(self, name: Any, *sections: Any) -> Any:
-        collected: dict[str, list[Any]] = {"requirements": [], "types": [], "constants": [], "predicates": [],
-                     "action": [], "functions": [], "derived": []}
+        collected: dict[str, list[Any]] = {
+            "requirements": [],
+            "types": [],
+            "constants": [],
+            "predicates": [],
+            "action": [],
+            "functions": [],
+            "derived": [],
+        }
         for kind, value in sections:
             if kind == "action":
                 collected["action"].append(value)
             else:
                 collected[kind].extend(value)
-        return Domain(name.lower(), tuple(collected["requirements"]), tuple(collected["types"]),
-                      tuple(collected["constants"]), tuple(collected["predicates"]),
-                      tuple(collected["action"]), _pos(name),
-                      functions=tuple(collected["functions"]), derived=tuple(collected["derived"]))
+        return Domain(
+            name.lower(),
+            tuple(collected["requirements"]),
+            tuple(collected["types"]),
+            tuple(collected["constants"]),
+            tuple(collected["predicates"]),
+            tuple(collected["action"]),
+            _pos(name),
+            functions=tuple(collected["functions"]),
+            derived=tuple(collected["derived"]),
+        )
 
     # ------------------------------------------------------------ problem
     def problem_domain(self, name: Any) -> Any:
@@ -152,8 +188,14 @@ class _Builder(Transformer[Token, Any]):
         return ("metric", Metric(direction.lower(), expression, _pos(direction)))
 
     def problem(self, name: Any, *sections: Any) -> Any:
-        collected: dict[str, list[Any]] = {"requirements": [], "objects": [], "init": [], "goal": [], "domain": [],
-                     "metric": []}
+        collected: dict[str, list[Any]] = {
+            "requirements": [],
+            "objects": [],
+            "init": [],
+            "goal": [],
+            "domain": [],
+            "metric": [],
+        }
         for kind, value in sections:
             if kind in ("goal", "domain", "metric"):
                 collected[kind].append(value)
@@ -165,16 +207,27 @@ class _Builder(Transformer[Token, Any]):
             raise self._error("problem has no (:goal ...) section", name)
         domain_name, domain_pos = collected["domain"][0]
         init = collected["init"]
-        return Problem(name.lower(), domain_name, tuple(collected["requirements"]),
-                       tuple(collected["objects"]), tuple(a for a in init if isinstance(a, Atom)),
-                       collected["goal"][0], _pos(name), domain_pos,
-                       numeric_init=tuple(f for f in init if isinstance(f, NumericFact)),
-                       metric=collected["metric"][0] if collected["metric"] else None)
+        return Problem(
+            name.lower(),
+            domain_name,
+            tuple(collected["requirements"]),
+            tuple(collected["objects"]),
+            tuple(a for a in init if isinstance(a, Atom)),
+            collected["goal"][0],
+            _pos(name),
+            domain_pos,
+            numeric_init=tuple(f for f in init if isinstance(f, NumericFact)),
+            metric=collected["metric"][0] if collected["metric"] else None,
+        )
 
     # ------------------------------------------------------------ formulas
     def atom(self, name: Any, *terms: Any) -> Any:
-        return Atom(name.lower(), tuple([t.lower() for t in terms]), _pos(name),
-                    tuple([Pos(t.line, t.column) for t in terms]))
+        return Atom(
+            name.lower(),
+            tuple([t.lower() for t in terms]),
+            _pos(name),
+            tuple([Pos(t.line, t.column) for t in terms]),
+        )
 
     def conjunction(self, keyword: Any, *parts: Any) -> Any:
         # Nested conjunctions are flattened here, so deep (and (and ...)) stays shallow.
@@ -211,8 +264,9 @@ class _Builder(Transformer[Token, Any]):
         return _number(token)
 
     def function_term(self, name: Any, *terms: Any) -> Any:
-        return FunctionTerm(name.lower(), tuple(t.lower() for t in terms), _pos(name),
-                            tuple(_pos(t) for t in terms))
+        return FunctionTerm(
+            name.lower(), tuple(t.lower() for t in terms), _pos(name), tuple(_pos(t) for t in terms)
+        )
 
     def equality(self, sign: Any, left: Any, right: Any) -> Any:
         return Equals(left.lower(), right.lower(), _pos(sign), (_pos(left), _pos(right)))
@@ -229,10 +283,18 @@ with open(os.path.join(os.path.dirname(__file__), "grammar.lark"), encoding="utf
     _GRAMMAR = _file.read()  # a plain file beside the module: no importlib.resources to import
 
 # Shown instead of lark's terminal names in "expected ..." messages.
-_TERMINAL_TEXT = {"LPAR": "'('", "RPAR": "')'", "NAME": "a name", "VARIABLE": "a ?variable",
-                  "REQUIREMENT": "a :requirement", "DASH": "'-'", "EQUALS": "'='",
-                  "NUMBER": "a number", "OPTIMIZATION": "'minimize' or 'maximize'",
-                  "$END": "end of file"}
+_TERMINAL_TEXT = {
+    "LPAR": "'('",
+    "RPAR": "')'",
+    "NAME": "a name",
+    "VARIABLE": "a ?variable",
+    "REQUIREMENT": "a :requirement",
+    "DASH": "'-'",
+    "EQUALS": "'='",
+    "NUMBER": "a number",
+    "OPTIMIZATION": "'minimize' or 'maximize'",
+    "$END": "end of file",
+}
 
 
 def _table_cache(start: str) -> str | bool:
@@ -246,13 +308,21 @@ def _table_cache(start: str) -> str | bool:
     if folder is None:
         return False
     digest = hashlib.sha256(_GRAMMAR.encode()).hexdigest()[:16]
-    return os.path.join(folder, f"lark-{start}-{digest}-py{sys.version_info[0]}{sys.version_info[1]}.pickle")
+    return os.path.join(
+        folder, f"lark-{start}-{digest}-py{sys.version_info[0]}{sys.version_info[1]}.pickle"
+    )
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def _parser(start: str) -> Lark:
-    return Lark(_GRAMMAR, parser="lalr", start=start, maybe_placeholders=False,
-                transformer=_Builder(), cache=_table_cache(start))
+    return Lark(
+        _GRAMMAR,
+        parser="lalr",
+        start=start,
+        maybe_placeholders=False,
+        transformer=_Builder(),
+        cache=_table_cache(start),
+    )
 
 
 def _describe(terminals: Iterable[str]) -> str:
@@ -281,8 +351,11 @@ def _syntax_error(err: UnexpectedInput, text: str, source: str) -> ParseError:
         if err.token.type == "$END":
             line, column = end_position(text)
         # LALR's merged states over-report what was expected; ask the parser what it accepts.
-        accepted: set[str] | None = (err.interactive_parser.accepts()  # type: ignore[no-untyped-call]
-                                     if err.interactive_parser else None)
+        accepted: set[str] | None = (
+            err.interactive_parser.accepts()  # type: ignore[no-untyped-call]
+            if err.interactive_parser
+            else None
+        )
         expected = accepted or err.expected
         message = f"unexpected {found}, expected {_describe(expected)}"
     else:
@@ -311,8 +384,11 @@ def _parse(text: str, source: str, start: str) -> Any:
 def _comments(text: str) -> tuple[tuple[int, str], ...]:
     """(line, text) of every comment, for the writer. No PDDL token holds a ';', so every
     ';' starts a comment."""
-    return tuple((number, line[line.index(";"):].rstrip())
-                 for number, line in enumerate(text.split("\n"), 1) if ";" in line)
+    return tuple(
+        (number, line[line.index(";") :].rstrip())
+        for number, line in enumerate(text.split("\n"), 1)
+        if ";" in line
+    )
 
 
 def parse_pddl(text: str, source: str = "<string>") -> Domain | Problem:

@@ -3,14 +3,36 @@ case, one declaration or fact a line, formulas on one line when they fit.
 
 Reading what this writes gives an equal model (positions aside): `bwplan fmt` relies on it.
 """
+
 from __future__ import annotations
 
 from collections.abc import Iterable, Sequence
 from typing import Any
 
-from .model import (Action, And, Atom, Derived, Domain, Equals, Exists, Expression, Forall,
-                    Formula, Function, FunctionTerm, Imply, Increase, Not, NumericFact, Or,
-                    Predicate, Problem, Requirement, TypedName, When)
+from .model import (
+    Action,
+    And,
+    Atom,
+    Derived,
+    Domain,
+    Equals,
+    Exists,
+    Expression,
+    Forall,
+    Formula,
+    Function,
+    FunctionTerm,
+    Imply,
+    Increase,
+    Not,
+    NumericFact,
+    Or,
+    Predicate,
+    Problem,
+    Requirement,
+    TypedName,
+    When,
+)
 
 WIDTH = 90  # a formula longer than this is broken over lines
 
@@ -97,8 +119,7 @@ def _declaration(predicate: Predicate | Function) -> str:
 
 
 def _derived(rule: Derived) -> str:
-    return (f"  (:derived {_declaration(rule.predicate)}\n"
-            f"    {_formula_lines(rule.formula, 4)})")
+    return f"  (:derived {_declaration(rule.predicate)}\n    {_formula_lines(rule.formula, 4)})"
 
 
 def _action(action: Action) -> str:
@@ -113,8 +134,12 @@ def _action(action: Action) -> str:
 def _requirements(requirements: Sequence[Requirement]) -> list[tuple[int, str]]:
     if not requirements:
         return []
-    return [(requirements[0].pos.line,
-             "  (:requirements " + " ".join(r.name for r in requirements) + ")")]
+    return [
+        (
+            requirements[0].pos.line,
+            "  (:requirements " + " ".join(r.name for r in requirements) + ")",
+        )
+    ]
 
 
 def _first_line(items: Sequence[Any]) -> int:
@@ -127,7 +152,7 @@ def _with_comments(units: list[tuple[int, str]], comments: Iterable[tuple[int, s
     pending = list(comments)
     out: list[str] = []
     for anchor, text in units:
-        indent = text[:len(text) - len(text.lstrip(" "))]
+        indent = text[: len(text) - len(text.lstrip(" "))]
         while pending and anchor and pending[0][0] < anchor:
             out.append(indent + pending.pop(0)[1])
         out.append(text)
@@ -137,18 +162,29 @@ def _with_comments(units: list[tuple[int, str]], comments: Iterable[tuple[int, s
 
 
 def write_domain(domain: Domain) -> str:
-    units = [(domain.pos.line, f"(define (domain {domain.name})"),
-             *_requirements(domain.requirements)]
+    units = [
+        (domain.pos.line, f"(define (domain {domain.name})"),
+        *_requirements(domain.requirements),
+    ]
     if domain.types:
         units.append((_first_line(domain.types), _section(":types", typed_list(domain.types))))
     if domain.constants:
-        units.append((_first_line(domain.constants),
-                      _section(":constants", typed_list(domain.constants))))
-    units.append((_first_line(domain.predicates),
-                  _section(":predicates", [_declaration(p) for p in domain.predicates])))
+        units.append(
+            (_first_line(domain.constants), _section(":constants", typed_list(domain.constants)))
+        )
+    units.append(
+        (
+            _first_line(domain.predicates),
+            _section(":predicates", [_declaration(p) for p in domain.predicates]),
+        )
+    )
     if domain.functions:
-        units.append((_first_line(domain.functions), _section(
-            ":functions", [f"{_declaration(f)} - {f.type}" for f in domain.functions])))
+        units.append(
+            (
+                _first_line(domain.functions),
+                _section(":functions", [f"{_declaration(f)} - {f.type}" for f in domain.functions]),
+            )
+        )
     units.extend((rule.pos.line, _derived(rule)) for rule in domain.derived)
     units.extend((action.pos.line, _action(action)) for action in domain.actions)
     return _with_comments(units, domain.comments)
@@ -159,20 +195,28 @@ def _numeric_fact(fact: NumericFact) -> str:
 
 
 def write_problem(problem: Problem) -> str:
-    units = [(problem.pos.line, f"(define (problem {problem.name})"),
-             (problem.domain_pos.line, f"  (:domain {problem.domain_name})"),
-             *_requirements(problem.requirements)]
+    units = [
+        (problem.pos.line, f"(define (problem {problem.name})"),
+        (problem.domain_pos.line, f"  (:domain {problem.domain_name})"),
+        *_requirements(problem.requirements),
+    ]
     if problem.objects:
-        units.append((_first_line(problem.objects),
-                      _section(":objects", typed_list(problem.objects))))
+        units.append(
+            (_first_line(problem.objects), _section(":objects", typed_list(problem.objects)))
+        )
     init: list[Atom | NumericFact] = [*problem.init, *problem.numeric_init]
-    units.append((min((f.pos.line for f in init), default=0), _section(
-        ":init", [*map(str, problem.init), *map(_numeric_fact, problem.numeric_init)])))
+    units.append(
+        (
+            min((f.pos.line for f in init), default=0),
+            _section(":init", [*map(str, problem.init), *map(_numeric_fact, problem.numeric_init)]),
+        )
+    )
     units.append((problem.goal.pos.line, f"  (:goal {_formula_lines(problem.goal, 9)})"))
     if problem.metric is not None:
         metric = problem.metric
-        units.append((metric.pos.line,
-                      f"  (:metric {metric.direction} {_expression(metric.expression)})"))
+        units.append(
+            (metric.pos.line, f"  (:metric {metric.direction} {_expression(metric.expression)})")
+        )
     return _with_comments(units, problem.comments)
 
 

@@ -28,12 +28,13 @@ returns, with `extra["lower_bound"]` (LB) and `extra["proven_optimal"]`:
 under the time and memory limits). The heuristic is always `deadlocks` (it takes no
 --heuristic): the lower bound and the proofs rest on its admissibility.
 """
+
 from __future__ import annotations
 
 import math
 import time
+from collections.abc import Callable
 from dataclasses import replace
-from typing import Callable
 
 from ..heuristics.base import HeuristicFn
 from ..heuristics.deadlocks import make_deadlock_bound
@@ -49,8 +50,14 @@ from .windows import BUDGET, improve
 
 
 class AnytimePlanner(VectorPlanner):
-    def solve(self, task: Task, heuristic: HeuristicFn | None, limits: Limits,
-              observer: SearchObserver | None = None, **options: float) -> SearchResult:
+    def solve(
+        self,
+        task: Task,
+        heuristic: HeuristicFn | None,
+        limits: Limits,
+        observer: SearchObserver | None = None,
+        **options: float,
+    ) -> SearchResult:
         (world, initial, goal), guard = task.vectors(), Guard(limits)
         first = TOWERS.solve(task, None, replace(limits, max_expansions=None))
         if first.status == "unsolvable":
@@ -66,16 +73,28 @@ class AnytimePlanner(VectorPlanner):
             incumbent = self._improve(task, incumbent, limits, guard)
             upper = len(incumbent)
         bound = make_deadlock_bound(world, goal)  # its own: admissible, orders children
-        heuristic, order = bound, getattr(bound, "ordered_successors")
+        # getattr: HeuristicFn, as mypy sees `bound`, does not declare the attribute
+        heuristic, order = bound, getattr(bound, "ordered_successors")  # noqa: B009
         expanded, generated = first.expanded or 0, first.generated or 0
         for weight, part in PHASES if limits.timeout is not None else PHASES[:1]:
             left = self._left(limits, guard)
             if left is not None and left <= 0:
                 break
             share = None if left is None else left * part
-            found = lazy_astar(world, initial, goal, heuristic, order,
-                               replace(limits, timeout=share), upper=upper, weight=weight)
-            expanded, generated = expanded + (found.expanded or 0), generated + (found.generated or 0)
+            found = lazy_astar(
+                world,
+                initial,
+                goal,
+                heuristic,
+                order,
+                replace(limits, timeout=share),
+                upper=upper,
+                weight=weight,
+            )
+            expanded, generated = (
+                expanded + (found.expanded or 0),
+                generated + (found.generated or 0),
+            )
             if found.status == "solved":
                 incumbent = shorten(world, initial, goal, _moves(found.plan))
                 incumbent = self._improve(task, incumbent, limits, guard)
@@ -85,26 +104,41 @@ class AnytimePlanner(VectorPlanner):
             elif found.reason.startswith("reached --max-memory"):
                 break
         left = self._left(limits, guard)
-        found = lazy_astar(world, initial, goal, heuristic, order,
-                           replace(limits, timeout=None if left is None else max(left, 1e-3)),
-                           observer, upper=upper)
+        found = lazy_astar(
+            world,
+            initial,
+            goal,
+            heuristic,
+            order,
+            replace(limits, timeout=None if left is None else max(left, 1e-3)),
+            observer,
+            upper=upper,
+        )
         expanded, generated = expanded + (found.expanded or 0), generated + (found.generated or 0)
         lower = found.extra.get("lower_bound", 0)
         if found.status == "solved":
             plan = _moves(found.plan)
-            return self._result(plan, len(plan), expanded, generated, guard,
-                                found.stored, "")
+            return self._result(plan, len(plan), expanded, generated, guard, found.stored, "")
         if found.status == "unsolvable":
             return self._result(incumbent, upper, expanded, generated, guard, found.stored, "")
         if incumbent is None:
-            return SearchResult(found.status, None, expanded, generated, guard.elapsed(),
-                                found.stored, found.reason, {"lower_bound": lower, "proven_optimal": False})
+            return SearchResult(
+                found.status,
+                None,
+                expanded,
+                generated,
+                guard.elapsed(),
+                found.stored,
+                found.reason,
+                {"lower_bound": lower, "proven_optimal": False},
+            )
         reason = f"{found.reason}: best plan found, not proven optimal (optimum >= {lower:g})"
         return self._result(incumbent, lower, expanded, generated, guard, found.stored, reason)
 
     @classmethod
-    def _improve(cls, task: Task, plan: tuple[Move, ...], limits: Limits,
-                 guard: Guard) -> tuple[Move, ...]:
+    def _improve(
+        cls, task: Task, plan: tuple[Move, ...], limits: Limits, guard: Guard
+    ) -> tuple[Move, ...]:
         """`plan` with its windows re-planned, for at most a quarter of the time left (to
         the end without --timeout), each window within --max-expansions."""
         world, initial, goal = task.vectors()
@@ -113,20 +147,41 @@ class AnytimePlanner(VectorPlanner):
         if left is not None:
             deadline = time.perf_counter() + left / 4
             out_of_time = lambda: time.perf_counter() >= deadline  # noqa: E731
-        return improve(world, initial, goal, plan, out_of_time,
-                       budget=min(BUDGET, limits.max_expansions or BUDGET))
+        return improve(
+            world,
+            initial,
+            goal,
+            plan,
+            out_of_time,
+            budget=min(BUDGET, limits.max_expansions or BUDGET),
+        )
 
     @staticmethod
     def _left(limits: Limits, guard: Guard) -> float | None:
         return None if limits.timeout is None else limits.timeout - guard.elapsed()
 
     @staticmethod
-    def _result(plan: tuple[Move, ...] | None, lower: float, expanded: int, generated: int,
-                guard: Guard, stored: int, reason: str) -> SearchResult:
+    def _result(
+        plan: tuple[Move, ...] | None,
+        lower: float,
+        expanded: int,
+        generated: int,
+        guard: Guard,
+        stored: int,
+        reason: str,
+    ) -> SearchResult:
         if plan is None:  # a search ran out of states with no incumbent: there is no plan
             return SearchResult("unsolvable", None, expanded, generated, guard.elapsed(), stored)
-        return SearchResult("solved", plan, expanded, generated, guard.elapsed(), stored, reason,
-                            {"lower_bound": lower, "proven_optimal": lower >= len(plan)})
+        return SearchResult(
+            "solved",
+            plan,
+            expanded,
+            generated,
+            guard.elapsed(),
+            stored,
+            reason,
+            {"lower_bound": lower, "proven_optimal": lower >= len(plan)},
+        )
 
 
 def _moves(plan: object) -> tuple[Move, ...]:
@@ -138,6 +193,11 @@ def _moves(plan: object) -> tuple[Move, ...]:
 PHASES = ((3, 1 / 2), (2, 1 / 3))  # weighted phases: W, and the part of the time left it may use
 
 
-ANYTIME = AnytimePlanner("anytime", "a plan at once (towers, then a descent; shortened), then weighted A* for "
-                         "better ones and A* for a proven lower bound; the best plan at --timeout",
-                         optimal=False, complete=True, uses_heuristic=False)
+ANYTIME = AnytimePlanner(
+    "anytime",
+    "a plan at once (towers, then a descent; shortened), then weighted A* for "
+    "better ones and A* for a proven lower bound; the best plan at --timeout",
+    optimal=False,
+    complete=True,
+    uses_heuristic=False,
+)

@@ -2,41 +2,50 @@
 
 They are registered in the `bwplan.planners` entry-point group like any plugin.
 """
+
 from __future__ import annotations
 
 import abc
 from dataclasses import dataclass
 from typing import Any, Protocol
 
-from ..task.ground import Task
 from ..heuristics.base import HeuristicFn
 from ..search import Limits, SearchObserver, SearchResult, best_first, breadth_first
 from ..search.core import Priority
 from ..search.idastar import ida_star
 from ..search.lazy import lazy_astar
+from ..task.ground import Task
 from ..task.world import State
 
 
 class Planner(Protocol):
     """What every registered planner declares and does (built-in or plugin)."""
+
     name: str
     description: str
-    optimal: bool          # returns shortest plans
-    complete: bool         # finds a plan whenever one exists, and proves unsolvable otherwise
-    uses_heuristic: bool   # takes --heuristic
-    problems: str          # which problems it takes, in words (`supports` decides)
+    optimal: bool  # returns shortest plans
+    complete: bool  # finds a plan whenever one exists, and proves unsolvable otherwise
+    uses_heuristic: bool  # takes --heuristic
+    problems: str  # which problems it takes, in words (`supports` decides)
 
     def supports(self, task: Task) -> str | None:
         """None when the planner can take the task, else the reason it cannot."""
 
-    def solve(self, task: Task, heuristic: HeuristicFn | None, limits: Limits,
-              observer: SearchObserver | None = None, **options: Any) -> SearchResult:
+    def solve(
+        self,
+        task: Task,
+        heuristic: HeuristicFn | None,
+        limits: Limits,
+        observer: SearchObserver | None = None,
+        **options: Any,
+    ) -> SearchResult:
         """Plan; `SearchResult.plan` is a tuple of moves or a `Plan`; counts may be None."""
 
 
 @dataclass(frozen=True)
 class VectorPlanner(abc.ABC):
     """A planner over the paper's S(x) vectors: it takes only the blockworld domain shape."""
+
     name: str
     description: str
     optimal: bool
@@ -49,8 +58,14 @@ class VectorPlanner(abc.ABC):
         return task.shape_error
 
     @abc.abstractmethod
-    def solve(self, task: Task, heuristic: HeuristicFn | None, limits: Limits,
-              observer: SearchObserver | None = None, **options: Any) -> SearchResult:
+    def solve(
+        self,
+        task: Task,
+        heuristic: HeuristicFn | None,
+        limits: Limits,
+        observer: SearchObserver | None = None,
+        **options: Any,
+    ) -> SearchResult:
         """Search; `options` carries planner-specific settings such as `weight`."""
 
 
@@ -59,8 +74,14 @@ class _BestFirst(VectorPlanner):
     def priority(self, **options: Any) -> Priority:
         """The key `(g, h) -> tuple` the open list is ordered by."""
 
-    def solve(self, task: Task, heuristic: HeuristicFn | None, limits: Limits,
-              observer: SearchObserver | None = None, **options: Any) -> SearchResult:
+    def solve(
+        self,
+        task: Task,
+        heuristic: HeuristicFn | None,
+        limits: Limits,
+        observer: SearchObserver | None = None,
+        **options: Any,
+    ) -> SearchResult:
         if heuristic is None:  # planners that take no heuristic (ucs) order by g alone
             heuristic = _zero
         return best_first(*task.vectors(), heuristic, self.priority(**options), limits, observer)
@@ -74,8 +95,14 @@ class AStar(_BestFirst):
     def priority(self, **options: Any) -> Priority:
         return lambda g, h: (g + h, h)
 
-    def solve(self, task: Task, heuristic: HeuristicFn | None, limits: Limits,
-              observer: SearchObserver | None = None, **options: Any) -> SearchResult:
+    def solve(
+        self,
+        task: Task,
+        heuristic: HeuristicFn | None,
+        limits: Limits,
+        observer: SearchObserver | None = None,
+        **options: Any,
+    ) -> SearchResult:
         """Partial expansion (`search.lazy`) when the heuristic orders successors; it is
         admissible then, so the plan is still optimal."""
         order = getattr(heuristic, "ordered_successors", None)
@@ -100,21 +127,42 @@ class GreedyBestFirst(_BestFirst):
 
 
 class BreadthFirst(VectorPlanner):
-    def solve(self, task: Task, heuristic: HeuristicFn | None, limits: Limits,
-              observer: SearchObserver | None = None, **options: Any) -> SearchResult:
+    def solve(
+        self,
+        task: Task,
+        heuristic: HeuristicFn | None,
+        limits: Limits,
+        observer: SearchObserver | None = None,
+        **options: Any,
+    ) -> SearchResult:
         return breadth_first(*task.vectors(), limits, observer)
 
 
 class IterativeDeepeningAStar(VectorPlanner):
-    def solve(self, task: Task, heuristic: HeuristicFn | None, limits: Limits,
-              observer: SearchObserver | None = None, **options: Any) -> SearchResult:
-        return ida_star(*task.vectors(), _zero if heuristic is None else heuristic, limits, observer)
+    def solve(
+        self,
+        task: Task,
+        heuristic: HeuristicFn | None,
+        limits: Limits,
+        observer: SearchObserver | None = None,
+        **options: Any,
+    ) -> SearchResult:
+        return ida_star(
+            *task.vectors(), _zero if heuristic is None else heuristic, limits, observer
+        )
 
 
 ASTAR = AStar("astar", "A* with f = g + h (the paper's planner)", True, True, True)
-WASTAR = WeightedAStar("wastar", "weighted A*, f = g + W*h (--weight W >= 1, default 2)", False, True, True)
+WASTAR = WeightedAStar(
+    "wastar", "weighted A*, f = g + W*h (--weight W >= 1, default 2)", False, True, True
+)
 UCS = UniformCost("ucs", "uniform-cost search (Dijkstra), f = g", True, True, False)
 GBFS = GreedyBestFirst("gbfs", "greedy best-first search, f = h", False, True, True)
 BFS = BreadthFirst("bfs", "breadth-first search, goal test on generation", True, True, False)
-IDASTAR = IterativeDeepeningAStar("idastar", "IDA*: depth-first A* in rising f bounds, memory "
-                                  "linear in the plan length", True, True, True)
+IDASTAR = IterativeDeepeningAStar(
+    "idastar",
+    "IDA*: depth-first A* in rising f bounds, memory linear in the plan length",
+    True,
+    True,
+    True,
+)

@@ -12,25 +12,31 @@ of progress. A state already passed through is never entered again.
 It ends within `upper` steps: a descent whose moves so far plus h reach `upper` (no shorter
 plan can come out of it) stops with no plan, as one that meets a limit does (`anytime`
 gives the length of its incumbent). When the towers move leads back to a passed state,
-the towers plan from there finishes the descent. Every plan it returns is a valid one (each move is a legal move of
-the world, and it ends in a goal state).
+the towers plan from there finishes the descent. Every plan it returns is a valid one (each
+move is a legal move of the world, and it ends in a goal state).
 
 Only children whose bound the parent's analysis gives exactly without a search for
 disjoint cycles (`RankedChildren.estimate`) are tried as productive: the others would cost
 a feedback-set search each, where the towers move serves about as well. With fewer than
 three places there is nothing to gain (`towers` searches those exactly).
 """
+
 from __future__ import annotations
 
-from typing import Callable
+from collections.abc import Callable
 
 from ..heuristics.deadlocks import PositionAnalysis
 from ..task.world import Goal, Move, State, World
 from .towers import towers_plan
 
 
-def descend(world: World, initial: State, goal: Goal, upper: float,
-            out_of_time: Callable[[], bool] = lambda: False) -> list[Move] | None:
+def descend(
+    world: World,
+    initial: State,
+    goal: Goal,
+    upper: float,
+    out_of_time: Callable[[], bool] = lambda: False,
+) -> list[Move] | None:
     """A plan shorter than `upper` made of productive and towers moves, or None (none was
     found before a move plus the bound reached `upper`, or `out_of_time()` said so)."""
     if world.m < 3:
@@ -56,8 +62,9 @@ def descend(world: World, initial: State, goal: Goal, upper: float,
     return moves
 
 
-def _productive(analysis: PositionAnalysis, state: State, h: int,
-                seen: set[State]) -> tuple[Move, State, int] | None:
+def _productive(
+    analysis: PositionAnalysis, state: State, h: int, seen: set[State]
+) -> tuple[Move, State, int] | None:
     """The first child, in the analysis's order (moves to a final support first), whose
     bound is known exactly to be below h and that was not seen before: (move, child, bound)."""
     children = analysis.children(state)

@@ -8,6 +8,7 @@ until step j (and step i is dropped); when c = a both moves go. A candidate is k
 every move is applicable in turn and the goal holds at the end, so the result is a valid
 plan whenever the input is one. Each kept candidate is one move shorter, so it ends.
 """
+
 from __future__ import annotations
 
 from ..task.world import Goal, Move, State, World
@@ -49,7 +50,7 @@ def shorten(world: World, initial: State, goal: Goal, plan: tuple[Move, ...]) ->
 
 def _merges(moves: list[Move], i: int, j: int, x: int, a: int, c: int) -> list[list[Move]]:
     if c == a:
-        return [moves[:i] + moves[i + 1:j] + moves[j + 1:]]
-    early = moves[:i] + [(x, a, c)] + moves[i + 1:j] + moves[j + 1:]
-    late = moves[:i] + moves[i + 1:j] + [(x, a, c)] + moves[j + 1:]
+        return [moves[:i] + moves[i + 1 : j] + moves[j + 1 :]]
+    early = moves[:i] + [(x, a, c)] + moves[i + 1 : j] + moves[j + 1 :]
+    late = moves[:i] + moves[i + 1 : j] + [(x, a, c)] + moves[j + 1 :]
     return [early, late]

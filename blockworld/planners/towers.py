@@ -24,16 +24,18 @@ support (where they already stand when that is final, else a free place or an op
 top), so that chains which must stay clear each get a tower of their own. When there are
 not enough such supports for them, no state satisfies the goal and that is reported.
 """
+
 from __future__ import annotations
 
 from array import array
-from typing import TYPE_CHECKING, Any, Callable, cast
+from collections.abc import Callable
+from typing import TYPE_CHECKING, Any, cast
 
-from ..task.ground import Task
-from .builtin import VectorPlanner
 from ..heuristics.base import HeuristicFn
 from ..search import Guard, Limits, SearchObserver, SearchResult
+from ..task.ground import Task
 from ..task.world import OPEN, Goal, Move, State, World
+from .builtin import VectorPlanner
 
 if TYPE_CHECKING:
     Entries = array[int]  # a state's entries, as World.decode gives them
@@ -74,6 +76,7 @@ def out_of_position(world: World, state: State, goal: Goal) -> int:
 
     def accept(block: int, support: int) -> bool:
         return want[support] in (None, block) and goal_under[block] in (None, support)
+
     return world.n - sum(_done_sweep(world, world.decode(state), accept))
 
 
@@ -118,8 +121,9 @@ class _Steps:
         self.count += 1
 
 
-def _complete(world: World, entries: Entries, want: list[int | None], goal_under: list[int | None]
-              ) -> list[int]:
+def _complete(
+    world: World, entries: Entries, want: list[int | None], goal_under: list[int | None]
+) -> list[int]:
     """A goal support for every block, consistent with the (partial) goal, or Unsolvable."""
     n = world.n
     bottoms = [b for b in range(n) if goal_under[b] is None]
@@ -136,12 +140,16 @@ def _complete(world: World, entries: Entries, want: list[int | None], goal_under
     slots += [top[b] for b in top if goal_under[b] is not None and is_open[b]]
     closed = sum(not is_open[b] for b in bottoms)
     if closed > len(slots) or (bottoms and not slots):
-        raise Unsolvable(f"the goal leaves {len(bottoms)} towers unsupported, {closed} of them "
-                         f"to stay clear, with {len(slots)} places or open tower tops to stand on")
+        raise Unsolvable(
+            f"the goal leaves {len(bottoms)} towers unsupported, {closed} of them "
+            f"to stay clear, with {len(slots)} places or open tower tops to stand on"
+        )
     support = list(goal_under)
     free_slots, remaining = set(slots), {"open": len(bottoms) - closed, "closed": closed}
 
-    def stays(block: int, below: int) -> bool:  # keep a floating chain where it already stands, when final
+    def stays(
+        block: int, below: int
+    ) -> bool:  # keep a floating chain where it already stands, when final
         if goal_under[block] is not None:
             return want[below] in (None, block) and goal_under[block] == below
         if below not in free_slots:
@@ -155,6 +163,7 @@ def _complete(world: World, entries: Entries, want: list[int | None], goal_under
         if kind == "open":
             free_slots.add(top[block])
         return True
+
     _done_sweep(world, entries, stays)
     empty = sorted((s for s in free_slots if s >= n and entries[s] == 0), reverse=True)
     others = sorted(free_slots.difference(empty), reverse=True)
@@ -171,16 +180,21 @@ class _Board:
     running minimum of `urgency(block, below)` from the bottom up (how soon something in
     the tower is needed)."""
 
-    def __init__(self, world: World, entries: Entries, reserved: set[int],
-                 urgency: Callable[[int, int], float] = lambda block, below: INF,
-                 step: Checkpoint = _no_limits) -> None:
+    def __init__(
+        self,
+        world: World,
+        entries: Entries,
+        reserved: set[int],
+        urgency: Callable[[int, int], float] = lambda block, below: INF,
+        step: Checkpoint = _no_limits,
+    ) -> None:
         n = self.n = world.n
         self.step = step
-        self.on = [v - 1 for v in entries]           # block on each location, or NONE
+        self.on = [v - 1 for v in entries]  # block on each location, or NONE
         self.under = [NONE] * n
-        self.stack = [NONE] * n                      # the place at the bottom of b's tower
-        self.depth = [NONE] * n                      # blocks below b in its tower
-        self.top = {}                                # place -> its top block, or NONE
+        self.stack = [NONE] * n  # the place at the bottom of b's tower
+        self.depth = [NONE] * n  # blocks below b in its tower
+        self.top = {}  # place -> its top block, or NONE
         self.places = range(n, n + world.m)
         for place in self.places:
             below, block = place, self.on[place]
@@ -237,24 +251,34 @@ class _Builder:
 
     SAMPLE = 32  # candidates compared when a block must be dug out
 
-    def __init__(self, world: World, entries: Entries, support: list[int], step: Checkpoint = _no_limits) -> None:
+    def __init__(
+        self, world: World, entries: Entries, support: list[int], step: Checkpoint = _no_limits
+    ) -> None:
         n = self.n = world.n
         self.support = support
-        self.wanted = [NONE] * (n + world.m)         # the block the goal puts on a location
+        self.wanted = [NONE] * (n + world.m)  # the block the goal puts on a location
         for block, location in enumerate(support):
             self.wanted[location] = block
         self.done = _done_sweep(world, entries, lambda b, s: support[b] == s)
-        self.level = [NONE] * n                      # height in the goal tower, 0 on a place
+        self.level = [NONE] * n  # height in the goal tower, 0 on a place
         for block in range(n):
             self._level(block)
-        self.board = _Board(world, entries, {p for p in range(n, n + world.m)
-                                             if self.wanted[p] != NONE and not self.done[self.wanted[p]]},
-                            self.urgency, step)
-        self.keys = [INF] * world.m                  # per place: how soon its tower is needed
+        self.board = _Board(
+            world,
+            entries,
+            {
+                p
+                for p in range(n, n + world.m)
+                if self.wanted[p] != NONE and not self.done[self.wanted[p]]
+            },
+            self.urgency,
+            step,
+        )
+        self.keys = [INF] * world.m  # per place: how soon its tower is needed
         for place in self.board.places:
             self._rekey(place)
         self.candidates = {b for b in range(n) if not self.done[b] and self.ready(support[b])}
-        self.pending = list(self.candidates)         # blocks that may be placeable right now
+        self.pending = list(self.candidates)  # blocks that may be placeable right now
 
     def _level(self, block: int) -> int:
         chain = []
@@ -283,8 +307,9 @@ class _Builder:
     def _rekey(self, place: int) -> None:
         board = self.board
         top = board.top[place]
-        self.keys[place - self.n] = min(board.soonest[place][-1],
-                                        self.need(place if top == NONE else top))
+        self.keys[place - self.n] = min(
+            board.soonest[place][-1], self.need(place if top == NONE else top)
+        )
 
     def _move(self, block: int, target: int) -> None:
         source = self.board.stack[block]
@@ -373,12 +398,14 @@ class _Builder:
                 if block != NONE and self.placeable(block):
                     self.place(block)
             if self.candidates:
-                sample = [b for _, b in zip(range(self.SAMPLE), self.candidates)]
+                sample = [b for _, b in zip(range(self.SAMPLE), self.candidates, strict=False)]
                 self.dig(min(sample, key=self._cost))
         return self.board.moves
 
 
-def _two_places(world: World, entries: Entries, goal: Goal, step: Checkpoint = _no_limits) -> list[Move]:
+def _two_places(
+    world: World, entries: Entries, goal: Goal, step: Checkpoint = _no_limits
+) -> list[Move]:
     """One or two places: the reachable states form a path; take the nearest goal state."""
     if world.m < 2:
         if goal.satisfied_by(world, world.encode(entries)):
@@ -401,10 +428,12 @@ def _two_places(world: World, entries: Entries, goal: Goal, step: Checkpoint = _
             for block in tower:
                 result[below], below = block + 1, block
         return world.encode(result)
+
     splits = [k for k in range(world.n + 1) if goal.satisfied_by(world, state(k))]
     if not splits:
-        raise Unsolvable("with two places the towers keep their joint order, and no split of it "
-                         "is the goal")
+        raise Unsolvable(
+            "with two places the towers keep their joint order, and no split of it is the goal"
+        )
     split = min(splits, key=lambda k: abs(k - start))
     source, target = (board.places[1], board.places[0]) if split > start else board.places
     for _ in range(abs(split - start)):
@@ -413,7 +442,9 @@ def _two_places(world: World, entries: Entries, goal: Goal, step: Checkpoint = _
     return board.moves
 
 
-def towers_plan(world: World, initial: State, goal: Goal, step: Checkpoint = _no_limits) -> list[Move]:
+def towers_plan(
+    world: World, initial: State, goal: Goal, step: Checkpoint = _no_limits
+) -> list[Move]:
     """A valid plan from `initial` to `goal`, or Unsolvable when no state satisfies the goal
     (or, with fewer than three places, none is reachable). `step` is called before each
     state is worked through (see the module docstring); it ends the run by raising."""
@@ -428,16 +459,32 @@ class TowersPlanner(VectorPlanner):
     """Polynomial time and always a valid plan when there is one; not optimal. It honours
     the search limits like every planner, counting the states it works through."""
 
-    def solve(self, task: Task, heuristic: HeuristicFn | None = None, limits: Limits | None = None,
-              observer: SearchObserver | None = None, **options: Any) -> SearchResult:
+    def solve(
+        self,
+        task: Task,
+        heuristic: HeuristicFn | None = None,
+        limits: Limits | None = None,
+        observer: SearchObserver | None = None,
+        **options: Any,
+    ) -> SearchResult:
         guard = Guard(limits or Limits())
         steps = _Steps(guard)
         world, initial, goal = task.vectors()
         bound = out_of_position(world, initial, goal)
 
-        def result(status: str, plan: tuple[Move, ...] | None = None, reason: str = "") -> SearchResult:
-            return SearchResult(status, plan, steps.count, steps.count, guard.elapsed(),
-                                reason=reason, extra={"lower_bound": bound})
+        def result(
+            status: str, plan: tuple[Move, ...] | None = None, reason: str = ""
+        ) -> SearchResult:
+            return SearchResult(
+                status,
+                plan,
+                steps.count,
+                steps.count,
+                guard.elapsed(),
+                reason=reason,
+                extra={"lower_bound": bound},
+            )
+
         try:
             plan = tuple(towers_plan(world, initial, goal, steps))
         except Unsolvable as reason:
@@ -447,5 +494,10 @@ class TowersPlanner(VectorPlanner):
         return result("solved", plan)
 
 
-TOWERS = TowersPlanner("towers", "build the goal towers bottom up (polynomial, not optimal)",
-                       optimal=False, complete=True, uses_heuristic=False)
+TOWERS = TowersPlanner(
+    "towers",
+    "build the goal towers bottom up (polynomial, not optimal)",
+    optimal=False,
+    complete=True,
+    uses_heuristic=False,
+)

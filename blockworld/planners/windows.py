@@ -14,9 +14,10 @@ Each replacement keeps the plan valid (the new moves lead from s_i to s_j, the o
 follows from s_j) and makes it shorter, so the loop ends; a result is returned only after
 `shorten.replay` checks it from the start.
 """
+
 from __future__ import annotations
 
-from typing import Callable
+from collections.abc import Callable
 
 from ..heuristics.deadlocks import make_deadlock_bound
 from ..search.core import Limits
@@ -25,14 +26,20 @@ from ..task.world import Goal, Move, State, World
 from .shorten import replay, shorten
 
 WIDTHS = (8, 16, 32, 64)  # window widths, in moves, tried in turn (again while one helps)
-BUDGET = 1000             # expansions a window's search may use
-SECONDS = 1.0             # and seconds: one evaluation on a large window can take long
+BUDGET = 1000  # expansions a window's search may use
+SECONDS = 1.0  # and seconds: one evaluation on a large window can take long
 
 
-def improve(world: World, initial: State, goal: Goal, plan: tuple[Move, ...],
-            out_of_time: Callable[[], bool] = lambda: False,
-            widths: tuple[int, ...] = WIDTHS, budget: int | None = BUDGET,
-            seconds: float | None = SECONDS) -> tuple[Move, ...]:
+def improve(
+    world: World,
+    initial: State,
+    goal: Goal,
+    plan: tuple[Move, ...],
+    out_of_time: Callable[[], bool] = lambda: False,
+    widths: tuple[int, ...] = WIDTHS,
+    budget: int | None = BUDGET,
+    seconds: float | None = SECONDS,
+) -> tuple[Move, ...]:
     """`plan` with windows replaced by shorter ways between their ends, while time lasts
     (`out_of_time()`): never longer, and a valid plan whenever `plan` is one. `budget` and
     `seconds` cap each window's search (None: no cap)."""
@@ -47,27 +54,33 @@ def improve(world: World, initial: State, goal: Goal, plan: tuple[Move, ...],
                 if out_of_time():
                     return _checked(world, initial, goal, moves, plan)
                 j = min(i + width, len(moves))
-                better = _shorter(world, states[i], states[j], j - i,
-                                  Limits(max_expansions=budget, timeout=seconds))
+                better = _shorter(
+                    world,
+                    states[i],
+                    states[j],
+                    j - i,
+                    Limits(max_expansions=budget, timeout=seconds),
+                )
                 if better is None:
                     if j == len(moves):
                         break
                     i += max(1, width // 2)
                     continue
                 moves[i:j] = better
-                states[i:j + 1] = _states(world, states[i], better)  # from s_j on, as it was
+                states[i : j + 1] = _states(world, states[i], better)  # from s_j on, as it was
                 # stay at i: the window that starts here now reaches further along the plan
     return _checked(world, initial, goal, moves, plan)
 
 
-def _shorter(world: World, start: State, end: State, length: int,
-             limits: Limits) -> list[Move] | None:
+def _shorter(
+    world: World, start: State, end: State, length: int, limits: Limits
+) -> list[Move] | None:
     """A way from `start` to `end` of fewer than `length` moves, or None (none, or none
     found within the limits)."""
     target = Goal(tuple(world.decode(end)))
     bound = make_deadlock_bound(world, target)
-    found = lazy_astar(world, start, target, bound, getattr(bound, "ordered_successors"),
-                       limits, upper=length)
+    order = getattr(bound, "ordered_successors")  # noqa: B009 (HeuristicFn does not declare it)
+    found = lazy_astar(world, start, target, bound, order, limits, upper=length)
     if found.status != "solved" or found.plan is None:
         return None
     assert isinstance(found.plan, tuple)
@@ -81,7 +94,10 @@ def _states(world: World, start: State, moves: list[Move]) -> list[State]:
     return states
 
 
-def _checked(world: World, initial: State, goal: Goal, moves: list[Move],
-             plan: tuple[Move, ...]) -> tuple[Move, ...]:
+def _checked(
+    world: World, initial: State, goal: Goal, moves: list[Move], plan: tuple[Move, ...]
+) -> tuple[Move, ...]:
     result = shorten(world, initial, goal, tuple(moves))
-    return result if len(result) <= len(plan) and replay(world, initial, goal, list(result)) else plan
+    return (
+        result if len(result) <= len(plan) and replay(world, initial, goal, list(result)) else plan
+    )

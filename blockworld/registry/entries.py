@@ -8,6 +8,7 @@ plugin that fails to import is reported with its error and does not break the ot
 A planner entry point may be a *family*: an object with `members() -> list[str]` and
 `resolve(member) -> planner`; it answers names `FAMILY:MEMBER` (such as `up:fast-downward`).
 """
+
 from __future__ import annotations
 
 import functools
@@ -17,16 +18,22 @@ import json
 import os
 import sys
 from dataclasses import dataclass
-from typing import Any, cast
+from typing import Any
 
 from ..errors import BwplanError, UsageError
 
-# The fastest optimal search is the default; the paper's eq. 7 is `--heuristic paper` (docs/paper.md).
+# The fastest optimal search is the default; the paper's eq. 7 is `--heuristic paper`
+# (docs/paper.md).
 DEFAULT_PLANNER = "astar"
 DEFAULT_HEURISTIC = "deadlocks"
 
-GROUPS = {"planner": "bwplan.planners", "heuristic": "bwplan.heuristics",
-          "assigner": "bwplan.assigners", "robot": "bwplan.robots", "observer": "bwplan.observers"}
+GROUPS = {
+    "planner": "bwplan.planners",
+    "heuristic": "bwplan.heuristics",
+    "assigner": "bwplan.assigners",
+    "robot": "bwplan.robots",
+    "observer": "bwplan.observers",
+}
 
 
 class PluginLoadError(UsageError):
@@ -37,8 +44,8 @@ class PluginLoadError(UsageError):
 class Entry:
     name: str
     distribution: str
-    target: str            # module:attribute
-    loaded: Any = None     # what the entry point names: duck-typed (planner, heuristic, ...)
+    target: str  # module:attribute
+    loaded: Any = None  # what the entry point names: duck-typed (planner, heuristic, ...)
     error: str | None = None
 
 
@@ -100,8 +107,10 @@ class Registry:
         loaded = self._load(entry)
         members = self.members(entry) if entry.error is None and is_family(loaded) else None
         if entry.error:
-            raise PluginLoadError(f"{self.kind} '{entry.name}' from {entry.distribution} "
-                                  f"failed to load: {entry.error}")
+            raise PluginLoadError(
+                f"{self.kind} '{entry.name}' from {entry.distribution} "
+                f"failed to load: {entry.error}"
+            )
         if member:
             if members is None:
                 raise UsageError(f"{self.kind} '{family}' takes no ':{member}' suffix")
@@ -111,8 +120,10 @@ class Registry:
                 raise UsageError(f"unknown {self.kind} '{name}' (known: {known or hint})")
             return loaded.resolve(member)
         if members is not None:
-            raise UsageError(f"{self.kind} '{name}' needs a member: one of "
-                             + ", ".join(f"{name}:{m}" for m in members))
+            raise UsageError(
+                f"{self.kind} '{name}' needs a member: one of "
+                + ", ".join(f"{name}:{m}" for m in members)
+            )
         return loaded
 
 
@@ -145,12 +156,16 @@ def _scan() -> dict[str, list[list[str]]]:
     from importlib import metadata  # only on a cache miss: see `_load_target`
 
     everything = metadata.entry_points()
-    return {group: [[ep.name, ep.dist.name if ep.dist is not None else "?", ep.value]
-                    for ep in everything.select(group=group)]
-            for group in GROUPS.values()}
+    return {
+        group: [
+            [ep.name, ep.dist.name if ep.dist is not None else "?", ep.value]
+            for ep in everything.select(group=group)
+        ]
+        for group in GROUPS.values()
+    }
 
 
-PATH_SETS_KEPT = 8   # sys.path layouts remembered per environment (one per script folder seen)
+PATH_SETS_KEPT = 8  # sys.path layouts remembered per environment (one per script folder seen)
 
 
 def _cache_file(folder: str) -> str:
@@ -158,7 +173,9 @@ def _cache_file(folder: str) -> str:
     the file holds a bounded few path sets, so the cache never grows with the number of
     folders bwplan was started from."""
     environment = json.dumps([sys.executable, sys.prefix])
-    return os.path.join(folder, f"entry-points-{hashlib.sha256(environment.encode()).hexdigest()[:16]}.json")
+    return os.path.join(
+        folder, f"entry-points-{hashlib.sha256(environment.encode()).hexdigest()[:16]}.json"
+    )
 
 
 def _cached_rows(path: str) -> list[dict[str, Any]]:
@@ -170,7 +187,7 @@ def _cached_rows(path: str) -> list[dict[str, Any]]:
         return []  # no cache yet, or a stale or damaged one: scan again
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def installed_entry_points() -> dict[str, list[list[str]]]:
     """bwplan's entry-point groups as [name, distribution, module:attribute] rows.
 
@@ -188,14 +205,17 @@ def installed_entry_points() -> dict[str, list[list[str]]]:
     path = _cache_file(folder) if folder else None
     rows = _cached_rows(path) if path else []
     for row in rows:
-        if row["key"] == key and isinstance(row["groups"], dict) \
-                and set(row["groups"]) == set(GROUPS.values()):
+        if (
+            row["key"] == key
+            and isinstance(row["groups"], dict)
+            and set(row["groups"]) == set(GROUPS.values())
+        ):
             return row["groups"]
     groups = _scan()
     if path:
         folders = [entry[0] for entry in key]
         others = [row for row in rows if [entry[0] for entry in row["key"]] != folders]
-        kept = [{"key": key, "groups": groups}] + others[:PATH_SETS_KEPT - 1]
+        kept = [{"key": key, "groups": groups}] + others[: PATH_SETS_KEPT - 1]
         write_private(path, json.dumps({"layouts": kept}))
     return groups
 

@@ -3,6 +3,7 @@ exhaustive goal-distance search.
 
 May import world and errors only: no networkx, unified-planning, matplotlib, tree or cell.
 """
+
 from .core import Guard, Limits, SearchObserver, SearchResult, best_first, breadth_first
 
 __all__ = ["Guard", "Limits", "SearchObserver", "SearchResult", "best_first", "breadth_first"]

@@ -8,13 +8,15 @@ Tie-breaking (A*): lowest f, then lowest h (prefer nodes nearer the goal), then 
 generated first. Duplicate detection keeps the best g per state; a state reached again with
 a lower g is reopened, so heuristics that are admissible but not consistent stay optimal.
 """
+
 from __future__ import annotations
 
 import os
 import time
 from collections import deque
+from collections.abc import Callable
 from dataclasses import dataclass, field
-from typing import TYPE_CHECKING, Any, Callable, Protocol, cast
+from typing import TYPE_CHECKING, Any, Protocol, cast
 
 from ..task.world import Goal, Move, State, World
 
@@ -25,7 +27,7 @@ from .store import OpenList, StateTable
 Heuristic = Callable[[State], float]
 Priority = Callable[[int, float], tuple[float, ...]]
 
-_CHECK_EVERY = 64     # expansions between memory checks (the clock is read every expansion)
+_CHECK_EVERY = 64  # expansions between memory checks (the clock is read every expansion)
 _PROGRESS_EVERY = 0.25  # seconds between progress reports
 
 
@@ -33,8 +35,9 @@ _PROGRESS_EVERY = 0.25  # seconds between progress reports
 class Limits:
     """Where a search stops cleanly (status `limit` or `timeout`), and who hears of its
     progress; every field None means no limit."""
+
     max_expansions: int | None = None
-    timeout: float | None = None        # seconds
+    timeout: float | None = None  # seconds
     max_memory_mb: float | None = None  # resident set size of the whole process
     # Called as progress(expanded, seconds) every quarter second while the search runs
     # (a progress display); it rides on the limit checks, so the search loop stays as it is.
@@ -43,19 +46,27 @@ class Limits:
 
 @dataclass
 class SearchResult:
-    status: str                       # solved | unsolvable | timeout | limit
+    status: str  # solved | unsolvable | timeout | limit
     plan: tuple[Move, ...] | Plan | None  # plugin planners may give a Plan
-    expanded: int | None = 0          # None: the planner does not say (some plugins)
+    expanded: int | None = 0  # None: the planner does not say (some plugins)
     generated: int | None = 0
     seconds: float = 0.0
-    stored: int = 0                   # distinct states kept
-    reason: str = ""                  # what stopped it, for timeout and limit
+    stored: int = 0  # distinct states kept
+    reason: str = ""  # what stopped it, for timeout and limit
     extra: dict[str, Any] = field(default_factory=dict)
 
 
 class SearchObserver(Protocol):
-    def generated(self, node: int, parent: int | None, move: Move | None, state: State,
-                  g: int, h: float, duplicate: bool) -> None: ...
+    def generated(
+        self,
+        node: int,
+        parent: int | None,
+        move: Move | None,
+        state: State,
+        g: int,
+        h: float,
+        duplicate: bool,
+    ) -> None: ...
     def expanded(self, node: int, order: int) -> None: ...
     def solved(self, path: list[int]) -> None: ...
 
@@ -124,9 +135,15 @@ class Guard:
         return lambda state: inf if clock() >= deadline else heuristic(state)
 
 
-def best_first(world: World, initial: State, goal: Goal, heuristic: Heuristic,
-               priority: Priority, limits: Limits = Limits(),
-               observer: SearchObserver | None = None) -> SearchResult:
+def best_first(
+    world: World,
+    initial: State,
+    goal: Goal,
+    heuristic: Heuristic,
+    priority: Priority,
+    limits: Limits = Limits(),
+    observer: SearchObserver | None = None,
+) -> SearchResult:
     """Expand states in order of `priority(g, h)`; goal test on expansion."""
     guard = Guard(limits)
     heuristic = guard.bounded(heuristic)
@@ -134,7 +151,9 @@ def best_first(world: World, initial: State, goal: Goal, heuristic: Heuristic,
     table = StateTable(world, initial)
     root = table.key(initial)
     table.record(root, 0, None)
-    node_ids: dict[int, int] = {root: 0} if observer is not None else {}  # a state's best path's node
+    node_ids: dict[int, int] = (
+        {root: 0} if observer is not None else {}
+    )  # a state's best path's node
     frontier = OpenList()
     # g joins the key so that a popped entry says which g it was pushed with; for every
     # built-in priority g follows from the other parts, so the order is unchanged.
@@ -155,7 +174,9 @@ def best_first(world: World, initial: State, goal: Goal, heuristic: Heuristic,
             return SearchResult("solved", plan, expanded, generated, guard.elapsed(), len(table))
         stop = guard.check(expanded)
         if stop:
-            return SearchResult(stop[0], None, expanded, generated, guard.elapsed(), len(table), stop[1])
+            return SearchResult(
+                stop[0], None, expanded, generated, guard.elapsed(), len(table), stop[1]
+            )
         table.close(key)
         expanded += 1
         node = node_ids[key] if observer is not None else 0
@@ -180,8 +201,13 @@ def best_first(world: World, initial: State, goal: Goal, heuristic: Heuristic,
     return SearchResult(status, None, expanded, generated, guard.elapsed(), len(table), reason)
 
 
-def breadth_first(world: World, initial: State, goal: Goal, limits: Limits = Limits(),
-                  observer: SearchObserver | None = None) -> SearchResult:
+def breadth_first(
+    world: World,
+    initial: State,
+    goal: Goal,
+    limits: Limits = Limits(),
+    observer: SearchObserver | None = None,
+) -> SearchResult:
     """Breadth-first search with the goal test on generation: optimal for unit costs."""
     guard = Guard(limits)
     table = StateTable(world, initial)
@@ -200,7 +226,9 @@ def breadth_first(world: World, initial: State, goal: Goal, limits: Limits = Lim
         key = queue.popleft()
         stop = guard.check(expanded)
         if stop:
-            return SearchResult(stop[0], None, expanded, generated, guard.elapsed(), len(table), stop[1])
+            return SearchResult(
+                stop[0], None, expanded, generated, guard.elapsed(), len(table), stop[1]
+            )
         expanded += 1
         node = node_ids[key] if observer is not None else 0
         if observer is not None:
@@ -221,6 +249,8 @@ def breadth_first(world: World, initial: State, goal: Goal, limits: Limits = Lim
                 plan, keys = table.path(child_key)
                 if observer is not None:
                     observer.solved([node_ids[k] for k in keys])
-                return SearchResult("solved", plan, expanded, generated, guard.elapsed(), len(table))
+                return SearchResult(
+                    "solved", plan, expanded, generated, guard.elapsed(), len(table)
+                )
             queue.append(child_key)
     return SearchResult("unsolvable", None, expanded, generated, guard.elapsed(), len(table))

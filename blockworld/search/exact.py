@@ -1,4 +1,5 @@
 """True distances to the goal, by exhaustive search: the yardstick for heuristics."""
+
 from __future__ import annotations
 
 from collections import deque

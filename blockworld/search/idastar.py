@@ -13,6 +13,7 @@ then z to z', is one move from y to z', or none when z' = y). Node ids
 are generation numbers counted across iterations (a state re-generated in a later iteration
 gets a new id); `expanded` and `generated` add up over all iterations.
 """
+
 from __future__ import annotations
 
 import math
@@ -21,8 +22,14 @@ from ..task.world import Goal, Move, State, World
 from .core import Guard, Heuristic, Limits, SearchObserver, SearchResult
 
 
-def ida_star(world: World, initial: State, goal: Goal, heuristic: Heuristic,
-             limits: Limits = Limits(), observer: SearchObserver | None = None) -> SearchResult:
+def ida_star(
+    world: World,
+    initial: State,
+    goal: Goal,
+    heuristic: Heuristic,
+    limits: Limits = Limits(),
+    observer: SearchObserver | None = None,
+) -> SearchResult:
     guard = Guard(limits)
     heuristic = guard.bounded(heuristic)
     search = _DepthFirst(world, goal, heuristic, guard, observer)
@@ -44,16 +51,24 @@ def ida_star(world: World, initial: State, goal: Goal, heuristic: Heuristic,
 
 
 class _DepthFirst:
-    def __init__(self, world: World, goal: Goal, heuristic: Heuristic, guard: Guard,
-                 observer: SearchObserver | None) -> None:
+    def __init__(
+        self,
+        world: World,
+        goal: Goal,
+        heuristic: Heuristic,
+        guard: Guard,
+        observer: SearchObserver | None,
+    ) -> None:
         self.world, self.goal, self.heuristic = world, goal, heuristic
         self.guard, self.observer = guard, observer
         self.expanded = self.generated = 0
 
-    def result(self, status: str, plan: tuple[Move, ...] | None, reason: str = "",
-               depth: int = 0) -> SearchResult:
-        return SearchResult(status, plan, self.expanded, self.generated, self.guard.elapsed(),
-                            depth + 1, reason)
+    def result(
+        self, status: str, plan: tuple[Move, ...] | None, reason: str = "", depth: int = 0
+    ) -> SearchResult:
+        return SearchResult(
+            status, plan, self.expanded, self.generated, self.guard.elapsed(), depth + 1, reason
+        )
 
     def _expand(self, node: int) -> tuple[str, str] | None:
         stop: tuple[str, str] | None = self.guard.check(self.expanded)

@@ -38,10 +38,12 @@ improves the node is expanded again with the new move.) Duplicates, reopening, l
 the observer are as in `core.best_first`: the observer hears of every node actually
 generated, and an expansion is a node's first pop.
 """
+
 from __future__ import annotations
 
 import math
-from typing import Any, Callable, Iterator, Protocol, cast
+from collections.abc import Callable, Iterator
+from typing import Any, Protocol, cast
 
 from ..task.world import Goal, Move, State, World
 from .core import Guard, Limits, SearchObserver, SearchResult
@@ -51,6 +53,7 @@ from .store import OpenList, StateTable
 class Children(Protocol):
     """A node's children, (move, child) in the order to try them (iterating again resumes
     where the last loop stopped), and their h values worked out from the parent."""
+
     def __iter__(self) -> Iterator[tuple[Move, State]]: ...
 
     def evaluate(self, move: Move, child: State) -> float:
@@ -63,10 +66,17 @@ class Children(Protocol):
 OrderedSuccessors = Callable[[State], Children]
 
 
-def lazy_astar(world: World, initial: State, goal: Goal, heuristic: Callable[[State], float],
-               ordered_successors: OrderedSuccessors, limits: Limits = Limits(),
-               observer: SearchObserver | None = None, weight: float = 1,
-               upper: float = math.inf) -> SearchResult:
+def lazy_astar(
+    world: World,
+    initial: State,
+    goal: Goal,
+    heuristic: Callable[[State], float],
+    ordered_successors: OrderedSuccessors,
+    limits: Limits = Limits(),
+    observer: SearchObserver | None = None,
+    weight: float = 1,
+    upper: float = math.inf,
+) -> SearchResult:
     """A* (f = g + h, ties to lower h, then first generated) with partial expansion.
 
     `weight` W > 1 orders by g + W*h instead (weighted A*: plans within a factor W of the
@@ -83,8 +93,16 @@ def lazy_astar(world: World, initial: State, goal: Goal, heuristic: Callable[[St
         if observer is not None:
             observer.generated(0, None, None, initial, 0, h0, False)
         status, reason = guard.exhausted()
-        return SearchResult(status, None, 0, 0, guard.elapsed(), 1, reason,
-                            {"lower_bound": h0 if status == "unsolvable" else 0})
+        return SearchResult(
+            status,
+            None,
+            0,
+            0,
+            guard.elapsed(),
+            1,
+            reason,
+            {"lower_bound": h0 if status == "unsolvable" else 0},
+        )
     table = StateTable(world, initial)
     root = table.key(initial)
     table.record(root, 0, None)
@@ -95,7 +113,9 @@ def lazy_astar(world: World, initial: State, goal: Goal, heuristic: Callable[[St
     # Cursor ids are negative, state keys never are: one open list holds both.
     cursors: dict[int, tuple[Any, ...]] = {}
     next_cursor = -1
-    tentative: dict[int, tuple[Any, ...]] = {}  # open states keyed by a lower bound: (children, move)
+    tentative: dict[
+        int, tuple[Any, ...]
+    ] = {}  # open states keyed by a lower bound: (children, move)
     generated = expanded = 0
     if observer is not None:
         observer.generated(0, None, None, initial, 0, h0, False)
@@ -120,12 +140,27 @@ def lazy_astar(world: World, initial: State, goal: Goal, heuristic: Callable[[St
                 plan, keys = table.path(key)
                 if observer is not None:
                     observer.solved([node_ids[k] for k in keys])
-                return SearchResult("solved", plan, expanded, generated, guard.elapsed(), len(table),
-                                    extra={"lower_bound": g} if weight == 1 else {})
+                return SearchResult(
+                    "solved",
+                    plan,
+                    expanded,
+                    generated,
+                    guard.elapsed(),
+                    len(table),
+                    extra={"lower_bound": g} if weight == 1 else {},
+                )
             stop = guard.check(expanded)
             if stop:
-                return SearchResult(stop[0], None, expanded, generated, guard.elapsed(), len(table),
-                                    stop[1], {"lower_bound": lower} if weight == 1 else {})
+                return SearchResult(
+                    stop[0],
+                    None,
+                    expanded,
+                    generated,
+                    guard.elapsed(),
+                    len(table),
+                    stop[1],
+                    {"lower_bound": lower} if weight == 1 else {},
+                )
             table.close(key)
             expanded += 1
             node = node_ids[key] if observer is not None else 0
@@ -140,8 +175,16 @@ def lazy_astar(world: World, initial: State, goal: Goal, heuristic: Callable[[St
             if guard.out_of_time():
                 stop = guard.check(expanded)
                 assert stop is not None  # out of time is a stop
-                return SearchResult(stop[0], None, expanded, generated, guard.elapsed(), len(table),
-                                    stop[1], {"lower_bound": lower} if weight == 1 else {})
+                return SearchResult(
+                    stop[0],
+                    None,
+                    expanded,
+                    generated,
+                    guard.elapsed(),
+                    len(table),
+                    stop[1],
+                    {"lower_bound": lower} if weight == 1 else {},
+                )
         children, parent, g, node, last = cursor
         bound, child_g = priority[0], g + 1
         for move, child in children:
@@ -178,5 +221,13 @@ def lazy_astar(world: World, initial: State, goal: Goal, heuristic: Callable[[St
         frontier.push(priority, key)
     status, reason = guard.exhausted()
     bound = upper if status == "unsolvable" else lower
-    return SearchResult(status, None, expanded, generated, guard.elapsed(), len(table), reason,
-                        {"lower_bound": bound} if weight == 1 else {})
+    return SearchResult(
+        status,
+        None,
+        expanded,
+        generated,
+        guard.elapsed(),
+        len(table),
+        reason,
+        {"lower_bound": bound} if weight == 1 else {},
+    )

@@ -8,6 +8,7 @@ packing the best g, the move that reached the state that way and a closed flag. 
 repeat (there are few g values and moves), so equal records share one int object, and the
 parent state is not kept: undoing the recorded move gives it back.
 """
+
 from __future__ import annotations
 
 import heapq
@@ -22,8 +23,8 @@ class StateTable:
     def __init__(self, world: World, initial: State) -> None:
         self.world = world
         self.locations = world.n + world.m
-        self.bits = world.n.bit_length()                 # a field holds 0..n
-        self.move_codes = world.n * self.locations + 1   # 0 = no move (the root)
+        self.bits = world.n.bit_length()  # a field holds 0..n
+        self.move_codes = world.n * self.locations + 1  # 0 = no move (the root)
         self.records: dict[int, int] = {}
         self._shared: dict[int, int] = {}
 
@@ -75,7 +76,7 @@ class StateTable:
             block, source = divmod(code - 1, self.locations)
             target = self.world.decode(self.state(key)).index(block + 1)  # where it went
             moves.append((block, source, target))
-            key = self.child_key(key, (block, target, source))             # undo the move
+            key = self.child_key(key, (block, target, source))  # undo the move
             keys.append(key)
             code = (self.records[key] >> 1) % self.move_codes
         return tuple(reversed(moves)), keys[::-1]

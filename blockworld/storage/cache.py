@@ -3,6 +3,7 @@
 Never the shared temp dir: what is cached there is read back as trusted (lark unpickles its
 tables), and anyone can plant a file in /tmp.
 """
+
 from __future__ import annotations
 
 import os

@@ -1,5 +1,6 @@
 """Writing the files a user asked for: whole or not at all (temporary file, then rename); reading
 an input file no larger than its kind allows, as UTF-8 with positioned errors."""
+
 from __future__ import annotations
 
 import os
@@ -77,8 +78,10 @@ def size_text(limit: int) -> str:
 
 
 def too_large(source: str, limit: int, what: str = "file") -> InputError:
-    return InputError(f"{what} is larger than {size_text(limit)}, the most bwplan reads "
-                      "(is it the right file?)", source)
+    return InputError(
+        f"{what} is larger than {size_text(limit)}, the most bwplan reads (is it the right file?)",
+        source,
+    )
 
 
 def read_bounded(path: str | Path, limit: int, what: str = "file") -> bytes:
@@ -99,8 +102,9 @@ def decode_utf8(data: bytes, source: str) -> str:
     try:
         return data.decode("utf-8")
     except UnicodeDecodeError as err:
-        line = data[:err.start].count(b"\n") + 1
+        line = data[: err.start].count(b"\n") + 1
         line_start = data.rfind(b"\n", 0, err.start) + 1
-        column = len(data[line_start:err.start].decode("utf-8", "replace")) + 1
-        raise InputError(f"invalid UTF-8 byte 0x{data[err.start]:02x}", source, line,
-                         column) from None
+        column = len(data[line_start : err.start].decode("utf-8", "replace")) + 1
+        raise InputError(
+            f"invalid UTF-8 byte 0x{data[err.start]:02x}", source, line, column
+        ) from None

@@ -3,6 +3,7 @@ where matplotlib knows it (green, cyan, red, pink, ...), a neutral grey otherwis
 
 Imports matplotlib lazily, and only its colour table.
 """
+
 from __future__ import annotations
 
 FALLBACK = "#d9d9d9"  # blocks without a colour, or with one matplotlib does not know
@@ -19,8 +20,9 @@ def ink(background: str) -> str:
     """Black or white, whichever reads better on `background` (by relative luminance)."""
     from matplotlib.colors import to_rgb
 
-    red, green, blue = (c / 12.92 if c <= 0.04045 else ((c + 0.055) / 1.055) ** 2.4
-                        for c in to_rgb(background))
+    red, green, blue = (
+        c / 12.92 if c <= 0.04045 else ((c + 0.055) / 1.055) ** 2.4 for c in to_rgb(background)
+    )
     luminance = 0.2126 * red + 0.7152 * green + 0.0722 * blue
     # the contrast ratios against white and black are equal at luminance 0.179
     return "black" if luminance > 0.179 else "white"

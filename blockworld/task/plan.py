@@ -4,6 +4,7 @@ The validator reads the domain's action schemas and applies them to sets of grou
 as the PDDL semantics says (`pddl.evaluate`: ADL conditions, conditional and universal
 effects, derived predicates, total-cost): it shares nothing with the S(x) search it checks.
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass
@@ -26,6 +27,7 @@ class Plan:
     `str(step)` is the step as a plan file writes it, `(move b3 b2 p2)`; `step.action` is the
     action's name and `step.args` its objects.
     """
+
     steps: tuple[PlanStep, ...]
 
     @property
@@ -34,7 +36,7 @@ class Plan:
         return len(self.steps)
 
     @classmethod
-    def from_moves(cls, world: World, moves: tuple[Move, ...]) -> "Plan":
+    def from_moves(cls, world: World, moves: tuple[Move, ...]) -> Plan:
         return cls(tuple(PlanStep("move", world.move_names(m)) for m in moves))
 
     def paper_notation(self) -> list[str]:
@@ -55,6 +57,7 @@ def read_plan(path: str) -> Plan:
 @dataclass(frozen=True)
 class Validation:
     """A validator's verdict on a plan."""
+
     valid: bool
     message: str
     """`plan valid: ...`, or the first step that fails and why (or the goal not reached)."""
@@ -77,7 +80,7 @@ def _step_error(step: PlanStep, actions: dict[str, Action], semantics: Semantics
         return f"the domain has no action '{step.action}'"
     if len(step.args) != len(action.parameters):
         return f"'{step.action}' takes {len(action.parameters)} arguments, {len(step.args)} given"
-    for arg, param in zip(step.args, action.parameters):
+    for arg, param in zip(step.args, action.parameters, strict=False):
         if arg not in semantics.object_type:
             return f"unknown object '{arg}'"
         if not semantics.types.is_subtype(semantics.object_type[arg], param.type):
@@ -92,12 +95,14 @@ def check_steps(domain: Domain, problem: Problem, plan: Plan, source: str) -> No
     for number, step in enumerate(plan.steps, 1):
         message = _step_error(step, actions, semantics)
         if message:
-            raise SemanticError(f"step {number} {step}: {message}", source, step.pos.line,
-                                step.pos.column)
+            raise SemanticError(
+                f"step {number} {step}: {message}", source, step.pos.line, step.pos.column
+            )
 
 
-def validate(domain: Domain, problem: Problem, plan: Plan,
-             initial: set[Fact] | None = None) -> Validation:
+def validate(
+    domain: Domain, problem: Problem, plan: Plan, initial: set[Fact] | None = None
+) -> Validation:
     """Apply the plan step by step from `initial` (default: the problem's init facts);
     say the first step that fails and why."""
     semantics = Semantics(domain, problem)
@@ -110,7 +115,7 @@ def validate(domain: Domain, problem: Problem, plan: Plan,
         if message:
             return Validation(False, f"{where}: {message}", number)
         action = actions[step.action]
-        bind = {p.name: a for p, a in zip(action.parameters, step.args)}
+        bind = {p.name: a for p, a in zip(action.parameters, step.args, strict=False)}
         state = semantics.closure(facts)
         failed = semantics.holds(action.precondition, state, bind)
         if failed is not None:
@@ -123,6 +128,8 @@ def validate(domain: Domain, problem: Problem, plan: Plan,
         cost += change.cost
     failed = semantics.holds(problem.goal, semantics.closure(facts), {})
     if failed is not None:
-        return Validation(False, f"after {plan.cost} steps the goal {show(failed, {})} is not reached")
+        return Validation(
+            False, f"after {plan.cost} steps the goal {show(failed, {})} is not reached"
+        )
     costs = f", total-cost {cost:g}" if domain.functions else ""
     return Validation(True, f"plan valid: {plan.cost} steps reach the goal{costs}")

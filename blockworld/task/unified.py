@@ -12,6 +12,7 @@ unified-planning can take, not only the blockworld shape. Two completions are ne
 The cross-check's second validator and the unified-planning engine bridge both read the
 task through here. unified-planning is imported on first use only.
 """
+
 from __future__ import annotations
 
 from dataclasses import replace
@@ -36,6 +37,7 @@ def domain_text(task: Task) -> str:
 def _distinct_placeholders(domain: Domain) -> Domain | None:
     """The domain with every predicate's parameter names made distinct (`(in ?obj ?obj)`
     becomes `(in ?obj ?obj-2)`), or None when they already are."""
+
     def distinct(predicate: Predicate) -> Predicate:
         names: list[str] = []
         for typed in predicate.parameters:
@@ -44,8 +46,13 @@ def _distinct_placeholders(domain: Domain) -> Domain | None:
                 number += 1
                 name = f"{typed.name}-{number}"
             names.append(name)
-        return replace(predicate, parameters=tuple(
-            replace(typed, name=name) for typed, name in zip(predicate.parameters, names)))
+        return replace(
+            predicate,
+            parameters=tuple(
+                replace(typed, name=name)
+                for typed, name in zip(predicate.parameters, names, strict=False)
+            ),
+        )
 
     predicates = tuple(distinct(p) for p in domain.predicates)
     return None if predicates == domain.predicates else replace(domain, predicates=predicates)

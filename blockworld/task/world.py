@@ -5,12 +5,14 @@ then places p1..pm, one byte an entry (two when there are 256 blocks or more). E
 means block b_i is directly on x; 0 means x is free. The readable vectors B and P (numpy) are
 made on demand for output and observers.
 """
+
 from __future__ import annotations
 
 import functools
 from array import array
+from collections.abc import Iterable, Iterator
 from dataclasses import dataclass
-from typing import TYPE_CHECKING, Iterable, Iterator
+from typing import TYPE_CHECKING
 
 if TYPE_CHECKING:
     import numpy as np
@@ -67,13 +69,13 @@ class World:
     def decode(self, state: State) -> array[int]:
         return array(self.typecode, state)
 
-    def vectors(self, state: State) -> tuple["np.ndarray", "np.ndarray"]:
+    def vectors(self, state: State) -> tuple[np.ndarray, np.ndarray]:
         """The paper's (B, P) for a state, as numpy integer arrays."""
         import numpy as np  # only output and observers need it; keeps start-up fast
 
         values = np.frombuffer(state, dtype=np.uint8 if self.typecode == "B" else np.uint16)
         values = values.astype(np.int64)
-        return values[:self.n], values[self.n:]
+        return values[: self.n], values[self.n :]
 
     def supports(self, state: State) -> list[int]:
         """supports[i] = location index that block b_i stands on (index 0 unused)."""
@@ -142,6 +144,7 @@ class World:
 @dataclass(frozen=True)
 class Goal:
     """The goal as S(x) entries; OPEN where a partial goal says nothing."""
+
     entries: tuple[int, ...]
 
     @property
@@ -161,4 +164,4 @@ class Goal:
     def vectors(self, world: World) -> tuple[list[int | None], list[int | None]]:
         """B and P of the goal, None where it is open."""
         values = [None if v == OPEN else v for v in self.entries]
-        return values[:world.n], values[world.n:]
+        return values[: world.n], values[world.n :]

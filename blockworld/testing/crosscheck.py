@@ -9,6 +9,7 @@ any planner, is shorter than that; a planner that times out (or overruns the tim
 the check with its name. The verdict is a report: the problem, a line per planner, and what
 is wrong.
 """
+
 from __future__ import annotations
 
 import os
@@ -19,10 +20,10 @@ from typing import Any
 
 from .. import api
 from ..errors import BwplanError, UsageError
+from ..registry.entries import HEURISTICS, PLANNERS, planners_for
 from ..task.ground import Task
 from ..task.plan import Plan, validate_task
 from ..task.unified import up_problem
-from ..registry.entries import HEURISTICS, PLANNERS, planners_for
 
 DEFAULT_TIMEOUT = 60.0
 
@@ -30,16 +31,17 @@ DEFAULT_TIMEOUT = 60.0
 @dataclass(frozen=True)
 class Run:
     """One planner on the problem, and what the validators said of its plan."""
-    label: str                 # PLANNER or PLANNER/HEURISTIC
-    status: str                # solved | unsolvable | timeout | limit | unsupported | error
+
+    label: str  # PLANNER or PLANNER/HEURISTIC
+    status: str  # solved | unsolvable | timeout | limit | unsupported | error
     length: int | None
     expanded: int | None
-    seconds: float | None      # wall time of the call
-    optimal: bool              # optimal with its heuristic: its length must be the optimum
+    seconds: float | None  # wall time of the call
+    optimal: bool  # optimal with its heuristic: its length must be the optimum
     complete: bool
     reason: str = ""
-    bwplan_verdict: str = ""   # "valid", or the first failing step and why ("" without a plan)
-    up_verdict: str = ""       # the same from unified-planning's validator ("-": not read)
+    bwplan_verdict: str = ""  # "valid", or the first failing step and why ("" without a plan)
+    up_verdict: str = ""  # the same from unified-planning's validator ("-": not read)
 
     @property
     def valid(self) -> bool:
@@ -51,6 +53,7 @@ class Run:
 @dataclass(frozen=True)
 class CrossCheck:
     """The verdict on one problem: every run, and what is wrong (`ok` when nothing is)."""
+
     problem: str
     runs: tuple[Run, ...]
     failures: tuple[str, ...]
@@ -73,13 +76,26 @@ class CrossCheck:
         rows = [("planner", "status", "length", "expanded", "seconds", "optimal", "plan")]
         for run in self.runs:
             plan = "-" if not run.bwplan_verdict else "valid" if run.valid else "INVALID"
-            rows.append((run.label, run.status, _cell(run.length), _cell(run.expanded),
-                         _cell(None if run.seconds is None else f"{run.seconds:.3f}"),
-                         "yes" if run.optimal else "no", plan))
+            rows.append(
+                (
+                    run.label,
+                    run.status,
+                    _cell(run.length),
+                    _cell(run.expanded),
+                    _cell(None if run.seconds is None else f"{run.seconds:.3f}"),
+                    "yes" if run.optimal else "no",
+                    plan,
+                )
+            )
         widths = [max(len(row[i]) for row in rows) for i in range(len(rows[0]))]
         lines = [f"bwplan cross-check of {self.problem}: {verdict}"]
-        lines += ["  " + "  ".join(text.ljust(width) for text, width in zip(row, widths)).rstrip()
-                  for row in rows]
+        lines += [
+            "  "
+            + "  ".join(
+                text.ljust(width) for text, width in zip(row, widths, strict=False)
+            ).rstrip()
+            for row in rows
+        ]
         lines += [f"  - {failure}" for failure in self.failures]
         return "\n".join(lines)
 
@@ -125,9 +141,12 @@ class _UPValidator:
 
         problem = self.problem
         try:
-            steps = [ActionInstance(problem.action(step.action),
-                                    [problem.object(arg) for arg in step.args])
-                     for step in plan.steps]
+            steps = [
+                ActionInstance(
+                    problem.action(step.action), [problem.object(arg) for arg in step.args]
+                )
+                for step in plan.steps
+            ]
         except UPException as err:
             return f"cannot read the plan: {err}"
         with PlanValidator(name="sequential_plan_validator") as validator:
@@ -135,9 +154,15 @@ class _UPValidator:
         if result.status == ValidationResultStatus.VALID:
             return "valid"
         if result.inapplicable_action is not None:
-            number = next((i for i, step in enumerate(steps, 1)
-                           if step is result.inapplicable_action
-                           or str(step) == str(result.inapplicable_action)), None)
+            number = next(
+                (
+                    i
+                    for i, step in enumerate(steps, 1)
+                    if step is result.inapplicable_action
+                    or str(step) == str(result.inapplicable_action)
+                ),
+                None,
+            )
             where = f"step {number} " if number else ""
             return f"{where}{result.inapplicable_action} is not applicable"
         if result.reason is not None and result.reason.name == "UNSATISFIED_GOALS":
@@ -145,9 +170,12 @@ class _UPValidator:
         return result.reason.name.lower().replace("_", " ") if result.reason else "invalid"
 
 
-def crosscheck(problem: str | os.PathLike[str], planners: str | Sequence[str] | None = None,
-               timeout: float = DEFAULT_TIMEOUT, domain: str | os.PathLike[str] | None = None
-               ) -> CrossCheck:
+def crosscheck(
+    problem: str | os.PathLike[str],
+    planners: str | Sequence[str] | None = None,
+    timeout: float = DEFAULT_TIMEOUT,
+    domain: str | os.PathLike[str] | None = None,
+) -> CrossCheck:
     """Cross-check `planners` (labels PLANNER or PLANNER/HEURISTIC; None: every installed
     planner that can take the problem, with its default heuristic; a string is split at
     commas) on a problem file.
@@ -165,8 +193,10 @@ def crosscheck(problem: str | os.PathLike[str], planners: str | Sequence[str] | 
     if not configured:
         failures.append("no installed planner can take this problem")
     up = _read_for_up(task, failures)
-    runs = [_run(task, label, name, planner, heuristic, timeout, explicit, up, failures)
-            for label, name, planner, heuristic in configured]
+    runs = [
+        _run(task, label, name, planner, heuristic, timeout, explicit, up, failures)
+        for label, name, planner, heuristic in configured
+    ]
     failures += _disagreements(runs)
     return CrossCheck(source, tuple(runs), tuple(failures), timeout)
 
@@ -175,8 +205,10 @@ def _read_for_up(task: Task, failures: list[str]) -> _UPValidator | None:
     try:
         import unified_planning  # noqa: F401
     except ImportError:
-        raise UsageError("the cross-check validates every plan with unified-planning too: "
-                         "pip install unified-planning") from None
+        raise UsageError(
+            "the cross-check validates every plan with unified-planning too: "
+            "pip install unified-planning"
+        ) from None
     from pyparsing.exceptions import ParseBaseException
     from unified_planning.exceptions import UPException
 
@@ -187,8 +219,17 @@ def _read_for_up(task: Task, failures: list[str]) -> _UPValidator | None:
         return None
 
 
-def _run(task: Task, label: str, name: str, planner: Any, heuristic: str | None,
-         timeout: float, explicit: bool, up: _UPValidator | None, failures: list[str]) -> Run:
+def _run(
+    task: Task,
+    label: str,
+    name: str,
+    planner: Any,
+    heuristic: str | None,
+    timeout: float,
+    explicit: bool,
+    up: _UPValidator | None,
+    failures: list[str],
+) -> Run:
     optimal, complete = bool(planner.optimal), bool(planner.complete)
     reason = planner.supports(task)
     if reason:
@@ -200,8 +241,9 @@ def _run(task: Task, label: str, name: str, planner: Any, heuristic: str | None,
         result = api.solve(task, name, heuristic, timeout=timeout)
     except BwplanError as err:
         failures.append(f"{label} failed: {err}")
-        return Run(label, "error", None, None, time.perf_counter() - start, optimal, complete,
-                   str(err))
+        return Run(
+            label, "error", None, None, time.perf_counter() - start, optimal, complete, str(err)
+        )
     seconds = time.perf_counter() - start
     if result.heuristic is not None:
         optimal = optimal and bool(HEURISTICS.get(result.heuristic).admissible)
@@ -209,18 +251,33 @@ def _run(task: Task, label: str, name: str, planner: Any, heuristic: str | None,
     if status == "timeout":
         failures.append(f"{label} timed out: no answer within --bwplan-timeout {timeout:g} s")
     elif seconds > timeout:  # it ignored the limit: caught by the clock, not by the planner
-        failures.append(f"{label} timed out: it returned after {seconds:.1f} s, beyond "
-                        f"--bwplan-timeout {timeout:g} s")
+        failures.append(
+            f"{label} timed out: it returned after {seconds:.1f} s, beyond "
+            f"--bwplan-timeout {timeout:g} s"
+        )
     ours = theirs = ""
     if result.plan is not None:
         verdict = validate_task(task, result.plan)
         ours = "valid" if verdict.valid else verdict.message
         theirs = "-" if up is None else up.verdict(result.plan)
-        for validator, said in (("bwplan's validator", ours), ("unified-planning's validator", theirs)):
+        for validator, said in (
+            ("bwplan's validator", ours),
+            ("unified-planning's validator", theirs),
+        ):
             if said not in ("valid", "-"):
                 failures.append(f"{label}: invalid plan ({validator}): {said}")
-    return Run(label, status, result.length, result.expanded, seconds, optimal, complete,
-               result.reason, ours, theirs)
+    return Run(
+        label,
+        status,
+        result.length,
+        result.expanded,
+        seconds,
+        optimal,
+        complete,
+        result.reason,
+        ours,
+        theirs,
+    )
 
 
 def _disagreements(runs: list[Run]) -> list[str]:
@@ -233,13 +290,21 @@ def _disagreements(runs: list[Run]) -> list[str]:
     shortest = min(valid, key=lambda run: run.length or 0) if valid else None
     proven = not valid and any(run.status == "unsolvable" and run.complete for run in runs)
     for run in runs:
-        if shortest is not None and run.status == "solved" and run.optimal \
-                and (run.length or 0) > (shortest.length or 0):
-            found.append(f"{run.label} claims to be optimal but its plan has {run.length} moves, "
-                         f"and {shortest.label} found a valid plan of {shortest.length}")
+        if (
+            shortest is not None
+            and run.status == "solved"
+            and run.optimal
+            and (run.length or 0) > (shortest.length or 0)
+        ):
+            found.append(
+                f"{run.label} claims to be optimal but its plan has {run.length} moves, "
+                f"and {shortest.label} found a valid plan of {shortest.length}"
+            )
         if shortest is not None and run.status == "unsolvable":
-            found.append(f"{run.label} says the problem is unsolvable, but {shortest.label} "
-                         f"found a valid plan of {shortest.length} moves")
+            found.append(
+                f"{run.label} says the problem is unsolvable, but {shortest.label} "
+                f"found a valid plan of {shortest.length} moves"
+            )
         if run.status == "limit" and not (proven and not run.complete):
             found.append(f"{run.label} stopped without an answer: {run.reason}")
     return found

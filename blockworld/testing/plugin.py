@@ -11,6 +11,7 @@ and what is wrong.
 pytest imports this module in every session where bwplan is installed, so it imports
 nothing of bwplan at module level: the cross-check is imported when an item runs.
 """
+
 from __future__ import annotations
 
 import os
@@ -30,14 +31,27 @@ _COMMENT = re.compile(r";[^\n]*")
 
 def pytest_addoption(parser: pytest.Parser) -> None:
     group = parser.getgroup("bwplan", "bwplan planner cross-check")
-    group.addoption("--bwplan-crosscheck", action="append", default=[], metavar="DIR",
-                    help="cross-check planners on every problem file under DIR (repeatable): "
-                         "one test item per file")
-    group.addoption("--bwplan-planners", metavar="LIST",
-                    help="comma-separated planners, PLANNER or PLANNER/HEURISTIC (default: "
-                         "every installed planner that can take the problem)")
-    group.addoption("--bwplan-timeout", type=float, default=60.0, metavar="S",
-                    help="seconds each planner may take on each problem (default: 60)")
+    group.addoption(
+        "--bwplan-crosscheck",
+        action="append",
+        default=[],
+        metavar="DIR",
+        help="cross-check planners on every problem file under DIR (repeatable): "
+        "one test item per file",
+    )
+    group.addoption(
+        "--bwplan-planners",
+        metavar="LIST",
+        help="comma-separated planners, PLANNER or PLANNER/HEURISTIC (default: "
+        "every installed planner that can take the problem)",
+    )
+    group.addoption(
+        "--bwplan-timeout",
+        type=float,
+        default=60.0,
+        metavar="S",
+        help="seconds each planner may take on each problem (default: 60)",
+    )
 
 
 def pytest_configure(config: pytest.Config) -> None:
@@ -57,9 +71,9 @@ def pytest_configure(config: pytest.Config) -> None:
         except BwplanError as err:
             raise pytest.UsageError(f"--bwplan-planners: {err}") from None
     if config.args_source == pytest.Config.ArgsSource.ARGS:
-        config.args.extend(folders)   # the tests asked for, and the cross-check
+        config.args.extend(folders)  # the tests asked for, and the cross-check
     else:
-        config.args[:] = folders       # `pytest --bwplan-crosscheck DIR` checks DIR alone
+        config.args[:] = folders  # `pytest --bwplan-crosscheck DIR` checks DIR alone
 
 
 def _planners(config: pytest.Config) -> list[str] | None:
@@ -97,16 +111,23 @@ class CrossCheckFailed(Exception):
     """The cross-check's report, raised to fail the item."""
 
 
-def _check(config: pytest.Config, problem: str | os.PathLike[str],
-           planners: Sequence[str] | None, timeout: float | None,
-           domain: str | os.PathLike[str] | None) -> CrossCheck:
+def _check(
+    config: pytest.Config,
+    problem: str | os.PathLike[str],
+    planners: Sequence[str] | None,
+    timeout: float | None,
+    domain: str | os.PathLike[str] | None,
+) -> CrossCheck:
     from ..errors import BwplanError
     from .crosscheck import crosscheck
 
     try:
-        result = crosscheck(problem, _planners(config) if planners is None else planners,
-                            config.getoption("bwplan_timeout") if timeout is None else timeout,
-                            domain)
+        result = crosscheck(
+            problem,
+            _planners(config) if planners is None else planners,
+            config.getoption("bwplan_timeout") if timeout is None else timeout,
+            domain,
+        )
     except BwplanError as err:  # unreadable problem, unknown planner: one line, no traceback
         raise CrossCheckFailed(f"bwplan cross-check of {os.fspath(problem)}: {err}") from None
     if not result.ok:
@@ -121,8 +142,9 @@ class CrossCheckItem(pytest.Item):
         shown = os.path.relpath(self.path)  # as the user named it, when below the working dir
         _check(self.config, self.path if shown.startswith("..") else shown, None, None, None)
 
-    def repr_failure(self, excinfo: pytest.ExceptionInfo[BaseException],
-                     style: str | None = None) -> str:
+    def repr_failure(
+        self, excinfo: pytest.ExceptionInfo[BaseException], style: str | None = None
+    ) -> str:
         if isinstance(excinfo.value, CrossCheckFailed):
             return str(excinfo.value)
         return str(super().repr_failure(excinfo))
@@ -143,9 +165,13 @@ def bwplan_crosscheck(request: pytest.FixtureRequest) -> Callable[..., CrossChec
     Returns the cross-check (its `runs`, and `optimum`) when it passes."""
     config = request.config
 
-    def check(problem: str | os.PathLike[str], planners: Sequence[str] | None = None, *,
-              timeout: float | None = None, domain: str | os.PathLike[str] | None = None
-              ) -> CrossCheck:
+    def check(
+        problem: str | os.PathLike[str],
+        planners: Sequence[str] | None = None,
+        *,
+        timeout: float | None = None,
+        domain: str | os.PathLike[str] | None = None,
+    ) -> CrossCheck:
         try:
             return _check(config, problem, planners, timeout, domain)
         except CrossCheckFailed as failed:

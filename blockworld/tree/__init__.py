@@ -1,10 +1,11 @@
 """The search tree: recorded by a search observer (record), exported and read back (formats),
 drawn like Fig. 3 (render), tabulated like Table I (table), explored in a browser (page).
 
-May import world, colours, errors, output and networkx/matplotlib (lazily); the search never imports it.
-The names below load their module on first use, so that `bwplan run` without `--tree` or
-`--table` does not import the exporters.
+May import world, colours, errors, output and networkx/matplotlib (lazily); the search never
+imports it. The names below load their module on first use, so that `bwplan run` without
+`--tree` or `--table` does not import the exporters.
 """
+
 from __future__ import annotations
 
 import importlib
@@ -15,12 +16,29 @@ if TYPE_CHECKING:
     from .record import ROOT, TreeRecorder
     from .table import TABLE_FORMATS, format_table, table_rows
 
-_HOME = {"FORMATS": "formats", "check_path": "formats", "export": "formats", "read_tree": "formats",
-         "ROOT": "record", "TreeRecorder": "record",
-         "TABLE_FORMATS": "table", "format_table": "table", "table_rows": "table"}
+_HOME = {
+    "FORMATS": "formats",
+    "check_path": "formats",
+    "export": "formats",
+    "read_tree": "formats",
+    "ROOT": "record",
+    "TreeRecorder": "record",
+    "TABLE_FORMATS": "table",
+    "format_table": "table",
+    "table_rows": "table",
+}
 
-__all__ = ["FORMATS", "ROOT", "TABLE_FORMATS", "TreeRecorder", "check_path", "export",
-           "format_table", "read_tree", "table_rows"]
+__all__ = [
+    "FORMATS",
+    "ROOT",
+    "TABLE_FORMATS",
+    "TreeRecorder",
+    "check_path",
+    "export",
+    "format_table",
+    "read_tree",
+    "table_rows",
+]
 
 
 def __getattr__(name: str) -> object:

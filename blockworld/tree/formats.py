@@ -5,12 +5,13 @@ GraphML, GEXF and DOT cannot hold tuples or lists, so these files store vectors 
 `(0,3,1)` and the colours as `green,cyan,red`; `read_tree` reads any export back to the form
 `TreeRecorder.graph` builds (GEXF loses the graph attributes: see `read_tree`).
 """
+
 from __future__ import annotations
 
 import json
+from collections.abc import Callable, Mapping
 from pathlib import Path
-from collections.abc import Mapping
-from typing import Callable, TYPE_CHECKING
+from typing import TYPE_CHECKING
 
 from ..errors import UsageError
 from .record import EdgeData, NodeData, SearchTree, vector_from_text, vector_text
@@ -53,19 +54,30 @@ def _dot_attributes(data: NodeData | EdgeData) -> str:
 
 def dot_text(tree: SearchTree) -> str:
     """DOT for Graphviz: the recorded attributes plus `label`/`shape`/`style` for display."""
-    lines = ["digraph search_tree {",
-             *(f"  {key}={_dot_value(value)};" for key, value in _graph_attributes(tree).items()),
-             '  node [fontname="Helvetica"];']
+    lines = [
+        "digraph search_tree {",
+        *(f"  {key}={_dot_value(value)};" for key, value in _graph_attributes(tree).items()),
+        '  node [fontname="Helvetica"];',
+    ]
     for name, data in tree.nodes(data=True):
-        label = (f"{name}\\nB={vector_text(data['B'])} P={vector_text(data['P'])}\\n"
-                 f"g={data['g']} h={data['h']:g} f={data['f']:g}")
-        display = {"label": label, "shape": "box" if data["parent"] else "ellipse",
-                   "style": "bold" if data["on_path"] else ("dashed" if data["duplicate"] else "solid")}
-        attributes = _dot_attributes(data) + ", " + ", ".join(
-            f'{k}="{v}"' for k, v in display.items())
+        label = (
+            f"{name}\\nB={vector_text(data['B'])} P={vector_text(data['P'])}\\n"
+            f"g={data['g']} h={data['h']:g} f={data['f']:g}"
+        )
+        display = {
+            "label": label,
+            "shape": "box" if data["parent"] else "ellipse",
+            "style": "bold" if data["on_path"] else ("dashed" if data["duplicate"] else "solid"),
+        }
+        attributes = (
+            _dot_attributes(data) + ", " + ", ".join(f'{k}="{v}"' for k, v in display.items())
+        )
         lines.append(f'  "{name}" [{attributes}];')
     for parent, child, edge in tree.edges(data=True):
-        lines.append(f'  "{parent}" -> "{child}" [{_dot_attributes(edge)}, label={_dot_value(edge["rule"])}];')
+        lines.append(
+            f'  "{parent}" -> "{child}" '
+            f"[{_dot_attributes(edge)}, label={_dot_value(edge['rule'])}];"
+        )
     lines.append("}")
     return "\n".join(lines) + "\n"
 
@@ -78,7 +90,9 @@ def export_text(tree: SearchTree, suffix: str) -> str:
         return json.dumps(nx.node_link_data(tree, edges="edges"), indent=1) + "\n"
     if suffix == ".dot":
         return dot_text(tree)
-    lines = (nx.generate_graphml if suffix == ".graphml" else nx.generate_gexf)(_with_text_vectors(tree))
+    lines = (nx.generate_graphml if suffix == ".graphml" else nx.generate_gexf)(
+        _with_text_vectors(tree)
+    )
     return "\n".join(lines) + "\n"
 
 
@@ -86,8 +100,9 @@ def check_path(path: str | Path) -> str:
     """The format suffix of a tree file name, or a usage error naming the choices."""
     suffix = Path(path).suffix.lower()
     if suffix not in FORMATS:
-        raise UsageError(f"cannot write a tree to '{path}': the extension must be one of "
-                         + ", ".join(FORMATS))
+        raise UsageError(
+            f"cannot write a tree to '{path}': the extension must be one of " + ", ".join(FORMATS)
+        )
     return suffix
 
 
@@ -104,9 +119,11 @@ def export(tree: SearchTree, path: str | Path, world: World | None = None, title
         if world is None:
             raise UsageError(f"cannot write '{path}': an .html tree needs the problem's World")
         from .page import page_html
+
         write_atomic(path, page_html(tree, world, title))
     elif suffix in (".svg", ".png"):
         from .render import draw_tree
+
         write_atomic(path, draw_tree(tree, suffix[1:]))
     else:
         write_atomic(path, export_text(tree, suffix))
@@ -139,19 +156,33 @@ def _vector(value: object) -> tuple[int, ...]:
 
 
 _TYPES: dict[str, Callable[[object], object]] = {
-    "g": _whole, "expanded": _whole, "h": _real, "f": _real, "on_path": _boolean,
-    "duplicate": _boolean, "B": _vector, "P": _vector}
+    "g": _whole,
+    "expanded": _whole,
+    "h": _real,
+    "f": _real,
+    "on_path": _boolean,
+    "duplicate": _boolean,
+    "B": _vector,
+    "P": _vector,
+}
 _FORMAT_FIELDS = {"label", "shape", "style", "id"}  # GEXF's and Graphviz's own fields
 
 
 def _names(value: object) -> list[str]:
-    return [str(v) for v in value] if isinstance(value, list) else str(value).split(",")  # JSON: a list
+    return (
+        [str(v) for v in value] if isinstance(value, list) else str(value).split(",")
+    )  # JSON: a list
 
 
 # The graph attributes `TreeRecorder.graph` sets; GEXF keeps none of them.
 _GRAPH_TYPES: dict[str, Callable[[object], object]] = {
-    "nodes_recorded": _whole, "plan_length": _whole, "depth_limit": _whole, "blocks": str,
-    "places": str, "colours": _names}
+    "nodes_recorded": _whole,
+    "plan_length": _whole,
+    "depth_limit": _whole,
+    "blocks": str,
+    "places": str,
+    "colours": _names,
+}
 
 
 def _unquoted(value: object) -> object:
@@ -161,13 +192,19 @@ def _unquoted(value: object) -> object:
 
 
 def _typed(data: Mapping[str, object]) -> dict[str, object]:
-    return {key: _TYPES.get(key, str)(_unquoted(value)) for key, value in data.items()
-            if key not in _FORMAT_FIELDS}
+    return {
+        key: _TYPES.get(key, str)(_unquoted(value))
+        for key, value in data.items()
+        if key not in _FORMAT_FIELDS
+    }
 
 
 def _graph_typed(data: Mapping[str, object]) -> dict[str, object]:
-    return {key: _GRAPH_TYPES[key](_unquoted(value)) for key, value in data.items()
-            if key in _GRAPH_TYPES}
+    return {
+        key: _GRAPH_TYPES[key](_unquoted(value))
+        for key, value in data.items()
+        if key in _GRAPH_TYPES
+    }
 
 
 def read_tree(path: str | Path) -> SearchTree:

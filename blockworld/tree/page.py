@@ -7,6 +7,7 @@ node, its parent (array index), its move (index into a table of distinct moves),
 expansion order and two flags. The page rebuilds every node's B and P from the root's and the
 moves (a child differs from its parent by one move), so the file does not repeat vectors.
 """
+
 from __future__ import annotations
 
 import json
@@ -22,7 +23,14 @@ if TYPE_CHECKING:
 
 STATIC = Path(__file__).with_name("static")
 D3_VERSION = "7.9.0"  # static/d3.min.js, from the npm package d3 (see static/README.md)
-SCRIPTS = ("model.js", "figure.js", "view.js", "panel.js", "chart.js", "main.js")  # the page's own, in order
+SCRIPTS = (
+    "model.js",
+    "figure.js",
+    "view.js",
+    "panel.js",
+    "chart.js",
+    "main.js",
+)  # the page's own, in order
 ON_PATH, DUPLICATE = 1, 2  # flag bits
 
 
@@ -35,7 +43,7 @@ def _number(value: float) -> float | None:
 
 def _move(world: World, rule: str) -> list[int]:
     """`Move(b1,p1,b3)` as location indices [block, from, to] (blocks first, then places)."""
-    return [world.index(name) for name in rule[rule.index("(") + 1:-1].split(",")]
+    return [world.index(name) for name in rule[rule.index("(") + 1 : -1].split(",")]
 
 
 def page_data(tree: SearchTree, world: World) -> dict[str, Any]:
@@ -45,7 +53,9 @@ def page_data(tree: SearchTree, world: World) -> dict[str, Any]:
     root = tree.nodes[names[0]]
     moves: list[list[int]] = []
     move_of: dict[str, int] = {}
-    columns: dict[str, list[float | None]] = {key: [] for key in ("parent", "move", "g", "h", "expanded", "flags")}
+    columns: dict[str, list[float | None]] = {
+        key: [] for key in ("parent", "move", "g", "h", "expanded", "flags")
+    }
     f_differs = False
     for name in names:
         data = tree.nodes[name]
@@ -63,11 +73,15 @@ def page_data(tree: SearchTree, world: World) -> dict[str, Any]:
     numbers = [node_order(name) for name in names]
     graph = tree.graph
     payload = {
-        "blocks": list(world.blocks), "places": list(world.places),
-        "colours": list(world.colours), "root": [*root["B"], *root["P"]], "moves": moves,
+        "blocks": list(world.blocks),
+        "places": list(world.places),
+        "colours": list(world.colours),
+        "root": [*root["B"], *root["P"]],
+        "moves": moves,
         **columns,
         "recorded": graph.get("nodes_recorded", len(names)),
-        "plan_length": graph.get("plan_length"), "depth_limit": graph.get("depth_limit"),
+        "plan_length": graph.get("plan_length"),
+        "depth_limit": graph.get("depth_limit"),
     }
     if numbers != list(range(len(names))):  # a --tree-depth cut leaves gaps in the names
         payload["number"] = numbers

@@ -13,6 +13,7 @@ places (names, comma-separated), colours (a list by block number: the `has-colou
 for none), plan_length (when solved), depth_limit (when cut). Files store vectors as text
 `(0,3,1)` and the colours as `green,cyan,red` where a format has no lists (see `formats`).
 """
+
 from __future__ import annotations
 
 from collections.abc import Iterable, Iterator
@@ -26,6 +27,7 @@ ROOT = "pn"
 
 class NodeData(TypedDict):
     """A node's attributes (see the module's docstring)."""
+
     rule: str
     B: tuple[int, ...]
     P: tuple[int, ...]
@@ -46,10 +48,11 @@ class EdgeData(TypedDict):
 
 class TreeData(TypedDict, total=False):
     """The graph's attributes; each may be missing in a tree read back (GEXF keeps none)."""
+
     nodes_recorded: int
-    blocks: str           # names, comma-separated
+    blocks: str  # names, comma-separated
     places: str
-    colours: list[str]    # by block number, "" for none
+    colours: list[str]  # by block number, "" for none
     plan_length: int
     depth_limit: int
 
@@ -67,6 +70,7 @@ class EdgeView(Protocol):
 class SearchTree(Protocol):
     """The search tree as `TreeRecorder.graph` builds it and `formats.read_tree` reads it
     back: a networkx DiGraph (networkx has no types), of which bwplan reads this much."""
+
     @property
     def nodes(self) -> NodeView: ...
     @property
@@ -104,10 +108,18 @@ class TreeRecorder:
         # (node, parent, move, state, g, h, duplicate)
         self.nodes: list[tuple[int, int | None, Move | None, State, int, float, bool]] = []
         self.expansions: dict[int, int] = {}  # node -> expansion order
-        self.path: list[int] = []             # node ids of the solution, root first
+        self.path: list[int] = []  # node ids of the solution, root first
 
-    def generated(self, node: int, parent: int | None, move: Move | None, state: State, g: int,
-                  h: float, duplicate: bool) -> None:
+    def generated(
+        self,
+        node: int,
+        parent: int | None,
+        move: Move | None,
+        state: State,
+        g: int,
+        h: float,
+        duplicate: bool,
+    ) -> None:
         self.nodes.append((node, parent, move, state, g, h, duplicate))
 
     def expanded(self, node: int, order: int) -> None:
@@ -121,11 +133,16 @@ class TreeRecorder:
         import networkx as nx
 
         world, on_path = self.world, set(self.path)
-        tree = nx.DiGraph(nodes_recorded=len(self.nodes), blocks=",".join(world.blocks),
-                          places=",".join(world.places),
-                          colours=[colour or "" for colour in world.colours])
+        tree = nx.DiGraph(
+            nodes_recorded=len(self.nodes),
+            blocks=",".join(world.blocks),
+            places=",".join(world.places),
+            colours=[colour or "" for colour in world.colours],
+        )
         depth: dict[int, int] = {}
-        rules: dict[Move | None, tuple[str, str]] = {}  # move -> (rule, moved block); moves repeat across the tree
+        rules: dict[
+            Move | None, tuple[str, str]
+        ] = {}  # move -> (rule, moved block); moves repeat across the tree
         vectors: dict[State, tuple[tuple[int, ...], tuple[int, ...]]] = {}
         nodes, edges = [], []
         for node, parent, move, state, g, h, duplicate in self.nodes:
@@ -141,14 +158,32 @@ class TreeRecorder:
             b, p = vectors[state]
             name = node_name(node)
             parent_name = "" if parent is None else node_name(parent)
-            nodes.append((name, {"rule": rule, "B": b, "P": p,
-                                 "g": int(g), "h": float(h), "f": float(g + h),
-                                 "parent": parent_name, "expanded": self.expansions.get(node, 0),
-                                 "on_path": node in on_path, "moved": moved,
-                                 "duplicate": bool(duplicate)}))
+            nodes.append(
+                (
+                    name,
+                    {
+                        "rule": rule,
+                        "B": b,
+                        "P": p,
+                        "g": int(g),
+                        "h": float(h),
+                        "f": float(g + h),
+                        "parent": parent_name,
+                        "expanded": self.expansions.get(node, 0),
+                        "on_path": node in on_path,
+                        "moved": moved,
+                        "duplicate": bool(duplicate),
+                    },
+                )
+            )
             if parent is not None:
-                edges.append((parent_name, name, {"rule": rule,
-                                                  "on_path": node in on_path and parent in on_path}))
+                edges.append(
+                    (
+                        parent_name,
+                        name,
+                        {"rule": rule, "on_path": node in on_path and parent in on_path},
+                    )
+                )
         tree.add_nodes_from(nodes)
         tree.add_edges_from(edges)
         if self.path:

@@ -1,4 +1,5 @@
 """Table I of the paper: the root and its children with B, P, parent, g, h, f, in four formats."""
+
 from __future__ import annotations
 
 import io
@@ -27,11 +28,18 @@ def table_rows(tree: SearchTree, depth: int = 1) -> list[tuple[str, ...]]:
         if data["g"] > depth:
             continue
         is_root = not data["parent"]
-        rows.append(("Parent Node" if is_root else data["rule"],
-                     name + ("*" if data["duplicate"] else ""),
-                     vector_text(data["B"]), vector_text(data["P"]),
-                     "0" if is_root else data["parent"],
-                     str(data["g"]), _number(data["h"]), _number(data["f"])))
+        rows.append(
+            (
+                "Parent Node" if is_root else data["rule"],
+                name + ("*" if data["duplicate"] else ""),
+                vector_text(data["B"]),
+                vector_text(data["P"]),
+                "0" if is_root else data["parent"],
+                str(data["g"]),
+                _number(data["h"]),
+                _number(data["f"]),
+            )
+        )
     return rows
 
 
@@ -51,19 +59,31 @@ def format_table(rows: list[tuple[str, ...]], fmt: str = "text") -> str:
         csv.writer(out, lineterminator="\n").writerows([TABLE_HEADER, *rows])
         return out.getvalue()
     if fmt == "markdown":
-        lines = ["| " + " | ".join(TABLE_HEADER) + " |",
-                 "|" + "|".join("---" for _ in TABLE_HEADER) + "|"]
+        lines = [
+            "| " + " | ".join(TABLE_HEADER) + " |",
+            "|" + "|".join("---" for _ in TABLE_HEADER) + "|",
+        ]
         lines += ["| " + " | ".join(row) + " |" for row in rows]
     elif fmt == "latex":
-        lines = [r"\begin{tabular}{lllllrrr}", r"\hline",
-                 " & ".join(TABLE_HEADER[:2]) + r" & $B_s$ & $P_s$ & "
-                 + " & ".join(TABLE_HEADER[4:]) + r" \\", r"\hline"]
+        lines = [
+            r"\begin{tabular}{lllllrrr}",
+            r"\hline",
+            " & ".join(TABLE_HEADER[:2])
+            + r" & $B_s$ & $P_s$ & "
+            + " & ".join(TABLE_HEADER[4:])
+            + r" \\",
+            r"\hline",
+        ]
         lines += [" & ".join(_latex_escape(cell) for cell in row) + r" \\" for row in rows]
         lines += [r"\hline", r"\end{tabular}"]
     elif fmt == "text":
-        widths = [max(len(row[i]) for row in [TABLE_HEADER, *rows]) for i in range(len(TABLE_HEADER))]
-        lines = ["  ".join(cell.ljust(w) for cell, w in zip(row, widths)).rstrip()
-                 for row in [TABLE_HEADER, *rows]]
+        widths = [
+            max(len(row[i]) for row in [TABLE_HEADER, *rows]) for i in range(len(TABLE_HEADER))
+        ]
+        lines = [
+            "  ".join(cell.ljust(w) for cell, w in zip(row, widths, strict=False)).rstrip()
+            for row in [TABLE_HEADER, *rows]
+        ]
         lines.insert(1, "  ".join("-" * w for w in widths))
     else:
         raise UsageError(f"unknown table format '{fmt}' (choose from {', '.join(TABLE_FORMATS)})")

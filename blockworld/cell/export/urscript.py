@@ -7,6 +7,7 @@ standard digital input `layout.operator_input`: one press (a rising then a falli
 operator step done, counted from the start. A robot step waits until the operator has done
 every operator step it depends on in the schedule (`Step.waits_for`).
 """
+
 from __future__ import annotations
 
 from typing import Any
@@ -34,8 +35,10 @@ def operator_waits(schedule: Schedule) -> dict[int, int]:
 def program(schedule: Schedule, layout: dict[str, Any], name: str, source: str = "") -> str:
     """The whole program; InputError when the layout lacks a place the robot works on."""
     if not layout:
-        raise InputError("the URScript export needs a [layout] table in the cell file (poses, "
-                         "block height, suction output; see cells/ur3e.toml): give it with --cell")
+        raise InputError(
+            "the URScript export needs a [layout] table in the cell file (poses, "
+            "block height, suction output; see cells/ur3e.toml): give it with --cell"
+        )
     world, state, _ = schedule.assembly.task.vectors()
     waits, pin = operator_waits(schedule), layout["operator_input"]
     robot_steps = [s for s in schedule.steps if s.agent == "robot"]
@@ -44,12 +47,13 @@ def program(schedule: Schedule, layout: dict[str, Any], name: str, source: str =
         f"# bwplan export urscript: {source or name}, policy {schedule.assignment.policy}",
         f"# {len(schedule.steps)} steps, {len(robot_steps)} by the robot. The operator presses the "
         f"button on standard digital input {pin} after each of their steps.",
-        "# Send it to the controller's port 30002 (it runs on arrival), or insert it on the pendant",
+        "# Send it to the controller's port 30002 (it runs on arrival), "
+        "or insert it on the pendant",
         f"# with a Script node and call bwplan_{ident}().",
         f"def bwplan_{ident}():",
         "  def wait_for_operator(done, count):",
         "    while done < count:",
-        "      textmsg(\"bwplan: waiting for the operator's step \", done + 1)",
+        '      textmsg("bwplan: waiting for the operator\'s step ", done + 1)',
         f"      while not get_standard_digital_in({pin}):",
         "        sleep(0.02)",
         "      end",
@@ -69,10 +73,12 @@ def program(schedule: Schedule, layout: dict[str, Any], name: str, source: str =
             if waits[step.index] > done:
                 done = waits[step.index]
                 lines.append(f"  operator_done = wait_for_operator(operator_done, {done})")
-            lines.append(f"  textmsg(\"bwplan step {step.index}: {instruction(world, step.action, 'robot')}\")")
+            lines.append(
+                f'  textmsg("bwplan step {step.index}: {instruction(world, step.action, "robot")}")'
+            )
             lines += move_lines(robot_move(world, state, step, step.planned), layout)
         else:
             lines.append(f"  # step {step.index} (operator): {step.text}")
         state = world.apply(state, step.action.move)
-    lines += ["  textmsg(\"bwplan: the robot's part is done\")", "end", ""]
+    lines += ['  textmsg("bwplan: the robot\'s part is done")', "end", ""]
     return "\n".join(lines)

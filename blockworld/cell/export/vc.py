@@ -6,6 +6,7 @@ variables `bwplan execute --opcua` serves (`cell.variables`), so a twin's script
 connectivity pairing use the same names. The text is plain data plus two small functions,
 written to parse as Python 2.7 (VC's interpreter) and as Python 3.
 """
+
 from __future__ import annotations
 
 from collections.abc import Sequence
@@ -55,13 +56,15 @@ def _lines(name: str, values: Sequence[object], comment: str = "") -> list[str]:
     return [head] + [f"    {_py(v)}," for v in values] + ["]"]
 
 
-def script(schedule: Schedule, source: str, endpoint: str = "opc.tcp://127.0.0.1:4840" + PATH) -> str:
+def script(
+    schedule: Schedule, source: str, endpoint: str = "opc.tcp://127.0.0.1:4840" + PATH
+) -> str:
     work: Assembly = schedule.assembly
     task = work.task
     world, initial, goal = task.vectors()
     b, p = vectors(world, initial)
     gb, gp = goal.vectors(world)
-    colours = {block: colour for block, colour in zip(world.blocks, world.colours)}
+    colours = {block: colour for block, colour in zip(world.blocks, world.colours, strict=False)}
     tree = variables(world.blocks)
     out = [
         "# -*- coding: utf-8 -*-",
@@ -74,30 +77,55 @@ def script(schedule: Schedule, source: str, endpoint: str = "opc.tcp://127.0.0.1
         f"BLOCKS = {_py(list(world.blocks))}",
         f"PLACES = {_py(list(world.places))}",
         f"COLOURS = {_py(colours)}",
-        "# The paper's vectors: B[i] is the block on block i+1, P[j] the block on place j+1 (0 = free).",
+        "# The paper's vectors: B[i] is the block on block i+1, "
+        "P[j] the block on place j+1 (0 = free).",
         f"INITIAL_B = {_py(b)}",
         f"INITIAL_P = {_py(p)}",
         "# -1: the goal leaves the entry open.",
         f"GOAL_B = {_py(gb)}",
         f"GOAL_P = {_py(gp)}",
     ]
-    out += _lines("PLAN", [list(s.args) for s in work.plan.steps], "MOVE(block, from, to), in plan order")
-    out += _lines("ASSIGNMENT", [[a.notation, h] for a, h in zip(work.actions, schedule.assignment.human)],
-                  "the paper's {(A_i, H_i)}: H true = the operator")
-    out += _lines("STEPS", [{"index": s.index, "agent": s.agent, "block": s.action.block,
-                             "from": s.action.source, "to": s.action.target, "kind": s.action.kind,
-                             "text": s.text, "start": s.planned_start, "end": s.planned_end,
-                             "waits_for": list(s.waits_for)} for s in schedule.steps],
-                  "execution order, planned start and end in seconds")
-    out += [f"MAKESPAN = {_py(schedule.makespan)}", "",
-            "# bwplan execute ... --opcua HOST:PORT serves these under Objects/Cell.",
-            "OPC_UA = {",
-            f"    'endpoint': {_py(endpoint)},",
-            f"    'namespace': {_py(NAMESPACE)},",
-            "    'variables': ["]
+    out += _lines(
+        "PLAN", [list(s.args) for s in work.plan.steps], "MOVE(block, from, to), in plan order"
+    )
+    out += _lines(
+        "ASSIGNMENT",
+        [[a.notation, h] for a, h in zip(work.actions, schedule.assignment.human, strict=False)],
+        "the paper's {(A_i, H_i)}: H true = the operator",
+    )
+    out += _lines(
+        "STEPS",
+        [
+            {
+                "index": s.index,
+                "agent": s.agent,
+                "block": s.action.block,
+                "from": s.action.source,
+                "to": s.action.target,
+                "kind": s.action.kind,
+                "text": s.text,
+                "start": s.planned_start,
+                "end": s.planned_end,
+                "waits_for": list(s.waits_for),
+            }
+            for s in schedule.steps
+        ],
+        "execution order, planned start and end in seconds",
+    )
+    out += [
+        f"MAKESPAN = {_py(schedule.makespan)}",
+        "",
+        "# bwplan execute ... --opcua HOST:PORT serves these under Objects/Cell.",
+        "OPC_UA = {",
+        f"    'endpoint': {_py(endpoint)},",
+        f"    'namespace': {_py(NAMESPACE)},",
+        "    'variables': [",
+    ]
     for v in tree:
-        out.append(f"        {{'path': {_py('Objects/' + v.node_id)}, "
-                   f"'node_id': {_py(f'nsu={NAMESPACE};s={v.node_id}')}, "
-                   f"'type': {_py(v.type + ('[]' if v.array else ''))}, 'writable': {v.writable!r}}},")
+        out.append(
+            f"        {{'path': {_py('Objects/' + v.node_id)}, "
+            f"'node_id': {_py(f'nsu={NAMESPACE};s={v.node_id}')}, "
+            f"'type': {_py(v.type + ('[]' if v.array else ''))}, 'writable': {v.writable!r}}},"
+        )
     out += ["    ],", "}"]
     return "\n".join(out) + "\n" + _FUNCTIONS

@@ -3,10 +3,12 @@
 The executive computes the geometry a driver needs (which place each tower stands on and at
 which level the block is picked and put down), so a driver needs no planner state of its own.
 """
+
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass, field
-from typing import Any, Callable, Protocol
+from typing import Any, Protocol
 
 
 @dataclass(frozen=True)
@@ -17,6 +19,7 @@ class RobotMove:
     `pick_level` is the number of blocks under `block` before the move, `drop_level` the
     number of blocks it will stand on after it (0 = on the place itself).
     """
+
     index: int
     block: str
     source: str
@@ -25,19 +28,19 @@ class RobotMove:
     pick_level: int
     drop_place: str
     drop_level: int
-    seconds: float          # the cell file's planned duration for this move
+    seconds: float  # the cell file's planned duration for this move
 
 
 @dataclass(frozen=True)
 class Done:
-    seconds: float          # measured duration
+    seconds: float  # measured duration
 
 
 @dataclass(frozen=True)
 class Failed:
     reason: str
-    retry: bool             # True: the block was dropped, the step may be tried again;
-                            # False: the robot needs a person (protective stop, error): pause the run
+    retry: bool  # True: the block was dropped, the step may be tried again;
+    # False: the robot needs a person (protective stop, error): pause the run
     seconds: float = 0.0
 
 
@@ -47,11 +50,12 @@ Outcome = Done | Failed
 @dataclass(frozen=True)
 class RobotOptions:
     """What `bwplan execute` hands every driver factory."""
-    speed: float = 1.0                  # durations are divided by this (simulation only)
+
+    speed: float = 1.0  # durations are divided by this (simulation only)
     seed: int | None = None
-    host: str | None = None             # --robot-host
-    drop_probability: float = 0.0       # the cell file's robot drop probability
-    layout: dict[str, Any] = field(default_factory=dict)   # the cell file's [layout] table, as read
+    host: str | None = None  # --robot-host
+    drop_probability: float = 0.0  # the cell file's robot drop probability
+    layout: dict[str, Any] = field(default_factory=dict)  # the cell file's [layout] table, as read
 
 
 class RobotDriver(Protocol):
@@ -60,7 +64,8 @@ class RobotDriver(Protocol):
     --resume. Without it, --resume asks a person where the block is."""
 
     async def start(self) -> None:
-        """Connect (a real robot) or get ready; raise InputError/UsageError with a one-line reason."""
+        """Connect (a real robot) or get ready; raise InputError/UsageError with a one-line
+        reason."""
 
     async def perform(self, move: RobotMove) -> Outcome:
         """Carry out one move and answer how it went; cancelled when the run stops."""
@@ -72,6 +77,7 @@ class RobotDriver(Protocol):
 @dataclass(frozen=True)
 class RobotPlugin:
     """An entry in the `bwplan.robots` group."""
+
     name: str
     description: str
     factory: Callable[[RobotOptions], RobotDriver]

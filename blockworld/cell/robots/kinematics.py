@@ -15,10 +15,10 @@ theta2..theta4 (two elbow solutions). Of the up to eight solutions the one neare
 (the posture the twin starts in, elbow up, wrist down) is kept, so consecutive poses along a
 straight move give neighbouring solutions and the arm never flips mid-move.
 """
+
 from __future__ import annotations
 
 import math
-
 from typing import Any
 
 import numpy as np
@@ -26,21 +26,25 @@ from numpy.typing import NDArray
 
 Matrix = NDArray[np.float64]
 
-D = (0.15185, 0.0, 0.0, 0.13105, 0.08535, 0.0921)     # m, UR3e d1..d6
-A = (0.0, -0.24355, -0.2132, 0.0, 0.0, 0.0)           # m, UR3e a1..a6
+D = (0.15185, 0.0, 0.0, 0.13105, 0.08535, 0.0921)  # m, UR3e d1..d6
+A = (0.0, -0.24355, -0.2132, 0.0, 0.0, 0.0)  # m, UR3e a1..a6
 ALPHA = (math.pi / 2, 0.0, 0.0, math.pi / 2, -math.pi / 2, 0.0)
-TOOL = 0.06          # m, flange to the suction cup's tip (the twin's cup)
-REST = (3.1416, -1.9, 1.9, -1.5708, -1.5708, 0.0)     # rad: facing +x, elbow up, tool down
+TOOL = 0.06  # m, flange to the suction cup's tip (the twin's cup)
+REST = (3.1416, -1.9, 1.9, -1.5708, -1.5708, 0.0)  # rad: facing +x, elbow up, tool down
 
 
 def joint(i: int, theta: float) -> Matrix:
     """The DH transform of joint i (0-based) at angle theta."""
     ct, st = math.cos(theta), math.sin(theta)
     ca, sa = math.cos(ALPHA[i]), math.sin(ALPHA[i])
-    return np.array([[ct, -st * ca, st * sa, A[i] * ct],
-                     [st, ct * ca, -ct * sa, A[i] * st],
-                     [0.0, sa, ca, D[i]],
-                     [0.0, 0.0, 0.0, 1.0]])
+    return np.array(
+        [
+            [ct, -st * ca, st * sa, A[i] * ct],
+            [st, ct * ca, -ct * sa, A[i] * st],
+            [0.0, sa, ca, D[i]],
+            [0.0, 0.0, 0.0, 1.0],
+        ]
+    )
 
 
 def frames(q: tuple[float, ...] | list[float]) -> list[Matrix]:
@@ -72,7 +76,8 @@ def rotation(rotvec: list[float] | tuple[float, ...]) -> Matrix:
     k = v / angle
     cross = np.array([[0.0, -k[2], k[1]], [k[2], 0.0, -k[0]], [-k[1], k[0], 0.0]])
     rotation: np.ndarray[tuple[Any, ...], np.dtype[np.float64]] = (
-        np.eye(3) + math.sin(angle) * cross + (1 - math.cos(angle)) * cross @ cross)
+        np.eye(3) + math.sin(angle) * cross + (1 - math.cos(angle)) * cross @ cross
+    )
     return rotation
 
 
@@ -89,7 +94,7 @@ def solutions(tip: Matrix) -> list[tuple[float, ...]]:
     p5 = p6 - d6 * z6
     radius = math.hypot(p5[0], p5[1])
     if radius < abs(d4):
-        return []                                  # the wrist centre inside the shoulder's cylinder
+        return []  # the wrist centre inside the shoulder's cylinder
     found = []
     phi = math.atan2(p5[1], p5[0])
     spread = math.acos(d4 / radius)
@@ -100,14 +105,20 @@ def solutions(tip: Matrix) -> list[tuple[float, ...]]:
             continue
         for t5 in (math.acos(c5), -math.acos(c5)):
             s5 = math.sin(t5)
-            inverse = np.linalg.inv(flange)        # rows of the flange's rotation: base axes in frame 6
+            inverse = np.linalg.inv(flange)  # rows of the flange's rotation: base axes in frame 6
             if abs(s5) < 1e-9:
-                t6 = 0.0                           # wrist singular: theta6 is free, keep 0
+                t6 = 0.0  # wrist singular: theta6 is free, keep 0
             else:
-                t6 = math.atan2((-inverse[1, 0] * s1 + inverse[1, 1] * c1) / s5,
-                                (inverse[0, 0] * s1 - inverse[0, 1] * c1) / s5)
-            t14 = np.linalg.inv(joint(0, t1)) @ flange @ np.linalg.inv(joint(5, t6)) @ \
-                np.linalg.inv(joint(4, t5))
+                t6 = math.atan2(
+                    (-inverse[1, 0] * s1 + inverse[1, 1] * c1) / s5,
+                    (inverse[0, 0] * s1 - inverse[0, 1] * c1) / s5,
+                )
+            t14 = (
+                np.linalg.inv(joint(0, t1))
+                @ flange
+                @ np.linalg.inv(joint(5, t6))
+                @ np.linalg.inv(joint(4, t5))
+            )
             x, y = t14[0, 3], t14[1, 3]
             c3 = (x * x + y * y - a2 * a2 - a3 * a3) / (2 * a2 * a3)
             if abs(c3) > 1:
@@ -120,8 +131,11 @@ def solutions(tip: Matrix) -> list[tuple[float, ...]]:
     return found
 
 
-def inverse(position: list[float] | tuple[float, ...], rotvec: list[float] | tuple[float, ...],
-            near: tuple[float, ...] = REST) -> tuple[float, ...] | None:
+def inverse(
+    position: list[float] | tuple[float, ...],
+    rotvec: list[float] | tuple[float, ...],
+    near: tuple[float, ...] = REST,
+) -> tuple[float, ...] | None:
     """Joint angles putting the tool tip at `position` with orientation `rotvec`: the solution
     nearest `near` (least summed squared angle difference); None when out of reach."""
     tip = np.eye(4)
@@ -129,7 +143,7 @@ def inverse(position: list[float] | tuple[float, ...], rotvec: list[float] | tup
     tip[:3, 3] = position
     best, cost = None, math.inf
     for q in solutions(tip):
-        c = sum(_wrap(a - b) ** 2 for a, b in zip(q, near))
+        c = sum(_wrap(a - b) ** 2 for a, b in zip(q, near, strict=False))
         if c < cost:
             best, cost = q, c
     return best

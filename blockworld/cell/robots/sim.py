@@ -4,6 +4,7 @@ With the cell's robot `drop_probability` a move fails now and then (the block is
 `Failed(retry=True)` after the time of the attempt), drawn from a generator seeded with
 --seed, so a seeded run drops the same moves every time.
 """
+
 from __future__ import annotations
 
 import asyncio
@@ -37,5 +38,9 @@ class SimRobot:
         return None
 
 
-SIM = RobotPlugin("sim", "a simulated robot: the cell's times divided by --speed, drops from "
-                  "the cell's drop_probability", SimRobot)
+SIM = RobotPlugin(
+    "sim",
+    "a simulated robot: the cell's times divided by --speed, drops from "
+    "the cell's drop_probability",
+    SimRobot,
+)

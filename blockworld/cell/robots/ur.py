@@ -11,25 +11,28 @@ table (`hrc.cellfile`), handed over as `RobotOptions.layout`.
 `--robot-host HOST` uses the standard ports; `HOST:SECONDARY` or `HOST:SECONDARY:DASHBOARD`
 names others (URSim in a container, the tests' stand-in controller).
 """
-from __future__ import annotations
 
-from collections.abc import Sequence
-from typing import Any
+from __future__ import annotations
 
 import asyncio
 import time
+from collections.abc import Sequence
+from typing import Any
 
 from ...errors import InputError, UsageError
 from .base import Done, Failed, Outcome, RobotMove, RobotOptions, RobotPlugin
 
 SECONDARY_PORT, DASHBOARD_PORT = 30002, 29999
-CONNECT_TIMEOUT = 5.0       # s, to reach the controller
-REPLY_TIMEOUT = 5.0         # s, for one dashboard answer
-START_TIMEOUT = 5.0         # s, from sending a program to the controller playing it
-POLL_SECONDS = 0.05         # dashboard polling period while a program runs
+CONNECT_TIMEOUT = 5.0  # s, to reach the controller
+REPLY_TIMEOUT = 5.0  # s, for one dashboard answer
+START_TIMEOUT = 5.0  # s, from sending a program to the controller playing it
+POLL_SECONDS = 0.05  # dashboard polling period while a program runs
 SAFE = {"NORMAL", "REDUCED"}
-_OUTPUT_CALLS = {"standard": "set_standard_digital_out", "configurable": "set_configurable_digital_out",
-                 "tool": "set_tool_digital_out"}
+_OUTPUT_CALLS = {
+    "standard": "set_standard_digital_out",
+    "configurable": "set_configurable_digital_out",
+    "tool": "set_tool_digital_out",
+}
 
 
 # ------------------------------------------------------------------ URScript
@@ -45,8 +48,10 @@ def place_position(layout: dict[str, Any], place: str) -> list[float]:
     try:
         return list(layout["places"][place])
     except KeyError:
-        raise InputError(f"layout.places.{place}: missing (the robot needs the position of "
-                         f"every place it works on)") from None
+        raise InputError(
+            f"layout.places.{place}: missing (the robot needs the position of "
+            f"every place it works on)"
+        ) from None
 
 
 def poses(move: RobotMove, layout: dict[str, Any]) -> dict[str, list[float]]:
@@ -63,8 +68,12 @@ def poses(move: RobotMove, layout: dict[str, Any]) -> dict[str, list[float]]:
     pick = [pick_x, pick_y, pick_z + (move.pick_level + 1) * height]
     drop = [drop_x, drop_y, drop_z + (move.drop_level + 1) * height]
     travel = max(pick[2], drop[2]) + layout["approach_height"]
-    return {"above_pick": [pick_x, pick_y, travel], "pick": pick,
-            "above_drop": [drop_x, drop_y, travel], "drop": drop}
+    return {
+        "above_pick": [pick_x, pick_y, travel],
+        "pick": pick,
+        "above_drop": [drop_x, drop_y, travel],
+        "drop": drop,
+    }
 
 
 def move_lines(move: RobotMove, layout: dict[str, Any], indent: str = "  ") -> list[str]:
@@ -108,11 +117,13 @@ def parse_host(text: str | None) -> tuple[str, int, int]:
     try:
         numbers = [int(p) for p in ports]
     except ValueError:
-        raise UsageError(f"--robot-host {text}: expected HOST, HOST:SECONDARY or "
-                         f"HOST:SECONDARY:DASHBOARD with port numbers") from None
+        raise UsageError(
+            f"--robot-host {text}: expected HOST, HOST:SECONDARY or "
+            f"HOST:SECONDARY:DASHBOARD with port numbers"
+        ) from None
     if any(not 0 < p < 65536 for p in numbers):
         raise UsageError(f"--robot-host {text}: port numbers must be 1-65535")
-    numbers += [SECONDARY_PORT, DASHBOARD_PORT][len(numbers):]
+    numbers += [SECONDARY_PORT, DASHBOARD_PORT][len(numbers) :]
     return host, numbers[0], numbers[1]
 
 
@@ -130,9 +141,13 @@ class URDriver:
     async def _connect(self, port: int) -> tuple[asyncio.StreamReader, asyncio.StreamWriter]:
         try:
             return await asyncio.wait_for(asyncio.open_connection(self.host, port), CONNECT_TIMEOUT)
-        except (OSError, asyncio.TimeoutError) as err:
-            reason = "timed out" if isinstance(err, asyncio.TimeoutError) else (err.strerror or str(err))
-            raise UsageError(f"robot 'ur': cannot connect to {self.host}:{port}: {reason}") from None
+        except (TimeoutError, OSError) as err:
+            reason = (
+                "timed out" if isinstance(err, asyncio.TimeoutError) else (err.strerror or str(err))
+            )
+            raise UsageError(
+                f"robot 'ur': cannot connect to {self.host}:{port}: {reason}"
+            ) from None
 
     async def _ask(self, command: str) -> str:
         """One dashboard command and its one-line answer."""
@@ -149,31 +164,44 @@ class URDriver:
 
     async def start(self) -> None:
         if not self.layout:
-            raise InputError("robot 'ur' needs a [layout] table in the cell file (poses, block "
-                             "height, suction output; see cells/ur3e.toml): give it with --cell")
+            raise InputError(
+                "robot 'ur' needs a [layout] table in the cell file (poses, block "
+                "height, suction output; see cells/ur3e.toml): give it with --cell"
+            )
         reader, writer = await self._connect(self.dashboard_port)
         self._dashboard = (reader, writer)
         try:
-            welcome = (await asyncio.wait_for(reader.readline(), REPLY_TIMEOUT)).decode(errors="replace")
+            welcome = (await asyncio.wait_for(reader.readline(), REPLY_TIMEOUT)).decode(
+                errors="replace"
+            )
             if "dashboard" not in welcome.lower():
-                raise UsageError(f"robot 'ur': {self.host}:{self.dashboard_port} is not a UR dashboard "
-                                 f"server (it said {welcome.strip()!r})")
+                raise UsageError(
+                    f"robot 'ur': {self.host}:{self.dashboard_port} is not a UR dashboard "
+                    f"server (it said {welcome.strip()!r})"
+                )
             mode = await self._ask("robotmode")
             if not mode.upper().endswith("RUNNING"):
-                raise UsageError(f"robot 'ur': the arm is not ready ({mode}): power it on and "
-                                 "release the brakes")
+                raise UsageError(
+                    f"robot 'ur': the arm is not ready ({mode}): power it on and release the brakes"
+                )
             safety = await self._safety()
             if safety not in SAFE:
-                raise UsageError(f"robot 'ur': the robot is in {safety.lower().replace('_', ' ')}: "
-                                 "clear it on the teach pendant")
+                raise UsageError(
+                    f"robot 'ur': the robot is in {safety.lower().replace('_', ' ')}: "
+                    "clear it on the teach pendant"
+                )
             remote = await self._ask("is in remote control")
             if remote.lower() == "false":
-                raise UsageError("robot 'ur': the controller is in local control: switch it to "
-                                 "remote control on the teach pendant")
-        except (asyncio.TimeoutError, ConnectionError) as err:
+                raise UsageError(
+                    "robot 'ur': the controller is in local control: switch it to "
+                    "remote control on the teach pendant"
+                )
+        except (TimeoutError, ConnectionError) as err:
             await self.stop()
-            raise UsageError(f"robot 'ur': no answer from the dashboard server at "
-                             f"{self.host}:{self.dashboard_port} ({err or 'timed out'})") from None
+            raise UsageError(
+                f"robot 'ur': no answer from the dashboard server at "
+                f"{self.host}:{self.dashboard_port} ({err or 'timed out'})"
+            ) from None
         except UsageError:
             await self.stop()
             raise
@@ -194,7 +222,7 @@ class URDriver:
         """NORMAL, REDUCED, PROTECTIVE_STOP, ... from `safetystatus` (or `safetymode`)."""
         answer = await self._ask(self._safety_command)
         if ":" not in answer and self._safety_command == "safetystatus":
-            self._safety_command = "safetymode"     # CB3 controllers know only this one
+            self._safety_command = "safetymode"  # CB3 controllers know only this one
             answer = await self._ask(self._safety_command)
         return answer.split(":", 1)[-1].strip().upper()
 
@@ -214,9 +242,12 @@ class URDriver:
             await self._secondary.drain()
             self._playing = True
             return await self._watch(move, began)
-        except (OSError, ConnectionError, asyncio.TimeoutError) as err:
-            return Failed(f"lost the robot controller at {self.host}: {err or 'no answer'}",
-                          retry=False, seconds=time.monotonic() - began)
+        except (TimeoutError, OSError, ConnectionError) as err:
+            return Failed(
+                f"lost the robot controller at {self.host}: {err or 'no answer'}",
+                retry=False,
+                seconds=time.monotonic() - began,
+            )
 
     async def _watch(self, move: RobotMove, began: float) -> Outcome:
         started = False
@@ -225,22 +256,34 @@ class URDriver:
             safety = await self._safety()
             if safety not in SAFE:
                 await self._halt()
-                return Failed(f"robot {safety.lower().replace('_', ' ')} during step {move.index} "
-                              f"(moving {move.block}): clear it on the teach pendant", False, elapsed)
+                return Failed(
+                    f"robot {safety.lower().replace('_', ' ')} during step {move.index} "
+                    f"(moving {move.block}): clear it on the teach pendant",
+                    False,
+                    elapsed,
+                )
             state = await self._state()
             if state in ("PLAYING", "PAUSED"):
-                started = True     # paused from the pendant: wait, bounded by the step timeout
+                started = True  # paused from the pendant: wait, bounded by the step timeout
             elif started:
                 self._playing = False
                 return Done(elapsed)
             elif elapsed > START_TIMEOUT:
                 self._playing = False
-                return Failed(f"the controller did not start step {move.index}'s program within "
-                              f"{START_TIMEOUT:g} s (is it in remote control?)", False, elapsed)
+                return Failed(
+                    f"the controller did not start step {move.index}'s program within "
+                    f"{START_TIMEOUT:g} s (is it in remote control?)",
+                    False,
+                    elapsed,
+                )
             if elapsed > self.layout["step_timeout"]:
                 await self._halt()
-                return Failed(f"step {move.index} did not finish within "
-                              f"{self.layout['step_timeout']:g} s (layout.step_timeout)", False, elapsed)
+                return Failed(
+                    f"step {move.index} did not finish within "
+                    f"{self.layout['step_timeout']:g} s (layout.step_timeout)",
+                    False,
+                    elapsed,
+                )
             await asyncio.sleep(POLL_SECONDS)
 
     async def _halt(self) -> None:
@@ -248,7 +291,7 @@ class URDriver:
         if self._playing and self._dashboard is not None:
             try:
                 await self._ask("stop")
-            except (OSError, ConnectionError, asyncio.TimeoutError):
+            except (TimeoutError, OSError, ConnectionError):
                 pass  # the connection is gone: the controller stops the program itself
         self._playing = False
 
@@ -262,11 +305,14 @@ class URDriver:
                 writer.close()
                 try:
                     await asyncio.wait_for(writer.wait_closed(), 1.0)
-                except (OSError, asyncio.TimeoutError):
+                except (TimeoutError, OSError):
                     pass
         self._secondary = self._dashboard = None
 
 
-UR = RobotPlugin("ur", "a Universal Robots e-series arm with a suction cup (URScript over "
-                       "TCP 30002, Dashboard Server 29999); needs --robot-host and a [layout]",
-                 URDriver)
+UR = RobotPlugin(
+    "ur",
+    "a Universal Robots e-series arm with a suction cup (URScript over "
+    "TCP 30002, Dashboard Server 29999); needs --robot-host and a [layout]",
+    URDriver,
+)

@@ -11,14 +11,15 @@ The engine is added to unified-planning's factory as soon as both are imported, 
 order: at once when unified-planning already is, else right after it is (unified-planning
 1.3 has no entry points for engines, so a plugin must add itself).
 """
+
 from __future__ import annotations
 
 import importlib.abc
 import importlib.machinery
 import importlib.util
 import sys
+from collections.abc import Sequence
 from types import ModuleType
-from typing import Sequence
 
 from .family import FAMILY, EngineError, UPFamily, UPPlanner
 
@@ -40,8 +41,9 @@ class _RegisterAfterImport(importlib.abc.MetaPathFinder):
     """Finds nothing itself: when `unified_planning` is about to be imported, it wraps that
     module's loader so the engine is registered once the package has run."""
 
-    def find_spec(self, name: str, path: Sequence[str] | None = None,
-                  target: ModuleType | None = None) -> importlib.machinery.ModuleSpec | None:
+    def find_spec(
+        self, name: str, path: Sequence[str] | None = None, target: ModuleType | None = None
+    ) -> importlib.machinery.ModuleSpec | None:
         if name != "unified_planning":
             return None
         sys.meta_path.remove(self)

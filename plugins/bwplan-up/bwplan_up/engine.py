@@ -17,11 +17,13 @@ but before the searches that could shorten it by one step (a goal that may end w
 in the hand); UNSOLVABLE_PROVEN when no candidate has a plan; TIMEOUT when `timeout`
 seconds passed first; MEMOUT when the search stopped at a memory limit.
 """
+
 from __future__ import annotations
 
 import functools
 import time
-from typing import IO, Any, Callable
+from collections.abc import Callable
+from typing import IO, Any
 
 from unified_planning.engines import Engine, OptimalityGuarantee, PlanGenerationResult
 from unified_planning.engines import PlanGenerationResultStatus as Status
@@ -33,10 +35,10 @@ from unified_planning.plans import SequentialPlan
 from .shape import NotBlocksWorld, recognise
 from .translate import Candidate, Translation, translate
 
-PLANNER = "astar"   # bwplan's optimal search; its default heuristic is admissible
+PLANNER = "astar"  # bwplan's optimal search; its default heuristic is admissible
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def _proves_optimal(heuristic: str | None) -> bool:
     """bwplan's own declaration: A* is optimal with an admissible heuristic."""
     import blockworld as bw
@@ -91,15 +93,19 @@ class BwplanEngine(Engine, OneshotPlannerMixin):  # type: ignore[misc]
     def satisfies(optimality_guarantee: OptimalityGuarantee) -> bool:
         return True  # optimal, hence also satisficing
 
-    def _solve(self, problem: AbstractProblem,
-               heuristic: Callable[[Any], float | None] | None = None,
-               timeout: float | None = None, output_stream: IO[str] | None = None
-               ) -> PlanGenerationResult:
+    def _solve(
+        self,
+        problem: AbstractProblem,
+        heuristic: Callable[[Any], float | None] | None = None,
+        timeout: float | None = None,
+        output_stream: IO[str] | None = None,
+    ) -> PlanGenerationResult:
         try:
             translation = _translation(problem)
         except NotBlocksWorld as err:
-            raise UPUnsupportedProblemTypeError(f"bwplan cannot take problem "
-                                                f"'{problem.name}': {err}") from None
+            raise UPUnsupportedProblemTypeError(
+                f"bwplan cannot take problem '{problem.name}': {err}"
+            ) from None
         if heuristic is not None:
             self._log(output_stream, "the heuristic given is ignored: bwplan uses its own")
         return _Search(self, translation, timeout, output_stream).run()
@@ -123,21 +129,29 @@ def _translation(problem: AbstractProblem) -> Translation:
 class _Search:
     """The candidates' searches under one deadline; the best plan wins."""
 
-    def __init__(self, engine: BwplanEngine, translation: Translation, timeout: float | None,
-                 stream: IO[str] | None) -> None:
+    def __init__(
+        self,
+        engine: BwplanEngine,
+        translation: Translation,
+        timeout: float | None,
+        stream: IO[str] | None,
+    ) -> None:
         self.engine, self.translation, self.stream = engine, translation, stream
         self.start = time.perf_counter()
         self.deadline = None if timeout is None else self.start + timeout
         self.expanded = self.generated = 0
-        self.best: tuple[int, Candidate, Any] | None = None   # (length, candidate, move plan)
+        self.best: tuple[int, Candidate, Any] | None = None  # (length, candidate, move plan)
 
     def result(self, status: Status, reason: str = "") -> PlanGenerationResult:
         plan = None
         if self.best is not None and status in (Status.SOLVED_OPTIMALLY, Status.SOLVED_SATISFICING):
             _, candidate, moves = self.best
             plan = SequentialPlan(self.translation.actions(candidate, moves))
-        metrics = {"engine_internal_time": f"{time.perf_counter() - self.start:.6f}",
-                   "expanded": str(self.expanded), "generated": str(self.generated)}
+        metrics = {
+            "engine_internal_time": f"{time.perf_counter() - self.start:.6f}",
+            "expanded": str(self.expanded),
+            "generated": str(self.generated),
+        }
         if reason:
             BwplanEngine._log(self.stream, reason)
         return PlanGenerationResult(status, plan, self.engine.name, metrics)
@@ -149,7 +163,7 @@ class _Search:
         translation = self.translation
         if translation.unsolvable:
             return self.result(Status.UNSOLVABLE_PROVEN, translation.unsolvable)
-        proven, floor = True, 0   # floor: no candidate left can be shorter
+        proven, floor = True, 0  # floor: no candidate left can be shorter
         for candidate in translation.candidates:
             if self.best is not None and self.best[0] <= floor:
                 break

@@ -14,16 +14,16 @@ them in Fast Downward's format, or from its metrics `expanded` and `generated` (
 `bwplan` engine's); otherwise they are unknown (None). `seconds` is the wall
 time of the engine's solve call (including starting its process), not of reading the PDDL.
 """
+
 from __future__ import annotations
 
+import time
 from typing import Any
 
-import time
-
 from blockworld.errors import BwplanError, ExitCode, UsageError
+from blockworld.search import Limits, SearchResult
 from blockworld.task.ground import Task
 from blockworld.task.unified import up_problem
-from blockworld.search import Limits, SearchResult
 
 from .convert import engine_counts, from_up_plan
 
@@ -33,6 +33,7 @@ _COMPILATIONS = ("GROUNDING", "NEGATIVE_CONDITIONS_REMOVING")
 
 class EngineError(BwplanError):
     """The engine failed (crashed, or rejected a problem it said it supports)."""
+
     exit_code = ExitCode.INTERNAL
 
 
@@ -50,9 +51,12 @@ def _log_text(result: Any) -> str:
 
 class UPPlanner:
     """One unified-planning engine as a bwplan planner (`up:ENGINE`)."""
+
     uses_heuristic = False
-    problems = ("PDDL problems unified-planning reads and the engine supports (grounded "
-                "first when the engine lacks equality or negative preconditions)")
+    problems = (
+        "PDDL problems unified-planning reads and the engine supports (grounded "
+        "first when the engine lacks equality or negative preconditions)"
+    )
 
     def __init__(self, engine: str) -> None:
         from unified_planning.engines import OptimalityGuarantee
@@ -62,8 +66,9 @@ class UPPlanner:
         self._engine_class = _environment().factory.engine(engine)
         self.optimal = bool(self._engine_class.satisfies(OptimalityGuarantee.SOLVED_OPTIMALLY))
         self.complete = self.optimal
-        self.description = (f"unified-planning engine '{engine}'"
-                            f" ({'optimal' if self.optimal else 'satisficing'})")
+        self.description = (
+            f"unified-planning engine '{engine}' ({'optimal' if self.optimal else 'satisficing'})"
+        )
         self._prepared: tuple[Task, object] | None = None
 
     def prepare(self, task: Task) -> Any:
@@ -98,25 +103,38 @@ class UPPlanner:
                 with Compiler(problem_kind=problem.kind, compilation_kind=kind) as compiler:
                     result = compiler.compile(problem, kind)
             except UPException as err:
-                return f"engine '{self.engine}' does not support it and {kind_name.lower()} failed: {err}"
+                return (
+                    f"engine '{self.engine}' does not support it "
+                    f"and {kind_name.lower()} failed: {err}"
+                )
             compiled.append(result)
             problem = result.problem
         if self._engine_class.supports(problem.kind):
             return problem, compiled
-        return (f"engine '{self.engine}' does not support its features even after grounding: "
-                + ", ".join(sorted(problem.kind.features)))
+        return (
+            f"engine '{self.engine}' does not support its features even after grounding: "
+            + ", ".join(sorted(problem.kind.features))
+        )
 
     def supports(self, task: Task) -> str | None:
         prepared = self.prepare(task)
         return prepared if isinstance(prepared, str) else None
 
-    def solve(self, task: Task, heuristic: Any = None, limits: Limits = Limits(), observer: Any = None, **options: Any) -> SearchResult:
+    def solve(
+        self,
+        task: Task,
+        heuristic: Any = None,
+        limits: Limits = Limits(),
+        observer: Any = None,
+        **options: Any,
+    ) -> SearchResult:
         from unified_planning.engines import PlanGenerationResultStatus as Status
         from unified_planning.shortcuts import OneshotPlanner
 
         if limits.max_expansions is not None or limits.max_memory_mb is not None:
-            raise UsageError(f"planner '{self.name}' takes --timeout, not --max-expansions "
-                             "or --max-memory")
+            raise UsageError(
+                f"planner '{self.name}' takes --timeout, not --max-expansions or --max-memory"
+            )
         if options:
             raise UsageError(f"planner '{self.name}' takes no option {', '.join(options)}")
         prepared = self.prepare(task)
@@ -137,35 +155,54 @@ class UPPlanner:
             plan = result.plan
             for step in reversed(compiled):
                 plan = plan.replace_action_instances(step.map_back_action_instance)
-            return SearchResult("solved", from_up_plan(plan), counts["expanded"],
-                                counts["generated"], seconds)
+            return SearchResult(
+                "solved", from_up_plan(plan), counts["expanded"], counts["generated"], seconds
+            )
         if status == Status.UNSOLVABLE_PROVEN:
-            return SearchResult("unsolvable", None, counts["expanded"], counts["generated"], seconds)
-        stopped = {Status.TIMEOUT: ("timeout", f"reached --timeout {limits.timeout:g} s"),
-                   Status.MEMOUT: ("limit", f"engine '{self.engine}' ran out of memory"),
-                   Status.UNSOLVABLE_INCOMPLETELY: (
-                       "limit", f"engine '{self.engine}' stopped without a plan or a proof")}
+            return SearchResult(
+                "unsolvable", None, counts["expanded"], counts["generated"], seconds
+            )
+        stopped = {
+            Status.TIMEOUT: ("timeout", f"reached --timeout {limits.timeout:g} s"),
+            Status.MEMOUT: ("limit", f"engine '{self.engine}' ran out of memory"),
+            Status.UNSOLVABLE_INCOMPLETELY: (
+                "limit",
+                f"engine '{self.engine}' stopped without a plan or a proof",
+            ),
+        }
         if status in stopped:
-            return SearchResult(stopped[status][0], None, counts["expanded"], counts["generated"],
-                                seconds, reason=stopped[status][1])
+            return SearchResult(
+                stopped[status][0],
+                None,
+                counts["expanded"],
+                counts["generated"],
+                seconds,
+                reason=stopped[status][1],
+            )
         tail = "\n".join(log.strip().splitlines()[-5:])
-        raise EngineError(f"engine '{self.engine}' failed with {status.name}" +
-                          (f":\n{tail}" if tail else ""))
+        raise EngineError(
+            f"engine '{self.engine}' failed with {status.name}" + (f":\n{tail}" if tail else "")
+        )
 
 
 class UPFamily:
     """Answers `up:ENGINE` for every installed OneshotPlanner engine (meta-engines excluded)."""
 
-    install_hint = ("no unified-planning engine is installed: pip install up-fast-downward "
-                    "(optimal and satisficing), or another up-* engine package")
+    install_hint = (
+        "no unified-planning engine is installed: pip install up-fast-downward "
+        "(optimal and satisficing), or another up-* engine package"
+    )
 
     def members(self) -> list[str]:
         from unified_planning.engines.meta_engine import MetaEngine
 
         factory = _environment().factory
-        return [name for name in factory.engines
-                if factory.engine(name).is_oneshot_planner()
-                and not issubclass(factory.engine(name), MetaEngine)]
+        return [
+            name
+            for name in factory.engines
+            if factory.engine(name).is_oneshot_planner()
+            and not issubclass(factory.engine(name), MetaEngine)
+        ]
 
     def __init__(self) -> None:
         self._planners: dict[str, UPPlanner] = {}

@@ -60,6 +60,7 @@ lengths. A goal with two holding facts, or holding and handempty, or holding(h) 
 another fact about h, has no plan. An initial state holding a block is refused: its first
 step would be half a move, which moves do not count.
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass
@@ -88,19 +89,21 @@ def _name(location: int, n: int) -> str:
 @dataclass(frozen=True)
 class Candidate:
     """One move problem: its facts, and the block lifted after its moves (hand world)."""
-    goal: tuple[str, ...]       # blockworld goal facts, `(above p1 b2)`
-    lift: int | None = None     # index of the block held at the end, None for none
+
+    goal: tuple[str, ...]  # blockworld goal facts, `(above p1 b2)`
+    lift: int | None = None  # index of the block held at the end, None for none
 
 
 @dataclass(frozen=True)
 class Translation:
     """The move problems for a blocks-world problem, and how plans come back."""
+
     shape: Shape
-    blocks: tuple[Object, ...]            # b1..bn
-    places: tuple[Object | None, ...]     # p1..pm; None: a table spot (hand world)
-    support: tuple[int, ...]              # initial: block i stands on location support[i]
-    candidates: tuple[Candidate, ...]     # the first one ends with the hand empty, if allowed
-    unsolvable: str | None = None         # why no plan can exist, found without searching
+    blocks: tuple[Object, ...]  # b1..bn
+    places: tuple[Object | None, ...]  # p1..pm; None: a table spot (hand world)
+    support: tuple[int, ...]  # initial: block i stands on location support[i]
+    candidates: tuple[Candidate, ...]  # the first one ends with the hand empty, if allowed
+    unsolvable: str | None = None  # why no plan can exist, found without searching
 
     @property
     def lifts(self) -> bool:
@@ -115,12 +118,17 @@ class Translation:
         n = len(self.blocks)
         blocks = " ".join(self.name(i) for i in range(n))
         places = " ".join(self.name(n + i) for i in range(len(self.places)))
-        init = " ".join(f"(above {self.name(s)} {self.name(b)})"
-                        for b, s in enumerate(self.support))
-        text = (f"(define (problem up-problem) (:domain blockworld)\n"
-                f"  (:objects {blocks} - block {places} - place)\n"
-                f"  (:init {init})\n  (:goal (and {' '.join(candidate.goal)})))\n")
-        return ground(builtin_domain(), cast(PddlProblem, parse_pddl(text, "<unified-planning problem>")))
+        init = " ".join(
+            f"(above {self.name(s)} {self.name(b)})" for b, s in enumerate(self.support)
+        )
+        text = (
+            f"(define (problem up-problem) (:domain blockworld)\n"
+            f"  (:objects {blocks} - block {places} - place)\n"
+            f"  (:init {init})\n  (:goal (and {' '.join(candidate.goal)})))\n"
+        )
+        return ground(
+            builtin_domain(), cast(PddlProblem, parse_pddl(text, "<unified-planning problem>"))
+        )
 
     def length(self, candidate: Candidate, moves: Plan) -> int:
         """The plan's length in the problem's own actions."""
@@ -130,7 +138,6 @@ class Translation:
 
     def actions(self, candidate: Candidate, moves: Plan) -> list[ActionInstance]:
         """The move plan (and the final lift) in the problem's own actions and objects."""
-        from unified_planning.plans import ActionInstance
 
         index = {self.name(i): i for i in range(len(self.blocks) + len(self.places))}
         support = list(self.support)
@@ -155,13 +162,16 @@ class Translation:
         shape = self.shape
         if isinstance(shape, MoveShape):
             arguments: list[Any] = [None] * 3
-            for position, location in zip(shape.order, (x, source, target)):
+            for position, location in zip(shape.order, (x, source, target), strict=False):
                 arguments[position] = self._object(location)
             return [ActionInstance(shape.move, arguments)]
         n = len(self.blocks)
         block = self.blocks[x]
-        place = (ActionInstance(shape.put_down, [block]) if target >= n else
-                 ActionInstance(shape.stack, _pair(block, self.blocks[target], shape.stack_order)))
+        place = (
+            ActionInstance(shape.put_down, [block])
+            if target >= n
+            else ActionInstance(shape.stack, _pair(block, self.blocks[target], shape.stack_order))
+        )
         return [self._lift(x, source), place]
 
     def _lift(self, x: int, source: int) -> ActionInstance:
@@ -183,13 +193,15 @@ def _pair(top: Object, below: Object, order: tuple[int, int]) -> list[Object]:
 
 # ---------------------------------------------------------------- reading the problem
 
+
 def _true_facts(problem: Problem) -> dict[Any, set[tuple[Object, ...]]]:
     """Fluent -> the argument tuples it is true of, initially."""
     facts: dict[Any, set[tuple[Object, ...]]] = {}
     for expression, value in problem.initial_values.items():
         if value.is_true():
             facts.setdefault(expression.fluent(), set()).add(
-                tuple(a.object() for a in expression.args))
+                tuple(a.object() for a in expression.args)
+            )
     return facts
 
 
@@ -207,41 +219,50 @@ def _goal_atoms(problem: Problem) -> list[tuple[Any, tuple[Object, ...]]]:
     return atoms
 
 
-def _supports(on: dict[Object, list[Object]], blocks: list[Object], bases: set[Object]
-              ) -> dict[Object, Object]:
+def _supports(
+    on: dict[Object, list[Object]], blocks: list[Object], bases: set[Object]
+) -> dict[Object, Object]:
     """block -> what it stands on, checked to be a physical configuration."""
     support: dict[Object, Object] = {}
     above: dict[Object, Object] = {}
     for block in blocks:
         below = on.get(block, [])
         if len(below) != 1:
-            raise NotBlocksWorld(f"initial state: block {block} stands on "
-                                 f"{'nothing' if not below else ', '.join(map(str, below))}")
+            raise NotBlocksWorld(
+                f"initial state: block {block} stands on "
+                f"{'nothing' if not below else ', '.join(map(str, below))}"
+            )
         if below[0] == block:
             raise NotBlocksWorld(f"initial state: block {block} stands on itself")
         if below[0] in above and below[0] is not TABLE:
-            raise NotBlocksWorld(f"initial state: {above[below[0]]} and {block} both stand "
-                                 f"on {below[0]}")
+            raise NotBlocksWorld(
+                f"initial state: {above[below[0]]} and {block} both stand on {below[0]}"
+            )
         support[block], above[below[0]] = below[0], block
     for block in blocks:
         seen = [block]
         while seen[-1] not in bases:
             seen.append(support[seen[-1]])
             if seen[-1] in seen[:-1]:
-                raise NotBlocksWorld(f"initial state: blocks {', '.join(map(str, seen[:-1]))} "
-                                     "stand on each other in a cycle")
+                raise NotBlocksWorld(
+                    f"initial state: blocks {', '.join(map(str, seen[:-1]))} "
+                    "stand on each other in a cycle"
+                )
     return support
 
 
-def _check_clear(clear: set[Object], locations: list[Object], support: dict[Object, Object],
-                 what: str) -> None:
+def _check_clear(
+    clear: set[Object], locations: list[Object], support: dict[Object, Object], what: str
+) -> None:
     covered = set(support.values())
     for location in locations:
         if (location in clear) == (location in covered):
             state = "true" if location in clear else "false"
-            raise NotBlocksWorld(f"initial state: {what}({location}) is {state}, but "
-                                 f"{'something' if location in covered else 'nothing'} "
-                                 "stands on it")
+            raise NotBlocksWorld(
+                f"initial state: {what}({location}) is {state}, but "
+                f"{'something' if location in covered else 'nothing'} "
+                "stands on it"
+            )
 
 
 def _static(atom: tuple[Any, tuple[Object, ...]], facts: dict[Any, Any]) -> str | None:
@@ -249,13 +270,17 @@ def _static(atom: tuple[Any, tuple[Object, ...]], facts: dict[Any, Any]) -> str 
     fluent, args = atom
     if args in facts.get(fluent, set()):
         return None
-    return f"goal {fluent.name}({', '.join(map(str, args))}) is false initially and no action makes it true"
+    return (
+        f"goal {fluent.name}({', '.join(map(str, args))}) is false initially "
+        "and no action makes it true"
+    )
 
 
 def _move_translation(problem: Problem, shape: MoveShape) -> Translation:
     blocks = list(problem.objects(shape.block_type))
-    places = [o for o in problem.objects(shape.location_type)
-              if not o.type.is_subtype(shape.block_type)]
+    places = [
+        o for o in problem.objects(shape.location_type) if not o.type.is_subtype(shape.block_type)
+    ]
     locations = blocks + places
     facts = _true_facts(problem)
     known, block_set = set(locations), set(blocks)
@@ -273,16 +298,27 @@ def _move_translation(problem: Problem, shape: MoveShape) -> Translation:
     index = {o: i for i, o in enumerate(locations)}
     goal, unsolvable = [], None
     for fluent, args in _goal_atoms(problem):
-        if fluent == shape.above and lower_block(args)[0] in known and lower_block(args)[1] in block_set:
+        if (
+            fluent == shape.above
+            and lower_block(args)[0] in known
+            and lower_block(args)[1] in block_set
+        ):
             lower, block = lower_block(args)
-            goal.append(f"(above {_name(index[lower], len(blocks))} {_name(index[block], len(blocks))})")
+            goal.append(
+                f"(above {_name(index[lower], len(blocks))} {_name(index[block], len(blocks))})"
+            )
         elif fluent == shape.free and args[0] in known:
             goal.append(f"(free {_name(index[args[0]], len(blocks))})")
         else:
             unsolvable = unsolvable or _static((fluent, args), facts)
-    return Translation(shape, tuple(blocks), tuple(places),
-                       tuple(index[support[b]] for b in blocks), (Candidate(tuple(goal)),),
-                       unsolvable)
+    return Translation(
+        shape,
+        tuple(blocks),
+        tuple(places),
+        tuple(index[support[b]] for b in blocks),
+        (Candidate(tuple(goal)),),
+        unsolvable,
+    )
 
 
 def _hand_translation(problem: Problem, shape: HandShape) -> Translation:
@@ -291,8 +327,10 @@ def _hand_translation(problem: Problem, shape: HandShape) -> Translation:
     facts = _true_facts(problem)
     if not facts.get(shape.handempty) or facts.get(shape.holding):
         holding = ", ".join(str(a[0]) for a in facts.get(shape.holding, set())) or "nothing"
-        raise NotBlocksWorld(f"initial state: the hand is not empty (holding {holding}); bwplan "
-                             "takes four-operator problems that start with the hand empty")
+        raise NotBlocksWorld(
+            f"initial state: the hand is not empty (holding {holding}); bwplan "
+            "takes four-operator problems that start with the hand empty"
+        )
     on: dict[Any, list[Any]] = {}
     for args in facts.get(shape.on, set()):
         top, below = args[shape.on_order[0]], args[shape.on_order[1]]
@@ -306,7 +344,6 @@ def _hand_translation(problem: Problem, shape: HandShape) -> Translation:
 
     atoms = _goal_atoms(problem)
     index = {b: i for i, b in enumerate(blocks)}
-    names: dict[Any, str] = {}     # goal objects -> b names; a reserved place per ontable goal
     ontable = [a[1][0] for a in atoms if a[0] == shape.ontable and a[1][0] in block_set]
     # Places: reserved q_x first (a tower's own place when x is its bottom), then the rest.
     bottoms = [b for b in blocks if support[b] is TABLE]
@@ -359,20 +396,31 @@ def _hand_translation(problem: Problem, shape: HandShape) -> Translation:
     candidates: list[Candidate] = []
     if not held:
         candidates.append(Candidate(tuple(goal)))
-    lifted = ([index[held[0]]] if held else
-              [] if empty_hand or not clear_goals else
-              [index[b] for b in blocks if b not in mentioned])
+    lifted = (
+        [index[held[0]]]
+        if held
+        else []
+        if empty_hand or not clear_goals
+        else [index[b] for b in blocks if b not in mentioned]
+    )
     for h in lifted:
         if held:
             candidates.append(Candidate((*goal, f"(free b{h + 1})"), h))
         for y in clear_goals:
             if y != h:
                 rest = tuple(f for f in goal if f != f"(free b{y + 1})")
-                candidates.append(Candidate((*rest, f"(free b{h + 1})",
-                                             f"(above b{y + 1} b{h + 1})"), h))
+                candidates.append(
+                    Candidate((*rest, f"(free b{h + 1})", f"(above b{y + 1} b{h + 1})"), h)
+                )
     places: tuple[None, ...] = (None,) * n
-    return Translation(shape, tuple(blocks), places, tuple(location(b) for b in blocks),
-                       tuple(candidates), unsolvable)
+    return Translation(
+        shape,
+        tuple(blocks),
+        places,
+        tuple(location(b) for b in blocks),
+        tuple(candidates),
+        unsolvable,
+    )
 
 
 def translate(problem: Problem, shape: Shape) -> Translation:

@@ -35,3 +35,25 @@ def write(tmp_path):
 
 
 IPC_DIR = PROBLEMS / "ipc2000-blocks"  # the IPC-2000 blocks instances, shipped in the repository
+
+
+SLOW_MARKERS = ("slow", "crosscheck")  # crosscheck tests run Fast Downward: slow as well
+
+
+def pytest_addoption(parser):
+    parser.addoption(
+        "--slow", action="store_true", help="run the slow tests too (CI runs them all)"
+    )
+
+
+def pytest_collection_modifyitems(config, items):
+    """A plain `pytest` leaves the slow tests out (deselected, and counted as such);
+    `--slow`, or any `-m` expression, runs what it names."""
+    if config.getoption("--slow") or config.getoption("-m"):
+        return
+    kept, slow = [], []
+    for item in items:
+        (slow if any(item.get_closest_marker(m) for m in SLOW_MARKERS) else kept).append(item)
+    if slow:
+        config.hook.pytest_deselected(items=slow)
+        items[:] = kept

@@ -12,7 +12,7 @@ import sys
 
 from check_admissible import task_for
 
-from blockworld.heuristics.deadlocks import PositionAnalysis
+from blockworld.heuristics.positions import PositionAnalysis
 from blockworld.search.exact import distances_to_goal
 
 

@@ -17,7 +17,7 @@ import collections
 import random
 
 from blockworld.bench.generate import generate
-from blockworld.heuristics.deadlocks import PositionAnalysis
+from blockworld.heuristics.positions import PositionAnalysis
 from blockworld.pddl.check import check_domain
 from blockworld.pddl.syntax import parse_pddl
 from blockworld.registry.entries import HEURISTICS

@@ -139,6 +139,6 @@ def run_bwplan(*args, cwd=None, timeout: float = 120.0) -> subprocess.CompletedP
 
 def events(log: Path) -> list[dict]:
     """The log's events, read as --resume reads them (a line being written is left out)."""
-    from blockworld.cell.log import read_events
+    from blockworld.cell.run.log import read_events
 
     return read_events(log)[0] if log.exists() and log.stat().st_size else []

@@ -16,10 +16,10 @@ from pathlib import Path
 
 from hypothesis import strategies as st
 
-from blockworld.cell.executive import Executive, Settings, sha256_of
-from blockworld.cell.log import EventLog
-from blockworld.cell.planning import schedule_for
 from blockworld.cell.robots.base import RobotOptions
+from blockworld.cell.run.executive import Executive, Settings, sha256_of
+from blockworld.cell.run.log import EventLog
+from blockworld.cell.run.planning import schedule_for
 from blockworld.hrc.cellfile import default_cell_file
 from blockworld.registry.entries import ROBOTS
 from blockworld.task.load import load_task
@@ -270,7 +270,7 @@ def fuzz_http(folder: Path, examples: int, seed_value: int = 0) -> dict[int, int
 
     from hypothesis import HealthCheck, given, seed, settings
 
-    from blockworld.cell.http import make_app
+    from blockworld.cell.doors.http import make_app
 
     loop = asyncio.new_event_loop()
     log = folder / "fuzz-http.jsonl"
@@ -303,7 +303,7 @@ def fuzz_opcua(folder: Path, examples: int, seed_value: int = 0) -> dict[str, in
     from asyncua import Client
     from hypothesis import HealthCheck, given, seed, settings
 
-    from blockworld.cell.opcua import TwinServer
+    from blockworld.cell.doors.opcua import TwinServer
 
     class Failures(logging.Handler):
         def __init__(self):

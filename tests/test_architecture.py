@@ -1,9 +1,11 @@
 """The package's shape and its import graph: one-way, as docs/architecture.md draws it.
 
-Every `import`/`from ... import` in blockworld/, at module level or inside a function, is an
-edge; the walk reads the source with `ast`, so lazy imports count too (those under `if
-TYPE_CHECKING:` do not: they never run). The start-up rule
-reads module-level imports only: those are what `bwplan` pays for before a command runs.
+Every `import`/`from ... import` in blockworld/, at module level, inside a function or under
+`if TYPE_CHECKING:`, is an edge of the graph the layering and circle rules read: the walk reads
+the source with `ast`, so lazy imports count, and so do the type checker's (a lower module that
+needs a higher one's shape takes a Protocol instead). The heavy-package rules read what can run
+(`TYPE_CHECKING` imports never do); the start-up rule reads module-level imports only: those are
+what `bwplan` pays for before a command runs.
 """
 
 import ast
@@ -20,12 +22,13 @@ def _module_name(path: Path) -> str:
     return ".".join(parts[:-1] if parts[-1] == "__init__" else parts)
 
 
-def _imports(path: Path, top_level_only: bool = False) -> set[str]:
+def _imports(path: Path, which: str = "all") -> set[str]:
+    """The modules `path` imports: "all", "run-time" (not under TYPE_CHECKING) or "top-level"."""
     name = _module_name(path)
     package = name if path.name == "__init__.py" else name.rsplit(".", 1)[0]
     found = set()
     tree = ast.parse(path.read_text())
-    nodes = _top_level(tree) if top_level_only else _run_time(tree)
+    nodes = {"all": ast.walk, "run-time": _run_time, "top-level": _top_level}[which](tree)
     for node in nodes:
         if isinstance(node, ast.Import):
             found.update(alias.name for alias in node.names)
@@ -79,19 +82,18 @@ def _top_level(tree: ast.Module):
             yield node
 
 
-def _graph() -> nx.DiGraph:
-    modules = {_module_name(p): p for p in PACKAGE.rglob("*.py")}
-    graph = nx.DiGraph()
-    graph.add_nodes_from(modules)
-    for name, path in modules.items():
-        for target in _imports(path):
-            if target in modules and target != name:
-                graph.add_edge(name, target)
-    return graph, {name: _imports(path) for name, path in modules.items()}
-
-
-GRAPH, RAW = _graph()
-ON_IMPORT = {_module_name(p): _imports(p, top_level_only=True) for p in PACKAGE.rglob("*.py")}
+MODULES = {_module_name(p): p for p in PACKAGE.rglob("*.py")}
+ALL = {name: _imports(path) for name, path in MODULES.items()}  # TYPE_CHECKING ones too
+RAW = {name: _imports(path, "run-time") for name, path in MODULES.items()}
+ON_IMPORT = {name: _imports(path, "top-level") for name, path in MODULES.items()}
+GRAPH = nx.DiGraph()
+GRAPH.add_nodes_from(MODULES)
+GRAPH.add_edges_from(
+    (name, target)
+    for name, targets in ALL.items()
+    for target in targets
+    if target in MODULES and target != name
+)
 
 # The heavy packages, each behind an extra, and the parts allowed to import them (lazily,
 # where a command needs them).
@@ -176,7 +178,7 @@ def test_only_the_front_ends_use_the_public_layer():
 def test_the_result_types_and_errors_stand_alone():
     # reading a result or an error costs nothing: results imports the plan type, errors nothing
     assert {b for a, b in GRAPH.edges if a == "blockworld.results"} <= {"blockworld.task.plan"}
-    assert {t for t in RAW["blockworld.errors"] if t.startswith("blockworld")} == set()
+    assert {t for t in ALL["blockworld.errors"] if t.startswith("blockworld")} == set()
 
 
 @pytest.mark.parametrize("package", sorted(HEAVY))
@@ -306,6 +308,50 @@ def test_nothing_imports_cli():
                 "matplotlib",
             ),
         ),
+        # the cell by role: session -> doors -> run -> robots; pages -> robots; export -> run
+        (
+            "blockworld.cell.run",
+            (
+                "blockworld.cell.doors",
+                "blockworld.cell.pages",
+                "blockworld.cell.session",
+                "blockworld.cell.export",
+                "starlette",
+                "uvicorn",
+                "asyncua",
+            ),
+        ),
+        ("blockworld.cell.doors", ("blockworld.cell.session", "blockworld.cell.export")),
+        (
+            "blockworld.cell.robots",
+            (
+                "blockworld.cell.run",
+                "blockworld.cell.doors",
+                "blockworld.cell.pages",
+                "blockworld.cell.session",
+                "blockworld.cell.export",
+                "blockworld.api",
+            ),
+        ),
+        (
+            "blockworld.cell.pages",
+            (
+                "blockworld.cell.run",
+                "blockworld.cell.doors",
+                "blockworld.cell.session",
+                "blockworld.cell.export",
+            ),
+        ),
+        (
+            "blockworld.cell.export",
+            (
+                "blockworld.cell.session",
+                "blockworld.cell.doors.http",
+                "blockworld.cell.doors.opcua",
+                "starlette",
+                "asyncua",
+            ),
+        ),
         # observers know the task model and the cell file, not the executive
         (
             "blockworld.observe",
@@ -323,7 +369,7 @@ def test_nothing_imports_cli():
 def test_part_does_not_import(part, forbidden):
     found = sorted(
         (name, target)
-        for name, targets in RAW.items()
+        for name, targets in ALL.items()
         if _within(name, part)
         for target in targets
         if any(_within(target, f) for f in forbidden)
@@ -333,7 +379,7 @@ def test_part_does_not_import(part, forbidden):
 
 def test_blockworld_never_imports_plugins():
     assert (
-        sorted(n for n, targets in RAW.items() if any(_within(t, "bwplan_up") for t in targets))
+        sorted(n for n, targets in ALL.items() if any(_within(t, "bwplan_up") for t in targets))
         == []
     )
 
@@ -378,3 +424,19 @@ def test_opencv_is_imported_only_where_a_frame_is_read():
                 if not _within(name, "blockworld.observe"):
                     elsewhere.append(name)
     assert top_level == [] and elsewhere == []
+
+
+def test_the_architecture_page_names_every_part_and_every_extra():
+    import tomllib
+
+    page = (PACKAGE.parent / "docs" / "architecture.md").read_text()
+    parts = [p.parent for p in PACKAGE.glob("*/__init__.py")]
+    parts += [p.parent for p in (PACKAGE / "cell").glob("*/__init__.py")]
+    named = [str(p.relative_to(PACKAGE)) + "/" for p in parts]
+    assert [n for n in named if f"`{n}`" not in page] == []
+    modules = [p.name for p in PACKAGE.glob("*.py")] + ["cell/session.py"]
+    assert [m for m in modules if f"`{m}`" not in page] == []
+    extras = tomllib.loads((PACKAGE.parent / "pyproject.toml").read_text())["project"][
+        "optional-dependencies"
+    ]
+    assert [e for e in extras if f"| `{e}` |" not in page] == []

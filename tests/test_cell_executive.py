@@ -6,12 +6,12 @@ import json
 import pytest
 from cell_helpers import EXPERIMENT
 
-from blockworld.cell.errors import BadRequest, NotActive, NotPhysical, UnknownStep
-from blockworld.cell.executive import Executive, Settings, sha256_of
-from blockworld.cell.log import EventLog, read_events
-from blockworld.cell.planning import schedule_for
 from blockworld.cell.robots.base import RobotOptions
-from blockworld.cell.state import task_from
+from blockworld.cell.run.errors import BadRequest, NotActive, NotPhysical, UnknownStep
+from blockworld.cell.run.executive import Executive, Settings, sha256_of
+from blockworld.cell.run.log import EventLog, read_events
+from blockworld.cell.run.planning import schedule_for
+from blockworld.cell.run.state import task_from
 from blockworld.hrc.cellfile import default_cell_file, parse_cell_file
 from blockworld.pddl.model import PlanStep
 from blockworld.registry.entries import ROBOTS
@@ -349,7 +349,7 @@ def test_a_log_is_never_overwritten(tmp_path):
 
 
 def test_robot_moves_carry_the_geometry(tmp_path):
-    from blockworld.cell.schedule import robot_move
+    from blockworld.cell.run.schedule import robot_move
 
     executive = make(tmp_path)
     world, state = executive.world, executive.state
@@ -367,7 +367,7 @@ def test_robot_moves_carry_the_geometry(tmp_path):
 
 
 def test_report_tells_the_deviation_and_the_replan(tmp_path):
-    from blockworld.cell.report import analyse, report_lines
+    from blockworld.cell.run.report import analyse, report_lines
 
     async def main():
         executive = make(tmp_path, speed=500)

@@ -11,8 +11,8 @@ from door_fuzzing import TOKEN, StillRobot, asgi, make_executive, stable
 from starlette.responses import PlainTextResponse
 from starlette.routing import Mount, Route
 
-from blockworld.cell.guard import HostPolicy, split_host, token_bits
-from blockworld.cell.http import make_app
+from blockworld.cell.doors.guard import HostPolicy, split_host, token_bits
+from blockworld.cell.doors.http import make_app
 
 AUTH = {"authorization": f"Bearer {TOKEN}"}
 
@@ -176,7 +176,7 @@ def test_token_strength():
 
 def test_the_server_sets_tcp_nodelay_on_each_connection(tmp_path):
     """Without TCP_NODELAY each keep-alive answer after the first waits for a delayed ACK."""
-    from blockworld.cell.http import bind, make_server, serving
+    from blockworld.cell.doors.http import bind, make_server, serving
 
     async def main():
         executive = make_executive(tmp_path / "run.jsonl", robot=StillRobot())

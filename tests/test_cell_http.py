@@ -12,8 +12,8 @@ import urllib.request
 import pytest
 from cell_helpers import EXPERIMENT, Cell, events, run_bwplan
 
-from blockworld.cell.log import read_events
-from blockworld.cell.report import analyse
+from blockworld.cell.run.log import read_events
+from blockworld.cell.run.report import analyse
 
 GOAL_B, GOAL_P = [4, 5, 0, 0, 7, 9, 0, 0, 0], [1, 2, 3, 6, 8]
 
@@ -514,7 +514,7 @@ def test_a_token_file_is_utf8_with_or_without_a_byte_order_mark_and_at_most_64_k
 def test_a_wildcard_address_is_printed_as_one_that_reaches_this_machine():
     import socket
 
-    from blockworld.cell.http import reachable_host
+    from blockworld.cell.doors.http import reachable_host
 
     for wildcard, family in (("0.0.0.0", socket.AF_INET),):
         shown = reachable_host(wildcard)

@@ -9,8 +9,8 @@ import pytest
 from cell_helpers import EXPERIMENT, run_bwplan
 from door_fuzzing import StillRobot, make_executive
 
-from blockworld.cell.log import EventLog, read_events
-from blockworld.cell.report import analyse, report_lines
+from blockworld.cell.run.log import EventLog, read_events
+from blockworld.cell.run.report import analyse, report_lines
 from blockworld.errors import InputError
 
 
@@ -34,7 +34,7 @@ def finished(tmp_path):
 
 def _sealed(event: dict) -> bytes:
     """The event's line with its digest, as a forger who knows the format writes it."""
-    from blockworld.cell.audit import line_hash
+    from blockworld.cell.run.audit import line_hash
 
     event = {k: v for k, v in event.items() if k != "digest"}
     body = json.dumps(event, separators=(",", ":")).encode()
@@ -43,7 +43,7 @@ def _sealed(event: dict) -> bytes:
 
 def rechain(lines: list[bytes]) -> bytes:
     """The lines with seq, prev and digest made consistent again (what a careful forger does)."""
-    from blockworld.cell.audit import line_hash
+    from blockworld.cell.run.audit import line_hash
 
     out, previous = [], ""
     for k, raw in enumerate(lines, 1):
@@ -180,7 +180,7 @@ def test_a_torn_last_line_is_a_warning_and_resume_cuts_it_off(finished):
 
 
 def test_a_log_larger_than_the_cap_is_refused_and_one_at_the_cap_is_read(finished, monkeypatch):
-    from blockworld.cell import log as log_module
+    from blockworld.cell.run import log as log_module
 
     size = finished.stat().st_size
     monkeypatch.setattr(log_module, "MAX_LOG_BYTES", size)
@@ -193,7 +193,7 @@ def test_a_log_larger_than_the_cap_is_refused_and_one_at_the_cap_is_read(finishe
 
 def test_fit_cell_cuts_a_mean_longer_than_a_day_to_what_a_cell_file_allows():
     # a step taken up again after a week's stop spans the downtime: the fitted file stays readable
-    from blockworld.cell.report import MeasuredStep, RunReport, fit_cell
+    from blockworld.cell.run.report import MeasuredStep, RunReport, fit_cell
     from blockworld.hrc.cellfile import default_cell_file, parse_cell_file
 
     week = MeasuredStep(
@@ -230,7 +230,7 @@ def _crash_during_a_robot_step(log):
 
 def _resume(log, robot, operator="screen"):
     """What `--resume` does: the log read whole, replayed, appended to."""
-    from blockworld.cell.executive import Executive
+    from blockworld.cell.run.executive import Executive
 
     events, _, good = read_events(log)
     template = make_executive(log.with_name("scratch.jsonl"), robot=robot, operator=operator)

@@ -10,9 +10,9 @@ import pytest
 from browser_helpers import UNTHROTTLED, WEBGL, chromium, needs_chromium
 from cell_helpers import EXPERIMENT, ROOT, Cell, events, run_bwplan
 
+from blockworld.cell.pages.scene import layout_for, scene, step_poses
 from blockworld.cell.robots import kinematics
 from blockworld.cell.robots.base import RobotMove
-from blockworld.cell.scene import layout_for, scene, step_poses
 from blockworld.hrc.cellfile import default_cell_file, read_cell_file
 
 CELLS = [None, ROOT / "cells" / "ur3e.toml"]
@@ -28,7 +28,7 @@ def all_moves(world):
     """Every pick and every drop the experiment's robot could make from the initial state:
     each free block onto each place or free block."""
     import blockworld as bw
-    from blockworld.cell.schedule import _level
+    from blockworld.cell.run.schedule import _level
     from blockworld.hrc.actions import base
 
     state, names = bw.load(str(EXPERIMENT)).initial, world.locations

@@ -95,7 +95,7 @@ def test_urscript_without_a_layout_is_a_one_line_input_error():
 
 def test_urscript_waits_cover_every_operator_step_a_robot_step_depends_on():
     from blockworld.cell.export.urscript import operator_waits
-    from blockworld.cell.planning import schedule_for
+    from blockworld.cell.run.planning import schedule_for
     from blockworld.hrc.cellfile import read_cell_file
     from blockworld.task.load import load_task
 

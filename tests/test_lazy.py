@@ -8,7 +8,8 @@ from conftest import PROBLEMS
 
 from blockworld.api import solve
 from blockworld.bench.generate import generate
-from blockworld.heuristics.deadlocks import PositionAnalysis
+from blockworld.heuristics.positions import PositionAnalysis
+from blockworld.heuristics.successors import RankedChildren
 from blockworld.pddl.check import check_domain
 from blockworld.pddl.syntax import parse_pddl
 from blockworld.registry.entries import HEURISTICS
@@ -51,7 +52,7 @@ def test_incremental_values_equal_full_ones_for_every_move(blocks, places, seed,
     checked = 0
     for state in distances_to_goal(task.world, task.initial, task.goal):
         for deadlocks, full in ((True, analysis.bound), (False, analysis.count)):
-            children = analysis.children(state, deadlocks)
+            children = RankedChildren(analysis, state, deadlocks)
             for move, child in task.world.successors(state):  # every move, offered or not
                 value = full(child)
                 assert children.evaluate(move, child) == value, (state, move)
@@ -86,7 +87,7 @@ def _random_walk(task, analysis, seed, steps):
     rng, state = random.Random(seed), task.initial
     for _ in range(steps):
         moves = list(task.world.successors(state))
-        yield state, analysis.children(state), moves
+        yield state, RankedChildren(analysis, state, True), moves
         if not moves or analysis.bound(state) == 0:
             return
         state = rng.choice(moves)[1]
@@ -131,9 +132,9 @@ def test_children_offered_keep_an_optimal_move(blocks, places, seed, partial):
     analysis = PositionAnalysis(task.world, task.goal)
     dist = distances_to_goal(task.world, task.initial, task.goal)
     for state, optimum in dist.items():
-        offered = dict(analysis.children(state))
+        offered = dict(RankedChildren(analysis, state, True))
         every = dict(task.world.successors(state))
-        assert len(offered) == len(list(analysis.children(state)))  # each child once
+        assert len(offered) == len(list(RankedChildren(analysis, state, True)))  # each child once
         assert offered.keys() <= every.keys()
         for (x, y, z), child in every.items():
             if (x, y, z) not in offered:  # left out only for a symmetric place

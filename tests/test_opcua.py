@@ -10,11 +10,11 @@ import pytest
 from asyncua import Client, ua
 from conftest import PROBLEMS
 
-from blockworld.cell.executive import Executive, Settings, sha256_of
-from blockworld.cell.log import EventLog
-from blockworld.cell.opcua import Security, TwinServer
-from blockworld.cell.planning import schedule_for
+from blockworld.cell.doors.opcua import Security, TwinServer
 from blockworld.cell.robots.base import RobotOptions
+from blockworld.cell.run.executive import Executive, Settings, sha256_of
+from blockworld.cell.run.log import EventLog
+from blockworld.cell.run.planning import schedule_for
 from blockworld.errors import UsageError
 from blockworld.hrc.cellfile import default_cell_file
 from blockworld.registry.entries import ROBOTS
@@ -322,7 +322,7 @@ def test_a_deviation_written_over_opcua_replans(tmp_path):
 def test_both_doors_at_once_done_over_http_shows_on_opcua(tmp_path):
     import urllib.request
 
-    from blockworld.cell.http import address, bind, make_server
+    from blockworld.cell.doors.http import address, bind, make_server
 
     async def main():
         executive = make_executive(tmp_path)
@@ -391,7 +391,7 @@ def test_security_off_loopback_needs_basic256sha256_and_a_user(tmp_path):
     from asyncua.crypto.security_policies import SecurityPolicyBasic256Sha256
     from cryptography.x509.oid import ExtendedKeyUsageOID
 
-    from blockworld.cell.opcua import certificate_paths
+    from blockworld.cell.doors.opcua import certificate_paths
 
     async def client_for(
         endpoint,
@@ -638,8 +638,8 @@ def test_ack_problem_hands_the_operator_step_to_the_robot(tmp_path):
 
 
 def test_every_read_only_variable_gets_its_value_from_the_snapshot(tmp_path):
-    from blockworld.cell.opcua import _values
-    from blockworld.cell.variables import variables
+    from blockworld.cell.doors.opcua import _values
+    from blockworld.cell.doors.variables import variables
 
     executive = make_executive(tmp_path)
     try:

@@ -10,10 +10,10 @@ from conftest import PROBLEMS, ROOT
 from test_ur import events
 from ur_standin import StandIn
 
-from blockworld.cell.executive import Executive, Settings, sha256_of
-from blockworld.cell.log import EventLog
-from blockworld.cell.planning import schedule_for
 from blockworld.cell.robots.base import RobotOptions
+from blockworld.cell.run.executive import Executive, Settings, sha256_of
+from blockworld.cell.run.log import EventLog
+from blockworld.cell.run.planning import schedule_for
 from blockworld.hrc.cellfile import read_cell_file
 from blockworld.registry.entries import ROBOTS
 from blockworld.task.load import load_task

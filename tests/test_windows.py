@@ -5,7 +5,7 @@ plan, and shorter than its input where a window has a shortcut."""
 import pytest
 from test_anytime import SMALL, task_for
 
-from blockworld.heuristics.deadlocks import PositionAnalysis
+from blockworld.heuristics.positions import PositionAnalysis
 from blockworld.planners.descent import descend
 from blockworld.planners.shorten import shorten
 from blockworld.planners.towers import towers_plan

@@ -210,9 +210,10 @@ def execute(
       bwplan execute problems/experiment.pddl --log run.jsonl --resume
       bwplan execute problems/experiment.pddl --opcua 127.0.0.1:0 --http 127.0.0.1:0  # serves until Ctrl-C
     """  # noqa: E501
-    from ..cell.http import Tls
-    from ..cell.run import Door, Options
-    from ..cell.run import execute as run_cell
+    from ..cell.doors.door import Door
+    from ..cell.doors.http import Tls
+    from ..cell.session import Options
+    from ..cell.session import execute as run_cell
     from ..errors import UsageError
 
     host, port = _http(http)
@@ -268,7 +269,7 @@ def execute(
     )
     doors: tuple[Door, ...] = ()
     if opcua:
-        from ..cell.opcua import check_address, door
+        from ..cell.doors.opcua import check_address, door
 
         twin_host, twin_port = _http(opcua)
         # refused here, before anything starts: a non-loopback address without security
@@ -324,8 +325,8 @@ def report(log: str, fit: str | None, force: bool) -> None:
       bwplan report run.jsonl
       bwplan report run.jsonl --fit-cell measured.toml --force
     """
-    from ..cell.log import read_events
-    from ..cell.report import analyse, fit_cell, report_lines
+    from ..cell.run.log import read_events
+    from ..cell.run.report import analyse, fit_cell, report_lines
     from ..errors import UsageError
     from ..hrc.report import load_cell
     from ..storage.files import write_atomic

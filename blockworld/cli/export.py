@@ -11,7 +11,7 @@ from ..registry.entries import DEFAULT_HEURISTIC, DEFAULT_PLANNER
 from .group import EXIT_CODES, echo_warnings, load_cell_file, main
 
 if TYPE_CHECKING:  # annotations only: the CLI starts without the cell's modules
-    from ..cell.schedule import Schedule
+    from ..cell.run.schedule import Schedule
     from ..hrc.cellfile import CellFile
 
 Command = TypeVar("Command", bound=Callable[..., None])
@@ -73,7 +73,7 @@ def _schedule(
     heuristic: str,
 ) -> tuple[CellFile, Schedule]:
     from ..api import load
-    from ..cell.planning import schedule_for
+    from ..cell.run.planning import schedule_for
 
     task = load(problem, domain_path)
     echo_warnings(task.warnings)
@@ -150,8 +150,8 @@ def vc(
       bwplan export vc problems/experiment.pddl
       bwplan export vc problems/experiment.pddl --policy trial2 -o experiment_vc.py
     """
+    from ..cell.doors.variables import PATH
     from ..cell.export.vc import script
-    from ..cell.variables import PATH
 
     _, schedule = _schedule(problem, domain_path, policy, cell_path, planner, heuristic)
     _emit(script(schedule, problem, f"opc.tcp://{address}{PATH}"), output)

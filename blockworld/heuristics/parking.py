@@ -61,8 +61,9 @@ from collections.abc import Callable
 
 from ..task.world import Goal, Move, State, World
 from .base import HeuristicFn, HeuristicSpec
-from .deadlocks import OrderedHeuristic, PositionAnalysis
+from .deadlocks import OrderedHeuristic
 from .feedback import bits, component_of, cycle_packing, fits
+from .positions import PositionAnalysis
 from .successors import RankedChildren
 
 

@@ -85,7 +85,7 @@ from ..task.world import OPEN, Move, State
 from .feedback import component_of, cycle_packing, fits, shortest_path
 
 if TYPE_CHECKING:
-    from .deadlocks import PositionAnalysis
+    from .positions import PositionAnalysis
 
 Child = tuple[Move, State]
 

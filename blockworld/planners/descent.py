@@ -25,7 +25,8 @@ from __future__ import annotations
 
 from collections.abc import Callable
 
-from ..heuristics.deadlocks import PositionAnalysis
+from ..heuristics.positions import PositionAnalysis
+from ..heuristics.successors import RankedChildren
 from ..task.world import Goal, Move, State, World
 from .towers import towers_plan
 
@@ -67,7 +68,7 @@ def _productive(
 ) -> tuple[Move, State, int] | None:
     """The first child, in the analysis's order (moves to a final support first), whose
     bound is known exactly to be below h and that was not seen before: (move, child, bound)."""
-    children = analysis.children(state)
+    children = RankedChildren(analysis, state, True)
     for move, child in children:
         value, exact = children.estimate(move, child)
         if exact and value < h and child not in seen:

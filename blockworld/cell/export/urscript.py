@@ -15,7 +15,7 @@ from typing import Any
 from ...errors import InputError
 from ...hrc.instructions import instruction
 from ..robots.ur import move_lines, suction
-from ..schedule import Schedule, robot_move
+from ..run.schedule import Schedule, robot_move
 
 
 def operator_waits(schedule: Schedule) -> dict[int, int]:

@@ -12,9 +12,9 @@ from __future__ import annotations
 from collections.abc import Sequence
 
 from ...hrc.actions import Assembly
-from ..schedule import Schedule
-from ..state import vectors
-from ..variables import NAMESPACE, PATH, variables
+from ..doors.variables import NAMESPACE, PATH, variables
+from ..run.schedule import Schedule
+from ..run.state import vectors
 
 _FUNCTIONS = '''
 

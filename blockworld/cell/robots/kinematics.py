@@ -1,7 +1,7 @@
 """UR3e kinematics from its published Denavit-Hartenberg parameters: forward (six joint angles
 to the tool tip's pose) and closed-form inverse (a tool pose to the six angles).
 
-The twin's page (`cell/twin/kinematics.js`) holds the same numbers and the same algorithm
+The twin's page (`cell/pages/twin/kinematics.js`) holds the same numbers and the same algorithm
 line for line; a test compares the two. Standard DH: joint i's transform is
 Rz(theta_i) Tz(d_i) Tx(a_i) Rx(alpha_i); the base frame is the robot's base frame of the
 cell file's `[layout]` (z up), the flange is frame 6 and the suction cup's tip lies `TOOL`

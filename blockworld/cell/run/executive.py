@@ -20,19 +20,18 @@ from collections.abc import AsyncIterator
 from dataclasses import dataclass
 from typing import Any, TypedDict
 
-from ..hrc.cellfile import CellFile
-from ..hrc.instructions import instruction
-from ..registry.entries import DEFAULT_HEURISTIC, DEFAULT_PLANNER
-from ..task.ground import Task
-from ..task.world import State
+from ...hrc.cellfile import CellFile
+from ...hrc.instructions import instruction
+from ...registry.entries import DEFAULT_HEURISTIC, DEFAULT_PLANNER
+from ...task.ground import Task
+from ...task.world import State
+from ..robots.base import Done, RobotDriver
 from .errors import BadRequest, NotActive, NotSeen, UnknownStep
 from .log import Event, EventLog
 from .planning import Unreachable, replan
-from .robots.base import Done, RobotDriver
-from .scene import scene
 from .schedule import Schedule, Step, rebuild_schedule, robot_move
 from .state import differences, entries_from, task_from, vectors
-from .view import Snapshot, snapshot
+from .view import Snapshot
 
 FINAL = ("completed", "failed", "stopped")
 SUBSCRIBER_BACKLOG = 10_000  # changes a subscriber may fall behind before its stream is ended
@@ -138,7 +137,7 @@ class Executive:
         events, self._pending = self._pending, []
         if events:
             self.log.append(*events)
-            view = snapshot(self)
+            view = self.snapshot()
             for queue in list(self._subscribers):
                 for event in events:
                     if queue.full():  # a reader that stopped reading: end its stream
@@ -312,12 +311,45 @@ class Executive:
 
     # ------------------------------------------------------------ the doors' API
     def snapshot(self) -> Snapshot:
-        """The state the cell is in (what has been acknowledged): GET /api/state."""
-        return snapshot(self)
-
-    def scene(self) -> dict[str, Any]:
-        """The digital twin's geometry (places, block size, the robot): GET /api/scene."""
-        return scene(self.world, self.cell)
+        """The state the cell is in (what has been acknowledged): GET /api/state, every
+        announcement, the OPC UA values. Built from the executive's fields; changes nothing."""
+        world, schedule = self.world, self.schedule
+        b, p = vectors(world, self.state)
+        gb, gp = self.goal.vectors(world)
+        steps = [s.as_json() for s in schedule.steps]
+        robot = [s for s in schedule.steps if s.agent == "robot" and s.status != "done"]
+        return {
+            "status": self.status,
+            "seq": self.seq,
+            "reason": self.reason,
+            "note": self.note,
+            "camera": None
+            if self.seen is None
+            else dict(zip("BP", vectors(world, self.seen), strict=True)),
+            "plan_version": schedule.version,
+            "steps": steps,
+            "active": [s["index"] for s in steps if s["status"] in ("active", "failed")],
+            "B": b,
+            "P": p,
+            "goal": {"B": gb, "P": gp},
+            "elapsed": round(self.elapsed(), 3),
+            "planned": round(self.version_started + schedule.makespan, 3),
+            "speed": self.settings.speed,
+            "operator": self.settings.operator,
+            "robot": {
+                "driver": self.settings.robot,
+                "now": next((s.text for s in robot if s.status in ("active", "failed")), None),
+                "next": next((s.text for s in robot if s.status == "waiting"), None),
+            },
+            "problem": self.task.problem.name,
+            "blocks": [
+                {"name": name, "number": k + 1, "colour": colour}
+                for k, (name, colour) in enumerate(zip(world.blocks, world.colours, strict=True))
+            ],
+            "places": list(world.places),
+            "mistakes": len(self.mistakes),
+            "mistake": self.mistakes[-1] if self.mistakes else None,
+        }
 
     async def subscribe(self, keepalive: float | None = None) -> AsyncIterator[Announcement | None]:
         """The state now, as {"event": None, "state": snapshot}, then every change as
@@ -327,7 +359,7 @@ class Executive:
         queue: asyncio.Queue[Announcement | None] = asyncio.Queue(SUBSCRIBER_BACKLOG)
         self._subscribers.add(queue)
         try:
-            yield {"event": None, "state": snapshot(self)}
+            yield {"event": None, "state": self.snapshot()}
             while True:
                 try:
                     item = await asyncio.wait_for(queue.get(), keepalive)
@@ -367,7 +399,7 @@ class Executive:
             self._stop_worker(index)
             self._commit("done", plan_version=self.schedule.version, index=index, by=by)
             self._advance()
-            return snapshot(self)
+            return self.snapshot()
 
     async def problem(self, index: int, reason: object) -> Snapshot:
         """The operator cannot do step `index`: to the robot if the cell lets it, else pause."""
@@ -395,7 +427,7 @@ class Executive:
                 to=None if refusal else "robot",
             )
             self._advance()
-            return snapshot(self)
+            return self.snapshot()
 
     def _confirm(self, step: Step) -> None:
         """NotSeen unless the camera's last reading is the state this step leads to."""
@@ -446,7 +478,7 @@ class Executive:
                     self._start_worker(self._planned_step(index))
             elif not under_way:
                 await self._deviate(observed)
-            return snapshot(self)
+            return self.snapshot()
 
     async def placed(self, B: object, P: object) -> Snapshot:
         """The digital twin's operator put a block down and the twin shows B, P: checked as
@@ -465,7 +497,7 @@ class Executive:
                             index=step.index,
                             placed=True,
                         )
-                    return snapshot(self)
+                    return self.snapshot()
             if observed == self.state:
                 for step in steps:
                     if step.placed:
@@ -475,7 +507,7 @@ class Executive:
                             index=step.index,
                             placed=False,
                         )
-                return snapshot(self)
+                return self.snapshot()
             self._commit(
                 "mistake",
                 plan_version=self.schedule.version,
@@ -484,7 +516,7 @@ class Executive:
                 moved=self._moved(observed),
             )
             await self._deviate(observed)
-            return snapshot(self)
+            return self.snapshot()
 
     def _observed(self, B: object, P: object) -> State:
         """An observed state, checked (BadRequest, NotPhysical, NotActive): nothing logged.

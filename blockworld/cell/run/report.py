@@ -14,7 +14,7 @@ from pathlib import Path
 from statistics import mean
 from typing import Any
 
-from ..hrc.cellfile import MAX_SECONDS, CellFile, camera_lines, layout_lines
+from ...hrc.cellfile import MAX_SECONDS, CellFile, camera_lines, layout_lines
 from .log import read_events
 
 

@@ -17,7 +17,6 @@ import socket
 import ssl
 from collections.abc import AsyncIterator, Iterator
 from dataclasses import dataclass
-from pathlib import Path
 from typing import TYPE_CHECKING, Any, Protocol
 
 from starlette.applications import Starlette
@@ -27,16 +26,16 @@ from starlette.responses import FileResponse, JSONResponse, Response, StreamingR
 from starlette.routing import Mount, Route
 from starlette.staticfiles import StaticFiles
 
-from ..errors import UsageError
+from ...errors import UsageError
+from ..pages import SCREEN, TWIN
+from ..pages.scene import scene as cell_scene
+from ..run.errors import BadRequest, CellError
 from .body import MAX_BODY, parse_object, step_index
-from .errors import BadRequest, CellError
 from .guard import WILDCARDS, AccessGuard, HostPolicy
 
 if TYPE_CHECKING:
-    from .executive import Executive
+    from ..run.executive import Executive
 
-SCREEN = Path(__file__).with_name("screen")
-TWIN = Path(__file__).with_name("twin")  # the digital twin's page, its scripts, three.js, iwer
 KEEPALIVE = 15.0  # seconds between SSE comments on a quiet run (proxies drop idle streams)
 LOOPBACK = ("127.0.0.1", "::1", "localhost")
 STOP_WAIT = 5.0  # seconds the server gets to finish its requests once told to stop
@@ -104,7 +103,7 @@ def make_app(executive: Executive, token: str, hosts: HostPolicy | None = None) 
         return FileResponse(TWIN / "index.html", headers={"Cache-Control": "no-store"})
 
     async def scene(request: Request) -> Response:
-        return JSONResponse(executive.scene())
+        return JSONResponse(cell_scene(executive.world, executive.cell))
 
     async def placed(request: Request) -> Response:
         return JSONResponse(await executive.placed(*await _vectors(request)))

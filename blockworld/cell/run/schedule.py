@@ -12,17 +12,17 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import Any, TypedDict
 
-from ..hrc.actions import Assembly, AssemblyAction, assembly, base
-from ..hrc.assign import Allocation
-from ..hrc.cellfile import CellFile
-from ..hrc.instructions import instruction
-from ..hrc.report import run_policy
-from ..hrc.timeline import Timeline, execute
-from ..pddl.model import PlanStep
-from ..task.ground import Task
-from ..task.plan import Plan
-from ..task.world import State, World
-from .robots.base import RobotMove
+from ...hrc.actions import Assembly, AssemblyAction, assembly, base
+from ...hrc.assign import Allocation
+from ...hrc.cellfile import CellFile
+from ...hrc.instructions import instruction
+from ...hrc.report import run_policy
+from ...hrc.timeline import Timeline, execute
+from ...pddl.model import PlanStep
+from ...task.ground import Task
+from ...task.plan import Plan
+from ...task.world import State, World
+from ..robots.base import RobotMove
 
 # A step as the doors show it (GET /api/state's `steps`; "from" is a keyword, hence this form)
 StepView = TypedDict(

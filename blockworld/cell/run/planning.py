@@ -3,11 +3,11 @@ planner, heuristic and policy."""
 
 from __future__ import annotations
 
-from ..api import solve
-from ..errors import BwplanError, ExitCode
-from ..hrc.cellfile import CellFile
-from ..search import Limits
-from ..task.ground import Task
+from ...api import solve
+from ...errors import BwplanError, ExitCode
+from ...hrc.cellfile import CellFile
+from ...search import Limits
+from ...task.ground import Task
 from .schedule import Schedule, plan_schedule
 
 REPLAN_TIMEOUT = 60.0  # seconds: the cell waits for the new plan, so planning is bounded

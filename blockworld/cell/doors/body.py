@@ -15,7 +15,7 @@ import math
 import re
 from typing import Any
 
-from .errors import BadRequest
+from ..run.errors import BadRequest
 
 MAX_BODY = 64 * 1024  # bytes
 MAX_DEPTH = 8  # nesting of arrays and objects: the API needs 2

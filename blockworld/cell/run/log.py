@@ -22,8 +22,8 @@ import os
 from pathlib import Path
 from typing import Any, BinaryIO
 
-from ..errors import InputError
-from ..storage.files import too_large
+from ...errors import InputError
+from ...storage.files import too_large
 from .audit import KINDS, Audit, LogDamage, check_fields, line_hash
 
 __all__ = ["KINDS", "Event", "EventLog", "read_events"]

@@ -4,7 +4,7 @@ executive has changed nothing and logged nothing."""
 
 from __future__ import annotations
 
-from ..errors import BwplanError, ExitCode
+from ...errors import BwplanError, ExitCode
 
 
 class CellError(BwplanError):

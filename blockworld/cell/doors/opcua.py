@@ -38,14 +38,14 @@ from asyncua.server.address_space import AttributeService
 from asyncua.server.uaprocessor import UaProcessor
 from asyncua.ua.ua_binary import nodeid_from_binary, struct_from_binary, uatcp_to_binary
 
-from ..errors import UsageError
-from .errors import BadRequest, CellError, NotActive, NotPhysical, UnknownStep
+from ...errors import UsageError
+from ..run.errors import BadRequest, CellError, NotActive, NotPhysical, UnknownStep
+from .door import Door
 from .variables import BOOLEAN, DOUBLE, INT32, NAMESPACE, PATH, ROOT, STRING, Variable, variables
 
 if TYPE_CHECKING:
-    from .executive import Executive
-    from .run import Door
-    from .view import Snapshot
+    from ..run.executive import Executive
+    from ..run.view import Snapshot
 
 # asyncua is not followed by mypy (pyproject.toml: its annotations refuse the plain ints and
 # strings its own API takes), so its names are untyped here: the codes are given their type once.

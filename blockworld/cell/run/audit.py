@@ -20,7 +20,7 @@ import hashlib
 from dataclasses import dataclass, field
 from typing import Any
 
-from ..task.world import World
+from ...task.world import World
 from .state import why_not_physical
 
 NUMBER, TEXT, FLAG, WHOLE = "number", "text", "flag", "whole"

@@ -9,10 +9,10 @@ from __future__ import annotations
 
 from dataclasses import replace
 
-from ..errors import StateError
-from ..pddl.model import Atom
-from ..task.ground import Task, ground
-from ..task.world import State, World
+from ...errors import StateError
+from ...pddl.model import Atom
+from ...task.ground import Task, ground
+from ...task.world import State, World
 from .errors import BadRequest, NotPhysical
 
 

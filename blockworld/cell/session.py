@@ -16,23 +16,21 @@ from typing import Any
 
 from ..errors import BwplanError, ExitCode, InputError, UsageError
 from ..hrc.report import load_cell
+from ..observe.feed import Feed
 from ..registry.entries import ROBOTS
 from ..task.load import load_task
 from ..task.world import State, World
-from .executive import Executive, Settings, sha256_of
-from .guard import MIN_TOKEN_BITS, HostPolicy, token_bits
-from .http import LOOPBACK, Tls, address, bind, make_server, reachable_host, serving
-from .log import Event, EventLog, read_events
-from .planning import schedule_for
-from .report import timeline_lines
+from .doors.door import Door
+from .doors.guard import MIN_TOKEN_BITS, HostPolicy, token_bits
+from .doors.http import LOOPBACK, Tls, address, bind, make_server, reachable_host, serving
+from .doors.watch import door as watch_door
+from .doors.watch import first_state, open_observer
 from .robots.base import RobotOptions
-from .state import task_from
-from .watch import Feed, first_state, open_observer
-from .watch import door as watch_door
-
-# A door of `serve_and_run`: `door(executive, tasks)` is an async context manager that
-# listens inside (its background work a task of `tasks`) and has stopped once left.
-Door = Callable[[Executive, asyncio.TaskGroup], contextlib.AbstractAsyncContextManager[object]]
+from .run.executive import Executive, Settings, sha256_of
+from .run.log import Event, EventLog, read_events
+from .run.planning import schedule_for
+from .run.report import timeline_lines
+from .run.state import task_from
 
 
 def world_state(world: World, started: Event) -> State:

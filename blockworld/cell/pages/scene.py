@@ -12,11 +12,11 @@ from __future__ import annotations
 
 from typing import Any
 
-from ..hrc.cellfile import LAYOUT_DEFAULTS, CellFile, block_width
-from ..task.world import World
-from .robots import kinematics
-from .robots.base import RobotMove
-from .robots.ur import poses
+from ...hrc.cellfile import LAYOUT_DEFAULTS, CellFile, block_width
+from ...task.world import World
+from ..robots import kinematics
+from ..robots.base import RobotMove
+from ..robots.ur import poses
 
 ROW_X = 0.30  # m, the default row's distance in front of the robot
 ROW_SPACING = 0.08  # m, between neighbouring places of the default row

@@ -1,0 +1,48 @@
+"""The shape of the executive's state as one JSON-ready dict (`Executive.snapshot`): GET
+/api/state, every SSE message, the OPC UA nodes."""
+
+from __future__ import annotations
+
+from typing import TypedDict
+
+from .log import Event
+from .schedule import StepView
+
+
+class RobotView(TypedDict):
+    driver: str
+    now: str | None  # the robot's step under way (or stopped, awaiting a person)
+    next: str | None  # its next waiting step
+
+
+class BlockView(TypedDict):
+    name: str
+    number: int  # 1-based, the number B and P hold
+    colour: str | None
+
+
+class Snapshot(TypedDict):
+    """What the doors show of a run (the HTTP API's state, every SSE message, the OPC UA
+    values): the S(x) vectors as B (blocks' supports' contents) and P (places)."""
+
+    status: str
+    seq: int
+    reason: str | None
+    note: str | None
+    camera: dict[str, list[int]] | None  # the camera's last reading, as B and P
+    plan_version: int
+    steps: list[StepView]
+    active: list[int]
+    B: list[int]
+    P: list[int]
+    goal: dict[str, list[int | None]]  # B and P; None where the goal says nothing
+    elapsed: float
+    planned: float
+    speed: float
+    operator: str
+    robot: RobotView
+    problem: str
+    blocks: list[BlockView]
+    places: list[str]
+    mistakes: int
+    mistake: Event | None

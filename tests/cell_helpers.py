@@ -71,11 +71,23 @@ class Cell:
                 return line
 
     def request(
-        self, method: str, path: str, body=None, token: str | None = "", raw: bytes | None = None
+        self,
+        method: str,
+        path: str,
+        body=None,
+        token: str | None = "",
+        raw: bytes | None = None,
+        cookie: str | None = None,
     ):
-        """(status, JSON answer); token "" means the right one, None none at all."""
+        """(status, JSON answer); token "" means the right one, None none at all; `cookie`: a
+        Cookie header to send. A body goes as JSON (Content-Type: application/json), as the
+        server takes only that."""
         data = raw if raw is not None else (None if body is None else json.dumps(body).encode())
         request = urllib.request.Request(self.base + path, data=data, method=method)
+        if data is not None:
+            request.add_header("Content-Type", "application/json")
+        if cookie is not None:
+            request.add_header("Cookie", cookie)
         if token is not None:
             request.add_header("Authorization", f"Bearer {token or self.token}")
         try:

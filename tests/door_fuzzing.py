@@ -61,8 +61,10 @@ async def asgi(
     body: bytes = b"",
     query: bytes = b"",
     server=("127.0.0.1", 8080),
+    receive=None,
 ) -> tuple[int, dict[str, str], bytes]:
-    """One request through the app as uvicorn makes it: (status, headers, body)."""
+    """One request through the app as uvicorn makes it: (status, headers, body); `receive`
+    replaces the client's side (the body, then nothing until the answer)."""
     headers = {"host": "127.0.0.1:8080", **(headers or {})}
     scope = {
         "type": "http",
@@ -80,7 +82,7 @@ async def asgi(
     }
     pending = [{"type": "http.request", "body": body, "more_body": False}]
 
-    async def receive():
+    async def client():
         if pending:
             return pending.pop(0)
         await asyncio.Event().wait()  # the client stays connected until the answer is sent
@@ -90,7 +92,7 @@ async def asgi(
     async def send(message):
         sent.append(message)
 
-    await app(scope, receive, send)
+    await app(scope, receive or client, send)
     start = sent[0]
     answer = b"".join(m.get("body", b"") for m in sent[1:])
     return start["status"], {k.decode(): v.decode() for k, v in start["headers"]}, answer
@@ -186,21 +188,118 @@ def http_requests(draw) -> dict:
         ),
         "other": draw(st.sampled_from(["/twin", "/twin/static/x.js", "/api", "/api/events/x"])),
     }[kind]
-    method = draw(st.sampled_from(["POST", "POST", "GET", "PUT", "DELETE"]))
+    method = draw(st.sampled_from(["POST", "POST", "GET", "PUT", "DELETE", "OPTIONS"]))
     token = draw(_tokens)
     headers = {"host": draw(_hosts)}
     if token is not None:
         headers["authorization"] = f"Bearer {token}".encode("utf-8", "replace").decode("latin-1")
-    return {"method": method, "path": path, "headers": headers, "body": draw(_bodies)}
+    for name, values in (
+        ("content-type", _content_types),
+        ("origin", _origins),
+        ("sec-fetch-site", _sites),
+        ("cookie", _cookies),
+    ):
+        value = draw(values)
+        if value is not None:
+            headers[name] = value
+    query = draw(st.sampled_from([b"", b"", f"token={TOKEN}".encode(), b"token=wrong"]))
+    return {
+        "method": method,
+        "path": path,
+        "headers": headers,
+        "body": draw(_bodies),
+        "query": query,
+    }
 
 
-async def check_http(app, executive: Executive, log: Path, request: dict) -> int:
-    """Send one request; assert the refusal property; the status."""
+# A page of another origin, this machine's other ports included, as a browser names it (own:
+# the one the default Host names); most cases name none, as a tool's request does.
+OWN_ORIGIN = "http://127.0.0.1:8080"
+_origins = st.one_of(
+    st.none(),
+    st.none(),
+    st.sampled_from(
+        [
+            OWN_ORIGIN,
+            "http://127.0.0.1:8081",
+            "http://localhost:8080",
+            "https://127.0.0.1:8080",
+            "null",
+            "http://evil.example",
+        ]
+    ),
+    st.text(alphabet=st.characters(min_codepoint=32, max_codepoint=126), max_size=20),
+)
+_sites = st.one_of(
+    st.none(),
+    st.none(),
+    st.sampled_from(["same-origin", "same-site", "cross-site", "none", "SAME-ORIGIN", ""]),
+)
+# what a form or a no-cors fetch can send (text/plain, a form), JSON, none, anything
+_content_types = st.one_of(
+    st.none(),
+    st.just("application/json"),
+    st.just("application/json"),
+    st.sampled_from(
+        [
+            "text/plain",
+            "text/plain;charset=UTF-8",
+            "application/x-www-form-urlencoded",
+            "multipart/form-data; boundary=x",
+            "application/json; charset=utf-8",
+            "application/jsonp",
+        ]
+    ),
+    st.text(alphabet=st.characters(min_codepoint=32, max_codepoint=126), max_size=30),
+)
+SESSION = "<the session cookie>"  # replaced by the run's own cookie when sent
+_cookies = st.one_of(
+    st.none(),
+    st.just(SESSION),
+    st.just(SESSION),
+    st.sampled_from(["bwplan-session-8081=abc", "bwplan-session-8080=", "x=1; " + SESSION]),
+)
+
+
+def _refused(request: dict) -> str | None:
+    """Why the guard must refuse `request` whatever else it holds (None: it may pass)."""
+    headers, method = request["headers"], request["method"]
+    origin, site = headers.get("origin"), headers.get("sec-fetch-site")
+    if origin is not None and origin.lower() != f"http://{headers['host'].lower()}":
+        return "a page of another origin"
+    if site is not None and site not in ("same-origin", "none"):
+        return "Sec-Fetch-Site of another origin"
+    if method == "OPTIONS":
+        return "a preflight"
+    if method not in ("GET", "HEAD"):
+        if headers.get("authorization") != f"Bearer {TOKEN}":
+            return "a write without the token in Authorization"
+        kind = headers.get("content-type", "").partition(";")[0].strip().lower()
+        if kind != "application/json":
+            return "a write that is not JSON"
+        if site == "none":
+            return "a write no page of this server made"
+    return None
+
+
+async def check_http(app, executive: Executive, log: Path, request: dict, session: str) -> int:
+    """Send one request; assert the refusal property, and that a cross-origin request, a
+    write without the token in its header or not declared JSON, is refused; the status."""
+    from blockworld.cell.doors.guard import HEADERS
+
     before, log_before = stable(executive.snapshot()), log.read_bytes()
+    sent = dict(request["headers"])
+    if "cookie" in sent:
+        sent["cookie"] = sent["cookie"].replace(SESSION, session)
     status, headers, body = await asgi(
-        app, request["method"], request["path"], request["headers"], request["body"]
+        app, request["method"], request["path"], sent, request["body"], request["query"]
     )
     assert status < 500, (status, request, body[:200])
+    for name, value in HEADERS:
+        assert headers.get(name) == value, (name, request)
+    assert not [k for k in headers if k.startswith("access-control-")], request
+    why = _refused(request)
+    assert why is None or status >= 400, (why, status, request)
     if status >= 400:
         if headers.get("content-type", "").startswith("application/json"):
             error = json.loads(body)["error"]
@@ -277,6 +376,8 @@ def fuzz_http(folder: Path, examples: int, seed_value: int = 0) -> dict[int, int
     executive = make_executive(log, robot=StillRobot())
     app = make_app(executive, TOKEN)
     statuses: Counter = Counter()
+    opened = run_on(loop, asgi(app, "GET", "/", query=f"token={TOKEN}".encode()))
+    session = opened[1]["set-cookie"].split(";")[0]  # the page's cookie, as a browser holds it
 
     @seed(seed_value)
     @settings(
@@ -284,7 +385,7 @@ def fuzz_http(folder: Path, examples: int, seed_value: int = 0) -> dict[int, int
     )
     @given(http_requests())
     def one(request):
-        statuses[run_on(loop, check_http(app, executive, log, request))] += 1
+        statuses[run_on(loop, check_http(app, executive, log, request, session))] += 1
 
     try:
         one()

@@ -1,6 +1,8 @@
 """Property-based fuzz of both doors (a few hundred cases each, for CI time; see
 scripts/fuzz_doors.py for a longer run): no 5xx, no exception, one-line errors, and the
-state and the log's bytes unchanged on every refusal."""
+state and the log's bytes unchanged on every refusal; over HTTP, every cross-origin request
+and every write without the token in its header or not declared JSON refused, and the
+security headers on every answer."""
 
 from door_fuzzing import fuzz_http, fuzz_opcua
 
@@ -10,7 +12,8 @@ HTTP_CASES, OPCUA_CASES = 300, 150
 def test_fuzz_the_http_api(tmp_path):
     statuses = fuzz_http(tmp_path, HTTP_CASES)
     assert sum(statuses.values()) == HTTP_CASES
-    assert {400, 401}.issubset(statuses)  # the cases reach the guard and the checks
+    # the cases reach every check of the guard (cross-origin 403, not JSON 415) and the body's
+    assert {400, 401, 403, 415}.issubset(statuses)
     assert all(status < 500 for status in statuses)
 
 

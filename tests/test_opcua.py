@@ -336,9 +336,9 @@ def test_both_doors_at_once_done_over_http_shows_on_opcua(tmp_path):
         def press(index):
             request = urllib.request.Request(
                 f"{base}/api/steps/{index}/done",
-                data=b"",
+                data=b"{}",
                 method="POST",
-                headers={"Authorization": "Bearer secret"},
+                headers={"Authorization": "Bearer secret", "Content-Type": "application/json"},
             )
             with urllib.request.urlopen(request, timeout=10) as answer:
                 return answer.status

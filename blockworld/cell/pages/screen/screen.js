@@ -1,8 +1,19 @@
 // The operator screen: renders the executive's state, live from /api/events (SSE).
-// Every asset comes from bwplan; the token comes from the page's own address.
+// Every asset comes from bwplan. The token comes in the page's address: it moves to the
+// tab's sessionStorage and out of the address bar and history before anything else; every
+// API call sends it as Authorization (the page's cookie only reads: the files, the events).
 "use strict";
 (function () {
-  const token = new URLSearchParams(location.search).get("token") || "";
+  const token = (function () {
+    const url = new URL(location.href);
+    const given = url.searchParams.get("token");
+    if (given !== null) {
+      sessionStorage.setItem("bwplan-token", given);
+      url.searchParams.delete("token");
+      history.replaceState(history.state, "", url.pathname + url.search + url.hash);
+    }
+    return sessionStorage.getItem("bwplan-token") || "";
+  })();
   const $ = (id) => document.getElementById(id);
   const SVG = "http://www.w3.org/2000/svg";
   let state = null;
@@ -10,10 +21,14 @@
   window.bwplanLatencies = []; // ms from a Done press to the next instruction on screen
 
   function api(path, body) {
+    const headers = { "Authorization": "Bearer " + token };
+    if (body !== undefined) headers["Content-Type"] = "application/json";
     return fetch(path, {
       method: body === undefined ? "GET" : "POST",
-      headers: { "Authorization": "Bearer " + token, "Content-Type": "application/json" },
+      headers,
       body: body === undefined ? undefined : JSON.stringify(body),
+      credentials: "omit",   // the token is the credential; the cookie is for what cannot send it
+      cache: "no-store",
     }).then((r) => r.json().then((data) => ({ ok: r.ok, status: r.status, data })));
   }
 
@@ -185,11 +200,20 @@
     });
   });
 
-  const events = new EventSource("/api/events?token=" + encodeURIComponent(token));
   const onMessage = (e) => render(JSON.parse(e.data));
-  ["state", "started", "resumed", "dispatched", "done", "failed", "interrupted", "problem", "observed",
-   "deviation", "replanned", "completed", "stopped"].forEach((kind) => events.addEventListener(kind, onMessage));
-  events.onerror = () => { if (state) $("status").textContent = "reconnecting"; };
+  function listen() {   // the stream reads with the page's cookie (an EventSource sends no header)
+    const events = new EventSource("/api/events");
+    ["state", "started", "resumed", "dispatched", "done", "failed", "interrupted", "problem", "observed",
+     "deviation", "replanned", "completed", "stopped"].forEach((kind) => events.addEventListener(kind, onMessage));
+    events.onerror = () => {
+      if (state) $("status").textContent = "reconnecting";
+      if (events.readyState === EventSource.CLOSED) {   // refused (503: too many streams): poll, then retry
+        const poll = setInterval(refresh, 2000);
+        setTimeout(() => { clearInterval(poll); listen(); }, 10000);
+      }
+    };
+  }
+  listen();
   setInterval(() => {   // the clock between events (the state itself comes by SSE)
     if (state && ["running", "paused"].includes(state.status)) {
       const shown = Number($("elapsed").textContent) + 0.25 * state.speed;

@@ -2,13 +2,25 @@
 // `--operator twin` the operator moves the blocks here (mouse, touch, or a VR controller) and
 // presses the scene's button. Every asset comes from bwplan; `?xr=emulate` loads iwer, Meta's
 // WebXR emulation runtime, with a Quest 3 profile. The API for tests and tools is window.bwtwin.
-import * as THREE from "three";
+import * as THREE from "./vendor/three.module.js";
 import { VRButton } from "./vendor/VRButton.js";
 import * as kin from "./kinematics.js";
 import { towers, whereIs, moved, targetOf, blockNumber, shown, robotPlan, robotAt } from "./cell.js";
 
+// The token comes in the page's address: it moves to the tab's sessionStorage and out of the
+// address bar and history first; every API call sends it as Authorization (the page's
+// cookie only reads: the files, the events).
+const token = (() => {
+  const url = new URL(location.href);
+  const given = url.searchParams.get("token");
+  if (given !== null) {
+    sessionStorage.setItem("bwplan-token", given);
+    url.searchParams.delete("token");
+    history.replaceState(history.state, "", url.pathname + url.search + url.hash);
+  }
+  return sessionStorage.getItem("bwplan-token") || "";
+})();
 const params = new URLSearchParams(location.search);
-const token = params.get("token") || "";
 const $ = (id) => document.getElementById(id);
 const TABLE_HEIGHT = 0.75;   // m, the table top above the floor (VR: at the operator's hands)
 const STAND_OFF = 0.85;      // m, from the robot's base to where the operator stands
@@ -23,10 +35,14 @@ if (params.get("xr") === "emulate") {
 }
 
 function api(path, body) {
+  const headers = { "Authorization": "Bearer " + token };
+  if (body !== undefined) headers["Content-Type"] = "application/json";
   return fetch(path, {
     method: body === undefined ? "GET" : "POST",
-    headers: { "Authorization": "Bearer " + token, "Content-Type": "application/json" },
+    headers,
     body: body === undefined ? undefined : JSON.stringify(body),
+    credentials: "omit",   // the token is the credential; the cookie is for what cannot send it
+    cache: "no-store",
   }).then((r) => r.json().then((data) => ({ ok: r.ok, status: r.status, data })));
 }
 
@@ -694,9 +710,18 @@ window.bwtwin = {
 };
 
 // ------------------------------------------------------------------ the live link
-const events = new EventSource("/api/events?token=" + encodeURIComponent(token));
 const onMessage = (e) => render(JSON.parse(e.data));
-["state", "started", "resumed", "dispatched", "done", "failed", "problem", "observed", "placed", "mistake",
- "deviation", "replanned", "completed", "stopped"].forEach((kind) => events.addEventListener(kind, onMessage));
-events.onerror = () => { if (state) $("status").textContent = "reconnecting"; };
+function listen() {   // the stream reads with the page's cookie (an EventSource sends no header)
+  const events = new EventSource("/api/events");
+  ["state", "started", "resumed", "dispatched", "done", "failed", "problem", "observed", "placed", "mistake",
+   "deviation", "replanned", "completed", "stopped"].forEach((kind) => events.addEventListener(kind, onMessage));
+  events.onerror = () => {
+    if (state) $("status").textContent = "reconnecting";
+    if (events.readyState === EventSource.CLOSED) {   // refused (503: too many streams): poll, then retry
+      const poll = setInterval(refresh, 2000);
+      setTimeout(() => { clearInterval(poll); listen(); }, 10000);
+    }
+  };
+}
+listen();
 refresh();

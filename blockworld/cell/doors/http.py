@@ -1,9 +1,11 @@
 """The HTTP door: the JSON API, server-sent events and the operator screen's static files.
 
-Thin: every request passes the one guard (`cell.guard`: Host, then token) before any route;
-each route reads its body through `cell.body` (one place for size, depth, numbers and text),
-calls the executive and returns its state. The executive validates; `cell.errors` map to
-status codes in `_refused`, the one place. Starlette + uvicorn: asyncio-native (the
+Thin: every request passes the one guard (`doors.guard`: Host, origin, token, content type,
+and the security headers on every answer) before any route; each route reads its body
+through `doors.body` (one place for size, depth, numbers and text), calls the executive and
+returns its state. The executive validates; `run.errors` map to status codes in `_refused`,
+the one place. The connections are bounded in `doors.clients` (a whole request within 10 s,
+a cap on connections and on event streams). Starlette + uvicorn: asyncio-native (the
 executive's loop serves the page, the SSE streams and the OPC UA server), small, well kept,
 and StreamingResponse is all SSE needs.
 """
@@ -13,6 +15,7 @@ from __future__ import annotations
 import asyncio
 import contextlib
 import json
+import logging
 import socket
 import ssl
 from collections.abc import AsyncIterator, Iterator
@@ -21,7 +24,7 @@ from typing import TYPE_CHECKING, Any, Protocol
 
 from starlette.applications import Starlette
 from starlette.middleware import Middleware
-from starlette.requests import Request
+from starlette.requests import ClientDisconnect, Request
 from starlette.responses import FileResponse, JSONResponse, Response, StreamingResponse
 from starlette.routing import Mount, Route
 from starlette.staticfiles import StaticFiles
@@ -31,6 +34,7 @@ from ..pages import SCREEN, TWIN
 from ..pages.scene import scene as cell_scene
 from ..run.errors import BadRequest, CellError
 from .body import MAX_BODY, parse_object, step_index
+from .clients import BACKLOG, ClientLimits, protocol, quiet_accept_errors
 from .guard import WILDCARDS, AccessGuard, HostPolicy
 
 if TYPE_CHECKING:
@@ -39,6 +43,7 @@ if TYPE_CHECKING:
 KEEPALIVE = 15.0  # seconds between SSE comments on a quiet run (proxies drop idle streams)
 LOOPBACK = ("127.0.0.1", "::1", "localhost")
 STOP_WAIT = 5.0  # seconds the server gets to finish its requests once told to stop
+_log = logging.getLogger(__name__)
 
 
 @dataclass(frozen=True)
@@ -62,6 +67,30 @@ def _refused(request: Request, err: Exception) -> Response:
     return JSONResponse({"error": str(err)}, status_code=status)
 
 
+def _gone(request: Request, err: Exception) -> Response:
+    """A client that left before its request was read whole: one line, not a traceback (the
+    answer goes nowhere; nothing changed, the body was never parsed)."""
+    client = request.client
+    who = f"{client.host}:{client.port}" if client else "a client"
+    _log.warning(
+        "HTTP: %s left during %s %s before its body was read", who, request.method, request.url.path
+    )
+    return Response(status_code=400)
+
+
+class _Counted:
+    """An answer that holds one of a bounded number of places while it is sent."""
+
+    def __init__(self, answer: Response, places: set[object]) -> None:
+        self.answer, self.places = answer, places
+
+    async def __call__(self, scope: Any, receive: Any, send: Any) -> None:
+        try:
+            await self.answer(scope, receive, send)
+        finally:
+            self.places.discard(self)
+
+
 async def _body(request: Request) -> dict[str, Any]:
     raw = b""
     async for chunk in request.stream():  # read no more than the limit, whatever is sent
@@ -79,8 +108,15 @@ async def _vectors(request: Request) -> tuple[object, object]:
     return data["B"], data["P"]
 
 
-def make_app(executive: Executive, token: str, hosts: HostPolicy | None = None) -> Starlette:
-    """The door's app. `hosts`: which Host headers it answers (default: a loopback server's)."""
+def make_app(
+    executive: Executive,
+    token: str,
+    hosts: HostPolicy | None = None,
+    limits: ClientLimits = ClientLimits(),
+) -> Starlette:
+    """The door's app. `hosts`: which Host headers it answers (default: a loopback server's);
+    `limits.streams`: the event streams open at once (one more is 503)."""
+    streams: set[object] = set()
 
     async def page(request: Request) -> Response:
         return FileResponse(SCREEN / "index.html", headers={"Cache-Control": "no-store"})
@@ -109,6 +145,16 @@ def make_app(executive: Executive, token: str, hosts: HostPolicy | None = None) 
         return JSONResponse(await executive.placed(*await _vectors(request)))
 
     async def events(request: Request) -> Response:
+        if len(streams) >= limits.streams:
+            return JSONResponse(
+                {
+                    "error": f"{limits.streams} event streams are open, the most this server "
+                    "serves: close one, or read GET /api/state"
+                },
+                status_code=503,
+                headers={"Retry-After": "10"},
+            )
+
         async def stream() -> AsyncIterator[str]:
             async for item in executive.subscribe(keepalive=KEEPALIVE):
                 if item is None:
@@ -117,11 +163,14 @@ def make_app(executive: Executive, token: str, hosts: HostPolicy | None = None) 
                 kind = item["event"]["event"] if item["event"] else "state"
                 yield f"event: {kind}\ndata: {json.dumps(item['state'], separators=(',', ':'))}\n\n"
 
-        return StreamingResponse(
-            stream(),
-            media_type="text/event-stream",
-            headers={"Cache-Control": "no-store", "X-Accel-Buffering": "no"},
+        counted = _Counted(
+            StreamingResponse(
+                stream(), media_type="text/event-stream", headers={"X-Accel-Buffering": "no"}
+            ),
+            streams,
         )
+        streams.add(counted)
+        return counted  # type: ignore[return-value]  # an ASGI app, as Starlette takes it
 
     routes = [
         Route("/", page),
@@ -137,7 +186,11 @@ def make_app(executive: Executive, token: str, hosts: HostPolicy | None = None) 
         Mount("/twin/static", StaticFiles(directory=TWIN), name="twin"),
     ]
     guard = Middleware(AccessGuard, token=token, hosts=hosts or HostPolicy("127.0.0.1"))
-    return Starlette(routes=routes, middleware=[guard], exception_handlers={CellError: _refused})
+    return Starlette(
+        routes=routes,
+        middleware=[guard],
+        exception_handlers={CellError: _refused, ClientDisconnect: _gone},
+    )
 
 
 def bind(host: str, port: int) -> socket.socket:
@@ -200,9 +253,10 @@ def make_server(
     sock: socket.socket,
     hosts: HostPolicy | None = None,
     tls: Tls | None = None,
+    limits: ClientLimits = ClientLimits(),
 ) -> Listening:
-    """A uvicorn server for the app (`serving` runs it). Signals stay with the caller (it
-    closes the log first)."""
+    """A uvicorn server for the app (`serving` runs it), its clients bounded by `limits`.
+    Signals stay with the caller (it closes the log first)."""
     import uvicorn
 
     class Server(uvicorn.Server):
@@ -220,7 +274,9 @@ def make_server(
 
     bound = sock.getsockname()[0]
     config = uvicorn.Config(
-        make_app(executive, token, hosts or HostPolicy(bound)),
+        make_app(executive, token, hosts or HostPolicy(bound), limits),
+        http=protocol(limits),
+        backlog=BACKLOG,
         log_level="warning",
         access_log=False,
         lifespan="off",
@@ -237,11 +293,13 @@ async def serving(
 ) -> AsyncIterator[Listening]:
     """Run `server` on `sock` as a task of `tasks`; inside, it listens; on the way out it is
     told to stop and given STOP_WAIT seconds to finish its requests."""
+    restore = quiet_accept_errors(asyncio.get_running_loop())
     serve = tasks.create_task(server.serve(sockets=[sock]))
     listening = tasks.create_task(server.listening.wait())
     await asyncio.wait({serve, listening}, return_when=asyncio.FIRST_COMPLETED)
     listening.cancel()
     if serve.done():
+        restore()
         raise UsageError(f"the HTTP server did not start: {serve.exception() or 'it ended'}")
     try:
         yield server
@@ -249,3 +307,4 @@ async def serving(
         server.should_exit = True
         await asyncio.wait({serve}, timeout=STOP_WAIT)
         serve.cancel()
+        restore()

@@ -3,6 +3,7 @@
 import asyncio
 import contextlib
 import json
+import logging
 import stat
 import time
 
@@ -384,62 +385,88 @@ async def _until(changes, path, value):
         await changes.arrived.wait()
 
 
+PASSWORD = "correct-horse-battery"  # at least 12 characters, as the secure door needs
+
+
+async def secure_client(
+    endpoint,
+    folder,
+    name="twin",
+    user=None,
+    password=None,
+    secure=True,
+    mode=ua.MessageSecurityMode.SignAndEncrypt,
+    server_certificate=None,
+):
+    """An asyncua client with a certificate of its own (`folder`/`name`-cert.der, made once)."""
+    from asyncua.crypto.security_policies import SecurityPolicyBasic256Sha256
+
+    client = Client(endpoint, timeout=30)  # a refusal must come at once, not as a timeout
+    client.application_uri = f"urn:bwplan:test-{name}"
+    if secure:
+        key, cert = await client_certificate(folder, name)
+        await client.set_security(
+            SecurityPolicyBasic256Sha256,
+            str(cert),
+            str(key),
+            mode=mode,
+            server_certificate=server_certificate,
+        )
+    if user:
+        client.set_user(user)
+        client.set_password(password)
+    return client
+
+
+async def attempt(endpoint, folder, **kwargs):
+    """Connect and read Status: its value, or the name of the error the connection met."""
+    client = await secure_client(endpoint, folder, **kwargs)
+    try:
+        await client.connect()
+    except Exception as err:  # asyncua raises its own or the OS's errors
+        return type(err).__name__
+    try:
+        ns = await client.get_namespace_index("urn:bwplan:cell")
+        return await client.get_node(ua.NodeId("Cell/Status", ns)).read_value()
+    finally:
+        await client.disconnect()
+
+
+async def client_certificate(folder, name):
+    """`name`'s key and certificate files, made once, for its application URI."""
+    from asyncua.crypto.cert_gen import setup_self_signed_certificate
+    from cryptography.x509.oid import ExtendedKeyUsageOID
+
+    key, cert = folder / f"{name}-key.pem", folder / f"{name}-cert.der"
+    await setup_self_signed_certificate(
+        key,
+        cert,
+        f"urn:bwplan:test-{name}",
+        "localhost",
+        [ExtendedKeyUsageOID.CLIENT_AUTH],
+        {"commonName": name},
+    )
+    return key, cert
+
+
+async def trusted_client_certificate(folder, trust, name="twin"):
+    """Make `name`'s certificate and put a copy in the trust folder, as a user would."""
+    import shutil
+
+    await client_certificate(folder, name)
+    trust.mkdir(mode=0o700, parents=True, exist_ok=True)
+    shutil.copy(folder / f"{name}-cert.der", trust / f"{name}.der")
+
+
 def test_security_off_loopback_needs_basic256sha256_and_a_user(tmp_path):
     """Secure mode, as a non-loopback address gets it, tried on loopback (tests bind nothing
     else)."""
-    from asyncua.crypto.cert_gen import setup_self_signed_certificate
-    from asyncua.crypto.security_policies import SecurityPolicyBasic256Sha256
-    from cryptography.x509.oid import ExtendedKeyUsageOID
-
     from blockworld.cell.doors.opcua import certificate_paths
-
-    async def client_for(
-        endpoint,
-        user=None,
-        password=None,
-        secure=True,
-        mode=ua.MessageSecurityMode.SignAndEncrypt,
-        server_certificate=None,
-    ):
-        client = Client(endpoint, timeout=30)  # a refusal must come at once, not as a timeout
-        client.application_uri = "urn:bwplan:test-twin"
-        if secure:
-            key, cert = tmp_path / "client-key.pem", tmp_path / "client-cert.der"
-            await setup_self_signed_certificate(
-                key,
-                cert,
-                client.application_uri,
-                "localhost",
-                [ExtendedKeyUsageOID.CLIENT_AUTH],
-                {"commonName": "twin"},
-            )
-            await client.set_security(
-                SecurityPolicyBasic256Sha256,
-                str(cert),
-                str(key),
-                mode=mode,
-                server_certificate=server_certificate,
-            )
-        if user:
-            client.set_user(user)
-            client.set_password(password)
-        return client
-
-    async def attempt(endpoint, **kwargs):
-        client = await client_for(endpoint, **kwargs)
-        try:
-            await client.connect()
-        except Exception as err:  # asyncua raises its own or the OS's errors
-            return type(err).__name__
-        try:
-            ns = await client.get_namespace_index("urn:bwplan:cell")
-            return await client.get_node(ua.NodeId("Cell/Status", ns)).read_value()
-        finally:
-            await client.disconnect()
 
     async def main():
         executive = make_executive(tmp_path)
-        security = Security("twin", "s3cret", tmp_path / "config")
+        security = Security("twin", PASSWORD, tmp_path / "config")
+        await trusted_client_certificate(tmp_path, tmp_path / "config" / "trusted")
         door = await TwinServer(executive, "127.0.0.1", 0, security).start()
         try:
             endpoints = await Client(door.endpoint, timeout=5).connect_and_get_server_endpoints()
@@ -452,19 +479,22 @@ def test_security_off_loopback_needs_basic256sha256_and_a_user(tmp_path):
                 for e in endpoints
             }
             results = {
-                "no security": await attempt(door.endpoint, secure=False),
-                "anonymous": await attempt(door.endpoint),
-                "wrong password": await attempt(door.endpoint, user="twin", password="guess"),
-                "right": await attempt(door.endpoint, user="twin", password="s3cret"),
+                "no security": await attempt(door.endpoint, tmp_path, secure=False),
+                "anonymous": await attempt(door.endpoint, tmp_path),
+                "wrong password": await attempt(
+                    door.endpoint, tmp_path, user="twin", password="guess-guess-guess"
+                ),
+                "right": await attempt(door.endpoint, tmp_path, user="twin", password=PASSWORD),
                 # the password would travel in clear: a None channel serves discovery only
                 "none channel, right user": await attempt(
-                    door.endpoint, secure=False, user="twin", password="s3cret"
+                    door.endpoint, tmp_path, secure=False, user="twin", password=PASSWORD
                 ),
                 # a client that knows the server's certificate asks for Sign without looking
                 "sign only": await attempt(
                     door.endpoint,
+                    tmp_path,
                     user="twin",
-                    password="s3cret",
+                    password=PASSWORD,
                     mode=ua.MessageSecurityMode.Sign,
                     server_certificate=str(door.certificate),
                 ),
@@ -486,6 +516,146 @@ def test_security_off_loopback_needs_basic256sha256_and_a_user(tmp_path):
     assert results["sign only"] == "BadSecurityModeRejected"
     assert modes == (0o600, 0o700)
     assert certificate == tmp_path / "config" / "server-cert.der" and certificate.is_file()
+
+
+def test_a_password_shorter_than_12_characters_is_refused():
+    from blockworld.cell.doors.opcua import check_address
+
+    with pytest.raises(UsageError, match="too short .5 characters, at least 12"):
+        check_address("0.0.0.0", 4840, "twin", "s3cre")
+    with pytest.raises(UsageError, match="too short"):
+        check_address("127.0.0.1", 4840, "twin", "eleven-char")  # secure on loopback too
+    assert check_address("0.0.0.0", 4840, "twin", "twelve-chars").password == "twelve-chars"
+    with pytest.raises(UsageError, match="--opcua-trust needs the secure door"):
+        check_address("127.0.0.1", 4840, None, None, trust="trusted")
+    assert check_address("127.0.0.1", 4840, None, None) is None  # anonymous on loopback
+
+
+def test_an_unknown_client_certificate_is_refused_and_the_first_one_can_be_learnt(tmp_path):
+    """Trust on first use stores the first client's certificate and says so; later unknown
+    ones are BadCertificateUntrusted, with the password right, in every later run too; and a
+    client cannot name a trusted certificate it does not hold."""
+    trust = tmp_path / "trusted"
+    said = []
+
+    async def serve_with(first_use, name):
+        run_folder = tmp_path / name
+        run_folder.mkdir()
+        executive = make_executive(run_folder)
+        security = Security("twin", PASSWORD, tmp_path / "config", trust, first_use)
+        door = await TwinServer(executive, "127.0.0.1", 0, security, said.append).start()
+        return executive, door
+
+    async def posing_as(endpoint, victim):
+        """A client whose channel has its own certificate and whose CreateSession names the
+        trusted `victim` certificate (public: anyone may copy it)."""
+        client = await secure_client(endpoint, tmp_path, "mallory", "twin", PASSWORD)
+        real = client.uaclient.create_session
+
+        async def create_session(params):
+            params.ClientCertificate = victim
+            return await real(params)
+
+        client.uaclient.create_session = create_session
+        try:
+            await client.connect()
+        except Exception as err:
+            return type(err).__name__
+        await client.disconnect()
+        return "running"
+
+    async def main():
+        results = {}
+        executive, door = await serve_with(True, "first run")
+        try:
+            for who in ("first", "other", "first again"):
+                name = "other" if who == "other" else "first"
+                results[who] = await attempt(
+                    door.endpoint, tmp_path, name=name, user="twin", password=PASSWORD
+                )
+        finally:
+            await door.close()
+            await executive.close()
+        # a later run, the same folder: it learns no other, even when asked to
+        executive, door = await serve_with(True, "later run")
+        try:
+            results["first, later"] = await attempt(
+                door.endpoint, tmp_path, name="first", user="twin", password=PASSWORD
+            )
+            results["other, later"] = await attempt(
+                door.endpoint, tmp_path, name="other", user="twin", password=PASSWORD
+            )
+            first = (tmp_path / "first-cert.der").read_bytes()
+            results["posing"] = await posing_as(door.endpoint, first)
+        finally:
+            await door.close()
+            await executive.close()
+        return results
+
+    results = run(main())
+    assert results == {
+        "first": "running",
+        "other": "BadCertificateUntrusted",
+        "first again": "running",
+        "first, later": "running",
+        "other, later": "BadCertificateUntrusted",
+        "posing": "BadCertificateUntrusted",
+    }
+    stored = list(trust.iterdir())
+    assert len(stored) == 1 and stored[0].read_bytes() == (tmp_path / "first-cert.der").read_bytes()
+    assert stat.S_IMODE(trust.stat().st_mode) == 0o700
+    learnt = [line for line in said if "trusted on first use" in line]
+    assert len(learnt) == 1 and "test-first" in learnt[0] and str(stored[0]) in learnt[0]
+    assert any(
+        "trusts 1 client certificate(s): --opcua-trust-on-first-use learns no other" in line
+        for line in said
+    )
+
+
+def test_failed_activations_are_limited_to_5_a_minute_per_address(tmp_path, caplog):
+    async def main():
+        executive = make_executive(tmp_path)
+        security = Security("twin", PASSWORD, tmp_path / "config")
+        await trusted_client_certificate(tmp_path, tmp_path / "config" / "trusted")
+        door = await TwinServer(executive, "127.0.0.1", 0, security).start()
+        try:
+            wrong = [
+                await attempt(door.endpoint, tmp_path, user="twin", password=f"guess-{k:07d}")
+                for k in range(5)
+            ]
+            # the sixth within the minute: refused unchecked, the right password too
+            locked = await attempt(door.endpoint, tmp_path, user="twin", password=PASSWORD)
+            return wrong, locked
+        finally:
+            await door.close()
+            await executive.close()
+
+    with caplog.at_level(logging.WARNING, logger="blockworld.cell.doors.opcua_access"):
+        wrong, locked = run(main())
+    assert wrong == ["BadUserAccessDenied"] * 5
+    assert locked == "BadUserAccessDenied"
+    lines = [r.getMessage() for r in caplog.records if r.name.endswith("opcua_access")]
+    assert len(lines) == 5 and all("\n" not in line and "127.0.0.1" in line for line in lines)
+    assert lines[:4] == ["OPC UA: failed activation for user 'twin' from 127.0.0.1"] * 4
+    assert "5 failed activations from 127.0.0.1 within 60 s" in lines[4]
+
+
+def test_attempts_forget_failures_older_than_the_window():
+    from blockworld.cell.doors.opcua_access import Attempts
+
+    now = [1000.0]
+    attempts = Attempts(limit=5, window=60.0, clock=lambda: now[0])
+    for _ in range(4):  # at 1000, 1010, 1020, 1030
+        assert attempts.locked("10.0.0.7") == 0.0
+        attempts.failed("10.0.0.7")
+        now[0] += 10.0
+    assert attempts.failed("10.0.0.7") == 5  # at 1040
+    assert attempts.locked("10.0.0.7") == 20.0 and attempts.locked("10.0.0.8") == 0.0
+    now[0] = 1059.0
+    assert attempts.locked("10.0.0.7") == pytest.approx(1.0)
+    now[0] = 1060.0  # the first failure leaves the window: one more try
+    assert attempts.locked("10.0.0.7") == 0.0
+    assert attempts.failed("10.0.0.7") == 5 and attempts.locked("10.0.0.7") == 10.0
 
 
 def test_bwplan_execute_opcua_is_driven_by_a_twin(tmp_path):
@@ -568,7 +738,7 @@ def test_bwplan_execute_opcua_on_an_address_not_of_this_machine_is_one_line(tmp_
             "--opcua-user",
             "u",
             "--opcua-password",
-            "p",
+            "a-password-of-24-letters",
             "--http",
             "127.0.0.1:0",
             "--exit-when-done",

@@ -140,7 +140,20 @@ def _http(value: str) -> tuple[str, int]:
 @click.option(
     "--opcua-password",
     envvar="BWPLAN_OPCUA_PASSWORD",
-    help="OPC UA password (or the environment variable BWPLAN_OPCUA_PASSWORD).",
+    help="OPC UA password, at least 12 characters (or the environment variable "
+    "BWPLAN_OPCUA_PASSWORD).",
+)
+@click.option(
+    "--opcua-trust",
+    type=click.Path(file_okay=False),
+    help="Folder of the client certificates the secure OPC UA door accepts (DER or PEM; "
+    "default: ~/.config/bwplan/opcua/trusted); any other is refused.",
+)
+@click.option(
+    "--opcua-trust-on-first-use",
+    is_flag=True,
+    help="With an empty trust folder: trust the first client certificate, store it there "
+    "and say so.",
 )
 @click.option(
     "--observe",
@@ -190,6 +203,8 @@ def execute(
     opcua: str | None,
     opcua_user: str | None,
     opcua_password: str | None,
+    opcua_trust: str | None,
+    opcua_trust_on_first_use: bool,
     observe: str | None,
     confirm: str | None,
     start_from: str | None,
@@ -273,7 +288,14 @@ def execute(
 
         twin_host, twin_port = _http(opcua)
         # refused here, before anything starts: a non-loopback address without security
-        security = check_address(twin_host, twin_port, opcua_user, opcua_password)
+        security = check_address(
+            twin_host,
+            twin_port,
+            opcua_user,
+            opcua_password,
+            opcua_trust,
+            opcua_trust_on_first_use,
+        )
         doors = (door(twin_host, twin_port, security, click.echo),)
     code = run_cell(options, lambda line: click.echo(line), warn, doors)
     raise SystemExit(code)

@@ -12,8 +12,10 @@ Writes are intercepted where asyncua's client writes enter the address space
 sees no change, and the writer gets the Bad code as the write's result.
 
 Security: a loopback address serves anonymous clients without security. Any other address
-needs a user name and password and serves only Basic256Sha256 with SignAndEncrypt, with a
-certificate made on first use in the user's config directory (`certificate_paths`).
+needs a user name and a password of at least 12 characters and serves only Basic256Sha256
+with SignAndEncrypt, with a certificate made on first use in the user's config directory
+(`certificate_paths`); a client's certificate must be in the trust folder and its failed
+activations are limited per address (`doors.opcua_access`).
 """
 
 from __future__ import annotations
@@ -30,17 +32,19 @@ from pathlib import Path
 from typing import TYPE_CHECKING
 
 from asyncua import Server, ua
-from asyncua.common.utils import Buffer
+from asyncua.common.utils import Buffer, ServiceError
 from asyncua.crypto.permission_rules import User, UserRole
 from asyncua.crypto.security_policies import SecurityPolicyNone
 from asyncua.server import binary_server_asyncio
 from asyncua.server.address_space import AttributeService
 from asyncua.server.uaprocessor import UaProcessor
 from asyncua.ua.ua_binary import nodeid_from_binary, struct_from_binary, uatcp_to_binary
+from cryptography import x509
 
 from ...errors import UsageError
 from ..run.errors import BadRequest, CellError, NotActive, NotPhysical, UnknownStep
 from .door import Door
+from .opcua_access import PEER, ClientTrust, OneUser, check_password, private_folder
 from .variables import BOOLEAN, DOUBLE, INT32, NAMESPACE, PATH, ROOT, STRING, Variable, variables
 
 if TYPE_CHECKING:
@@ -93,11 +97,14 @@ def is_loopback(host: str) -> bool:
 
 @dataclass(frozen=True)
 class Security:
-    """What a non-loopback address needs: one user and the directory of the certificate."""
+    """What a non-loopback address needs: one user, the folder of the server's certificate,
+    and the folder of the client certificates it trusts."""
 
     user: str
     password: str
     directory: Path | None = None  # default: the user's config directory
+    trust: Path | None = None  # default: `trusted/` in `directory`
+    first_use: bool = False  # an empty trust folder learns the first client certificate
 
 
 def config_directory() -> Path:
@@ -110,22 +117,8 @@ def certificate_paths(security: Security) -> tuple[Path, Path]:
     return directory / "server-key.pem", directory / "server-cert.der"
 
 
-class _OneUser:
-    """asyncua user manager: the one configured user, nobody else (no anonymous access)."""
-
-    def __init__(self, security: Security) -> None:
-        self.security = security
-
-    def get_user(
-        self,
-        iserver: object,
-        username: str | None = None,
-        password: str | None = None,
-        certificate: object = None,
-    ) -> User | None:
-        if username == self.security.user and password == self.security.password:
-            return User(role=UserRole.User, name=username)
-        return None
+def trust_folder(security: Security) -> Path:
+    return security.trust or (security.directory or config_directory()) / "trusted"
 
 
 # AttributeService.write's default user, the same as asyncua's.
@@ -164,10 +157,11 @@ DISCOVERY = (
     ua.NodeId(ua.ObjectIds.GetEndpointsRequest_Encoding_DefaultBinary),
     ua.NodeId(ua.ObjectIds.FindServersRequest_Encoding_DefaultBinary),
 )
+CREATE_SESSION = ua.NodeId(ua.ObjectIds.CreateSessionRequest_Encoding_DefaultBinary)
 
 
 class _SecureChannels(UaProcessor):  # type: ignore[misc]
-    """asyncua's per-connection processor, with two refusals it lacks (asyncua 2.1):
+    """asyncua's per-connection processor, with three refusals it lacks (asyncua 2.1):
 
     - a channel whose policy and mode the server does not offer (Sign when only
       SignAndEncrypt is) is answered at once with an Error message and closed, where
@@ -175,7 +169,12 @@ class _SecureChannels(UaProcessor):  # type: ignore[misc]
     - a SecurityPolicy None channel on a server that offers no None endpoint serves
       discovery (GetEndpoints, FindServers: how a client learns the secure endpoint) and
       nothing else, where asyncua would let it create and activate a session, the user
-      name token's password in clear.
+      name token's password in clear;
+    - a session on a secure channel whose own certificate the server's validator refuses,
+      where asyncua checks only the certificate the CreateSession request names (a client
+      can name a trusted one it does not hold).
+
+    It also tells the user manager whose message it is (`PEER`: asyncua passes no address).
     """
 
     def _offers(self, uri: str, mode: int | None = None) -> bool:
@@ -200,19 +199,32 @@ class _SecureChannels(UaProcessor):  # type: ignore[misc]
                 return
         super().open_secure_channel(algohdr, seqhdr, body)
 
+    def _refuse(self, seqhdr: ua.SequenceHeader, header: ua.RequestHeader, code: int) -> bool:
+        fault = ua.ServiceFault()
+        fault.ResponseHeader.ServiceResult = ua.StatusCode(code)
+        self.send_response(header.RequestHandle, seqhdr, fault)
+        return False  # and close the connection
+
     async def process_message(self, seqhdr: ua.SequenceHeader, body: Buffer) -> bool:
-        if self._connection.security_policy.URI == SecurityPolicyNone.URI and not self._offers(
-            SecurityPolicyNone.URI
-        ):
-            peek = body.copy()
-            if nodeid_from_binary(peek) not in DISCOVERY:
+        PEER.set(str(self.name[0]) if self.name else "")
+        policy = self._connection.security_policy
+        peek = body.copy()
+        typeid = nodeid_from_binary(peek)
+        if policy.URI == SecurityPolicyNone.URI and not self._offers(SecurityPolicyNone.URI):
+            if typeid not in DISCOVERY:
                 header = struct_from_binary(ua.RequestHeader, peek)
-                fault = ua.ServiceFault()
-                fault.ResponseHeader.ServiceResult = ua.StatusCode(
-                    ua.StatusCodes.BadSecurityPolicyRejected
+                return self._refuse(seqhdr, header, ua.StatusCodes.BadSecurityPolicyRejected)
+        validator = self.iserver.certificate_validator
+        if typeid == CREATE_SESSION and validator is not None and policy.peer_certificate:
+            header = struct_from_binary(ua.RequestHeader, peek)
+            params = struct_from_binary(ua.CreateSessionParameters, peek)
+            try:
+                await validator(
+                    x509.load_der_x509_certificate(policy.peer_certificate),
+                    params.ClientDescription,
                 )
-                self.send_response(header.RequestHandle, seqhdr, fault)
-                return False  # and close the connection
+            except ServiceError as err:
+                return self._refuse(seqhdr, header, err.code)
         handled: bool = await super().process_message(seqhdr, body)
         return handled
 
@@ -262,16 +274,28 @@ def _values(view: Snapshot) -> dict[str, object]:
     return values
 
 
-def check_address(host: str, port: int, user: str | None, password: str | None) -> Security | None:
-    """The security an address needs: None on loopback; else user and password, or UsageError."""
+def check_address(
+    host: str,
+    port: int,
+    user: str | None,
+    password: str | None,
+    trust: str | None = None,
+    first_use: bool = False,
+) -> Security | None:
+    """The security an address needs: None on loopback; else a user, a password of at least
+    MIN_PASSWORD characters and the trust folder; UsageError otherwise."""
     if user is None and password is None and is_loopback(host):
+        if trust is not None or first_use:
+            flag = "--opcua-trust" if trust is not None else "--opcua-trust-on-first-use"
+            raise UsageError(f"{flag} needs the secure door: give --opcua-user and the password")
         return None
     if not user or not password:
         raise UsageError(
             f"--opcua {host}:{port}: a non-loopback address needs security: give "
             "--opcua-user and --opcua-password (Basic256Sha256, SignAndEncrypt)"
         )
-    return Security(user, password)
+    check_password(password, f"--opcua {host}:{port}")
+    return Security(user, password, trust=Path(trust) if trust else None, first_use=first_use)
 
 
 def door(host: str, port: int, security: Security | None, say: Callable[[str], None]) -> Door:
@@ -280,7 +304,7 @@ def door(host: str, port: int, security: Security | None, say: Callable[[str], N
 
     @contextlib.asynccontextmanager
     async def opened(executive: Executive, tasks: asyncio.TaskGroup) -> AsyncIterator[TwinServer]:
-        twin = await TwinServer(executive, host, port, security).start(tasks)
+        twin = await TwinServer(executive, host, port, security, say).start(tasks)
         try:
             if twin.certificate is not None:
                 say(f"opc ua certificate: {twin.certificate}")
@@ -302,13 +326,16 @@ class TwinServer:
         host: str = "127.0.0.1",
         port: int = 4840,
         security: Security | None = None,
+        say: Callable[[str], None] = _log.warning,
     ) -> None:
+        """`say`: what the door tells the user (the trust folder, a certificate learnt)."""
         if not is_loopback(host) and security is None:
             raise UsageError(
                 f"--opcua {host}:{port}: a non-loopback address needs security: give "
                 "--opcua-user and --opcua-password (Basic256Sha256, SignAndEncrypt)"
             )
         self.executive, self.host, self.port, self.security = executive, host, port, security
+        self.say = say
         self.tree = variables(executive.world.blocks)
         self._kinds = {v.path: VARIANTS[v.type] for v in self.tree}
         self.server: Server | None = None
@@ -387,7 +414,9 @@ class TwinServer:
         self.certificate = cert
         server.set_security_policy([ua.SecurityPolicyType.Basic256Sha256_SignAndEncrypt])
         server.set_identity_tokens([ua.UserNameIdentityToken])
-        server.iserver.set_user_manager(_OneUser(security))
+        server.iserver.set_user_manager(OneUser(security.user, security.password))
+        trust = ClientTrust(trust_folder(security), security.first_use, self.say)
+        server.set_certificate_validator(await trust.load())
 
     async def _build(self, server: Server, ns: int) -> None:
         folders = {"": await server.nodes.objects.add_object(ua.NodeId(ROOT, ns), f"{ns}:{ROOT}")}
@@ -515,15 +544,6 @@ class TwinServer:
         if self.server is not None:
             await self.server.stop()
             self.server = None
-
-
-def private_folder(folder: Path) -> None:
-    """Make `folder` (and its parents) with mode 0700, or tighten it to 0700 when it is the
-    user's; UsageError when another user owns it."""
-    folder.mkdir(mode=0o700, parents=True, exist_ok=True)
-    if folder.stat().st_uid != os.getuid():
-        raise UsageError(f"{folder}: the OPC UA key folder belongs to another user")
-    folder.chmod(0o700)
 
 
 def _free_port(host: str) -> int:

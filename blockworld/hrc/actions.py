@@ -13,7 +13,7 @@ from ..errors import UsageError
 from ..task.ground import Task
 from ..task.plan import Plan
 from ..task.world import Move, State, World
-from .cellfile import AGENTS, CellFile
+from .cellfile import CellFile, is_operator
 
 PLACE, STACK = "place", "stack"
 
@@ -57,6 +57,12 @@ def ms(seconds: float) -> int:
     return round(seconds * 1000)
 
 
+def operator_actions(share: float, n: int) -> int:
+    """The fewest of `n` actions the operators must do under `min_operator_share` = share
+    (the share of n rounded to a thousandth, then up, so 0.5 of 3 is 2)."""
+    return -(-round(share * n * 1000) // 1000)
+
+
 @dataclass(frozen=True)
 class Assembly:
     """Everything an assigner needs: the task, the plan's actions and the cell."""
@@ -88,8 +94,8 @@ class Assembly:
         """Nominal milliseconds per action and agent."""
         return [
             {
-                name: ms(self.cell.agents[name].duration(a.kind, a.block, a.target))
-                for name in AGENTS
+                name: ms(agent.duration(a.kind, a.block, a.target))
+                for name, agent in self.cell.agents.items()
             }
             for a in self.actions
         ]
@@ -98,7 +104,7 @@ class Assembly:
     def expected(self) -> list[dict[str, float]]:
         """Expected milliseconds with drops and mistakes, per action and agent."""
         return [
-            {name: self.cell.agents[name].expected(d[name]) for name in AGENTS}
+            {name: agent.expected(d[name]) for name, agent in self.cell.agents.items()}
             for d in self.durations
         ]
 
@@ -128,16 +134,20 @@ class Assembly:
 
     def allowed(self, index: int) -> list[str]:
         """Agents that may do action `index` in the plan's order; error when none may."""
-        agents = [a for a in AGENTS if self.refusal(index, a) is None]
+        agents = [a for a in self.cell.agents if self.refusal(index, a) is None]
         if not agents:
             action = self.actions[index]
-            reasons = "; ".join(str(self.refusal(index, a)) for a in AGENTS)
+            reasons = "; ".join(str(self.refusal(index, a)) for a in self.cell.agents)
             raise UsageError(f"no agent can do step {action.step} {action.notation}: {reasons}")
         return agents
 
     @property
     def min_operator_actions(self) -> int:
-        return -(-round(self.cell.min_operator_share * self.n * 1000) // 1000)
+        return operator_actions(self.cell.min_operator_share, self.n)
+
+    def operator(self, agent: str) -> bool:
+        """Whether `agent` counts towards `min_operator_share`."""
+        return is_operator(self.cell.agents[agent])
 
     @property
     def has_reach_limits(self) -> bool:

@@ -21,11 +21,26 @@ class Allocation:
     starts. `bw.assign` times it on the cell and returns the public `Assignment`."""
 
     policy: str
-    human: tuple[bool, ...]  # H_i by plan step: True = operator, False = robot
+    human: tuple[bool, ...]  # H_i by plan step: True = an operator
     starts: tuple[int, ...] | None  # ms by plan step; None = one after another, plan order
     status: str = ""  # how good: "optimal", "greedy", ... ("" when by rule)
+    agents: tuple[str, ...] = ()  # the agent by plan step; () = "human" where H_i, else "robot"
+
+    @classmethod
+    def of(
+        cls,
+        policy: str,
+        assembly: Assembly,
+        agents: tuple[str, ...],
+        starts: tuple[int, ...] | None,
+        status: str = "",
+    ) -> Allocation:
+        """The allocation giving step i to agents[i] (any of the cell's agents)."""
+        return cls(policy, tuple(assembly.operator(a) for a in agents), starts, status, agents)
 
     def agent(self, index: int) -> str:
+        if self.agents:
+            return self.agents[index]
         return "human" if self.human[index] else "robot"
 
     def vector(self, assembly: Assembly) -> list[tuple[str, bool]]:
@@ -37,21 +52,20 @@ def _cannot(policy: str, message: str) -> UsageError:
     return UsageError(f"policy '{policy}' cannot honour the cell: {message}")
 
 
-def check_constraints(assembly: Assembly, policy: str, human: tuple[bool, ...]) -> None:
+def check_constraints(assembly: Assembly, policy: str, allocation: Allocation) -> None:
     """Raise when a sequential assignment breaks a cell constraint."""
-    for i, is_human in enumerate(human):
-        agent = "human" if is_human else "robot"
-        reason = assembly.refusal(i, agent)
+    for i in range(assembly.n):
+        reason = assembly.refusal(i, allocation.agent(i))
         if reason:
             action = assembly.actions[i]
             raise _cannot(policy, f"step {action.step} {action.notation}: {reason}")
-    need = assembly.min_operator_actions
-    if sum(human) < need:
+    need, given = assembly.min_operator_actions, sum(allocation.human)
+    if given < need:
         raise _cannot(
             policy,
             f"the operator must do at least {need} of the {assembly.n} actions "
             f"(min_operator_share {assembly.cell.min_operator_share:g}), "
-            f"this policy gives {sum(human)}",
+            f"this policy gives {given}",
         )
 
 
@@ -66,8 +80,9 @@ class RulePolicy:
 
     def assign(self, assembly: Assembly) -> Allocation:
         human = tuple(self.rule(a, i) for i, a in enumerate(assembly.actions))
-        check_constraints(assembly, self.name, human)
-        return Allocation(self.name, human, None)
+        allocation = Allocation(self.name, human, None)
+        check_constraints(assembly, self.name, allocation)
+        return allocation
 
 
 @dataclass(frozen=True)
@@ -75,7 +90,8 @@ class Fastest:
     """Least sequential total time with the plan's order: each action to its quicker agent.
 
     Exact: the total is a sum over actions, so the choices are independent; a minimum
-    operator share moves the actions whose switch costs least (ties: plan order).
+    operator share moves to an operator the actions whose switch costs least (ties: plan
+    order).
     """
 
     name: str = "fastest"
@@ -83,22 +99,23 @@ class Fastest:
     parallel: bool = False
 
     def assign(self, assembly: Assembly) -> Allocation:
-        human = []
-        for i in range(assembly.n):
-            agents = assembly.allowed(i)
-            human.append(min(agents, key=lambda a: (assembly.durations[i][a], a)) == "human")
-        need = assembly.min_operator_actions - sum(human)
+        times = assembly.durations
+        chosen = [
+            min(assembly.allowed(i), key=lambda a: (times[i][a], a)) for i in range(assembly.n)
+        ]
+        need = assembly.min_operator_actions - sum(assembly.operator(a) for a in chosen)
         if need > 0:
-            switchable = [
-                i for i in range(assembly.n) if not human[i] and "human" in assembly.allowed(i)
-            ]
-            switchable.sort(
-                key=lambda i: (assembly.durations[i]["human"] - assembly.durations[i]["robot"], i)
-            )
-            for i in switchable[:need]:
-                human[i] = True
-        check_constraints(assembly, self.name, tuple(human))
-        return Allocation(self.name, tuple(human), None, "optimal")
+            switches = []
+            for i, agent in enumerate(chosen):
+                operators = [a for a in assembly.allowed(i) if assembly.operator(a)]
+                if not assembly.operator(agent) and operators:
+                    best = min(operators, key=lambda a: (times[i][a], a))
+                    switches.append((times[i][best] - times[i][agent], i, best))
+            for _, i, best in sorted(switches)[:need]:
+                chosen[i] = best
+        allocation = Allocation.of(self.name, assembly, tuple(chosen), None, "optimal")
+        check_constraints(assembly, self.name, allocation)
+        return allocation
 
 
 @dataclass(frozen=True)
@@ -114,7 +131,7 @@ class Makespan:
             schedule = optimise(assembly)
         except UsageError as err:
             raise _cannot(self.name, str(err)) from None
-        return Allocation(self.name, schedule.human, schedule.starts, schedule.status)
+        return Allocation.of(self.name, assembly, schedule.agents, schedule.starts, schedule.status)
 
 
 TRIAL1 = RulePolicy(

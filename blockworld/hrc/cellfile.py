@@ -99,7 +99,7 @@ class Agent:
 
     @property
     def label(self) -> str:
-        return LABELS[self.name]
+        return label(self.name)
 
     def duration(self, kind: str, block: str, target: str) -> float:
         """Nominal seconds to move `block` onto `target` (a place when kind is place)."""
@@ -118,6 +118,17 @@ class Agent:
             + self.mistake_probability * self.mistake_penalty
         )
         return (seconds + penalty) / (1.0 - fail)
+
+
+def label(name: str) -> str:
+    """How instructions and charts name an agent: "Operator", "Robot", else its name."""
+    return LABELS.get(name, name.capitalize())
+
+
+def is_operator(agent: Agent) -> bool:
+    """Whether the agent is a human operator, the one `min_operator_share` counts. A cell
+    names its operator `human` today; this is the one place that knows it."""
+    return agent.name == "human"
 
 
 @dataclass(frozen=True)

@@ -3,13 +3,14 @@
 from __future__ import annotations
 
 import io
+from collections.abc import Sequence
 from pathlib import Path
 
 from ..errors import UsageError
 from ..storage.files import write_atomic
 from ..task.colours import fill
 from ..task.world import World
-from .cellfile import AGENTS, LABELS
+from .cellfile import AGENTS, label
 from .timeline import Timeline
 
 FORMATS = {".png": "png", ".svg": "svg"}
@@ -19,8 +20,15 @@ def _fill(world: World, block: str) -> str:
     return fill(world.colours[world.blocks.index(block)])
 
 
-def draw(timeline: Timeline, world: World, path: str | Path, title: str) -> None:
-    """Write the chart to `path`; the suffix (.png or .svg) picks the format."""
+def draw(
+    timeline: Timeline,
+    world: World,
+    path: str | Path,
+    title: str,
+    agents: Sequence[str] = AGENTS,
+) -> None:
+    """Write the chart to `path`, a lane per agent of `agents` (top to bottom); the suffix
+    (.png or .svg) picks the format."""
     fmt = FORMATS.get(Path(path).suffix.lower())
     if fmt is None:
         raise UsageError(f"--gantt {path}: the file must end in .png or .svg")
@@ -30,11 +38,11 @@ def draw(timeline: Timeline, world: World, path: str | Path, title: str) -> None
     from matplotlib import pyplot as plt
     from matplotlib.patches import Patch
 
-    lanes = {agent: row for row, agent in enumerate(reversed(AGENTS))}
+    lanes = {agent: row for row, agent in enumerate(reversed(agents))}
     end = max(timeline.makespan, 1) / 1000
     width_in = max(7.0, min(16.0, 2.5 + 0.9 * len(timeline.entries)))
     inches_per_second = (width_in - 2.2) / (end * 1.02)
-    figure, axes = plt.subplots(figsize=(width_in, 3.0))
+    figure, axes = plt.subplots(figsize=(width_in, 2.0 + 0.5 * len(lanes)))
     for number, entry in enumerate(timeline.entries, 1):
         start, width = entry.start / 1000, (entry.end - entry.start) / 1000
         row = lanes[entry.agent]
@@ -50,7 +58,7 @@ def draw(timeline: Timeline, world: World, path: str | Path, title: str) -> None
         )
         move = f"{entry.action.block}\u2192{entry.action.target}"
         # the move under the step number when the bar is wide enough (about 0.075 in a letter)
-        label = (
+        text = (
             f"{number}\n{move}"
             if width * inches_per_second > 0.075 * len(move) + 0.06
             else str(number)
@@ -58,7 +66,7 @@ def draw(timeline: Timeline, world: World, path: str | Path, title: str) -> None
         axes.text(
             start + width / 2,
             row,
-            label,
+            text,
             ha="center",
             va="center",
             fontsize=7,
@@ -70,7 +78,7 @@ def draw(timeline: Timeline, world: World, path: str | Path, title: str) -> None
                 "alpha": 0.85,
             },
         )
-    axes.set_yticks(list(lanes.values()), [LABELS[a] for a in lanes])
+    axes.set_yticks(list(lanes.values()), [label(a) for a in lanes])
     axes.set_ylim(-0.6, len(lanes) - 0.4)
     axes.set_xlim(0, end * 1.02)
     axes.set_xlabel("time (s)")

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 from ..task.world import World
 from .actions import PLACE, AssemblyAction
-from .cellfile import LABELS
+from .cellfile import label
 
 
 def block_phrase(world: World, block: str) -> str:
@@ -20,7 +20,7 @@ def block_phrase(world: World, block: str) -> str:
 
 
 def instruction(world: World, action: AssemblyAction, agent: str) -> str:
-    who = LABELS[agent]
+    who = label(agent)
     moved = block_phrase(world, action.block)
     if action.kind == PLACE:
         return f"{who}, move {moved} to place {world.places.index(action.target) + 1}"

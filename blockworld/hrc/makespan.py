@@ -21,6 +21,10 @@ action touches do not depend on the order. `one_agent_per_tower` needs no constr
 moves on one tower at once would share its top location, which the resources already forbid
 (the timeline checks it all the same).
 
+Agents: any number (the cell's `agents`); each move goes to exactly one agent allowed to do
+it, each agent's moves do not overlap, and the operators do at least `min_operator_share` of
+the moves.
+
 Solver: OR-Tools CP-SAT, one worker (reproducible), optimal makespan first, then the least
 total work at that makespan. It proves optimality quickly for plans up to a few dozen moves;
 when the time limit stops it first, the best schedule found is used and reported as not
@@ -36,7 +40,6 @@ from typing import Any
 
 from ..errors import UsageError
 from .actions import Assembly
-from .cellfile import AGENTS
 
 TIME_LIMIT = 10.0  # seconds per CP-SAT solve
 
@@ -45,7 +48,7 @@ TIME_LIMIT = 10.0  # seconds per CP-SAT solve
 class MakespanSolution:
     """CP-SAT's (or the greedy fallback's) answer: agents and start times by plan index."""
 
-    human: tuple[bool, ...]  # by plan index
+    agents: tuple[str, ...]  # by plan index
     starts: tuple[int, ...]  # milliseconds, by plan index
     status: str  # "optimal", "feasible (time limit)", "greedy"
 
@@ -90,49 +93,51 @@ def _frozen_towers(assembly: Assembly) -> list[tuple[int, int]]:
 
 
 def _choices(assembly: Assembly) -> list[list[str]]:
+    """The agents allowed to do each move; the explanation when no agent may."""
     result = []
     for i in range(assembly.n):
-        agents = [a for a in AGENTS if assembly.refusal(i, a) is None]
+        agents = [a for a in assembly.cell.agents if assembly.refusal(i, a) is None]
         if not agents:
             assembly.allowed(i)  # raises the explanation
         result.append(agents)
     return result
 
 
+def _check_share(assembly: Assembly, choices: list[list[str]]) -> None:
+    possible = sum(any(assembly.operator(a) for a in c) for c in choices)
+    if assembly.min_operator_actions > possible:
+        raise UsageError(
+            f"the cell asks the operator to do at least {assembly.min_operator_actions} "
+            f"of the {assembly.n} actions (min_operator_share "
+            f"{assembly.cell.min_operator_share:g}), but the operator may do fewer"
+        )
+
+
 def greedy(assembly: Assembly) -> MakespanSolution:
     """Plan order; each move to the allowed agent that ends it first; starts as early as
     possible."""
-    visits, own, chains = _structure(assembly)
     choices = _choices(assembly)
+    _check_share(assembly, choices)
     touches = [set(a.move) for a in assembly.actions]
     need = assembly.min_operator_actions
-    if need > sum("human" in c for c in choices):
-        raise _share_error(assembly)
-    free_at = {a: 0 for a in AGENTS}
+    free_at = dict.fromkeys(assembly.cell.agents, 0)
     ends: list[int] = []
-    human, starts = [], []
+    agents, starts = [], []
     for i in range(assembly.n):
         ready = max([ends[j] for j in range(i) if touches[i] & touches[j]], default=0)
         options = choices[i]
-        left_human = sum("human" in c for c in choices[i:])
-        if need > 0 and "human" in options and left_human <= need:
-            options = ["human"]
+        operators = [a for a in options if assembly.operator(a)]
+        left = sum(any(assembly.operator(a) for a in c) for c in choices[i:])
+        if need > 0 and operators and left <= need:
+            options = operators
         agent = min(options, key=lambda a: (max(ready, free_at[a]) + assembly.durations[i][a], a))
         start = max(ready, free_at[agent])
         free_at[agent] = start + assembly.durations[i][agent]
         ends.append(free_at[agent])
-        human.append(agent == "human")
+        agents.append(agent)
         starts.append(start)
-        need -= agent == "human"
-    return MakespanSolution(tuple(human), tuple(starts), "greedy")
-
-
-def _share_error(assembly: Assembly) -> UsageError:
-    return UsageError(
-        f"the cell asks the operator to do at least {assembly.min_operator_actions} "
-        f"of the {assembly.n} actions (min_operator_share "
-        f"{assembly.cell.min_operator_share:g}), but the operator may do fewer"
-    )
+        need -= assembly.operator(agent)
+    return MakespanSolution(tuple(agents), tuple(starts), "greedy")
 
 
 def optimise(assembly: Assembly, time_limit: float = TIME_LIMIT) -> MakespanSolution:
@@ -143,77 +148,86 @@ def optimise(assembly: Assembly, time_limit: float = TIME_LIMIT) -> MakespanSolu
     n, durations = assembly.n, assembly.durations
     if n == 0:
         return MakespanSolution((), (), "optimal")
-    horizon = sum(max(d.values()) for d in durations)
-    model = cp_model.CpModel()
-    is_human = [model.NewBoolVar(f"h{i}") for i in range(n)]
-    start = [model.NewIntVar(0, horizon, f"s{i}") for i in range(n)]
-    end = [model.NewIntVar(0, horizon, f"e{i}") for i in range(n)]
     choices = _choices(assembly)
-    if assembly.min_operator_actions > sum("human" in c for c in choices):
-        raise _share_error(assembly)
+    horizon = sum(max(d[a] for a in c) for d, c in zip(durations, choices, strict=True))
+    model = cp_model.CpModel()
+    start = [model.new_int_var(0, horizon, f"s{i}") for i in range(n)]
+    end = [model.new_int_var(0, horizon, f"e{i}") for i in range(n)]
+    does: list[dict[str, Any]] = []  # does[i][agent]: the agent does move i
     span: list[Any] = []
-    lanes: dict[str, list[Any]] = {a: [] for a in AGENTS}
+    lanes: dict[str, list[Any]] = {a: [] for a in assembly.cell.agents}
     for i, choice in enumerate(choices):
-        d_h, d_r = durations[i]["human"], durations[i]["robot"]
-        size = model.NewIntVarFromDomain(cp_model.Domain.FromValues(sorted({d_h, d_r})), f"d{i}")
-        model.Add(size == d_r + (d_h - d_r) * is_human[i])
-        span.append(model.NewIntervalVar(start[i], size, end[i], f"move{i}"))
-        if len(choice) == 1:
-            model.Add(is_human[i] == (choice[0] == "human"))
-        for agent, present in (("human", is_human[i]), ("robot", is_human[i].Not())):
+        does.append({a: model.new_bool_var(f"{a}{i}") for a in choice})
+        model.add_exactly_one(does[i].values())
+        times = sorted({durations[i][a] for a in choice})
+        size = model.new_int_var_from_domain(cp_model.Domain.from_values(times), f"d{i}")
+        model.add(size == sum(durations[i][a] * does[i][a] for a in choice))
+        span.append(model.new_interval_var(start[i], size, end[i], f"move{i}"))
+        for agent, present in does[i].items():
             lanes[agent].append(
-                model.NewOptionalFixedSizeIntervalVar(
+                model.new_optional_fixed_size_interval_var(
                     start[i], durations[i][agent], present, f"{agent}{i}"
                 )
             )
     for lane in lanes.values():
-        model.AddNoOverlap(lane)
+        model.add_no_overlap(lane)
     visits, own, chains = _structure(assembly)
     for moves in chains.values():
         for before, after in itertools.pairwise(moves):
-            model.Add(start[after] >= end[before])
+            model.add(start[after] >= end[before])
     for loc, stays in visits.items():
         intervals = [span[i] for i in own[loc]]
         for arrive, leave in stays:
             begin = 0 if arrive is None else start[arrive]
             finish = horizon if leave is None else end[leave]
-            length = model.NewIntVar(0, horizon, f"stay{loc}_{arrive}_{leave}")
+            length = model.new_int_var(0, horizon, f"stay{loc}_{arrive}_{leave}")
             intervals.append(
-                model.NewIntervalVar(begin, length, finish, f"visit{loc}_{arrive}_{leave}")
+                model.new_interval_var(begin, length, finish, f"visit{loc}_{arrive}_{leave}")
             )
         if len(intervals) > 1:
-            model.AddNoOverlap(intervals)
+            model.add_no_overlap(intervals)
     if assembly.has_reach_limits:
         for before, after in _frozen_towers(assembly):
-            model.Add(start[after] >= end[before])
+            model.add(start[after] >= end[before])
+    _check_share(assembly, choices)
     if assembly.min_operator_actions:
-        model.Add(sum(is_human) >= assembly.min_operator_actions)
-    makespan = model.NewIntVar(0, horizon, "makespan")
-    model.AddMaxEquality(makespan, end)
-    for i in range(n):
-        model.AddHint(start[i], start_hint.starts[i])
-        model.AddHint(is_human[i], start_hint.human[i])
+        model.add(
+            sum(v for d in does for a, v in d.items() if assembly.operator(a))
+            >= assembly.min_operator_actions
+        )
+    makespan = model.new_int_var(0, horizon, "makespan")
+    model.add_max_equality(makespan, end)
+
+    def hint(starts: list[int], agents: list[str]) -> None:
+        model.clear_hints()
+        for i in range(n):
+            model.add_hint(start[i], starts[i])
+            for agent, present in does[i].items():
+                model.add_hint(present, agent == agents[i])
+
+    hint(list(start_hint.starts), list(start_hint.agents))
     solver = cp_model.CpSolver()
     solver.parameters.num_workers = 1
     solver.parameters.max_time_in_seconds = time_limit
-    model.Minimize(makespan)
-    status = solver.Solve(model)
+    model.minimize(makespan)
+    status = solver.solve(model)
     if status not in (cp_model.OPTIMAL, cp_model.FEASIBLE):
         return start_hint
     proven = status == cp_model.OPTIMAL
+
+    def chosen() -> list[str]:
+        return [next(a for a, v in d.items() if solver.value(v)) for d in does]
+
     if proven:  # second pass: the least total work among the optimal schedules
-        best = solver.Value(makespan)
-        model.ClearHints()
-        for i in range(n):
-            model.AddHint(start[i], solver.Value(start[i]))
-            model.AddHint(is_human[i], solver.Value(is_human[i]))
-        model.Add(makespan <= best)
-        model.Minimize(sum(end[i] - start[i] for i in range(n)))
-        again = solver.Solve(model)
+        best = solver.value(makespan)
+        hint([solver.value(s) for s in start], chosen())
+        model.add(makespan <= best)
+        model.minimize(sum(end[i] - start[i] for i in range(n)))
+        again = solver.solve(model)
         if again not in (cp_model.OPTIMAL, cp_model.FEASIBLE):
             raise AssertionError("CP-SAT lost the schedule it had just found")
     return MakespanSolution(
-        tuple(bool(solver.Value(h)) for h in is_human),
-        tuple(solver.Value(s) for s in start),
+        tuple(chosen()),
+        tuple(solver.value(s) for s in start),
         "optimal" if proven else "feasible (time limit)",
     )

@@ -47,7 +47,9 @@ def _how(outcome: PolicyRun) -> str:
     if outcome.assignment.starts is None:
         return "one action after another"
     status = outcome.assignment.status
-    return "operator and robot in parallel" + (f", {status}" if status else "")
+    agents = list(outcome.assembly.cell.agents)
+    team = "operator and robot" if agents == ["human", "robot"] else f"{len(agents)} agents"
+    return f"{team} in parallel" + (f", {status}" if status else "")
 
 
 def text_lines(outcome: PolicyRun) -> list[str]:
@@ -98,35 +100,39 @@ def compare_policies(
                 raise
             rows.append({"policy": name, "error": str(missing).removeprefix(f"policy '{name}' ")})
             continue
-        timeline = outcome.timeline
-        share = sum(outcome.assignment.human) / max(outcome.assembly.n, 1)
-        rows.append(
-            {
-                "policy": name,
-                "total_seconds": timeline.total / 1000,
-                "makespan_seconds": timeline.makespan / 1000,
-                "operator_share": round(share, 3),
-                "expected_total_seconds": round(timeline.expected_total) / 1000,
-                "expected_makespan_seconds": round(timeline.expected_makespan) / 1000,
-                "schedule": outcome.assignment.status or "by rule",
-            }
-        )
+        rows.append(policy_row(name, outcome))
     return rows
 
 
+def policy_row(name: str, outcome: PolicyRun) -> dict[str, Any]:
+    """The comparison's row of an assigned plan."""
+    timeline = outcome.timeline
+    share = sum(outcome.assignment.human) / max(outcome.assembly.n, 1)
+    return {
+        "policy": name,
+        "total_seconds": timeline.total / 1000,
+        "makespan_seconds": timeline.makespan / 1000,
+        "operator_share": round(share, 3),
+        "expected_total_seconds": round(timeline.expected_total) / 1000,
+        "expected_makespan_seconds": round(timeline.expected_makespan) / 1000,
+        "schedule": outcome.assignment.status or "by rule",
+    }
+
+
 def compare_lines(rows: list[dict[str, Any]], cell: CellFile) -> list[str]:
+    w = max([10] + [len(row["policy"]) for row in rows])
     lines = [
         f"cell {cell.source}; seconds; expected = with drops and mistakes",
-        f"  {'policy':<10} {'total':>7} {'makespan':>9} {'operator':>9} {'expected':>9}"
+        f"  {'policy':<{w}} {'total':>7} {'makespan':>9} {'operator':>9} {'expected':>9}"
         f" {'expected':>9}  schedule",
-        f"  {'':<10} {'':>7} {'':>9} {'share':>9} {'total':>9} {'makespan':>9}",
+        f"  {'':<{w}} {'':>7} {'':>9} {'share':>9} {'total':>9} {'makespan':>9}",
     ]
     for row in rows:
         if "error" in row:
-            lines.append(f"  {row['policy']:<10} cannot: {row['error']}")
+            lines.append(f"  {row['policy']:<{w}} cannot: {row['error']}")
             continue
         lines.append(
-            f"  {row['policy']:<10} {seconds(row['total_seconds'] * 1000):>7}"
+            f"  {row['policy']:<{w}} {seconds(row['total_seconds'] * 1000):>7}"
             f" {seconds(row['makespan_seconds'] * 1000):>9} {row['operator_share']:>9.0%}"
             f" {row['expected_total_seconds']:>9.1f} {row['expected_makespan_seconds']:>9.1f}"
             f"  {row['schedule']}"
@@ -148,7 +154,18 @@ def assign_plan(
     """run_policy, then the Gantt chart when a file is asked for."""
     outcome = run_policy(task, plan, policy, cell)
     if gantt:
-        from .gantt import draw
-
-        draw(outcome.timeline, task.vectors()[0], gantt, gantt_title(task, outcome))
+        draw_gantt(task, outcome, gantt)
     return outcome
+
+
+def draw_gantt(task: Task, outcome: PolicyRun, path: str) -> None:
+    """The outcome's timeline as a chart, a lane per agent of its cell."""
+    from .gantt import draw
+
+    draw(
+        outcome.timeline,
+        task.vectors()[0],
+        path,
+        gantt_title(task, outcome),
+        list(outcome.assembly.cell.agents),
+    )

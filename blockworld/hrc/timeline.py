@@ -135,7 +135,7 @@ def execute(assembly: Assembly, assignment: Allocation) -> Timeline:
             )
         )
     violations += _overlaps(assembly, entries, touches)
-    if sum(agent == "human" for agent in agents) < assembly.min_operator_actions:
+    if sum(assembly.operator(agent) for agent in agents) < assembly.min_operator_actions:
         violations.append(f"the operator does fewer than {assembly.min_operator_actions} actions")
     verdict = validate_task(
         assembly.task, Plan(tuple(assembly.plan.steps[e.index] for e in entries))

@@ -20,7 +20,16 @@ function, so importing one never hides a function.
 
 TYPE_CHECKING = False  # typing.TYPE_CHECKING without importing typing (type checkers read it)
 if TYPE_CHECKING:
-    from .api import assign, compare, list_heuristics, list_planners, load, solve, validate
+    from .api import (
+        assign,
+        compare,
+        list_heuristics,
+        list_planners,
+        load,
+        plan_for_makespan,
+        solve,
+        validate,
+    )
     from .errors import (
         BwplanError,
         InputError,
@@ -38,6 +47,7 @@ if TYPE_CHECKING:
         Comparison,
         ComparisonRow,
         HeuristicInfo,
+        MakespanPlan,
         PlannerInfo,
         Result,
         Status,
@@ -49,7 +59,16 @@ if TYPE_CHECKING:
 # public name -> the module that defines it (imported on first use)
 _HOMES = {
     **dict.fromkeys(
-        ("load", "solve", "validate", "compare", "assign", "list_planners", "list_heuristics"),
+        (
+            "load",
+            "solve",
+            "validate",
+            "compare",
+            "assign",
+            "plan_for_makespan",
+            "list_planners",
+            "list_heuristics",
+        ),
         "api",
     ),
     **dict.fromkeys(
@@ -60,6 +79,7 @@ _HOMES = {
             "ComparisonRow",
             "Assignment",
             "AssignedStep",
+            "MakespanPlan",
             "PlannerInfo",
             "HeuristicInfo",
         ),
@@ -91,6 +111,7 @@ __all__ = [
     "validate",
     "compare",
     "assign",
+    "plan_for_makespan",
     "list_planners",
     "list_heuristics",
     "Task",
@@ -103,6 +124,7 @@ __all__ = [
     "ComparisonRow",
     "Assignment",
     "AssignedStep",
+    "MakespanPlan",
     "PlannerInfo",
     "HeuristicInfo",
     "BwplanError",

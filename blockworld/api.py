@@ -32,6 +32,7 @@ from .results import (
     Comparison,
     ComparisonRow,
     HeuristicInfo,
+    MakespanPlan,
     PlannerInfo,
     Result,
     Status,
@@ -43,8 +44,20 @@ from .task.plan import Plan, Validation, check_steps, read_plan, validate_task
 
 if TYPE_CHECKING:
     from .hrc.cellfile import CellFile
+    from .hrc.report import PolicyRun
 
-__all__ = ["load", "solve", "validate", "compare", "assign", "list_planners", "list_heuristics"]
+__all__ = [
+    "load",
+    "solve",
+    "validate",
+    "compare",
+    "assign",
+    "plan_for_makespan",
+    "list_planners",
+    "list_heuristics",
+]
+
+MAKESPAN_TIMEOUT = 10.0  # seconds: plan_for_makespan's default limit
 
 PathLike = str | os.PathLike[str]
 
@@ -284,23 +297,36 @@ def assign(
     Raises `UsageError` for an unknown policy, one that cannot honour the cell, an invalid
     plan or a problem outside the blockworld domain; `InputError` for a bad cell file.
     """
-    from .hrc.cellfile import CellFile, default_cell_file, read_cell_file
-    from .hrc.instructions import instruction
-    from .hrc.report import assign_plan, text_lines
+    from .hrc.report import assign_plan
 
     verdict = validate_task(task, plan)
     if not verdict.valid:
         raise UsageError(f"cannot assign an invalid plan: {verdict.message}")
-    if not isinstance(cell, CellFile):
-        cell = default_cell_file() if cell is None else read_cell_file(os.fspath(cell))
+    cell = _cell(cell)
     outcome = assign_plan(task, plan, policy, cell, None if gantt is None else os.fspath(gantt))
+    return _assignment(outcome)
+
+
+def _cell(cell: PathLike | CellFile | None) -> CellFile:
+    from .hrc.cellfile import CellFile, default_cell_file, read_cell_file
+
+    if isinstance(cell, CellFile):
+        return cell
+    return default_cell_file() if cell is None else read_cell_file(os.fspath(cell))
+
+
+def _assignment(outcome: PolicyRun) -> Assignment:
+    """The public Assignment of an assigned and checked plan."""
+    from .hrc.instructions import instruction
+    from .hrc.report import text_lines
+
     work, timeline, chosen = outcome.assembly, outcome.timeline, outcome.assignment
     steps = tuple(
         AssignedStep(
             number,
             entry.action.step,
             entry.action.notation,
-            cast(Any, entry.agent),
+            entry.agent,
             cast(Any, entry.action.kind),
             instruction(work.world, entry.action, entry.agent),
             entry.start / 1000,
@@ -321,6 +347,74 @@ def assign(
         round(timeline.expected_makespan) / 1000,
         "\n".join(text_lines(outcome)),
         tuple(chosen.vector(work)),
+    )
+
+
+def plan_for_makespan(
+    task: Task,
+    cell: PathLike | CellFile | None = None,
+    *,
+    timeout: float | None = MAKESPAN_TIMEOUT,
+    planner: str = DEFAULT_PLANNER,
+    heuristic: str | None = None,
+    gantt: PathLike | None = None,
+) -> MakespanPlan:
+    """Choose the plan *and* its schedule that end soonest for the cell's agents: not only
+    the fewest moves, but whichever plan lets the agents finish first, under the cell's
+    durations and constraints (needs the `hrc` extra).
+
+    The answer comes with a proven lower bound on the makespan of every plan and schedule
+    that honours the cell; `proven_optimal` when the makespan reaches it. `timeout`
+    (seconds, default 10; None: until proven) bounds the whole call; when it stops the
+    search, the best plan found so far is returned with its bound. `planner` and
+    `heuristic` make the fewest-moves plan it is compared with (`fewest_moves`, scheduled by
+    the `makespan` policy), also the first plan the search must beat. `gantt` draws the
+    chosen schedule to a .png or .svg file (needs the `plot` extra).
+
+    >>> import blockworld as bw
+    >>> task = bw.load("problems/larger.pddl")
+    >>> best = bw.plan_for_makespan(task)
+    >>> best.makespan_seconds, best.proven_optimal, best.length
+    (21.2, True, 8)
+    >>> best.fewest_moves.makespan_seconds
+    21.2
+
+    Raises `UsageError` when no plan honours the cell, or for an unknown planner or
+    heuristic; `InputError` for a bad cell file.
+    """
+    import time
+
+    from .hrc.objective import choice_lines, choose
+    from .hrc.report import draw_gantt
+
+    _positive("timeout", timeout)
+    cell = _cell(cell)
+    began = time.monotonic()
+    fewest = solve(task, planner, heuristic, timeout=timeout)
+    if fewest.status == "unsolvable":
+        text = "no plan: the goal cannot be reached from the initial state"
+        return MakespanPlan("unsolvable", None, None, None, False, None, None, 0.0, 0, "", text)
+    left = None if timeout is None else max(0.0, timeout - (time.monotonic() - began))
+    choice = choose(task, cell, fewest.plan, left)
+    reason = choice.stopped or choice.unscheduled
+    text = "\n".join(choice_lines(choice))
+    seconds = time.monotonic() - began
+    reference = None if choice.fewest is None else _assignment(choice.fewest)
+    chosen = choice.run
+    if chosen is not None and gantt is not None:
+        draw_gantt(task, chosen, os.fspath(gantt))
+    return MakespanPlan(
+        "timeout" if chosen is None else "solved",
+        None if chosen is None else chosen.assembly.plan,
+        None if chosen is None else _assignment(chosen),
+        choice.lower_bound / 1000,
+        choice.proven,
+        fewest.plan,
+        reference,
+        seconds,
+        choice.expanded,
+        reason,
+        text,
     )
 
 

@@ -1,8 +1,9 @@
 """Every result type of the public layer, defined once (read them through `blockworld`).
 
 `bw.solve` returns a `Result`, `bw.compare` a `Comparison` of `ComparisonRow`s, `bw.assign`
-an `Assignment` of `AssignedStep`s, `bw.list_planners` and `bw.list_heuristics` lists of
-`PlannerInfo` and `HeuristicInfo`. The command line prints these same values (its `--json`
+an `Assignment` of `AssignedStep`s, `bw.plan_for_makespan` a `MakespanPlan` (two
+`Assignment`s), `bw.list_planners` and `bw.list_heuristics` lists of `PlannerInfo` and
+`HeuristicInfo`. The command line prints these same values (its `--json`
 objects are their `as_json()`), the cell executive and the pytest plugin read them, and
 users' code gets them: there is no second copy below. All are frozen: a result is a value.
 
@@ -19,6 +20,11 @@ from .task.plan import Plan
 
 Status = Literal["solved", "unsolvable", "timeout", "limit"]
 """How a search ended: a plan found, the problem proven unsolvable, or a limit reached."""
+
+
+def _plan_json(plan: Plan | None) -> list[list[str]]:
+    """A plan as argument lists, as `--json` prints it ([] without one)."""
+    return [list(step.args) for step in plan.steps] if plan else []
 
 
 @dataclass(frozen=True)
@@ -60,7 +66,7 @@ class Result:
             "status": self.status,
             "planner": self.planner,
             "heuristic": self.heuristic,
-            "plan": [list(step.args) for step in self.plan.steps] if self.plan else [],
+            "plan": _plan_json(self.plan),
             "length": self.length,
             "expanded": self.expanded,
             "generated": self.generated,
@@ -181,7 +187,9 @@ class AssignedStep:
     """Position of the move in the plan, from 1 (`makespan` may reorder moves)."""
     action: str
     """The move in the paper's notation, `MOVE(b3,b2,p2)`."""
-    agent: Literal["human", "robot"]
+    agent: str
+    """The cell's name for the agent: `human` (the operator), `robot`, or another agent of
+    the cell."""
     kind: Literal["place", "stack"]
     """`place`: onto a place; `stack`: onto a block."""
     instruction: str
@@ -236,6 +244,82 @@ class Assignment:
             "expected_total_seconds": self.expected_total_seconds,
             "expected_makespan_seconds": self.expected_makespan_seconds,
         }
+
+    def __str__(self) -> str:
+        return self.text
+
+
+@dataclass(frozen=True)
+class MakespanPlan:
+    """What `plan_for_makespan` returns: the plan and schedule that end soonest for the
+    cell, a proven lower bound on every plan's makespan, and the fewest-moves plan scheduled
+    by the `makespan` policy beside them."""
+
+    status: Status
+    """`solved` (then `plan` and `assignment` are set), `unsolvable`, or `timeout` (no plan
+    found in time)."""
+    plan: Plan | None
+    assignment: Assignment | None
+    """Who makes each move of `plan`, and when (policy `objective makespan`)."""
+    lower_bound_seconds: float | None
+    """Proven: no plan with any schedule that honours the cell ends sooner."""
+    proven_optimal: bool
+    """The makespan is the lower bound: no plan and schedule ends sooner."""
+    fewest_plan: Plan | None
+    """The fewest-moves plan of the planner asked (None when it found none)."""
+    fewest_moves: Assignment | None
+    """`fewest_plan` scheduled by the `makespan` policy (None when it cannot be)."""
+    seconds: float
+    """The whole choice: the fewest-moves plan, its schedule and the search."""
+    expanded: int
+    """Timed states the search expanded."""
+    reason: str = ""
+    """What stopped the search short of a proof (`time limit`), or why `fewest_moves` is
+    None."""
+    text: str = field(default="", repr=False)
+    """The report `bwplan run --objective makespan` prints."""
+
+    @property
+    def length(self) -> int | None:
+        """The number of moves of `plan`, None without one."""
+        return None if self.plan is None else self.plan.cost
+
+    @property
+    def makespan_seconds(self) -> float | None:
+        """When the last move of `plan` ends, as scheduled."""
+        return None if self.assignment is None else self.assignment.makespan_seconds
+
+    def as_json(self) -> dict[str, Any]:
+        """The fields `bwplan run --objective makespan --json` prints: the plan, the proof,
+        the assignment's fields, and `fewest_moves` to compare."""
+        found: dict[str, Any] = {
+            "objective": "makespan",
+            "status": self.status,
+            "plan": _plan_json(self.plan),
+            "length": self.length,
+            "lower_bound_seconds": self.lower_bound_seconds,
+            "proven_optimal": self.proven_optimal,
+            "seconds": round(self.seconds, 6),
+            "expanded": self.expanded,
+        }
+        if self.reason:
+            found["reason"] = self.reason
+        if self.assignment is not None:
+            found.update(self.assignment.as_json())
+        found["makespan_seconds"] = self.makespan_seconds
+        fewest = self.fewest_moves
+        found["fewest_moves"] = (
+            None
+            if self.fewest_plan is None
+            else {
+                "plan": _plan_json(self.fewest_plan),
+                "length": self.fewest_plan.cost,
+                "makespan_seconds": None if fewest is None else fewest.makespan_seconds,
+                "total_seconds": None if fewest is None else fewest.total_seconds,
+                "schedule": None if fewest is None else fewest.schedule,
+            }
+        )
+        return found
 
     def __str__(self) -> str:
         return self.text

@@ -302,7 +302,18 @@ def test_cli_compare_and_errors(write, tmp_path):
     assert out.returncode == 0, out.stderr
     lines = {line.split()[0]: line.split() for line in out.stdout.splitlines()[3:]}
     assert lines["trial1"][1:4] == ["27.0", "27.0", "50%"] and lines["trial2"][1] == "39.0"
-    assert list(lines) == ["trial1", "trial2", "human", "robot", "alternate", "fastest", "makespan"]
+    assert list(lines) == [
+        "trial1",
+        "trial2",
+        "human",
+        "robot",
+        "alternate",
+        "fastest",
+        "makespan",
+        "objective",  # the row of the plan chosen for time: "objective makespan"
+    ]
+    assert lines["objective"][1:5] == ["makespan", "12.4", "12.4", "0%"]
+    assert lines["objective"][-3:] == ["optimal,", "4", "moves"]
     bad = write("bad.toml", "[human]\nplace = 1\nstack = 'slow'\n[robot]\nplace = 1\nstack = 1\n")
     out = run_cli("run", PROBLEMS / "experiment.pddl", "--assign", "trial1", "--cell", bad)
     assert out.returncode == 3 and "Traceback" not in out.stderr

@@ -10,7 +10,7 @@ import click
 
 from ..errors import ExitCode
 from . import planning
-from .group import EXIT_CODES, STATUS_EXIT, echo_warnings, load_cell_file, main
+from .group import EXIT_CODES, STATUS_EXIT, FiniteRange, echo_warnings, load_cell_file, main
 
 if TYPE_CHECKING:
     from ..task.ground import Task  # annotations only: the CLI starts without the task model
@@ -44,7 +44,18 @@ if TYPE_CHECKING:
 @click.option(
     "--gantt",
     type=click.Path(dir_okay=False),
-    help="With --policy: draw the timeline to FILE.png|svg.",
+    help="With --policy or --objective makespan: draw the timeline to FILE.png|svg.",
+)
+@planning.objective_option(
+    "moves: assign the fewest-moves plan (or --plan). makespan: choose the plan too, the "
+    "one the cell's agents finish soonest, with a proven lower bound, beside the fewest-moves "
+    "plan scheduled by the makespan policy (the comparison has it as a row)."
+)
+@click.option(
+    "--timeout",
+    type=FiniteRange(min=0, min_open=True),
+    help="For the plan chosen for time (--objective makespan, and its row of the comparison): "
+    "stop after SECONDS with the best plan so far and its bound (default 10).",
 )
 def assign_command(
     problem: str,
@@ -55,6 +66,8 @@ def assign_command(
     cell_path: str | None,
     as_json: bool,
     gantt: str | None,
+    objective: str,
+    timeout: float | None,
     planner: str,
     heuristic: str,
 ) -> None:
@@ -68,24 +81,40 @@ def assign_command(
       bwplan assign problems/experiment.pddl --policy makespan --cell cells/constrained.toml
       bwplan run problems/experiment.pddl --plan-file sas_plan
       bwplan assign problems/experiment.pddl --plan sas_plan --policy trial2
+      bwplan assign problems/larger.pddl --objective makespan --timeout 5
     """
-    from ..api import assign, load
+    from ..api import MAKESPAN_TIMEOUT, assign, load, plan_for_makespan
+    from ..hrc.objective import objective_row
     from ..hrc.report import compare_lines, compare_policies
 
+    for_time = objective == "makespan"
     if compare and policy:
         raise click.UsageError("give either --policy NAME or --compare, not both")
-    if gantt and not policy:
-        raise click.UsageError("--gantt needs --policy NAME")
+    if for_time and (policy or compare or plan_path):
+        raise click.UsageError(
+            "--objective makespan chooses the plan and its assignment itself; "
+            "it cannot be combined with --policy, --compare or --plan"
+        )
+    if gantt and not (policy or for_time):
+        raise click.UsageError("--gantt needs --policy NAME or --objective makespan")
     if gantt:
         from ..storage.files import check_writable
 
         check_writable(gantt)
+    limit = MAKESPAN_TIMEOUT if timeout is None else timeout
     task = load(problem, domain_path)
     echo_warnings(task.warnings)
     cell = load_cell_file(cell_path)
+    if for_time:
+        best = plan_for_makespan(
+            task, cell, timeout=limit, planner=planner, heuristic=heuristic, gantt=gantt
+        )
+        click.echo(json.dumps(best.as_json()) if as_json else best.text)
+        sys.exit(STATUS_EXIT[best.status])
     plan = _given_plan(task, plan_path) if plan_path else _planned(task, planner, heuristic)
     if not policy:
         rows = compare_policies(task, plan, cell)
+        rows.append(objective_row(task, plan, cell, limit))
         click.echo(
             json.dumps({"cell": cell.source, "length": plan.cost, "policies": rows})
             if as_json

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 import sys
+from collections.abc import Callable
 from pathlib import Path
 from typing import TYPE_CHECKING
 
@@ -29,6 +30,17 @@ if TYPE_CHECKING:  # annotations only: `bwplan --help` starts without the task m
     from ..search import Limits
     from ..task.ground import Task
     from ..tree import TreeRecorder
+
+
+def objective_option(help: str) -> Callable[[Callable[..., None]], Callable[..., None]]:
+    """--objective moves|makespan, with the command's own help."""
+    return click.option(
+        "--objective",
+        type=click.Choice(["moves", "makespan"]),
+        default="moves",
+        show_default=True,
+        help=help,
+    )
 
 
 @main.command(short_help="Plan for PROBLEM and print the plan.", epilog=EXIT_CODES)
@@ -132,6 +144,12 @@ if TYPE_CHECKING:  # annotations only: `bwplan --help` starts without the task m
 @click.option(
     "--gantt", type=click.Path(dir_okay=False), help="Draw the timeline to FILE.png or FILE.svg."
 )
+@objective_option(
+    "moves: the fewest moves. makespan: the plan and schedule the cell's agents finish "
+    "soonest (--cell's durations and constraints), with a proven lower bound, beside the "
+    "fewest-moves plan scheduled by the makespan policy; --timeout (default 10) bounds the "
+    "whole choice, --planner and --heuristic make the fewest-moves plan."
+)
 def run(
     problem: str,
     domain_path: str | None,
@@ -154,6 +172,7 @@ def run(
     policy: str | None,
     cell_path: str | None,
     gantt: str | None,
+    objective: str,
 ) -> None:
     """Plan for PROBLEM and print the plan.
 
@@ -167,6 +186,7 @@ def run(
       bwplan run problems/paper-example.pddl --tree tree.html
       bwplan run problems/experiment.pddl --assign trial1 --gantt trial1.png
       bwplan run problems/larger.pddl --anytime --timeout 5
+      bwplan run problems/experiment.pddl --objective makespan --cell cells/constrained.toml
     """
     from ..search import Limits
     from ..storage.files import check_writable, write_atomic
@@ -174,6 +194,34 @@ def run(
 
     for output in filter(None, (plan_file, tree_file, gantt)):
         check_writable(output)  # before the search, whose result would be lost
+    if objective == "makespan":
+        given = {
+            "--assign": policy,
+            "--tree": tree_file,
+            "--table": show_table,
+            "--weight": weight,
+            "--max-expansions": max_expansions,
+            "--max-memory": max_memory,
+        }
+        clash = [name for name, value in given.items() if value]
+        if clash:
+            raise UsageError(
+                f"--objective makespan chooses the plan and its assignment itself; it cannot be "
+                f"combined with {', '.join(clash)}"
+            )
+        _run_for_time(
+            problem,
+            domain_path,
+            "anytime" if anytime else planner,
+            heuristic,
+            timeout,
+            strict,
+            cell_path,
+            gantt,
+            plan_file,
+            as_json,
+        )
+        return
     if show_table and as_json:
         raise UsageError("--table prints text; it cannot be combined with --json")
     if anytime:
@@ -230,6 +278,46 @@ def run(
             nl=False,
         )
     sys.exit(STATUS_EXIT[result.status])
+
+
+def _run_for_time(
+    problem: str,
+    domain_path: str | None,
+    planner: str,
+    heuristic: str,
+    timeout: float | None,
+    strict: bool,
+    cell_path: str | None,
+    gantt: str | None,
+    plan_file: str | None,
+    as_json: bool,
+) -> None:
+    """`run --objective makespan`: the plan and schedule that end soonest, and the proof."""
+    from ..api import MAKESPAN_TIMEOUT, load, plan_for_makespan
+    from ..storage.files import write_atomic
+
+    task = load(problem, domain_path, strict=strict)
+    echo_warnings(task.warnings)
+    cell = load_cell_file(cell_path)
+    best = plan_for_makespan(
+        task,
+        cell,
+        timeout=MAKESPAN_TIMEOUT if timeout is None else timeout,
+        planner=planner,
+        heuristic=heuristic,
+        gantt=gantt,
+    )
+    if plan_file and best.plan is not None:
+        write_atomic(plan_file, best.plan.to_sas())
+    if as_json:
+        payload = best.as_json()
+        if task.world is not None:
+            payload.update(states_json(task))
+        click.echo(json.dumps(payload))
+    else:
+        _print_states(task)
+        click.echo(best.text)
+    sys.exit(STATUS_EXIT[best.status])
 
 
 def _tree_title(problem: str, result: Result) -> str:
@@ -332,7 +420,7 @@ tree.params.extend(
 )
 
 
-def _print_run(task: Task, result: Result) -> None:
+def _print_states(task: Task) -> None:
     if task.world is not None:
         states = states_json(task)
         click.echo(
@@ -344,6 +432,10 @@ def _print_run(task: Task, result: Result) -> None:
             f"P = {vector_text(states['goal']['P'])}"
             + ("   (* = left open)" if None in states["goal"]["B"] + states["goal"]["P"] else "")
         )
+
+
+def _print_run(task: Task, result: Result) -> None:
+    _print_states(task)
     heuristic = f", heuristic {result.heuristic}" if result.heuristic else ""
     if result.plan is not None:
         click.echo(f"plan ({result.length} moves, planner {result.planner}{heuristic}):")

@@ -205,7 +205,10 @@ class _Search:
     ) -> None:
         crew = self.crew
         node = (tau, state, running, last, moves, operators, parent, step)
-        if not running and self.goal.satisfied_by(self.world, state):
+        known = self.bound.configuration(state)
+        if known is None:
+            return
+        if not running and not known.moves:  # every block in position: the goal holds
             if operators >= crew.need(moves):
                 if tau < self.best:
                     self.best, self.best_node = tau, len(self.nodes)
@@ -258,8 +261,7 @@ class _Search:
             stored = self.seen[state] = []
         stored.append((tau, held, ends, caps, last < 0, moves, operators, index))
         self.generated += 1
-        known = self.bound.configuration(state)
-        heapq.heappush(self.open, (f, known.moves if known else 0, -tau, index))
+        heapq.heappush(self.open, (f, known.moves, -tau, index))
 
     def expand(self, index: int) -> None:
         tau, state, running, last, moves, operators, _, _ = self.nodes[index]

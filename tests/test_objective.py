@@ -10,6 +10,7 @@ from conftest import PROBLEMS, run_cli
 
 import blockworld as bw
 from blockworld.bench.generate import generate
+from blockworld.cell.robots.base import RobotOptions
 from blockworld.hrc.actions import base
 from blockworld.hrc.bounds import MakespanBound
 from blockworld.hrc.cellfile import CellFile, default_cell_file, parse_cell_file
@@ -352,3 +353,87 @@ def test_cli_assign_with_the_objective_and_its_row(write):
     out = run_cli("run", PROBLEMS / "larger.pddl", "--objective", "makespan", "--assign", "fastest")
     assert out.returncode == 2 and out.stderr.count("\n") == 1
     assert "cannot be combined with --assign" in out.stderr
+
+
+# ---------------------------------------------------------------- the cell's executive
+
+
+def _execute_in_process(tmp_path, task, cell, objective):
+    """A simulated run of `task` by the executive (sim robot and operator), to its end."""
+    import asyncio
+
+    from blockworld.cell.executive import Executive, Settings
+    from blockworld.cell.log import EventLog
+    from blockworld.cell.planning import schedule_for
+    from blockworld.registry.entries import ROBOTS
+
+    settings = Settings("p.pddl", "-", operator="sim", speed=500.0, objective=objective)
+    robot = ROBOTS.get("sim").create(RobotOptions(speed=500.0, drop_probability=0.0))
+    log = tmp_path / f"{objective}.jsonl"
+    executive = Executive(task, cell, settings, robot, EventLog(log))
+    executive.begin(schedule_for(task, "astar", "deadlocks", "trial1", cell, 1, None, objective))
+
+    async def run():
+        status = await executive.run()
+        await executive.close()
+        return status
+
+    return executive, asyncio.run(asyncio.wait_for(run(), 60)), log
+
+
+def test_the_executive_runs_the_plan_chosen_for_time(write, tmp_path):
+    """4 blocks on 4 places, seed 3: the plan chosen for time has two moves more than the
+    fewest and ends 2 s sooner; the executive runs it, with its agents and start times, and
+    a resumed log rebuilds the same schedule."""
+    from blockworld.cell.log import read_events
+    from blockworld.cell.schedule import rebuild_schedule
+
+    task = random_task(write, 4, 4, 3)
+    chosen = choose(task, SPLIT, bw.solve(task).plan, None).run
+    executive, status, log = _execute_in_process(tmp_path, task, SPLIT, "makespan")
+    assert status == "completed" and task.goal.satisfied_by(executive.world, executive.state)
+    schedule = executive.schedule
+    assert schedule.assignment.policy == OBJECTIVE and schedule.makespan == 23.5
+    assert schedule.assembly.plan == chosen.assembly.plan
+    assert [s.agent for s in schedule.steps] == [e.agent for e in chosen.timeline.entries]
+    events = read_events(log)[0]
+    started = events[0]
+    assert started["objective"] == "makespan" and started["planned"] == 23.5
+    done = [e for e in events if e["event"] == "done"]
+    assert len(done) == chosen.assembly.n == 8
+    again = rebuild_schedule(task, started["schedule"], SPLIT, 1)
+    assert [(s.agent, s.planned_start) for s in again.steps] == [
+        (s.agent, s.planned_start) for s in schedule.steps
+    ]
+    # the default objective runs the fewest-moves plan, assigned by the policy
+    executive, status, log = _execute_in_process(tmp_path, task, SPLIT, "moves")
+    assert status == "completed" and executive.schedule.assembly.n == 6
+    assert read_events(log)[0][0]["objective"] == "moves"
+
+
+@pytest.mark.slow
+def test_cli_execute_with_the_makespan_objective(write, tmp_path):
+    cell = write(
+        "split.toml", "[human]\nplace = 4.0\nstack = 5.5\n[robot]\nplace = 3.0\nstack = 6.5\n"
+    )
+    problem = write("r4.pddl", generate(4, 4, 3))
+    log = tmp_path / "run.jsonl"
+    args = ["execute", problem, "--cell", cell, "--operator", "sim", "--speed", "200"]
+    args += ["--exit-when-done", "--http", "127.0.0.1:0", "--log", log]
+    out = run_cli(*args, "--objective", "makespan", cwd=tmp_path, timeout=120)
+    assert out.returncode == 0, out.stderr
+    assert "chosen for the cell's time (objective makespan)" in out.stdout
+    assert "planned makespan 23.5 s" in out.stdout and "completed" in out.stdout
+    out = run_cli(
+        *args[:-1], tmp_path / "other.jsonl", "--objective", "makespan", "--policy", "human"
+    )
+    assert out.returncode == 2 and out.stderr.count("\n") == 1
+    assert (
+        "cannot be combined with --policy" in out.stderr and not (tmp_path / "other.jsonl").exists()
+    )
+
+
+@pytest.mark.parametrize("command", ["run", "assign", "execute"])
+def test_help_names_the_objective(command):
+    out = run_cli(command, "--help", timeout=60)
+    assert out.returncode == 0 and "--objective [moves|makespan]" in out.stdout

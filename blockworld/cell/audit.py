@@ -34,6 +34,7 @@ FIELDS: dict[str, dict[str, str]] = {
         "planner": TEXT,
         "heuristic": TEXT,
         "policy": TEXT,
+        "objective": TEXT,
         "cell": TEXT,
         "robot": TEXT,
         "operator": TEXT,
@@ -106,7 +107,8 @@ def check_fields(event: Any) -> None:
     kind = event.get("event")
     if kind not in FIELDS:
         raise LogDamage(f"unknown event {kind!r}" if isinstance(kind, str) else "no event kind")
-    optional = {"resumed": {"downtime", "overrides"}}.get(kind, set())
+    # "objective" is left out by logs of runs for the fewest moves written before it existed
+    optional = {"resumed": {"downtime", "overrides"}, "started": {"objective"}}.get(kind, set())
     for name, wanted in {**COMMON, **FIELDS[kind]}.items():
         if name not in event:
             if name in optional:

@@ -65,6 +65,7 @@ class Settings:
     seed: int | None = None
     observe: str | None = None  # "camera:SOURCE": an observer watches the cell
     confirm: str | None = None  # "camera": a Done press counts when the camera sees it
+    objective: str = "moves"  # "makespan": the plan and its schedule chosen for the cell's time
 
 
 def sha256_of(path: str) -> str:
@@ -301,6 +302,7 @@ class Executive:
             seed=s.seed,
             observe=s.observe,
             confirm=s.confirm,
+            objective=s.objective,
             blocks=list(self.world.blocks),
             places=list(self.world.places),
             B=b,
@@ -532,7 +534,7 @@ class Executive:
         task = task_from(self.task, self.state)
         try:
             fresh = await asyncio.to_thread(
-                replan, task, s.planner, s.heuristic, s.policy, self.cell, version + 1
+                replan, task, s.planner, s.heuristic, s.policy, self.cell, version + 1, s.objective
             )
         except Unreachable as err:
             self._commit("stopped", status="failed", reason=str(err))

@@ -47,8 +47,18 @@ EXIT = {
 }
 # what --resume takes from the log; the ones --override may change (the rest change the
 # meaning of the log itself: another domain, other durations)
-RESUMED = ("domain", "cell", "planner", "heuristic", "policy", "robot", "speed", "seed")
-OVERRIDABLE = ("planner", "heuristic", "policy", "robot", "speed", "seed")
+RESUMED = (
+    "domain",
+    "cell",
+    "planner",
+    "heuristic",
+    "policy",
+    "objective",
+    "robot",
+    "speed",
+    "seed",
+)
+OVERRIDABLE = ("planner", "heuristic", "policy", "objective", "robot", "speed", "seed")
 
 
 @dataclass(frozen=True)
@@ -80,6 +90,7 @@ class Options:
     tls: Tls | None = None
     override: bool = False  # --resume with other settings than the log's, logged
     given: frozenset[str] = field(default_factory=frozenset)  # options set on the command line
+    objective: str = "moves"  # "makespan": the plan and schedule that end soonest
 
 
 def default_log(problem: str) -> str:
@@ -107,6 +118,7 @@ def _settings(options: Options) -> Settings:
         options.seed,
         options.observe,
         options.confirm,
+        options.objective,
     )
 
 
@@ -122,7 +134,7 @@ def _resumed_settings(
             f"text from {options.problem})",
             log,
         )
-    values = {k: started[k] for k in RESUMED}
+    values = {k: started.get(k, "moves") if k == "objective" else started[k] for k in RESUMED}
     values["cell"] = None if values["cell"] == "<default cell>" else values["cell"]
     for event in events:
         if event["event"] == "resumed":
@@ -240,7 +252,15 @@ def prepare_watched(
             f"{len(executive.schedule.steps)} steps done, status {executive.status}"
         )
         return executive, feed
-    first = schedule_for(task, settings.planner, settings.heuristic, settings.policy, cell, 1)
+    first = schedule_for(
+        task,
+        settings.planner,
+        settings.heuristic,
+        settings.policy,
+        cell,
+        1,
+        objective=settings.objective,
+    )
     log_path = options.log or default_log(options.problem)
     executive = Executive(task, cell, settings, robot, EventLog(log_path))
     executive.begin(first)
@@ -249,9 +269,14 @@ def prepare_watched(
 
 def plan_lines(executive: Executive) -> list[str]:
     schedule = executive.schedule
+    how = (
+        "chosen for the cell's time (objective makespan)"
+        if executive.settings.objective == "makespan"
+        else f"policy {schedule.assignment.policy}"
+    )
     lines = [
         f"plan version {schedule.version} ({len(schedule.steps)} moves, planner "
-        f"{executive.settings.planner}), policy {schedule.assignment.policy}:"
+        f"{executive.settings.planner}), {how}:"
     ]
     for step in schedule.steps:
         after = f" after {','.join(map(str, step.waits_for))}" if step.waits_for else ""

@@ -16,7 +16,7 @@ from ..hrc.actions import Assembly, AssemblyAction, assembly, base
 from ..hrc.assign import Allocation
 from ..hrc.cellfile import CellFile
 from ..hrc.instructions import instruction
-from ..hrc.report import run_policy
+from ..hrc.report import PolicyRun, run_policy
 from ..hrc.timeline import Timeline, execute
 from ..pddl.model import PlanStep
 from ..task.ground import Task
@@ -105,6 +105,7 @@ class Schedule:
             "human": list(self.assignment.human),
             "starts": None if self.assignment.starts is None else list(self.assignment.starts),
             "policy": self.assignment.policy,
+            "agents": list(self.assignment.agents),
             "schedule": self.assignment.status,
             "makespan": self.makespan,
             "steps": [
@@ -143,7 +144,11 @@ def _steps(outcome_assembly: Assembly, assignment: Allocation, timeline: Timelin
 
 def plan_schedule(task: Task, plan: Plan, policy: str, cell: CellFile, version: int) -> Schedule:
     """Assign a fresh plan with the policy (its timeline checked) and make the steps."""
-    outcome = run_policy(task, plan, policy, cell)
+    return schedule_of(run_policy(task, plan, policy, cell), version)
+
+
+def schedule_of(outcome: PolicyRun, version: int) -> Schedule:
+    """The steps of an assigned plan whose timeline has been checked."""
     return Schedule(
         version,
         outcome.assembly,
@@ -163,6 +168,7 @@ def rebuild_schedule(task: Task, record: dict[str, Any], cell: CellFile, version
         tuple(record["human"]),
         None if starts is None else tuple(starts),
         record.get("schedule", ""),
+        tuple(record.get("agents", ())),
     )
     timeline = execute(work, assignment).check()
     return Schedule(version, work, assignment, timeline, _steps(work, assignment, timeline))

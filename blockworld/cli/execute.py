@@ -9,6 +9,7 @@ import click
 
 from ..registry.entries import DEFAULT_HEURISTIC
 from .group import EXIT_CODES, FiniteRange, main
+from .planning import objective_option
 
 EXECUTE_EXITS = """\b
 Exit codes:
@@ -35,6 +36,11 @@ def _http(value: str) -> tuple[str, int]:
     default="trial1",
     show_default=True,
     help="Assignment policy (trial1, trial2, human, robot, alternate, fastest, makespan).",
+)
+@objective_option(
+    "moves: run the fewest-moves plan (--planner), assigned by --policy. makespan: run the "
+    "plan and schedule the cell's agents finish soonest (the fewest-moves plan is the one to "
+    "beat; at most 10 s to choose, also for a new plan after a deviation); --policy is not used."
 )
 @click.option(
     "--cell",
@@ -169,6 +175,7 @@ def execute(
     problem: str,
     domain_path: str | None,
     policy: str,
+    objective: str,
     cell_path: str | None,
     planner: str,
     heuristic: str,
@@ -206,6 +213,7 @@ def execute(
     Examples:
       bwplan execute problems/experiment.pddl --operator sim --speed 100 --exit-when-done --log run.jsonl
       bwplan execute problems/experiment.pddl --policy makespan --http 127.0.0.1:0  # serves until Ctrl-C
+      bwplan execute problems/larger.pddl --objective makespan --operator sim --speed 100 --exit-when-done --log fast.jsonl --http 127.0.0.1:0
       bwplan execute problems/experiment.pddl --operator twin --http 127.0.0.1:0  # serves until Ctrl-C
       bwplan execute problems/experiment.pddl --log run.jsonl --resume
       bwplan execute problems/experiment.pddl --opcua 127.0.0.1:0 --http 127.0.0.1:0  # serves until Ctrl-C
@@ -234,12 +242,18 @@ def execute(
         )
     if (tls_cert is None) != (tls_key is None):
         raise UsageError("--tls-cert and --tls-key go together")
+    names = ("domain", "cell", "planner", "heuristic", "policy", "objective", "robot", "speed")
     given = frozenset(
         name
-        for name in ("domain", "cell", "planner", "heuristic", "policy", "robot", "speed", "seed")
+        for name in (*names, "seed")
         if ctx.get_parameter_source({"domain": "domain_path", "cell": "cell_path"}.get(name, name))
         == click.core.ParameterSource.COMMANDLINE
     )
+    if objective == "makespan" and "policy" in given:
+        raise UsageError(
+            "--objective makespan chooses the plan and its assignment itself; "
+            "it cannot be combined with --policy"
+        )
     options = Options(
         problem,
         domain_path,
@@ -265,6 +279,7 @@ def execute(
         tls=Tls(tls_cert, tls_key) if tls_cert and tls_key else None,
         override=override,
         given=given,
+        objective=objective,
     )
     doors: tuple[Door, ...] = ()
     if opcua:

@@ -281,6 +281,25 @@ def test_plan_for_makespan_in_the_api():
     assert "proven optimal" in str(best)
 
 
+def test_the_report_puts_the_fewest_moves_beside_the_choice(write):
+    """Moves and seconds side by side, in the text and in the JSON: the plan chosen for time
+    has two moves more than the fewest and ends 2 s sooner."""
+    task = random_task(write, 4, 4, 3)
+    best = bw.plan_for_makespan(task, SPLIT, timeout=None)
+    lines = str(best).splitlines()
+    assert lines[-2].split() == ["fewest", "moves", "6", "25.5", "s", "(scheduled", "by",
+                                 "makespan,", "optimal)"]  # fmt: skip
+    assert lines[-1].split() == ["objective", "makespan", "8", "23.5", "s", "(2.0", "s",
+                                 "sooner,", "+2", "moves)"]  # fmt: skip
+    payload = best.as_json()
+    assert payload["length"] == 8 and payload["makespan_seconds"] == 23.5
+    assert payload["lower_bound_seconds"] == 23.5 and payload["proven_optimal"] is True
+    assert len(payload["plan"]) == len(payload["assignment"]) == 8
+    assert payload["schedule"] == "optimal"
+    fewest = payload["fewest_moves"]
+    assert fewest["length"] == len(fewest["plan"]) == 6 and fewest["makespan_seconds"] == 25.5
+
+
 def test_plan_for_makespan_takes_a_team_and_reports_unsolvable(write):
     task = random_task(write, 4, 4, 2)
     best = bw.plan_for_makespan(task, THREE, timeout=None)

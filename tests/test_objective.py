@@ -430,6 +430,19 @@ def test_the_executive_runs_the_plan_chosen_for_time(write, tmp_path):
     assert read_events(log)[0][0]["objective"] == "moves"
 
 
+def test_a_log_without_the_objective_is_still_read(tmp_path, write):
+    """Logs written before the objective existed lack the field: they ran for the fewest
+    moves, and the schema takes them; every other field of `started` is still required."""
+    from blockworld.cell.audit import LogDamage, check_fields
+    from blockworld.cell.log import read_events
+
+    _, _, log = _execute_in_process(tmp_path, random_task(write, 4, 4, 3), SPLIT, "moves")
+    started = read_events(log)[0][0]
+    check_fields({k: v for k, v in started.items() if k != "objective"})
+    with pytest.raises(LogDamage, match="'policy'"):
+        check_fields({k: v for k, v in started.items() if k != "policy"})
+
+
 @pytest.mark.slow
 def test_cli_execute_with_the_makespan_objective(write, tmp_path):
     cell = write(

@@ -16,6 +16,7 @@ from typing import Any
 
 from ..errors import BwplanError, ExitCode, InputError, UsageError
 from ..hrc.report import load_cell
+from ..observe.feed import Feed
 from ..registry.entries import ROBOTS
 from ..task.load import load_task
 from ..task.world import State, World
@@ -27,8 +28,8 @@ from .planning import schedule_for
 from .report import timeline_lines
 from .robots.base import RobotOptions
 from .state import task_from
-from .watch import Feed, first_state, open_observer
 from .watch import door as watch_door
+from .watch import first_state, open_observer
 
 # A door of `serve_and_run`: `door(executive, tasks)` is an async context manager that
 # listens inside (its background work a task of `tasks`) and has stopped once left.

@@ -13,10 +13,11 @@ import asyncio
 import contextlib
 import time
 from collections.abc import AsyncIterator, Callable
-from typing import TYPE_CHECKING, Protocol
+from typing import TYPE_CHECKING
 
 from ..errors import UsageError
 from ..hrc.cellfile import CellFile
+from ..observe.feed import Feed
 from ..observe.steady import Steady
 from ..registry.entries import OBSERVERS
 from ..task.world import State, World
@@ -24,22 +25,10 @@ from .errors import CellError
 from .state import vectors
 
 if TYPE_CHECKING:
-    from ..observe.camera import Observation
     from .executive import Executive
     from .run import Door
 
 START_TIMEOUT = 30.0  # seconds --start-from waits for a steady reading
-
-
-class Feed(Protocol):
-    """What an observer's `open(source, world, cell)` gives (the camera's `Camera`)."""
-
-    steady_frames: int  # K: equal readings in a row before one counts
-
-    def look(self, last: State) -> Observation | None:
-        """The next frame's observation (blocks until it comes); None when the source ends."""
-
-    def close(self) -> None: ...
 
 
 def open_observer(spec: str, world: World, cell: CellFile) -> Feed:

@@ -10,8 +10,10 @@ print(bw.validate(task, result.plan).message)  # plan valid: 2 steps reach the g
 ```
 
 The names listed in `__all__` are the promise: their signatures and documented attributes
-change only with notice. Everything below `blockworld` (its modules and packages) is free to
-change. Errors are the exception classes exported here, all subclasses of `BwplanError`.
+change only with notice. So are those of `blockworld.plugin.__all__`, the contract that
+planner, heuristic, assigner, robot and observer plugins implement. Everything else below
+`blockworld` (its modules and packages) is free to change. Errors are the exception classes
+exported here, all subclasses of `BwplanError`.
 
 Importing `blockworld` is cheap: each public name is imported on first use (PEP 562), so
 `bwplan run` starts as fast as before. No module of the package shares a name with a public
@@ -117,15 +119,21 @@ __all__ = [
 ]
 
 
-def __getattr__(name: str) -> object:
-    home = _HOMES.get(name)
+def _imported(namespace: dict[str, object], homes: dict[str, str], name: str) -> object:
+    """PEP 562, for the package and for `blockworld.plugin`: `name` imported on first use from
+    the module `homes` names (below the package), and kept in `namespace`."""
+    home = homes.get(name)
     if home is None:
-        raise AttributeError(f"module 'blockworld' has no attribute {name!r}")
+        raise AttributeError(f"module {namespace['__name__']!r} has no attribute {name!r}")
     from importlib import import_module  # here, on first use: the package imports nothing
 
-    value = getattr(import_module(f".{home}", __name__), name)
-    globals()[name] = value
+    value = getattr(import_module(f"{__name__}.{home}"), name)
+    namespace[name] = value
     return value
+
+
+def __getattr__(name: str) -> object:
+    return _imported(globals(), _HOMES, name)
 
 
 def __dir__() -> list[str]:

@@ -14,9 +14,9 @@ from __future__ import annotations
 import os
 from collections.abc import Iterable
 from dataclasses import replace
-from typing import TYPE_CHECKING, Any, cast
+from typing import TYPE_CHECKING, Any, cast, get_args
 
-from .errors import UsageError
+from .errors import BwplanError, UsageError
 from .registry.entries import (
     DEFAULT_HEURISTIC,
     DEFAULT_PLANNER,
@@ -36,7 +36,7 @@ from .results import (
     Result,
     Status,
 )
-from .search import Limits, SearchObserver
+from .search import Limits, SearchObserver, SearchResult
 from .task.ground import Task
 from .task.load import load_task
 from .task.plan import Plan, Validation, check_steps, read_plan, validate_task
@@ -123,14 +123,14 @@ def solve(
         info = HEURISTICS.get(heuristic or DEFAULT_HEURISTIC)
         heuristic_fn, heuristic_name = info.make(task.world, task.goal), info.name
     settings: dict[str, Any] = options  # planner-specific settings, passed through as given
-    found = engine.solve(task, heuristic_fn, limits, observer, **settings)
+    found = _kept(planner, engine.solve(task, heuristic_fn, limits, observer, **settings))
     plan = found.plan
     if plan is not None and not isinstance(plan, Plan):
         assert task.world is not None, "moves come from vector planners, which need a world"
         plan = Plan.from_moves(task.world, plan)
     proven = found.extra.get("proven_optimal")  # planners that prove a bound say both
     return Result(
-        cast(Status, found.status),
+        found.status,
         planner,
         heuristic_name,
         plan,
@@ -141,6 +141,20 @@ def solve(
         found.extra.get("lower_bound") if proven is not None else None,
         proven,
     )
+
+
+def _kept(planner: str, found: object) -> SearchResult:
+    """A planner's answer, checked against the plugin contract: a plugin's slip is reported
+    as that planner's (an internal error, exit 1), not as a traceback of bwplan's."""
+    if not isinstance(found, SearchResult):
+        broken = f"returned {type(found).__name__}, not a SearchResult"
+    elif found.status not in get_args(Status):
+        broken = f"returned status {found.status!r}, not one of {', '.join(get_args(Status))}"
+    elif found.status == "solved" and found.plan is None:
+        broken = "returned status 'solved' without a plan"
+    else:
+        return found
+    raise BwplanError(f"planner '{planner}' broke the plugin contract: {broken}")
 
 
 def _who_can(task: Task) -> str:

@@ -6,7 +6,8 @@ an `Assignment` of `AssignedStep`s, `bw.list_planners` and `bw.list_heuristics` 
 objects are their `as_json()`), the cell executive and the pytest plugin read them, and
 users' code gets them: there is no second copy below. All are frozen: a result is a value.
 
-This module imports only the task model's `Plan`, so reading a result costs nothing.
+This module imports only the task model's `Plan` and the search's `Status`, so reading a
+result costs next to nothing.
 """
 
 from __future__ import annotations
@@ -15,10 +16,8 @@ from collections.abc import Iterable
 from dataclasses import asdict, dataclass, field
 from typing import Any, Literal
 
+from .search.status import Status as Status  # defined beneath the search, named here too
 from .task.plan import Plan
-
-Status = Literal["solved", "unsolvable", "timeout", "limit"]
-"""How a search ended: a plan found, the problem proven unsolvable, or a limit reached."""
 
 
 @dataclass(frozen=True)

@@ -20,12 +20,17 @@ def _module_name(path: Path) -> str:
     return ".".join(parts[:-1] if parts[-1] == "__init__" else parts)
 
 
-def _imports(path: Path, top_level_only: bool = False) -> set[str]:
+def _imports(path: Path, top_level_only: bool = False, type_checking: bool = False) -> set[str]:
+    """The modules a file imports (lazy ones too); `type_checking` adds those under `if
+    TYPE_CHECKING:`, which type checkers read."""
     name = _module_name(path)
     package = name if path.name == "__init__.py" else name.rsplit(".", 1)[0]
     found = set()
     tree = ast.parse(path.read_text())
-    nodes = _top_level(tree) if top_level_only else _run_time(tree)
+    if top_level_only:
+        nodes = _top_level(tree)
+    else:
+        nodes = ast.walk(tree) if type_checking else _run_time(tree)
     for node in nodes:
         if isinstance(node, ast.Import):
             found.update(alias.name for alias in node.names)
@@ -123,8 +128,8 @@ FRONT_ENDS = (
 
 def test_the_root_holds_the_public_layer_and_the_parts_only():
     modules = sorted(p.stem for p in PACKAGE.glob("*.py"))
-    assert len(modules) <= 5
-    assert set(modules) <= {"__init__", "__main__", "api", "errors", "results"}
+    assert len(modules) <= 6
+    assert set(modules) <= {"__init__", "__main__", "api", "errors", "plugin", "results"}
 
 
 def test_no_part_or_root_module_has_the_name_of_a_public_function():
@@ -174,8 +179,12 @@ def test_only_the_front_ends_use_the_public_layer():
 
 
 def test_the_result_types_and_errors_stand_alone():
-    # reading a result or an error costs nothing: results imports the plan type, errors nothing
-    assert {b for a, b in GRAPH.edges if a == "blockworld.results"} <= {"blockworld.task.plan"}
+    # reading a result or an error costs nothing: results imports the plan type and the status
+    # type, errors nothing
+    assert {b for a, b in GRAPH.edges if a == "blockworld.results"} <= {
+        "blockworld.task.plan",
+        "blockworld.search.status",
+    }
     assert {t for t in RAW["blockworld.errors"] if t.startswith("blockworld")} == set()
 
 
@@ -329,6 +338,62 @@ def test_part_does_not_import(part, forbidden):
         if any(_within(target, f) for f in forbidden)
     )
     assert found == []
+
+
+# Distributions in the repository that stand outside the package: they may use the public
+# layer (`blockworld`) and the plugin contract (`blockworld.plugin`), nothing else of bwplan.
+OUTSIDE = {
+    "the unified-planning bridge": PACKAGE.parent / "plugins" / "bwplan-up" / "bwplan_up",
+}
+
+
+@pytest.mark.parametrize("distribution", sorted(OUTSIDE))
+def test_outside_distributions_import_only_blockworld_and_its_plugin_contract(distribution):
+    import blockworld
+    import blockworld.plugin
+
+    public = {"blockworld", "blockworld.plugin"} | {
+        f"{module.__name__}.{name}"
+        for module in (blockworld, blockworld.plugin)
+        for name in module.__all__
+    }
+    files = sorted(OUTSIDE[distribution].rglob("*.py"))
+    assert files
+    found = sorted(
+        (str(path.relative_to(PACKAGE.parent)), target)
+        for path in files
+        for target in _imports(path, type_checking=True)
+        if _within(target, "blockworld") and target not in public
+    )
+    assert found == []
+
+
+def test_the_plugin_contract_sits_on_top_and_imports_nothing_on_import():
+    """`blockworld.plugin` names the parts for type checkers and imports each name on first
+    use, so importing it is cheap and no part imports it: a part that did would close a circle
+    through the contract's own imports of the parts."""
+    contract = PACKAGE / "plugin.py"
+    top_level = [
+        alias.name
+        for node in _top_level(ast.parse(contract.read_text()))
+        if isinstance(node, (ast.Import, ast.ImportFrom))
+        for alias in node.names
+    ]
+    assert set(top_level) <= {
+        "annotations",
+        "TYPE_CHECKING",
+        "Any",
+        "Protocol",
+        "runtime_checkable",
+        "_imported",  # from the package's __init__, which imports nothing
+    }
+    users = sorted(
+        _module_name(path)
+        for path in PACKAGE.rglob("*.py")
+        if path != contract
+        and any(_within(t, "blockworld.plugin") for t in _imports(path, type_checking=True))
+    )
+    assert users == []
 
 
 def test_blockworld_never_imports_plugins():

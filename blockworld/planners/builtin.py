@@ -1,13 +1,15 @@
 """The built-in vector planners. Each declares what it is; `solve` checks support first.
 
-They are registered in the `bwplan.planners` entry-point group like any plugin.
+They keep the planner contract of `blockworld.plugin` (`Planner`), and are registered in the
+`bwplan.planners` entry-point group like any plugin. `VectorPlanner` is their base, and an
+outside planner's over the S(x) vectors (`blockworld.plugin.VectorPlanner`).
 """
 
 from __future__ import annotations
 
 import abc
 from dataclasses import dataclass
-from typing import Any, Protocol
+from typing import Any
 
 from ..heuristics.base import HeuristicFn
 from ..search import Limits, SearchObserver, SearchResult, best_first, breadth_first
@@ -18,33 +20,14 @@ from ..task.ground import Task
 from ..task.world import State
 
 
-class Planner(Protocol):
-    """What every registered planner declares and does (built-in or plugin)."""
-
-    name: str
-    description: str
-    optimal: bool  # returns shortest plans
-    complete: bool  # finds a plan whenever one exists, and proves unsolvable otherwise
-    uses_heuristic: bool  # takes --heuristic
-    problems: str  # which problems it takes, in words (`supports` decides)
-
-    def supports(self, task: Task) -> str | None:
-        """None when the planner can take the task, else the reason it cannot."""
-
-    def solve(
-        self,
-        task: Task,
-        heuristic: HeuristicFn | None,
-        limits: Limits,
-        observer: SearchObserver | None = None,
-        **options: Any,
-    ) -> SearchResult:
-        """Plan; `SearchResult.plan` is a tuple of moves or a `Plan`; counts may be None."""
-
-
 @dataclass(frozen=True)
 class VectorPlanner(abc.ABC):
-    """A planner over the paper's S(x) vectors: it takes only the blockworld domain shape."""
+    """A planner over the paper's S(x) vectors: it takes only the blockworld domain shape.
+
+    Subclass it, give `solve`, and construct it with `name`, `description`, `optimal`,
+    `complete` and `uses_heuristic`; `supports` refuses a task whose domain is not the
+    blockworld shape (`Task.shape_error`), so `solve` may call `task.vectors()`.
+    """
 
     name: str
     description: str

@@ -32,7 +32,7 @@ from collections.abc import Callable
 from typing import TYPE_CHECKING, Any, cast
 
 from ..heuristics.base import HeuristicFn
-from ..search import Guard, Limits, SearchObserver, SearchResult
+from ..search import Guard, Limits, SearchObserver, SearchResult, Status
 from ..task.ground import Task
 from ..task.world import OPEN, Goal, Move, State, World
 from .builtin import VectorPlanner
@@ -87,7 +87,7 @@ class Unsolvable(Exception):
 class Stopped(Exception):
     """A limit ended the run: the status and reason `Guard.check` gave."""
 
-    def __init__(self, status: str, reason: str) -> None:
+    def __init__(self, status: Status, reason: str) -> None:
         super().__init__(reason)
         self.status, self.reason = status, reason
 
@@ -473,7 +473,7 @@ class TowersPlanner(VectorPlanner):
         bound = out_of_position(world, initial, goal)
 
         def result(
-            status: str, plan: tuple[Move, ...] | None = None, reason: str = ""
+            status: Status, plan: tuple[Move, ...] | None = None, reason: str = ""
         ) -> SearchResult:
             return SearchResult(
                 status,

@@ -19,10 +19,11 @@ from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any, Protocol, cast
 
 from ..task.world import Goal, Move, State, World
+from .status import Status
+from .store import OpenList, StateTable
 
 if TYPE_CHECKING:
     from ..task.plan import Plan
-from .store import OpenList, StateTable
 
 Heuristic = Callable[[State], float]
 Priority = Callable[[int, float], tuple[float, ...]]
@@ -44,16 +45,27 @@ class Limits:
     progress: Callable[[int, float], None] | None = None
 
 
-@dataclass
+@dataclass(frozen=True)
 class SearchResult:
-    status: str  # solved | unsolvable | timeout | limit
-    plan: tuple[Move, ...] | Plan | None  # plugin planners may give a Plan
-    expanded: int | None = 0  # None: the planner does not say (some plugins)
+    """What a planner's `solve` returns; `bw.solve` makes the public `Result` of it."""
+
+    status: Status
+    """How the search ended; `solved` needs a `plan`."""
+    plan: tuple[Move, ...] | Plan | None
+    """The moves as location indices (vector planners), a `Plan` (any planner), or None."""
+    expanded: int | None = 0
+    """Nodes expanded; None when the planner does not say."""
     generated: int | None = 0
+    """Nodes generated; None when the planner does not say."""
     seconds: float = 0.0
-    stored: int = 0  # distinct states kept
-    reason: str = ""  # what stopped it, for timeout and limit
+    """The planner's own time."""
+    stored: int = 0
+    """Distinct states kept."""
+    reason: str = ""
+    """What stopped a search that ended in `timeout` or `limit`."""
     extra: dict[str, Any] = field(default_factory=dict)
+    """Planner-specific figures; `lower_bound` and `proven_optimal`, when a planner proves a
+    bound on the optimum, become the `Result`'s."""
 
 
 class SearchObserver(Protocol):
@@ -89,7 +101,7 @@ class Guard:
         self.deadline = self.start + limits.timeout if limits.timeout is not None else None
         self.next_report = self.start + _PROGRESS_EVERY
 
-    def check(self, expanded: int) -> tuple[str, str] | None:
+    def check(self, expanded: int) -> tuple[Status, str] | None:
         limits = self.limits
         if limits.max_expansions is not None and expanded >= limits.max_expansions:
             return "limit", f"reached --max-expansions {limits.max_expansions}"
@@ -107,7 +119,7 @@ class Guard:
             return "limit", f"reached --max-memory {limits.max_memory_mb:g} MB"
         return None
 
-    def exhausted(self) -> tuple[str, str]:
+    def exhausted(self) -> tuple[Status, str]:
         """How a search that ran out of states ended: "unsolvable", or "timeout" once the
         deadline has passed, since past it `bounded` answers inf, which proves nothing."""
         if self.out_of_time():

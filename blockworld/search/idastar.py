@@ -20,6 +20,7 @@ import math
 
 from ..task.world import Goal, Move, State, World
 from .core import Guard, Heuristic, Limits, SearchObserver, SearchResult
+from .status import Status
 
 
 def ida_star(
@@ -64,14 +65,14 @@ class _DepthFirst:
         self.expanded = self.generated = 0
 
     def result(
-        self, status: str, plan: tuple[Move, ...] | None, reason: str = "", depth: int = 0
+        self, status: Status, plan: tuple[Move, ...] | None, reason: str = "", depth: int = 0
     ) -> SearchResult:
         return SearchResult(
             status, plan, self.expanded, self.generated, self.guard.elapsed(), depth + 1, reason
         )
 
-    def _expand(self, node: int) -> tuple[str, str] | None:
-        stop: tuple[str, str] | None = self.guard.check(self.expanded)
+    def _expand(self, node: int) -> tuple[Status, str] | None:
+        stop = self.guard.check(self.expanded)
         if stop is None:
             self.expanded += 1
             if self.observer is not None:

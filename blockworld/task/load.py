@@ -1,8 +1,9 @@
 """Reading a problem: parse, check against its domain, ground into a `Task`.
 
-`bw.load` is the public door; these are the helpers it and `bwplan check` share. The domain
-is the one given, else a `domain.pddl` beside the problem, else the built-in blockworld
-domain when the problem names it.
+`bw.load` is the public door for files, `load_text` (in `blockworld.plugin`) for PDDL text a
+plugin makes; the rest are the helpers they and `bwplan check` share. The domain is the one
+given, else a `domain.pddl` beside the problem, else the built-in blockworld domain when the
+problem names it.
 """
 
 from __future__ import annotations
@@ -19,17 +20,21 @@ from .ground import Task, builtin_domain, ground
 M = TypeVar("M", Domain, Problem)
 
 
-def _read_model(path: str | Path, kind: type[M]) -> M:
-    model = parse_pddl(read_text(path), str(path))
+def _model(text: str, source: str, kind: type[M], what: str = "file") -> M:
+    model = parse_pddl(text, source)
     if not isinstance(model, kind):
         found = "a domain" if isinstance(model, Domain) else "a problem"
         raise InputError(
-            f"expected a {kind.__name__.lower()} file, found {found}",
-            str(path),
+            f"expected a {kind.__name__.lower()} {what}, found {found}",
+            source,
             model.pos.line,
             model.pos.column,
         )
     return model
+
+
+def _read_model(path: str | Path, kind: type[M]) -> M:
+    return _model(read_text(path), str(path), kind)
 
 
 def find_domain(
@@ -60,6 +65,32 @@ def load_task(
     domain = find_domain(problem_path, problem, domain_path)
     warnings: list[InputWarning] = []
     return ground(domain, problem, check_domain(domain, strict, warnings), strict, warnings)
+
+
+def load_text(
+    problem: str, source: str = "<string>", domain: str | None = None, strict: bool = False
+) -> Task:
+    """A problem's PDDL text read, checked and grounded, as `load_task` reads a file.
+
+    `source` names the text in error messages (`SOURCE:LINE:COL: ...`); `domain` is the
+    domain's PDDL text (named `SOURCE (domain)`), or None for the built-in blockworld domain,
+    which the problem must then name. Raises what `bw.load` raises: `InputError` (a
+    `ParseError`, `SemanticError` or `StateError`) at the fault.
+    """
+    model = _model(problem, source, Problem, "text")
+    if domain is not None:
+        checked = _model(domain, f"{source} (domain)", Domain, "text")
+    elif model.domain_name == builtin_domain().name:
+        checked = builtin_domain()
+    else:
+        raise InputError(
+            f"problem is for domain '{model.domain_name}': give its text as `domain`",
+            source,
+            model.domain_pos.line,
+            model.domain_pos.column,
+        )
+    warnings: list[InputWarning] = []
+    return ground(checked, model, check_domain(checked, strict, warnings), strict, warnings)
 
 
 def _read_any(path: str | Path) -> Domain | Problem:

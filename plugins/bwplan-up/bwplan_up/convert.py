@@ -1,6 +1,6 @@
 """Between bwplan and unified-planning: plans both ways, engine statistics out.
 
-Problems go in through `blockworld.task.unified.up_problem` (the PDDL text bwplan read, made
+Problems go in through `blockworld.plugin.up_problem` (the PDDL text bwplan read, made
 safe for unified-planning's reader), which the cross-check's validator shares.
 """
 
@@ -9,8 +9,7 @@ from __future__ import annotations
 import re
 from typing import Any
 
-from blockworld.pddl.model import PlanStep
-from blockworld.task.plan import Plan
+from blockworld.plugin import Plan, PlanStep
 
 
 def from_up_plan(plan: Any) -> Plan:

@@ -158,7 +158,6 @@ class _Search:
 
     def run(self) -> PlanGenerationResult:
         import blockworld as bw
-        from blockworld.errors import StateError
 
         translation = self.translation
         if translation.unsolvable:
@@ -172,7 +171,7 @@ class _Search:
                 return self._stopped(Status.TIMEOUT, "reached the timeout")
             try:
                 task = translation.task(candidate)
-            except StateError:  # the goal contradicts itself: no plan reaches it
+            except bw.StateError:  # the goal contradicts itself: no plan reaches it
                 found = None
             else:
                 found = bw.solve(task, PLANNER, timeout=remaining)

@@ -20,10 +20,19 @@ from __future__ import annotations
 import time
 from typing import Any
 
-from blockworld.errors import BwplanError, ExitCode, UsageError
-from blockworld.search import Limits, SearchResult
-from blockworld.task.ground import Task
-from blockworld.task.unified import up_problem
+from blockworld.plugin import (
+    BwplanError,
+    ExitCode,
+    HeuristicFn,
+    Limits,
+    PlannerFamily,
+    SearchObserver,
+    SearchResult,
+    Status,
+    Task,
+    UsageError,
+    up_problem,
+)
 
 from .convert import engine_counts, from_up_plan
 
@@ -123,12 +132,12 @@ class UPPlanner:
     def solve(
         self,
         task: Task,
-        heuristic: Any = None,
+        heuristic: HeuristicFn | None = None,
         limits: Limits = Limits(),
-        observer: Any = None,
+        observer: SearchObserver | None = None,
         **options: Any,
     ) -> SearchResult:
-        from unified_planning.engines import PlanGenerationResultStatus as Status
+        from unified_planning.engines import PlanGenerationResultStatus as UPStatus
         from unified_planning.shortcuts import OneshotPlanner
 
         if limits.max_expansions is not None or limits.max_memory_mb is not None:
@@ -151,21 +160,21 @@ class UPPlanner:
             if counts[name] is None and (result.metrics or {}).get(name, "").isdigit():
                 counts[name] = int(result.metrics[name])
         status = result.status
-        if status in (Status.SOLVED_SATISFICING, Status.SOLVED_OPTIMALLY):
+        if status in (UPStatus.SOLVED_SATISFICING, UPStatus.SOLVED_OPTIMALLY):
             plan = result.plan
             for step in reversed(compiled):
                 plan = plan.replace_action_instances(step.map_back_action_instance)
             return SearchResult(
                 "solved", from_up_plan(plan), counts["expanded"], counts["generated"], seconds
             )
-        if status == Status.UNSOLVABLE_PROVEN:
+        if status == UPStatus.UNSOLVABLE_PROVEN:
             return SearchResult(
                 "unsolvable", None, counts["expanded"], counts["generated"], seconds
             )
-        stopped = {
-            Status.TIMEOUT: ("timeout", f"reached --timeout {limits.timeout:g} s"),
-            Status.MEMOUT: ("limit", f"engine '{self.engine}' ran out of memory"),
-            Status.UNSOLVABLE_INCOMPLETELY: (
+        stopped: dict[Any, tuple[Status, str]] = {
+            UPStatus.TIMEOUT: ("timeout", f"reached --timeout {limits.timeout:g} s"),
+            UPStatus.MEMOUT: ("limit", f"engine '{self.engine}' ran out of memory"),
+            UPStatus.UNSOLVABLE_INCOMPLETELY: (
                 "limit",
                 f"engine '{self.engine}' stopped without a plan or a proof",
             ),
@@ -214,4 +223,4 @@ class UPFamily:
         return self._planners[member]
 
 
-FAMILY = UPFamily()
+FAMILY: PlannerFamily = UPFamily()  # typed by its contract, so mypy checks the bridge keeps it

@@ -64,12 +64,9 @@ step would be half a move, which moves do not count.
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import TYPE_CHECKING, Any, cast
+from typing import TYPE_CHECKING, Any
 
-from blockworld.pddl.model import Problem as PddlProblem
-from blockworld.pddl.syntax import parse_pddl
-from blockworld.task.ground import Task, builtin_domain, ground
-from blockworld.task.plan import Plan
+from blockworld.plugin import Plan, Task, load_text
 
 from .shape import HandShape, MoveShape, NotBlocksWorld, Shape
 
@@ -126,9 +123,7 @@ class Translation:
             f"  (:objects {blocks} - block {places} - place)\n"
             f"  (:init {init})\n  (:goal (and {' '.join(candidate.goal)})))\n"
         )
-        return ground(
-            builtin_domain(), cast(PddlProblem, parse_pddl(text, "<unified-planning problem>"))
-        )
+        return load_text(text, "<unified-planning problem>")
 
     def length(self, candidate: Candidate, moves: Plan) -> int:
         """The plan's length in the problem's own actions."""

@@ -344,6 +344,7 @@ def test_part_does_not_import(part, forbidden):
 # layer (`blockworld`) and the plugin contract (`blockworld.plugin`), nothing else of bwplan.
 OUTSIDE = {
     "the unified-planning bridge": PACKAGE.parent / "plugins" / "bwplan-up" / "bwplan_up",
+    "the plugin example": PACKAGE.parent / "docs" / "examples" / "bwplan-example",
 }
 
 

@@ -16,6 +16,7 @@ from pathlib import Path
 import pytest
 from click.testing import CliRunner
 from examples import ROOT, SERVES, commands, document_examples, help_examples, user_documents
+from plugin_helpers import EXAMPLE, environment, install
 
 from blockworld.cli import main
 
@@ -29,6 +30,24 @@ HELP = {
     name: CliRunner().invoke(main, [*name.split()[1:], "--help"]).output
     for name, _ in commands(main)
 }
+
+
+# Pages whose examples use a plugin distribution of the repository: it is installed, as the page
+# says, into a folder of its own that is on PYTHONPATH for that page's examples only.
+PLUGINS = {"docs/plugins.md": EXAMPLE}
+
+
+@pytest.fixture(scope="module")
+def plugin_sites(tmp_path_factory):
+    """The folder each page's plugin distribution is installed in, installed on first use."""
+    made = {}
+
+    def site(source: str) -> Path:
+        if source not in made:
+            made[source] = install(PLUGINS[source], tmp_path_factory.mktemp("plugin"))
+        return made[source]
+
+    return site
 
 
 @pytest.fixture(scope="module")
@@ -58,9 +77,11 @@ def test_there_are_examples():
 
 
 @pytest.mark.parametrize("source, command", EXAMPLES, ids=[f"{s}: {c}" for s, c in EXAMPLES])
-def test_example_runs(scratches, source, command):
+def test_example_runs(scratches, plugin_sites, source, command):
     scratch = scratches(source)
     env = dict(os.environ, PATH=str(Path(sys.executable).parent) + os.pathsep + os.environ["PATH"])
+    if source in PLUGINS:
+        env = environment(plugin_sites(source), env)
     if command.startswith(SERVES):
         _serves(scratch, env, source, command[len(SERVES) :])
         return

@@ -9,6 +9,7 @@ import sys
 
 import pytest
 from conftest import PROBLEMS, run_cli
+from plugin_helpers import environment, runner
 
 from blockworld.registry.entries import HEURISTICS, PLANNERS
 from blockworld.results import Comparison, ComparisonRow
@@ -38,20 +39,7 @@ def outside_plugins(tmp_path):
         "from blockworld.planners.builtin import AStar\n"
         "PLANNER = AStar('mine', 'an outside A*', True, True, True)\n"
     )
-    env = {
-        **os.environ,
-        "PYTHONPATH": os.pathsep.join(filter(None, [str(tmp_path), os.environ.get("PYTHONPATH")])),
-    }
-
-    def run(*args):
-        return subprocess.run(
-            [sys.executable, "-m", "blockworld", *map(str, args)],
-            capture_output=True,
-            text=True,
-            env=env,
-        )
-
-    return run
+    return runner(environment(tmp_path))
 
 
 def test_a_broken_plugin_is_reported_and_the_others_work(outside_plugins):

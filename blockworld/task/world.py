@@ -26,6 +26,10 @@ MAX_BLOCKS = 65_535  # the largest block number a state's 16-bit entries hold (`
 
 @dataclass(frozen=True)
 class World:
+    """A problem's blocks, places and colours, and MOVE over its states: location index i is
+    block b_(i+1) for i < n, then the places; a state's entry for a location is the number of
+    the block on it (0: free)."""
+
     blocks: tuple[str, ...]
     places: tuple[str, ...]
     colours: tuple[str | None, ...]  # per block, None when the problem gives none

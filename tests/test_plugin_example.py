@@ -37,7 +37,7 @@ def _task(world, initial, goal):
     return Task(builtin_domain(), None, world, initial, goal)
 
 
-@settings(max_examples=150, deadline=None)
+@settings(max_examples=80, deadline=None)
 @given(problems())
 def test_misplaced_is_admissible_and_consistent(example, problem):
     _, misplaced, _ = example

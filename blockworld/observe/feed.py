@@ -1,6 +1,7 @@
-"""What an observer plugin gives: an open `Feed` of observations (the camera's `Camera` is one).
+"""What an observer gives the cell: a `Feed` of observations, one frame at a time.
 
-The cell's observer door reads a feed; the observer knows nothing of the door.
+An observer plugin's `open(source, world, cell)` returns one (the camera's `Camera`); the
+cell's watch door reads it and posts the steady readings to the executive.
 """
 
 from __future__ import annotations

@@ -14,12 +14,10 @@ import collections
 import sys
 import time
 import traceback
-from pathlib import Path
 
 from hypothesis import HealthCheck, given, seed, settings
 
-sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "tests"))
-from pddl_strategies import mutated_files, read_clean, tokens  # noqa: E402
+from aids.pddl_fuzz import mutated_files, read_clean, tokens
 
 
 def run(

@@ -16,8 +16,7 @@ import tempfile
 import time
 from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "tests"))
-from door_fuzzing import fuzz_http, fuzz_opcua  # noqa: E402
+from aids.doors import fuzz_http, fuzz_opcua
 
 
 def main() -> int:

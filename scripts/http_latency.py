@@ -22,10 +22,8 @@ import threading
 import time
 from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "tests"))
-from door_fuzzing import TOKEN, StillRobot, make_executive  # noqa: E402
-
-from blockworld.cell.http import bind, make_server, serving  # noqa: E402
+from aids.doors import TOKEN, StillRobot, make_executive
+from blockworld.cell.http import bind, make_server, serving
 
 
 def nagle_socket() -> socket.socket:

@@ -17,9 +17,9 @@ import tempfile
 import time
 from pathlib import Path
 
+from aids.cell import EXPERIMENT, Cell
+
 ROOT = Path(__file__).resolve().parent.parent
-sys.path.insert(0, str(ROOT / "tests"))
-from cell_helpers import EXPERIMENT, Cell  # noqa: E402
 
 
 def browser():

@@ -19,15 +19,13 @@ import base64
 import os
 import shutil
 import statistics
-import sys
 import tempfile
 import time
 from pathlib import Path
 
-ROOT = Path(__file__).resolve().parent.parent
-sys.path.insert(0, str(ROOT / "tests"))
+from aids.cell import EXPERIMENT, Cell
 
-from cell_helpers import EXPERIMENT, Cell  # noqa: E402
+ROOT = Path(__file__).resolve().parent.parent
 
 
 def forty_blocks(path: Path) -> Path:

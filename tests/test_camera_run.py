@@ -8,10 +8,11 @@ from __future__ import annotations
 import time
 
 import pytest
-from browser_helpers import CHROMEDRIVER, CHROMIUM
 from camera_helpers import CELL, PROBLEM, experiment, moved, write_frames
-from cell_helpers import Cell, events, run_bwplan
 from test_cell_screen import browser, text  # noqa: F401  (the fixture)
+
+from aids.browser import CHROMEDRIVER, CHROMIUM
+from aids.cell import Cell, events, run_bwplan
 
 if CHROMIUM and CHROMEDRIVER:
     from selenium.webdriver.common.by import By

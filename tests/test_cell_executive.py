@@ -4,8 +4,8 @@ import asyncio
 import json
 
 import pytest
-from cell_helpers import EXPERIMENT
 
+from aids.cell import EXPERIMENT
 from blockworld.cell.errors import BadRequest, NotActive, NotPhysical, UnknownStep
 from blockworld.cell.executive import Executive, Settings, sha256_of
 from blockworld.cell.log import EventLog, read_events

@@ -7,10 +7,10 @@ import logging
 import socket
 
 import pytest
-from door_fuzzing import TOKEN, StillRobot, asgi, make_executive, stable
 from starlette.responses import PlainTextResponse
 from starlette.routing import Mount, Route
 
+from aids.doors import TOKEN, StillRobot, asgi, make_executive, stable
 from blockworld.cell.guard import HostPolicy, split_host, token_bits
 from blockworld.cell.http import make_app
 

@@ -10,8 +10,8 @@ import time
 import urllib.request
 
 import pytest
-from cell_helpers import EXPERIMENT, Cell, events, run_bwplan
 
+from aids.cell import EXPERIMENT, Cell, events, run_bwplan
 from blockworld.cell.log import read_events
 from blockworld.cell.report import analyse
 

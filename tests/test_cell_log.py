@@ -6,9 +6,9 @@ import asyncio
 import json
 
 import pytest
-from cell_helpers import EXPERIMENT, run_bwplan
-from door_fuzzing import StillRobot, make_executive
 
+from aids.cell import EXPERIMENT, run_bwplan
+from aids.doors import StillRobot, make_executive
 from blockworld.cell.log import EventLog, read_events
 from blockworld.cell.report import analyse, report_lines
 from blockworld.errors import InputError

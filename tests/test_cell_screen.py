@@ -7,8 +7,10 @@ the steps come in the paper's order (Table II: the operator has steps 1 and 3)."
 import statistics
 
 import pytest
-from browser_helpers import chromium, needs_chromium
-from cell_helpers import EXPERIMENT, Cell, events
+from browser_helpers import needs_chromium
+
+from aids.browser import chromium
+from aids.cell import EXPERIMENT, Cell, events
 
 webdriver = pytest.importorskip("selenium.webdriver")
 from selenium.webdriver.common.by import By  # noqa: E402

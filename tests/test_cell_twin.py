@@ -7,9 +7,10 @@ import math
 import time
 
 import pytest
-from browser_helpers import UNTHROTTLED, WEBGL, chromium, needs_chromium
-from cell_helpers import EXPERIMENT, ROOT, Cell, events, run_bwplan
+from browser_helpers import needs_chromium
 
+from aids.browser import UNTHROTTLED, WEBGL, chromium
+from aids.cell import EXPERIMENT, ROOT, Cell, events, run_bwplan
 from blockworld.cell.robots import kinematics
 from blockworld.cell.robots.base import RobotMove
 from blockworld.cell.scene import layout_for, scene, step_poses

@@ -2,7 +2,7 @@
 scripts/fuzz_doors.py for a longer run): no 5xx, no exception, one-line errors, and the
 state and the log's bytes unchanged on every refusal."""
 
-from door_fuzzing import fuzz_http, fuzz_opcua
+from aids.doors import fuzz_http, fuzz_opcua
 
 HTTP_CASES, OPCUA_CASES = 300, 150
 

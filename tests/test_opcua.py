@@ -491,7 +491,7 @@ def test_security_off_loopback_needs_basic256sha256_and_a_user(tmp_path):
 def test_bwplan_execute_opcua_is_driven_by_a_twin(tmp_path):
     """The command line: `bwplan execute --opcua 127.0.0.1:0` prints its endpoint; a twin runs
     it."""
-    from cell_helpers import Cell
+    from aids.cell import Cell
 
     # no --exit-when-done: the server stays up after the run, so the twin reads "completed"
     cell = Cell(

@@ -7,8 +7,8 @@ external engines) are left to the cross-check tests."""
 
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
-from pddl_strategies import mutated_files, read_clean, tokens
 
+from aids.pddl_fuzz import mutated_files, read_clean, tokens
 from blockworld.api import solve
 from blockworld.bench.generate import generate, problem_text
 from blockworld.pddl.syntax import parse_pddl

@@ -5,9 +5,10 @@ import re
 import time
 
 import pytest
-from browser_helpers import chromium, needs_chromium
+from browser_helpers import needs_chromium
 from conftest import PROBLEMS, run_cli
 
+from aids.browser import chromium
 from blockworld.api import solve
 from blockworld.search import Limits
 from blockworld.task.load import load_task

@@ -14,7 +14,7 @@ from blockworld.pddl.model import Domain
 from blockworld.pddl.syntax import parse_pddl, parse_plan
 from blockworld.task.ground import builtin_domain, ground
 
-ROOT = Path(__file__).resolve().parent.parent
+ROOT = Path(__file__).resolve().parents[2]
 VALID_FILES = {p.name: p.read_text() for p in sorted((ROOT / "problems").glob("*.pddl"))}
 VALID_FILES["blockworld.pddl"] = (ROOT / "domain" / "blockworld.pddl").read_text()
 

@@ -1,8 +1,9 @@
 """The doors in process, for the guard tests and the property-based fuzz of both doors.
 
-Used by tests/test_cell_guard.py, tests/test_fuzz_doors.py and, with many more cases, by
-scripts/fuzz_doors.py. The HTTP app is called as uvicorn calls it (one ASGI request, the
-executive on the same loop); the OPC UA door is driven by a real asyncua client.
+Used by tests/test_cell_guard.py, tests/test_fuzz_doors.py, the measurement `http-latency`
+and, with many more cases, by scripts/fuzz_doors.py. The HTTP app is called as uvicorn calls
+it (one ASGI request, the executive on the same loop); the OPC UA door is driven by a real
+asyncua client.
 
 The property of every refused request (status >= 400, or a Bad code): no 5xx, no exception
 out of the app, a one-line error, and the executive's state and the log's bytes unchanged.
@@ -24,7 +25,7 @@ from blockworld.hrc.cellfile import default_cell_file
 from blockworld.registry.entries import ROBOTS
 from blockworld.task.load import load_task
 
-EXPERIMENT = str(Path(__file__).resolve().parent.parent / "problems" / "experiment.pddl")
+EXPERIMENT = str(Path(__file__).resolve().parents[2] / "problems" / "experiment.pddl")
 TOKEN = "t0k3n-for-the-tests-only-0123456789"
 
 

@@ -1,5 +1,5 @@
-"""Starting and stopping `bwplan execute` for the cell tests: free loopback ports, bounded
-waits, nothing left running."""
+"""Starting and stopping `bwplan execute` for the cell tests and measurements: free loopback
+ports, bounded waits, nothing left running."""
 
 from __future__ import annotations
 
@@ -14,7 +14,7 @@ import urllib.error
 import urllib.request
 from pathlib import Path
 
-ROOT = Path(__file__).resolve().parent.parent
+ROOT = Path(__file__).resolve().parents[2]
 EXPERIMENT = ROOT / "problems" / "experiment.pddl"
 
 

@@ -16,19 +16,12 @@ import argparse
 import collections
 import random
 
-from blockworld.bench.generate import generate
 from blockworld.heuristics.deadlocks import PositionAnalysis
-from blockworld.pddl.check import check_domain
-from blockworld.pddl.syntax import parse_pddl
 from blockworld.registry.entries import HEURISTICS
 from blockworld.search.exact import distances_to_goal
-from blockworld.task.ground import Task, builtin_domain, ground
+from blockworld.task.ground import Task
 from blockworld.task.world import State
-
-
-def task_for(blocks: int, places: int, seed: int, partial: bool) -> Task:
-    domain = builtin_domain()
-    return ground(domain, parse_pddl(generate(blocks, places, seed, partial)), check_domain(domain))
+from measurements.core import random_task
 
 
 def optimal_plan(task: Task, dist: dict[State, int], state: State) -> list[tuple[str, str, str]]:
@@ -57,7 +50,7 @@ def main() -> None:
         help="show only states with at most this many blocks not in position",
     )
     args = parser.parse_args()
-    task = task_for(args.blocks, args.places, args.seed, args.partial)
+    task = random_task(args.blocks, args.places, args.seed, args.partial)
     world, initial, goal = task.vectors()
     dist = distances_to_goal(world, initial, goal)
     h = HEURISTICS.get(args.heuristic).make(world, goal)

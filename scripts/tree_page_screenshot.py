@@ -4,16 +4,14 @@ Usage: python scripts/tree_page_screenshot.py [OUT.png]   (default docs/tree-pag
 """
 
 import io
-import shutil
 import sys
 import tempfile
 import time
 from pathlib import Path
 
 from PIL import Image
-from selenium import webdriver
-from selenium.webdriver.chrome.service import Service
 
+from aids.browser import chromium
 from blockworld.api import solve
 from blockworld.search import Limits
 from blockworld.task.load import load_task
@@ -25,13 +23,10 @@ out = Path(sys.argv[1]) if len(sys.argv) > 1 else ROOT / "docs" / "tree-page.png
 task = load_task(ROOT / "problems" / "paper-example.pddl")
 recorder = TreeRecorder(task.world)
 solve(task, "astar", "paper", Limits(), observer=recorder)
-options = webdriver.ChromeOptions()
-for argument in ("--headless=new", "--no-sandbox", "--window-size=1500,860", "--hide-scrollbars"):
-    options.add_argument(argument)
 with tempfile.TemporaryDirectory() as folder:
     page = Path(folder) / "tree.html"
     export(recorder.graph(), page, task.world, "paper-example.pddl · astar, h = paper")
-    driver = webdriver.Chrome(service=Service(shutil.which("chromedriver")), options=options)
+    driver = chromium("--hide-scrollbars", size=(1500, 860))
     try:
         driver.get(page.as_uri())
         time.sleep(1)

@@ -2,7 +2,7 @@
 by continuity, the K-frames rule, and `bwplan observe`.
 
 Frames come from the frame generator (blockworld.observe.frames) at 640 x 360 to keep CI time
-modest; scripts/camera_bench.py measures 1280 x 720 frames too."""
+modest; the measurement `camera` (scripts/measure.py) reads 1280 x 720 frames too."""
 
 from __future__ import annotations
 

@@ -11,8 +11,8 @@ optimal plan starts with one (the classical dominance result: anything a plan wo
 on L can go to the table instead). With finitely many named places that exchange fails: a
 plan may park another block on L, or move L, because no other spot is free, and replacing
 those moves shifts the conflict elsewhere; we have no proof, so no child is pruned on that
-account. (scripts/check_constructive.py finds no counterexample on any reachable state of
-small problems; that is evidence, not an argument.)
+account. (The measurement `constructive` of scripts/measure.py finds no counterexample on any
+reachable state of small problems; that is evidence, not an argument.)
 
 *Symmetric places.* Two free places with the same goal entry (both open, or both wanted
 free) are interchangeable: swapping their names maps the state and the goal to themselves,

@@ -1,3 +1,4 @@
+import os
 import subprocess
 import sys
 from pathlib import Path
@@ -20,6 +21,17 @@ def run_cli(*args, cwd=None, timeout=None):
         cwd=cwd,
         timeout=timeout,
     )
+
+
+@pytest.fixture(autouse=True)
+def _a_working_folder_of_its_own(tmp_path_factory):
+    """Every test runs in an empty folder of its own: what a tool writes into the current
+    folder (Fast Downward's output.sas) never meets another test's file, in the same run or
+    in another xdist worker, and nothing lands in the clone."""
+    home = os.getcwd()
+    os.chdir(tmp_path_factory.mktemp("cwd"))
+    yield
+    os.chdir(home)
 
 
 @pytest.fixture

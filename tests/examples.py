@@ -8,6 +8,7 @@ keep running (the test stops it), rather than exit 0."""
 from __future__ import annotations
 
 import re
+import shlex
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -75,3 +76,30 @@ def help_examples(group) -> list[tuple[str, str]]:
             if is_command(stripped):
                 found.append((name, _without_comment(stripped)))
     return found
+
+
+# A name a page's examples write and read back in the scratch folder (sas_plan, run.jsonl);
+# what the repository holds is under one of its folders (problems/..., cells/...).
+SCRATCH_FILE = re.compile(r"[A-Za-z_][\w.-]*")
+
+
+def _scratch_files(command: str) -> set[str]:
+    return {
+        word
+        for word in shlex.split(command.removeprefix(SERVES))
+        if SCRATCH_FILE.fullmatch(word) and ("." in word or "_" in word)
+    }
+
+
+def built_on(examples: list[str], index: int) -> list[int]:
+    """The earlier examples of a page that the one at `index` builds on, in page order: for
+    each scratch file it names, the nearest earlier example naming that file (it wrote the
+    file, or read it from one that did, which is followed back in turn). Run after these
+    alone, in a fresh scratch folder, an example sees the files it would see in page order."""
+    wanted, found = _scratch_files(examples[index]), set()
+    for earlier in range(index - 1, -1, -1):
+        shared = wanted & _scratch_files(examples[earlier])
+        if shared and not examples[earlier].startswith(SERVES):  # a server writes no file
+            found |= {earlier, *built_on(examples, earlier)}
+            wanted -= shared
+    return sorted(found)

@@ -113,14 +113,13 @@ def test_one_item_per_problem_file_named_by_the_file(pytester):
         "astar,idastar/blind,towers,up:fast-downward-opt",
     )
     alone.assert_outcomes(passed=4)  # given alone, the option checks DIR only
-    alone.stdout.fnmatch_lines(
-        [
-            "probs/experiment.pddl::experiment.pddl PASSED*",
-            "probs/more/partial-goal.pddl::partial-goal.pddl PASSED*",
-            "probs/paper-example.pddl::paper-example.pddl PASSED*",
-            "probs/unsolvable.pddl::unsolvable.pddl PASSED*",
-        ]
-    )
+    # in any order: a random-order plugin in the user's environment reorders the items
+    assert sorted(line.split()[0] for line in alone.outlines if " PASSED " in line) == [
+        "probs/experiment.pddl::experiment.pddl",
+        "probs/more/partial-goal.pddl::partial-goal.pddl",
+        "probs/paper-example.pddl::paper-example.pddl",
+        "probs/unsolvable.pddl::unsolvable.pddl",
+    ]
     assert "domain.pddl::" not in alone.stdout.str()
     both = _run(
         pytester,
@@ -209,12 +208,9 @@ def test_misspelt(bwplan_crosscheck):
     )
     result = _run(pytester, "test_mine.py")
     result.assert_outcomes(passed=1, failed=2)
-    result.stdout.re_match_lines(
-        [
-            r"  - liar claims to be optimal but its plan has 4 moves, .*",
-            r".*unknown planner 'no-such' \(known: .*",
-        ]
-    )
+    # one report each, in either order (a random-order plugin may run test_misspelt first)
+    result.stdout.re_match_lines([r"  - liar claims to be optimal but its plan has 4 moves, .*"])
+    result.stdout.re_match_lines([r".*unknown planner 'no-such' \(known: .*"])
     assert "pytest.fail" not in result.stdout.str()  # the report, not the fixture's code
 
 

@@ -1,9 +1,10 @@
-"""Every example in the README, in every page of docs/ and in every --help runs as written, in
-order, in a scratch copy of the repository's problem, cell and domain folders and sample
-frames (exit code 0);
-each document gets its own scratch folder, so a page's examples may build on each other but
-not on another page's. The user documents name no path outside the repository and no internal
-issue number, and their links resolve."""
+"""Every example in the README, in every page of docs/ and in every --help runs as written
+(exit code 0) in a fresh scratch copy of the repository's problem, cell and domain folders and
+sample frames, after the earlier examples of its page that it builds on (a plan file, a log:
+examples.built_on), so each example stands alone and they run in any order. An example of
+`bwplan execute` that names no --http listens on a free port instead of the default 8080,
+which another test or program may hold. The user documents name no path outside the
+repository and no internal issue number, and their links resolve."""
 
 import os
 import re
@@ -15,37 +16,32 @@ from pathlib import Path
 
 import pytest
 from click.testing import CliRunner
-from examples import ROOT, SERVES, commands, document_examples, help_examples, user_documents
+from examples import (
+    ROOT,
+    SERVES,
+    built_on,
+    commands,
+    document_examples,
+    help_examples,
+    user_documents,
+)
 
 from blockworld.cli import main
 
 DOCUMENTS = {str(path.relative_to(ROOT)): path for path in user_documents()}
-EXAMPLES = [
-    (source, command)
-    for source, path in DOCUMENTS.items()
-    for command in document_examples(path.read_text())
-] + [("--help", command) for _, command in help_examples(main)]
+PAGES = {source: document_examples(path.read_text()) for source, path in DOCUMENTS.items()}
+PAGES["--help"] = [command for _, command in help_examples(main)]
+EXAMPLES = [(source, command) for source, page in PAGES.items() for command in page]
+# An example shown on several pages (or twice on one) after the same examples runs once.
+RUNS: dict[tuple[str, ...], list[str]] = {}
+for source, page in PAGES.items():
+    for index, command in enumerate(page):
+        chain = tuple(page[earlier] for earlier in built_on(page, index)) + (command,)
+        RUNS.setdefault(chain, []).append(source)
 HELP = {
     name: CliRunner().invoke(main, [*name.split()[1:], "--help"]).output
     for name, _ in commands(main)
 }
-
-
-@pytest.fixture(scope="module")
-def scratches(tmp_path_factory):
-    """One scratch copy of problems/, cells/ and domain/ per document, made on first use."""
-    made = {}
-
-    def scratch(source: str) -> Path:
-        if source not in made:
-            work = tmp_path_factory.mktemp("examples") / "repo"
-            work.mkdir()
-            for folder in ("problems", "cells", "domain", "docs/frames"):  # docs/frames: observe's
-                shutil.copytree(ROOT / folder, work / folder)
-            made[source] = work
-        return made[source]
-
-    return scratch
 
 
 def test_there_are_examples():
@@ -57,15 +53,36 @@ def test_there_are_examples():
     )  # subcommands too
 
 
-@pytest.mark.parametrize("source, command", EXAMPLES, ids=[f"{s}: {c}" for s, c in EXAMPLES])
-def test_example_runs(scratches, source, command):
-    scratch = scratches(source)
+@pytest.mark.slow
+@pytest.mark.parametrize(
+    "chain, sources", RUNS.items(), ids=[f"{s[0]}: {c[-1]}" for c, s in RUNS.items()]
+)
+def test_example_runs(tmp_path, chain, sources):
+    scratch = tmp_path / "repo"
+    for folder in ("problems", "cells", "domain", "docs/frames"):  # docs/frames: observe's
+        shutil.copytree(ROOT / folder, scratch / folder)
     env = dict(os.environ, PATH=str(Path(sys.executable).parent) + os.pathsep + os.environ["PATH"])
+    where = " and ".join(sorted(set(sources)))
+    *before, command = chain
+    for earlier in before:
+        _runs(scratch, env, f"{where}, before `{command}`", earlier)
     if command.startswith(SERVES):
-        _serves(scratch, env, source, command[len(SERVES) :])
-        return
+        _serves(scratch, env, where, command[len(SERVES) :])
+    else:
+        _runs(scratch, env, where, command)
+
+
+# `bwplan execute` with no --http before the end of its command (a pipe, &&, ;)
+DEFAULT_PORT = re.compile(r"\bbwplan execute (?![^|&;]*--http)")
+
+
+def _own_port(command: str) -> str:
+    return DEFAULT_PORT.sub("bwplan execute --http 127.0.0.1:0 ", command)
+
+
+def _runs(scratch, env, where, command):
     done = subprocess.run(
-        ["bash", "-o", "pipefail", "-c", command],
+        ["bash", "-o", "pipefail", "-c", _own_port(command)],
         cwd=scratch,
         env=env,
         capture_output=True,
@@ -74,14 +91,14 @@ def test_example_runs(scratches, source, command):
         stdin=subprocess.DEVNULL,
     )
     assert done.returncode == 0, (
-        f"{source}: `{command}` exited {done.returncode}:\n{done.stderr[-2000:]}"
+        f"{where}: `{command}` exited {done.returncode}:\n{done.stderr[-2000:]}"
     )
 
 
 def _serves(scratch, env, source, command):
     """A server example: still running after 8 s (it came up and did not fail), then stopped."""
     server = subprocess.Popen(
-        ["bash", "-c", "exec " + command],
+        ["bash", "-c", "exec " + _own_port(command)],
         cwd=scratch,
         env=env,
         text=True,

@@ -1,6 +1,9 @@
 import os
+import signal
 import subprocess
 import sys
+import threading
+import traceback
 from pathlib import Path
 
 import pytest
@@ -21,6 +24,47 @@ def run_cli(*args, cwd=None, timeout=None):
         cwd=cwd,
         timeout=timeout,
     )
+
+
+def run_here(*args, cwd=None, timeout=None):
+    """Run `bwplan` through its command line in this process (click's test runner): the
+    same parsing, output and exit code as `run_cli`, without starting Python again. A
+    `timeout` interrupts a run that hangs (it then fails with an internal error)."""
+    from click.testing import CliRunner
+
+    from blockworld.cli import main
+
+    def hang(signum, frame):
+        raise TimeoutError(f"bwplan {' '.join(map(str, args))}: still running after {timeout} s")
+
+    home, bounded = os.getcwd(), timeout and threading.current_thread() is threading.main_thread()
+    before = signal.signal(signal.SIGALRM, hang) if bounded else None
+    os.chdir(cwd or home)
+    try:
+        if bounded:
+            signal.setitimer(signal.ITIMER_REAL, timeout)
+        done = CliRunner().invoke(main, list(map(str, args)))
+    finally:
+        if bounded:
+            signal.setitimer(signal.ITIMER_REAL, 0)
+            signal.signal(signal.SIGALRM, before)
+        os.chdir(home)
+    stderr = done.stderr
+    if done.exc_info and not isinstance(done.exception, SystemExit):  # show what escaped
+        stderr += "".join(traceback.format_exception(*done.exc_info))
+    return subprocess.CompletedProcess(args, done.exit_code, done.stdout, stderr)
+
+
+@pytest.fixture(
+    params=[
+        pytest.param(run_here, id="in-process"),
+        pytest.param(run_cli, id="process", marks=pytest.mark.slow),
+    ]
+)
+def bwplan(request):
+    """`bwplan`, run both ways by a test that takes this fixture: in this process for the
+    quick loop, and in a fresh process, as a user runs it, with --slow."""
+    return request.param
 
 
 @pytest.fixture(autouse=True)

@@ -6,7 +6,6 @@ and every plan is valid by bwplan's independent validator."""
 import json
 
 import pytest
-from conftest import run_cli
 
 from blockworld.api import solve
 from blockworld.bench.generate import generate
@@ -115,18 +114,18 @@ def test_shortened_towers_plans_stay_plans(blocks, places, seed, partial):
     assert validate_task(task, Plan.from_moves(task.world, short)).valid
 
 
-def test_cli_anytime_prints_the_bound(tmp_path):
+def test_cli_anytime_prints_the_bound(bwplan, tmp_path):
     problem = tmp_path / "p.pddl"
     problem.write_text(generate(12, 4, 2))
-    cut = run_cli("run", problem, "--anytime", "--max-expansions", "2")
+    cut = bwplan("run", problem, "--anytime", "--max-expansions", "2")
     assert cut.returncode == 0, cut.stderr
     assert "optimum \u2265" in cut.stdout or "proven optimal" in cut.stdout
-    full = run_cli("run", problem, "--anytime", "--json")
+    full = bwplan("run", problem, "--anytime", "--json")
     payload = json.loads(full.stdout)
     assert payload["proven_optimal"] is True and payload["lower_bound"] == payload["length"]
-    text = run_cli("run", problem, "--anytime").stdout.splitlines()
+    text = bwplan("run", problem, "--anytime").stdout.splitlines()
     assert text[-2] == f"length {payload['length']}, proven optimal"
-    wrong = run_cli("run", problem, "--anytime", "--planner", "bfs")
+    wrong = bwplan("run", problem, "--anytime", "--planner", "bfs")
     assert wrong.returncode == 2 and "--anytime" in wrong.stderr
 
 

@@ -1,5 +1,6 @@
 """The public API, `import blockworld as bw`: its docstring examples, lazy imports, errors,
-types (mypy --strict, also from a user's side) and the API reference (pdoc, no warnings)."""
+types (a user's code checked with mypy --strict against them; the package's own mypy --strict
+run is a step of .ci/run) and the API reference (pdoc, no warnings)."""
 
 import doctest
 import inspect
@@ -61,6 +62,7 @@ def test_all_lists_the_documented_names_and_each_resolves():
     assert "load" in dir(bw) and not hasattr(bw, "no_such_name")
 
 
+@pytest.mark.slow
 def test_import_is_lazy_and_no_module_hides_a_public_function():
     """`import blockworld` imports nothing else of bwplan; no module or part directly in the
     package has the name of a public function (importing it would rebind the name), so once
@@ -86,7 +88,8 @@ print(sorted(set(api.__all__) & {m.name for m in pkgutil.iter_modules(bw.__path_
     assert functions == "True" and shared == "[]"
 
 
-def test_solve_and_compare_follow_the_planners_default_heuristic():
+@pytest.mark.slow
+def test_solve_follows_the_default_heuristic_of_bwplan_run():
     """heuristic=None is whatever `bwplan run` uses, not a name fixed in the API."""
     task = bw.load(PROBLEMS / "paper-example.pddl")
     cli = json.loads(
@@ -98,6 +101,10 @@ def test_solve_and_compare_follow_the_planners_default_heuristic():
         ).stdout
     )
     assert bw.solve(task).heuristic == cli["heuristic"]
+
+
+def test_solve_and_compare_take_the_heuristic_a_planner_uses():
+    task = bw.load(PROBLEMS / "paper-example.pddl")
     assert bw.solve(task, "bfs").heuristic is None
     assert bw.solve(task, heuristic="blind").heuristic == "blind"
     rows = bw.compare(task, "astar,ucs").rows
@@ -159,6 +166,7 @@ def test_validate_reads_plan_files(tmp_path):
         bw.validate(task, str(plan_file))
 
 
+@pytest.mark.slow
 def test_listings_match_bwplan_planners():
     listed = json.loads(
         subprocess.run(
@@ -174,6 +182,16 @@ def test_listings_match_bwplan_planners():
     }
 
 
+def test_assignment_is_timed_step_after_step():
+    task = bw.load(PROBLEMS / "experiment.pddl")
+    assignment = bw.assign(task, bw.solve(task).plan, "trial2")
+    assert assignment.total_seconds == 39.0 and assignment.schedule == "by rule"
+    assert [step.start for step in assignment.steps][1:] == [step.end for step in assignment.steps][
+        :-1
+    ]
+
+
+@pytest.mark.slow
 def test_assignment_matches_the_cli_report():
     task = bw.load(PROBLEMS / "experiment.pddl")
     assignment = bw.assign(task, bw.solve(task).plan, "trial2")
@@ -192,10 +210,6 @@ def test_assignment_matches_the_cli_report():
         timeout=120,
     )
     assert str(assignment) in cli.stdout
-    assert assignment.total_seconds == 39.0 and assignment.schedule == "by rule"
-    assert [step.start for step in assignment.steps][1:] == [step.end for step in assignment.steps][
-        :-1
-    ]
 
 
 USER_CODE = """\
@@ -230,16 +244,15 @@ def shortest(path: str) -> int:
 USER_FLAGS = ["--strict", "--follow-imports", "silent"]
 
 
-def test_the_public_api_passes_mypy_strict(tmp_path):
-    """The whole package and the bridge (pyproject's [tool.mypy]), and a user's code that uses every
-    public name, checked with --strict; a wrong use is caught, so the types are real."""
+@pytest.mark.slow
+def test_a_users_code_passes_mypy_strict_against_the_public_types(tmp_path):
+    """A user's code that uses every public name, checked with --strict; a wrong use is
+    caught, so the types are real. (The package itself is checked by `mypy` in .ci/run.)"""
     env = {
         **os.environ,
         "MYPYPATH": str(ROOT),
     }  # the editable install is an import hook mypy cannot follow
     mypy = [sys.executable, "-m", "mypy", "--cache-dir", str(tmp_path / "cache")]
-    own = subprocess.run(mypy, capture_output=True, text=True, cwd=ROOT, timeout=900)
-    assert own.returncode == 0, own.stdout
     (tmp_path / "mypy.ini").write_text("[mypy]\n")  # not the repository's configuration
     user = tmp_path / "user.py"
     user.write_text(USER_CODE)
@@ -270,6 +283,7 @@ def test_py_typed_is_shipped():
     assert '"py.typed"' in (ROOT / "pyproject.toml").read_text()
 
 
+@pytest.mark.slow
 def test_api_reference_builds_without_warnings(tmp_path):
     """The API page's build command; pdoc's warnings (names that do not resolve, unreadable
     annotations) make it fail. Every public name gets its entry, and no internal module."""

@@ -2,7 +2,8 @@
 
 The static cases and their exact messages are in bad_inputs/expected.toml; the huge ones
 (10 MB, 50,000-deep nesting) are generated here. Each runs in a fresh process with a memory
-ceiling and a time-out, so a hang or a memory blow-up fails the test instead of the machine.
+ceiling and a time-out, so a hang or a memory blow-up fails the test instead of the machine
+(slow); the static cases also run through the command line in this process (the quick loop).
 """
 
 import resource
@@ -12,6 +13,7 @@ import tomllib
 from pathlib import Path
 
 import pytest
+from conftest import run_here
 
 from blockworld.pddl.bounds import MAX_NESTING
 
@@ -24,18 +26,17 @@ def _ceiling():
     resource.setrlimit(resource.RLIMIT_AS, (MEMORY_CEILING, MEMORY_CEILING))
 
 
+def _with_outputs(args, out_dir):
+    """For `run`, ask for a plan and a tree file in out_dir that must never appear."""
+    if args[0] != "run":
+        return args
+    return [*args, "--plan-file", str(out_dir / "sas_plan"), "--tree", str(out_dir / "tree.json")]
+
+
 def run_bad(args, cwd, out_dir):
-    """Run bwplan; for `run`, ask for a plan and a tree file in out_dir that must never appear."""
-    if args[0] == "run":
-        args = [
-            *args,
-            "--plan-file",
-            str(out_dir / "sas_plan"),
-            "--tree",
-            str(out_dir / "tree.json"),
-        ]
+    """Run bwplan in a fresh process."""
     return subprocess.run(
-        [sys.executable, "-m", "blockworld", *args],
+        [sys.executable, "-m", "blockworld", *_with_outputs(args, out_dir)],
         capture_output=True,
         text=True,
         cwd=cwd,
@@ -61,12 +62,20 @@ def test_the_corpus_is_large_and_every_file_has_a_case():
     assert files <= named
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("case", CASES, ids=[c["args"][-1] for c in CASES])
 def test_bad_input(case, tmp_path):
     out = run_bad(case["args"], CORPUS, tmp_path)
     assert_clean_input_error(out, case["error"], tmp_path)
 
 
+@pytest.mark.parametrize("case", CASES, ids=[c["args"][-1] for c in CASES])
+def test_bad_input_in_process(case, tmp_path):
+    out = run_here(*_with_outputs(case["args"], tmp_path), cwd=CORPUS)
+    assert_clean_input_error(out, case["error"], tmp_path)
+
+
+@pytest.mark.slow
 def test_the_valid_base_of_the_corpus_is_valid(tmp_path):
     # Each bad file is one edit away from this one, so the edit is what the error is about.
     out = run_bad(["run", "valid-towers.pddl"], CORPUS, tmp_path)
@@ -104,6 +113,7 @@ GENERATED = {
 }
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("name", GENERATED)
 def test_generated_bad_input(name, tmp_path):
     text, error = GENERATED[name]()
@@ -115,6 +125,7 @@ def test_generated_bad_input(name, tmp_path):
     assert_clean_input_error(out, f"{name}{where}{error}", tmp_path / "out")
 
 
+@pytest.mark.slow
 def test_deep_nesting_in_a_domain_and_a_huge_plan_file(tmp_path):
     domain = (CORPUS.parent.parent / "domain" / "blockworld.pddl").read_text()
     deep = domain.replace(
@@ -152,6 +163,7 @@ def test_deep_nesting_in_a_domain_and_a_huge_plan_file(tmp_path):
 ENDLESS = "/dev/zero"  # an endless file: each reader must stop at its cap, not read it all
 
 
+@pytest.mark.slow
 @pytest.mark.skipif(not Path(ENDLESS).exists(), reason="no /dev/zero")
 @pytest.mark.parametrize(
     "args, error",

@@ -26,6 +26,7 @@ def test_random_suite_is_seeded_and_distinct():
     assert [p.name for p in first] == ["random-5-3-4", "random-5-3-5", "random-5-3-6"]
 
 
+@pytest.mark.slow
 def test_cli_bench_table_summary_and_files(tmp_path):
     out = run_cli(
         "bench",
@@ -63,6 +64,7 @@ def test_cli_bench_table_summary_and_files(tmp_path):
     assert "towers: solved 2/2" in out.stdout and "vs astar on 2 both solved" in out.stdout
 
 
+@pytest.mark.slow
 def test_bench_bad_reference_planners_and_timeout_are_usage_errors(tmp_path):
     # as compare: an unknown reference or no planner stops before any run (they exited 0)
     problem = PROBLEMS / "paper-example.pddl"
@@ -90,6 +92,7 @@ def test_bench_bad_reference_planners_and_timeout_are_usage_errors(tmp_path):
     assert list(tmp_path.iterdir()) == []
 
 
+@pytest.mark.slow
 def test_a_failing_run_is_an_error_row_with_its_message():
     got = run(RunSpec("paper", (PROBLEMS / "paper-example.pddl").read_text(), "astar/nosuch", 10))
     assert got.status == "error" and "unknown heuristic 'nosuch'" in got.reason
@@ -128,6 +131,7 @@ def test_summary_counts_length_disagreements_and_speedups():
     assert (new["median_length_over_bound"], new["max_length_over_bound"]) == (1.5, 2.0)
 
 
+@pytest.mark.slow
 def test_dask_executor_runs_the_same_batch():
     pytest.importorskip("dask.distributed")
     suite = random_suite(4, 3, 2, seed=1)

@@ -97,6 +97,7 @@ def test_only_png_and_svg():
         check_path("c.pdf")
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("suffix", [".svg", ".png"])
 def test_cli_plots_a_tiny_suite(tmp_path, suffix):
     path = tmp_path / f"bench{suffix}"
@@ -134,6 +135,7 @@ def test_cli_plots_a_tiny_suite(tmp_path, suffix):
         assert f"<!-- {label} -->" in comments or label in texts, label
 
 
+@pytest.mark.slow
 def test_a_bad_plot_name_is_a_usage_error_before_any_run(tmp_path):
     out = run_cli(
         "bench",

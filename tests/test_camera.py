@@ -111,6 +111,7 @@ def test_colours_the_camera_cannot_tell_apart_are_refused():
         Reader(task.world, _cell(alike))
 
 
+@pytest.mark.slow
 def test_frames_of_held_out_seeds_are_read_exactly_or_not_at_all():
     """300 random states, each from its own random camera pose and light: at least 99 % read
     exactly, and none read as a wrong state (an unsure frame says so and gives no state)."""
@@ -134,6 +135,7 @@ def test_frames_of_held_out_seeds_are_read_exactly_or_not_at_all():
     assert exact >= 297, unsure
 
 
+@pytest.mark.slow
 def test_a_whole_run_with_a_hand_posts_no_wrong_state_and_sees_every_move_within_3_frames():
     """1,000 frames: the experiment's moves and then random legal ones, each done by a hand
     that comes down, lifts the block, carries it over the towers and leaves."""
@@ -225,6 +227,7 @@ def _observe(*args):
     )
 
 
+@pytest.mark.slow
 def test_bwplan_observe_reads_the_sample_frames_as_their_truth(tmp_path):
     frames = ROOT / "docs" / "frames"
     truth = json.loads((frames / "truth.json").read_text())
@@ -252,6 +255,7 @@ def test_bwplan_observe_reads_the_sample_frames_as_their_truth(tmp_path):
     assert hidden.returncode == 10 and "cannot read: something hides the towers" in hidden.stdout
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize(
     "name, reason",
     [
@@ -279,6 +283,7 @@ def test_an_annotation_that_cannot_be_written_is_refused_before_any_image_is_rea
     assert list(tmp_path.iterdir()) == []
 
 
+@pytest.mark.slow
 def test_bwplan_observe_without_opencv_says_how_to_install_it():
     code = (
         "import sys; sys.modules['cv2'] = None;"
@@ -293,6 +298,7 @@ def test_bwplan_observe_without_opencv_says_how_to_install_it():
     assert "Traceback" not in done.stderr
 
 
+@pytest.mark.slow
 def test_bwplan_observe_names_a_cell_without_a_camera():
     done = _observe(
         ROOT / "docs" / "frames" / "initial.jpg",

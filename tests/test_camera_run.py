@@ -19,6 +19,8 @@ if CHROMIUM and CHROMEDRIVER:
 
 pytest.importorskip("cv2", reason="the camera extra (opencv-python-headless) is in the test extra")
 
+pytestmark = pytest.mark.slow  # every test runs `bwplan execute` as a process
+
 
 def _wait_event(log, check, timeout=90.0):
     deadline = time.monotonic() + timeout

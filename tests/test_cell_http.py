@@ -30,6 +30,7 @@ def screen_cell(tmp_path):
     cell.stop()
 
 
+@pytest.mark.slow
 def test_every_route_needs_the_token_and_refusals_change_nothing(screen_cell, tmp_path):
     cell = screen_cell
     before = stable(cell.state())
@@ -79,6 +80,7 @@ def test_every_route_needs_the_token_and_refusals_change_nothing(screen_cell, tm
     assert (tmp_path / "run.jsonl").read_bytes() == log_before
 
 
+@pytest.mark.slow
 def test_refused_page_and_unchanged_state(screen_cell, tmp_path):
     cell = screen_cell
     before = stable(cell.state())
@@ -111,6 +113,7 @@ def test_refused_page_and_unchanged_state(screen_cell, tmp_path):
     assert refused.value.code == 400
 
 
+@pytest.mark.slow
 def test_done_twice_then_sse_reports_the_change(screen_cell):
     cell = screen_cell
     stream = urllib.request.urlopen(
@@ -134,6 +137,7 @@ def test_done_twice_then_sse_reports_the_change(screen_cell):
     assert [s["status"] for s in cell.state()["steps"]][0] == "done"
 
 
+@pytest.mark.slow
 def test_speed_is_a_finite_positive_number(tmp_path):
     # --speed nan (or inf) ran the whole job and logged "t": NaN
     for value in ("nan", "inf", "0"):
@@ -156,9 +160,9 @@ def test_speed_is_a_finite_positive_number(tmp_path):
     assert list(tmp_path.iterdir()) == []
 
 
-def test_headless_experiment_exits_0_with_the_timeline(tmp_path):
+def test_headless_experiment_exits_0_with_the_timeline(bwplan, tmp_path):
     log = tmp_path / "run.jsonl"
-    result = run_bwplan(
+    result = bwplan(
         "execute",
         EXPERIMENT,
         "--operator",
@@ -180,7 +184,7 @@ def test_headless_experiment_exits_0_with_the_timeline(tmp_path):
     )
     kinds = [e["event"] for e in events(log)]
     assert kinds[0] == "started" and kinds[-1] == "completed" and kinds.count("done") == 4
-    report = run_bwplan("report", log, "--fit-cell", tmp_path / "fitted.toml")
+    report = bwplan("report", log, "--fit-cell", tmp_path / "fitted.toml")
     assert report.returncode == 0, report.stderr
     assert "total: planned 27.0 s, measured" in report.stdout
     fitted = (tmp_path / "fitted.toml").read_text()
@@ -191,10 +195,11 @@ def test_headless_experiment_exits_0_with_the_timeline(tmp_path):
     # --speed (seconds on a busy machine), and nowhere near a unit error (20x off)
     assert 10.5 <= cell.agents["human"].durations["place"] < 10 * 10.5
     assert cell.agents["human"].durations["stack"] == 16.3  # never measured: kept
-    again = run_bwplan("run", EXPERIMENT, "--assign", "trial1", "--cell", tmp_path / "fitted.toml")
+    again = bwplan("run", EXPERIMENT, "--assign", "trial1", "--cell", tmp_path / "fitted.toml")
     assert again.returncode == 0, again.stderr
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize(
     "args, code, message",
     [
@@ -217,6 +222,7 @@ def test_bad_options(args, code, message, tmp_path):
     assert "Traceback" not in result.stderr
 
 
+@pytest.mark.slow
 def test_bad_input_exits_3_and_writes_no_log(tmp_path, write):
     bad = write(
         "bad.pddl",
@@ -236,6 +242,7 @@ def test_bad_input_exits_3_and_writes_no_log(tmp_path, write):
     assert (tmp_path / "old.jsonl").read_text() == "not mine\n"
 
 
+@pytest.mark.slow
 def test_kill_9_then_resume_does_every_step_exactly_once(tmp_path):
     log = tmp_path / "run.jsonl"
     cell = Cell(EXPERIMENT, "--operator", "sim", "--speed", "5", "--log", log, cwd=tmp_path)
@@ -263,6 +270,7 @@ def test_kill_9_then_resume_does_every_step_exactly_once(tmp_path):
     assert "resumed" in [e["event"] for e in events(log)]
 
 
+@pytest.mark.slow
 def test_interrupt_closes_the_log_exit_130_and_resume_completes(tmp_path):
     log = tmp_path / "run.jsonl"
     cell = Cell(EXPERIMENT, "--speed", "1000", "--log", log, cwd=tmp_path)
@@ -293,6 +301,7 @@ def test_interrupt_closes_the_log_exit_130_and_resume_completes(tmp_path):
     assert result.returncode == 3 and "another problem" in result.stderr
 
 
+@pytest.mark.slow
 def test_deviation_over_http_replans_and_completes(tmp_path):
     cell = Cell(EXPERIMENT, "--speed", "1000", "--log", tmp_path / "run.jsonl", cwd=tmp_path)
     try:
@@ -314,6 +323,7 @@ def test_deviation_over_http_replans_and_completes(tmp_path):
         cell.stop()
 
 
+@pytest.mark.slow
 def test_goal_unreachable_after_a_deviation_exits_10(tmp_path, write):
     problem = write(
         "two.pddl",
@@ -348,6 +358,7 @@ stack = 9.0
 """
 
 
+@pytest.mark.slow
 def test_makespan_runs_operator_and_robot_steps_in_parallel(tmp_path):
     (tmp_path / "cell.toml").write_text(PARALLEL_CELL)
     log = tmp_path / "run.jsonl"
@@ -387,6 +398,7 @@ def test_makespan_runs_operator_and_robot_steps_in_parallel(tmp_path):
     assert report.measured >= 0.9 * report.planned, (report.measured, report.planned)
 
 
+@pytest.mark.slow
 def test_the_token_from_the_environment_or_a_file_and_not_on_the_command_line(tmp_path):
     import sys
 
@@ -455,6 +467,7 @@ def test_the_token_from_the_environment_or_a_file_and_not_on_the_command_line(tm
     assert result.returncode == 0 and "visible to every local user" in result.stderr
 
 
+@pytest.mark.slow
 def test_a_token_file_is_utf8_with_or_without_a_byte_order_mark_and_at_most_64_kb(tmp_path):
     secret = tmp_path / "token.txt"
     secret.write_bytes(
@@ -564,6 +577,7 @@ def _self_signed(folder):
     return folder / "cert.pem", folder / "key.pem"
 
 
+@pytest.mark.slow
 def test_tls_serves_https_with_the_given_certificate(tmp_path):
     import http.client
     import ssl

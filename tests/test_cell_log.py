@@ -141,6 +141,7 @@ def test_a_consistently_rechained_edit_is_caught_by_the_physics(finished, edit, 
     assert error.line == line
 
 
+@pytest.mark.slow
 def test_report_and_resume_refuse_a_tampered_log_with_exit_3(finished, tmp_path):
     lines = lines_of(finished)
     finished.write_bytes(b"\n".join(lines[:4] + lines[5:]) + b"\n")
@@ -316,6 +317,7 @@ def test_a_simulated_robot_step_cut_off_is_done_again_and_the_clock_runs_on(tmp_
     assert report.interrupted == 1 and report.downtime == resumed["downtime"]
 
 
+@pytest.mark.slow
 def test_resume_with_other_options_names_them_or_logs_the_override(tmp_path):
     log = tmp_path / "run.jsonl"
     first = run_bwplan(
@@ -410,6 +412,7 @@ def test_resume_with_other_options_names_them_or_logs_the_override(tmp_path):
     assert same.returncode == 0, same.stderr  # as the log now has it: no override needed
 
 
+@pytest.mark.slow
 def test_report_after_a_replan_gives_the_current_plan_and_fit_cell_needs_force(tmp_path):
     log = tmp_path / "run.jsonl"
 

@@ -15,7 +15,7 @@ from selenium.webdriver.common.by import By  # noqa: E402
 from selenium.webdriver.common.keys import Keys  # noqa: E402
 from selenium.webdriver.support.ui import WebDriverWait  # noqa: E402
 
-pytestmark = needs_chromium("the operator screen's test")
+pytestmark = [pytest.mark.slow, needs_chromium("the operator screen's test")]
 
 
 @pytest.fixture

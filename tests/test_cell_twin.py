@@ -260,6 +260,7 @@ def console_errors(driver):
     return [e for e in driver.get_log("browser") if e["level"] == "SEVERE"]
 
 
+@pytest.mark.slow
 @browser_test
 def test_whole_experiment_with_the_mouse(browser, tmp_path):
     log = tmp_path / "run.jsonl"
@@ -328,6 +329,7 @@ def test_whole_experiment_with_the_mouse(browser, tmp_path):
     assert kinds[-1] == "completed" and "mistake" not in kinds and kinds.count("placed") == 2
 
 
+@pytest.mark.slow
 @browser_test
 def test_emulated_vr_with_the_controller_and_a_wrong_drop(browser, tmp_path):
     log = tmp_path / "run.jsonl"

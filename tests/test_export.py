@@ -3,7 +3,7 @@
 import ast
 import re
 
-from conftest import PROBLEMS, ROOT, run_cli
+from conftest import PROBLEMS, ROOT
 from test_ur import events
 from typed_ast import ast27
 
@@ -17,8 +17,8 @@ def _namespace(text: str) -> dict:
     return scope
 
 
-def test_vc_script_is_python_2_7_and_3_with_the_plan_and_the_variables():
-    out = run_cli("export", "vc", EXPERIMENT, "--opcua", "127.0.0.1:4841", "--heuristic", "paper")
+def test_vc_script_is_python_2_7_and_3_with_the_plan_and_the_variables(bwplan):
+    out = bwplan("export", "vc", EXPERIMENT, "--opcua", "127.0.0.1:4841", "--heuristic", "paper")
     assert out.returncode == 0, out.stderr
     text = out.stdout
     ast27.parse(text)  # Visual Components' Python 2.7
@@ -47,16 +47,16 @@ def test_vc_script_is_python_2_7_and_3_with_the_plan_and_the_variables():
     assert len(names) == 46
 
 
-def test_vc_script_written_to_a_file(tmp_path):
+def test_vc_script_written_to_a_file(bwplan, tmp_path):
     target = tmp_path / "twin.py"
-    out = run_cli("export", "vc", EXPERIMENT, "--policy", "makespan", "-o", target)
+    out = bwplan("export", "vc", EXPERIMENT, "--policy", "makespan", "-o", target)
     assert out.returncode == 0 and out.stdout == ""
     ast27.parse(target.read_text())
     assert "policy makespan" in target.read_text()
 
 
-def test_urscript_waits_for_the_operator_before_each_robot_step():
-    out = run_cli("export", "urscript", EXPERIMENT, "--cell", UR3E, "--heuristic", "paper")
+def test_urscript_waits_for_the_operator_before_each_robot_step(bwplan):
+    out = bwplan("export", "urscript", EXPERIMENT, "--cell", UR3E, "--heuristic", "paper")
     assert out.returncode == 0, out.stderr
     text = out.stdout
     body = [
@@ -87,8 +87,8 @@ def test_urscript_waits_for_the_operator_before_each_robot_step():
     assert body[-1] == "end"
 
 
-def test_urscript_without_a_layout_is_a_one_line_input_error():
-    out = run_cli("export", "urscript", EXPERIMENT)
+def test_urscript_without_a_layout_is_a_one_line_input_error(bwplan):
+    out = bwplan("export", "urscript", EXPERIMENT)
     assert out.returncode == 3
     assert "[layout]" in out.stderr and len(out.stderr.strip().splitlines()) == 1
 

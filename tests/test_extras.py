@@ -12,6 +12,7 @@ from pathlib import Path
 import pytest
 from conftest import ROOT
 
+pytestmark = pytest.mark.slow  # a fresh venv and bwplan processes
 HEAVY = ("ortools", "matplotlib", "starlette", "uvicorn", "asyncua")
 PIP_TIMEOUT = 1800  # seconds: a cold pip cache on a loaded machine; a warm one takes far less
 

@@ -2,6 +2,7 @@
 scripts/fuzz_doors.py for a longer run): no 5xx, no exception, one-line errors, and the
 state and the log's bytes unchanged on every refusal."""
 
+import pytest
 from door_fuzzing import fuzz_http, fuzz_opcua
 
 HTTP_CASES, OPCUA_CASES = 300, 150
@@ -14,6 +15,7 @@ def test_fuzz_the_http_api(tmp_path):
     assert all(status < 500 for status in statuses)
 
 
+@pytest.mark.slow
 def test_fuzz_opcua_writes(tmp_path):
     codes = fuzz_opcua(tmp_path, OPCUA_CASES)
     assert sum(codes.values()) == OPCUA_CASES

@@ -1,7 +1,7 @@
 """Grounding into the paper's S(x) vectors, and the physical-state checks."""
 
 import pytest
-from conftest import PROBLEMS, run_cli
+from conftest import PROBLEMS
 
 from blockworld.bench.generate import generate
 from blockworld.errors import StateError
@@ -169,6 +169,6 @@ def test_more_blocks_than_a_state_entry_holds_is_an_input_error_at_the_first_one
     )
 
 
-def test_generate_refuses_more_blocks_than_bwplan_plans_for():
-    result = run_cli("generate", "--blocks", "65536", "--places", "3")
+def test_generate_refuses_more_blocks_than_bwplan_plans_for(bwplan):
+    result = bwplan("generate", "--blocks", "65536", "--places", "3")
     assert result.returncode == 2 and "65536 is not in the range 1<=x<=65535" in result.stderr

@@ -3,7 +3,7 @@
 import json
 
 import pytest
-from conftest import PROBLEMS, ROOT, run_cli
+from conftest import PROBLEMS, ROOT
 
 from blockworld.api import solve
 from blockworld.errors import InputError, UsageError
@@ -223,7 +223,7 @@ def test_a_cell_file_is_read_as_utf8_with_a_byte_order_mark_and_within_1_mb(tmp_
     )
 
 
-def test_cli_assign_with_a_huge_duration_is_an_input_error_not_an_overflow(write):
+def test_cli_assign_with_a_huge_duration_is_an_input_error_not_an_overflow(bwplan, write):
     bad = write(
         "huge.toml", (CELLS / "default.toml").read_text().replace("place = 10.5", "place = 1e308")
     )
@@ -232,7 +232,7 @@ def test_cli_assign_with_a_huge_duration_is_an_input_error_not_an_overflow(write
         ["run", PROBLEMS / "experiment.pddl", "--assign", "trial1"],
         ["export", "vc", PROBLEMS / "experiment.pddl"],
     ):
-        out = run_cli(*args, "--cell", bad)
+        out = bwplan(*args, "--cell", bad)
         assert out.returncode == 3 and "Traceback" not in out.stderr, out.stderr
         assert out.stderr.strip() == (
             f"bwplan: error: {bad}: human.place: must be at most 86400 seconds "
@@ -253,8 +253,8 @@ def test_cell_names_must_exist_in_the_problem(experiment):
         assembly(task, plan, parse_cell_file(text, "x.toml"))
 
 
-def test_cli_run_assign_prints_instructions_and_total():
-    out = run_cli("run", PROBLEMS / "experiment.pddl", "--assign", "trial1")
+def test_cli_run_assign_prints_instructions_and_total(bwplan):
+    out = bwplan("run", PROBLEMS / "experiment.pddl", "--assign", "trial1")
     assert out.returncode == 0, out.stderr
     assert (
         "     1. human     0.0    10.5  Operator, move the green block 6 to place 4" in out.stdout
@@ -265,14 +265,14 @@ def test_cli_run_assign_prints_instructions_and_total():
     )
     assert out.stdout.rstrip().endswith("total 27.0 s")
     assert (
-        run_cli("run", PROBLEMS / "experiment.pddl", "--assign", "trial2")
+        bwplan("run", PROBLEMS / "experiment.pddl", "--assign", "trial2")
         .stdout.rstrip()
         .endswith("total 39.0 s")
     )
 
 
-def test_cli_json_assignment(tmp_path):
-    out = run_cli(
+def test_cli_json_assignment(bwplan, tmp_path):
+    out = bwplan(
         "run",
         PROBLEMS / "experiment.pddl",
         "--assign",
@@ -292,28 +292,28 @@ def test_cli_json_assignment(tmp_path):
     assert data["makespan_seconds"] == max(s["end"] for s in steps) < data["total_seconds"]
     assert data["expected_total_seconds"] > data["total_seconds"]
     trial = json.loads(
-        run_cli("run", PROBLEMS / "experiment.pddl", "--assign", "trial2", "--json").stdout
+        bwplan("run", PROBLEMS / "experiment.pddl", "--assign", "trial2", "--json").stdout
     )
     assert trial["total_seconds"] == trial["makespan_seconds"] == 39.0
 
 
-def test_cli_compare_and_errors(write, tmp_path):
-    out = run_cli("assign", PROBLEMS / "experiment.pddl", "--compare")
+def test_cli_compare_and_errors(bwplan, write, tmp_path):
+    out = bwplan("assign", PROBLEMS / "experiment.pddl", "--compare")
     assert out.returncode == 0, out.stderr
     lines = {line.split()[0]: line.split() for line in out.stdout.splitlines()[3:]}
     assert lines["trial1"][1:4] == ["27.0", "27.0", "50%"] and lines["trial2"][1] == "39.0"
     assert list(lines) == ["trial1", "trial2", "human", "robot", "alternate", "fastest", "makespan"]
     bad = write("bad.toml", "[human]\nplace = 1\nstack = 'slow'\n[robot]\nplace = 1\nstack = 1\n")
-    out = run_cli("run", PROBLEMS / "experiment.pddl", "--assign", "trial1", "--cell", bad)
+    out = bwplan("run", PROBLEMS / "experiment.pddl", "--assign", "trial1", "--cell", bad)
     assert out.returncode == 3 and "Traceback" not in out.stderr
     assert (
         out.stderr.strip()
         == f"bwplan: error: {bad}: human.stack: must be a number of seconds > 0, got 'slow'"
     )
     gantt = tmp_path / "chart.pdf"
-    out = run_cli("run", PROBLEMS / "experiment.pddl", "--assign", "trial1", "--gantt", gantt)
+    out = bwplan("run", PROBLEMS / "experiment.pddl", "--assign", "trial1", "--gantt", gantt)
     assert out.returncode == 2 and "must end in .png or .svg" in out.stderr and not gantt.exists()
-    out = run_cli("run", PROBLEMS / "experiment.pddl", "--assign", "nobody")
+    out = bwplan("run", PROBLEMS / "experiment.pddl", "--assign", "nobody")
     assert out.returncode == 2 and "unknown assigner 'nobody'" in out.stderr
 
 
@@ -328,21 +328,21 @@ def test_gantt_files(experiment, tmp_path):
     assert "<svg" in svg and "Operator" in svg and "Robot" in svg
 
 
-def test_assign_compares_every_policy_by_default():
-    out = run_cli("assign", PROBLEMS / "experiment.pddl")
+def test_assign_compares_every_policy_by_default(bwplan):
+    out = bwplan("assign", PROBLEMS / "experiment.pddl")
     assert out.returncode == 0, out.stderr
     rows = {line.split()[0]: line.split() for line in out.stdout.splitlines() if line.strip()}
     assert rows["trial1"][1] == "27.0" and rows["trial2"][1] == "39.0"
-    both = run_cli("assign", PROBLEMS / "experiment.pddl", "--compare", "--policy", "trial1")
+    both = bwplan("assign", PROBLEMS / "experiment.pddl", "--compare", "--policy", "trial1")
     assert both.returncode == 2 and "not both" in both.stderr
 
 
-def test_assign_takes_a_given_plan(tmp_path):
+def test_assign_takes_a_given_plan(bwplan, tmp_path):
     plan = tmp_path / "sas_plan"
     # the experiment's plan in another valid order: b8 first, then b6 and its stack
     plan.write_text("(move b8 b5 p5)\n(move b6 b3 p4)\n(move b9 b7 b6)\n(move b7 b4 b5)\n")
-    assert run_cli("validate", PROBLEMS / "experiment.pddl", plan).returncode == 0
-    out = run_cli(
+    assert bwplan("validate", PROBLEMS / "experiment.pddl", plan).returncode == 0
+    out = bwplan(
         "assign", PROBLEMS / "experiment.pddl", "--plan", plan, "--policy", "trial1", "--json"
     )
     assert out.returncode == 0, out.stderr
@@ -350,10 +350,10 @@ def test_assign_takes_a_given_plan(tmp_path):
     assert [entry["action"] for entry in data["assignment"]][0].startswith("MOVE(b8")
 
 
-def test_assign_refuses_an_invalid_plan(tmp_path):
+def test_assign_refuses_an_invalid_plan(bwplan, tmp_path):
     plan = tmp_path / "sas_plan"
     plan.write_text(
         "(move b6 b3 p4)\n(move b6 p4 p5)\n"
     )  # both moves legal; the goal is not reached
-    out = run_cli("assign", PROBLEMS / "experiment.pddl", "--plan", plan)
+    out = bwplan("assign", PROBLEMS / "experiment.pddl", "--plan", plan)
     assert out.returncode == 10 and "step" in out.stderr and out.stdout == ""

@@ -3,7 +3,7 @@
 import re
 
 import pytest
-from conftest import IPC_DIR, run_cli
+from conftest import IPC_DIR
 
 from blockworld.api import solve
 from blockworld.bench.ipc import convert, convert_file, instance_name, read_optimal
@@ -93,14 +93,14 @@ def test_a_goal_no_table_can_hold_is_a_state_error_at_its_fact(goal, message, co
     assert (error.value.line, error.value.column) == (3, facts[column - 1])
 
 
-def test_cli_writes_a_file_or_reports_one_error_line(write, tmp_path):
+def test_cli_writes_a_file_or_reports_one_error_line(bwplan, write, tmp_path):
     source = write("tiny.pddl", IPC)
     out = tmp_path / "converted.pddl"
-    done = run_cli("import-ipc", source, "-o", out)
+    done = bwplan("import-ipc", source, "-o", out)
     assert done.returncode == 0 and done.stdout == ""
     assert task_of(out.read_text()).world.n == 3
     bad = write("bad.pddl", IPC.replace("(ONTABLE B)", "(ON B A)"))
-    failed = run_cli("import-ipc", bad, "-o", tmp_path / "never.pddl")
+    failed = bwplan("import-ipc", bad, "-o", tmp_path / "never.pddl")
     assert failed.returncode == 3
     assert failed.stderr.startswith(f"bwplan: error: {bad}:") and failed.stderr.count("\n") == 1
     assert not (tmp_path / "never.pddl").exists()

@@ -40,7 +40,7 @@ SMALL = [
     (5, 4, 8, False),
     (6, 2, 28, False),
     (6, 2, 9, True),
-    (6, 3, 11, False),
+    pytest.param(6, 3, 11, False, marks=pytest.mark.slow),  # the largest: a few seconds
 ]
 
 
@@ -148,7 +148,7 @@ LAZY = [
     (4, 3, 3, True),
     (4, 4, 4, False),
     (5, 2, 12, True),
-    (5, 3, 6, False),
+    pytest.param(5, 3, 6, False, marks=pytest.mark.slow),  # the largest: a few seconds
     (6, 2, 28, False),
     (6, 2, 9, True),
 ]

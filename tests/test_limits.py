@@ -115,9 +115,9 @@ def test_family_members_honour_the_timeout(name, tmp_path):
         ("--max-memory", "1", "limit"),
     ],
 )
-def test_a_limit_exits_11_with_the_statistics_so_far(option, value, status, hard, tmp_path):
+def test_a_limit_exits_11_with_the_statistics_so_far(bwplan, option, value, status, hard, tmp_path):
     plan = tmp_path / "sas_plan"
-    out = run_cli("run", hard, "--heuristic", "blind", option, value, "--json", "--plan-file", plan)
+    out = bwplan("run", hard, "--heuristic", "blind", option, value, "--json", "--plan-file", plan)
     assert out.returncode == 11, out.stderr
     data = json.loads(out.stdout)
     assert (data["status"], data["plan"], data["length"]) == (status, [], None)
@@ -178,6 +178,7 @@ json.dump({"ceiling": ceiling, "status": result.status, "plan": result.plan is n
 """
 
 
+@pytest.mark.slow
 def test_towers_honours_the_memory_limit(towers_tasks):
     # In a process of its own: after hundreds of tests this one's heap holds freed memory
     # that a 375,799-move plan can fill without the resident size growing at all.
@@ -193,10 +194,10 @@ def test_towers_honours_the_memory_limit(towers_tasks):
     assert (passed.status, passed.expanded) == ("limit", 0)
 
 
-def test_towers_limit_from_the_command_line(tmp_path):
+def test_towers_limit_from_the_command_line(bwplan, tmp_path):
     path = tmp_path / "big.pddl"
     path.write_text(generate(300, 3, seed=7, colours=False))  # thousands of moves
-    out = run_cli("run", path, "--planner", "towers", "--max-expansions", "100", "--json")
+    out = bwplan("run", path, "--planner", "towers", "--max-expansions", "100", "--json")
     assert out.returncode == 11, out.stderr
     data = json.loads(out.stdout)
     assert (data["status"], data["expanded"], data["length"]) == ("limit", 100, None)
@@ -219,6 +220,7 @@ def _interrupted(args, cwd):
     return process.returncode, stdout, stderr
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("planner", ["astar", "idastar"])
 def test_ctrl_c_exits_130_with_a_message_and_no_partial_files(planner, hard, tmp_path):
     out = tmp_path / "out"

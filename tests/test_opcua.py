@@ -488,6 +488,7 @@ def test_security_off_loopback_needs_basic256sha256_and_a_user(tmp_path):
     assert certificate == tmp_path / "config" / "server-cert.der" and certificate.is_file()
 
 
+@pytest.mark.slow
 def test_bwplan_execute_opcua_is_driven_by_a_twin(tmp_path):
     """The command line: `bwplan execute --opcua 127.0.0.1:0` prints its endpoint; a twin runs
     it."""
@@ -516,6 +517,7 @@ def test_bwplan_execute_opcua_is_driven_by_a_twin(tmp_path):
     assert state == ([4, 5, 0, 0, 7, 9, 0, 0, 0], [1, 2, 3, 6, 8]) and done == {1, 3}
 
 
+@pytest.mark.slow
 def test_bwplan_execute_opcua_on_a_busy_port_is_one_line(tmp_path):
     import socket
     import subprocess
@@ -550,6 +552,7 @@ def test_bwplan_execute_opcua_on_a_busy_port_is_one_line(tmp_path):
     assert "address already in use" in lines[0]
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("host", ["192.0.2.1", "no-such-host.invalid"])
 def test_bwplan_execute_opcua_on_an_address_not_of_this_machine_is_one_line(tmp_path, host):
     # 192.0.2.1 is TEST-NET-1 (never a local address); .invalid never resolves

@@ -66,7 +66,8 @@ def test_a_block_with_nowhere_to_wait_moves_three_times_or_another_moves_twice()
 
 
 @pytest.mark.parametrize(
-    "blocks,places,seed,partial", [(5, 3, 4, False), (5, 4, 3, False), (5, 3, 5, True)]
+    "blocks,places,seed,partial",
+    [(5, 3, 4, False), pytest.param(5, 4, 3, False, marks=pytest.mark.slow), (5, 3, 5, True)],
 )
 def test_lazy_children_values_equal_the_full_bound(blocks, places, seed, partial):
     task = task_for(generate(blocks, places, seed, partial))
@@ -82,7 +83,12 @@ def test_lazy_children_values_equal_the_full_bound(blocks, places, seed, partial
 
 @pytest.mark.parametrize(
     "blocks,places,seed,partial",
-    [(5, 3, 4, False), (5, 4, 3, False), (4, 3, 3, True), (5, 3, 5, True)],
+    [
+        (5, 3, 4, False),
+        pytest.param(5, 4, 3, False, marks=pytest.mark.slow),
+        (4, 3, 3, True),
+        (5, 3, 5, True),
+    ],
 )
 def test_lazy_search_is_optimal_from_every_reachable_state(blocks, places, seed, partial):
     task = task_for(generate(blocks, places, seed, partial))

@@ -133,6 +133,7 @@ def test_undeclared_requirement_is_an_error_with_strict():
     assert (caught.value.line, caught.value.column) == UNDECLARED[0][:2]
 
 
+@pytest.mark.slow
 def test_cli_warnings_and_strict_errors(tmp_path):
     path = FIXTURES / "undeclared-domain.pddl"
     out = run_cli("fmt", path)
@@ -259,6 +260,7 @@ def test_validator_evaluates_adl_and_derived_predicates():
     assert not kept.valid and "(forall (?p - portable) (not (in ?p)))" in kept.message
 
 
+@pytest.mark.slow
 def test_run_names_the_planners_that_take_other_domains():
     out = run_cli(
         "run", FIXTURES / "upper-problem.pddl", "--domain", FIXTURES / "upper-domain.pddl"
@@ -332,6 +334,7 @@ def test_repeated_names_that_bind_stay_errors(declaration, marker):
     assert (caught.value.line, caught.value.column) == position(text, marker)
 
 
+@pytest.mark.slow
 def test_cli_on_a_repeated_predicate_parameter_name(tmp_path):
     domain, problem = FIXTURES / "logistics-domain.pddl", FIXTURES / "logistics-problem.pddl"
     warning = (
@@ -355,6 +358,7 @@ def test_cli_on_a_repeated_predicate_parameter_name(tmp_path):
     assert run_cli("validate", problem, plan, "--domain", domain, "--strict").returncode == 3
 
 
+@pytest.mark.slow
 def test_blockworld_domain_with_a_repeated_predicate_parameter_name_still_runs():
     # The corpus case with --strict is an error; without it the vector planners take it.
     corpus = Path(__file__).parent / "bad_inputs"

@@ -3,7 +3,7 @@
 from pathlib import Path
 
 import pytest
-from conftest import DOMAIN, PROBLEMS, run_cli
+from conftest import DOMAIN, PROBLEMS
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
@@ -93,9 +93,9 @@ def test_long_formulas_break_over_lines():
     assert max(map(len, written.splitlines())) <= 90
 
 
-def test_fmt_prints_and_rewrites_in_place(tmp_path):
+def test_fmt_prints_and_rewrites_in_place(bwplan, tmp_path):
     source = PROBLEMS / "paper-example.pddl"
-    printed = run_cli("fmt", source)
+    printed = bwplan("fmt", source)
     assert printed.returncode == 0, printed.stderr
     assert parse_pddl(printed.stdout) == parse_pddl(read_text(source))
     copy = tmp_path / "paper-example.pddl"
@@ -103,15 +103,15 @@ def test_fmt_prints_and_rewrites_in_place(tmp_path):
         line if line.startswith(";") else line.upper() for line in source.read_text().splitlines()
     ]
     copy.write_text("\n".join(shouting).replace("PAPER-EXAMPLE", "Paper-Example"))
-    rewritten = run_cli("fmt", copy, "--in-place", "--domain", DOMAIN)
+    rewritten = bwplan("fmt", copy, "--in-place", "--domain", DOMAIN)
     assert (rewritten.returncode, rewritten.stdout) == (0, "")
     assert copy.read_text() == printed.stdout
     assert [p.name for p in tmp_path.iterdir()] == ["paper-example.pddl"]  # no temporary left
 
 
-def test_fmt_leaves_a_bad_file_untouched(tmp_path):
+def test_fmt_leaves_a_bad_file_untouched(bwplan, tmp_path):
     bad = tmp_path / "bad.pddl"
     bad.write_text("(define (problem p) (:domain blockworld) (:objects b1 - block)\n")
-    out = run_cli("fmt", bad, "--in-place")
+    out = bwplan("fmt", bad, "--in-place")
     assert out.returncode == 3 and out.stderr.startswith(f"bwplan: error: {bad}:")
     assert bad.read_text().endswith("- block)\n")

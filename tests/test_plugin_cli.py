@@ -54,6 +54,7 @@ def outside_plugins(tmp_path):
     return run
 
 
+@pytest.mark.slow
 def test_a_broken_plugin_is_reported_and_the_others_work(outside_plugins):
     listed = outside_plugins("planners", "--json")
     assert listed.returncode == 0, listed.stderr
@@ -76,6 +77,7 @@ def test_a_broken_plugin_is_reported_and_the_others_work(outside_plugins):
     assert "planner 'broken' from bwplan-test-plugins failed to load: ImportError" in broken.stderr
 
 
+@pytest.mark.slow
 def test_planners_lists_every_registered_name_with_its_properties():
     data = json.loads(run_cli("planners", "--json").stdout)
     planners = {p["name"]: p for p in data["planners"]}
@@ -101,6 +103,7 @@ def test_planners_lists_every_registered_name_with_its_properties():
     assert planners["up:fast-downward-opt"]["distribution"] == "bwplan-up"
 
 
+@pytest.mark.slow
 def test_generate_is_seeded_and_writes_a_loadable_problem(tmp_path):
     first = run_cli("generate", "--blocks", "6", "--places", "4", "--seed", "5")
     again = run_cli("generate", "--blocks", "6", "--places", "4", "--seed", "5")
@@ -115,6 +118,7 @@ def test_generate_is_seeded_and_writes_a_loadable_problem(tmp_path):
     assert "M^-N / (k1! ... kM!)" in run_cli("generate", "--help").stdout
 
 
+@pytest.mark.slow
 def test_compare_table_and_json():
     out = run_cli(
         "compare",
@@ -141,6 +145,7 @@ def test_compare_table_and_json():
     assert {"expanded", "generated", "seconds", "valid"} <= data[0].keys()
 
 
+@pytest.mark.slow
 def test_compare_marks_planners_that_cannot_take_the_problem(write):
     from test_up_bridge import HAND_DOMAIN, HAND_PROBLEM
 
@@ -158,6 +163,7 @@ def test_compare_marks_planners_that_cannot_take_the_problem(write):
     assert "not the blockworld shape" in data[0]["reason"]
 
 
+@pytest.mark.slow
 def test_compare_unknown_names_are_usage_errors():
     out = run_cli("compare", PROBLEMS / "paper-example.pddl", "--planners", "astar,nope")
     assert (
@@ -169,6 +175,7 @@ def test_compare_unknown_names_are_usage_errors():
     )
 
 
+@pytest.mark.slow
 def test_compare_timeout_is_a_finite_number():
     for value in ("nan", "inf"):
         out = run_cli(
@@ -207,6 +214,7 @@ def test_disagreements_are_found():
     assert disagreement([_row("a", "solved", 4, valid=False)]) == "invalid plans from a"
 
 
+@pytest.mark.slow
 def test_the_entry_point_scan_is_cached_and_redone_when_an_install_changes(tmp_path):
     """The scan is kept in the private cache; a distribution added to a folder on sys.path
     (its mtime changes) is seen by the next run, one removed is gone."""
@@ -247,6 +255,7 @@ def test_the_entry_point_scan_is_cached_and_redone_when_an_install_changes(tmp_p
     assert planners() == before
 
 
+@pytest.mark.slow
 def test_the_entry_point_cache_is_one_bounded_file_per_environment(tmp_path):
     """Runs started from many folders (each puts its own folder first on sys.path) share one
     cache file, which remembers a bounded few layouts."""

@@ -2,6 +2,7 @@
 
 import io
 
+import pytest
 from conftest import PROBLEMS, run_cli
 
 from blockworld.api import solve
@@ -46,6 +47,7 @@ def test_silent_when_not_a_terminal_or_disabled():
         assert progress is not None
 
 
+@pytest.mark.slow
 def test_cli_prints_no_progress_into_a_pipe():
     done = run_cli("run", PROBLEMS / "larger.pddl", "--heuristic", "paper")
     assert done.returncode == 0 and done.stderr == ""

@@ -55,6 +55,7 @@ def _bwplan(*args, cwd=None, env=None):
     )
 
 
+@pytest.mark.slow
 def test_an_internal_error_asks_for_a_report_and_shows_the_traceback_only_with_debug(tmp_path):
     env = _install_buggy_plugin(tmp_path)
     plan = tmp_path / "sas_plan"
@@ -73,6 +74,7 @@ def test_an_internal_error_asks_for_a_report_and_shows_the_traceback_only_with_d
     assert not plan.exists()
 
 
+@pytest.mark.slow
 def test_plugins_load_only_from_installed_entry_points(tmp_path):
     # A module in the working directory, or a dotted path, is never imported as a planner.
     (tmp_path / "evil.py").write_text("open('imported', 'w').close()\n")
@@ -121,6 +123,7 @@ def _only_parser_tables(home: Path) -> bool:
     )
 
 
+@pytest.mark.slow
 def test_reading_a_problem_writes_nothing(tmp_path):
     """Run and validate on a read-only copy: no file appears anywhere we can see, not in the
     problem's folder, the working directory, a fresh HOME or a fresh temporary directory --
@@ -163,6 +166,7 @@ def test_reading_a_problem_writes_nothing(tmp_path):
             path.chmod(path.stat().st_mode | stat.S_IWUSR)
 
 
+@pytest.mark.slow
 def test_only_the_named_output_paths_are_written(tmp_path):
     work, out = tmp_path / "work", tmp_path / "out"
     work.mkdir(), out.mkdir()
@@ -182,6 +186,7 @@ def test_only_the_named_output_paths_are_written(tmp_path):
     assert list(work.iterdir()) == [] and _only_parser_tables(tmp_path / "home")
 
 
+@pytest.mark.slow
 def test_the_parser_tables_are_never_read_from_the_shared_temp_dir(tmp_path):
     # lark unpickles its cache file: one planted in /tmp would run as code.
     env = {
@@ -207,6 +212,7 @@ def test_output_files_get_the_ordinary_mode(tmp_path):
     assert stat.S_IMODE((tmp_path / "sas_plan").stat().st_mode) == 0o644
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize(
     "command",
     [
@@ -240,6 +246,7 @@ def test_a_write_over_a_folder_fails_whole_and_leaves_no_temporary_file(tmp_path
     assert list((tmp_path / "sas_plan").iterdir()) == []
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize(
     "command",
     [
@@ -262,6 +269,7 @@ def test_outputs_are_checked_before_the_problem_is_read_or_searched(command, tmp
     assert result.stderr.startswith("bwplan: error: cannot write ") and result.stdout == ""
 
 
+@pytest.mark.slow
 def test_a_file_rewritten_in_place_keeps_its_mode_and_its_symbolic_link(tmp_path):
     source = (PROBLEMS / "paper-example.pddl").read_text()
     target = tmp_path / "real.pddl"

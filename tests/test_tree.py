@@ -59,8 +59,8 @@ def test_table_one_is_reproduced(heuristic):
     assert by_rule(rows) == expected_rows(heuristic)
 
 
-def test_table_one_from_the_command_line():
-    out = run_cli("run", PAPER, "--table", "--heuristic", "paper-printed", "--table-format", "csv")
+def test_table_one_from_the_command_line(bwplan):
+    out = bwplan("run", PAPER, "--table", "--heuristic", "paper-printed", "--table-format", "csv")
     assert out.returncode == 0, out.stderr
     table = out.stdout[out.stdout.index("Rule,") :]
     header, *rows = list(csv.reader(io.StringIO(table)))
@@ -191,9 +191,9 @@ def test_exports_read_back_by_networkx(tmp_path, suffix):
     }
 
 
-def test_tree_command_exports_with_depth_limit(tmp_path):
+def test_tree_command_exports_with_depth_limit(bwplan, tmp_path):
     path = tmp_path / "tree.json"
-    out = run_cli("tree", PAPER, path, "--tree-depth", "1", "--heuristic", "paper")  # Fig. 3
+    out = bwplan("tree", PAPER, path, "--tree-depth", "1", "--heuristic", "paper")  # Fig. 3
     assert out.returncode == 0, out.stderr
     assert "MOVE(" not in out.stdout
     tree = read_tree(path)
@@ -201,21 +201,21 @@ def test_tree_command_exports_with_depth_limit(tmp_path):
     assert max(d["g"] for _, d in tree.nodes(data=True)) == 1
 
 
-def test_table_and_json_do_not_mix():
-    out = run_cli("run", PAPER, "--table", "--json")
+def test_table_and_json_do_not_mix(bwplan):
+    out = bwplan("run", PAPER, "--table", "--json")
     assert out.returncode == 2 and out.stdout == ""
     assert out.stderr == "bwplan: error: --table prints text; it cannot be combined with --json\n"
 
 
-def test_unknown_tree_format_is_a_usage_error_and_writes_nothing(tmp_path):
+def test_unknown_tree_format_is_a_usage_error_and_writes_nothing(bwplan, tmp_path):
     path = tmp_path / "tree.txt"
-    out = run_cli("run", PAPER, "--tree", path)
+    out = bwplan("run", PAPER, "--tree", path)
     assert out.returncode == 2 and out.stdout == ""
     assert out.stderr.startswith("bwplan: error: cannot write a tree to")
     assert not path.exists()
 
 
-@pytest.mark.parametrize("suffix", [".png", ".svg"])
+@pytest.mark.parametrize("suffix", [pytest.param(".png", marks=pytest.mark.slow), ".svg"])
 def test_pictures_are_written_and_valid(tmp_path, suffix):
     path = tmp_path / f"fig3{suffix}"
     if suffix == ".png":  # once through the command line, once through the library
@@ -289,6 +289,7 @@ def _svg_blocks(data: bytes) -> dict[str, dict[str, str]]:
     return blocks
 
 
+@pytest.mark.slow
 def test_blocks_are_painted_in_their_colours_and_the_moved_one_outlined(tmp_path):
     path = tmp_path / "fig3.svg"
     out = run_cli("tree", PAPER, path, "--tree-depth", "1", "--heuristic", "paper")

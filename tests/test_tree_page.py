@@ -87,6 +87,7 @@ def test_page_is_self_contained():
     assert html.count("</script>") == 3  # d3, the data, the page: nothing inside ends them early
 
 
+@pytest.mark.slow
 def test_export_and_cli_write_html(tmp_path):
     task, recorder = record(PAPER)
     export(recorder.graph(), tmp_path / "a.html", task.world, "paper")
@@ -155,6 +156,7 @@ def paper_page(tmp_path_factory):
     return task, tree, path
 
 
+@pytest.mark.slow
 @browser_test
 def test_paper_page_draws_every_node_without_errors(browser, paper_page):
     task, tree, path = paper_page
@@ -172,6 +174,7 @@ def test_paper_page_draws_every_node_without_errors(browser, paper_page):
     }
 
 
+@pytest.mark.slow
 @browser_test
 def test_clicking_the_solutions_last_node_shows_the_goal(browser, paper_page):
     task, tree, path = paper_page
@@ -189,6 +192,7 @@ def test_clicking_the_solutions_last_node_shows_the_goal(browser, paper_page):
     assert console_errors(browser) == []
 
 
+@pytest.mark.slow
 @browser_test
 def test_table_one_for_the_root_matches_bwplans_table(browser, paper_page):
     task, tree, path = paper_page
@@ -202,6 +206,7 @@ def test_table_one_for_the_root_matches_bwplans_table(browser, paper_page):
     assert "for pn" in browser.find_element("id", "table-for").text
 
 
+@pytest.mark.slow
 @browser_test
 def test_collapse_and_expand_a_subtree(browser, paper_page):
     task, tree, path = paper_page
@@ -218,6 +223,7 @@ def test_collapse_and_expand_a_subtree(browser, paper_page):
     assert browser.execute_script("return bwtree.drawn()") == 19
 
 
+@pytest.mark.slow
 @browser_test
 def test_replay_shows_the_tree_as_the_search_grew(browser, paper_page):
     from selenium.webdriver.common.keys import Keys
@@ -248,6 +254,7 @@ def test_replay_shows_the_tree_as_the_search_grew(browser, paper_page):
     assert console_errors(browser) == []
 
 
+@pytest.mark.slow
 @browser_test
 def test_a_depth_cut_tree_keeps_its_names(browser, tmp_path):
     task, recorder = record(EXPERIMENT)
@@ -265,6 +272,7 @@ def test_a_depth_cut_tree_keeps_its_names(browser, tmp_path):
     assert console_errors(browser) == []
 
 
+@pytest.mark.slow
 @browser_test
 def test_a_large_tree_draws_only_what_is_in_view(browser, tmp_path):
     from selenium.webdriver.common.action_chains import ActionChains

@@ -20,6 +20,7 @@ from unified_planning.shortcuts import OneshotPlanner, PlanValidator, get_enviro
 
 import blockworld as bw
 import bwplan_up  # noqa: F401  (adds the engine to the factory)
+from blockworld.bench.generate import generate
 from bwplan_up.engine import BwplanEngine
 
 IPC = PROBLEMS / "ipc2000-blocks"
@@ -92,25 +93,8 @@ def test_project_problems_match_bwplan_run(path):
 
 
 def generated(blocks, places, seed, partial):
-    out = subprocess.run(
-        [
-            sys.executable,
-            "-m",
-            "blockworld",
-            "generate",
-            "--blocks",
-            str(blocks),
-            "--places",
-            str(places),
-            "--seed",
-            str(seed),
-            *(["--partial"] if partial else []),
-        ],
-        capture_output=True,
-        text=True,
-        check=True,
-    )
-    return out.stdout
+    """What `bwplan generate` writes for these arguments."""
+    return generate(blocks, places, seed, partial)
 
 
 # The same world with every name changed, above's arguments swapped, MOVE's parameters
@@ -200,6 +184,7 @@ def hand_problem(rng, n):
     )
 
 
+@pytest.mark.crosscheck
 @pytest.mark.parametrize("seed", range(12))
 def test_four_operator_partial_goals_match_fast_downward(seed):
     """Partial goals with clear, ontable, handempty and holding facts: a plan may end with
@@ -287,6 +272,7 @@ def logistics():
     )
 
 
+@pytest.mark.crosscheck
 def test_logistics_is_not_supported_and_the_factory_choice_is_unchanged():
     problem = logistics()
     assert BwplanEngine.supports(problem.kind)  # a kind cannot tell it from a blocks world
@@ -314,6 +300,7 @@ def test_timeout_ends_with_timeout_status():
     assert result.status == Status.TIMEOUT and result.plan is None
 
 
+@pytest.mark.slow
 def test_importing_the_plugin_first_registers_the_engine_when_unified_planning_comes():
     """This module imports unified-planning first (the engine is added at once); the
     other order, in a fresh process: the engine is added once unified-planning is imported."""
@@ -331,6 +318,7 @@ def python_blocks(path):
     return re.findall(r"^```python\n(.*?)^```", path.read_text(), re.S | re.M)
 
 
+@pytest.mark.slow
 def test_the_docs_page_example_runs_and_prints_what_it_says():
     """docs/unified-planning.md: each ```python block runs from the repository root in a
     fresh process (bwplan_up imported before unified-planning, as written), and every

@@ -6,6 +6,7 @@ import subprocess
 import sys
 import threading
 
+import pytest
 from conftest import PROBLEMS, ROOT
 from test_ur import events
 from ur_standin import StandIn
@@ -117,6 +118,7 @@ def test_protective_stop_pauses_the_run_with_the_reason_then_a_person_finishes_i
     )
 
 
+@pytest.mark.slow
 def test_bwplan_execute_robot_ur_robot_host(tmp_path):
     """The command line: --robot ur --robot-host, the poses from --cell's [layout]."""
     loop = asyncio.new_event_loop()
@@ -179,6 +181,7 @@ def test_bwplan_execute_robot_ur_robot_host(tmp_path):
     assert read_cell_file(fitted).layout == read_cell_file(UR3E).layout
 
 
+@pytest.mark.slow
 def test_bwplan_execute_robot_ur_without_a_controller_is_a_usage_error(tmp_path):
     out = subprocess.run(
         [
@@ -205,6 +208,7 @@ def test_bwplan_execute_robot_ur_without_a_controller_is_a_usage_error(tmp_path)
     assert "Traceback" not in out.stderr
 
 
+@pytest.mark.slow
 def test_bwplan_execute_robot_ur_unreachable_controller_is_a_one_line_error(tmp_path):
     import socket
 

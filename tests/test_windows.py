@@ -29,7 +29,10 @@ def test_windows_keep_plans_valid_and_never_below_the_optimum(blocks, places, se
     assert optimum <= len(better) <= len(plan)
 
 
-@pytest.mark.parametrize("blocks,places,seed", [(5, 3, 6), (6, 3, 11), (6, 4, 2), (7, 3, 4)])
+@pytest.mark.parametrize(
+    "blocks,places,seed",
+    [(5, 3, 6), (6, 3, 11), (6, 4, 2), pytest.param(7, 3, 4, marks=pytest.mark.slow)],
+)
 def test_one_window_over_the_whole_plan_makes_it_optimal(blocks, places, seed):
     # complete goals: the plan's last state is the goal state itself, so the search over
     # the whole window is the problem's own optimal search

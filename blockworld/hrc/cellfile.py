@@ -21,8 +21,10 @@ An optional `[camera]` table (`cells/camera.toml`) is the contract a camera read
 ArUco markers of `dictionary`, `marker_size` metres wide, whose centres (`markers`: id ->
 [x, y, z] in the frame of `[layout.places]`) lie in the vertical plane through the places'
 centres; `[camera.colours]` maps a `has-colour` name to RGB or an OpenCV HSV range; `backdrop`
-is the colour behind the towers. It needs `[layout]`, is validated here (the plane too) and is
-handed to observers as a plain dict (`CellFile.camera`, empty when the file has none).
+is the colour behind the towers; `[camera.distortion]` (optional) is a calibrated lens's
+focal length, centre and distortion coefficients (OpenCV's), for the frames' size. It needs
+`[layout]`, is validated here (the plane too) and is handed to observers as a plain dict
+(`CellFile.camera`, empty when the file has none).
 
 Bounds: a cell file is read up to `MAX_CELL_BYTES` (1 MB; real ones are a few KB), as UTF-8
 (a leading byte-order mark is accepted), and every duration — the action times, their
@@ -342,7 +344,10 @@ CAMERA_DEFAULTS: dict[str, Any] = {
     "backdrop": "white",
     "steady_frames": 3,
     "fps": 10.0,
+    "distortion": {},
 }
+DISTORTION_KEYS = ("size", "focal", "centre", "coefficients")
+MAX_COEFFICIENTS = 5  # k1, k2, p1, p2, k3: OpenCV's order
 PLANE_TOLERANCE = 0.01  # m: how far a marker or a place may lie off the camera's plane
 
 
@@ -489,7 +494,45 @@ def _camera(source: str, raw: object, layout: dict[str, Any]) -> dict[str, Any]:
         raise _fail(source, "camera.steady_frames", f"must be an integer 1-100, got {frames!r}")
     camera["steady_frames"] = frames
     camera["fps"] = _length(source, "camera.fps", data.get("fps", CAMERA_DEFAULTS["fps"]))
+    camera["distortion"] = _distortion(source, data["distortion"]) if "distortion" in data else {}
     return camera
+
+
+def _distortion(source: str, raw: object) -> dict[str, list[float]]:
+    """[camera.distortion], normalised: size [w, h] (px), focal [fx, fy] (px), centre [cx, cy]
+    (px; default the middle of `size`), coefficients [k1, k2, p1, p2, k3] (zeros after the
+    ones given)."""
+    data = _table(source, "camera.distortion", raw, set(DISTORTION_KEYS))
+    for key in ("size", "focal", "coefficients"):
+        if key not in data:
+            raise _fail(source, f"camera.distortion.{key}", "missing")
+
+    def numbers(key: str, value: object, low: int, high: int, positive: bool) -> list[float]:
+        one = isinstance(value, (int, float)) and not isinstance(value, bool)
+        values = [value] if one and low == 1 else value
+        if not isinstance(values, list) or not low <= len(values) <= high:
+            count = f"{low}" if low == high else f"{low} to {high}"
+            raise _fail(
+                source,
+                f"camera.distortion.{key}",
+                f"must be a list of {count} numbers, got {value!r}",
+            )
+        return [_length(source, f"camera.distortion.{key}", v, positive) for v in values]
+
+    size = numbers("size", data["size"], 2, 2, True)
+    focal = numbers("focal", data["focal"], 1, 2, True)
+    centre = numbers("centre", data.get("centre", [size[0] / 2, size[1] / 2]), 2, 2, False)
+    coefficients = numbers("coefficients", data["coefficients"], 1, MAX_COEFFICIENTS, False)
+    if any(v != int(v) for v in size):
+        raise _fail(source, "camera.distortion.size", f"must be whole pixels, got {data['size']!r}")
+    if not all(0 <= c <= s for c, s in zip(centre, size, strict=True)):
+        raise _fail(source, "camera.distortion.centre", f"must lie within the size {size!r}")
+    return {
+        "size": size,
+        "focal": focal * 2 if len(focal) == 1 else focal,
+        "centre": centre,
+        "coefficients": coefficients + [0.0] * (MAX_COEFFICIENTS - len(coefficients)),
+    }
 
 
 def block_width(places: dict[str, list[float]]) -> float:
@@ -539,9 +582,12 @@ def camera_lines(camera: dict[str, Any]) -> list[str]:
     lines += [
         f"{key} = {_toml_value(value)}"
         for key, value in camera.items()
-        if key not in ("markers", "colours", "backdrop")
+        if key not in ("markers", "colours", "backdrop", "distortion")
     ]
     lines.append(f"backdrop = {_spec_value(camera['backdrop'])}")
+    if camera.get("distortion"):
+        lines += ["", "[camera.distortion]"]
+        lines += [f"{key} = {_toml_value(camera['distortion'][key])}" for key in DISTORTION_KEYS]
     lines += ["", "[camera.markers]"]
     lines += [f"{name} = {_toml_value(xyz)}" for name, xyz in camera["markers"].items()]
     if camera["colours"]:

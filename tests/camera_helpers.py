@@ -53,3 +53,37 @@ def write_frames(
             (folder / f"{index:05d}.jpg").write_bytes(made[k % len(made)])
             index += 1
     return index
+
+
+def read_held_out(seeds, size=SIZE, harsh=None):
+    """(exact, unsure [(seed, reason)], wrong [(seed, towers seen)]) over frames of `seeds`,
+    each a random state from its own random view (half of them through a barrel lens, read
+    with its calibration in the cell file); `harsh`: a seed -> the harshest setting or not
+    (default: never). Continuity is from the true state: what a run knows before a frame."""
+    import dataclasses
+
+    from blockworld.observe.camera import judge
+    from blockworld.observe.frames import random_state
+    from blockworld.observe.reader import Reader
+
+    task, cell = bw.load(PROBLEM), read_cell_file(CELL)
+    world = task.world
+    painter, plain = Painter(world, cell, size), Reader(world, cell)
+    exact, unsure, wrong = 0, [], []
+    for seed in seeds:
+        rng = np.random.default_rng(seed)
+        truth = random_state(world, rng)
+        view = random_view(rng, harsh=bool(harsh and harsh(seed)), lens=True)
+        image = painter.render(truth, view, rng)
+        lens, reader = painter.lens(view), plain
+        if lens is not None:
+            camera = {**cell.camera, "distortion": lens.spec()}
+            reader = Reader(world, dataclasses.replace(cell, camera=camera))
+        sight, reading = judge(reader, image, truth)
+        if reading.state == truth:
+            exact += 1
+        elif reading.state is None:
+            unsure.append((seed, reading.reason))
+        else:
+            wrong.append((seed, sight.towers))
+    return exact, unsure, wrong

@@ -2,7 +2,8 @@
 by continuity, the K-frames rule, and `bwplan observe`.
 
 Frames come from the frame generator (blockworld.observe.frames) at 640 x 360 to keep CI time
-modest; scripts/camera_bench.py measures 1280 x 720 frames too."""
+modest; scripts/camera_bench.py measures 1280 x 720 frames too. Held-out seeds: 10000-10029
+(the quick test), 40000-40599 and 50000-50299 (the slow ones); tuning never used them."""
 
 from __future__ import annotations
 
@@ -12,12 +13,12 @@ import sys
 
 import numpy as np
 import pytest
-from camera_helpers import CELL, PROBLEM, ROOT, experiment
+from camera_helpers import CELL, PROBLEM, ROOT, experiment, read_held_out
 
 from blockworld.errors import InputError
 from blockworld.hrc.cellfile import parse_cell_file
 from blockworld.observe.camera import judge
-from blockworld.observe.frames import random_state, random_view, sequence
+from blockworld.observe.frames import sequence
 from blockworld.observe.identity import resolve
 from blockworld.observe.reader import Reader
 from blockworld.observe.steady import Steady
@@ -112,26 +113,35 @@ def test_colours_the_camera_cannot_tell_apart_are_refused():
 
 
 def test_frames_of_held_out_seeds_are_read_exactly_or_not_at_all():
-    """300 random states, each from its own random camera pose and light: at least 99 % read
-    exactly, and none read as a wrong state (an unsure frame says so and gives no state)."""
-    task, cell, painter = experiment()
-    reader, world = Reader(task.world, cell), task.world
-    exact, unsure, wrong = 0, [], []
-    for seed in range(10_000, 10_300):  # seeds no tuning ever used
-        rng = np.random.default_rng(seed)
-        truth = random_state(world, rng)
-        image = painter.render(truth, random_view(rng), rng)
-        # continuity from the true state: what a run knows before this frame
-        sight, reading = judge(reader, image, truth)
-        if reading.state == truth:
-            exact += 1
-        elif reading.state is None:
-            unsure.append((seed, reading.reason))
-        else:
-            wrong.append((seed, sight.towers))
-    print(f"held-out frames: {exact} of 300 read exactly, {len(unsure)} unsure, {len(wrong)} wrong")
+    """30 random states, each from its own random camera pose, light, glare and lens (every
+    third in the harshest setting: a +-40 % gradient, highlights that clip, the camera 30
+    degrees up): none read as a wrong state (an unsure frame says so and gives no state),
+    nearly all read exactly. The slow tests below hold larger sets to the targets."""
+    exact, unsure, wrong = read_held_out(range(10_000, 10_030), harsh=lambda s: s % 3 == 0)
+    print(f"held-out frames: {exact} of 30 read exactly, {len(unsure)} unsure, {len(wrong)} wrong")
     assert wrong == []
-    assert exact >= 297, unsure
+    assert exact >= 29, unsure
+
+
+@pytest.mark.slow
+def test_the_whole_range_of_the_generator_meets_its_targets():
+    """600 frames of held-out seeds over the generator's whole range: at least 99.5 % read
+    exactly, none wrong."""
+    exact, unsure, wrong = read_held_out(range(40_000, 40_600))
+    print(f"whole range: {exact} of 600 read exactly, {len(unsure)} unsure, {len(wrong)} wrong")
+    assert wrong == []
+    assert exact >= 597, unsure
+
+
+@pytest.mark.slow
+def test_the_harshest_setting_meets_its_target():
+    """300 frames of held-out seeds with a +-40 % gradient, highlights that clip and the
+    camera 30 degrees up (top faces above every tower): at least 98 % read exactly, none
+    wrong."""
+    exact, unsure, wrong = read_held_out(range(50_000, 50_300), harsh=lambda s: True)
+    print(f"harshest: {exact} of 300 read exactly, {len(unsure)} unsure, {len(wrong)} wrong")
+    assert wrong == []
+    assert exact >= 294, unsure
 
 
 def test_a_whole_run_with_a_hand_posts_no_wrong_state_and_sees_every_move_within_3_frames():

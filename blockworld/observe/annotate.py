@@ -1,5 +1,6 @@
-"""What the camera found, drawn on the frame: the markers, each place's column and cells,
-the block read in each, and the verdict on top."""
+"""What the camera found, drawn on the frame: the markers, each place's column and the
+front face of each block read (through the lens when it is calibrated), and the verdict
+on top."""
 
 from __future__ import annotations
 
@@ -20,18 +21,17 @@ def annotate(reader: Reader, image: Any, sight: Sight, reading: Reading) -> Any:
     w = reader.cell.layout["block_width"]
     good, bad = (40, 200, 40), (30, 30, 230)
     towers = world.towers(reading.state) if reading.state is not None else None
-    if sight.homography is not None:
+    if sight.projection is not None:
+        d = reader.depth / 2
 
-        def project(points: list[tuple[float, float]]) -> Any:
-            array = np.array(points, dtype=np.float64).reshape(-1, 1, 2)
-            return np.round(
-                cv2.perspectiveTransform(array, sight.homography).reshape(-1, 2)
-            ).astype(np.int32)
+        def project(points: list[tuple[float, float]], w: float = d) -> Any:
+            plane = np.array([(u, v, w) for u, v in points], dtype=np.float64)
+            return np.round(reader.image_points(sight, plane)).astype(np.int32)
 
         s = reader.size / 2
         for i in sight.markers:
             u, v = reader.marker_uv[i]
-            square = project([(u - s, v + s), (u + s, v + s), (u + s, v - s), (u - s, v - s)])
+            square = project([(u - s, v + s), (u + s, v + s), (u + s, v - s), (u - s, v - s)], 0.0)
             cv2.polylines(out, [square], True, (255, 160, 0), 2)
             cv2.putText(
                 out,

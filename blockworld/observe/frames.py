@@ -1,14 +1,22 @@
 """Frames of known truth: the cell drawn as the camera contract says, for tests and benchmarks.
 
-The plane of the places is painted as a texture (white backdrop, the table below, the
-markers on white paper, each block a rectangle of `block_width` x `block_height` in its
-column with its shade varied a little), then seen from a random camera pose (a pinhole in
-front of the plane: yaw, pitch, roll, distance and focal length drawn at random), lit by a
-gradient with a tint, with Gaussian noise, blur and JPEG compression. A hand (palm, fingers
-and forearm in a skin tone, shaded) may pass in front, carrying a block.
+The scene, in plane coordinates (u along the markers' plane, v the height, w towards the
+camera): a plain backdrop just behind the towers, the markers on white paper standing in the
+plane through the places' centres (w = 0), the table top in front, and each block a box
+`block_width` wide and deep and `block_height` high, centred on its place: its front face, a
+side face when the camera is beside it and the top face of each tower's top block when the
+camera is above it, each face lit by its own share of the light (a lit top, shaded sides).
 
-What is not modelled: the blocks' depth (their faces are drawn in the markers' plane),
-shadows, a sleeve of a block's colour, lens distortion.
+A pinhole camera (yaw, elevation 0-30 degrees, roll, distance, focal length, where it aims)
+sees it; the light is a gradient of up to +-40 % across the view around a level whose
+brightest point may pass the paper's white (the paper, then the bright channels of blocks,
+clip at 255), with a tint; a few front faces carry a glare spot that clips; the lens may
+bend it (barrel distortion, k1 down to -0.1: `Painter.lens` gives the calibration a cell
+file would state); then Gaussian blur, noise and JPEG. A hand (palm, fingers and forearm in
+a skin tone, shaded) may pass in front, carrying a block.
+
+What is not modelled: shadows, reflections of one block in another, a sleeve of a block's
+colour, a lens that is bent but not calibrated.
 """
 
 from __future__ import annotations
@@ -21,10 +29,18 @@ from typing import Any
 
 from ..hrc.cellfile import CellFile, camera_plane, plane_offset
 from ..task.world import State, World
+from .lens import Lens
 from .opencv import load
-from .palette import BACKDROP_RGB, Shade, shades
+from .palette import BACKDROP_RGB, shades
+from .pose import plane_homography
 
 SKIN = [(224, 172, 140), (198, 134, 96), (160, 105, 75), (236, 192, 164), (120, 80, 58)]
+ELEVATION = math.radians(30)  # the highest camera: its line of sight 30 degrees down
+GRADIENT = 0.4  # the light's largest rise and fall across the view, from its middle
+PEAK = (0.75, 1.3)  # the light's brightest point, x the level that makes the paper 255
+BARREL = -0.1  # the strongest distortion (k1, in units of the focal length)
+TABLE_BGR = (95, 120, 140)  # wood
+BACKDROP_GAP = 0.005  # m between the blocks' back faces and the backdrop
 
 
 @dataclass(frozen=True)
@@ -32,28 +48,43 @@ class View:
     """One camera and its light: drawn once per run, or once per still frame."""
 
     yaw: float  # radians, about the vertical
-    pitch: float  # radians, the camera above (+) or below the plane's centre
+    pitch: float  # radians, the line of sight's angle down from the horizontal (elevation)
     roll: float
-    distance: float  # m from the plane's centre
-    fill: float  # share of the image width the region takes
-    shift: tuple[float, float]  # where the centre falls, as shares of the image
-    light: tuple[float, float, float]  # base, x gradient, y gradient
+    distance: float  # m from the point aimed at
+    fill: float  # share of the frame the region takes
+    aim: tuple[float, float]  # where the camera aims, off the region's centre (shares of it)
+    peak: float  # the light's brightest point (1: the paper at 255; above, it clips)
+    gradient: float  # the light's rise and fall across the view (0.4: +-40 % of its middle)
+    direction: float  # radians, the way the light rises across the frame
     tint: tuple[float, float, float]  # per channel gain (B, G, R)
+    top: float  # the light on a top face, x that on the front faces
+    side: float  # the light on a side face, x that on the front faces
+    glare: int  # front faces with a glare spot
+    k1: float  # the lens's radial distortion (0: none)
     noise: float  # sigma of the Gaussian noise (0-255 levels)
     blur: float  # sigma of the Gaussian blur (pixels at 1280 wide)
     quality: int  # JPEG quality
 
 
-def random_view(rng: Any) -> View:
+def random_view(rng: Any, harsh: bool = False, lens: bool = False) -> View:
+    """A view drawn at random; `harsh`: the strongest gradient, highlights that clip and
+    the highest camera; `lens`: half the views through a barrel-distorting lens."""
+    k1 = float(rng.uniform(BARREL, -0.02)) if lens and rng.uniform() < 0.5 else 0.0
     return View(
         yaw=rng.uniform(-0.45, 0.45),
-        pitch=rng.uniform(-0.15, 0.45),
+        pitch=ELEVATION if harsh else rng.uniform(0.0, ELEVATION),
         roll=rng.uniform(-0.08, 0.08),
         distance=rng.uniform(0.9, 1.6),
         fill=rng.uniform(0.7, 0.95),
-        shift=(rng.uniform(-0.08, 0.08), rng.uniform(-0.06, 0.06)),
-        light=(rng.uniform(0.72, 0.95), rng.uniform(-0.25, 0.25), rng.uniform(-0.2, 0.2)),
+        aim=(rng.uniform(-0.08, 0.08), rng.uniform(-0.06, 0.06)),
+        peak=PEAK[1] if harsh else rng.uniform(*PEAK),
+        gradient=GRADIENT if harsh else rng.uniform(0.0, GRADIENT),
+        direction=rng.uniform(0, 2 * math.pi),
         tint=(rng.uniform(0.9, 1.05), rng.uniform(0.95, 1.03), rng.uniform(0.9, 1.05)),
+        top=rng.uniform(0.7, 1.45),
+        side=rng.uniform(0.45, 0.9),
+        glare=2 if harsh else int(rng.integers(0, 3)),
+        k1=k1,
         noise=rng.uniform(1.0, 5.0),
         blur=rng.uniform(0.0, 1.2),
         quality=int(rng.integers(55, 96)),
@@ -100,6 +131,8 @@ class Painter:
             layout["block_height"],
             camera["marker_size"],
         )
+        self.depth = self.w  # a block's footprint is square
+        self.table = min(z for _, z in self.place_uv)
         us = [u for u, _ in self.place_uv] + [u for u, _ in self.marker_uv.values()]
         vs = [v for _, v in self.place_uv] + [v for _, v in self.marker_uv.values()]
         top = max(max(v for _, v in self.place_uv) + (self.world.n + 1) * self.h, max(vs) + self.s)
@@ -120,28 +153,9 @@ class Painter:
         k = self._texture_scale
         return int(round((u - self.u0) * k)), int(round((self.v1 - v) * k))
 
-    def texture(self, state: State, rng: Any, hidden: int = 0) -> Any:
-        """The plane painted (BGR reflectance x 255): backdrop, table, markers, towers; the
-        block `hidden` (a number) left out: it is in a hand."""
-        import numpy as np
-
-        load()  # MissingExtra here when OpenCV is not installed
-        if self._base is None:
-            self._base = self._paper()
-        image = self._base * np.float32(rng.uniform(0.93, 1.0))
-        for p, tower in enumerate(self.world.towers(state)):
-            u, z = self.place_uv[p]
-            level = 0
-            for name in tower:
-                block = self.world.index(name) + 1
-                if block == hidden:
-                    break  # what stood on it went with it: never drawn floating
-                self._block(image, rng, block, u, z + level * self.h)
-                level += 1
-        return image
-
     def _paper(self) -> Any:
-        """The still part of the texture: backdrop, table, markers on white paper."""
+        """The markers' plane (BGR reflectance x 255): the backdrop, the table's edge below
+        it, the markers on white paper."""
         import numpy as np
 
         cv2 = load()
@@ -150,8 +164,8 @@ class Painter:
         paper = np.array(BACKDROP_RGB[::-1], dtype=np.float32)
         image = np.empty((height, width, 3), dtype=np.float32)
         image[:] = paper
-        _, y = self._px(0.0, min(v for _, v in self.place_uv))
-        image[y:] = np.array([95, 120, 140], dtype=np.float32)  # the table: wood, BGR
+        _, y = self._px(0.0, self.table)
+        image[y:] = np.array(TABLE_BGR, dtype=np.float32) * np.float32(0.7)  # its front edge
         dictionary = cv2.aruco.getPredefinedDictionary(
             getattr(cv2.aruco, self.cell.camera["dictionary"])
         )
@@ -166,26 +180,28 @@ class Painter:
             )
         return image
 
-    def _block(self, image: Any, rng: Any, block: int, u: float, bottom: float) -> None:
+    def _block_colour(self, block: int, rng: Any) -> Any:
         import numpy as np
 
-        cv2 = load()
         shade = self.colour[self.world.colours[block - 1] or ""]
-        rgb = shade.rgb if shade.rgb is not None else _hsv_centre(shade)
-        bgr = np.array(rgb[::-1], dtype=np.float32) * rng.uniform(0.94, 1.06, 3).astype(np.float32)
-        x0, y1 = self._px(u - self.w / 2, bottom)
-        x1, y0 = self._px(u + self.w / 2, bottom + self.h)
-        image[y0:y1, x0:x1] = np.clip(bgr, 0, 255)
-        edge = max(1, int(round(0.04 * (y1 - y0))))
-        cv2.rectangle(image, (x0, y0), (x1 - 1, y1 - 1), tuple(float(c) * 0.75 for c in bgr), edge)
+        rgb = shade.typical
+        varied = np.array(rgb[::-1], dtype=np.float32) * rng.uniform(0.94, 1.06, 3)
+        return np.clip(varied, 0, 255).astype(np.float32)
 
     # ------------------------------------------------------------ the camera
-    def homography(self, view: View) -> Any:
-        """Plane (u, v) -> image pixel for this view."""
+    def projection(self, view: View) -> Any:
+        """The 3 x 4 matrix taking plane points (u, v, w, 1) to (ideal) pixels."""
         import numpy as np
 
         width, height = self.size
-        centre = np.array([(self.u0 + self.u1) / 2, (self.v0 + self.v1) / 2, 0.0])
+        span_u, span_v = self.u1 - self.u0, self.v1 - self.v0
+        centre = np.array(
+            [
+                (self.u0 + self.u1) / 2 + view.aim[0] * span_u,
+                (self.v0 + self.v1) / 2 + view.aim[1] * span_v,
+                0.0,
+            ]
+        )
         direction = np.array(
             [
                 math.sin(view.yaw) * math.cos(view.pitch),
@@ -201,20 +217,42 @@ class Painter:
         c, s = math.cos(view.roll), math.sin(view.roll)
         right, down = c * right + s * down, -s * right + c * down
         rotation = np.vstack([right, down, forward])
-        focal = (
-            view.fill
-            * view.distance
-            * min(width / (self.u1 - self.u0), height / (self.v1 - self.v0))
-        )
-        camera = np.array(
-            [
-                [focal, 0, width * (0.5 + view.shift[0])],
-                [0, focal, height * (0.5 + view.shift[1])],
-                [0, 0, 1],
-            ]
-        )
-        return camera @ np.column_stack([rotation[:, 0], rotation[:, 1], -rotation @ eye])
+        focal = self.focal(view)
+        camera = np.array([[focal, 0, width / 2], [0, focal, height / 2], [0, 0, 1]])
+        return camera @ np.column_stack([rotation, -rotation @ eye])
 
+    def homography(self, view: View) -> Any:
+        """Plane (u, v) -> ideal pixel for this view (the markers' plane, w = 0)."""
+        return plane_homography(self.projection(view), 0.0)
+
+    def eye(self, view: View) -> Any:
+        """The camera's centre in plane coordinates (u, v, w)."""
+        import numpy as np
+
+        p = self.projection(view)
+        return -np.linalg.solve(p[:, :3], p[:, 3])
+
+    def focal(self, view: View) -> float:
+        """The view's focal length (px): the region fills `fill` of the frame."""
+        width, height = self.size
+        span = min(width / (self.u1 - self.u0), height / (self.v1 - self.v0))
+        return float(view.fill * view.distance * span)
+
+    def lens(self, view: View) -> Lens | None:
+        """The calibration of the view's lens, as [camera.distortion] would give it (None for
+        a lens that does not bend)."""
+        if not view.k1:
+            return None
+        width, height = self.size
+        focal = self.focal(view)
+        return Lens(
+            (float(width), float(height)),
+            (focal, focal),
+            (width / 2, height / 2),
+            (view.k1, 0.0, 0.0, 0.0, 0.0),
+        )
+
+    # ------------------------------------------------------------ the frame
     def render(self, state: State, view: View, rng: Any, hand: Hand | None = None) -> Any:
         """A BGR uint8 frame of `state` (JPEG-compressed and decoded, as a camera would give)."""
         import numpy as np
@@ -223,26 +261,30 @@ class Painter:
         width, height = self.size
         k = self._texture_scale
         from_texture = np.array([[1 / k, 0, self.u0], [0, -1 / k, self.v1], [0, 0, 1]])
-        plane = self.homography(view)
+        p = self.projection(view)
         room = rng.uniform(40, 110, 3).astype(np.float32)
-        texture = self.texture(state, rng, hand.carries if hand else 0)
+        if self._base is None:
+            self._base = self._paper()
+        paper = rng.uniform(0.93, 1.0)  # this sheet's white
         frame = cv2.warpPerspective(
-            texture,
-            plane @ from_texture,
+            self._base,
+            plane_homography(p, 0.0) @ from_texture,
             (width, height),
             flags=cv2.INTER_LINEAR,
             borderMode=cv2.BORDER_CONSTANT,
-            borderValue=tuple(float(c) for c in room),
+            borderValue=tuple(float(c) / paper for c in room),
         )
+        frame *= np.float32(paper)
+        self._table(frame, p, view, paper * BACKDROP_RGB[0] / 255.0)
+        glare = np.zeros((height, width), dtype=np.float32)
+        self._blocks(frame, glare, p, view, state, rng, hand.carries if hand else 0)
         if hand is not None:
-            self._hand(frame, plane, hand, rng)
-        # the light: a plane over the image (drawn small, stretched: it is smooth)
-        ys, xs = np.mgrid[0:9, 0:16].astype(np.float32)
-        base, gx, gy = view.light
-        light = base * (1 + gx * (xs / 15 - 0.5) * 2 + gy * (ys / 8 - 0.5) * 2)
-        light = cv2.resize(light, (width, height), interpolation=cv2.INTER_LINEAR)
-        frame *= light[..., None]
-        frame *= np.array(view.tint, dtype=np.float32)
+            self._hand(frame, plane_homography(p, self.depth), hand, rng)
+        frame *= self._light(view)[..., None] * np.array(view.tint, dtype=np.float32)
+        if view.glare:
+            frame += glare[..., None] * np.float32(255.0)
+        if view.k1:
+            frame = self._bend(frame, view)
         if view.blur > 0.05:
             frame = cv2.GaussianBlur(frame, (0, 0), view.blur * width / 1280)
         frame += rng.standard_normal(frame.shape, dtype=np.float32) * np.float32(view.noise)
@@ -250,9 +292,179 @@ class Painter:
         ok, data = cv2.imencode(".jpg", frame, [cv2.IMWRITE_JPEG_QUALITY, view.quality])
         return cv2.imdecode(data, cv2.IMREAD_COLOR)
 
+    def _light(self, view: View) -> Any:
+        """The light over the frame: `peak` at its brightest corner, falling linearly across
+        the frame the way `direction` points to (1 - g) / (1 + g) of it at the other."""
+        import numpy as np
+
+        width, height = self.size
+        c, s = math.cos(view.direction), math.sin(view.direction)
+        reach = width / 2 * abs(c) + height / 2 * abs(s)
+        xs = (np.arange(width, dtype=np.float32) - width / 2) * np.float32(c / reach)
+        ys = (np.arange(height, dtype=np.float32) - height / 2) * np.float32(s / reach)
+        along = ys[:, None] + xs[None, :]
+        return np.float32(view.peak / (1 + view.gradient)) * (1 + np.float32(view.gradient) * along)
+
+    def _project(self, p: Any, points: list[tuple[float, float, float]]) -> Any:
+        """Plane points (u, v, w) -> pixel coordinates (N, 2), as cv2's polygon points."""
+        import numpy as np
+
+        homogeneous = np.column_stack([np.array(points, dtype=np.float64), np.ones(len(points))])
+        image = homogeneous @ p.T
+        return image[:, :2] / image[:, 2:3]
+
+    def _fill(self, frame: Any, p: Any, points: list[tuple[float, float, float]], bgr: Any) -> Any:
+        """One flat polygon; its pixel corners (sub-pixel: 4 bits of fraction)."""
+        import numpy as np
+
+        cv2 = load()
+        corners = np.round(self._project(p, points) * 16).astype(np.int32)
+        cv2.fillConvexPoly(frame, corners, tuple(float(c) for c in bgr), cv2.LINE_8, 4)
+        return corners
+
+    def _table(self, frame: Any, p: Any, view: View, paper: float) -> None:
+        """The table top, from the backdrop's foot to in front of the towers (over the paper
+        where it stands in front of it: the markers stand on the table)."""
+        import numpy as np
+
+        cv2 = load()
+        eye = self.eye(view)
+        back = -self.depth / 2 - BACKDROP_GAP
+        near = min(0.4, 0.5 * float(eye[2]))
+        t = self.table
+        mask = np.zeros(frame.shape[:2], dtype=np.uint8)
+        corners = [(self.u0, t, back), (self.u1, t, back), (self.u1, t, near), (self.u0, t, near)]
+        pixels = np.round(self._project(p, corners) * 16).astype(np.int32)
+        cv2.fillConvexPoly(mask, pixels, 1, cv2.LINE_8, 4)
+        for u, v in self.marker_uv.values():  # the paper stands in front of the table's back
+            r = 0.75 * self.s
+            low = max(v - r, t)
+            if v + r > low:
+                paper_corners = [(u - r, low, 0.0), (u + r, low, 0.0), (u + r, v + r, 0.0)]
+                paper_corners.append((u - r, v + r, 0.0))
+                pixels = np.round(self._project(p, paper_corners) * 16).astype(np.int32)
+                cv2.fillConvexPoly(mask, pixels, 0, cv2.LINE_8, 4)
+        frame[mask > 0] = np.array(TABLE_BGR, dtype=np.float32) * np.float32(paper)
+
+    def _blocks(
+        self,
+        frame: Any,
+        glare: Any,
+        p: Any,
+        view: View,
+        state: State,
+        rng: Any,
+        hidden: int,
+    ) -> None:
+        """Each block a box: its faces the camera sees, drawn far to near; glare spots on
+        `view.glare` front faces (into `glare`, light added after the scene's light)."""
+        import numpy as np
+
+        cv2 = load()
+        eye = self.eye(view)
+        half, d = self.w / 2, self.depth / 2
+        boxes = []
+        for place, tower in enumerate(self.world.towers(state)):
+            u, z = self.place_uv[place]
+            shown = []
+            for name in tower:
+                block = self.world.index(name) + 1
+                if block == hidden:
+                    break  # what stood on it went with it: never drawn floating
+                shown.append(block)
+            for level, block in enumerate(shown):
+                bottom = z + level * self.h
+                boxes.append((u, bottom, block, level == len(shown) - 1))
+        boxes.sort(key=lambda b: -math.dist(eye, (b[0], b[1] + self.h / 2, 0.0)))
+        fronts = []
+        for u, bottom, block, on_top in boxes:
+            bgr = self._block_colour(block, rng)
+            top = bottom + self.h
+            if eye[0] > u + half:
+                side = [(u + half, bottom, d), (u + half, bottom, -d), (u + half, top, -d)]
+                self._fill(frame, p, side + [(u + half, top, d)], bgr * np.float32(view.side))
+            elif eye[0] < u - half:
+                side = [(u - half, bottom, d), (u - half, bottom, -d), (u - half, top, -d)]
+                self._fill(frame, p, side + [(u - half, top, d)], bgr * np.float32(view.side))
+            if on_top and eye[1] > top:
+                lid = [(u - half, top, d), (u + half, top, d), (u + half, top, -d)]
+                self._fill(frame, p, lid + [(u - half, top, -d)], bgr * np.float32(view.top))
+            face = [(u - half, bottom, d), (u + half, bottom, d), (u + half, top, d)]
+            corners = self._fill(frame, p, face + [(u - half, top, d)], bgr)
+            scale = float(np.linalg.norm(corners[0] - corners[3])) / 16
+            edge = max(1, int(round(0.04 * scale)))
+            cv2.polylines(
+                frame, [corners], True, tuple(float(c) * 0.75 for c in bgr), edge, cv2.LINE_8, 4
+            )
+            fronts.append((u, bottom, corners, scale))
+        for k in rng.permutation(len(fronts))[: view.glare]:
+            u, bottom, corners, scale = fronts[int(k)]
+            self._glare(glare, p, rng, u, bottom, corners, scale)
+
+    def _glare(
+        self, glare: Any, p: Any, rng: Any, u: float, bottom: float, corners: Any, scale: float
+    ) -> None:
+        """A lamp's highlight on one front face: a spot within the face that clips."""
+        import numpy as np
+
+        cv2 = load()
+        centre = self._project(
+            p,
+            [
+                (
+                    u + rng.uniform(-0.3, 0.3) * self.w,
+                    bottom + rng.uniform(0.2, 0.8) * self.h,
+                    self.depth / 2,
+                )
+            ],
+        )[0]
+        sigma = rng.uniform(0.05, 0.12) * scale
+        strength = rng.uniform(0.6, 1.6)
+        height, width = glare.shape
+        r = int(3 * sigma) + 1
+        x0, y0 = max(0, int(centre[0]) - r), max(0, int(centre[1]) - r)
+        x1, y1 = min(width, int(centre[0]) + r + 1), min(height, int(centre[1]) + r + 1)
+        if x1 <= x0 or y1 <= y0:
+            return
+        ys, xs = np.mgrid[y0:y1, x0:x1].astype(np.float32)
+        # a lamp's image: a bright core with a steep edge (a Gaussian's tails would wash the
+        # whole face out, which a lamp's reflection does not)
+        r2 = ((xs - centre[0]) ** 2 + (ys - centre[1]) ** 2) / (2 * sigma * sigma)
+        spot = np.exp(-r2 * r2)
+        face = np.zeros(glare.shape, dtype=np.uint8)
+        cv2.fillConvexPoly(face, corners, 1, cv2.LINE_8, 4)
+        glare[y0:y1, x0:x1] += np.float32(strength) * spot * face[y0:y1, x0:x1]
+
+    def _bend(self, frame: Any, view: View) -> Any:
+        """The frame as the view's lens bends it: each pixel takes the ideal image's colour
+        at its undistorted position (found on a coarse grid: the map is smooth)."""
+        import numpy as np
+
+        cv2 = load()
+        lens = self.lens(view)
+        assert lens is not None
+        width, height = self.size
+        step = 16
+        gx = np.arange(0, width + step, step, dtype=np.float64)
+        gy = np.arange(0, height + step, step, dtype=np.float64)
+        xs, ys = np.meshgrid(gx, gy)
+        ideal = lens.undistort(np.column_stack([xs.ravel(), ys.ravel()])).reshape(*xs.shape, 2)
+        fine = cv2.resize(
+            ideal.astype(np.float32),
+            (int(gx[-1]) + 1, int(gy[-1]) + 1),
+            interpolation=cv2.INTER_LINEAR,
+        )[:height, :width]
+        return cv2.remap(
+            frame,
+            np.ascontiguousarray(fine[..., 0]),
+            np.ascontiguousarray(fine[..., 1]),
+            cv2.INTER_LINEAR,
+            borderMode=cv2.BORDER_REPLICATE,
+        )
+
     def _hand(self, frame: Any, plane: Any, hand: Hand, rng: Any) -> None:
-        """Palm, four fingers, a thumb and the forearm up to the frame's top, in front of
-        the plane (drawn in its coordinates: the hand is near it), shaded; the carried block
+        """Palm, four fingers, a thumb and the forearm up to the frame's top, just in front
+        of the blocks (drawn in that plane: the hand is near it), shaded; the carried block
         under the fingers."""
         import numpy as np
 
@@ -269,7 +481,7 @@ class Painter:
         r = hand.size
         if hand.carries:
             shade = self.colour[self.world.colours[hand.carries - 1] or ""]
-            rgb = shade.rgb if shade.rgb is not None else _hsv_centre(shade)
+            rgb = shade.typical
             block = [
                 (-self.w / 2, -r * 0.9 - self.h),
                 (self.w / 2, -r * 0.9 - self.h),
@@ -297,19 +509,6 @@ class Painter:
         for part in parts:
             shade = tone * rng.uniform(0.8, 1.1)
             cv2.fillPoly(frame, [poly(part)], tuple(float(c) for c in shade))
-
-
-def _hsv_centre(shade: Shade) -> tuple[int, int, int]:
-    """An RGB colour in the middle of an HSV range (to paint a shade given as one)."""
-    import numpy as np
-
-    cv2 = load()
-    assert shade.hsv is not None
-    (h0, s0, v0), (h1, s1, v1) = shade.hsv
-    h = (h0 + h1) / 2 if h0 <= h1 else ((h0 + h1 + 180) / 2) % 180
-    pixel = np.array([[[h, (s0 + s1) / 2, (v0 + v1) / 2]]], dtype=np.uint8)
-    r, g, b = cv2.cvtColor(pixel, cv2.COLOR_HSV2RGB)[0, 0]
-    return int(r), int(g), int(b)
 
 
 def random_state(world: World, rng: Any) -> State:

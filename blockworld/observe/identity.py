@@ -81,7 +81,11 @@ def resolve(world: World, towers: tuple[tuple[str, ...], ...], last: State) -> R
         return Reading(None, wrong)
     states = candidates(world, towers)
     if states is None:
-        return Reading(None, "too many blocks share a colour to tell them apart", ambiguous=True)
+        return Reading(
+            None,
+            "colours ambiguous: too many blocks share a colour to tell them apart",
+            ambiguous=True,
+        )
     if len(states) == 1:
         return Reading(states[0])
     wanted = set(states)
@@ -93,7 +97,7 @@ def resolve(world: World, towers: tuple[tuple[str, ...], ...], last: State) -> R
         if len(hits) > 1:
             return Reading(
                 None,
-                f"blocks that share a colour could be {len(hits)} ways round, "
+                f"colours ambiguous: blocks that share a colour could be {len(hits)} ways round, "
                 f"each {depth} moves from the last known state",
                 ambiguous=True,
             )
@@ -108,8 +112,8 @@ def resolve(world: World, towers: tuple[tuple[str, ...], ...], last: State) -> R
             if len(seen) > MAX_NODES:
                 return Reading(
                     None,
-                    "too many states near the last known one to settle which "
-                    "look-alike block is which",
+                    "colours ambiguous: too many states near the last known one to settle "
+                    "which look-alike block is which",
                     ambiguous=True,
                 )
         frontier = following
@@ -125,7 +129,7 @@ def resolve(world: World, towers: tuple[tuple[str, ...], ...], last: State) -> R
         return Reading(nearest[0])
     return Reading(
         None,
-        f"blocks that share a colour could be {len(nearest)} ways round, none "
+        f"colours ambiguous: blocks that share a colour could be {len(nearest)} ways round, none "
         f"within {DEPTH} moves of the last known state",
         ambiguous=True,
     )

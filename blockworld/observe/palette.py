@@ -46,6 +46,21 @@ class Shade:
         assert self.rgb is not None
         return to_lab(self.rgb)
 
+    @property
+    def typical(self) -> tuple[int, int, int]:
+        """Its RGB: its own, or the middle of its HSV range (to paint or to scale it)."""
+        if self.rgb is not None:
+            return self.rgb
+        import numpy as np
+
+        cv2 = load()
+        assert self.hsv is not None
+        (h0, s0, v0), (h1, s1, v1) = self.hsv
+        h = (h0 + h1) / 2 if h0 <= h1 else ((h0 + h1 + 180) / 2) % 180
+        pixel = np.array([[[h, (s0 + s1) / 2, (v0 + v1) / 2]]], dtype=np.uint8)
+        r, g, b = cv2.cvtColor(pixel, cv2.COLOR_HSV2RGB)[0, 0]
+        return int(r), int(g), int(b)
+
 
 def to_lab(rgb: tuple[int, int, int]) -> tuple[float, float, float]:
     import numpy as np

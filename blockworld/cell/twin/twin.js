@@ -683,6 +683,39 @@ window.bwtwin = {
   // `?xr=emulate` only: the emulated Quest 3 (iwer's XRDevice) and a helper that points one of
   // its controllers at a named block, place or the button from `from` (metres, world frame)
   emulator,
+  // A camera watching the cell (tests and tools): first stands `planes` in the cell, flat things
+  // lit as the blocks are (ArUco markers on paper, a backdrop), each {centre, right, up} (robot
+  // frame, m: its middle and half its width and height as vectors; it faces right x up) with an
+  // `image` (a data URL) or a `colour`; then draws the cell from `eye` looking at `target`
+  // (robot frame, m) with a vertical field of view `fov` (degrees), the light scaled by
+  // `exposure`. Resolves to the frame (a PNG data URL); the page's view stays there.
+  async photo({ eye, target, fov = 40, exposure = 1, planes = [] }) {
+    for (const p of planes) {
+      const material = new THREE.MeshLambertMaterial({ color: p.colour || "#ffffff" });
+      if (p.image) {
+        const image = new Image();
+        image.src = p.image;
+        await image.decode();
+        material.map = new THREE.Texture(image);
+        material.map.colorSpace = THREE.SRGBColorSpace;
+        material.map.needsUpdate = true;
+      }
+      const [c, r, u] = [p.centre, p.right, p.up].map((v) => new THREE.Vector3(...v));
+      const mesh = new THREE.Mesh(new THREE.PlaneGeometry(2, 2), material);
+      mesh.matrixAutoUpdate = false;
+      mesh.matrix.makeBasis(r, u, new THREE.Vector3().crossVectors(r, u).normalize()).setPosition(c);
+      cell.add(mesh);
+    }
+    camera.position.copy(toWorld(eye));
+    camera.lookAt(toWorld(target));
+    camera.fov = fov;
+    camera.updateProjectionMatrix();
+    renderer.toneMapping = THREE.LinearToneMapping;
+    renderer.toneMappingExposure = exposure;
+    update();
+    renderer.render(world, camera);
+    return renderer.domElement.toDataURL("image/png");
+  },
   aim(hand, name, from = [0.12, 1.15, 0.05]) {
     const controller = emulator.controllers[hand];
     const target = worldPoint(name), eye = new THREE.Vector3(...from);

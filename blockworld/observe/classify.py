@@ -5,9 +5,10 @@ A pixel takes its nearest shade by a table of 64 levels a channel, made once per
 (Delta E error about 1), or none when no shade is within FAR. A clipped channel (at the
 sensor's top) says only that the reflectance is at least what it shows: against a shade,
 such a channel counts as the shade's own value when that is higher (it could be), as its
-value when lower (it cannot be). A cell's colour is its pixels' per-channel median (a glare
-spot or a speck is outvoted), a channel clipped in most of them taken as clipped; its
-distance to each shade is the least over the light's uncertainty where the paper clipped.
+value when lower (it cannot be). A cell's colour is its pixels' per-channel median, pixels
+clipped in every channel (a glare spot: no hue) left out and a speck outvoted, a channel
+clipped in most of them taken as clipped; its distance to each shade is the least over the
+light's uncertainty where the paper clipped.
 """
 
 from __future__ import annotations
@@ -93,8 +94,8 @@ def pixels(refl: Any, clipped: Any, shades: tuple[Shade, ...]) -> tuple[Any, Any
     label, far = label_of[index], far_of[index]
     some = clipped.any(axis=2)
     if some.any():
-        # at the table's levels too, and each distinct (levels, clipped channels) once: a
-        # clipped backdrop is a few thousand pixels of a handful of values
+        # quantised as the table is, and each distinct (levels, clipped channels) once: a
+        # clipped backdrop is thousands of pixels of a handful of values
         bits = clipped[some].astype(np.int32) @ np.array([1 << 18, 1 << 19, 1 << 20])
         distinct, back = np.unique(index[some] | bits, return_inverse=True)
         levels = np.column_stack([(distinct >> 12) & 63, (distinct >> 6) & 63, distinct & 63])

@@ -423,11 +423,11 @@ class Reader:
         return heights, None
 
     def _lift(self, to_front: Any, u: float, v: float, w: float) -> float:
-        """How far above (u, v) in the front plane the edge (u +- inner, v, w) behind it
-        appears (0 when below: the camera is lower)."""
+        """How far above (u, v) in the front plane the edge from (u - w/2, v, w) to
+        (u + w/2, v, w) behind it appears at most (0 when below: the camera is lower)."""
         import numpy as np
 
-        half = self.w * INNER / 2
+        half = self.w / 2
         _, ys = _apply(to_front, np.array([u - half, u + half]), np.array([v, v]), w)
         seen = self.v1 - float(ys.min()) / self.scale
         return max(0.0, seen - v)

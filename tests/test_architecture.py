@@ -1,9 +1,11 @@
 """The package's shape and its import graph: one-way, as docs/architecture.md draws it.
 
-Every `import`/`from ... import` in blockworld/, at module level or inside a function, is an
-edge; the walk reads the source with `ast`, so lazy imports count too (those under `if
-TYPE_CHECKING:` do not: they never run). The start-up rule
-reads module-level imports only: those are what `bwplan` pays for before a command runs.
+Every `import`/`from ... import` in blockworld/, at module level, inside a function or under
+`if TYPE_CHECKING:`, is an edge of the graph the layering and circle rules read: the walk reads
+the source with `ast`, so lazy imports count, and so do the type checker's (a lower module that
+needs a higher one's shape takes a Protocol instead). The heavy-package rules read what can run
+(`TYPE_CHECKING` imports never do); the start-up rule reads module-level imports only: those are
+what `bwplan` pays for before a command runs.
 """
 
 import ast
@@ -20,12 +22,13 @@ def _module_name(path: Path) -> str:
     return ".".join(parts[:-1] if parts[-1] == "__init__" else parts)
 
 
-def _imports(path: Path, top_level_only: bool = False) -> set[str]:
+def _imports(path: Path, which: str = "all") -> set[str]:
+    """The modules `path` imports: "all", "run-time" (not under TYPE_CHECKING) or "top-level"."""
     name = _module_name(path)
     package = name if path.name == "__init__.py" else name.rsplit(".", 1)[0]
     found = set()
     tree = ast.parse(path.read_text())
-    nodes = _top_level(tree) if top_level_only else _run_time(tree)
+    nodes = {"all": ast.walk, "run-time": _run_time, "top-level": _top_level}[which](tree)
     for node in nodes:
         if isinstance(node, ast.Import):
             found.update(alias.name for alias in node.names)
@@ -79,19 +82,18 @@ def _top_level(tree: ast.Module):
             yield node
 
 
-def _graph() -> nx.DiGraph:
-    modules = {_module_name(p): p for p in PACKAGE.rglob("*.py")}
-    graph = nx.DiGraph()
-    graph.add_nodes_from(modules)
-    for name, path in modules.items():
-        for target in _imports(path):
-            if target in modules and target != name:
-                graph.add_edge(name, target)
-    return graph, {name: _imports(path) for name, path in modules.items()}
-
-
-GRAPH, RAW = _graph()
-ON_IMPORT = {_module_name(p): _imports(p, top_level_only=True) for p in PACKAGE.rglob("*.py")}
+MODULES = {_module_name(p): p for p in PACKAGE.rglob("*.py")}
+ALL = {name: _imports(path) for name, path in MODULES.items()}  # TYPE_CHECKING ones too
+RAW = {name: _imports(path, "run-time") for name, path in MODULES.items()}
+ON_IMPORT = {name: _imports(path, "top-level") for name, path in MODULES.items()}
+GRAPH = nx.DiGraph()
+GRAPH.add_nodes_from(MODULES)
+GRAPH.add_edges_from(
+    (name, target)
+    for name, targets in ALL.items()
+    for target in targets
+    if target in MODULES and target != name
+)
 
 # The heavy packages, each behind an extra, and the parts allowed to import them (lazily,
 # where a command needs them).
@@ -123,8 +125,8 @@ FRONT_ENDS = (
 
 def test_the_root_holds_the_public_layer_and_the_parts_only():
     modules = sorted(p.stem for p in PACKAGE.glob("*.py"))
-    assert len(modules) <= 5
-    assert set(modules) <= {"__init__", "__main__", "api", "errors", "results"}
+    assert len(modules) <= 6
+    assert set(modules) <= {"__init__", "__main__", "api", "errors", "plugin", "results"}
 
 
 def test_no_part_or_root_module_has_the_name_of_a_public_function():
@@ -174,9 +176,13 @@ def test_only_the_front_ends_use_the_public_layer():
 
 
 def test_the_result_types_and_errors_stand_alone():
-    # reading a result or an error costs nothing: results imports the plan type, errors nothing
-    assert {b for a, b in GRAPH.edges if a == "blockworld.results"} <= {"blockworld.task.plan"}
-    assert {t for t in RAW["blockworld.errors"] if t.startswith("blockworld")} == set()
+    # reading a result or an error costs nothing: results imports the plan type and the status
+    # type, errors nothing
+    assert {b for a, b in GRAPH.edges if a == "blockworld.results"} <= {
+        "blockworld.task.plan",
+        "blockworld.search.status",
+    }
+    assert {t for t in ALL["blockworld.errors"] if t.startswith("blockworld")} == set()
 
 
 @pytest.mark.parametrize("package", sorted(HEAVY))
@@ -306,6 +312,50 @@ def test_nothing_imports_cli():
                 "matplotlib",
             ),
         ),
+        # the cell by role: session -> doors -> run -> robots; pages -> robots; export -> run
+        (
+            "blockworld.cell.run",
+            (
+                "blockworld.cell.doors",
+                "blockworld.cell.pages",
+                "blockworld.cell.session",
+                "blockworld.cell.export",
+                "starlette",
+                "uvicorn",
+                "asyncua",
+            ),
+        ),
+        ("blockworld.cell.doors", ("blockworld.cell.session", "blockworld.cell.export")),
+        (
+            "blockworld.cell.robots",
+            (
+                "blockworld.cell.run",
+                "blockworld.cell.doors",
+                "blockworld.cell.pages",
+                "blockworld.cell.session",
+                "blockworld.cell.export",
+                "blockworld.api",
+            ),
+        ),
+        (
+            "blockworld.cell.pages",
+            (
+                "blockworld.cell.run",
+                "blockworld.cell.doors",
+                "blockworld.cell.session",
+                "blockworld.cell.export",
+            ),
+        ),
+        (
+            "blockworld.cell.export",
+            (
+                "blockworld.cell.session",
+                "blockworld.cell.doors.http",
+                "blockworld.cell.doors.opcua",
+                "starlette",
+                "asyncua",
+            ),
+        ),
         # observers know the task model and the cell file, not the executive
         (
             "blockworld.observe",
@@ -323,7 +373,7 @@ def test_nothing_imports_cli():
 def test_part_does_not_import(part, forbidden):
     found = sorted(
         (name, target)
-        for name, targets in RAW.items()
+        for name, targets in ALL.items()
         if _within(name, part)
         for target in targets
         if any(_within(target, f) for f in forbidden)
@@ -331,9 +381,65 @@ def test_part_does_not_import(part, forbidden):
     assert found == []
 
 
+# Distributions in the repository that stand outside the package: they may use the public
+# layer (`blockworld`) and the plugin contract (`blockworld.plugin`), nothing else of bwplan.
+OUTSIDE = {
+    "the unified-planning bridge": PACKAGE.parent / "plugins" / "bwplan-up" / "bwplan_up",
+    "the plugin example": PACKAGE.parent / "docs" / "examples" / "bwplan-example",
+}
+
+
+@pytest.mark.parametrize("distribution", sorted(OUTSIDE))
+def test_outside_distributions_import_only_blockworld_and_its_plugin_contract(distribution):
+    import blockworld
+    import blockworld.plugin
+
+    public = {"blockworld", "blockworld.plugin"} | {
+        f"{module.__name__}.{name}"
+        for module in (blockworld, blockworld.plugin)
+        for name in module.__all__
+    }
+    files = sorted(OUTSIDE[distribution].rglob("*.py"))
+    assert files
+    found = sorted(
+        (str(path.relative_to(PACKAGE.parent)), target)
+        for path in files
+        for target in _imports(path)
+        if _within(target, "blockworld") and target not in public
+    )
+    assert found == []
+
+
+def test_the_plugin_contract_sits_on_top_and_imports_nothing_on_import():
+    """`blockworld.plugin` names the parts for type checkers and imports each name on first
+    use, so importing it is cheap and no part imports it: a part that did would close a circle
+    through the contract's own imports of the parts."""
+    contract = PACKAGE / "plugin.py"
+    top_level = [
+        alias.name
+        for node in _top_level(ast.parse(contract.read_text()))
+        if isinstance(node, (ast.Import, ast.ImportFrom))
+        for alias in node.names
+    ]
+    assert set(top_level) <= {
+        "annotations",
+        "TYPE_CHECKING",
+        "Any",
+        "Protocol",
+        "runtime_checkable",
+        "_imported",  # from the package's __init__, which imports nothing
+    }
+    users = sorted(
+        _module_name(path)
+        for path in PACKAGE.rglob("*.py")
+        if path != contract and any(_within(t, "blockworld.plugin") for t in _imports(path))
+    )
+    assert users == []
+
+
 def test_blockworld_never_imports_plugins():
     assert (
-        sorted(n for n, targets in RAW.items() if any(_within(t, "bwplan_up") for t in targets))
+        sorted(n for n, targets in ALL.items() if any(_within(t, "bwplan_up") for t in targets))
         == []
     )
 
@@ -378,3 +484,19 @@ def test_opencv_is_imported_only_where_a_frame_is_read():
                 if not _within(name, "blockworld.observe"):
                     elsewhere.append(name)
     assert top_level == [] and elsewhere == []
+
+
+def test_the_architecture_page_names_every_part_and_every_extra():
+    import tomllib
+
+    page = (PACKAGE.parent / "docs" / "architecture.md").read_text()
+    parts = [p.parent for p in PACKAGE.glob("*/__init__.py")]
+    parts += [p.parent for p in (PACKAGE / "cell").glob("*/__init__.py")]
+    named = [str(p.relative_to(PACKAGE)) + "/" for p in parts]
+    assert [n for n in named if f"`{n}`" not in page] == []
+    modules = [p.name for p in PACKAGE.glob("*.py")] + ["cell/session.py"]
+    assert [m for m in modules if f"`{m}`" not in page] == []
+    extras = tomllib.loads((PACKAGE.parent / "pyproject.toml").read_text())["project"][
+        "optional-dependencies"
+    ]
+    assert [e for e in extras if f"| `{e}` |" not in page] == []

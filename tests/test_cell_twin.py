@@ -7,12 +7,13 @@ import math
 import time
 
 import pytest
-from browser_helpers import UNTHROTTLED, WEBGL, chromium, needs_chromium
-from cell_helpers import EXPERIMENT, ROOT, Cell, events, run_bwplan
+from browser_helpers import needs_chromium
 
+from aids.browser import UNTHROTTLED, WEBGL, chromium
+from aids.cell import EXPERIMENT, ROOT, Cell, events, run_bwplan
+from blockworld.cell.pages.scene import layout_for, scene, step_poses
 from blockworld.cell.robots import kinematics
 from blockworld.cell.robots.base import RobotMove
-from blockworld.cell.scene import layout_for, scene, step_poses
 from blockworld.hrc.cellfile import default_cell_file, read_cell_file
 
 CELLS = [None, ROOT / "cells" / "ur3e.toml"]
@@ -28,7 +29,7 @@ def all_moves(world):
     """Every pick and every drop the experiment's robot could make from the initial state:
     each free block onto each place or free block."""
     import blockworld as bw
-    from blockworld.cell.schedule import _level
+    from blockworld.cell.run.schedule import _level
     from blockworld.hrc.actions import base
 
     state, names = bw.load(str(EXPERIMENT)).initial, world.locations
@@ -260,6 +261,7 @@ def console_errors(driver):
     return [e for e in driver.get_log("browser") if e["level"] == "SEVERE"]
 
 
+@pytest.mark.slow
 @browser_test
 def test_whole_experiment_with_the_mouse(browser, tmp_path):
     log = tmp_path / "run.jsonl"
@@ -328,6 +330,7 @@ def test_whole_experiment_with_the_mouse(browser, tmp_path):
     assert kinds[-1] == "completed" and "mistake" not in kinds and kinds.count("placed") == 2
 
 
+@pytest.mark.slow
 @browser_test
 def test_emulated_vr_with_the_controller_and_a_wrong_drop(browser, tmp_path):
     log = tmp_path / "run.jsonl"

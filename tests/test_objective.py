@@ -381,9 +381,9 @@ def _execute_in_process(tmp_path, task, cell, objective):
     """A simulated run of `task` by the executive (sim robot and operator), to its end."""
     import asyncio
 
-    from blockworld.cell.executive import Executive, Settings
-    from blockworld.cell.log import EventLog
-    from blockworld.cell.planning import schedule_for
+    from blockworld.cell.run.executive import Executive, Settings
+    from blockworld.cell.run.log import EventLog
+    from blockworld.cell.run.planning import schedule_for
     from blockworld.registry.entries import ROBOTS
 
     settings = Settings("p.pddl", "-", operator="sim", speed=500.0, objective=objective)
@@ -404,8 +404,8 @@ def test_the_executive_runs_the_plan_chosen_for_time(write, tmp_path):
     """4 blocks on 4 places, seed 3: the plan chosen for time has two moves more than the
     fewest and ends 2 s sooner; the executive runs it, with its agents and start times, and
     a resumed log rebuilds the same schedule."""
-    from blockworld.cell.log import read_events
-    from blockworld.cell.schedule import rebuild_schedule
+    from blockworld.cell.run.log import read_events
+    from blockworld.cell.run.schedule import rebuild_schedule
 
     task = random_task(write, 4, 4, 3)
     chosen = choose(task, SPLIT, bw.solve(task).plan, None).run
@@ -433,8 +433,8 @@ def test_the_executive_runs_the_plan_chosen_for_time(write, tmp_path):
 def test_a_log_without_the_objective_is_still_read(tmp_path, write):
     """Logs written before the objective existed lack the field: they ran for the fewest
     moves, and the schema takes them; every other field of `started` is still required."""
-    from blockworld.cell.audit import LogDamage, check_fields
-    from blockworld.cell.log import read_events
+    from blockworld.cell.run.audit import LogDamage, check_fields
+    from blockworld.cell.run.log import read_events
 
     _, _, log = _execute_in_process(tmp_path, random_task(write, 4, 4, 3), SPLIT, "moves")
     started = read_events(log)[0][0]

@@ -10,11 +10,11 @@ import pytest
 from asyncua import Client, ua
 from conftest import PROBLEMS
 
-from blockworld.cell.executive import Executive, Settings, sha256_of
-from blockworld.cell.log import EventLog
-from blockworld.cell.opcua import Security, TwinServer
-from blockworld.cell.planning import schedule_for
+from blockworld.cell.doors.opcua import Security, TwinServer
 from blockworld.cell.robots.base import RobotOptions
+from blockworld.cell.run.executive import Executive, Settings, sha256_of
+from blockworld.cell.run.log import EventLog
+from blockworld.cell.run.planning import schedule_for
 from blockworld.errors import UsageError
 from blockworld.hrc.cellfile import default_cell_file
 from blockworld.registry.entries import ROBOTS
@@ -322,7 +322,7 @@ def test_a_deviation_written_over_opcua_replans(tmp_path):
 def test_both_doors_at_once_done_over_http_shows_on_opcua(tmp_path):
     import urllib.request
 
-    from blockworld.cell.http import address, bind, make_server
+    from blockworld.cell.doors.http import address, bind, make_server
 
     async def main():
         executive = make_executive(tmp_path)
@@ -391,7 +391,7 @@ def test_security_off_loopback_needs_basic256sha256_and_a_user(tmp_path):
     from asyncua.crypto.security_policies import SecurityPolicyBasic256Sha256
     from cryptography.x509.oid import ExtendedKeyUsageOID
 
-    from blockworld.cell.opcua import certificate_paths
+    from blockworld.cell.doors.opcua import certificate_paths
 
     async def client_for(
         endpoint,
@@ -488,10 +488,11 @@ def test_security_off_loopback_needs_basic256sha256_and_a_user(tmp_path):
     assert certificate == tmp_path / "config" / "server-cert.der" and certificate.is_file()
 
 
+@pytest.mark.slow
 def test_bwplan_execute_opcua_is_driven_by_a_twin(tmp_path):
     """The command line: `bwplan execute --opcua 127.0.0.1:0` prints its endpoint; a twin runs
     it."""
-    from cell_helpers import Cell
+    from aids.cell import Cell
 
     # no --exit-when-done: the server stays up after the run, so the twin reads "completed"
     cell = Cell(
@@ -516,6 +517,7 @@ def test_bwplan_execute_opcua_is_driven_by_a_twin(tmp_path):
     assert state == ([4, 5, 0, 0, 7, 9, 0, 0, 0], [1, 2, 3, 6, 8]) and done == {1, 3}
 
 
+@pytest.mark.slow
 def test_bwplan_execute_opcua_on_a_busy_port_is_one_line(tmp_path):
     import socket
     import subprocess
@@ -550,6 +552,7 @@ def test_bwplan_execute_opcua_on_a_busy_port_is_one_line(tmp_path):
     assert "address already in use" in lines[0]
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("host", ["192.0.2.1", "no-such-host.invalid"])
 def test_bwplan_execute_opcua_on_an_address_not_of_this_machine_is_one_line(tmp_path, host):
     # 192.0.2.1 is TEST-NET-1 (never a local address); .invalid never resolves
@@ -638,8 +641,8 @@ def test_ack_problem_hands_the_operator_step_to_the_robot(tmp_path):
 
 
 def test_every_read_only_variable_gets_its_value_from_the_snapshot(tmp_path):
-    from blockworld.cell.opcua import _values
-    from blockworld.cell.variables import variables
+    from blockworld.cell.doors.opcua import _values
+    from blockworld.cell.doors.variables import variables
 
     executive = make_executive(tmp_path)
     try:

@@ -6,14 +6,15 @@ import subprocess
 import sys
 import threading
 
+import pytest
 from conftest import PROBLEMS, ROOT
 from test_ur import events
 from ur_standin import StandIn
 
-from blockworld.cell.executive import Executive, Settings, sha256_of
-from blockworld.cell.log import EventLog
-from blockworld.cell.planning import schedule_for
 from blockworld.cell.robots.base import RobotOptions
+from blockworld.cell.run.executive import Executive, Settings, sha256_of
+from blockworld.cell.run.log import EventLog
+from blockworld.cell.run.planning import schedule_for
 from blockworld.hrc.cellfile import read_cell_file
 from blockworld.registry.entries import ROBOTS
 from blockworld.task.load import load_task
@@ -117,6 +118,7 @@ def test_protective_stop_pauses_the_run_with_the_reason_then_a_person_finishes_i
     )
 
 
+@pytest.mark.slow
 def test_bwplan_execute_robot_ur_robot_host(tmp_path):
     """The command line: --robot ur --robot-host, the poses from --cell's [layout]."""
     loop = asyncio.new_event_loop()
@@ -179,6 +181,7 @@ def test_bwplan_execute_robot_ur_robot_host(tmp_path):
     assert read_cell_file(fitted).layout == read_cell_file(UR3E).layout
 
 
+@pytest.mark.slow
 def test_bwplan_execute_robot_ur_without_a_controller_is_a_usage_error(tmp_path):
     out = subprocess.run(
         [
@@ -205,6 +208,7 @@ def test_bwplan_execute_robot_ur_without_a_controller_is_a_usage_error(tmp_path)
     assert "Traceback" not in out.stderr
 
 
+@pytest.mark.slow
 def test_bwplan_execute_robot_ur_unreachable_controller_is_a_one_line_error(tmp_path):
     import socket
 

@@ -59,7 +59,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from ..heuristics.deadlocks import PositionAnalysis
+from ..heuristics.positions import PositionAnalysis
 from ..task.world import Goal, State, World
 from .crew import CANNOT, Crew
 

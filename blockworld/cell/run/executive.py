@@ -1,0 +1,695 @@
+"""The cell executive: the one owner of the run's state, driven by events, never by the clock.
+
+Every change is an event: validated here (in one place), written to the log (flushed and
+fsynced), applied by `_apply` (the same code rebuilds the state from the log on --resume),
+then announced to every subscriber (the HTTP door, the OPC UA door). A request that fails
+validation raises a `cell.errors` exception and changes nothing.
+
+All public methods run on the executive's asyncio loop; each holds the lock from validation
+to announcement, so two doors never interleave. A door in another thread must go through
+`asyncio.run_coroutine_threadsafe`.
+"""
+
+from __future__ import annotations
+
+import asyncio
+import contextlib
+import hashlib
+import time
+from collections.abc import AsyncIterator
+from dataclasses import dataclass
+from typing import Any, TypedDict
+
+from ...hrc.cellfile import CellFile
+from ...hrc.instructions import instruction
+from ...registry.entries import DEFAULT_HEURISTIC, DEFAULT_PLANNER
+from ...task.ground import Task
+from ...task.world import State
+from ..robots.base import Done, RobotDriver
+from .errors import BadRequest, NotActive, NotSeen, UnknownStep
+from .log import Event, EventLog
+from .planning import Unreachable, replan
+from .schedule import Schedule, Step, rebuild_schedule, robot_move
+from .state import differences, entries_from, task_from, vectors
+from .view import Snapshot
+
+FINAL = ("completed", "failed", "stopped")
+SUBSCRIBER_BACKLOG = 10_000  # changes a subscriber may fall behind before its stream is ended
+AGENTS = ("human", "robot")
+
+
+class Announcement(TypedDict):
+    """What a subscriber hears: the event (None for the state it starts from) and the state
+    after it."""
+
+    event: Event | None
+    state: Snapshot
+
+
+@dataclass(frozen=True)
+class Settings:
+    """What a run was started with; the `started` event records it."""
+
+    problem: str
+    problem_sha256: str
+    domain: str | None = None
+    planner: str = DEFAULT_PLANNER
+    heuristic: str = DEFAULT_HEURISTIC
+    policy: str = "trial1"
+    cell: str | None = None
+    robot: str = "sim"
+    operator: str = "screen"  # "screen": a person presses Done; "sim": pressed by itself;
+    # "twin": a person moves the blocks in the digital twin
+    speed: float = 1.0
+    seed: int | None = None
+    observe: str | None = None  # "camera:SOURCE": an observer watches the cell
+    confirm: str | None = None  # "camera": a Done press counts when the camera sees it
+    objective: str = "moves"  # "makespan": the plan and its schedule chosen for the cell's time
+
+
+def sha256_of(path: str) -> str:
+    with open(path, "rb") as f:
+        return hashlib.sha256(f.read()).hexdigest()
+
+
+class Executive:
+    def __init__(
+        self, task: Task, cell: CellFile, settings: Settings, robot: RobotDriver, log: EventLog
+    ) -> None:
+        self.task, self.cell = task, cell
+        # a DomainShapeError (usage) unless the problem is in the blockworld shape
+        self.world, self.state, self.goal = task.vectors()
+        self.settings, self.robot, self.log = settings, robot, log
+        self._schedule: Schedule | None = None  # from begin() or replay() on
+        self.status: str = "running"
+        self.reason: str | None = None
+        self.version_started = 0.0  # cell seconds when the current plan began
+        # the clock runs from run() on (not while the plan is printed and the server starts)
+        self._offset = 0.0
+        self._t0: float | None = None
+        self._ended: float | None = None
+        self._lock = asyncio.Lock()
+        # None in a queue ends its stream
+        self._subscribers: set[asyncio.Queue[Announcement | None]] = set()
+        self._workers: dict[int, asyncio.Task[None]] = {}  # step index -> its robot or sim task
+        self.finished = asyncio.Event()
+        self.seq = 0  # events applied: orders the snapshots a door sends
+        self._pending: list[Event] = []  # committed, not yet on disk nor announced
+        self._starting: list[Step] = []  # dispatched, to start once the log has it
+        self.seen: State | None = None  # the camera's last reading (observed events by camera)
+        self.note: str | None = None  # how the cell differed from the plan, for the screens
+        self._interrupted: set[int] = set()  # robot steps cut off by a crash, awaiting a person
+        self.mistakes: list[Event] = []  # the twin's placements the instruction did not ask for
+
+    @property
+    def schedule(self) -> Schedule:
+        """The plan being run: there is one once `begin` or `replay` has run."""
+        if self._schedule is None:
+            raise RuntimeError("the executive has no schedule before begin() or replay()")
+        return self._schedule
+
+    # ------------------------------------------------------------ time and events
+    def elapsed(self) -> float:
+        """Cell seconds since the run started: wall seconds x speed, across resumes; the
+        time of the end once the run ended."""
+        if self._ended is not None:
+            return self._ended
+        if self._t0 is None:
+            return self._offset
+        return self._offset + (time.monotonic() - self._t0) * self.settings.speed
+
+    def _commit(self, kind: str, **fields: Any) -> Event:
+        """Apply an event; it reaches the log, the doors and the agents at `_flush`."""
+        # wall: the machine's clock, so a resume can tell how long the cell was down
+        event = {
+            "event": kind,
+            "t": round(self.elapsed(), 4),
+            "wall": round(time.time(), 3),
+            **fields,
+        }
+        self.seq += 1
+        self._apply(event)
+        self._pending.append(event)
+        return event
+
+    def _flush(self) -> None:
+        """Group commit: the events of one change in one fsync, then tell the doors and start
+        the agents. Nobody hears of an event before it is on disk."""
+        events, self._pending = self._pending, []
+        if events:
+            self.log.append(*events)
+            view = self.snapshot()
+            for queue in list(self._subscribers):
+                for event in events:
+                    if queue.full():  # a reader that stopped reading: end its stream
+                        self._subscribers.discard(queue)
+                        queue.get_nowait()
+                        queue.put_nowait(None)
+                        break
+                    queue.put_nowait({"event": event, "state": view})
+        starting, self._starting = self._starting, []
+        for step in starting:
+            self._launch(step)
+
+    @contextlib.asynccontextmanager
+    async def _changing(self) -> AsyncIterator[None]:
+        """The lock around one change: validate, commit, then flush on the way out."""
+        async with self._lock:
+            try:
+                yield
+            finally:
+                self._flush()
+
+    def _planned_step(self, index: int) -> Step:
+        """Step `index` of the current plan, which an event or a worker names (the doors'
+        indices are checked by `_step` first, a log's by its audit)."""
+        step = self.schedule.step(index)
+        if step is None:
+            raise LookupError(f"plan version {self.schedule.version} has no step {index}")
+        return step
+
+    def _apply(self, e: Event) -> None:
+        kind = e["event"]
+        if kind == "started":
+            self._schedule = rebuild_schedule(self.task, e["schedule"], self.cell, 1)
+        elif kind == "resumed":
+            if self.status == "stopped":
+                self.status, self.reason, self._ended = "running", None, None
+                self.finished.clear()
+        elif kind == "dispatched":
+            step = self._planned_step(e["index"])
+            step.status, step.started = "active", e["t"]
+            self._interrupted.discard(step.index)
+            if self.status == "paused" and not any(
+                s.status == "failed" for s in self.schedule.steps
+            ):
+                self.status, self.reason = "running", None  # an interrupted step taken up again
+        elif kind == "interrupted":
+            step = self._planned_step(e["index"])
+            if e["then"] == "ask":
+                step.status, self.status, self.reason = "failed", "paused", e["reason"]
+                self._interrupted.add(step.index)
+            else:
+                step.status, step.started = "waiting", None
+        elif kind == "done":
+            step = self._planned_step(e["index"])
+            step.status, step.ended = "done", e["t"]
+            self._interrupted.discard(step.index)
+            self.state = self.world.apply(self.state, step.action.move)
+            self.note = None
+            if self.status == "paused" and not any(
+                s.status == "failed" for s in self.schedule.steps
+            ):
+                self.status, self.reason = "running", None
+        elif kind == "failed" and not e["retry"]:
+            self._planned_step(e["index"]).status, self.status, self.reason = (
+                "failed",
+                "paused",
+                e["reason"],
+            )
+        elif kind == "problem":
+            if e["to"] == "robot":
+                step = self._planned_step(e["index"])
+                step.agent, step.status, step.started = "robot", "waiting", None
+                step.text = instruction(self.world, step.action, "robot")
+            else:
+                self.status, self.reason = "paused", e["reason"]
+        elif kind == "observed":
+            if e.get("by") == "camera":
+                self.seen = self.world.encode(e["B"] + e["P"])
+        elif kind == "placed":
+            self._planned_step(e["index"]).placed = e["placed"]
+        elif kind == "mistake":
+            self.mistakes.append(e)
+        elif kind == "deviation":
+            self.state = self.world.encode(e["B"] + e["P"])
+            self.status, self.reason = "replanning", None
+            self.note = e.get("note")
+        elif kind == "replanned":
+            self._schedule = rebuild_schedule(
+                task_from(self.task, self.state), e["schedule"], self.cell, e["plan_version"]
+            )
+            self.status, self.version_started = "running", e["t"]
+            self._interrupted.clear()
+        elif kind == "completed":
+            self.status = "completed"
+        elif kind == "stopped":
+            self.status, self.reason = e["status"], e["reason"]
+        if self.status in FINAL:
+            self._ended = e["t"]
+            self.finished.set()
+
+    def replay(self, events: list[Event], overrides: dict[str, Any] | None = None) -> None:
+        """Rebuild the state from a log's events (--resume) and go on.
+
+        The cell clock runs on across the gap: the `resumed` event records the wall seconds
+        since the log's last event (`downtime`), and cell time resumes that much (x speed)
+        later. A robot step that was under way when the log ended (a crash, or a stop while
+        it moved) is marked `interrupted`: with a driver whose moves are `atomic` (the
+        simulation: a move happened exactly when its `done` is logged) it is done again;
+        with a real robot nobody knows where the block is, so the run pauses until a person
+        answers: Done (the block reached its target) or the observed state (still where it
+        was: the robot does the step again; anywhere else: a deviation, a new plan)."""
+        for event in events:
+            self.seq += 1
+            self._apply(event)
+        last = events[-1]
+        self._offset = last["t"]
+        if self.status in ("completed", "failed"):
+            return
+        downtime = max(0.0, time.time() - last["wall"])
+        self._offset = last["t"] + downtime * self.settings.speed
+        self._commit("resumed", downtime=round(downtime, 3), overrides=overrides or {})
+        atomic = bool(getattr(self.robot, "atomic", False))
+        for step in self.schedule.steps:
+            if step.agent == "robot" and step.status == "active":
+                what = f"{step.action.block} from {step.action.source} to {step.action.target}"
+                reason = (
+                    f"robot step {step.index} ({what}) was under way when the run stopped: "
+                    "the simulation does it again"
+                    if atomic
+                    else f"robot step {step.index} ({what}) was under way when the run stopped: "
+                    f"press Done if {step.action.block} is on {step.action.target}, else "
+                    "send the state the cell is in"
+                )
+                self._commit(
+                    "interrupted",
+                    plan_version=self.schedule.version,
+                    index=step.index,
+                    reason=reason,
+                    then="redo" if atomic else "ask",
+                )
+        self._flush()
+
+    def begin(self, first: Schedule) -> None:
+        """Log the `started` event of a new run."""
+        s = self.settings
+        b, p = vectors(self.world, self.state)
+        self._commit(
+            "started",
+            problem=s.problem,
+            problem_sha256=s.problem_sha256,
+            name=self.task.problem.name,
+            domain=s.domain,
+            planner=s.planner,
+            heuristic=s.heuristic,
+            policy=s.policy,
+            cell=s.cell or "<default cell>",
+            robot=s.robot,
+            operator=s.operator,
+            speed=s.speed,
+            seed=s.seed,
+            observe=s.observe,
+            confirm=s.confirm,
+            objective=s.objective,
+            blocks=list(self.world.blocks),
+            places=list(self.world.places),
+            B=b,
+            P=p,
+            schedule=first.record(),
+            planned=first.makespan,
+        )
+        self._flush()
+
+    # ------------------------------------------------------------ the doors' API
+    def snapshot(self) -> Snapshot:
+        """The state the cell is in (what has been acknowledged): GET /api/state, every
+        announcement, the OPC UA values. Built from the executive's fields; changes nothing."""
+        world, schedule = self.world, self.schedule
+        b, p = vectors(world, self.state)
+        gb, gp = self.goal.vectors(world)
+        steps = [s.as_json() for s in schedule.steps]
+        robot = [s for s in schedule.steps if s.agent == "robot" and s.status != "done"]
+        return {
+            "status": self.status,
+            "seq": self.seq,
+            "reason": self.reason,
+            "note": self.note,
+            "camera": None
+            if self.seen is None
+            else dict(zip("BP", vectors(world, self.seen), strict=True)),
+            "plan_version": schedule.version,
+            "steps": steps,
+            "active": [s["index"] for s in steps if s["status"] in ("active", "failed")],
+            "B": b,
+            "P": p,
+            "goal": {"B": gb, "P": gp},
+            "elapsed": round(self.elapsed(), 3),
+            "planned": round(self.version_started + schedule.makespan, 3),
+            "speed": self.settings.speed,
+            "operator": self.settings.operator,
+            "robot": {
+                "driver": self.settings.robot,
+                "now": next((s.text for s in robot if s.status in ("active", "failed")), None),
+                "next": next((s.text for s in robot if s.status == "waiting"), None),
+            },
+            "problem": self.task.problem.name,
+            "blocks": [
+                {"name": name, "number": k + 1, "colour": colour}
+                for k, (name, colour) in enumerate(zip(world.blocks, world.colours, strict=True))
+            ],
+            "places": list(world.places),
+            "mistakes": len(self.mistakes),
+            "mistake": self.mistakes[-1] if self.mistakes else None,
+        }
+
+    async def subscribe(self, keepalive: float | None = None) -> AsyncIterator[Announcement | None]:
+        """The state now, as {"event": None, "state": snapshot}, then every change as
+        {"event": event, "state": snapshot}, none missed; with `keepalive`, None after that
+        many seconds without a change. Ends at close(), or when the reader falls SUBSCRIBER_BACKLOG
+        changes behind (it may subscribe again: the state comes first)."""
+        queue: asyncio.Queue[Announcement | None] = asyncio.Queue(SUBSCRIBER_BACKLOG)
+        self._subscribers.add(queue)
+        try:
+            yield {"event": None, "state": self.snapshot()}
+            while True:
+                try:
+                    item = await asyncio.wait_for(queue.get(), keepalive)
+                except TimeoutError:
+                    yield None
+                    continue
+                if item is None:
+                    return
+                yield item
+        finally:
+            self._subscribers.discard(queue)
+
+    def _step(self, index: object) -> Step:
+        if isinstance(index, bool) or not isinstance(index, int):
+            raise BadRequest(f"step index must be an integer, got {index!r}")
+        step = self.schedule.step(index)
+        if step is None:
+            raise UnknownStep(
+                f"plan version {self.schedule.version} has no step {index} "
+                f"(steps 1..{len(self.schedule.steps)})"
+            )
+        if self.status in FINAL or self.status == "replanning":
+            raise NotActive(f"the run is {self.status}")
+        if step.status != "active" and not (step.status == "failed"):
+            raise NotActive(f"step {index} is {step.status}, not active")
+        return step
+
+    async def done(self, index: int, by: str = "operator") -> Snapshot:
+        """The operator finished step `index` (a robot step only when it stopped and needs a
+        person); UnknownStep, NotActive, BadRequest otherwise."""
+        async with self._changing():
+            step = self._step(index)
+            if step.agent == "robot" and step.status != "failed":
+                raise NotActive(f"step {index} is the robot's; the robot reports it done")
+            if self.settings.confirm == "camera" and by == "operator":
+                self._confirm(step)
+            self._stop_worker(index)
+            self._commit("done", plan_version=self.schedule.version, index=index, by=by)
+            self._advance()
+            return self.snapshot()
+
+    async def problem(self, index: int, reason: object) -> Snapshot:
+        """The operator cannot do step `index`: to the robot if the cell lets it, else pause."""
+        if not isinstance(reason, str) or not reason.strip() or len(reason) > 500:
+            raise BadRequest("reason must be a non-empty text of at most 500 characters")
+        try:
+            reason.encode("utf-8")
+        except UnicodeEncodeError:
+            raise BadRequest(
+                "reason holds a lone surrogate (a \\ud800-\\udfff escape): not text"
+            ) from None
+        async with self._changing():
+            step = self._step(index)
+            if step.agent != "human" or step.status != "active":
+                raise NotActive(f"step {index} is not an active operator step")
+            refusal = self.schedule.assembly.refusal(step.action.step - 1, "robot")
+            self._stop_worker(index)
+            self._commit(
+                "problem",
+                plan_version=self.schedule.version,
+                index=index,
+                reason=reason.strip()
+                if refusal is None
+                else f"{reason.strip()} (the robot cannot take it: {refusal})",
+                to=None if refusal else "robot",
+            )
+            self._advance()
+            return self.snapshot()
+
+    def _confirm(self, step: Step) -> None:
+        """NotSeen unless the camera's last reading is the state this step leads to."""
+        expected = self.world.apply(self.state, step.action.move)
+        if self.seen == expected:
+            return
+        if self.seen is None:
+            raise NotSeen(
+                f"the camera has not read the cell yet: step {step.index} is not confirmed"
+            )
+        seen = "; ".join(differences(self.world, self.seen, expected)) or "the cell as before"
+        raise NotSeen(f"the camera does not see step {step.index} done: {seen}")
+
+    def _expected(self) -> list[State]:
+        """The states the active steps may leave the cell in (each alone, then all)."""
+        result, state = [], self.state
+        for step in self.schedule.steps:
+            if step.status == "active":
+                result.append(self.world.apply(self.state, step.action.move))
+                state = self.world.apply(state, step.action.move)
+        return result + [state]
+
+    async def observe(
+        self, B: object, P: object, by: str = "door", seen_at: float | None = None
+    ) -> Snapshot:
+        """What the cell really looks like. Equal to the state: nothing changes. Different:
+        a deviation, then a new plan from it (plan_version + 1), or the run fails when the
+        goal cannot be reached from there. BadRequest, NotPhysical, NotActive otherwise.
+
+        `by="camera"`: an observer's reading (first seen at cell time `seen_at`); a state an
+        active step leads to is that step under way (it waits for its Done), not a deviation."""
+        async with self._changing():
+            observed = self._observed(B, P)
+            under_way = by == "camera" and observed != self.state and observed in self._expected()
+            extra: dict[str, str | float | bool] = {"by": by} if by != "door" else {}
+            if seen_at is not None:
+                extra["seen_at"] = round(seen_at, 4)
+            if under_way:
+                extra["under_way"] = True
+            b, p = vectors(self.world, observed)
+            self._commit("observed", B=b, P=p, matches=observed == self.state, **extra)
+            if observed == self.state:
+                # an interrupted robot step whose block is still where it was: do it again
+                for index in sorted(self._interrupted):
+                    self._commit(
+                        "dispatched", plan_version=self.schedule.version, index=index, agent="robot"
+                    )
+                    self._start_worker(self._planned_step(index))
+            elif not under_way:
+                await self._deviate(observed)
+            return self.snapshot()
+
+    async def placed(self, B: object, P: object) -> Snapshot:
+        """The digital twin's operator put a block down and the twin shows B, P: checked as
+        an observation. The state the active operator step leads to: the step is placed
+        (Done finishes it). The state before it: the block is back, not placed. Anything
+        else is a mistake: logged with what moved, then a deviation and a new plan."""
+        async with self._changing():
+            observed = self._observed(B, P)
+            steps = [s for s in self.schedule.steps if s.agent == "human" and s.status == "active"]
+            for step in steps:
+                if observed == self.world.apply(self.state, step.action.move):
+                    if not step.placed:
+                        self._commit(
+                            "placed",
+                            plan_version=self.schedule.version,
+                            index=step.index,
+                            placed=True,
+                        )
+                    return self.snapshot()
+            if observed == self.state:
+                for step in steps:
+                    if step.placed:
+                        self._commit(
+                            "placed",
+                            plan_version=self.schedule.version,
+                            index=step.index,
+                            placed=False,
+                        )
+                return self.snapshot()
+            self._commit(
+                "mistake",
+                plan_version=self.schedule.version,
+                index=steps[0].index if steps else None,
+                expected=[[s.action.block, s.action.target] for s in steps],
+                moved=self._moved(observed),
+            )
+            await self._deviate(observed)
+            return self.snapshot()
+
+    def _observed(self, B: object, P: object) -> State:
+        """An observed state, checked (BadRequest, NotPhysical, NotActive): nothing logged.
+        Its vectors are B and P as given (the encoding keeps every entry)."""
+        if self.status in FINAL or self.status == "replanning":
+            raise NotActive(f"the run is {self.status}")
+        observed = self.world.encode(entries_from(self.world, B, P))
+        task_from(self.task, observed)  # the grounding check too: NotPhysical, nothing logged
+        return observed
+
+    def _moved(self, observed: State) -> list[list[str]]:
+        """[block, from, to] for each block whose support differs between state and observed."""
+        names, was, now = (
+            self.world.locations,
+            self.world.supports(self.state),
+            self.world.supports(observed),
+        )
+        return [
+            [self.world.blocks[b - 1], names[was[b]], names[now[b]]]
+            for b in range(1, self.world.n + 1)
+            if was[b] != now[b]
+        ]
+
+    async def _deviate(self, observed: State) -> None:
+        """The cell is not as believed: stop the agents, log the deviation (with how the cell
+        differs from where the plan was going), plan again."""
+        expected_b, expected_p = vectors(self.world, self.state)
+        note = "; ".join(differences(self.world, observed, self._expected()[-1]))
+        for index in list(self._workers):
+            self._stop_worker(index)
+        b, p = vectors(self.world, observed)
+        self._commit(
+            "deviation",
+            B=b,
+            P=p,
+            expected={"B": expected_b, "P": expected_p},
+            note=f"the cell differs from the plan: {note}",
+        )
+        self._flush()  # the doors show "replanning" while the planner works
+        await self._replan()
+
+    async def _replan(self) -> None:
+        """From the deviation's state: a new plan with the same planner and policy, or the end."""
+        s, version = self.settings, self.schedule.version
+        task = task_from(self.task, self.state)
+        try:
+            fresh = await asyncio.to_thread(
+                replan, task, s.planner, s.heuristic, s.policy, self.cell, version + 1, s.objective
+            )
+        except Unreachable as err:
+            self._commit("stopped", status="failed", reason=str(err))
+            return
+        self._commit(
+            "replanned", plan_version=version + 1, schedule=fresh.record(), planned=fresh.makespan
+        )
+        self._advance()
+
+    # ------------------------------------------------------------ dispatch
+    def _advance(self) -> None:
+        """Start every step whose agent is free and whose waits are done; end at the goal."""
+        if self.status != "running":
+            return
+        steps = self.schedule.steps
+        if all(s.status == "done" for s in steps):
+            if self.goal.satisfied_by(self.world, self.state):
+                self._commit(
+                    "completed",
+                    measured=round(self.elapsed(), 4),
+                    planned=round(self.version_started + self.schedule.makespan, 4),
+                )
+            else:
+                self._commit(
+                    "stopped", status="failed", reason="the plan ended but the goal does not hold"
+                )
+            return
+        for agent in AGENTS:
+            mine = [s for s in steps if s.agent == agent and s.status != "done"]
+            if not mine or mine[0].status != "waiting":
+                continue  # the agent is busy (or has nothing left)
+            step = mine[0]
+            if all(steps[w - 1].status == "done" for w in step.waits_for):
+                self._commit(
+                    "dispatched", plan_version=self.schedule.version, index=step.index, agent=agent
+                )
+                self._start_worker(step)
+
+    def _start_worker(self, step: Step) -> None:
+        self._starting.append(step)
+
+    def _launch(self, step: Step) -> None:
+        if step.agent == "robot":
+            self._workers[step.index] = asyncio.create_task(self._robot_work(step.index))
+        elif self.settings.operator == "sim":
+            self._workers[step.index] = asyncio.create_task(self._sim_operator(step.index))
+
+    def _stop_worker(self, index: int) -> None:
+        worker = self._workers.pop(index, None)
+        if worker is not None and worker is not asyncio.current_task():
+            worker.cancel()
+
+    def nominal(self, step: Step) -> float:
+        """The cell file's seconds for this step by its current agent."""
+        return self.schedule.assembly.durations[step.action.step - 1][step.agent] / 1000
+
+    async def _robot_work(self, index: int) -> None:
+        version = self.schedule.version
+        while True:
+            step = self._planned_step(index)
+            outcome = await self.robot.perform(
+                robot_move(self.world, self.state, step, self.nominal(step))
+            )
+            async with self._changing():
+                if self.schedule.version != version or step.status != "active":
+                    return
+                if isinstance(outcome, Done):
+                    self._workers.pop(index, None)
+                    self._commit("done", plan_version=version, index=index, by="robot")
+                    self._advance()
+                    return
+                self._commit(
+                    "failed",
+                    plan_version=version,
+                    index=index,
+                    reason=outcome.reason,
+                    retry=outcome.retry,
+                )
+                if not outcome.retry:
+                    self._workers.pop(index, None)
+                    return
+
+    async def _sim_operator(self, index: int) -> None:
+        version, step = self.schedule.version, self._planned_step(index)
+        await asyncio.sleep(self.nominal(step) / self.settings.speed)
+        async with self._changing():
+            # a deviation or a problem press may have replaced the step while it slept
+            if (
+                self.schedule.version != version
+                or step.status != "active"
+                or self.status in FINAL
+                or self.status == "replanning"
+            ):
+                return
+            self._workers.pop(index, None)
+            self._commit("done", plan_version=version, index=index, by="sim")
+            self._advance()
+
+    async def run(self) -> str:
+        """Drive the run until it ends (completed, failed or stopped); the final status."""
+        await self.robot.start()
+        self._t0 = time.monotonic()
+        async with self._changing():
+            if self.status == "replanning":  # the previous run stopped while it replanned
+                await self._replan()
+            if self.status not in FINAL:
+                for step in self.schedule.steps:  # steps active when a previous run stopped
+                    if step.status == "active" and step.index not in self._workers:
+                        self._start_worker(step)
+                self._advance()
+        await self.finished.wait()
+        return self.status
+
+    async def close(self, reason: str = "stopped") -> None:
+        """Stop the workers and the robot, log `stopped` unless the run ended, close the log."""
+        async with self._changing():
+            for index in list(self._workers):
+                self._stop_worker(index)
+            if self.status not in FINAL:
+                self._commit("stopped", status="stopped", reason=reason)
+        await self.robot.stop()
+        self.log.close()
+        for queue in self._subscribers:
+            if queue.full():
+                queue.get_nowait()
+            queue.put_nowait(None)

@@ -146,6 +146,9 @@ MEASUREMENTS = (
     Measurement("up-bench", "up:up_bench", "docs/unified-planning.md#performance", 600,
                 "the IPC-2000 instances through unified-planning: bwplan and fast-downward-opt",
                 ("bwplan-up", "fast-downward")),
+    Measurement("makespan-objective", "objective:makespan_objective",
+                "docs/assignment.md#figures", 1100,
+                "--objective makespan: proofs, gaps and savings, 4 to 20 random blocks"),
 )
 
 TABLES = (
@@ -164,6 +167,12 @@ TABLES = (
     Table("few-places", "docs/few-places.md#figures", ("few-places",),
           "few_places:few_places_table"),
     Table("up-ipc", "docs/unified-planning.md#performance", ("up-bench",), "up:up_table"),
+    Table("objective-proofs", "docs/assignment.md#figures", ("makespan-objective",),
+          "objective:proofs_table"),
+    Table("objective-large", "docs/assignment.md#figures", ("makespan-objective",),
+          "objective:large_table"),
+    Table("objective-savings", "docs/assignment.md#figures", ("makespan-objective",),
+          "objective:savings_table"),
 )
 # fmt: on
 

@@ -467,5 +467,9 @@ def test_cli_execute_with_the_makespan_objective(write, tmp_path):
 
 @pytest.mark.parametrize("command", ["run", "assign", "execute"])
 def test_help_names_the_objective(command):
-    out = run_cli(command, "--help", timeout=60)
-    assert out.returncode == 0 and "--objective [moves|makespan]" in out.stdout
+    from click.testing import CliRunner
+
+    from blockworld.cli import main
+
+    out = CliRunner().invoke(main, [command, "--help"], terminal_width=100)
+    assert out.exit_code == 0 and "--objective [moves|makespan]" in out.output

@@ -10,6 +10,7 @@ from typing import Any
 from ..errors import InputError
 from ..hrc.cellfile import CellFile
 from ..task.world import State, World
+from .header import file_problem
 from .identity import Reading, resolve
 from .opencv import load
 from .reader import Reader, Sight
@@ -25,19 +26,30 @@ class Observation:
     reading: Reading
 
 
-def judge(reader: Reader, image: Any, last: State) -> tuple[Sight, Reading]:
-    """A frame's sight and reading, `last` the state known before it."""
+def judge(
+    reader: Reader, image: Any, last: State, missing: str | None = None
+) -> tuple[Sight, Reading]:
+    """A frame's sight and reading, `last` the state known before it; `missing`: why there
+    is no image, when there is none. A frame OpenCV cannot work with is no reading."""
     if image is None:
-        sight = Sight(None, "the frame could not be decoded")
+        sight = Sight(None, missing or "the frame could not be decoded")
     else:
-        sight = reader.read(image)
+        try:
+            sight = reader.read(image)
+        except load().error as err:
+            first = str(err).strip().splitlines()
+            sight = Sight(None, f"the frame could not be read ({first[-1] if first else err})")
     if sight.towers is None:
         return sight, Reading(None, sight.reason)
     return sight, resolve(reader.world, sight.towers, last)
 
 
 def read_image(path: str) -> Any:
-    """An image file as BGR; InputError when it cannot be read."""
+    """An image file as BGR; InputError when it cannot be read or its header declares a
+    size out of bounds (then it is not decoded)."""
+    problem = file_problem(path)
+    if problem is not None:
+        raise InputError(problem, path)
     image = load().imread(path, load().IMREAD_COLOR)
     if image is None:
         raise InputError("cannot read the image (not a file OpenCV decodes)", path)
@@ -57,7 +69,7 @@ class Camera:
         frame = self.source.next()
         if frame is None:
             return None
-        sight, reading = judge(self.reader, frame.image, last)
+        sight, reading = judge(self.reader, frame.image, last, frame.reason)
         return Observation(frame, sight, reading)
 
     def close(self) -> None:

@@ -2,13 +2,17 @@
 
 from __future__ import annotations
 
+import os
 from types import ModuleType
 
 from ..errors import MissingExtra, UsageError
+from .header import MAX_PIXELS
 
 
 def load() -> ModuleType:
     """The cv2 module; MissingExtra (exit 2, naming the pip install) when it is not installed."""
+    # OpenCV's own limit on a decoded image, as a second guard behind observe.header's check
+    os.environ.setdefault("OPENCV_IO_MAX_IMAGE_PIXELS", str(MAX_PIXELS))
     try:
         import cv2
     except ImportError as err:

@@ -1,7 +1,9 @@
 """Where frames come from: a camera device (its number), a video URL or file (as OpenCV's
 VideoCapture opens them), or a folder of frames read in name order at the cell's `fps` (a
 replay: frame i is shown i / fps seconds after the first, and a frame whose time has passed
-while the previous one was read is skipped)."""
+while the previous one was read is skipped). A frame whose size is out of bounds
+(`observe.header`: a file's header is read before it is decoded) is a frame without an
+image, with the reason."""
 
 from __future__ import annotations
 
@@ -11,6 +13,7 @@ from dataclasses import dataclass
 from typing import Any
 
 from ..errors import UsageError
+from .header import file_problem, size_problem
 from .opencv import load
 
 IMAGES = (".png", ".jpg", ".jpeg", ".bmp", ".tif", ".tiff", ".webp")
@@ -22,6 +25,7 @@ class Frame:
     image: Any  # BGR uint8, or None when the frame could not be decoded
     time: float  # time.monotonic() when it was captured (a folder: when it is due)
     name: str = ""  # a folder's file name
+    reason: str | None = None  # why there is no image (None: it could not be decoded)
 
 
 class Folder:
@@ -44,10 +48,12 @@ class Folder:
             return None
         due = start + self.index / self.fps
         time.sleep(max(0.0, due - time.monotonic()))
-        path = self.paths[self.index]
-        frame = Frame(
-            self.index, load().imread(path, load().IMREAD_COLOR), due, os.path.basename(path)
-        )
+        path, name = self.paths[self.index], os.path.basename(self.paths[self.index])
+        problem = file_problem(path)
+        if problem is not None:
+            frame = Frame(self.index, None, due, name, f"{name}: {problem}")
+        else:
+            frame = Frame(self.index, load().imread(path, load().IMREAD_COLOR), due, name)
         self.index += 1
         return frame
 
@@ -70,7 +76,14 @@ class Capture:
         ok, image = self.capture.read()
         if not ok:
             return None
-        frame = Frame(self.index, image, time.monotonic())
+        shape: tuple[int, ...] = tuple(getattr(image, "shape", ()))
+        problem = size_problem(shape[1], shape[0]) if len(shape) >= 2 else "not an image"
+        if problem is not None:
+            frame = Frame(
+                self.index, None, time.monotonic(), reason=f"frame {self.index}: {problem}"
+            )
+        else:
+            frame = Frame(self.index, image, time.monotonic())
         self.index += 1
         return frame
 

@@ -18,6 +18,7 @@ from ..errors import BwplanError, ExitCode, InputError, UsageError
 from ..hrc.report import load_cell
 from ..observe.feed import Feed
 from ..registry.entries import ROBOTS
+from ..task.ground import Task
 from ..task.load import load_task
 from ..task.world import State, World
 from .doors.door import Door
@@ -27,7 +28,7 @@ from .doors.watch import door as watch_door
 from .doors.watch import first_state, open_observer
 from .robots.base import RobotOptions
 from .run.executive import Executive, Settings, sha256_of
-from .run.log import Event, EventLog, read_events
+from .run.log import Event, EventLog
 from .run.planning import schedule_for
 from .run.report import timeline_lines
 from .run.state import task_from
@@ -191,22 +192,41 @@ def prepare_watched(
         warn(str(warning))
     if task.world is None:
         raise UsageError(f"execute needs the blockworld domain: {task.shape_error}")
-    world, initial, _ = task.vectors()
-    events: list[Event] = []
-    good = 0
-    if resumed_log is not None:
-        events, log_warnings, good = read_events(resumed_log)
+    if resumed_log is None:
+        return _prepare(options, task, None, [], say, warn)
+    # locked before it is read: a second run on this log stops here (exit 2)
+    log, events, log_warnings = EventLog.resume(resumed_log)
+    try:
         for log_warning in log_warnings:
             warn(log_warning)
-        settings, overrides = _resumed_settings(options, events, resumed_log)
+        return _prepare(options, task, log, events, say, warn)
+    except BaseException:
+        log.close()
+        raise
+
+
+def _prepare(
+    options: Options,
+    task: Task,
+    resumed: EventLog | None,
+    events: list[Event],
+    say: Callable[[str], None],
+    warn: Callable[[str], None],
+) -> tuple[Executive, Feed | None]:
+    """`prepare_watched` once the problem is loaded and a resumed log is locked and read."""
+    world, initial, _ = task.vectors()
+    if resumed is not None:
+        settings, overrides = _resumed_settings(options, events, str(resumed.path))
         if events[0]["blocks"] != list(world.blocks) or events[0]["places"] != list(world.places):
-            raise InputError("the log's blocks and places are not the problem's", resumed_log, 1)
+            raise InputError(
+                "the log's blocks and places are not the problem's", str(resumed.path), 1
+            )
     else:
         settings, overrides = _settings(options), {}
     cell = load_cell(settings.cell)
     cell.check_names(world)
     feed = open_observer(options.observe, world, cell) if options.observe else None
-    if resumed_log is not None:
+    if resumed is not None:
         started = world_state(world, events[0])
         if started != initial:  # the run started from what a camera saw
             task = task_from(task, started)
@@ -229,11 +249,11 @@ def prepare_watched(
             layout=cell.layout,
         )
     )
-    if resumed_log is not None:
-        executive = Executive(task, cell, settings, robot, EventLog(resumed_log, resume_at=good))
+    if resumed is not None:
+        executive = Executive(task, cell, settings, robot, resumed)
         executive.replay(events, overrides)
         say(
-            f"resumed {resumed_log}: plan version {executive.schedule.version}, "
+            f"resumed {resumed.path}: plan version {executive.schedule.version}, "
             f"{sum(s.status == 'done' for s in executive.schedule.steps)} of "
             f"{len(executive.schedule.steps)} steps done, status {executive.status}"
         )

@@ -39,6 +39,14 @@ class NotActive(CellError):
     status = 409
 
 
+class LogUnavailable(CellError):
+    """The change could not be written to the log (503: a full disk, an I/O error, the log at
+    the size its reader accepts): it is not applied, and the run waits until a write
+    succeeds."""
+
+    status = 503
+
+
 class NotPhysical(CellError):
     """An observed state that no real table can be in (422): the grounding check's message."""
 

@@ -1,10 +1,11 @@
 """A longer fuzz run of both cell doors than the test suite's (not run in CI): random HTTP
-requests (Host, token, path, method, body) through the guard and the API, and random OPC UA
-client writes (variable, variant type, value) to a served twin door. Each must be answered
-below 500 / without an internal error, and every refusal must leave the executive's state and
-the log's bytes as they were. Prints the answers counted by status or code.
+requests (Host, token, path, method, body; and stale ones, naming older plans and states)
+through the guard and the API, and random OPC UA client writes and method calls (variable or
+method, variant types, values) to a served twin door. Each must be answered below 500 /
+without an internal error, and every refusal must leave the executive's state and the log's
+bytes as they were. Prints the answers counted by status or code.
 
-    python scripts/fuzz_doors.py                         # 5,000 HTTP requests, 2,000 OPC UA writes
+    python scripts/fuzz_doors.py                         # 5,000 HTTP requests, 2,000 OPC UA cases
     python scripts/fuzz_doors.py --http 20000 --opcua 5000 --seed 7
 """
 
@@ -23,7 +24,7 @@ from door_fuzzing import fuzz_http, fuzz_opcua  # noqa: E402
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--http", type=int, default=5000, help="HTTP requests to try")
-    parser.add_argument("--opcua", type=int, default=2000, help="OPC UA writes to try")
+    parser.add_argument("--opcua", type=int, default=2000, help="OPC UA writes and calls to try")
     parser.add_argument("--seed", type=int, default=0)
     args = parser.parse_args()
     with tempfile.TemporaryDirectory() as folder:

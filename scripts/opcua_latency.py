@@ -1,8 +1,9 @@
-"""How quickly the OPC UA door answers a twin: Ack/Done write -> the next Step/* change.
+"""How quickly the OPC UA door answers a twin: a Done call -> the next Step/* change.
 
 Starts `bwplan execute PROBLEM --policy human --opcua 127.0.0.1:0` (a real process, as a twin
 would meet it), connects an asyncua client that subscribes to every Step/* variable and, for
-each operator step, writes Ack/Done and waits for the next Step/* notification. Prints the
+each operator step, calls Done(Step, PlanVersion) and waits for the next Step/* notification.
+Prints the
 median and quartiles over all steps of all runs, the number of variables served, and the
 ratio to a plain Read round trip of the same client in the same runs (the reference).
 
@@ -54,9 +55,10 @@ async def count_variables(client: Client, ns: int) -> int:
     async def walk(node) -> int:
         total = 0
         for child in await node.get_children():
-            if await child.read_node_class() == ua.NodeClass.Variable:
+            kind = await child.read_node_class()
+            if kind == ua.NodeClass.Variable:
                 total += 1
-            else:
+            elif kind != ua.NodeClass.Method:  # a method's arguments are no cell variable
                 total += await walk(child)
         return total
 
@@ -79,7 +81,8 @@ async def one_run(
         subscription = await client.create_subscription(publishing, handler)
         await subscription.subscribe_data_change(nodes)
         variables = await count_variables(client, ns)
-        status, done = node("Status"), node("Ack/Done")
+        status, cell = node("Status"), client.get_node(ua.NodeId("Cell", ns))
+        done = ua.NodeId("Cell/Done", ns)
         finished = set()
         while True:
             handler.arrived.clear()  # before reading: a change from now on wakes us
@@ -93,8 +96,13 @@ async def one_run(
             await status.read_value()
             reads.append(time.monotonic() - began)
             mark = len(handler.seen)
+            version = await node("PlanVersion").read_value()
             pressed = time.monotonic()
-            await done.write_value(ua.DataValue(ua.Variant(index, ua.VariantType.Int32)))
+            await cell.call_method(
+                done,
+                ua.Variant(index, ua.VariantType.Int32),
+                ua.Variant(version, ua.VariantType.Int32),
+            )
             writes.append(time.monotonic() - pressed)
             finished.add(index)
             mark = await wait_for(handler, mark, lambda path, value: True)
@@ -158,16 +166,13 @@ async def main() -> None:
     read = statistics.median(reads) * 1000
     print(
         f"problem {Path(args.problem).name}, policy human, {args.runs} runs, "
-        f"{len(ms)} Ack/Done writes, "
+        f"{len(ms)} Done calls, "
         f"publishing interval {args.publishing:g} ms"
     )
     print(f"OPC UA variables served: {variables}")
+    print(f"Done call -> next Step/* change: median {median:.1f} ms (quartiles {q1:.1f}, {q3:.1f})")
     print(
-        f"Ack/Done write -> next Step/* change: median {median:.1f} ms "
-        f"(quartiles {q1:.1f}, {q3:.1f})"
-    )
-    print(
-        f"the Ack/Done write itself (answered Good after the log is fsynced): median "
+        f"the Done call itself (answered Good after the log is fsynced): median "
         f"{statistics.median(writes) * 1000:.1f} ms"
     )
     print(f"reference, one Read round trip: median {read:.2f} ms; ratio {median / read:.1f}")

@@ -6,6 +6,9 @@ executive on the same loop); the OPC UA door is driven by a real asyncua client.
 
 The property of every refused request (status >= 400, or a Bad code): no 5xx, no exception
 out of the app, a one-line error, and the executive's state and the log's bytes unchanged.
+Stale requests too: well-formed Dones, problem reports, observations and placements naming a
+plan and a state (`seq`) drawn around the run's own as it goes (deviations make new plans),
+where one made for an older plan is always 409 and one naming nothing always 428.
 """
 
 from __future__ import annotations
@@ -168,6 +171,62 @@ _hosts = st.one_of(
 )
 
 
+# Physical states of the experiment (B, P): the initial one, after plan 1's step 1, b6 on p5
+# (a deviation from the initial state), b9 moved to p5 as well
+_STATES = [
+    ([4, 5, 6, 7, 8, 0, 9, 0, 0], [1, 2, 3, 0, 0]),
+    ([4, 5, 0, 7, 8, 0, 9, 0, 0], [1, 2, 3, 6, 0]),
+    ([4, 5, 0, 7, 8, 0, 9, 0, 0], [1, 2, 3, 0, 6]),
+    ([4, 5, 0, 7, 8, 9, 0, 0, 0], [1, 2, 3, 0, 6]),
+]
+_AUTH = {"host": "127.0.0.1:8080", "authorization": f"Bearer {TOKEN}"}
+
+
+@st.composite
+def named_requests(draw) -> dict:
+    """A well-formed request naming a plan and a state relative to the run's when it is sent
+    (`named`: offsets, resolved by `check_http`): the current ones, older, ahead, or none."""
+    kind = draw(st.sampled_from(["done", "problem", "observed", "placed"]))
+    index = draw(st.integers(1, 5))
+    path = {
+        "done": f"/api/steps/{index}/done",
+        "problem": f"/api/steps/{index}/problem",
+        "observed": "/api/observed",
+        "placed": "/api/placed",
+    }[kind]
+    named = {
+        "kind": kind,
+        "plan": draw(st.sampled_from([0, 0, -1, -2, 1, None, "1"])),
+        "seq": draw(st.sampled_from([0, 0, -1, -2, -5, -1000, 1, None])),
+        "state": draw(st.sampled_from(_STATES)),
+    }
+    return {"method": "POST", "path": path, "headers": dict(_AUTH), "named": named}
+
+
+def _named_body(request: dict, executive: Executive) -> tuple[bytes, dict]:
+    """The body of a `named_requests` request, from the executive's plan and seq now; and
+    what it names (plan_version, seq: None when it names none)."""
+    named, fields = request["named"], {}
+    plan, seq = named["plan"], named["seq"]
+    if plan is not None:
+        fields["plan_version"] = (
+            plan if isinstance(plan, str) else max(1, executive.schedule.version + plan)
+        )
+    if seq is not None:
+        fields["seq"] = max(0, executive.seq + seq)
+    kind = named["kind"]
+    body: dict = {}
+    if kind == "problem":
+        body["reason"] = "stuck"
+    if kind in ("observed", "placed"):
+        body["B"], body["P"] = named["state"]
+    if kind in ("done", "problem", "placed"):
+        body.update({k: v for k, v in fields.items() if k == "plan_version"})
+    if kind in ("observed", "placed"):
+        body.update({k: v for k, v in fields.items() if k == "seq"})
+    return json.dumps(body).encode(), body
+
+
 @st.composite
 def http_requests(draw) -> dict:
     """A request of the API's shape, mostly malformed in one or more ways."""
@@ -195,10 +254,17 @@ def http_requests(draw) -> dict:
 
 
 async def check_http(app, executive: Executive, log: Path, request: dict) -> int:
-    """Send one request; assert the refusal property; the status."""
+    """Send one request; assert the refusal property (and for a named one, the staleness
+    rules); the status."""
     before, log_before = stable(executive.snapshot()), log.read_bytes()
+    named = request.get("named")
+    if named is not None:
+        raw, sent = _named_body(request, executive)
+        version, changed_at, state = executive.schedule.version, executive.changed_at, before
+    else:
+        raw = request["body"]
     status, headers, body = await asgi(
-        app, request["method"], request["path"], request["headers"], request["body"]
+        app, request["method"], request["path"], request["headers"], raw
     )
     assert status < 500, (status, request, body[:200])
     if status >= 400:
@@ -207,11 +273,30 @@ async def check_http(app, executive: Executive, log: Path, request: dict) -> int
             assert isinstance(error, str) and "\n" not in error and "Traceback" not in error
         assert stable(executive.snapshot()) == before, request
         assert log.read_bytes() == log_before, request
+    if named is not None:
+        plans = named["kind"] != "observed"  # what names a plan
+        if plans and "plan_version" not in sent or not plans and "seq" not in sent:
+            assert status == 428, (status, sent, body)
+        elif plans and isinstance(sent["plan_version"], int) and sent["plan_version"] < version:
+            assert status == 409 and b"stale: made for plan" in body, (status, sent, body)
+        elif (
+            named["kind"] == "observed"
+            and sent["seq"] < changed_at
+            and [sent["B"], sent["P"]] != [state["B"], state["P"]]
+        ):
+            assert status == 409, (status, sent, body)  # stale, or the run is not running
     return status
 
 
 # ---------------------------------------------------------------- OPC UA writes
-WRITABLE = ("Ack/Done", "Ack/Problem", "Observed/B", "Observed/P", "Observed/Commit")
+WRITABLE = (
+    "Ack/Done",
+    "Ack/Problem",
+    "Observed/B",
+    "Observed/P",
+    "Observed/Seq",
+    "Observed/Commit",
+)
 
 
 @st.composite
@@ -259,6 +344,53 @@ async def check_opcua_write(
     return code.name
 
 
+@st.composite
+def opcua_calls(draw) -> tuple[str, list]:
+    """(method, arguments): each argument ("plan", offset), ("seq", offset) resolved against
+    the run when sent, or (value, variant type name); sometimes too few or of a wrong type."""
+    method = draw(st.sampled_from(["Done", "Problem", "Observe"]))
+    if method == "Observe":
+        b, p = draw(st.sampled_from(_STATES))
+        args = [(b, "Int32"), (p, "Int32"), ("seq", draw(st.sampled_from([0, -1, -5, 1])))]
+    else:
+        index = draw(st.integers(-1, 6))
+        args = [(index, "Int32"), ("plan", draw(st.sampled_from([0, 0, -1, 1])))]
+    mangle = draw(st.sampled_from(["none", "none", "none", "drop", "string"]))
+    if mangle == "drop":
+        args = args[:-1]
+    elif mangle == "string":
+        args[0] = ("1", "String")
+    return method, args
+
+
+async def check_opcua_call(twin, executive: Executive, log: Path, call: tuple[str, list]) -> str:
+    """One method call; assert the refusal property, and that one naming an older plan is
+    BadInvalidState; the code's name."""
+    from asyncua import ua
+
+    method, spec = call
+    before, log_before = stable(executive.snapshot()), log.read_bytes()
+    version, arguments = executive.schedule.version, []
+    for value, kind in spec:
+        if value == "plan":
+            value, kind = max(1, version + kind), "Int32"
+        elif value == "seq":
+            value, kind = max(0, executive.seq + kind), "Int32"
+        arguments.append(ua.Variant(value, getattr(ua.VariantType, kind)))
+    request = ua.CallMethodRequest()
+    request.ObjectId = ua.NodeId("Cell", twin.bwplan_ns)
+    request.MethodId = ua.NodeId(f"Cell/{method}", twin.bwplan_ns)
+    request.InputArguments = arguments
+    code = (await twin.uaclient.call([request]))[0].StatusCode
+    if not code.is_good():
+        assert stable(executive.snapshot()) == before, (call, code)
+        assert log.read_bytes() == log_before, (call, code)
+    older = len(arguments) == 2 and spec[1][0] == "plan" and arguments[1].Value < version
+    if older and method != "Observe" and spec[0][1] == "Int32":
+        assert code.name == "BadInvalidState", (call, code)
+    return code.name
+
+
 def run_on(loop: asyncio.AbstractEventLoop, coroutine, timeout: float = 60):
     return loop.run_until_complete(asyncio.wait_for(coroutine, timeout))
 
@@ -282,7 +414,7 @@ def fuzz_http(folder: Path, examples: int, seed_value: int = 0) -> dict[int, int
     @settings(
         max_examples=examples, deadline=None, database=None, suppress_health_check=list(HealthCheck)
     )
-    @given(http_requests())
+    @given(http_requests() | named_requests())
     def one(request):
         statuses[run_on(loop, check_http(app, executive, log, request))] += 1
 
@@ -295,8 +427,8 @@ def fuzz_http(folder: Path, examples: int, seed_value: int = 0) -> dict[int, int
 
 
 def fuzz_opcua(folder: Path, examples: int, seed_value: int = 0) -> dict[str, int]:
-    """`examples` client writes to a served TwinServer; result codes counted. asyncua's own
-    processing must never fail (BadInternalError, or an exception it logs)."""
+    """`examples` client writes and method calls to a served TwinServer; result codes counted.
+    asyncua's own processing must never fail (BadInternalError, or an exception it logs)."""
     import logging
     from collections import Counter
 
@@ -334,10 +466,11 @@ def fuzz_opcua(folder: Path, examples: int, seed_value: int = 0) -> dict[str, in
     @settings(
         max_examples=examples, deadline=None, database=None, suppress_health_check=list(HealthCheck)
     )
-    @given(opcua_writes())
-    def one(write):
-        code = run_on(loop, check_opcua_write(client, executive, log, write))
-        assert code != "BadInternalError" and not failures.seen, (write, code, failures.seen)
+    @given(opcua_writes() | opcua_calls())
+    def one(action):  # a write (path, value, kind) or a call (method, arguments)
+        check = check_opcua_write if len(action) == 3 else check_opcua_call
+        code = run_on(loop, check(client, executive, log, action))
+        assert code != "BadInternalError" and not failures.seen, (action, code, failures.seen)
         codes[code] += 1
 
     try:

@@ -65,7 +65,9 @@ def test_a_misplaced_block_is_flagged_and_replanned(tmp_path, request):
             )
             assert "alert" in browser.find_element(By.ID, "note").get_attribute("class")
         observed = [e for e in events(log) if e["event"] == "observed"]
-        assert [e["by"] for e in observed] == ["camera", "camera"] and observed[0]["matches"]
+        # the first steady reading, the state itself, is counted, not logged
+        assert [e["by"] for e in observed] == ["camera"] and not observed[0]["matches"]
+        assert state["equal_observations"] >= 1
         latency = replanned["t"] - observed[-1]["seen_at"]
         print(
             f"misplaced block: first frame showing it -> replanned: {latency * 1000:.0f} ms "
@@ -96,16 +98,17 @@ def test_a_done_press_counts_when_the_camera_sees_it(tmp_path):
         log,
     )
     try:
-        _wait_event(log, lambda e: e["event"] == "observed")
-        if cell.state()["camera"] == dict(zip("BP", _vectors(world, task.initial), strict=False)):
-            status, body = cell.request("POST", "/api/steps/1/done", {})
+        state = cell.wait_state(lambda s: s["equal_observations"] >= 1, 90)  # the state, seen
+        camera = state["camera"]
+        if [camera["B"], camera["P"]] == list(_vectors(world, task.initial)):
+            status, body = cell.request("POST", "/api/steps/1/done", {"plan_version": 1})
             assert status == 409, body
             assert (
                 body["error"] == "the camera does not see step 1 done: block b6 is on b3, not on p4"
             )
         _wait_event(log, lambda e: e["event"] == "observed" and e.get("under_way"))
         assert cell.state()["status"] == "running"  # under way is no deviation
-        status, body = cell.request("POST", "/api/steps/1/done", {})
+        status, body = cell.request("POST", "/api/steps/1/done", {"plan_version": 1})
         assert status == 200, body
         assert body["steps"][0]["status"] == "done" and body["plan_version"] == 1
         assert not [e for e in events(log) if e["event"] == "deviation"]
@@ -146,9 +149,10 @@ def test_the_run_starts_from_what_the_camera_sees(tmp_path):
         assert any("(2 moves, planner astar)" in line for line in cell.output)
         started = events(log)[0]
         assert world.encode(started["B"] + started["P"]) == start
-        # the camera goes on seeing the same: it agrees with the run
-        observed = _wait_event(log, lambda e: e["event"] == "observed")
-        assert observed["matches"] and cell.state()["plan_version"] == 1
+        # the camera goes on seeing the same: it agrees with the run (counted, not logged)
+        state = cell.wait_state(lambda s: s["equal_observations"] >= 1, 90)
+        assert state["plan_version"] == 1 and state["camera"]["P"] == started["P"]
+        assert not [e for e in events(log) if e["event"] in ("observed", "deviation")]
     finally:
         cell.stop()
 

@@ -80,36 +80,36 @@ def test_refusals_change_nothing_and_log_nothing(tmp_path):
             executive.snapshot()["steps"],
         )
         with pytest.raises(NotActive):
-            await executive.done(2)  # waiting, not active
+            await executive.done(2, executive.schedule.version)  # waiting, not active
         with pytest.raises(NotActive):
-            await executive.done(2)
+            await executive.done(2, executive.schedule.version)
         with pytest.raises(UnknownStep):
-            await executive.done(5)
+            await executive.done(5, executive.schedule.version)
         with pytest.raises(BadRequest):
-            await executive.done("1")
+            await executive.done("1", executive.schedule.version)
         with pytest.raises(BadRequest):
-            await executive.observe([0] * 8, [0] * 5)  # wrong length
+            await executive.observe([0] * 8, [0] * 5, executive.seq)  # wrong length
         with pytest.raises(BadRequest):
-            await executive.observe([4, 5, 6, 7, 8, 0, 9, 0, True], [1, 2, 3, 0, 0])
+            await executive.observe([4, 5, 6, 7, 8, 0, 9, 0, True], [1, 2, 3, 0, 0], executive.seq)
         with pytest.raises(NotPhysical, match="stands on nothing"):
-            await executive.observe([4, 5, 6, 7, 0, 0, 9, 0, 0], [1, 2, 3, 0, 0])
+            await executive.observe([4, 5, 6, 7, 0, 0, 9, 0, 0], [1, 2, 3, 0, 0], executive.seq)
         with pytest.raises(NotPhysical, match="two supports"):
-            await executive.observe([4, 5, 6, 7, 8, 0, 9, 0, 0], [1, 2, 3, 6, 0])
+            await executive.observe([4, 5, 6, 7, 8, 0, 9, 0, 0], [1, 2, 3, 6, 0], executive.seq)
         with pytest.raises(NotPhysical, match="cycle"):
-            await executive.observe([2, 1, 6, 7, 8, 0, 9, 0, 0], [4, 5, 3, 0, 0])
+            await executive.observe([2, 1, 6, 7, 8, 0, 9, 0, 0], [4, 5, 3, 0, 0], executive.seq)
         with pytest.raises(BadRequest):
-            await executive.problem(1, "")
+            await executive.problem(1, "", executive.schedule.version)
         with pytest.raises(NotActive):
-            await executive.problem(2, "stuck")  # not active
+            await executive.problem(2, "stuck", executive.schedule.version)  # not active
         after = (
             (tmp_path / "run.jsonl").read_bytes(),
             executive.state,
             executive.snapshot()["steps"],
         )
         assert after == before
-        await executive.done(1)
+        await executive.done(1, executive.schedule.version)
         with pytest.raises(NotActive):
-            await executive.done(1)  # the second press
+            await executive.done(1, executive.schedule.version)  # the second press
         assert dones(tmp_path / "run.jsonl") == [(1, 1)]
         runner.cancel()
         await executive.close()
@@ -117,20 +117,24 @@ def test_refusals_change_nothing_and_log_nothing(tmp_path):
     run(main())
 
 
-def test_observed_equal_state_changes_nothing(tmp_path):
+def test_observed_equal_state_changes_nothing_and_is_counted_not_logged(tmp_path):
     async def main():
         executive = make(tmp_path, operator="screen")
         runner = asyncio.create_task(executive.run())
-        await asyncio.sleep(0.05)
+        while executive.schedule.steps[0].status != "active":
+            await asyncio.sleep(0.01)
         b, p = executive.snapshot()["B"], executive.snapshot()["P"]
-        state = await executive.observe(b, p)
+        log = (tmp_path / "run.jsonl").read_bytes()
+        for _ in range(50):  # a flood of them: none reaches the log
+            state = await executive.observe(b, p, executive.seq)
         assert state["plan_version"] == 1 and state["active"] == [1]
+        assert state["equal_observations"] == 50 and (tmp_path / "run.jsonl").read_bytes() == log
         runner.cancel()
         await executive.close()
 
     run(main())
     kinds = [e["event"] for e in read_events(tmp_path / "run.jsonl")[0]]
-    assert "deviation" not in kinds and "observed" in kinds
+    assert kinds == ["started", "dispatched", "stopped"]
 
 
 def test_deviation_block_6_on_place_5_replans_and_completes(tmp_path):
@@ -143,7 +147,7 @@ def test_deviation_block_6_on_place_5_replans_and_completes(tmp_path):
             await asyncio.sleep(0.01)
         wrong_b = [4, 5, 0, 7, 8, 0, 9, 0, 0]  # b3 is free: b6 left it
         wrong_p = [1, 2, 3, 0, 6]  # b6 on place 5
-        state = await executive.observe(wrong_b, wrong_p)
+        state = await executive.observe(wrong_b, wrong_p, executive.seq)
         assert state["plan_version"] == 2 and state["B"] == wrong_b and state["P"] == wrong_p
         schedule = executive.schedule
         plan = Plan(
@@ -159,7 +163,7 @@ def test_deviation_block_6_on_place_5_replans_and_completes(tmp_path):
                 s for s in executive.schedule.steps if s.status == "active" and s.agent == "human"
             ]
             if active:
-                await executive.done(active[0].index)
+                await executive.done(active[0].index, executive.schedule.version)
             await asyncio.sleep(0.01)
         await runner
         await executive.close()
@@ -200,11 +204,11 @@ def test_unreachable_after_deviation_fails_the_run(tmp_path, write):
         runner = asyncio.create_task(executive.run())
         await asyncio.sleep(0.05)
         # b1 on p2, b2 on p1: with two places the goal's component is never reached again
-        state = await executive.observe([0, 0], [2, 1])
+        state = await executive.observe([0, 0], [2, 1], executive.seq)
         assert state["status"] == "failed" and "unreachable" in state["reason"]
         assert await runner == "failed"
         with pytest.raises(NotActive):
-            await executive.done(1)
+            await executive.done(1, executive.schedule.version)
         await executive.close()
 
     run(main())
@@ -216,7 +220,7 @@ def test_problem_hands_the_step_to_the_robot(tmp_path):
         runner = asyncio.create_task(executive.run())
         while executive.schedule.steps[0].status != "active":
             await asyncio.sleep(0.01)
-        state = await executive.problem(1, "cannot reach place 4")
+        state = await executive.problem(1, "cannot reach place 4", executive.schedule.version)
         assert state["steps"][0]["agent"] == "robot"
         assert state["steps"][0]["text"].startswith("Robot, move the green block 6")
         while executive.status != "completed":
@@ -224,7 +228,7 @@ def test_problem_hands_the_step_to_the_robot(tmp_path):
                 s for s in executive.schedule.steps if s.status == "active" and s.agent == "human"
             ]
             if active:
-                await executive.done(active[0].index)
+                await executive.done(active[0].index, executive.schedule.version)
             await asyncio.sleep(0.01)
         await runner
         await executive.close()
@@ -248,10 +252,12 @@ def test_problem_pauses_when_the_robot_cannot_take_it(tmp_path):
         runner = asyncio.create_task(executive.run())
         while executive.schedule.steps[0].status != "active":
             await asyncio.sleep(0.01)
-        state = await executive.problem(1, "the block is stuck")
+        state = await executive.problem(1, "the block is stuck", executive.schedule.version)
         assert state["status"] == "paused" and "cannot handle b6" in state["reason"]
         assert state["active"] == [1]
-        state = await executive.done(1)  # someone did it after all: the run goes on
+        state = await executive.done(
+            1, executive.schedule.version
+        )  # someone did it after all: the run goes on
         assert state["status"] == "running"
         runner.cancel()
         await executive.close()
@@ -305,7 +311,7 @@ def test_torn_last_line_is_ignored_with_a_warning_and_resume_goes_on(tmp_path):
         runner = asyncio.create_task(executive.run())
         while executive.schedule.steps[0].status != "active":
             await asyncio.sleep(0.01)
-        await executive.done(1)
+        await executive.done(1, executive.schedule.version)
         runner.cancel()
         executive.log.close()  # as if killed: no `stopped` event
 
@@ -374,7 +380,7 @@ def test_report_tells_the_deviation_and_the_replan(tmp_path):
         runner = asyncio.create_task(executive.run())
         while executive.schedule.steps[0].status != "active":
             await asyncio.sleep(0.01)
-        await executive.observe([4, 5, 0, 7, 8, 0, 9, 0, 0], [1, 2, 3, 0, 6])
+        await executive.observe([4, 5, 0, 7, 8, 0, 9, 0, 0], [1, 2, 3, 0, 6], executive.seq)
         await runner
         await executive.close()
 
@@ -428,7 +434,7 @@ def test_a_robot_stop_pauses_until_a_person_finishes_the_step(tmp_path):
         state = executive.snapshot()
         assert state["reason"] == "protective stop" and state["steps"][0]["status"] == "failed"
         assert state["active"] == [1]
-        await executive.done(1)  # the operator put the block in place
+        await executive.done(1, executive.schedule.version)  # the operator put the block in place
         assert await runner == "completed"
         await executive.close()
 

@@ -160,7 +160,7 @@ def test_bodies_that_broke_the_door_are_400_and_change_nothing(door, path, body,
 def test_a_lone_surrogate_never_reaches_the_log_or_the_state(door):
     loop, executive, app, log = door
     with pytest.raises(Exception, match="surrogate"):
-        loop.run_until_complete(executive.problem(1, "\ud800"))
+        loop.run_until_complete(executive.problem(1, "\ud800", executive.schedule.version))
     status, _, _ = loop.run_until_complete(asgi(app, "GET", "/api/state", AUTH))
     assert status == 200
     log.read_bytes().decode("ascii")  # the log is plain ASCII

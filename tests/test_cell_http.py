@@ -34,36 +34,51 @@ def test_every_route_needs_the_token_and_refusals_change_nothing(screen_cell, tm
     cell = screen_cell
     before = stable(cell.state())
     log_before = (tmp_path / "run.jsonl").read_bytes()
+    v, seq = {"plan_version": before["plan_version"]}, before["seq"]
     refused = [
         (401, cell.request("GET", "/api/state", token=None)),
         (401, cell.request("GET", "/api/state", token="wrong")),
         (401, cell.request("POST", "/api/steps/1/done", {}, token=None)),
         (401, cell.request("POST", "/api/observed", {"B": GOAL_B, "P": GOAL_P}, token="wrong")),
-        (404, cell.request("POST", "/api/steps/9/done", {})),
-        (409, cell.request("POST", "/api/steps/2/done", {})),
+        (404, cell.request("POST", "/api/steps/9/done", v)),
+        (409, cell.request("POST", "/api/steps/2/done", v)),
+        (400, cell.request("POST", "/api/steps/1/done", {"plan_version": 0})),  # never a plan
+        (400, cell.request("POST", "/api/steps/1/done", {"plan_version": 2})),  # none yet
+        (400, cell.request("POST", "/api/steps/1/done", {"plan_version": "1"})),
+        (428, cell.request("POST", "/api/steps/1/done", {})),  # names no plan
+        (428, cell.request("POST", "/api/steps/1/done", raw=b"")),
+        (428, cell.request("POST", "/api/steps/1/problem", {"reason": "stuck"})),
+        (428, cell.request("POST", "/api/observed", {"B": GOAL_B, "P": GOAL_P})),  # no seq
+        (400, cell.request("POST", "/api/observed", {"B": GOAL_B, "P": GOAL_P, "seq": seq + 1})),
         (400, cell.request("POST", "/api/observed", raw=b"{not json")),
         (400, cell.request("POST", "/api/observed", raw=b"[1, 2]")),
-        (400, cell.request("POST", "/api/observed", {"B": "4,5", "P": []})),
-        (400, cell.request("POST", "/api/observed", {"B": [0] * 8, "P": [0] * 5})),
+        (400, cell.request("POST", "/api/observed", {"B": "4,5", "P": [], "seq": seq})),
+        (400, cell.request("POST", "/api/observed", {"B": [0] * 8, "P": [0] * 5, "seq": seq})),
         (
             400,
             cell.request(
-                "POST", "/api/observed", {"B": [4, 5, 6, 7, 8, 0, 9, 0, 0.5], "P": [1, 2, 3, 0, 0]}
+                "POST",
+                "/api/observed",
+                {"B": [4, 5, 6, 7, 8, 0, 9, 0, 0.5], "P": [1, 2, 3, 0, 0], "seq": seq},
             ),
         ),
         (
             400,
             cell.request(
-                "POST", "/api/observed", {"B": [4, 5, 6, 7, 8, 0, 9, 0, 10], "P": [1, 2, 3, 0, 0]}
+                "POST",
+                "/api/observed",
+                {"B": [4, 5, 6, 7, 8, 0, 9, 0, 10], "P": [1, 2, 3, 0, 0], "seq": seq},
             ),
         ),
         (
             422,
             cell.request(
-                "POST", "/api/observed", {"B": [4, 5, 6, 7, 8, 0, 9, 0, 0], "P": [1, 2, 3, 6, 0]}
+                "POST",
+                "/api/observed",
+                {"B": [4, 5, 6, 7, 8, 0, 9, 0, 0], "P": [1, 2, 3, 6, 0], "seq": seq},
             ),
         ),
-        (400, cell.request("POST", "/api/steps/1/problem", {"reason": 5})),
+        (400, cell.request("POST", "/api/steps/1/problem", {"reason": 5, **v})),
         (400, cell.request("POST", "/api/steps/1/problem", raw=b"")),
         (
             400,
@@ -84,9 +99,11 @@ def test_refused_page_and_unchanged_state(screen_cell, tmp_path):
     before = stable(cell.state())
     log_before = (tmp_path / "run.jsonl").read_bytes()
     for _ in range(2):
-        cell.request("POST", "/api/steps/3/done", {})
+        cell.request("POST", "/api/steps/3/done", {"plan_version": 1})
         cell.request(
-            "POST", "/api/observed", {"B": [1, 1, 1, 1, 1, 1, 1, 1, 1], "P": [1, 2, 3, 0, 0]}
+            "POST",
+            "/api/observed",
+            {"B": [1, 1, 1, 1, 1, 1, 1, 1, 1], "P": [1, 2, 3, 0, 0], "seq": before["seq"]},
         )
         cell.request("GET", "/api/state", token=None)
     assert stable(cell.state()) == before
@@ -119,9 +136,9 @@ def test_done_twice_then_sse_reports_the_change(screen_cell):
     first = [stream.readline().decode().strip() for _ in range(3)]
     assert first[0] == "event: state" and first[1].startswith("data: ")
     assert json.loads(first[1][6:])["active"] == [1]
-    status, body = cell.request("POST", "/api/steps/1/done", {})
+    status, body = cell.request("POST", "/api/steps/1/done", {"plan_version": 1})
     assert status == 200 and body["steps"][0]["status"] == "done"
-    status, again = cell.request("POST", "/api/steps/1/done", {})
+    status, again = cell.request("POST", "/api/steps/1/done", {"plan_version": 1})
     assert status == 409
     kinds = []
     deadline = time.monotonic() + 10
@@ -296,9 +313,11 @@ def test_interrupt_closes_the_log_exit_130_and_resume_completes(tmp_path):
 def test_deviation_over_http_replans_and_completes(tmp_path):
     cell = Cell(EXPERIMENT, "--speed", "1000", "--log", tmp_path / "run.jsonl", cwd=tmp_path)
     try:
-        cell.wait_state(lambda s: s["active"] == [1])
+        seq = cell.wait_state(lambda s: s["active"] == [1])["seq"]
         status, state = cell.request(
-            "POST", "/api/observed", {"B": [4, 5, 0, 7, 8, 0, 9, 0, 0], "P": [1, 2, 3, 0, 6]}
+            "POST",
+            "/api/observed",
+            {"B": [4, 5, 0, 7, 8, 0, 9, 0, 0], "P": [1, 2, 3, 0, 6], "seq": seq},
         )
         assert status == 200 and state["plan_version"] == 2 and state["status"] == "running"
         deadline = time.monotonic() + 30
@@ -306,7 +325,9 @@ def test_deviation_over_http_replans_and_completes(tmp_path):
             assert time.monotonic() < deadline
             for index in state["active"]:
                 if state["steps"][index - 1]["agent"] == "human":
-                    cell.request("POST", f"/api/steps/{index}/done", {})
+                    cell.request(
+                        "POST", f"/api/steps/{index}/done", {"plan_version": state["plan_version"]}
+                    )
             time.sleep(0.02)
             state = cell.state()
         assert state["B"] == GOAL_B and state["P"] == GOAL_P
@@ -331,8 +352,8 @@ def test_goal_unreachable_after_a_deviation_exits_10(tmp_path, write):
         tmp_path / "two.jsonl",
         cwd=tmp_path,
     )
-    cell.wait_state(lambda s: s["active"] == [1])
-    status, state = cell.request("POST", "/api/observed", {"B": [0, 0], "P": [2, 1]})
+    seq = cell.wait_state(lambda s: s["active"] == [1])["seq"]
+    status, state = cell.request("POST", "/api/observed", {"B": [0, 0], "P": [2, 1], "seq": seq})
     assert status == 200 and state["status"] == "failed"
     assert cell.wait(20) == 10
 

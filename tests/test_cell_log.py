@@ -220,7 +220,7 @@ def _crash_during_a_robot_step(log):
         running = asyncio.create_task(executive.run())
         while executive.snapshot()["active"] != [1]:
             await asyncio.sleep(0.01)
-        await executive.done(1)
+        await executive.done(1, executive.schedule.version)
         assert executive.snapshot()["active"] == [2]
         running.cancel()
         executive.log.close()  # the process is gone
@@ -250,7 +250,7 @@ def test_a_robot_step_cut_off_by_a_crash_asks_a_person_then_goes_on(tmp_path):
         executive = _resume(log, StillRobot())  # a real robot: nobody knows
         view = executive.snapshot()
         # the block is still where it was: the person sends the state, the robot goes again
-        again = await executive.observe(view["B"], view["P"])
+        again = await executive.observe(view["B"], view["P"], executive.seq)
         await executive.close()
         return view, again
 
@@ -278,7 +278,7 @@ def test_done_answers_an_interrupted_robot_step(tmp_path):
 
     async def main():
         executive = _resume(log, StillRobot())
-        after = await executive.done(2)  # the block reached its target
+        after = await executive.done(2, executive.schedule.version)  # the block reached its target
         await executive.close()
         return after
 
@@ -418,7 +418,9 @@ def test_report_after_a_replan_gives_the_current_plan_and_fit_cell_needs_force(t
         running = asyncio.create_task(executive.run())
         while executive.snapshot()["active"] != [1]:
             await asyncio.sleep(0.01)
-        await executive.observe([4, 5, 0, 7, 8, 0, 9, 0, 0], [1, 2, 3, 0, 6])  # b6 on p5, not p4
+        await executive.observe(
+            [4, 5, 0, 7, 8, 0, 9, 0, 0], [1, 2, 3, 0, 6], executive.seq
+        )  # b6 on p5, not p4
         await asyncio.wait_for(running, 30)
         await executive.close()
 

@@ -84,7 +84,8 @@ def test_whole_trial1_run_through_the_browser(browser, tmp_path):
         cell.wait_state(lambda s: s["steps"][0]["status"] == "done")
         second = browser.execute_async_script(
             "const done = arguments[0]; fetch('/api/steps/1/done', {method: 'POST', headers: "
-            "{Authorization: 'Bearer ' + new URLSearchParams(location.search).get('token')}})"
+            "{Authorization: 'Bearer ' + new URLSearchParams(location.search).get('token'), "
+            "'Content-Type': 'application/json'}, body: JSON.stringify({plan_version: 1})})"
             ".then(r => done(r.status));"
         )
         assert second == 409

@@ -38,8 +38,18 @@ def test_vc_script_is_python_2_7_and_3_with_the_plan_and_the_variables():
     )
     names = {v["path"]: v for v in opcua["variables"]}
     assert (
-        names["Objects/Cell/Ack/Done"]["writable"] and not names["Objects/Cell/Step/Go"]["writable"]
+        names["Objects/Cell/Observed/Seq"]["writable"]
+        and not names["Objects/Cell/Step/Go"]["writable"]
     )
+    assert "Objects/Cell/Ack/Done" not in names  # refused: it names no plan; Done does
+    calls = {m["path"]: m for m in opcua["methods"]}
+    assert calls["Objects/Cell/Done"]["arguments"] == [["Step", "Int32"], ["PlanVersion", "Int32"]]
+    assert calls["Objects/Cell/Observe"]["arguments"] == [
+        ["B", "Int32[]"],
+        ["P", "Int32[]"],
+        ["Seq", "Int32"],
+    ]
+    assert calls["Objects/Cell/Done"]["node_id"] == "nsu=urn:bwplan:cell;s=Cell/Done"
     assert (
         names["Objects/Cell/Blocks/b9/Colour"]["node_id"]
         == "nsu=urn:bwplan:cell;s=Cell/Blocks/b9/Colour"

@@ -1,6 +1,7 @@
 """Property-based fuzz of both doors (a few hundred cases each, for CI time; see
 scripts/fuzz_doors.py for a longer run): no 5xx, no exception, one-line errors, and the
-state and the log's bytes unchanged on every refusal."""
+state and the log's bytes unchanged on every refusal; stale requests (an older plan, a state
+since changed) refused, requests naming nothing 428."""
 
 from door_fuzzing import fuzz_http, fuzz_opcua
 
@@ -10,11 +11,11 @@ HTTP_CASES, OPCUA_CASES = 300, 150
 def test_fuzz_the_http_api(tmp_path):
     statuses = fuzz_http(tmp_path, HTTP_CASES)
     assert sum(statuses.values()) == HTTP_CASES
-    assert {400, 401}.issubset(statuses)  # the cases reach the guard and the checks
+    assert {400, 401, 409, 428}.issubset(statuses)  # the guard, the checks, stale, unnamed
     assert all(status < 500 for status in statuses)
 
 
 def test_fuzz_opcua_writes(tmp_path):
     codes = fuzz_opcua(tmp_path, OPCUA_CASES)
     assert sum(codes.values()) == OPCUA_CASES
-    assert "BadTypeMismatch" in codes and "BadInvalidArgument" in codes
+    assert {"BadTypeMismatch", "BadInvalidArgument", "BadInvalidState"}.issubset(codes)

@@ -22,6 +22,7 @@ from blockworld.task.load import load_task
 
 EXPERIMENT = str(PROBLEMS / "experiment.pddl")
 TIMEOUT = 60
+I32 = ua.VariantType.Int32
 
 
 def run(coroutine, timeout=TIMEOUT):
@@ -68,6 +69,19 @@ class Twin:
             [self.node(path).nodeid], [data], ua.AttributeIds.Value
         )
         return results[0]
+
+    async def call(self, method, *arguments):
+        """Call a method of Objects/Cell with (value, variant type) arguments: its status code."""
+        request = ua.CallMethodRequest()
+        request.ObjectId = ua.NodeId("Cell", self.ns)
+        request.MethodId = ua.NodeId(f"Cell/{method}", self.ns)
+        request.InputArguments = [ua.Variant(value, kind) for value, kind in arguments]
+        return (await self.client.uaclient.call([request]))[0].StatusCode
+
+    async def done(self, index, version=None):
+        """Done(Step, PlanVersion) for the current plan (or `version`)."""
+        version = await self.read("PlanVersion") if version is None else version
+        return await self.call("Done", (index, I32), (version, I32))
 
 
 class Changes:
@@ -120,7 +134,8 @@ async def step_one_active(tmp_path):
 
 
 async def drive_by_opcua(endpoint):
-    """Press Done on every operator step the way a twin does: Step/Go true -> write Ack/Done."""
+    """Press Done on every operator step the way a twin does: Step/Go true -> call Done with
+    Step/Index and PlanVersion."""
     async with Twin(endpoint) as twin:
         changes = Changes()
         await subscribe(twin, ["Step/Go", "Step/Index", "Status"], changes)
@@ -130,7 +145,7 @@ async def drive_by_opcua(endpoint):
             if await twin.read("Step/Go"):
                 index = await twin.read("Step/Index")
                 if index not in done:
-                    status = await twin.write("Ack/Done", index, ua.VariantType.Int32)
+                    status = await twin.done(index)
                     assert status.is_good(), status
                     done.add(index)
                     continue
@@ -178,15 +193,21 @@ def test_variable_tree_and_types(tmp_path):
         try:
             async with Twin(door.endpoint) as twin:
                 cell = await twin.client.nodes.objects.get_child([f"{twin.ns}:Cell"])
-                found = []
+                found, methods = [], {}
 
                 async def walk(node, prefix):
                     for child in await node.get_children():
                         name = (await child.read_browse_name()).Name
-                        if await child.read_node_class() == ua.NodeClass.Variable:
+                        kind = await child.read_node_class()
+                        if kind == ua.NodeClass.Variable:
                             found.append(
                                 (prefix + name, (await child.read_data_type_as_variant_type()).name)
                             )
+                        elif kind == ua.NodeClass.Method:
+                            inputs = await child.get_child(["0:InputArguments"])
+                            methods[name] = [
+                                (a.Name, a.ValueRank) for a in await inputs.read_value()
+                            ]
                         else:
                             await walk(child, prefix + name + "/")
 
@@ -194,13 +215,24 @@ def test_variable_tree_and_types(tmp_path):
                 step_go = await twin.client.nodes.objects.get_child(
                     [f"{twin.ns}:Cell", f"{twin.ns}:Step", f"{twin.ns}:Go"]
                 )
-                return dict(found), await step_go.read_value(), await twin.read("Step/Text")
+                return (
+                    dict(found),
+                    methods,
+                    await step_go.read_value(),
+                    await twin.read("Step/Text"),
+                )
         finally:
             await door.close()
             await executive.close()
 
-    tree, go, text = run(main())
-    assert len(tree) == 46
+    tree, methods, go, text = run(main())
+    assert len(tree) == 48
+    assert methods == {
+        "Done": [("Step", -1), ("PlanVersion", -1)],
+        "Problem": [("Step", -1), ("PlanVersion", -1)],
+        "Observe": [("B", 1), ("P", 1), ("Seq", -1)],
+    }
+    assert tree["Seq"] == "Int32" and tree["Observed/Seq"] == "Int32"
     assert (
         tree["Status"] == "String" and tree["StepCount"] == "Int32" and tree["Elapsed"] == "Double"
     )
@@ -224,19 +256,43 @@ def test_non_loopback_address_without_security_is_refused(tmp_path):
     executive.log.close()
 
 
+STR = ua.VariantType.String
+# (method, arguments, the code): with step 1 of plan 1 active
+BAD_CALLS = [
+    ("Done", [(99, I32), (1, I32)], "BadOutOfRange"),  # no such step
+    ("Done", [(0, I32), (1, I32)], "BadOutOfRange"),
+    ("Done", [(2, I32), (1, I32)], "BadInvalidArgument"),  # a real step, still waiting
+    ("Done", [(1, I32), (0, I32)], "BadInvalidArgument"),  # no plan 0 ever was
+    ("Done", [(1, I32), (2, I32)], "BadInvalidArgument"),  # a plan that is not yet
+    ("Done", [(1, I32)], "BadArgumentsMissing"),  # names no plan
+    ("Done", [(1, I32), (1, I32), (1, I32)], "BadTooManyArguments"),
+    ("Done", [("1", STR), (1, I32)], "BadTypeMismatch"),
+    ("Problem", [(7, I32), (1, I32)], "BadOutOfRange"),
+    ("Problem", [(2, I32), (1, I32)], "BadInvalidArgument"),
+    ("Observe", [([0] * 9, I32), ([0] * 5, I32), (0, I32)], "BadOutOfRange"),  # no table
+    (
+        "Observe",
+        [([4, 5, 6, 7, 8, 0, 9, 0, 0], I32), ([1, 2, 3, 0, 0], I32)],
+        "BadArgumentsMissing",
+    ),
+    (
+        "Observe",
+        [([4, 5, 6, 7, 8, 0, 9, 0, 0], I32), ([1, 2, 3, 0, 0], I32), (99, I32)],
+        "BadInvalidArgument",
+    ),  # seq ahead
+]
+
+
 def _frozen(view):
     return {k: v for k, v in view.items() if k not in ("elapsed",)}
 
 
 def test_every_bad_write_is_refused_with_a_bad_code_and_changes_nothing(tmp_path):
-    I32, STR, BOOL = ua.VariantType.Int32, ua.VariantType.String, ua.VariantType.Boolean
+    STR, BOOL = ua.VariantType.String, ua.VariantType.Boolean
     bad = [
-        ("Ack/Done", 99, I32, "BadOutOfRange"),  # no such step
-        ("Ack/Done", 0, I32, "BadOutOfRange"),
-        ("Ack/Done", 2, I32, "BadInvalidArgument"),  # a real step, still waiting
+        ("Ack/Done", 1, I32, "BadArgumentsMissing"),  # names no plan: the method does
         ("Ack/Done", "1", STR, "BadTypeMismatch"),
-        ("Ack/Problem", 7, I32, "BadOutOfRange"),
-        ("Ack/Problem", 2, I32, "BadInvalidArgument"),
+        ("Ack/Problem", 1, I32, "BadArgumentsMissing"),
         ("Observed/B", [0, 0, 0], I32, "BadInvalidArgument"),  # wrong length
         ("Observed/B", [4, 5, 6, 7, 8, 0, 9, 0, 99], I32, "BadInvalidArgument"),  # no block 99
         ("Observed/P", [1, 2], I32, "BadInvalidArgument"),
@@ -263,6 +319,10 @@ def test_every_bad_write_is_refused_with_a_bad_code_and_changes_nothing(tmp_path
                     (path, (await twin.write(path, value, kind)).name)
                     for path, value, kind, _ in bad
                 ]
+                calls = [
+                    (name, (await twin.call(name, *arguments)).name)
+                    for name, arguments, _ in BAD_CALLS
+                ]
                 # staged, then committed: b1 and b2 both on place 1 is no table at all
                 codes.append(
                     (
@@ -273,6 +333,15 @@ def test_every_bad_write_is_refused_with_a_bad_code_and_changes_nothing(tmp_path
                 codes.append(
                     ("Observed/P", (await twin.write("Observed/P", [1, 1, 3, 0, 0], I32)).name)
                 )
+                codes.append(  # names no seq
+                    ("Observed/Commit", (await twin.write("Observed/Commit", True, BOOL)).name)
+                )
+                for path, value in (
+                    ("Observed/B", [4, 5, 6, 7, 8, 0, 9, 0, 0]),
+                    ("Observed/P", [1, 1, 3, 0, 0]),
+                    ("Observed/Seq", executive.seq),
+                ):
+                    codes.append((path, (await twin.write(path, value, I32)).name))
                 codes.append(
                     ("Observed/Commit", (await twin.write("Observed/Commit", True, BOOL)).name)
                 )
@@ -283,15 +352,29 @@ def test_every_bad_write_is_refused_with_a_bad_code_and_changes_nothing(tmp_path
                 reads_after = {
                     p: await twin.read(p) for p in ("Ack/Done", "Step/Go", "Observed/Commit")
                 }
-                return codes, before, after, log_before, log_after, reads_before, reads_after
+                return (
+                    codes,
+                    calls,
+                    before,
+                    after,
+                    log_before,
+                    log_after,
+                    reads_before,
+                    reads_after,
+                )
         finally:
             await stop(executive, door, running)
 
-    codes, before, after, log_before, log_after, reads_before, reads_after = run(main())
+    codes, calls, before, after, log_before, log_after, reads_before, reads_after = run(main())
     assert codes[: len(bad)] == [(path, code) for path, _, _, code in bad]
+    assert calls == [(name, code) for name, _, code in BAD_CALLS]
     assert codes[len(bad) :] == [
         ("Observed/B", "Good"),
         ("Observed/P", "Good"),
+        ("Observed/Commit", "BadArgumentsMissing"),
+        ("Observed/B", "Good"),
+        ("Observed/P", "Good"),
+        ("Observed/Seq", "Good"),
         ("Observed/Commit", "BadOutOfRange"),
     ]
     assert after == before and log_after == log_before  # the executive changed nothing
@@ -301,21 +384,26 @@ def test_every_bad_write_is_refused_with_a_bad_code_and_changes_nothing(tmp_path
 
 def test_a_deviation_written_over_opcua_replans(tmp_path):
     """The operator puts b6 on p5 instead of p4; the twin writes what it sees and commits."""
-    I32 = ua.VariantType.Int32
 
     async def main():
         async with step_one_active(tmp_path) as (executive, door, twin):
             codes = [
                 (await twin.write("Observed/B", [4, 5, 0, 7, 8, 0, 9, 0, 0], I32)).name,
                 (await twin.write("Observed/P", [1, 2, 3, 0, 6], I32)).name,
+                (await twin.write("Observed/Seq", await twin.read("Seq"), I32)).name,
                 (await twin.write("Observed/Commit", True, ua.VariantType.Boolean)).name,
             ]
             version = await twin.read("PlanVersion")
+            # the Done the twin made for plan 1's step 1 arrives now: stale, nothing changes
+            log = (tmp_path / "run.jsonl").read_bytes()
+            stale = (await twin.done(1, version=1)).name
+            assert (tmp_path / "run.jsonl").read_bytes() == log
             state, done = await drive_by_opcua(door.endpoint)
-            return codes, version, state
+            return codes, version, stale, state
 
-    codes, version, state = run(main())
-    assert codes == ["Good", "Good", "Good"] and version == 2
+    codes, version, stale, state = run(main())
+    assert codes == ["Good", "Good", "Good", "Good"] and version == 2
+    assert stale == "BadInvalidState"
     assert state == ([4, 5, 0, 0, 7, 9, 0, 0, 0], [1, 2, 3, 6, 8])
 
 
@@ -336,9 +424,9 @@ def test_both_doors_at_once_done_over_http_shows_on_opcua(tmp_path):
         def press(index):
             request = urllib.request.Request(
                 f"{base}/api/steps/{index}/done",
-                data=b"",
+                data=json.dumps({"plan_version": 1}).encode(),
                 method="POST",
-                headers={"Authorization": "Bearer secret"},
+                headers={"Authorization": "Bearer secret", "Content-Type": "application/json"},
             )
             with urllib.request.urlopen(request, timeout=10) as answer:
                 return answer.status
@@ -358,7 +446,7 @@ def test_both_doors_at_once_done_over_http_shows_on_opcua(tmp_path):
                 await asyncio.wait_for(
                     _until(changes, "Step/Index", 3), 10
                 )  # after the robot, step 3
-                ack = await twin.write("Ack/Done", 3, ua.VariantType.Int32)  # Done over OPC UA
+                ack = await twin.done(3)  # Done over OPC UA
                 await asyncio.wait_for(executive.finished.wait(), 20)
                 state = await asyncio.to_thread(read_state)
                 return status, ack.name, [v for _, p, v in changes.seen], state
@@ -584,7 +672,7 @@ def test_bwplan_execute_opcua_on_an_address_not_of_this_machine_is_one_line(tmp_
     assert len(lines) == 1 and lines[0].startswith(f"bwplan: error: --opcua {host}:0: ")
 
 
-def test_a_second_ack_done_for_the_same_step_is_refused(tmp_path):
+def test_a_second_done_for_the_same_step_is_refused(tmp_path):
     async def main():
         executive = make_executive(tmp_path, speed=1.0)  # the robot's step then takes 3 s
         door, running = await serve(executive)
@@ -592,9 +680,9 @@ def test_a_second_ack_done_for_the_same_step_is_refused(tmp_path):
             async with Twin(door.endpoint) as twin:
                 while await twin.read("Step/Index") != 1:
                     await asyncio.sleep(0.02)
-                first = (await twin.write("Ack/Done", 1, ua.VariantType.Int32)).name
+                first = (await twin.done(1)).name
                 log = (tmp_path / "run.jsonl").read_text()
-                second = (await twin.write("Ack/Done", 1, ua.VariantType.Int32)).name
+                second = (await twin.done(1)).name
                 unchanged = (tmp_path / "run.jsonl").read_text() == log
                 return (
                     first,
@@ -611,7 +699,7 @@ def test_a_second_ack_done_for_the_same_step_is_refused(tmp_path):
     assert (robot_index, busy) == (2, True)  # the robot took over step 2
 
 
-def test_ack_problem_hands_the_operator_step_to_the_robot(tmp_path):
+def test_problem_hands_the_operator_step_to_the_robot(tmp_path):
     async def main():
         executive = make_executive(tmp_path, speed=1.0)
         door, running = await serve(executive)
@@ -619,7 +707,7 @@ def test_ack_problem_hands_the_operator_step_to_the_robot(tmp_path):
             async with Twin(door.endpoint) as twin:
                 while await twin.read("Step/Index") != 1:
                     await asyncio.sleep(0.02)
-                code = (await twin.write("Ack/Problem", 1, ua.VariantType.Int32)).name
+                code = (await twin.call("Problem", (1, I32), (1, I32))).name
                 for _ in range(100):
                     if await twin.read("Robot/Index") == 1:
                         break
@@ -654,22 +742,25 @@ def test_every_read_only_variable_gets_its_value_from_the_snapshot(tmp_path):
 def test_an_observed_vector_not_written_is_the_current_state(tmp_path):
     """Write only Observed/B (equal to the cell) and Commit: it matches, nothing to replan;
     then only Observed/P with b6 on p5: a deviation from the current B, a new plan."""
-    I32, BOOL = ua.VariantType.Int32, ua.VariantType.Boolean
+    BOOL = ua.VariantType.Boolean
 
     async def main():
         async with step_one_active(tmp_path) as (executive, door, twin):
             view = executive.snapshot()
             codes = [
                 (await twin.write("Observed/B", view["B"], I32)).name,
+                (await twin.write("Observed/Seq", view["seq"], I32)).name,
                 (await twin.write("Observed/Commit", True, BOOL)).name,
             ]
             version = executive.snapshot()["plan_version"]
             # the operator put b6 on p5; the twin sees only P change (B: b3 is free now)
             codes.append((await twin.write("Observed/B", [4, 5, 0, 7, 8, 0, 9, 0, 0], I32)).name)
+            codes.append((await twin.write("Observed/Seq", view["seq"], I32)).name)
             codes.append((await twin.write("Observed/Commit", True, BOOL)).name)  # P not written
             after_half = executive.snapshot()["plan_version"]
             codes.append((await twin.write("Observed/P", [1, 2, 3, 0, 6], I32)).name)
             codes.append((await twin.write("Observed/B", [4, 5, 0, 7, 8, 0, 9, 0, 0], I32)).name)
+            codes.append((await twin.write("Observed/Seq", view["seq"], I32)).name)
             codes.append((await twin.write("Observed/Commit", True, BOOL)).name)
             return (
                 codes,
@@ -681,6 +772,6 @@ def test_an_observed_vector_not_written_is_the_current_state(tmp_path):
 
     codes, version, after_half, final, shown = run(main())
     # B alone with b3 free and b6 nowhere is no table: refused, and the staging starts afresh
-    assert codes == ["Good", "Good", "Good", "BadOutOfRange", "Good", "Good", "Good"]
+    assert codes == ["Good"] * 5 + ["BadOutOfRange"] + ["Good"] * 4
     assert version == 1 and after_half == 1 and final == 2
     assert list(shown) == [1, 2, 3, 0, 6]  # read back: what the next commit starts from

@@ -95,7 +95,9 @@ def test_protective_stop_pauses_the_run_with_the_reason_then_a_person_finishes_i
                 await asyncio.sleep(0.02)
             paused = executive.snapshot()
             standin.clear()
-            await executive.done(2, by="operator")  # the person put b9 on b6 by hand
+            await executive.done(
+                2, executive.schedule.version, by="operator"
+            )  # the person put b9 on b6 by hand
             status = await asyncio.wait_for(running, 30)
             return paused, status, executive.snapshot(), standin.programs
         finally:

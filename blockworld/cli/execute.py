@@ -14,7 +14,7 @@ EXECUTE_EXITS = """\b
 Exit codes:
   0   the goal holds (the run completed)
   1   internal error (a bug: please report it)
-  2   usage error (bad option, unknown planner, policy or robot)
+  2   usage error (bad option, unknown planner, policy or robot; a log another run holds)
   3   input error (problem, cell or log file)
   10  the goal became unreachable after a deviation (or is unreachable)
   130 interrupted (the log is closed first; --resume continues)"""
@@ -114,7 +114,8 @@ def _http(value: str) -> tuple[str, int]:
     "--log",
     "log_path",
     type=click.Path(dir_okay=False),
-    help="Event log (JSON Lines; default PROBLEM-DATE-TIME.jsonl here). Never overwritten.",
+    help="Event log (JSON Lines; default PROBLEM-DATE-TIME.jsonl here). Never overwritten; "
+    "held by this run alone (another run on it exits 2).",
 )
 @click.option(
     "--resume",

@@ -63,20 +63,23 @@ def _refused(request: Request, err: Exception) -> Response:
 
 
 async def _body(request: Request) -> dict[str, Any]:
+    """The request's JSON object; no body at all is an empty one (a Done that names nothing
+    is then 428, from the executive, like one that sends {})."""
     raw = b""
     async for chunk in request.stream():  # read no more than the limit, whatever is sent
         raw += chunk
         if len(raw) > MAX_BODY:
             raise BadRequest(f"body larger than {MAX_BODY} bytes")
-    return parse_object(raw)
+    return parse_object(raw) if raw else {}
 
 
-async def _vectors(request: Request) -> tuple[object, object]:
-    """The B and P of a state a door was told (POST /api/observed, /api/placed)."""
+async def _vectors(request: Request) -> dict[str, Any]:
+    """The body of a state a door was told (POST /api/observed, /api/placed): B, P and what
+    it names (seq, plan_version), which the executive checks."""
     data = await _body(request)
     if "B" not in data or "P" not in data:
-        raise BadRequest('body must be {"B": [...], "P": [...]}')
-    return data["B"], data["P"]
+        raise BadRequest('body must be {"B": [...], "P": [...], "seq": N}')
+    return data
 
 
 def make_app(executive: Executive, token: str, hosts: HostPolicy | None = None) -> Starlette:
@@ -89,15 +92,20 @@ def make_app(executive: Executive, token: str, hosts: HostPolicy | None = None) 
         return JSONResponse(executive.snapshot())
 
     async def done(request: Request) -> Response:
-        return JSONResponse(await executive.done(step_index(request.path_params["index"])))
+        index = step_index(request.path_params["index"])
+        data = await _body(request)
+        return JSONResponse(await executive.done(index, data.get("plan_version")))
 
     async def problem(request: Request) -> Response:
         index = step_index(request.path_params["index"])
         data = await _body(request)
-        return JSONResponse(await executive.problem(index, data.get("reason")))
+        return JSONResponse(
+            await executive.problem(index, data.get("reason"), data.get("plan_version"))
+        )
 
     async def observed(request: Request) -> Response:
-        return JSONResponse(await executive.observe(*await _vectors(request)))
+        data = await _vectors(request)
+        return JSONResponse(await executive.observe(data["B"], data["P"], data.get("seq")))
 
     async def twin(request: Request) -> Response:
         return FileResponse(TWIN / "index.html", headers={"Cache-Control": "no-store"})
@@ -106,7 +114,10 @@ def make_app(executive: Executive, token: str, hosts: HostPolicy | None = None) 
         return JSONResponse(cell_scene(executive.world, executive.cell))
 
     async def placed(request: Request) -> Response:
-        return JSONResponse(await executive.placed(*await _vectors(request)))
+        data = await _vectors(request)
+        return JSONResponse(
+            await executive.placed(data["B"], data["P"], data.get("plan_version"), data.get("seq"))
+        )
 
     async def events(request: Request) -> Response:
         async def stream() -> AsyncIterator[str]:

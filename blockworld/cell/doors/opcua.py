@@ -1,11 +1,15 @@
 """The OPC UA door into the executive: what Visual Components (or any twin) pairs with.
 
-`opc.tcp://HOST:PORT/bwplan/`, namespace `urn:bwplan:cell`, the variables of `cell.variables`
-under Objects/Cell. The door holds no state of its own beyond what a client staged in
-Observed/B and Observed/P before writing Observed/Commit: every value it serves comes from
-the executive's snapshot, pushed on each executive event, and every write a client makes goes
-to the executive (the same checks as the HTTP API), answered with Good or a Bad code
-(`BAD_CODES`, the one place that maps the executive's refusals) and changing nothing when Bad.
+`opc.tcp://HOST:PORT/bwplan/`, namespace `urn:bwplan:cell`, the variables and methods of
+`cell.variables` under Objects/Cell. The door holds no state of its own beyond what a client
+staged in Observed/B, Observed/P and Observed/Seq before writing Observed/Commit: every value
+it serves comes from the executive's snapshot, pushed on each executive event, and every
+method call and write a client makes goes to the executive (the same checks as the HTTP API),
+answered with Good or a Bad code (`BAD_CODES`, the one place that maps the executive's
+refusals) and changing nothing when Bad. A client acts through the methods, each naming the
+plan (`Done(Step, PlanVersion)`, `Problem(Step, PlanVersion)`) or the state
+(`Observe(B, P, Seq)`) it acts on; a write to Ack/Done or Ack/Problem names no plan and is
+refused with BadArgumentsMissing (the variables' descriptions name the method).
 
 Writes are intercepted where asyncua's client writes enter the address space
 (`AttributeService.write`), so a refused write never reaches the node: a subscribed client
@@ -39,9 +43,30 @@ from asyncua.server.uaprocessor import UaProcessor
 from asyncua.ua.ua_binary import nodeid_from_binary, struct_from_binary, uatcp_to_binary
 
 from ...errors import UsageError
-from ..run.errors import BadRequest, CellError, NotActive, NotPhysical, UnknownStep
+from ..run.errors import (
+    BadRequest,
+    CellError,
+    LogUnavailable,
+    NotActive,
+    NotPhysical,
+    Stale,
+    UnknownStep,
+    Unnamed,
+)
 from .door import Door
-from .variables import BOOLEAN, DOUBLE, INT32, NAMESPACE, PATH, ROOT, STRING, Variable, variables
+from .variables import (
+    BOOLEAN,
+    DOUBLE,
+    INT32,
+    NAMESPACE,
+    PATH,
+    ROOT,
+    STRING,
+    Method,
+    Variable,
+    methods,
+    variables,
+)
 
 if TYPE_CHECKING:
     from ..run.executive import Executive
@@ -53,6 +78,10 @@ GOOD: int = ua.StatusCodes.Good
 BAD_TYPE_MISMATCH: int = ua.StatusCodes.BadTypeMismatch
 BAD_INVALID_ARGUMENT: int = ua.StatusCodes.BadInvalidArgument
 BAD_OUT_OF_RANGE: int = ua.StatusCodes.BadOutOfRange
+BAD_INVALID_STATE: int = ua.StatusCodes.BadInvalidState
+BAD_ARGUMENTS_MISSING: int = ua.StatusCodes.BadArgumentsMissing
+BAD_TOO_MANY_ARGUMENTS: int = ua.StatusCodes.BadTooManyArguments
+BAD_RESOURCE_UNAVAILABLE: int = ua.StatusCodes.BadResourceUnavailable
 
 # The executive's refusals as OPC UA status codes: the only place they are mapped.
 BAD_CODES: dict[type[CellError], int] = {
@@ -60,6 +89,9 @@ BAD_CODES: dict[type[CellError], int] = {
     NotActive: BAD_INVALID_ARGUMENT,  # a real step, but not one that takes this now
     BadRequest: BAD_INVALID_ARGUMENT,  # wrong type, length or value
     NotPhysical: BAD_OUT_OF_RANGE,  # a state no table can be in
+    Stale: BAD_INVALID_STATE,  # made for another plan, or from a state since changed
+    Unnamed: BAD_ARGUMENTS_MISSING,  # names no plan version or seq
+    LogUnavailable: BAD_RESOURCE_UNAVAILABLE,  # the log took no write: the run waits
 }
 VARIANTS = {
     INT32: ua.VariantType.Int32,
@@ -233,6 +265,7 @@ def _values(view: Snapshot) -> dict[str, object]:
     values: dict[str, object] = {
         "Status": view["status"],
         "PlanVersion": view["plan_version"],
+        "Seq": view["seq"],
         "StepCount": len(steps),
         "Makespan": float(view["planned"]),
         "Elapsed": float(view["elapsed"]),
@@ -315,7 +348,7 @@ class TwinServer:
         self.nodes: dict[str, ua.NodeId] = {}
         self.certificate: Path | None = None
         self._served: dict[str, object] = {}
-        self._staged: dict[str, list[int]] = {}
+        self._staged: dict[str, object] = {}
         self._tasks: list[asyncio.Task[None]] = []
 
     @property
@@ -427,6 +460,14 @@ class TwinServer:
             if variable.writable:
                 await node.set_writable()
             self.nodes[variable.path] = node.nodeid
+        for method in methods():
+            await folders[""].add_method(
+                ua.NodeId(method.node_id, ns),
+                f"{ns}:{method.name}",
+                self._method(method),
+                [_argument(a.name, VARIANTS[a.type].value, a.array) for a in method.arguments],
+                [],
+            )
 
     async def _set(self, path: str, value: object) -> None:
         if self.server is None:
@@ -453,7 +494,38 @@ class TwinServer:
             await asyncio.sleep(ELAPSED_PERIOD)
             await self._publish(self.executive.snapshot())
 
-    # ------------------------------------------------------------ client writes
+    # ------------------------------------------------------------ client calls and writes
+    def _method(self, method: Method) -> Callable[..., Awaitable[list[ua.Variant] | ua.StatusCode]]:
+        """asyncua's handler of one method: arguments checked, then the executive."""
+
+        async def call(parent: ua.NodeId, *args: ua.Variant) -> list[ua.Variant] | ua.StatusCode:
+            wanted = method.arguments
+            if len(args) != len(wanted):
+                code = BAD_ARGUMENTS_MISSING if len(args) < len(wanted) else BAD_TOO_MANY_ARGUMENTS
+                return ua.StatusCode(code)
+            values = []
+            for argument, variant in zip(wanted, args, strict=True):
+                if (
+                    not isinstance(variant, ua.Variant)
+                    or variant.VariantType != VARIANTS[argument.type]
+                    or isinstance(variant.Value, list) != argument.array
+                ):
+                    return ua.StatusCode(BAD_TYPE_MISMATCH)
+                values.append(variant.Value)
+            try:
+                if method.name == "Done":
+                    await self.executive.done(values[0], values[1], by="opcua")
+                elif method.name == "Problem":
+                    await self.executive.problem(values[0], "reported over OPC UA", values[1])
+                else:  # Observe
+                    await self.executive.observe(values[0], values[1], values[2])
+            except CellError as error:
+                _log.info("OPC UA call %s refused: %s", method.name, error)
+                return ua.StatusCode(bad_code(error))
+            return []
+
+        return call
+
     async def _write(self, variable: Variable, value: ua.DataValue) -> int:
         """One client write: through the executive, Good or a Bad code; nothing changes on Bad."""
         variant = value.Value
@@ -465,13 +537,13 @@ class TwinServer:
             return BAD_TYPE_MISMATCH
         data = variant.Value
         try:
-            if variable.path == "Ack/Done":
-                await self.executive.done(data, by="opcua")
-            elif variable.path == "Ack/Problem":
-                await self.executive.problem(data, "reported over OPC UA")
-            elif variable.path in ("Observed/B", "Observed/P"):
+            if variable.refused:
+                raise Unnamed(variable.refused)
+            if variable.path in ("Observed/B", "Observed/P"):
                 self._check_vector(variable.path, data)
                 self._staged[variable.path] = list(data)
+            elif variable.path == "Observed/Seq":
+                self._staged[variable.path] = data
             elif variable.path == "Observed/Commit" and data:
                 await self._commit_observed()
         except CellError as error:
@@ -482,20 +554,28 @@ class TwinServer:
         return GOOD
 
     async def _commit_observed(self) -> None:
-        """Observed/B and Observed/P as written since the last commit; one not written counts
+        """Observed/B and Observed/P as written since the last commit, seen from the state at
+        Observed/Seq (which must be written: Unnamed otherwise); a vector not written counts
         as the state the cell is in now. Each commit starts the staging afresh."""
         view = self.executive.snapshot()
         staged, self._staged = self._staged, {}
         try:
             await self.executive.observe(
-                staged.get("Observed/B", view["B"]), staged.get("Observed/P", view["P"])
+                staged.get("Observed/B", view["B"]),
+                staged.get("Observed/P", view["P"]),
+                staged.get("Observed/Seq"),
             )
         finally:
             await self._show_observed(self.executive.snapshot())
 
     async def _show_observed(self, view: Snapshot) -> None:
-        """Observed/B, Observed/P read back what a commit would start from: the state now."""
-        for path, value in (("Observed/B", view["B"]), ("Observed/P", view["P"])):
+        """Observed/B, Observed/P, Observed/Seq read back what a commit would start from: the
+        state now."""
+        for path, value in (
+            ("Observed/B", view["B"]),
+            ("Observed/P", view["P"]),
+            ("Observed/Seq", view["seq"]),
+        ):
             await self._set(path, value)
 
     def _check_vector(self, path: str, data: list[int]) -> None:
@@ -515,6 +595,16 @@ class TwinServer:
         if self.server is not None:
             await self.server.stop()
             self.server = None
+
+
+def _argument(name: str, kind: int, array: bool) -> ua.Argument:
+    """A method's input argument as OPC UA describes it (scalar, or a one-dimensional array)."""
+    argument = ua.Argument()
+    argument.Name = name
+    argument.DataType = ua.NodeId(kind)
+    argument.ValueRank = 1 if array else -1
+    argument.ArrayDimensions = [0] if array else []
+    return argument
 
 
 def private_folder(folder: Path) -> None:

@@ -1,9 +1,11 @@
-"""The twin link's variable tree: names, types and which ones a client may write.
+"""The twin link's variable tree and methods: names, types and which ones a client may write.
 
 One list for the OPC UA server (`cell.opcua`), the Visual Components export (`cell.export.vc`)
 and docs/opcua.md, so the names a twin author pairs are the names the server serves. Flat scalar
-variables (and four Int32 arrays), because that is what twin tools pair with signals.
-Light on purpose: no asyncua here, so the export needs no OPC UA stack.
+variables (and a few Int32 arrays), because that is what twin tools pair with signals; the
+methods are how a client acts, each naming the plan or the state it acts on (a Done made for
+plan 1 must not finish plan 2's step of the same number). Light on purpose: no asyncua here,
+so the export needs no OPC UA stack.
 """
 
 from __future__ import annotations
@@ -24,6 +26,7 @@ class Variable:
     array: bool = False  # a one-dimensional array of `type`
     writable: bool = False
     meaning: str = ""
+    refused: str = ""  # a write is refused with this reason (it names too little)
 
     @property
     def node_id(self) -> str:
@@ -38,6 +41,7 @@ def variables(blocks: Sequence[str]) -> tuple[Variable, ...]:
             "Status", STRING, meaning="running, replanning, paused, completed, failed or stopped"
         ),
         Variable("PlanVersion", INT32, meaning="1, then + 1 at each replan"),
+        Variable("Seq", INT32, meaning="the number of the state's last event: Observe names it"),
         Variable("StepCount", INT32, meaning="steps of the current plan"),
         Variable("Makespan", DOUBLE, meaning="planned seconds of the current plan"),
         Variable("Elapsed", DOUBLE, meaning="seconds since the run started"),
@@ -64,15 +68,23 @@ def variables(blocks: Sequence[str]) -> tuple[Variable, ...]:
         Variable("Robot/Go", BOOLEAN, meaning="true while a robot step is dispatched"),
         Variable("Robot/Busy", BOOLEAN, meaning="the robot is moving"),
         Variable("Robot/Vacuum", BOOLEAN, meaning="the suction cup holds the block"),
-        Variable("Ack/Done", INT32, writable=True, meaning="write a step's index when it is done"),
+        Variable(
+            "Ack/Done",
+            INT32,
+            writable=True,
+            meaning="refused: call Done(Step, PlanVersion)",
+            refused="Ack/Done names no plan version: call the method Done(Step, PlanVersion)",
+        ),
         Variable(
             "Ack/Problem",
             INT32,
             writable=True,
-            meaning="write a step's index the operator cannot do",
+            meaning="refused: call Problem(Step, PlanVersion)",
+            refused="Ack/Problem names no plan version: call the method Problem(Step, PlanVersion)",
         ),
         Variable("Observed/B", INT32, True, True, meaning="the B vector the twin sees"),
         Variable("Observed/P", INT32, True, True, meaning="the P vector the twin sees"),
+        Variable("Observed/Seq", INT32, writable=True, meaning="the Seq the twin saw them from"),
         Variable(
             "Observed/Commit",
             BOOLEAN,
@@ -81,3 +93,37 @@ def variables(blocks: Sequence[str]) -> tuple[Variable, ...]:
         ),
     ]
     return tuple(found)
+
+
+@dataclass(frozen=True)
+class Argument:
+    name: str
+    type: str  # INT32, ...
+    array: bool = False
+
+
+@dataclass(frozen=True)
+class Method:
+    name: str  # under Objects/Cell: "Done"
+    arguments: tuple[Argument, ...]
+    meaning: str
+
+    @property
+    def node_id(self) -> str:
+        return f"{ROOT}/{self.name}"
+
+
+STEP, PLAN = Argument("Step", INT32), Argument("PlanVersion", INT32)
+
+
+def methods() -> tuple[Method, ...]:
+    """The methods a client calls on Objects/Cell; each answers Good or a Bad code."""
+    return (
+        Method("Done", (STEP, PLAN), "the operator finished step Step of plan PlanVersion"),
+        Method("Problem", (STEP, PLAN), "the operator cannot do step Step of plan PlanVersion"),
+        Method(
+            "Observe",
+            (Argument("B", INT32, True), Argument("P", INT32, True), Argument("Seq", INT32)),
+            "the cell looks like B, P, seen from the state at Seq (as POST /api/observed)",
+        ),
+    )

@@ -2,8 +2,8 @@
 
 It holds what the paper's Fig. 5 types in by hand (the initial and goal B and P vectors, the
 colours), the plan and the assignment as data, every step in execution order, and the OPC UA
-variables `bwplan execute --opcua` serves (`cell.variables`), so a twin's script and its
-connectivity pairing use the same names. The text is plain data plus two small functions,
+variables and methods `bwplan execute --opcua` serves (`cell.variables`), so a twin's script
+and its connectivity pairing use the same names. The text is plain data plus two small functions,
 written to parse as Python 2.7 (VC's interpreter) and as Python 3.
 """
 
@@ -12,7 +12,7 @@ from __future__ import annotations
 from collections.abc import Sequence
 
 from ...hrc.actions import Assembly
-from ..doors.variables import NAMESPACE, PATH, variables
+from ..doors.variables import NAMESPACE, PATH, methods, variables
 from ..run.schedule import Schedule
 from ..run.state import vectors
 
@@ -71,7 +71,8 @@ def script(
         f"# bwplan export vc: {source}, policy {schedule.assignment.policy}.",
         "# For a Python Script behaviour in Visual Components (Python 2.7); data only, plus",
         "# apply_move() and states() to replay the plan. Pair the OPC_UA variables with the",
-        "# components' properties and signals (Connectivity > OPC UA server > variable pairing).",
+        "# components' properties and signals (Connectivity > OPC UA server > variable pairing);",
+        "# call the methods (Done(Step, PlanVersion), ...) to act: each names the plan or state.",
         "",
         f"PROBLEM = {_py(task.problem.name)}",
         f"BLOCKS = {_py(list(world.blocks))}",
@@ -122,10 +123,20 @@ def script(
         "    'variables': [",
     ]
     for v in tree:
+        if v.refused:  # served only to refuse an old twin's write with a reason
+            continue
         out.append(
             f"        {{'path': {_py('Objects/' + v.node_id)}, "
             f"'node_id': {_py(f'nsu={NAMESPACE};s={v.node_id}')}, "
             f"'type': {_py(v.type + ('[]' if v.array else ''))}, 'writable': {v.writable!r}}},"
+        )
+    out += ["    ],", "    'methods': ["]
+    for m in methods():
+        arguments = [[a.name, a.type + ("[]" if a.array else "")] for a in m.arguments]
+        out.append(
+            f"        {{'path': {_py('Objects/' + m.node_id)}, "
+            f"'node_id': {_py(f'nsu={NAMESPACE};s={m.node_id}')}, "
+            f"'object': {_py(f'nsu={NAMESPACE};s=Cell')}, 'arguments': {_py(arguments)}}},"
         )
     out += ["    ],", "}"]
     return "\n".join(out) + "\n" + _FUNCTIONS

@@ -59,6 +59,7 @@ FIELDS: dict[str, dict[str, str]] = {
     "replanned": {"plan_version": WHOLE, "schedule": OBJECT, "planned": NUMBER},
     "completed": {"measured": NUMBER, "planned": NUMBER},
     "stopped": {"status": TEXT, "reason": TEXT},
+    "recovered": {"reason": TEXT, "since": NUMBER},
 }
 KINDS = tuple(FIELDS)
 COMMON = {"event": TEXT, "seq": WHOLE, "prev": TEXT, "t": NUMBER, "wall": NUMBER}

@@ -39,6 +39,20 @@ class NotActive(CellError):
     status = 409
 
 
+class Stale(CellError):
+    """A request made for another plan, or from a state since changed that it contradicts
+    (409): "stale: made for plan 1, plan 2 is current". The door shows the state now."""
+
+    status = 409
+
+
+class Unnamed(CellError):
+    """A write that does not name what it speaks of (428): a Done, a problem or a placement
+    without its `plan_version`, an observation or a placement without its `seq`."""
+
+    status = 428
+
+
 class LogUnavailable(CellError):
     """The change could not be written to the log (503: a full disk, an I/O error, the log at
     the size its reader accepts): it is not applied, and the run waits until a write

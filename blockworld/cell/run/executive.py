@@ -1,9 +1,23 @@
 """The cell executive: the one owner of the run's state, driven by events, never by the clock.
 
-Every change is an event: validated here (in one place), written to the log (flushed and
-fsynced), applied by `_apply` (the same code rebuilds the state from the log on --resume),
-then announced to every subscriber (the HTTP door, the OPC UA door). A request that fails
-validation raises a `cell.errors` exception and changes nothing.
+Every change is a few events. The request is validated here, in one place (a `cell.errors`
+exception changes nothing), what it names is checked (`naming`: the plan and the state it
+was made for), then its events are committed: applied by `_apply` (the one reducer, which
+also rebuilds the state from the log on --resume), each deciding the next on the state the
+one before left. Then `_flush` writes them to the log in one fsync, and only then are they
+announced to every subscriber (the HTTP door, the OPC UA door) and acted on (agents started
+and stopped): nobody outside the executive hears of an event before it is on disk.
+
+Log first: `_changing` takes a mark of everything `_apply` may change before a change
+begins. When the write fails (a full disk, an I/O error, a log at the size its reader
+accepts), the state goes back to that mark, so the change is not applied; nothing was
+announced, no agent started or stopped. The request gets LogUnavailable (503) and the run
+is held: the doors show it paused with the reason, no step is dispatched, and a task tries
+again every RETRY_SECONDS. The first write that succeeds (the retry's, or any request's)
+logs a `recovered` event before its own and the run goes on by itself. What the executive
+must not lose is kept by whoever knows it: the robot's worker holds a finished move (a
+physical fact) and writes it as soon as the log takes it, the simulated operator its press.
+A request refused with 503 is not retried: its sender was told it did not happen.
 
 All public methods run on the executive's asyncio loop; each holds the lock from validation
 to announcement, so two doors never interleave. A door in another thread must go through
@@ -16,18 +30,21 @@ import asyncio
 import contextlib
 import hashlib
 import time
-from collections.abc import AsyncIterator
+from collections.abc import AsyncIterator, Sequence
 from dataclasses import dataclass
 from typing import Any, TypedDict
 
+from ...errors import InputError
 from ...hrc.cellfile import CellFile
 from ...hrc.instructions import instruction
 from ...registry.entries import DEFAULT_HEURISTIC, DEFAULT_PLANNER
 from ...task.ground import Task
 from ...task.world import State
 from ..robots.base import Done, RobotDriver
-from .errors import BadRequest, NotActive, NotSeen, UnknownStep
+from .camera import CameraStatus
+from .errors import BadRequest, LogUnavailable, NotActive, NotSeen, UnknownStep
 from .log import Event, EventLog
+from .naming import check_plan, older, stale_state
 from .planning import Unreachable, replan
 from .schedule import Schedule, Step, rebuild_schedule, robot_move
 from .state import differences, entries_from, task_from, vectors
@@ -36,11 +53,13 @@ from .view import Snapshot
 FINAL = ("completed", "failed", "stopped")
 SUBSCRIBER_BACKLOG = 10_000  # changes a subscriber may fall behind before its stream is ended
 AGENTS = ("human", "robot")
+RETRY_SECONDS = 1.0  # between tries of a log that took no write
 
 
 class Announcement(TypedDict):
-    """What a subscriber hears: the event (None for the state it starts from) and the state
-    after it."""
+    """What a subscriber hears: the event and the state after it; the event is None for the
+    state a subscription starts from and for a change that is no event (the log held, the
+    camera's status)."""
 
     event: Event | None
     state: Snapshot
@@ -64,6 +83,25 @@ class Settings:
     seed: int | None = None
     observe: str | None = None  # "camera:SOURCE": an observer watches the cell
     confirm: str | None = None  # "camera": a Done press counts when the camera sees it
+
+
+@dataclass(frozen=True)
+class _Mark:
+    """Everything `_apply` may change, as it was: a failed write goes back to it."""
+
+    schedule: Schedule | None
+    steps: tuple[tuple[Step, str, str, float | None, float | None, str, bool], ...]
+    status: str
+    reason: str | None
+    ended: float | None
+    state: State
+    note: str | None
+    seen: State | None
+    mistakes: int
+    interrupted: frozenset[int]
+    version_started: float
+    seq: int
+    changed_at: int
 
 
 def sha256_of(path: str) -> str:
@@ -99,6 +137,16 @@ class Executive:
         self.note: str | None = None  # how the cell differed from the plan, for the screens
         self._interrupted: set[int] = set()  # robot steps cut off by a crash, awaiting a person
         self.mistakes: list[Event] = []  # the twin's placements the instruction did not ask for
+        self.changed_at = 0  # seq of the last event that changed the believed state
+        self.equal_observations = 0  # observations equal to the state (not logged)
+        self.camera: CameraStatus | None = None  # with an observer: its status
+        self.held: str | None = None  # why the log takes no write (the run waits), else None
+        self._held_since = 0.0  # cell seconds
+        self._writable = asyncio.Event()  # set while the log takes writes
+        self._writable.set()
+        self._recovering: asyncio.Task[None] | None = None
+        self._stopping: list[int] = []  # workers to stop once the log has the change
+        self._mark = self._checkpoint()
 
     @property
     def schedule(self) -> Schedule:
@@ -131,33 +179,131 @@ class Executive:
         self._pending.append(event)
         return event
 
+    def _checkpoint(self) -> _Mark:
+        schedule = self._schedule
+        steps = tuple(
+            (s, s.agent, s.status, s.started, s.ended, s.text, s.placed)
+            for s in (schedule.steps if schedule is not None else ())
+        )
+        return _Mark(
+            schedule,
+            steps,
+            self.status,
+            self.reason,
+            self._ended,
+            self.state,
+            self.note,
+            self.seen,
+            len(self.mistakes),
+            frozenset(self._interrupted),
+            self.version_started,
+            self.seq,
+            self.changed_at,
+        )
+
+    def _restore(self, mark: _Mark) -> None:
+        """Back to `mark`: the events since are not applied (nobody heard of them)."""
+        self._schedule = mark.schedule
+        for step, agent, status, started, ended, text, placed in mark.steps:
+            step.agent, step.status, step.started, step.ended = agent, status, started, ended
+            step.text, step.placed = text, placed
+        self.status, self.reason, self._ended = mark.status, mark.reason, mark.ended
+        self.state, self.note, self.seen = mark.state, mark.note, mark.seen
+        del self.mistakes[mark.mistakes :]
+        self._interrupted = set(mark.interrupted)
+        self.version_started, self.seq, self.changed_at = (
+            mark.version_started,
+            mark.seq,
+            mark.changed_at,
+        )
+        self._pending, self._starting, self._stopping = [], [], []
+
     def _flush(self) -> None:
-        """Group commit: the events of one change in one fsync, then tell the doors and start
-        the agents. Nobody hears of an event before it is on disk."""
-        events, self._pending = self._pending, []
+        """Group commit: the events of one change in one fsync, then tell the doors, stop and
+        start the agents. Nobody hears of an event before it is on disk; when the write fails
+        the change is undone (`_restore`), the run held, and LogUnavailable raised."""
+        events = self._pending
         if events:
-            self.log.append(*events)
-            view = self.snapshot()
-            for queue in list(self._subscribers):
-                for event in events:
-                    if queue.full():  # a reader that stopped reading: end its stream
-                        self._subscribers.discard(queue)
-                        queue.get_nowait()
-                        queue.put_nowait(None)
-                        break
-                    queue.put_nowait({"event": event, "state": view})
-        starting, self._starting = self._starting, []
+            try:
+                self.log.append(*events)
+            except LogUnavailable as err:
+                self._restore(self._mark)
+                self._hold(str(err))
+                raise
+            if self.held is not None:
+                self.held = None
+                self._writable.set()
+        stopping, starting = self._stopping, self._starting
+        self._pending, self._stopping, self._starting = [], [], []
+        self._mark = self._checkpoint()
+        for index in stopping:
+            worker = self._workers.pop(index, None)
+            if worker is not None and worker is not asyncio.current_task():
+                worker.cancel()
+        if events:
+            self._tell(events)
         for step in starting:
             self._launch(step)
+        if self.status in FINAL:
+            self.finished.set()
+
+    def _tell(self, events: Sequence[Event | None]) -> None:
+        """Each event, with the state now, to every subscriber."""
+        if not self._subscribers:
+            return
+        view = self.snapshot()
+        for queue in list(self._subscribers):
+            for event in events:
+                if queue.full():  # a reader that stopped reading: end its stream
+                    self._subscribers.discard(queue)
+                    queue.get_nowait()
+                    queue.put_nowait(None)
+                    break
+                queue.put_nowait({"event": event, "state": view})
+
+    def announce(self) -> None:
+        """Tell every subscriber the state now, for a change that is no event."""
+        self._tell([None])
+
+    def _hold(self, reason: str) -> None:
+        """The log took no write: the run waits (the doors show why) and tries again."""
+        if self.held is None:
+            self._held_since = self.elapsed()
+        self.held = reason
+        self._writable.clear()
+        self.announce()
+        if self._t0 is not None and (self._recovering is None or self._recovering.done()):
+            self._recovering = asyncio.get_running_loop().create_task(self._recover())
+
+    async def _recover(self) -> None:
+        """While the run is held: a change every RETRY_SECONDS that takes up what waits (a
+        replan, the steps to dispatch), its `recovered` event first; the first one written
+        ends the hold."""
+        while self.held is not None:
+            await asyncio.sleep(RETRY_SECONDS)
+            with contextlib.suppress(LogUnavailable):
+                async with self._changing():
+                    if self.status == "replanning":
+                        await self._replan()
+                    else:
+                        self._advance()
 
     @contextlib.asynccontextmanager
     async def _changing(self) -> AsyncIterator[None]:
-        """The lock around one change: validate, commit, then flush on the way out."""
+        """The lock around one change: validate, commit, then flush on the way out; when
+        the body raises, nothing it committed is applied. While the run is held the change
+        begins with a `recovered` event, so the first write that succeeds records the gap."""
         async with self._lock:
+            self._mark = self._checkpoint()
+            if self.held is not None:
+                self._commit("recovered", reason=self.held, since=round(self._held_since, 4))
             try:
                 yield
-            finally:
                 self._flush()
+            except BaseException:
+                if self._pending or self._starting or self._stopping:
+                    self._restore(self._mark)
+                raise
 
     def _planned_step(self, index: int) -> Step:
         """Step `index` of the current plan, which an event or a worker names (the doors'
@@ -171,10 +317,10 @@ class Executive:
         kind = e["event"]
         if kind == "started":
             self._schedule = rebuild_schedule(self.task, e["schedule"], self.cell, 1)
+            self.changed_at = self.seq
         elif kind == "resumed":
             if self.status == "stopped":
                 self.status, self.reason, self._ended = "running", None, None
-                self.finished.clear()
         elif kind == "dispatched":
             step = self._planned_step(e["index"])
             step.status, step.started = "active", e["t"]
@@ -195,7 +341,7 @@ class Executive:
             step.status, step.ended = "done", e["t"]
             self._interrupted.discard(step.index)
             self.state = self.world.apply(self.state, step.action.move)
-            self.note = None
+            self.note, self.changed_at = None, self.seq
             if self.status == "paused" and not any(
                 s.status == "failed" for s in self.schedule.steps
             ):
@@ -218,12 +364,13 @@ class Executive:
                 self.seen = self.world.encode(e["B"] + e["P"])
         elif kind == "placed":
             self._planned_step(e["index"]).placed = e["placed"]
+            self.changed_at = self.seq  # what the twin shows
         elif kind == "mistake":
             self.mistakes.append(e)
         elif kind == "deviation":
             self.state = self.world.encode(e["B"] + e["P"])
             self.status, self.reason = "replanning", None
-            self.note = e.get("note")
+            self.note, self.changed_at = e.get("note"), self.seq
         elif kind == "replanned":
             self._schedule = rebuild_schedule(
                 task_from(self.task, self.state), e["schedule"], self.cell, e["plan_version"]
@@ -235,8 +382,7 @@ class Executive:
         elif kind == "stopped":
             self.status, self.reason = e["status"], e["reason"]
         if self.status in FINAL:
-            self._ended = e["t"]
-            self.finished.set()
+            self._ended = e["t"]  # `finished` is set once the log has it (`_flush`)
 
     def replay(self, events: list[Event], overrides: dict[str, Any] | None = None) -> None:
         """Rebuild the state from a log's events (--resume) and go on.
@@ -252,9 +398,11 @@ class Executive:
         for event in events:
             self.seq += 1
             self._apply(event)
+        self._mark = self._checkpoint()
         last = events[-1]
         self._offset = last["t"]
         if self.status in ("completed", "failed"):
+            self.finished.set()
             return
         downtime = max(0.0, time.time() - last["wall"])
         self._offset = last["t"] + downtime * self.settings.speed
@@ -278,7 +426,14 @@ class Executive:
                     reason=reason,
                     then="redo" if atomic else "ask",
                 )
-        self._flush()
+        self._first_flush()
+
+    def _first_flush(self) -> None:
+        """The flush of `begin` or `replay`: a log that takes no write then is bad input."""
+        try:
+            self._flush()
+        except LogUnavailable as err:
+            raise InputError(str(err), str(self.log.path)) from None
 
     def begin(self, first: Schedule) -> None:
         """Log the `started` event of a new run."""
@@ -307,7 +462,7 @@ class Executive:
             schedule=first.record(),
             planned=first.makespan,
         )
-        self._flush()
+        self._first_flush()
 
     # ------------------------------------------------------------ the doors' API
     def snapshot(self) -> Snapshot:
@@ -318,14 +473,14 @@ class Executive:
         gb, gp = self.goal.vectors(world)
         steps = [s.as_json() for s in schedule.steps]
         robot = [s for s in schedule.steps if s.agent == "robot" and s.status != "done"]
-        return {
-            "status": self.status,
+        status, reason = self.status, self.reason
+        if self.held is not None and status not in FINAL:
+            status, reason = "paused", f"{self.held} (the run goes on once a write succeeds)"
+        view: Snapshot = {
+            "status": status,
             "seq": self.seq,
-            "reason": self.reason,
+            "reason": reason,
             "note": self.note,
-            "camera": None
-            if self.seen is None
-            else dict(zip("BP", vectors(world, self.seen), strict=True)),
             "plan_version": schedule.version,
             "steps": steps,
             "active": [s["index"] for s in steps if s["status"] in ("active", "failed")],
@@ -349,7 +504,34 @@ class Executive:
             "places": list(world.places),
             "mistakes": len(self.mistakes),
             "mistake": self.mistakes[-1] if self.mistakes else None,
+            "equal_observations": self.equal_observations,
         }
+        if self.camera is not None:
+            view["camera"] = self.camera.view(world, time.monotonic())
+        return view
+
+    # ------------------------------------------------------------ the camera's status
+    def attach_camera(self) -> CameraStatus:
+        """The camera's status (made when an observer starts: `snapshot` shows it from then)."""
+        if self.camera is None:
+            now = time.monotonic()
+            self.camera = CameraStatus(now, now)
+        return self.camera
+
+    def camera_frame(self, state: State | None, reason: str | None) -> None:
+        """An observer's frame: its reading, or None and why not (a status: not logged)."""
+        self.attach_camera().frame(state, reason, time.monotonic())
+        self.camera_tick()
+
+    def camera_ended(self, reason: str) -> None:
+        """The observer gives no more frames."""
+        self.attach_camera().end(reason, time.monotonic())
+        self.camera_tick()
+
+    def camera_tick(self) -> None:
+        """Tell the doors when the camera's status is news (it went stale or came back)."""
+        if self.camera is not None and self.camera.news(time.monotonic()):
+            self.announce()
 
     async def subscribe(self, keepalive: float | None = None) -> AsyncIterator[Announcement | None]:
         """The state now, as {"event": None, "state": snapshot}, then every change as
@@ -387,22 +569,25 @@ class Executive:
             raise NotActive(f"step {index} is {step.status}, not active")
         return step
 
-    async def done(self, index: int, by: str = "operator") -> Snapshot:
-        """The operator finished step `index` (a robot step only when it stopped and needs a
-        person); UnknownStep, NotActive, BadRequest otherwise."""
+    async def done(self, index: object, plan_version: object, by: str = "operator") -> Snapshot:
+        """The operator finished step `index` of plan `plan_version` (a robot step only when
+        it stopped and needs a person); Unnamed, Stale, UnknownStep, NotActive, BadRequest
+        otherwise."""
         async with self._changing():
+            check_plan(plan_version, self.schedule.version, "a Done")
             step = self._step(index)
             if step.agent == "robot" and step.status != "failed":
                 raise NotActive(f"step {index} is the robot's; the robot reports it done")
             if self.settings.confirm == "camera" and by == "operator":
                 self._confirm(step)
-            self._stop_worker(index)
-            self._commit("done", plan_version=self.schedule.version, index=index, by=by)
+            self._stop_worker(step.index)
+            self._commit("done", plan_version=self.schedule.version, index=step.index, by=by)
             self._advance()
             return self.snapshot()
 
-    async def problem(self, index: int, reason: object) -> Snapshot:
-        """The operator cannot do step `index`: to the robot if the cell lets it, else pause."""
+    async def problem(self, index: object, reason: object, plan_version: object) -> Snapshot:
+        """The operator cannot do step `index` of plan `plan_version`: to the robot if the
+        cell lets it, else pause."""
         if not isinstance(reason, str) or not reason.strip() or len(reason) > 500:
             raise BadRequest("reason must be a non-empty text of at most 500 characters")
         try:
@@ -412,15 +597,16 @@ class Executive:
                 "reason holds a lone surrogate (a \\ud800-\\udfff escape): not text"
             ) from None
         async with self._changing():
+            check_plan(plan_version, self.schedule.version, "a problem report")
             step = self._step(index)
             if step.agent != "human" or step.status != "active":
                 raise NotActive(f"step {index} is not an active operator step")
             refusal = self.schedule.assembly.refusal(step.action.step - 1, "robot")
-            self._stop_worker(index)
+            self._stop_worker(step.index)
             self._commit(
                 "problem",
                 plan_version=self.schedule.version,
-                index=index,
+                index=step.index,
                 reason=reason.strip()
                 if refusal is None
                 else f"{reason.strip()} (the robot cannot take it: {refusal})",
@@ -441,6 +627,14 @@ class Executive:
         seen = "; ".join(differences(self.world, self.seen, expected)) or "the cell as before"
         raise NotSeen(f"the camera does not see step {step.index} done: {seen}")
 
+    def _after(self, state: State, step: Step) -> State | None:
+        """The state `step`'s move leaves `state` in; None when the move cannot be made there."""
+        x, y, z = step.action.move
+        entries = self.world.decode(state)
+        if entries[y] != x + 1 or entries[x] or entries[z]:
+            return None
+        return self.world.apply(state, step.action.move)
+
     def _expected(self) -> list[State]:
         """The states the active steps may leave the cell in (each alone, then all)."""
         result, state = [], self.state
@@ -451,17 +645,32 @@ class Executive:
         return result + [state]
 
     async def observe(
-        self, B: object, P: object, by: str = "door", seen_at: float | None = None
+        self,
+        B: object,
+        P: object,
+        seq: object,
+        by: str = "door",
+        seen_at: float | None = None,
     ) -> Snapshot:
-        """What the cell really looks like. Equal to the state: nothing changes. Different:
-        a deviation, then a new plan from it (plan_version + 1), or the run fails when the
-        goal cannot be reached from there. BadRequest, NotPhysical, NotActive otherwise.
+        """What the cell really looks like, seen from the state at `seq`. Equal to the state:
+        nothing changes (counted, not logged). Different: a deviation, then a new plan from
+        it (plan_version + 1), or the run fails when the goal cannot be reached from there;
+        Stale when the state changed since `seq` and the observation contradicts it.
+        Unnamed, BadRequest, NotPhysical, NotActive otherwise.
 
         `by="camera"`: an observer's reading (first seen at cell time `seen_at`); a state an
         active step leads to is that step under way (it waits for its Done), not a deviation."""
         async with self._changing():
+            before = older(seq, self.seq, self.changed_at, "an observation")
             observed = self._observed(B, P)
+            if observed == self.state and not self._interrupted:
+                self.equal_observations += 1
+                if by == "camera":
+                    self.seen = observed
+                return self.snapshot()
             under_way = by == "camera" and observed != self.state and observed in self._expected()
+            if before and observed != self.state and not under_way:
+                raise stale_state(seq, self.changed_at, "this observation contradicts it")
             extra: dict[str, str | float | bool] = {"by": by} if by != "door" else {}
             if seen_at is not None:
                 extra["seen_at"] = round(seen_at, 4)
@@ -480,16 +689,41 @@ class Executive:
                 await self._deviate(observed)
             return self.snapshot()
 
-    async def placed(self, B: object, P: object) -> Snapshot:
-        """The digital twin's operator put a block down and the twin shows B, P: checked as
-        an observation. The state the active operator step leads to: the step is placed
-        (Done finishes it). The state before it: the block is back, not placed. Anything
-        else is a mistake: logged with what moved, then a deviation and a new plan."""
+    async def placed(self, B: object, P: object, plan_version: object, seq: object) -> Snapshot:
+        """The digital twin's operator put a block down and the twin shows B, P, computed from
+        the state at `seq` of plan `plan_version`: checked as an observation. The state the
+        active operator step leads to: the step is placed (Done finishes it). The state before
+        it: the block is back, not placed. Either with the move the robot is making, which
+        the twin may draw done before the robot reports it: the same. Anything else is a
+        mistake: logged with what moved, then a deviation and a new plan. Made from a state
+        since changed (a move done, a placement) and not the one the twin shows now: Stale."""
         async with self._changing():
+            check_plan(plan_version, self.schedule.version, "a placement")
+            before = older(seq, self.seq, self.changed_at, "a placement")
             observed = self._observed(B, P)
-            steps = [s for s in self.schedule.steps if s.agent == "human" and s.status == "active"]
+            active = [s for s in self.schedule.steps if s.status == "active"]
+            steps = [s for s in active if s.agent == "human"]
+            robot = [s for s in active if s.agent == "robot"]
+
+            def with_robot(state: State | None) -> list[State]:
+                """`state`, and with the robot's move made (what the twin may draw)."""
+                if state is None:
+                    return []
+                return [state] + [m for s in robot if (m := self._after(state, s)) is not None]
+
+            shown = self.state
             for step in steps:
-                if observed == self.world.apply(self.state, step.action.move):
+                if step.placed:
+                    shown = self._after(shown, step) or shown
+            if before and observed not in with_robot(shown):
+                raise stale_state(seq, self.changed_at, "this placement is not what the twin shows")
+            bases = with_robot(self.state)
+            for step in steps:
+                # the operator's move made, before or after the robot's (when both can be)
+                made = with_robot(self._after(self.state, step)) + [
+                    m for base in bases[1:] if (m := self._after(base, step)) is not None
+                ]
+                if observed in made:
                     if not step.placed:
                         self._commit(
                             "placed",
@@ -498,7 +732,7 @@ class Executive:
                             placed=True,
                         )
                     return self.snapshot()
-            if observed == self.state:
+            if observed in bases:
                 for step in steps:
                     if step.placed:
                         self._commit(
@@ -613,9 +847,12 @@ class Executive:
             self._workers[step.index] = asyncio.create_task(self._sim_operator(step.index))
 
     def _stop_worker(self, index: int) -> None:
-        worker = self._workers.pop(index, None)
-        if worker is not None and worker is not asyncio.current_task():
-            worker.cancel()
+        """Stop the step's worker once the change is written (not at all when it is not)."""
+        self._stopping.append(index)
+
+    def _worker_done(self, index: int) -> None:
+        if self._workers.get(index) is asyncio.current_task():
+            del self._workers[index]
 
     def nominal(self, step: Step) -> float:
         """The cell file's seconds for this step by its current agent."""
@@ -628,63 +865,88 @@ class Executive:
             outcome = await self.robot.perform(
                 robot_move(self.world, self.state, step, self.nominal(step))
             )
-            async with self._changing():
-                if self.schedule.version != version or step.status != "active":
-                    return
-                if isinstance(outcome, Done):
-                    self._workers.pop(index, None)
-                    self._commit("done", plan_version=version, index=index, by="robot")
-                    self._advance()
-                    return
-                self._commit(
-                    "failed",
-                    plan_version=version,
-                    index=index,
-                    reason=outcome.reason,
-                    retry=outcome.retry,
-                )
-                if not outcome.retry:
-                    self._workers.pop(index, None)
-                    return
+            while True:  # what the robot did is a fact: kept until the log takes it
+                try:
+                    async with self._changing():
+                        if self.schedule.version != version or step.status != "active":
+                            return
+                        if isinstance(outcome, Done):
+                            self._commit("done", plan_version=version, index=index, by="robot")
+                            self._advance()
+                        else:
+                            self._commit(
+                                "failed",
+                                plan_version=version,
+                                index=index,
+                                reason=outcome.reason,
+                                retry=outcome.retry,
+                            )
+                    break
+                except LogUnavailable:
+                    await self._writable.wait()
+            if isinstance(outcome, Done) or not outcome.retry:
+                self._worker_done(index)
+                return
 
     async def _sim_operator(self, index: int) -> None:
         version, step = self.schedule.version, self._planned_step(index)
         await asyncio.sleep(self.nominal(step) / self.settings.speed)
-        async with self._changing():
-            # a deviation or a problem press may have replaced the step while it slept
-            if (
-                self.schedule.version != version
-                or step.status != "active"
-                or self.status in FINAL
-                or self.status == "replanning"
-            ):
-                return
-            self._workers.pop(index, None)
-            self._commit("done", plan_version=version, index=index, by="sim")
-            self._advance()
+        while True:  # the simulated press is kept until the log takes it
+            try:
+                async with self._changing():
+                    # a deviation or a problem press may have replaced the step while it slept
+                    if (
+                        self.schedule.version != version
+                        or step.status != "active"
+                        or self.status in FINAL
+                        or self.status == "replanning"
+                    ):
+                        return
+                    self._commit("done", plan_version=version, index=index, by="sim")
+                    self._advance()
+                break
+            except LogUnavailable:
+                await self._writable.wait()
+        self._worker_done(index)
 
     async def run(self) -> str:
         """Drive the run until it ends (completed, failed or stopped); the final status."""
         await self.robot.start()
         self._t0 = time.monotonic()
-        async with self._changing():
-            if self.status == "replanning":  # the previous run stopped while it replanned
-                await self._replan()
-            if self.status not in FINAL:
-                for step in self.schedule.steps:  # steps active when a previous run stopped
-                    if step.status == "active" and step.index not in self._workers:
-                        self._start_worker(step)
-                self._advance()
+        while True:  # kept until the log takes it
+            try:
+                async with self._changing():
+                    if self.status == "replanning":  # the previous run stopped while it replanned
+                        await self._replan()
+                    if self.status not in FINAL:
+                        for step in self.schedule.steps:  # steps active when a previous run stopped
+                            if step.status == "active" and step.index not in self._workers:
+                                self._start_worker(step)
+                        self._advance()
+                break
+            except LogUnavailable:
+                await self._writable.wait()
         await self.finished.wait()
         return self.status
 
     async def close(self, reason: str = "stopped") -> None:
-        """Stop the workers and the robot, log `stopped` unless the run ended, close the log."""
-        async with self._changing():
-            for index in list(self._workers):
-                self._stop_worker(index)
-            if self.status not in FINAL:
-                self._commit("stopped", status="stopped", reason=reason)
+        """Stop the workers and the robot, log `stopped` unless the run ended, close the log.
+        A log that takes no write then ends the run as a crash would (--resume knows how to
+        go on from it)."""
+        if self._recovering is not None:
+            self._recovering.cancel()
+        try:
+            async with self._changing():
+                if self.status not in FINAL:
+                    self._commit("stopped", status="stopped", reason=reason)
+        except LogUnavailable:
+            self.status, self.reason = "stopped", reason  # not logged: the log took no write
+            self._ended = self.elapsed()
+            self.finished.set()
+        for worker in self._workers.values():
+            if worker is not asyncio.current_task():
+                worker.cancel()
+        self._workers.clear()
         await self.robot.stop()
         self.log.close()
         for queue in self._subscribers:

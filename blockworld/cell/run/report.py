@@ -52,6 +52,7 @@ class RunReport:
     mistakes: list[dict[str, Any]] = field(
         default_factory=list
     )  # the digital twin's wrong placements
+    held: list[dict[str, Any]] = field(default_factory=list)  # `recovered`: the log took no write
 
 
 def analyse(events: list[dict[str, Any]], warnings: Sequence[str] = ()) -> RunReport:
@@ -59,7 +60,7 @@ def analyse(events: list[dict[str, Any]], warnings: Sequence[str] = ()) -> RunRe
     steps: dict[
         tuple[int | None, int | None], MeasuredStep
     ] = {}  # (plan version, step index) as logged
-    deviations, replans, mistakes, status, measured = [], [], [], "running", None
+    deviations, replans, mistakes, held, status, measured = [], [], [], [], "running", None
     planned, downtime, interrupted = started["schedule"]["makespan"], 0.0, 0
 
     def add_schedule(version: int, schedule: dict[str, Any]) -> None:
@@ -102,6 +103,8 @@ def analyse(events: list[dict[str, Any]], warnings: Sequence[str] = ()) -> RunRe
             status, measured = e["status"], e["t"]
         elif kind == "resumed":
             status, downtime = "running", downtime + e.get("downtime", 0.0)
+        elif kind == "recovered":
+            held.append(e)
     return RunReport(
         started["name"],
         started["policy"],
@@ -115,6 +118,7 @@ def analyse(events: list[dict[str, Any]], warnings: Sequence[str] = ()) -> RunRe
         downtime,
         interrupted,
         mistakes,
+        held,
     )
 
 
@@ -157,6 +161,10 @@ def report_lines(report: RunReport) -> list[str]:
         lines.append(
             f"replanned at {r['t']:.1f} s: plan version {r['plan_version']}, "
             f"{len(r['schedule']['steps'])} moves, planned {r['planned']:.1f} s more"
+        )
+    for h in report.held:
+        lines.append(
+            f"held from {h['since']:.1f} s to {h['t']:.1f} s: the log took no write ({h['reason']})"
         )
     return lines
 

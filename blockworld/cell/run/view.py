@@ -3,8 +3,9 @@
 
 from __future__ import annotations
 
-from typing import TypedDict
+from typing import NotRequired, TypedDict
 
+from .camera import CameraView
 from .log import Event
 from .schedule import StepView
 
@@ -29,7 +30,7 @@ class Snapshot(TypedDict):
     seq: int
     reason: str | None
     note: str | None
-    camera: dict[str, list[int]] | None  # the camera's last reading, as B and P
+    camera: NotRequired[CameraView]  # with a camera only: its status and last reading
     plan_version: int
     steps: list[StepView]
     active: list[int]
@@ -46,3 +47,4 @@ class Snapshot(TypedDict):
     places: list[str]
     mistakes: int
     mistake: Event | None
+    equal_observations: int  # observations equal to the state: nothing changed, not logged

@@ -5,8 +5,9 @@
   const token = new URLSearchParams(location.search).get("token") || "";
   const $ = (id) => document.getElementById(id);
   const SVG = "http://www.w3.org/2000/svg";
-  let state = null;
+  let state = null, receivedAt = 0;
   let pressed = null;        // {index, version, t}: a Done press waiting to be shown done
+  const CAMERA_QUIET = 2;    // s without a reading before the screen says so (as the executive)
   window.bwplanLatencies = []; // ms from a Done press to the next instruction on screen
 
   function api(path, body) {
@@ -28,6 +29,7 @@
   function render(s) {
     if (state && s.seq < state.seq) return; // an older answer overtaken by a newer event
     state = s;
+    receivedAt = performance.now();
     const done = s.steps.filter((x) => x.status === "done").length;
     $("problem").textContent = "bwplan · " + s.problem + (s.plan_version > 1 ? " · plan " + s.plan_version : "");
     $("progress").textContent = "step " + Math.min(done + 1, s.steps.length) + " of " + s.steps.length;
@@ -76,6 +78,7 @@
     $("done").disabled = !canPress;
     $("done").dataset.step = canPress ? step.index : "";
     $("problem-button").disabled = !canPress || s.status === "paused";
+    showCamera();
     $("robot-now").textContent = s.robot.now || "idle";
     $("robot-next").textContent = s.robot.next || "–";
     drawTable(s, step && active ? step : null);
@@ -86,6 +89,17 @@
         pressed = null;
       }
     }
+  }
+
+  // the camera's status: said once it has given no reading for more than CAMERA_QUIET s (the
+  // executive tells the screens when that starts and ends; the seconds are counted here)
+  function showCamera() {
+    const c = state && state.camera, line = $("camera");
+    const quiet = c && c.seconds_since > CAMERA_QUIET && !["completed", "failed", "stopped"].includes(state.status);
+    line.hidden = !quiet;
+    if (!quiet) { line.textContent = ""; return; }
+    const seconds = c.seconds_since + (performance.now() - receivedAt) / 1000;
+    line.textContent = "Camera: no reading for " + Math.floor(seconds) + " s: " + (c.reason || "no reason given");
   }
 
   const probe = document.createElement("span");
@@ -152,15 +166,21 @@
     }
   }
 
+  // A refused request (409 stale or not now, 503 the log held, ...): the state now, which
+  // shows the current instruction, and why the request was refused.
+  function refused(r) {
+    return refresh().then(() => { $("note").textContent = r.data.error || "refused"; $("note").className = "alert"; });
+  }
+
   function press() {
     const button = $("done");
     if (button.disabled || !state) return;
     const index = Number(button.dataset.step);
     pressed = { index, version: state.plan_version, t: performance.now() };
     button.disabled = true;
-    api("/api/steps/" + index + "/done", {}).then((r) => {
-      if (r.ok) { render(r.data); return; }
-      refresh().then(() => { $("note").textContent = r.data.error; $("note").className = "alert"; });
+    // the plan it was pressed on: after a replan, the same step number is another move
+    api("/api/steps/" + index + "/done", { plan_version: state.plan_version }).then((r) => {
+      if (r.ok) render(r.data); else refused(r);
     });
   }
 
@@ -178,23 +198,25 @@
     const index = Number($("done").dataset.step);
     const reason = $("reason").value.trim();
     if (!index || !reason) return;
-    api("/api/steps/" + index + "/problem", { reason }).then((r) => {
+    api("/api/steps/" + index + "/problem", { reason, plan_version: state.plan_version }).then((r) => {
       $("problem-form").hidden = true;
       $("reason").value = "";
-      if (r.ok) render(r.data); else refresh();
+      if (r.ok) render(r.data); else refused(r);
     });
   });
 
   const events = new EventSource("/api/events?token=" + encodeURIComponent(token));
   const onMessage = (e) => render(JSON.parse(e.data));
   ["state", "started", "resumed", "dispatched", "done", "failed", "interrupted", "problem", "observed",
-   "deviation", "replanned", "completed", "stopped"].forEach((kind) => events.addEventListener(kind, onMessage));
+   "placed", "mistake", "deviation", "replanned", "completed", "stopped", "recovered"]
+    .forEach((kind) => events.addEventListener(kind, onMessage));
   events.onerror = () => { if (state) $("status").textContent = "reconnecting"; };
   setInterval(() => {   // the clock between events (the state itself comes by SSE)
     if (state && ["running", "paused"].includes(state.status)) {
       const shown = Number($("elapsed").textContent) + 0.25 * state.speed;
       $("elapsed").textContent = shown.toFixed(1);
     }
+    showCamera();
   }, 250);
   refresh();
 })();

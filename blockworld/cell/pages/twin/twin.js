@@ -13,6 +13,7 @@ const $ = (id) => document.getElementById(id);
 const TABLE_HEIGHT = 0.75;   // m, the table top above the floor (VR: at the operator's hands)
 const STAND_OFF = 0.85;      // m, from the robot's base to where the operator stands
 const FINAL = ["completed", "failed", "stopped"];
+const CAMERA_QUIET = 2;      // s without a camera reading before the panel says so
 
 let emulator = null;
 if (params.get("xr") === "emulate") {
@@ -339,6 +340,8 @@ function panelLines(s) {
                  s.plan_version, colour: "#ffb4a8" });
   }
   if (s.status === "paused" && s.reason) lines.push({ font: small, gap: 44, text: "paused: " + s.reason, colour: "#ffb4a8" });
+  const quiet = cameraQuiet(s);
+  if (quiet) lines.push({ font: small, gap: 44, text: quiet, colour: "#ffd08a" });
   const robotText = s.robot.now ? "Robot now: " + s.robot.now : s.robot.next ? "Robot next: " + s.robot.next : "Robot: idle";
   lines.push({ font: "400 30px system-ui, sans-serif", gap: 40, text: robotText, colour: "#9fb6c9" });
   return lines;
@@ -359,6 +362,15 @@ function render(s) {
   drawPanel(panelLines(s));
 }
 
+// the camera's status, once it has given no reading for more than CAMERA_QUIET s (the
+// executive says when that starts and ends; the seconds are counted here in between)
+function cameraQuiet(s) {
+  const c = s.camera;
+  if (!c || c.seconds_since <= CAMERA_QUIET || FINAL.includes(s.status)) return "";
+  const seconds = c.seconds_since + (performance.now() - receivedAt) / 1000;
+  return "Camera: no reading for " + Math.floor(seconds) + " s: " + (c.reason || "no reason given");
+}
+
 function hint(text) { hintText = text; $("hint").textContent = text; }
 
 function refresh() { return api("/api/state").then((r) => { if (r.ok) render(r.data); }); }
@@ -366,7 +378,16 @@ function refresh() { return api("/api/state").then((r) => { if (r.ok) render(r.d
 // ------------------------------------------------------------------ what the scene shows
 function view() {
   if (pending) return pending;
-  return shown(state);
+  const v = shown(state);
+  // the robot's block drawn where it goes once released, before the robot reports it done:
+  // a placement made on this view names that move too (the executive knows it is no mistake)
+  const r = robotNow;
+  if (r && r.released && r.plan && r.step && r.step.status === "active") {
+    const b = r.plan.block, target = targetOf(state, r.step.to);
+    const free = target.place !== undefined ? !v.P[target.place] : !v.B[target.block - 1];
+    if (!v.B[b - 1] && free) return moved(v.B, v.P, b, target);
+  }
+  return v;
 }
 
 function robotStep(s) {
@@ -513,7 +534,9 @@ function end(ray) {
   const onto = tower.length ? { block: tower[tower.length - 1] } : { place: target };
   pending = moved(v.B, v.P, block, onto);
   const sent = performance.now();
-  api("/api/placed", pending).then((r) => {
+  // named: the plan and the state (seq) the placement was made on; a stale one is refused
+  // (409) and the page shows the state now, the current instruction with it
+  api("/api/placed", { ...pending, plan_version: state.plan_version, seq: state.seq }).then((r) => {
     pending = null;
     if (r.ok) { render(r.data); latencies.push({ kind: "placed", ms: null, sent, seq: r.data.seq }); }
     else { hint(r.data.error || "refused"); refresh(); }
@@ -530,9 +553,9 @@ function press() {
   if (!step || step.status !== "active") { hint("Nothing for you now: the robot works"); return; }
   if (!step.placed) { hint("Put " + label(state, step.block) + " on " + label(state, step.to) + " first"); return; }
   const sent = performance.now();
-  api("/api/steps/" + step.index + "/done", {}).then((r) => {
+  api("/api/steps/" + step.index + "/done", { plan_version: state.plan_version }).then((r) => {
     if (r.ok) { render(r.data); latencies.push({ kind: "done", ms: null, sent, seq: r.data.seq }); }
-    else refresh();
+    else { hint(r.data.error || "refused"); refresh(); }
   });
 }
 
@@ -696,7 +719,8 @@ window.bwtwin = {
 // ------------------------------------------------------------------ the live link
 const events = new EventSource("/api/events?token=" + encodeURIComponent(token));
 const onMessage = (e) => render(JSON.parse(e.data));
-["state", "started", "resumed", "dispatched", "done", "failed", "problem", "observed", "placed", "mistake",
- "deviation", "replanned", "completed", "stopped"].forEach((kind) => events.addEventListener(kind, onMessage));
+["state", "started", "resumed", "dispatched", "done", "failed", "interrupted", "problem", "observed", "placed",
+ "mistake", "deviation", "replanned", "completed", "stopped", "recovered"]
+  .forEach((kind) => events.addEventListener(kind, onMessage));
 events.onerror = () => { if (state) $("status").textContent = "reconnecting"; };
 refresh();

@@ -91,3 +91,39 @@ def test_observe_refuses_an_image_whose_header_is_out_of_bounds(tmp_path):
         f"bwplan: error: {tmp_path / 'huge.png'}: 30000 x 30000 pixels: more than 40 "
         "megapixels (not decoded)"
     ]
+
+
+def video(path, side: int, frames: int = 3):
+    """A Motion-JPEG video of `frames` grey frames, side x side pixels."""
+    cv2 = pytest.importorskip("cv2")
+    import numpy as np
+
+    writer = cv2.VideoWriter(str(path), cv2.VideoWriter_fourcc(*"MJPG"), 10, (side, side))
+    if not writer.isOpened():
+        pytest.skip("this OpenCV writes no Motion-JPEG video")
+    for _ in range(frames):
+        writer.write(np.full((side, side, 3), 128, np.uint8))
+    writer.release()
+
+
+def test_a_stream_declaring_a_size_out_of_bounds_is_not_read(tmp_path):
+    from blockworld.observe.sources import Capture
+
+    video(tmp_path / "small.avi", 16)
+    capture = Capture(str(tmp_path / "small.avi"))
+    try:
+        for _ in range(5):  # never read, so it never ends: no reading, each with the reason
+            frame = capture.next()
+            assert frame is not None and frame.image is None
+            assert (
+                frame.reason == "the stream's frames are 16 x 16 pixels: less than 32 pixels a side"
+            )
+    finally:
+        capture.close()
+    video(tmp_path / "fine.avi", 64)
+    capture = Capture(str(tmp_path / "fine.avi"))
+    try:
+        shapes = [frame.image.shape for frame in iter(capture.next, None)]
+    finally:
+        capture.close()
+    assert shapes == [(64, 64, 3)] * 3

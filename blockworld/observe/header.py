@@ -6,9 +6,9 @@ A file's header says how large the image is; a decoder believes it and allocates
 pixels breaks the reader's resizing. So a frame file's size is read from its header first (a
 few bytes: PNG's IHDR, JPEG's SOF marker, BMP's and WebP's headers, TIFF's first IFD), and a
 file whose header is not one of these, or declares a size out of bounds, is never decoded.
-A stream's frames come decoded (OpenCV's VideoCapture); their size is checked before they are
-read. 40 megapixels is a 7,700 x 5,200 photo, ten times a 4K frame; 32 pixels is less than a
-marker needs.
+A stream's frames come decoded (OpenCV's VideoCapture): the size its header declares is
+checked before a frame is read, and each decoded frame's size again. 40 megapixels is a
+7,700 x 5,200 photo, ten times a 4K frame; 32 pixels is less than a marker needs.
 """
 
 from __future__ import annotations

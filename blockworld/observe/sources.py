@@ -16,6 +16,7 @@ from ..errors import UsageError
 from .header import file_problem, size_problem
 from .opencv import load
 
+REFUSED_PAUSE = 0.1  # seconds between refused frames of a stream (no busy loop)
 IMAGES = (".png", ".jpg", ".jpeg", ".bmp", ".tif", ".tiff", ".webp")
 
 
@@ -73,6 +74,10 @@ class Capture:
         self.index = 0
 
     def next(self) -> Frame | None:
+        declared = self._declared()
+        if declared is not None:  # not read at all: the decoder would believe the size
+            time.sleep(REFUSED_PAUSE)
+            return Frame(self.index, None, time.monotonic(), reason=declared)
         ok, image = self.capture.read()
         if not ok:
             return None
@@ -86,6 +91,17 @@ class Capture:
             frame = Frame(self.index, image, time.monotonic())
         self.index += 1
         return frame
+
+    def _declared(self) -> str | None:
+        """Why the stream's frames are not read, from the size its header declares (0 when
+        it declares none: then the decoded frame is checked)."""
+        cv2 = load()
+        width = int(self.capture.get(cv2.CAP_PROP_FRAME_WIDTH))
+        height = int(self.capture.get(cv2.CAP_PROP_FRAME_HEIGHT))
+        if width <= 0 or height <= 0:
+            return None
+        problem = size_problem(width, height)
+        return None if problem is None else f"the stream's frames are {problem}"
 
     def close(self) -> None:
         self.capture.release()

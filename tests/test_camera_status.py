@@ -6,11 +6,12 @@ shown, and the run goes on; frames out of bounds do not end a run."""
 import asyncio
 
 import pytest
-from browser_helpers import WEBGL, chromium, needs_chromium
-from door_fuzzing import StillRobot, make_executive
+from browser_helpers import needs_chromium
 from test_cell_stale import INITIAL, STEP_1, ScriptedFeed, listening, started, stop, watched
 from test_frame_sizes import png
 
+from aids.browser import WEBGL, chromium
+from aids.doors import StillRobot, make_executive
 from blockworld.cell.run.camera import STALE_SECONDS, CameraStatus
 
 
@@ -100,7 +101,8 @@ def test_a_run_watching_frames_out_of_bounds_goes_on(tmp_path):
     cell as it is: the run is not ended by them (it used to exit 1 on the first)."""
     pytest.importorskip("cv2")
     from camera_helpers import CELL, PROBLEM, experiment, write_frames
-    from cell_helpers import Cell
+
+    from aids.cell import Cell
 
     task, _, painter = experiment()
     frames = tmp_path / "frames"
@@ -134,10 +136,11 @@ def test_the_screen_and_the_twin_say_the_camera_gives_no_reading_and_why(tmp_pat
     cv2 = pytest.importorskip("cv2")
     import numpy as np
     from camera_helpers import CELL, PROBLEM
-    from cell_helpers import Cell
     from selenium.webdriver.common.by import By
     from selenium.webdriver.support.ui import WebDriverWait
     from test_cell_twin import open_twin
+
+    from aids.cell import Cell
 
     frames = tmp_path / "frames"
     frames.mkdir()

@@ -4,8 +4,8 @@ import asyncio
 import json
 
 import pytest
-from cell_helpers import EXPERIMENT
 
+from aids.cell import EXPERIMENT
 from blockworld.cell.robots.base import RobotOptions
 from blockworld.cell.run.errors import BadRequest, NotActive, NotPhysical, UnknownStep
 from blockworld.cell.run.executive import Executive, Settings, sha256_of

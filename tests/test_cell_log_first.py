@@ -8,11 +8,11 @@ import resource
 import threading
 
 import pytest
-from cell_helpers import EXPERIMENT, Cell, events
-from door_fuzzing import StillRobot, stable
 from test_cell_log_writes import FullDisk
 from test_cell_stale import INITIAL, STEP_1, listening, twin_executive
 
+from aids.cell import EXPERIMENT, Cell, events
+from aids.doors import StillRobot, stable
 from blockworld.cell.robots.base import RobotOptions
 from blockworld.cell.run import log as log_module
 from blockworld.cell.run.errors import LogUnavailable

@@ -8,8 +8,8 @@ import os
 import threading
 
 import pytest
-from cell_helpers import EXPERIMENT, Cell, events, run_bwplan
 
+from aids.cell import EXPERIMENT, Cell, events, run_bwplan
 from blockworld.cell.run import log as log_module
 from blockworld.cell.run.errors import LogUnavailable
 from blockworld.cell.run.log import EventLog, read_events

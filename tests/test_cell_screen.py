@@ -7,15 +7,17 @@ the steps come in the paper's order (Table II: the operator has steps 1 and 3)."
 import statistics
 
 import pytest
-from browser_helpers import chromium, needs_chromium
-from cell_helpers import EXPERIMENT, Cell, events
+from browser_helpers import needs_chromium
+
+from aids.browser import chromium
+from aids.cell import EXPERIMENT, Cell, events
 
 webdriver = pytest.importorskip("selenium.webdriver")
 from selenium.webdriver.common.by import By  # noqa: E402
 from selenium.webdriver.common.keys import Keys  # noqa: E402
 from selenium.webdriver.support.ui import WebDriverWait  # noqa: E402
 
-pytestmark = needs_chromium("the operator screen's test")
+pytestmark = [pytest.mark.slow, needs_chromium("the operator screen's test")]
 
 
 @pytest.fixture

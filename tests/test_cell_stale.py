@@ -8,8 +8,8 @@ import threading
 import time
 
 import pytest
-from door_fuzzing import EXPERIMENT, TOKEN, StillRobot, asgi, make_executive, stable
 
+from aids.doors import EXPERIMENT, TOKEN, StillRobot, asgi, make_executive, stable
 from blockworld.cell.doors.http import make_app
 from blockworld.cell.doors.watch import door as watch_door
 from blockworld.cell.run.errors import BadRequest, Stale, Unnamed

@@ -6,8 +6,8 @@ import struct
 import zlib
 
 import pytest
-from cell_helpers import run_bwplan
 
+from aids.cell import run_bwplan
 from blockworld.observe.header import MAX_PIXELS, file_problem, image_size, size_problem
 
 

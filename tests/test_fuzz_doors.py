@@ -3,7 +3,9 @@ scripts/fuzz_doors.py for a longer run): no 5xx, no exception, one-line errors, 
 state and the log's bytes unchanged on every refusal; stale requests (an older plan, a state
 since changed) refused, requests naming nothing 428."""
 
-from door_fuzzing import fuzz_http, fuzz_opcua
+import pytest
+
+from aids.doors import fuzz_http, fuzz_opcua
 
 HTTP_CASES, OPCUA_CASES = 300, 150
 
@@ -15,6 +17,7 @@ def test_fuzz_the_http_api(tmp_path):
     assert all(status < 500 for status in statuses)
 
 
+@pytest.mark.slow
 def test_fuzz_opcua_writes(tmp_path):
     codes = fuzz_opcua(tmp_path, OPCUA_CASES)
     assert sum(codes.values()) == OPCUA_CASES

@@ -4,8 +4,10 @@ to plan 2 (a deviation the page has not heard of: its event stream is held silen
 link would be), are refused 409 and the page then shows plan 2's instruction and why."""
 
 import pytest
-from browser_helpers import UNTHROTTLED, WEBGL, chromium, needs_chromium
-from cell_helpers import EXPERIMENT, Cell, events
+from browser_helpers import needs_chromium
+
+from aids.browser import UNTHROTTLED, WEBGL, chromium
+from aids.cell import EXPERIMENT, Cell, events
 
 pytest.importorskip("selenium.webdriver")
 from selenium.webdriver.common.by import By  # noqa: E402

@@ -22,7 +22,16 @@ function, so importing one never hides a function.
 
 TYPE_CHECKING = False  # typing.TYPE_CHECKING without importing typing (type checkers read it)
 if TYPE_CHECKING:
-    from .api import assign, compare, list_heuristics, list_planners, load, solve, validate
+    from .api import (
+        assign,
+        compare,
+        list_heuristics,
+        list_planners,
+        load,
+        plan_for_makespan,
+        solve,
+        validate,
+    )
     from .errors import (
         BwplanError,
         InputError,
@@ -40,6 +49,7 @@ if TYPE_CHECKING:
         Comparison,
         ComparisonRow,
         HeuristicInfo,
+        MakespanPlan,
         PlannerInfo,
         Result,
         Status,
@@ -51,7 +61,16 @@ if TYPE_CHECKING:
 # public name -> the module that defines it (imported on first use)
 _HOMES = {
     **dict.fromkeys(
-        ("load", "solve", "validate", "compare", "assign", "list_planners", "list_heuristics"),
+        (
+            "load",
+            "solve",
+            "validate",
+            "compare",
+            "assign",
+            "plan_for_makespan",
+            "list_planners",
+            "list_heuristics",
+        ),
         "api",
     ),
     **dict.fromkeys(
@@ -62,6 +81,7 @@ _HOMES = {
             "ComparisonRow",
             "Assignment",
             "AssignedStep",
+            "MakespanPlan",
             "PlannerInfo",
             "HeuristicInfo",
         ),
@@ -93,6 +113,7 @@ __all__ = [
     "validate",
     "compare",
     "assign",
+    "plan_for_makespan",
     "list_planners",
     "list_heuristics",
     "Task",
@@ -105,6 +126,7 @@ __all__ = [
     "ComparisonRow",
     "Assignment",
     "AssignedStep",
+    "MakespanPlan",
     "PlannerInfo",
     "HeuristicInfo",
     "BwplanError",

@@ -74,8 +74,8 @@ Assigners (`bwplan.assigners`):
   `block`, `source`, `target`, `notation`.
 - `Allocation`: what an assigner returns: `policy`, `human` (by plan step: True for the
   operator), `starts` (milliseconds by plan step, or None: one after another in plan order),
-  `status`.
-- `check_constraints(assembly, policy, human)`: raise the `UsageError` that says which cell
+  `status`, `agents` (the agent by plan step; `Allocation.of` builds one from them).
+- `check_constraints(assembly, policy, allocation)`: raise the `UsageError` that says which cell
   constraint a sequential assignment breaks.
 - `CellFile`: the cell file an assembly or an observer reads: `source`, `agents` (`human` and
   `robot`: durations and what each cannot handle or reach), `one_agent_per_tower`,

@@ -25,8 +25,9 @@ class Balanced:
             agent = min(assembly.allowed(index), key=lambda a: (busy[a], durations[a], a))
             busy[agent] += durations[agent]
             human.append(agent == "human")
-        check_constraints(assembly, self.name, tuple(human))
-        return Allocation(self.name, tuple(human), None)
+        allocation = Allocation(self.name, tuple(human), None)
+        check_constraints(assembly, self.name, allocation)
+        return allocation
 
 
 BALANCED: Assigner = Balanced()

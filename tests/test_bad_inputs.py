@@ -15,6 +15,7 @@ from pathlib import Path
 import pytest
 from conftest import run_here
 
+from blockworld.cell.run.log import NOT_A_FILE
 from blockworld.pddl.bounds import MAX_NESTING
 
 CORPUS = Path(__file__).resolve().parent / "bad_inputs"
@@ -169,14 +170,14 @@ ENDLESS = "/dev/zero"  # an endless file: each reader must stop at its cap, not 
     "args, error",
     [
         (["assign", "valid-towers.pddl", "--cell", ENDLESS], "cell file is larger than 1 MB"),
-        (["report", ENDLESS], "event log is larger than 64 MB"),
+        (["report", ENDLESS], NOT_A_FILE),  # a device: refused before a byte is read
         (
             ["execute", "valid-towers.pddl", "--exit-when-done", "--cell", ENDLESS],
             "cell file is larger than 1 MB",
         ),
         (
             ["execute", "valid-towers.pddl", "--exit-when-done", "--log", ENDLESS, "--resume"],
-            "event log is larger than 64 MB",
+            NOT_A_FILE,
         ),
         (
             ["execute", "valid-towers.pddl", "--exit-when-done", "--token-file", ENDLESS],
@@ -187,6 +188,6 @@ ENDLESS = "/dev/zero"  # an endless file: each reader must stop at its cap, not 
 )
 def test_an_endless_cell_file_log_or_token_file_is_refused_by_its_size(args, error, tmp_path):
     out = run_bad(args, CORPUS, tmp_path)
-    assert_clean_input_error(
-        out, f"{ENDLESS}: {error}, the most bwplan reads (is it the right file?)", tmp_path
-    )
+    if error != NOT_A_FILE:
+        error += ", the most bwplan reads (is it the right file?)"
+    assert_clean_input_error(out, f"{ENDLESS}: {error}", tmp_path)

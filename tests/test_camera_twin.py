@@ -160,11 +160,14 @@ def test_the_twin_seen_by_a_camera_reads_as_the_executives_state(tmp_path):
                 continue
             now = world.encode(state["B"] + state["P"])
             after = list(world.decode(moved(world, now, step["block"], step["to"])))
+            named = {"plan_version": state["plan_version"], "seq": state["seq"]}
             status, body = cell.request(
-                "POST", "/api/placed", {"B": after[: world.n], "P": after[world.n :]}
+                "POST", "/api/placed", {"B": after[: world.n], "P": after[world.n :], **named}
             )
             assert status == 200, body
-            status, body = cell.request("POST", f"/api/steps/{step['index']}/done", {})
+            status, body = cell.request(
+                "POST", f"/api/steps/{step['index']}/done", {"plan_version": body["plan_version"]}
+            )
             assert status == 200, body
             cell.wait_state(lambda s, i=step["index"]: s["steps"][i - 1]["status"] == "done")
             shoot()

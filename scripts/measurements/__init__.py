@@ -137,7 +137,7 @@ MEASUREMENTS = (
     Measurement("http-latency", "doors:http_latency", "docs/security.md#latency", 100,
                 "keep-alive GET /api/state on loopback, TCP_NODELAY against Nagle", ("cell",)),
     Measurement("opcua-latency", "doors:opcua_latency", "docs/opcua.md#latency", 40,
-                "an Ack/Done write to the next Step/* change, against a Read round trip",
+                "a Done call to the next Step/* change, against a Read round trip",
                 ("cell",)),
     Measurement("camera", "camera:camera", "docs/camera.md#figures", 150,
                 "reading 1,300 generated 1280 x 720 frames: time and accuracy", ("camera",)),

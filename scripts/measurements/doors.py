@@ -102,9 +102,10 @@ def opcua_latency(
 ) -> Result:
     """`bwplan execute problems/PROBLEM --policy human --opcua 127.0.0.1:0` (a real process,
     as a twin meets it) and an asyncua client subscribed to every Step/* variable
-    (`publishing` ms interval): for each operator step, from the start of an Ack/Done write
-    to the first Step/* notification; the write itself (answered Good once the event is
-    fsynced); a plain Read round trip of the same client in the same runs (the reference)."""
+    (`publishing` ms interval): for each operator step, from the start of a Done(Step,
+    PlanVersion) call to the first Step/* notification; the call itself (answered Good once
+    the event is fsynced); a plain Read round trip of the same client in the same runs (the
+    reference)."""
     logging.getLogger("asyncua").setLevel(logging.ERROR)  # revised session/subscription values
     latencies: list[float] = []
     reads: list[float] = []
@@ -130,10 +131,10 @@ def opcua_latency(
     return Result(
         {
             "Read round trip": median((1000 * v for v in reads), "ms"),
-            "Ack/Done to next Step/* change": median(ms, "ms", reference="Read round trip"),
-            "Ack/Done to next Step/* change p25": quantile(ms, 0.25, "ms"),
-            "Ack/Done to next Step/* change p75": quantile(ms, 0.75, "ms"),
-            "Ack/Done write": median((1000 * v for v in writes), "ms"),
+            "Done call to next Step/* change": median(ms, "ms", reference="Read round trip"),
+            "Done call to next Step/* change p25": quantile(ms, 0.25, "ms"),
+            "Done call to next Step/* change p75": quantile(ms, 0.75, "ms"),
+            "Done call": median((1000 * v for v in writes), "ms"),
             "variables served": Figure(variables, 1, "", "total"),
         }
     )
@@ -172,7 +173,7 @@ async def _one_run(
         subscription = await client.create_subscription(publishing, handler)
         await subscription.subscribe_data_change(nodes)
         variables = await _count_variables(client, ns)
-        status, done = node("Status"), node("Ack/Done")
+        status, cell, done = node("Status"), client.get_node(ua.NodeId("Cell", ns)), "Cell/Done"
         finished = set()
         while True:
             handler.arrived.clear()  # before reading: a change from now on wakes us
@@ -186,11 +187,16 @@ async def _one_run(
             await status.read_value()
             reads.append(time.monotonic() - began)
             mark = len(handler.seen)
+            version = await node("PlanVersion").read_value()  # the Done names its plan
             pressed = time.monotonic()
-            await done.write_value(ua.DataValue(ua.Variant(index, ua.VariantType.Int32)))
+            await cell.call_method(
+                ua.NodeId(done, ns),
+                ua.Variant(index, ua.VariantType.Int32),
+                ua.Variant(version, ua.VariantType.Int32),
+            )
             writes.append(time.monotonic() - pressed)
             finished.add(index)
-            while len(handler.seen) <= mark:  # the first notification after the write
+            while len(handler.seen) <= mark:  # the first notification after the call
                 handler.arrived.clear()
                 await asyncio.wait_for(handler.arrived.wait(), 20)
             latencies.append(handler.seen[mark][0] - pressed)
@@ -204,9 +210,10 @@ async def _count_variables(client: Any, ns: int) -> int:
     async def walk(node: Any) -> int:
         total = 0
         for child in await node.get_children():
-            if await child.read_node_class() == ua.NodeClass.Variable:
+            kind = await child.read_node_class()
+            if kind == ua.NodeClass.Variable:
                 total += 1
-            else:
+            elif kind != ua.NodeClass.Method:  # a method's arguments are no cell variable
                 total += await walk(child)
         return total
 

@@ -2,7 +2,8 @@
 executive in process), with small limits: a half-sent request is closed, a request read
 whole is answered however long it streams, idle connections beyond the cap make room for
 the operator's, a stream beyond the cap is 503, and a client that leaves mid-request is one
-short line. scripts/http_clients.py measures the same at full size (1,000 connections)."""
+short line. The measurement `http-clients` (scripts/measure.py) takes the same at full size (1,000
+connections)."""
 
 import asyncio
 import contextlib
@@ -10,8 +11,8 @@ import json
 import logging
 
 import pytest
-from door_fuzzing import TOKEN, StillRobot, make_executive
 
+from aids.doors import TOKEN, StillRobot, make_executive
 from blockworld.cell.doors import clients
 from blockworld.cell.doors.clients import ClientLimits, connection_cap
 from blockworld.cell.doors.http import bind, make_server, serving
@@ -157,7 +158,9 @@ def test_a_stream_past_the_cap_is_503_and_the_operator_still_served(tmp_path):
                 streams.append((reader, writer))
             refused = await ask(port, path="/api/events")
             state = await ask(port)
-            problem = await ask(port, "POST", "/api/steps/1/problem", b'{"reason": "x"}')
+            problem = await ask(
+                port, "POST", "/api/steps/1/problem", b'{"reason": "x", "plan_version": 1}'
+            )
             streams.pop()[1].close()  # one closes: its place is free again
             async with asyncio.timeout(WAIT):
                 while True:
@@ -243,30 +246,40 @@ def test_the_connection_cap_stays_below_the_descriptor_limit(monkeypatch):
 
 @pytest.mark.slow
 def test_the_measurement_with_small_numbers(tmp_path):
-    """scripts/http_clients.py as docs/security.md runs it, smaller: a real `bwplan execute`
-    with 400 descriptors (a cap of 80 connections), 150 idle clients held, then reconnecting."""
+    """The measurement `http-clients` as docs/security.md runs it, smaller: a real `bwplan
+    execute` with 400 descriptors (a cap of 80 connections), 150 idle clients held, then
+    reconnecting; then its docs table from the results."""
     import subprocess
     import sys
     from pathlib import Path
 
-    script = Path(__file__).resolve().parent.parent / "scripts" / "http_clients.py"
-    figures_file = tmp_path / "figures.json"
+    script = Path(__file__).resolve().parent.parent / "scripts" / "measure.py"
+    out = tmp_path / "results.json"
     result = subprocess.run(
-        [sys.executable, str(script), "--idle", "150", "--files", "400", "--requests", "5",
-         "--streams", "20", "--aborts", "3", "--half-sent", "0", "--ramp", "1",
-         "--json", str(figures_file)],
+        [sys.executable, str(script), "run", "http-clients", "-p", "idle=150", "-p", "files=400",
+         "-p", "requests=5", "-p", "streams=20", "-p", "aborts=3", "-p", "half_sent=0",
+         "-p", "ramp=1.0", "--out", str(out)],
         capture_output=True, text=True, timeout=300,
     )  # fmt: skip
-    assert result.returncode == 0, result.stderr
-    figures = json.loads(figures_file.read_text())
+    assert result.returncode == 0, result.stderr[-2000:]
+    measured = json.loads(out.read_text())["measurements"]["http-clients"]
+    figures, notes = measured["figures"], measured["notes"]
     for name in ("held", "reconnecting"):
-        flood = figures[name]
-        assert flood["operator"]["served"] == 5, (name, flood)
-        assert 0 < flood["operator"]["post_status"] < 500, (name, flood)  # answered
-        assert flood["closed_by_server"] > 0  # past the cap: displaced
-        assert flood["server_files_max"] < 400  # never at the descriptor limit
-    assert figures["streams"]["served"] == 16 and figures["streams"]["refused_503"] == 4
-    aborts = figures["aborts"]
-    assert aborts["stderr_lines"] == 3 and aborts["tracebacks"] == 0  # one short line each
-    assert aborts["stderr_bytes"] < 3 * 100
-    assert figures["stderr"]["tracebacks"] == 0
+        assert figures[f"{name}: operator served"]["value"] == 5, (name, figures)
+        assert 0 < notes[f"{name}: problem report status"] < 500, notes  # answered
+        assert figures[f"{name}: closed by the server"]["value"] > 0  # past the cap: displaced
+        assert figures[f"{name}: server descriptors"]["value"] < 400  # never at the limit
+    assert figures["streams served"]["value"] == 16
+    assert figures["streams refused 503"]["value"] == 4
+    assert notes["operator status with the streams open"] == 200
+    assert figures["aborted POSTs: stderr lines"]["value"] == 3  # one short line each
+    assert figures["aborted POSTs: stderr bytes"]["value"] < 3 * 100
+    assert figures["stderr tracebacks"]["value"] == 0
+    table = subprocess.run(
+        [sys.executable, str(script), "table", "http-clients", str(out)],
+        capture_output=True, text=True, timeout=60,
+    )  # fmt: skip
+    assert table.returncode == 0, table.stderr
+    lines = table.stdout.splitlines()
+    assert lines[0].startswith("|  | operator's requests served |") and len(lines) == 5
+    assert "150 idle connections held" in lines[3] and "of 400 |" in lines[3]

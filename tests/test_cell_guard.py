@@ -8,16 +8,17 @@ import logging
 import socket
 
 import pytest
-from door_fuzzing import TOKEN, StillRobot, asgi, make_executive, stable
 from starlette.datastructures import Headers
 from starlette.responses import PlainTextResponse
 from starlette.routing import Mount, Route
 
+from aids.doors import TOKEN, StillRobot, asgi, make_executive, stable
 from blockworld.cell.doors.guard import HostPolicy, split_host, token_bits
 from blockworld.cell.doors.http import make_app
 
 AUTH = {"authorization": f"Bearer {TOKEN}"}
 JSON = {"content-type": "application/json"}
+DONE = b'{"plan_version": 1}'  # a whole Done: what the guard passes reaches the executive
 
 
 @pytest.fixture
@@ -133,9 +134,9 @@ def test_the_page_sets_a_session_cookie_that_reads_and_never_writes(door):
     before, log_before = stable(executive.snapshot()), log.read_bytes()
     json_body = {"cookie": value, "content-type": "application/json"}
     for path, body in (
-        ("/api/steps/1/done", b"{}"),
-        ("/api/observed", b'{"B": [0,0,0,0,0,0,0,0,0], "P": [1,2,3,4,5]}'),
-        ("/api/steps/1/problem", b'{"reason": "x"}'),
+        ("/api/steps/1/done", DONE),
+        ("/api/observed", b'{"B": [0,0,0,0,0,0,0,0,0], "P": [1,2,3,4,5], "seq": 0}'),
+        ("/api/steps/1/problem", b'{"reason": "x", "plan_version": 1}'),
     ):
         status, _, answer = run(loop, app, "POST", path, json_body, body)
         assert status == 401 and "Authorization" in json.loads(answer)["error"], path
@@ -164,14 +165,14 @@ def test_a_write_must_be_json_and_is_refused_before_its_body_is_read(door):
 
         async def receive(read=read):
             read.append(1)
-            return {"type": "http.request", "body": b"{}", "more_body": False}
+            return {"type": "http.request", "body": DONE, "more_body": False}
 
         status, _, answer = run(loop, app, "POST", "/api/steps/1/done", headers, receive=receive)
         assert status == 415 and "application/json" in json.loads(answer)["error"], kind
         assert read == [], kind  # the body was never read
     assert stable(executive.snapshot()) == before and log.read_bytes() == log_before
     typed = {**AUTH, "content-type": "Application/JSON; charset=utf-8"}
-    assert run(loop, app, "POST", "/api/steps/1/done", typed, b"{}")[0] == PASSED
+    assert run(loop, app, "POST", "/api/steps/1/done", typed, DONE)[0] == PASSED
 
 
 ORIGIN = "http://127.0.0.1:8080"
@@ -204,7 +205,7 @@ def test_origin_and_sec_fetch_site_name_this_server_or_403(door, method, headers
     before, log_before = stable(executive.snapshot()), log.read_bytes()
     path = "/api/steps/1/done" if method == "POST" else "/api/state"
     sent = {**AUTH, "content-type": "application/json", **headers}
-    got, answer_headers, answer = run(loop, app, method, path, sent, b"{}")
+    got, answer_headers, answer = run(loop, app, method, path, sent, DONE)
     assert got == status, answer
     if status == 403:
         assert "origin" in json.loads(answer)["error"].lower()
@@ -258,9 +259,9 @@ def test_every_answer_carries_the_security_headers(door):
         ("GET", "/api/state", {"host": "evil.example"}, b""),
         ("GET", "/api/state", {}, b""),
         ("GET", "/api/state", {**AUTH, "origin": "http://evil.example"}, b""),
-        ("POST", "/api/steps/1/done", AUTH, b"{}"),
-        ("POST", "/api/steps/9/done", json_auth, b"{}"),
-        ("POST", "/api/steps/1/done", json_auth, b"{}"),
+        ("POST", "/api/steps/1/done", AUTH, DONE),
+        ("POST", "/api/steps/9/done", json_auth, DONE),
+        ("POST", "/api/steps/1/done", json_auth, DONE),
         ("POST", "/api/observed", json_auth, b"[1]"),
         ("PUT", "/api/state", json_auth, b"{}"),
         ("OPTIONS", "/", {}, b""),
@@ -310,7 +311,7 @@ def test_bodies_that_broke_the_door_are_400_and_change_nothing(door, path, body,
 def test_a_lone_surrogate_never_reaches_the_log_or_the_state(door):
     loop, executive, app, log = door
     with pytest.raises(Exception, match="surrogate"):
-        loop.run_until_complete(executive.problem(1, "\ud800"))
+        loop.run_until_complete(executive.problem(1, "\ud800", executive.schedule.version))
     status, _, _ = loop.run_until_complete(asgi(app, "GET", "/api/state", AUTH))
     assert status == 200
     log.read_bytes().decode("ascii")  # the log is plain ASCII

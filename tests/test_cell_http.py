@@ -10,8 +10,8 @@ import time
 import urllib.request
 
 import pytest
-from cell_helpers import EXPERIMENT, Cell, events, run_bwplan
 
+from aids.cell import EXPERIMENT, Cell, events, run_bwplan
 from blockworld.cell.run.log import read_events
 from blockworld.cell.run.report import analyse
 
@@ -30,40 +30,56 @@ def screen_cell(tmp_path):
     cell.stop()
 
 
+@pytest.mark.slow
 def test_every_route_needs_the_token_and_refusals_change_nothing(screen_cell, tmp_path):
     cell = screen_cell
     before = stable(cell.state())
     log_before = (tmp_path / "run.jsonl").read_bytes()
+    v, seq = {"plan_version": before["plan_version"]}, before["seq"]
     refused = [
         (401, cell.request("GET", "/api/state", token=None)),
         (401, cell.request("GET", "/api/state", token="wrong")),
         (401, cell.request("POST", "/api/steps/1/done", {}, token=None)),
         (401, cell.request("POST", "/api/observed", {"B": GOAL_B, "P": GOAL_P}, token="wrong")),
-        (404, cell.request("POST", "/api/steps/9/done", {})),
-        (409, cell.request("POST", "/api/steps/2/done", {})),
+        (404, cell.request("POST", "/api/steps/9/done", v)),
+        (409, cell.request("POST", "/api/steps/2/done", v)),
+        (400, cell.request("POST", "/api/steps/1/done", {"plan_version": 0})),  # never a plan
+        (400, cell.request("POST", "/api/steps/1/done", {"plan_version": 2})),  # none yet
+        (400, cell.request("POST", "/api/steps/1/done", {"plan_version": "1"})),
+        (428, cell.request("POST", "/api/steps/1/done", {})),  # names no plan
+        (428, cell.request("POST", "/api/steps/1/done", raw=b"")),
+        (428, cell.request("POST", "/api/steps/1/problem", {"reason": "stuck"})),
+        (428, cell.request("POST", "/api/observed", {"B": GOAL_B, "P": GOAL_P})),  # no seq
+        (400, cell.request("POST", "/api/observed", {"B": GOAL_B, "P": GOAL_P, "seq": seq + 1})),
         (400, cell.request("POST", "/api/observed", raw=b"{not json")),
         (400, cell.request("POST", "/api/observed", raw=b"[1, 2]")),
-        (400, cell.request("POST", "/api/observed", {"B": "4,5", "P": []})),
-        (400, cell.request("POST", "/api/observed", {"B": [0] * 8, "P": [0] * 5})),
+        (400, cell.request("POST", "/api/observed", {"B": "4,5", "P": [], "seq": seq})),
+        (400, cell.request("POST", "/api/observed", {"B": [0] * 8, "P": [0] * 5, "seq": seq})),
         (
             400,
             cell.request(
-                "POST", "/api/observed", {"B": [4, 5, 6, 7, 8, 0, 9, 0, 0.5], "P": [1, 2, 3, 0, 0]}
+                "POST",
+                "/api/observed",
+                {"B": [4, 5, 6, 7, 8, 0, 9, 0, 0.5], "P": [1, 2, 3, 0, 0], "seq": seq},
             ),
         ),
         (
             400,
             cell.request(
-                "POST", "/api/observed", {"B": [4, 5, 6, 7, 8, 0, 9, 0, 10], "P": [1, 2, 3, 0, 0]}
+                "POST",
+                "/api/observed",
+                {"B": [4, 5, 6, 7, 8, 0, 9, 0, 10], "P": [1, 2, 3, 0, 0], "seq": seq},
             ),
         ),
         (
             422,
             cell.request(
-                "POST", "/api/observed", {"B": [4, 5, 6, 7, 8, 0, 9, 0, 0], "P": [1, 2, 3, 6, 0]}
+                "POST",
+                "/api/observed",
+                {"B": [4, 5, 6, 7, 8, 0, 9, 0, 0], "P": [1, 2, 3, 6, 0], "seq": seq},
             ),
         ),
-        (400, cell.request("POST", "/api/steps/1/problem", {"reason": 5})),
+        (400, cell.request("POST", "/api/steps/1/problem", {"reason": 5, **v})),
         (400, cell.request("POST", "/api/steps/1/problem", raw=b"")),
         (
             400,
@@ -79,14 +95,17 @@ def test_every_route_needs_the_token_and_refusals_change_nothing(screen_cell, tm
     assert (tmp_path / "run.jsonl").read_bytes() == log_before
 
 
+@pytest.mark.slow
 def test_refused_page_and_unchanged_state(screen_cell, tmp_path):
     cell = screen_cell
     before = stable(cell.state())
     log_before = (tmp_path / "run.jsonl").read_bytes()
     for _ in range(2):
-        cell.request("POST", "/api/steps/3/done", {})
+        cell.request("POST", "/api/steps/3/done", {"plan_version": 1})
         cell.request(
-            "POST", "/api/observed", {"B": [1, 1, 1, 1, 1, 1, 1, 1, 1], "P": [1, 2, 3, 0, 0]}
+            "POST",
+            "/api/observed",
+            {"B": [1, 1, 1, 1, 1, 1, 1, 1, 1], "P": [1, 2, 3, 0, 0], "seq": before["seq"]},
         )
         cell.request("GET", "/api/state", token=None)
     assert stable(cell.state()) == before
@@ -111,6 +130,7 @@ def test_refused_page_and_unchanged_state(screen_cell, tmp_path):
     assert refused.value.code == 400
 
 
+@pytest.mark.slow
 def test_done_twice_then_sse_reports_the_change(screen_cell):
     cell = screen_cell
     stream = urllib.request.urlopen(
@@ -119,9 +139,9 @@ def test_done_twice_then_sse_reports_the_change(screen_cell):
     first = [stream.readline().decode().strip() for _ in range(3)]
     assert first[0] == "event: state" and first[1].startswith("data: ")
     assert json.loads(first[1][6:])["active"] == [1]
-    status, body = cell.request("POST", "/api/steps/1/done", {})
+    status, body = cell.request("POST", "/api/steps/1/done", {"plan_version": 1})
     assert status == 200 and body["steps"][0]["status"] == "done"
-    status, again = cell.request("POST", "/api/steps/1/done", {})
+    status, again = cell.request("POST", "/api/steps/1/done", {"plan_version": 1})
     assert status == 409
     kinds = []
     deadline = time.monotonic() + 10
@@ -134,6 +154,7 @@ def test_done_twice_then_sse_reports_the_change(screen_cell):
     assert [s["status"] for s in cell.state()["steps"]][0] == "done"
 
 
+@pytest.mark.slow
 def test_speed_is_a_finite_positive_number(tmp_path):
     # --speed nan (or inf) ran the whole job and logged "t": NaN
     for value in ("nan", "inf", "0"):
@@ -156,9 +177,9 @@ def test_speed_is_a_finite_positive_number(tmp_path):
     assert list(tmp_path.iterdir()) == []
 
 
-def test_headless_experiment_exits_0_with_the_timeline(tmp_path):
+def test_headless_experiment_exits_0_with_the_timeline(bwplan, tmp_path):
     log = tmp_path / "run.jsonl"
-    result = run_bwplan(
+    result = bwplan(
         "execute",
         EXPERIMENT,
         "--operator",
@@ -180,7 +201,7 @@ def test_headless_experiment_exits_0_with_the_timeline(tmp_path):
     )
     kinds = [e["event"] for e in events(log)]
     assert kinds[0] == "started" and kinds[-1] == "completed" and kinds.count("done") == 4
-    report = run_bwplan("report", log, "--fit-cell", tmp_path / "fitted.toml")
+    report = bwplan("report", log, "--fit-cell", tmp_path / "fitted.toml")
     assert report.returncode == 0, report.stderr
     assert "total: planned 27.0 s, measured" in report.stdout
     fitted = (tmp_path / "fitted.toml").read_text()
@@ -191,10 +212,11 @@ def test_headless_experiment_exits_0_with_the_timeline(tmp_path):
     # --speed (seconds on a busy machine), and nowhere near a unit error (20x off)
     assert 10.5 <= cell.agents["human"].durations["place"] < 10 * 10.5
     assert cell.agents["human"].durations["stack"] == 16.3  # never measured: kept
-    again = run_bwplan("run", EXPERIMENT, "--assign", "trial1", "--cell", tmp_path / "fitted.toml")
+    again = bwplan("run", EXPERIMENT, "--assign", "trial1", "--cell", tmp_path / "fitted.toml")
     assert again.returncode == 0, again.stderr
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize(
     "args, code, message",
     [
@@ -217,6 +239,7 @@ def test_bad_options(args, code, message, tmp_path):
     assert "Traceback" not in result.stderr
 
 
+@pytest.mark.slow
 def test_bad_input_exits_3_and_writes_no_log(tmp_path, write):
     bad = write(
         "bad.pddl",
@@ -236,6 +259,7 @@ def test_bad_input_exits_3_and_writes_no_log(tmp_path, write):
     assert (tmp_path / "old.jsonl").read_text() == "not mine\n"
 
 
+@pytest.mark.slow
 def test_kill_9_then_resume_does_every_step_exactly_once(tmp_path):
     log = tmp_path / "run.jsonl"
     cell = Cell(EXPERIMENT, "--operator", "sim", "--speed", "5", "--log", log, cwd=tmp_path)
@@ -263,6 +287,7 @@ def test_kill_9_then_resume_does_every_step_exactly_once(tmp_path):
     assert "resumed" in [e["event"] for e in events(log)]
 
 
+@pytest.mark.slow
 def test_interrupt_closes_the_log_exit_130_and_resume_completes(tmp_path):
     log = tmp_path / "run.jsonl"
     cell = Cell(EXPERIMENT, "--speed", "1000", "--log", log, cwd=tmp_path)
@@ -293,12 +318,15 @@ def test_interrupt_closes_the_log_exit_130_and_resume_completes(tmp_path):
     assert result.returncode == 3 and "another problem" in result.stderr
 
 
+@pytest.mark.slow
 def test_deviation_over_http_replans_and_completes(tmp_path):
     cell = Cell(EXPERIMENT, "--speed", "1000", "--log", tmp_path / "run.jsonl", cwd=tmp_path)
     try:
-        cell.wait_state(lambda s: s["active"] == [1])
+        seq = cell.wait_state(lambda s: s["active"] == [1])["seq"]
         status, state = cell.request(
-            "POST", "/api/observed", {"B": [4, 5, 0, 7, 8, 0, 9, 0, 0], "P": [1, 2, 3, 0, 6]}
+            "POST",
+            "/api/observed",
+            {"B": [4, 5, 0, 7, 8, 0, 9, 0, 0], "P": [1, 2, 3, 0, 6], "seq": seq},
         )
         assert status == 200 and state["plan_version"] == 2 and state["status"] == "running"
         deadline = time.monotonic() + 30
@@ -306,7 +334,9 @@ def test_deviation_over_http_replans_and_completes(tmp_path):
             assert time.monotonic() < deadline
             for index in state["active"]:
                 if state["steps"][index - 1]["agent"] == "human":
-                    cell.request("POST", f"/api/steps/{index}/done", {})
+                    cell.request(
+                        "POST", f"/api/steps/{index}/done", {"plan_version": state["plan_version"]}
+                    )
             time.sleep(0.02)
             state = cell.state()
         assert state["B"] == GOAL_B and state["P"] == GOAL_P
@@ -314,6 +344,7 @@ def test_deviation_over_http_replans_and_completes(tmp_path):
         cell.stop()
 
 
+@pytest.mark.slow
 def test_goal_unreachable_after_a_deviation_exits_10(tmp_path, write):
     problem = write(
         "two.pddl",
@@ -331,8 +362,8 @@ def test_goal_unreachable_after_a_deviation_exits_10(tmp_path, write):
         tmp_path / "two.jsonl",
         cwd=tmp_path,
     )
-    cell.wait_state(lambda s: s["active"] == [1])
-    status, state = cell.request("POST", "/api/observed", {"B": [0, 0], "P": [2, 1]})
+    seq = cell.wait_state(lambda s: s["active"] == [1])["seq"]
+    status, state = cell.request("POST", "/api/observed", {"B": [0, 0], "P": [2, 1], "seq": seq})
     assert status == 200 and state["status"] == "failed"
     assert cell.wait(20) == 10
 
@@ -348,6 +379,7 @@ stack = 9.0
 """
 
 
+@pytest.mark.slow
 def test_makespan_runs_operator_and_robot_steps_in_parallel(tmp_path):
     (tmp_path / "cell.toml").write_text(PARALLEL_CELL)
     log = tmp_path / "run.jsonl"
@@ -387,6 +419,7 @@ def test_makespan_runs_operator_and_robot_steps_in_parallel(tmp_path):
     assert report.measured >= 0.9 * report.planned, (report.measured, report.planned)
 
 
+@pytest.mark.slow
 def test_the_token_from_the_environment_or_a_file_and_not_on_the_command_line(tmp_path):
     import sys
 
@@ -455,6 +488,7 @@ def test_the_token_from_the_environment_or_a_file_and_not_on_the_command_line(tm
     assert result.returncode == 0 and "visible to every local user" in result.stderr
 
 
+@pytest.mark.slow
 def test_a_token_file_is_utf8_with_or_without_a_byte_order_mark_and_at_most_64_kb(tmp_path):
     secret = tmp_path / "token.txt"
     secret.write_bytes(
@@ -564,6 +598,7 @@ def _self_signed(folder):
     return folder / "cert.pem", folder / "key.pem"
 
 
+@pytest.mark.slow
 def test_tls_serves_https_with_the_given_certificate(tmp_path):
     import http.client
     import ssl

@@ -6,9 +6,9 @@ import asyncio
 import json
 
 import pytest
-from cell_helpers import EXPERIMENT, run_bwplan
-from door_fuzzing import StillRobot, make_executive
 
+from aids.cell import EXPERIMENT, run_bwplan
+from aids.doors import StillRobot, make_executive
 from blockworld.cell.run.log import EventLog, read_events
 from blockworld.cell.run.report import analyse, report_lines
 from blockworld.errors import InputError
@@ -141,6 +141,7 @@ def test_a_consistently_rechained_edit_is_caught_by_the_physics(finished, edit, 
     assert error.line == line
 
 
+@pytest.mark.slow
 def test_report_and_resume_refuse_a_tampered_log_with_exit_3(finished, tmp_path):
     lines = lines_of(finished)
     finished.write_bytes(b"\n".join(lines[:4] + lines[5:]) + b"\n")
@@ -220,7 +221,7 @@ def _crash_during_a_robot_step(log):
         running = asyncio.create_task(executive.run())
         while executive.snapshot()["active"] != [1]:
             await asyncio.sleep(0.01)
-        await executive.done(1)
+        await executive.done(1, executive.schedule.version)
         assert executive.snapshot()["active"] == [2]
         running.cancel()
         executive.log.close()  # the process is gone
@@ -250,7 +251,7 @@ def test_a_robot_step_cut_off_by_a_crash_asks_a_person_then_goes_on(tmp_path):
         executive = _resume(log, StillRobot())  # a real robot: nobody knows
         view = executive.snapshot()
         # the block is still where it was: the person sends the state, the robot goes again
-        again = await executive.observe(view["B"], view["P"])
+        again = await executive.observe(view["B"], view["P"], executive.seq)
         await executive.close()
         return view, again
 
@@ -278,7 +279,7 @@ def test_done_answers_an_interrupted_robot_step(tmp_path):
 
     async def main():
         executive = _resume(log, StillRobot())
-        after = await executive.done(2)  # the block reached its target
+        after = await executive.done(2, executive.schedule.version)  # the block reached its target
         await executive.close()
         return after
 
@@ -316,6 +317,7 @@ def test_a_simulated_robot_step_cut_off_is_done_again_and_the_clock_runs_on(tmp_
     assert report.interrupted == 1 and report.downtime == resumed["downtime"]
 
 
+@pytest.mark.slow
 def test_resume_with_other_options_names_them_or_logs_the_override(tmp_path):
     log = tmp_path / "run.jsonl"
     first = run_bwplan(
@@ -410,6 +412,7 @@ def test_resume_with_other_options_names_them_or_logs_the_override(tmp_path):
     assert same.returncode == 0, same.stderr  # as the log now has it: no override needed
 
 
+@pytest.mark.slow
 def test_report_after_a_replan_gives_the_current_plan_and_fit_cell_needs_force(tmp_path):
     log = tmp_path / "run.jsonl"
 
@@ -418,7 +421,9 @@ def test_report_after_a_replan_gives_the_current_plan_and_fit_cell_needs_force(t
         running = asyncio.create_task(executive.run())
         while executive.snapshot()["active"] != [1]:
             await asyncio.sleep(0.01)
-        await executive.observe([4, 5, 0, 7, 8, 0, 9, 0, 0], [1, 2, 3, 0, 6])  # b6 on p5, not p4
+        await executive.observe(
+            [4, 5, 0, 7, 8, 0, 9, 0, 0], [1, 2, 3, 0, 6], executive.seq
+        )  # b6 on p5, not p4
         await asyncio.wait_for(running, 30)
         await executive.close()
 

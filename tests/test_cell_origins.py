@@ -8,8 +8,10 @@ import http.server
 import threading
 
 import pytest
-from browser_helpers import UNTHROTTLED, WEBGL, chromium, needs_chromium, responses
-from cell_helpers import EXPERIMENT, Cell, events
+from browser_helpers import needs_chromium
+
+from aids.browser import UNTHROTTLED, WEBGL, chromium, responses
+from aids.cell import EXPERIMENT, Cell, events
 
 webdriver = pytest.importorskip("selenium.webdriver")
 from selenium.webdriver.common.by import By  # noqa: E402

@@ -7,15 +7,17 @@ the steps come in the paper's order (Table II: the operator has steps 1 and 3)."
 import statistics
 
 import pytest
-from browser_helpers import chromium, needs_chromium
-from cell_helpers import EXPERIMENT, Cell, events
+from browser_helpers import needs_chromium
+
+from aids.browser import chromium
+from aids.cell import EXPERIMENT, Cell, events
 
 webdriver = pytest.importorskip("selenium.webdriver")
 from selenium.webdriver.common.by import By  # noqa: E402
 from selenium.webdriver.common.keys import Keys  # noqa: E402
 from selenium.webdriver.support.ui import WebDriverWait  # noqa: E402
 
-pytestmark = needs_chromium("the operator screen's test")
+pytestmark = [pytest.mark.slow, needs_chromium("the operator screen's test")]
 
 
 @pytest.fixture
@@ -85,7 +87,8 @@ def test_whole_trial1_run_through_the_browser(browser, tmp_path):
         second = browser.execute_async_script(
             "const done = arguments[0]; fetch('/api/steps/1/done', {method: 'POST', headers: "
             "{Authorization: 'Bearer ' + sessionStorage.getItem('bwplan-token'), "
-            "'Content-Type': 'application/json'}, body: '{}'}).then(r => done(r.status));"
+            "'Content-Type': 'application/json'}, body: JSON.stringify({plan_version: 1})})"
+            ".then(r => done(r.status));"
         )
         assert second == 409
         WebDriverWait(browser, 20).until(

@@ -36,10 +36,10 @@ CHILD = r"""
 import asyncio, json, os, subprocess, sys
 from pathlib import Path
 
-sys.path.insert(0, sys.argv[1])
+sys.path[:0] = [sys.argv[1], str(Path(sys.argv[1]).parent / "scripts")]
 folder = Path(sys.argv[2])
 os.environ["XDG_CONFIG_HOME"] = str(folder / "config")  # the server's certificate goes here
-from cell_helpers import EXPERIMENT, Cell
+from aids.cell import EXPERIMENT, Cell
 from test_opcua import attempt
 
 PASSWORD = "correct-horse-battery"

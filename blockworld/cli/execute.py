@@ -9,12 +9,13 @@ import click
 
 from ..registry.entries import DEFAULT_HEURISTIC
 from .group import EXIT_CODES, FiniteRange, main
+from .planning import objective_option
 
 EXECUTE_EXITS = """\b
 Exit codes:
   0   the goal holds (the run completed)
   1   internal error (a bug: please report it)
-  2   usage error (bad option, unknown planner, policy or robot)
+  2   usage error (bad option, unknown planner, policy or robot; a log another run holds)
   3   input error (problem, cell or log file)
   10  the goal became unreachable after a deviation (or is unreachable)
   130 interrupted (the log is closed first; --resume continues)"""
@@ -35,6 +36,11 @@ def _http(value: str) -> tuple[str, int]:
     default="trial1",
     show_default=True,
     help="Assignment policy (trial1, trial2, human, robot, alternate, fastest, makespan).",
+)
+@objective_option(
+    "moves: run the fewest-moves plan (--planner), assigned by --policy. makespan: run the "
+    "plan and schedule the cell's agents finish soonest (the fewest-moves plan is the one to "
+    "beat; at most 10 s to choose, also for a new plan after a deviation); --policy is not used."
 )
 @click.option(
     "--cell",
@@ -114,7 +120,8 @@ def _http(value: str) -> tuple[str, int]:
     "--log",
     "log_path",
     type=click.Path(dir_okay=False),
-    help="Event log (JSON Lines; default PROBLEM-DATE-TIME.jsonl here). Never overwritten.",
+    help="Event log (JSON Lines; default PROBLEM-DATE-TIME.jsonl here). Never overwritten; "
+    "held by this run alone (another run on it exits 2).",
 )
 @click.option(
     "--resume",
@@ -182,6 +189,7 @@ def execute(
     problem: str,
     domain_path: str | None,
     policy: str,
+    objective: str,
     cell_path: str | None,
     planner: str,
     heuristic: str,
@@ -221,6 +229,7 @@ def execute(
     Examples:
       bwplan execute problems/experiment.pddl --operator sim --speed 100 --exit-when-done --log run.jsonl
       bwplan execute problems/experiment.pddl --policy makespan --http 127.0.0.1:0  # serves until Ctrl-C
+      bwplan execute problems/larger.pddl --objective makespan --operator sim --speed 100 --exit-when-done --log fast.jsonl --http 127.0.0.1:0
       bwplan execute problems/experiment.pddl --operator twin --http 127.0.0.1:0  # serves until Ctrl-C
       bwplan execute problems/experiment.pddl --log run.jsonl --resume
       bwplan execute problems/experiment.pddl --opcua 127.0.0.1:0 --http 127.0.0.1:0  # serves until Ctrl-C
@@ -250,12 +259,18 @@ def execute(
         )
     if (tls_cert is None) != (tls_key is None):
         raise UsageError("--tls-cert and --tls-key go together")
+    names = ("domain", "cell", "planner", "heuristic", "policy", "objective", "robot", "speed")
     given = frozenset(
         name
-        for name in ("domain", "cell", "planner", "heuristic", "policy", "robot", "speed", "seed")
+        for name in (*names, "seed")
         if ctx.get_parameter_source({"domain": "domain_path", "cell": "cell_path"}.get(name, name))
         == click.core.ParameterSource.COMMANDLINE
     )
+    if objective == "makespan" and "policy" in given:
+        raise UsageError(
+            "--objective makespan chooses the plan and its assignment itself; "
+            "it cannot be combined with --policy"
+        )
     options = Options(
         problem,
         domain_path,
@@ -281,6 +296,7 @@ def execute(
         tls=Tls(tls_cert, tls_key) if tls_cert and tls_key else None,
         override=override,
         given=given,
+        objective=objective,
     )
     doors: tuple[Door, ...] = ()
     if opcua:

@@ -11,7 +11,8 @@ slow or idle connections others open.
   answering, the new one is closed. The operator's request comes at once: its connection is
   displaced only if a cap's worth of newer connections is accepted before asyncio reads it
   (a few loop turns of at most `BACKLOG` accepts each), so it is served with the cap reached,
-  even while others reconnect as fast as they are closed (scripts/http_clients.py).
+  even while others reconnect as fast as they are closed (the measurement `http-clients`,
+  scripts/measurements/clients.py).
 - **A cap on event streams** (`ClientLimits.streams`): the door answers one more 503.
 - **Few accepts at once.** asyncio accepts up to the listen backlog's number of connections
   each time the socket is ready, before any of them is made a connection (and counted); the

@@ -25,6 +25,7 @@ const $ = (id) => document.getElementById(id);
 const TABLE_HEIGHT = 0.75;   // m, the table top above the floor (VR: at the operator's hands)
 const STAND_OFF = 0.85;      // m, from the robot's base to where the operator stands
 const FINAL = ["completed", "failed", "stopped"];
+const CAMERA_QUIET = 2;      // s without a camera reading before the panel says so
 
 let emulator = null;
 if (params.get("xr") === "emulate") {
@@ -355,6 +356,8 @@ function panelLines(s) {
                  s.plan_version, colour: "#ffb4a8" });
   }
   if (s.status === "paused" && s.reason) lines.push({ font: small, gap: 44, text: "paused: " + s.reason, colour: "#ffb4a8" });
+  const quiet = cameraQuiet(s);
+  if (quiet) lines.push({ font: small, gap: 44, text: quiet, colour: "#ffd08a" });
   const robotText = s.robot.now ? "Robot now: " + s.robot.now : s.robot.next ? "Robot next: " + s.robot.next : "Robot: idle";
   lines.push({ font: "400 30px system-ui, sans-serif", gap: 40, text: robotText, colour: "#9fb6c9" });
   return lines;
@@ -375,6 +378,15 @@ function render(s) {
   drawPanel(panelLines(s));
 }
 
+// the camera's status, once it has given no reading for more than CAMERA_QUIET s (the
+// executive says when that starts and ends; the seconds are counted here in between)
+function cameraQuiet(s) {
+  const c = s.camera;
+  if (!c || c.seconds_since <= CAMERA_QUIET || FINAL.includes(s.status)) return "";
+  const seconds = c.seconds_since + (performance.now() - receivedAt) / 1000;
+  return "Camera: no reading for " + Math.floor(seconds) + " s: " + (c.reason || "no reason given");
+}
+
 function hint(text) { hintText = text; $("hint").textContent = text; }
 
 function refresh() { return api("/api/state").then((r) => { if (r.ok) render(r.data); }); }
@@ -382,7 +394,16 @@ function refresh() { return api("/api/state").then((r) => { if (r.ok) render(r.d
 // ------------------------------------------------------------------ what the scene shows
 function view() {
   if (pending) return pending;
-  return shown(state);
+  const v = shown(state);
+  // the robot's block drawn where it goes once released, before the robot reports it done:
+  // a placement made on this view names that move too (the executive knows it is no mistake)
+  const r = robotNow;
+  if (r && r.released && r.plan && r.step && r.step.status === "active") {
+    const b = r.plan.block, target = targetOf(state, r.step.to);
+    const free = target.place !== undefined ? !v.P[target.place] : !v.B[target.block - 1];
+    if (!v.B[b - 1] && free) return moved(v.B, v.P, b, target);
+  }
+  return v;
 }
 
 function robotStep(s) {
@@ -529,7 +550,9 @@ function end(ray) {
   const onto = tower.length ? { block: tower[tower.length - 1] } : { place: target };
   pending = moved(v.B, v.P, block, onto);
   const sent = performance.now();
-  api("/api/placed", pending).then((r) => {
+  // named: the plan and the state (seq) the placement was made on; a stale one is refused
+  // (409) and the page shows the state now, the current instruction with it
+  api("/api/placed", { ...pending, plan_version: state.plan_version, seq: state.seq }).then((r) => {
     pending = null;
     if (r.ok) { render(r.data); latencies.push({ kind: "placed", ms: null, sent, seq: r.data.seq }); }
     else { hint(r.data.error || "refused"); refresh(); }
@@ -546,9 +569,9 @@ function press() {
   if (!step || step.status !== "active") { hint("Nothing for you now: the robot works"); return; }
   if (!step.placed) { hint("Put " + label(state, step.block) + " on " + label(state, step.to) + " first"); return; }
   const sent = performance.now();
-  api("/api/steps/" + step.index + "/done", {}).then((r) => {
+  api("/api/steps/" + step.index + "/done", { plan_version: state.plan_version }).then((r) => {
     if (r.ok) { render(r.data); latencies.push({ kind: "done", ms: null, sent, seq: r.data.seq }); }
-    else refresh();
+    else { hint(r.data.error || "refused"); refresh(); }
   });
 }
 
@@ -699,6 +722,39 @@ window.bwtwin = {
   // `?xr=emulate` only: the emulated Quest 3 (iwer's XRDevice) and a helper that points one of
   // its controllers at a named block, place or the button from `from` (metres, world frame)
   emulator,
+  // A camera watching the cell (tests and tools): first stands `planes` in the cell, flat things
+  // lit as the blocks are (ArUco markers on paper, a backdrop), each {centre, right, up} (robot
+  // frame, m: its middle and half its width and height as vectors; it faces right x up) with an
+  // `image` (a data URL) or a `colour`; then draws the cell from `eye` looking at `target`
+  // (robot frame, m) with a vertical field of view `fov` (degrees), the light scaled by
+  // `exposure`. Resolves to the frame (a PNG data URL); the page's view stays there.
+  async photo({ eye, target, fov = 40, exposure = 1, planes = [] }) {
+    for (const p of planes) {
+      const material = new THREE.MeshLambertMaterial({ color: p.colour || "#ffffff" });
+      if (p.image) {
+        const image = new Image();
+        image.src = p.image;
+        await image.decode();
+        material.map = new THREE.Texture(image);
+        material.map.colorSpace = THREE.SRGBColorSpace;
+        material.map.needsUpdate = true;
+      }
+      const [c, r, u] = [p.centre, p.right, p.up].map((v) => new THREE.Vector3(...v));
+      const mesh = new THREE.Mesh(new THREE.PlaneGeometry(2, 2), material);
+      mesh.matrixAutoUpdate = false;
+      mesh.matrix.makeBasis(r, u, new THREE.Vector3().crossVectors(r, u).normalize()).setPosition(c);
+      cell.add(mesh);
+    }
+    camera.position.copy(toWorld(eye));
+    camera.lookAt(toWorld(target));
+    camera.fov = fov;
+    camera.updateProjectionMatrix();
+    renderer.toneMapping = THREE.LinearToneMapping;
+    renderer.toneMappingExposure = exposure;
+    update();
+    renderer.render(world, camera);
+    return renderer.domElement.toDataURL("image/png");
+  },
   aim(hand, name, from = [0.12, 1.15, 0.05]) {
     const controller = emulator.controllers[hand];
     const target = worldPoint(name), eye = new THREE.Vector3(...from);
@@ -713,8 +769,9 @@ window.bwtwin = {
 const onMessage = (e) => render(JSON.parse(e.data));
 function listen() {   // the stream reads with the page's cookie (an EventSource sends no header)
   const events = new EventSource("/api/events");
-  ["state", "started", "resumed", "dispatched", "done", "failed", "problem", "observed", "placed", "mistake",
-   "deviation", "replanned", "completed", "stopped"].forEach((kind) => events.addEventListener(kind, onMessage));
+  ["state", "started", "resumed", "dispatched", "done", "failed", "interrupted", "problem", "observed", "placed",
+   "mistake", "deviation", "replanned", "completed", "stopped", "recovered"]
+    .forEach((kind) => events.addEventListener(kind, onMessage));
   events.onerror = () => {
     if (state) $("status").textContent = "reconnecting";
     if (events.readyState === EventSource.CLOSED) {   // refused (503: too many streams): poll, then retry

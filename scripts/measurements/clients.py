@@ -288,7 +288,9 @@ def http_clients_table(results: Results) -> str:
     ):
         rows.append(
             [
-                f"{what} ({f.plain(f'{name}: connections opened')} connections)",
+                what
+                if name == "held"
+                else f"{what} ({f.plain(f'{name}: connections opened')} connections in all)",
                 f.show(f"{name}: operator served").replace("/", " of "),
                 f"{f.show(f'{name}: operator')} ({f.ratio(f'{name}: operator')})",
                 f.show(f"{name}: operator max"),

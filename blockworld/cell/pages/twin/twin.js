@@ -725,17 +725,18 @@ window.bwtwin = {
   // A camera watching the cell (tests and tools): first stands `planes` in the cell, flat things
   // lit as the blocks are (ArUco markers on paper, a backdrop), each {centre, right, up} (robot
   // frame, m: its middle and half its width and height as vectors; it faces right x up) with an
-  // `image` (a data URL) or a `colour`; then draws the cell from `eye` looking at `target`
+  // `image` (a base64 data URL) or a `colour`; then draws the cell from `eye` looking at `target`
   // (robot frame, m) with a vertical field of view `fov` (degrees), the light scaled by
   // `exposure`. Resolves to the frame (a PNG data URL); the page's view stays there.
   async photo({ eye, target, fov = 40, exposure = 1, planes = [] }) {
     for (const p of planes) {
       const material = new THREE.MeshLambertMaterial({ color: p.colour || "#ffffff" });
       if (p.image) {
-        const image = new Image();
-        image.src = p.image;
-        await image.decode();
+        // decoded from its bytes, not loaded as an address: the page's policy loads no data: URL
+        const bytes = Uint8Array.from(atob(p.image.split(",", 2)[1]), (ch) => ch.charCodeAt(0));
+        const image = await createImageBitmap(new Blob([bytes]), { imageOrientation: "flipY" });
         material.map = new THREE.Texture(image);
+        material.map.flipY = false;   // flipped when decoded: WebGL does not flip an ImageBitmap
         material.map.colorSpace = THREE.SRGBColorSpace;
         material.map.needsUpdate = true;
       }

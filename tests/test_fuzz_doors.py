@@ -1,7 +1,9 @@
 """Property-based fuzz of both doors (a few hundred cases each, for CI time; see
 scripts/fuzz_doors.py for a longer run): no 5xx, no exception, one-line errors, and the
-state and the log's bytes unchanged on every refusal; stale requests (an older plan, a state
-since changed) refused, requests naming nothing 428."""
+state and the log's bytes unchanged on every refusal; over HTTP, every cross-origin request
+and every write without the token in its header or not declared JSON refused, the security
+headers on every answer, stale requests (an older plan, a state since changed) refused,
+requests naming nothing 428."""
 
 import pytest
 
@@ -13,7 +15,9 @@ HTTP_CASES, OPCUA_CASES = 300, 150
 def test_fuzz_the_http_api(tmp_path):
     statuses = fuzz_http(tmp_path, HTTP_CASES)
     assert sum(statuses.values()) == HTTP_CASES
-    assert {400, 401, 409, 428}.issubset(statuses)  # the guard, the checks, stale, unnamed
+    # the cases reach every check of the guard (cross-origin 403, not JSON 415), the body's,
+    # and the staleness rules (stale 409, unnamed 428)
+    assert {400, 401, 403, 409, 415, 428}.issubset(statuses)
     assert all(status < 500 for status in statuses)
 
 

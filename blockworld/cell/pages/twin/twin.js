@@ -2,13 +2,25 @@
 // `--operator twin` the operator moves the blocks here (mouse, touch, or a VR controller) and
 // presses the scene's button. Every asset comes from bwplan; `?xr=emulate` loads iwer, Meta's
 // WebXR emulation runtime, with a Quest 3 profile. The API for tests and tools is window.bwtwin.
-import * as THREE from "three";
+import * as THREE from "./vendor/three.module.js";
 import { VRButton } from "./vendor/VRButton.js";
 import * as kin from "./kinematics.js";
 import { towers, whereIs, moved, targetOf, blockNumber, shown, robotPlan, robotAt } from "./cell.js";
 
+// The token comes in the page's address: it moves to the tab's sessionStorage and out of the
+// address bar and history first; every API call sends it as Authorization (the page's
+// cookie only reads: the files, the events).
+const token = (() => {
+  const url = new URL(location.href);
+  const given = url.searchParams.get("token");
+  if (given !== null) {
+    sessionStorage.setItem("bwplan-token", given);
+    url.searchParams.delete("token");
+    history.replaceState(history.state, "", url.pathname + url.search + url.hash);
+  }
+  return sessionStorage.getItem("bwplan-token") || "";
+})();
 const params = new URLSearchParams(location.search);
-const token = params.get("token") || "";
 const $ = (id) => document.getElementById(id);
 const TABLE_HEIGHT = 0.75;   // m, the table top above the floor (VR: at the operator's hands)
 const STAND_OFF = 0.85;      // m, from the robot's base to where the operator stands
@@ -24,10 +36,14 @@ if (params.get("xr") === "emulate") {
 }
 
 function api(path, body) {
+  const headers = { "Authorization": "Bearer " + token };
+  if (body !== undefined) headers["Content-Type"] = "application/json";
   return fetch(path, {
     method: body === undefined ? "GET" : "POST",
-    headers: { "Authorization": "Bearer " + token, "Content-Type": "application/json" },
+    headers,
     body: body === undefined ? undefined : JSON.stringify(body),
+    credentials: "omit",   // the token is the credential; the cookie is for what cannot send it
+    cache: "no-store",
   }).then((r) => r.json().then((data) => ({ ok: r.ok, status: r.status, data })));
 }
 
@@ -709,17 +725,18 @@ window.bwtwin = {
   // A camera watching the cell (tests and tools): first stands `planes` in the cell, flat things
   // lit as the blocks are (ArUco markers on paper, a backdrop), each {centre, right, up} (robot
   // frame, m: its middle and half its width and height as vectors; it faces right x up) with an
-  // `image` (a data URL) or a `colour`; then draws the cell from `eye` looking at `target`
+  // `image` (a base64 data URL) or a `colour`; then draws the cell from `eye` looking at `target`
   // (robot frame, m) with a vertical field of view `fov` (degrees), the light scaled by
   // `exposure`. Resolves to the frame (a PNG data URL); the page's view stays there.
   async photo({ eye, target, fov = 40, exposure = 1, planes = [] }) {
     for (const p of planes) {
       const material = new THREE.MeshLambertMaterial({ color: p.colour || "#ffffff" });
       if (p.image) {
-        const image = new Image();
-        image.src = p.image;
-        await image.decode();
+        // decoded from its bytes, not loaded as an address: the page's policy loads no data: URL
+        const bytes = Uint8Array.from(atob(p.image.split(",", 2)[1]), (ch) => ch.charCodeAt(0));
+        const image = await createImageBitmap(new Blob([bytes]), { imageOrientation: "flipY" });
         material.map = new THREE.Texture(image);
+        material.map.flipY = false;   // flipped when decoded: WebGL does not flip an ImageBitmap
         material.map.colorSpace = THREE.SRGBColorSpace;
         material.map.needsUpdate = true;
       }
@@ -750,10 +767,19 @@ window.bwtwin = {
 };
 
 // ------------------------------------------------------------------ the live link
-const events = new EventSource("/api/events?token=" + encodeURIComponent(token));
 const onMessage = (e) => render(JSON.parse(e.data));
-["state", "started", "resumed", "dispatched", "done", "failed", "interrupted", "problem", "observed", "placed",
- "mistake", "deviation", "replanned", "completed", "stopped", "recovered"]
-  .forEach((kind) => events.addEventListener(kind, onMessage));
-events.onerror = () => { if (state) $("status").textContent = "reconnecting"; };
+function listen() {   // the stream reads with the page's cookie (an EventSource sends no header)
+  const events = new EventSource("/api/events");
+  ["state", "started", "resumed", "dispatched", "done", "failed", "interrupted", "problem", "observed", "placed",
+   "mistake", "deviation", "replanned", "completed", "stopped", "recovered"]
+    .forEach((kind) => events.addEventListener(kind, onMessage));
+  events.onerror = () => {
+    if (state) $("status").textContent = "reconnecting";
+    if (events.readyState === EventSource.CLOSED) {   // refused (503: too many streams): poll, then retry
+      const poll = setInterval(refresh, 2000);
+      setTimeout(() => { clearInterval(poll); listen(); }, 10000);
+    }
+  };
+}
+listen();
 refresh();

@@ -41,7 +41,9 @@ def responses(driver, prefix):
     that failed (a preflight refused, a blocked frame), from the DevTools network events."""
     import json
 
-    sent, seen = {}, []
+    # a request's events may fall on either side of one call: the requests sent are kept
+    # with the driver, so a response read later still names its method
+    sent, seen = driver.__dict__.setdefault("_bwplan_requests_sent", {}), []
     for entry in driver.get_log("performance"):
         message = json.loads(entry["message"])["message"]
         params = message.get("params", {})

@@ -14,7 +14,7 @@ from blockworld.cell.robots.base import RobotOptions
 from blockworld.hrc.actions import base
 from blockworld.hrc.bounds import MakespanBound
 from blockworld.hrc.cellfile import CellFile, default_cell_file, parse_cell_file
-from blockworld.hrc.crew import crew
+from blockworld.hrc.crew import CANNOT, crew
 from blockworld.hrc.objective import OBJECTIVE, choose
 from blockworld.hrc.timed import search
 from blockworld.search.exact import distances_to_goal
@@ -206,6 +206,28 @@ def test_bounds_hold_on_every_state_of_small_problems(write):
             best, _ = exhaustive(moved, cell, extra=2)
             value = bound.at(state, 0, [0] * team_.size, 0, 0)
             assert value is not None and best is not None and value <= best
+
+
+def test_on_three_places_one_move_runs_at_a_time(write):
+    """Two moves at once touch four towers: on three places the bound counts every move
+    still needed at least the quickest move's time, one after another, even for four
+    agents (3 blocks, seed 2: 4 moves of at least 3 s), and is still at most the optimum."""
+    task = random_task(write, 3, 3, 2)
+    world, initial, goal = task.vectors()
+    team_ = crew(world, TWO_AND_TWO)
+    bound = MakespanBound(world, goal, team_)
+    durations = [
+        team_.duration(a, b, t)
+        for a in range(team_.size)
+        for b in range(world.n)
+        for t in range(world.n + world.m)
+    ]
+    quickest = min(d for d in durations if d != CANNOT)
+    needed = bound.configuration(initial).moves
+    value = bound.at(initial, 0, [0] * team_.size, 0, 0)
+    best, _ = exhaustive(task, TWO_AND_TWO)
+    assert needed == 4 and quickest == 3000
+    assert needed * quickest <= value <= best
 
 
 # ---------------------------------------------------------------- larger problems, teams

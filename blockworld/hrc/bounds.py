@@ -2,7 +2,7 @@
 
 A timed state (`timed`) is a configuration C at time tau, some moves still in progress, each
 agent a free from ready[a] on (tau when idle), g moves started of which o by operators. Every
-move still to come starts at tau or later. The bound is the largest of five; each holds for
+move still to come starts at tau or later. The bound is the largest of six; each holds for
 every completion, however many moves it makes, so it is admissible for the search, and at
 the initial state it is a lower bound on the optimal makespan over all plans.
 
@@ -51,7 +51,14 @@ when a cannot handle b or cannot reach b's goal tower; dmin_a is a's least time 
    free). So fin(b) = max(est(b), fin(t(b)), est(c) + first(c) for c on t(b)) + least d(b),
    taken along the goal towers from the bottom up, and makespan >= tau + max fin(b).
 
-Everything that depends on C alone (M, F, the sorted lists, the tower sums, the chains) is
+6. **Room.** Moves that overlap in time touch pairwise distinct towers (4), two each, and
+   there are at most m towers (one on each of the m places), so at most s = min(agents,
+   floor(m / 2)) moves run at once. From tau on the moves take at least W + R in all: W =
+   the least times of the J moves still to come (each block of M's last move at least its
+   least d(b), the F others at least the least time of any move), R = the time left of the
+   moves in progress. So makespan >= tau + ceil((W + R) / s).
+
+Everything that depends on C alone (M, F, the sorted lists, the tower sums, the chains, W) is
 worked out once per configuration and kept.
 """
 
@@ -73,6 +80,7 @@ class Configuration:
     load: dict[int, int]  # place -> least time of the moves that must touch its tower
     busiest: int  # the largest of those
     chain: int  # max fin(b), relative
+    work: int  # W of bound 6: the least total time of the J moves
 
 
 class MakespanBound:
@@ -111,6 +119,7 @@ class MakespanBound:
             self.last_time.append(last)
         self.least_move = [_least(self.any_time, b) for b in range(n + 1)]
         self.least_last = [_least(self.last_time, b) for b in range(n + 1)]
+        self.quickest = min((t for t in self.least_move if t is not None), default=0)
         self.dmin = [min((t for t in row if t is not None), default=None) for row in self.any_time]
         self.members = [
             [a for a in range(agents) if crew.group[a] == g] for g in range(max(crew.group) + 1)
@@ -133,7 +142,7 @@ class MakespanBound:
         towers = analysis.towers(state)
         moving = analysis.must_move(towers)
         if not moving:
-            return Configuration(0, tuple(() for _ in self.members), {}, 0, 0)
+            return Configuration(0, tuple(() for _ in self.members), {}, 0, 0, 0)
         extra = analysis.minimum(analysis.graph(towers, moving)[1])
         must = [b for b in range(1, n + 1) if moving >> (b - 1) & 1]
         if any(self.least_move[b] is None or self.least_last[b] is None for b in must):
@@ -183,7 +192,8 @@ class MakespanBound:
             home = self.goal_tower[block]
             if home is not None:
                 load[home] = load.get(home, 0) + last
-        return Configuration(needed, tuple(prefixes), load, max(load.values()), chain)
+        work = sum(self.least_last[b] or 0 for b in must) + extra * self.quickest
+        return Configuration(needed, tuple(prefixes), load, max(load.values()), chain, work)
 
     def at(
         self,
@@ -205,6 +215,11 @@ class MakespanBound:
                 total = known.load.get(place)
                 if total is not None and end + total > best:
                     best = end + total
+        slots = min(self.crew.size, self.world.m // 2)  # bound 6
+        if slots:
+            # each move in progress holds two towers: its time left, counted once
+            busy = sum(end - tau for end in release.values()) // 2 if release else 0
+            best = max(best, tau + -(-(known.work + busy) // slots))
         needed = known.moves
         if needed:
             values: list[int] = []

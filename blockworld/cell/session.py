@@ -15,6 +15,7 @@ from pathlib import Path
 from typing import Any
 
 from ..errors import BwplanError, ExitCode, InputError, UsageError
+from ..hrc.cellfile import LEGACY
 from ..hrc.report import load_cell
 from ..observe.feed import Feed
 from ..registry.entries import ROBOTS
@@ -205,6 +206,12 @@ def prepare_watched(
         settings, overrides = _settings(options), {}
     cell = load_cell(settings.cell)
     cell.check_names(world)
+    if tuple(cell.agents) != tuple(LEGACY):  # the executive, screens and log know these two
+        raise UsageError(
+            f"{cell.source}: the cell runs a team of one operator 'human' and one robot "
+            f"'robot'; this file's team is {cell.team} ({', '.join(cell.agents)}): "
+            "bwplan assign plans and assigns it"
+        )
     feed = open_observer(options.observe, world, cell) if options.observe else None
     if resumed_log is not None:
         started = world_state(world, events[0])

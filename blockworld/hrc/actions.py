@@ -123,13 +123,13 @@ class Assembly:
         """Why `agent` cannot do action `index` (touching `towers`), or None when it can."""
         spec, action = self.cell.agents[agent], self.actions[index]
         if action.block in spec.cannot_handle:
-            return f"the {spec.label.lower()} cannot handle {action.block}"
+            return f"{spec.subject} cannot handle {action.block}"
         touched = self.towers[index] if towers is None else towers
         out = sorted(
             self.world.locations[p] for p in touched if self.world.locations[p] in spec.cannot_reach
         )
         if out:
-            return f"the {spec.label.lower()} cannot reach {', '.join(out)}"
+            return f"{spec.subject} cannot reach {', '.join(out)}"
         return None
 
     def allowed(self, index: int) -> list[str]:

@@ -1,12 +1,21 @@
-"""The assembly cell: its two agents, how long each action takes them, and what they cannot do.
+"""The assembly cell: its team of agents, how long each action takes them, and what they cannot do.
 
-A cell file is TOML (format: `cells/default.toml`, `cells/constrained.toml`). Durations are
-seconds per action kind — `place` (onto an empty place) or `stack` (onto a block) — with
-optional overrides for moving a given block or placing onto a given place (a block override
-wins over a place override, which wins over the kind's time). Drops and mistakes: each
-attempt of an action fails with probability `drop_probability` (costing `drop_penalty`
-seconds before the retry) or `mistake_probability` (`mistake_penalty`); attempts repeat until
-one succeeds, so the expected time is (d + pd*Pd + pm*Pm) / (1 - pd - pm).
+A cell file is TOML (format: `cells/default.toml`, `cells/constrained.toml`,
+`cells/two-robots.toml`). The team is one `[agents.NAME]` table per agent, in the order of the
+file: `kind = "human"` (an operator) or `"robot"`; a robot also names its `driver` (a
+`bwplan.robots` entry: `sim`, `ur`), optionally its `host` and its `base = [x, y, z, yaw]` (metres
+and radians, in the frame of `[layout.places]`; default the origin: that frame is its base
+frame). The older form, a `[human]` and a `[robot]` table, is the team of two agents named
+`human` (kind human) and `robot` (kind robot, its driver `--robot`); those two come first, in
+that order, when a file mixes both forms. Names are letters, digits, `-` and `_`; they must
+differ in more than case.
+
+Durations are seconds per action kind — `place` (onto an empty place) or `stack` (onto a
+block) — with optional overrides for moving a given block or placing onto a given place (a
+block override wins over a place override, which wins over the kind's time). Drops and
+mistakes: each attempt of an action fails with probability `drop_probability` (costing
+`drop_penalty` seconds before the retry) or `mistake_probability` (`mistake_penalty`); attempts
+repeat until one succeeds, so the expected time is (d + pd*Pd + pm*Pm) / (1 - pd - pm).
 
 The built-in default (`blockworld/data/default-cell.toml`, a copy of `cells/default.toml`) holds
 Table II's means: operator place 10.5 s, stack 16.3 s; robot place 3.2 s, stack 3.0 s.
@@ -31,6 +40,12 @@ Bounds: a cell file is read up to `MAX_CELL_BYTES` (1 MB; real ones are a few KB
 overrides, the penalties, `suction_seconds`, `step_timeout` — is at most `MAX_SECONDS`
 (86,400 s, one day): a longer one is a typo or the wrong unit (and 1e308 s would overflow
 the schedule's integer milliseconds).
+
+Checks beyond each value: a robot in `[agents.NAME]` names a registered driver; two robots'
+bases are at least `MIN_BASE_GAP` apart (one spot cannot hold two arms); the team has an
+operator when `min_operator_share` asks for one; and, once the problem is known
+(`check_names`), in a file with `[agents.NAME]` tables, every block some agent can handle and
+every place some agent can reach.
 """
 
 from __future__ import annotations
@@ -47,9 +62,14 @@ from ..errors import InputError
 from ..storage.files import decode_utf8, read_bounded
 from ..task.world import World
 
-AGENTS = ("human", "robot")
-KINDS = ("place", "stack")
-LABELS = {"human": "Operator", "robot": "Robot"}
+HUMAN, ROBOT = "human", "robot"
+AGENT_KINDS = (HUMAN, ROBOT)  # what an agent is: an operator or a robot
+LEGACY = {HUMAN: HUMAN, ROBOT: ROBOT}  # the older tables [human] and [robot]: name -> kind
+ACTION_KINDS = ("place", "stack")
+LABELS = {HUMAN: "Operator", ROBOT: "Robot"}  # how instructions name the two legacy agents
+NAME = re.compile(r"[A-Za-z][A-Za-z0-9_-]{0,31}")
+MIN_BASE_GAP = 0.01  # m: two robots' bases closer than this are one spot
+_ROBOT_KEYS = {"driver", "host", "base"}
 _AGENT_KEYS = {
     "place",
     "stack",
@@ -88,8 +108,9 @@ MAX_SECONDS = 86_400.0  # the longest duration a cell file may give: one day
 
 @dataclass(frozen=True)
 class Agent:
-    name: str  # "human" or "robot"
-    durations: dict[str, float]  # kind -> seconds
+    name: str  # as the file names it: "human" and "robot" for the legacy tables
+    kind: str  # "human" (an operator) or "robot"
+    durations: dict[str, float]  # action kind -> seconds
     block_durations: dict[str, dict[str, float]] = field(default_factory=dict)  # block -> kind -> s
     place_durations: dict[str, float] = field(default_factory=dict)  # place -> s (place kind)
     cannot_handle: frozenset[str] = frozenset()  # blocks
@@ -98,10 +119,18 @@ class Agent:
     drop_penalty: float = 0.0
     mistake_probability: float = 0.0
     mistake_penalty: float = 0.0
+    driver: str | None = None  # a robot's bwplan.robots entry; None: --robot (legacy [robot])
+    host: str | None = None  # a robot's address, for its driver
+    base: tuple[float, float, float, float] | None = None  # a robot's x, y, z, yaw; None: origin
 
     @property
     def label(self) -> str:
         return label(self.name)
+
+    @property
+    def subject(self) -> str:
+        """How a sentence names the agent: "the operator", "the robot", else its label."""
+        return f"the {LABELS[self.name].lower()}" if self.name in LABELS else self.label
 
     def duration(self, kind: str, block: str, target: str) -> float:
         """Nominal seconds to move `block` onto `target` (a place when kind is place)."""
@@ -123,14 +152,21 @@ class Agent:
 
 
 def label(name: str) -> str:
-    """How instructions and charts name an agent: "Operator", "Robot", else its name."""
-    return LABELS.get(name, name.capitalize())
+    """How instructions and charts name an agent: "Operator" and "Robot" for the legacy two,
+    else its name with a capital first letter ("anna" -> "Anna")."""
+    return LABELS.get(name, name[:1].upper() + name[1:])
 
 
 def is_operator(agent: Agent) -> bool:
-    """Whether the agent is a human operator, the one `min_operator_share` counts. A cell
-    names its operator `human` today; this is the one place that knows it."""
-    return agent.name == "human"
+    """An operator: what `min_operator_share` counts and the paper's H_i marks."""
+    return agent.kind == HUMAN
+
+
+def team_text(agents: list[Agent]) -> str:
+    """ "1 operator and 2 robots" """
+    humans = sum(is_operator(a) for a in agents)
+    robots = len(agents) - humans
+    return f"{humans} operator{'s' * (humans != 1)} and {robots} robot{'s' * (robots != 1)}"
 
 
 @dataclass(frozen=True)
@@ -145,14 +181,45 @@ class CellFile:
     camera: dict[str, Any] = field(
         default_factory=dict, compare=False
     )  # [camera], normalised; {} if none
+    keys: dict[str, str] = field(
+        default_factory=dict, compare=False
+    )  # agent name -> its table's key ("human", "robot", "agents.NAME") for error messages
 
     @property
     def has_failures(self) -> bool:
         return any(a.drop_probability or a.mistake_probability for a in self.agents.values())
 
+    @property
+    def humans(self) -> tuple[str, ...]:
+        """The operators' names, in the order of the file."""
+        return tuple(name for name, a in self.agents.items() if is_operator(a))
+
+    @property
+    def robots(self) -> tuple[str, ...]:
+        """The robots' names, in the order of the file."""
+        return tuple(name for name, a in self.agents.items() if not is_operator(a))
+
+    @property
+    def team(self) -> str:
+        """ "1 operator and 2 robots" """
+        return team_text(list(self.agents.values()))
+
+    @property
+    def is_team(self) -> bool:
+        """Whether the file has [agents.NAME] tables (not only [human] and [robot])."""
+        return any(key.startswith("agents.") for key in self.keys.values())
+
+    def key(self, name: str) -> str:
+        """The table an agent's keys are under: `human`, `robot` or `agents.NAME`."""
+        return self.keys.get(name, f"agents.{name}")
+
     def check_names(self, world: World) -> None:
-        """Every block and place the cell names must exist in the problem."""
+        """Every block and place the cell names must exist in the problem; in a team file
+        (one with [agents.NAME] tables) every block must be one some agent can handle and
+        every place one some agent can reach. The older form leaves that to the policies,
+        whose error names the first step no agent can do, as it always has."""
         for agent in self.agents.values():
+            table = self.key(agent.name)
             named = [("blocks", b, world.blocks) for b in agent.block_durations]
             named += [("places", p, world.places) for p in agent.place_durations]
             named += [("cannot_handle", b, world.blocks) for b in sorted(agent.cannot_handle)]
@@ -161,7 +228,21 @@ class CellFile:
                 if name not in known:
                     what = "block" if known is world.blocks else "place"
                     raise InputError(
-                        f"{agent.name}.{key}: the problem has no {what} '{name}'", self.source
+                        f"{table}.{key}: the problem has no {what} '{name}'", self.source
+                    )
+        if not self.is_team:
+            return
+        team = list(self.agents.values())
+        for what, names, key in (
+            ("handle", world.blocks, "cannot_handle"),
+            ("reach", world.places, "cannot_reach"),
+        ):
+            for name in names:
+                if all(name in getattr(a, key) for a in team):
+                    raise InputError(
+                        f"{self.key(team[-1].name)}.{key}: no agent can {what} {name} "
+                        f"(every agent's {key} names it)",
+                        self.source,
                     )
 
 
@@ -216,45 +297,97 @@ def _table(source: str, key: str, value: object, allowed: set[str] | None = None
     return value
 
 
-def _agent(source: str, name: str, raw: object) -> Agent:
-    data = _table(source, name, raw, _AGENT_KEYS)
-    for kind in KINDS:
-        if kind not in data:
-            raise _fail(source, f"{name}.{kind}", "missing (seconds for this action kind)")
-    durations = {kind: _seconds(source, f"{name}.{kind}", data[kind]) for kind in KINDS}
+def _agent(source: str, key: str, name: str, raw: object, legacy: bool) -> Agent:
+    """One agent's table, under `key` (`human`, `robot` or `agents.NAME`)."""
+    data = _table(source, key, raw)
+    kind = LEGACY.get(name, "")
+    if legacy:
+        _table(source, key, data, _AGENT_KEYS)
+    else:
+        given = data.get("kind")
+        if given is None:
+            raise _fail(source, f"{key}.kind", 'missing ("human" or "robot")')
+        if given not in AGENT_KINDS:
+            raise _fail(source, f"{key}.kind", f'must be "human" or "robot", got {given!r}')
+        if kind and given != kind:  # "human" and "robot" mean what the older tables meant
+            raise _fail(source, f"{key}.kind", f'an agent named {name!r} is of kind "{kind}"')
+        kind = str(given)
+        extra = sorted(_ROBOT_KEYS & set(data)) if kind == HUMAN else []
+        if extra:
+            raise _fail(source, f"{key}.{extra[0]}", f"an operator has no {extra[0]} (a robot has)")
+        _table(
+            source, key, data, _AGENT_KEYS | {"kind"} | (_ROBOT_KEYS if kind == ROBOT else set())
+        )
+    for action in ACTION_KINDS:
+        if action not in data:
+            raise _fail(source, f"{key}.{action}", "missing (seconds for this action kind)")
+    durations = {a: _seconds(source, f"{key}.{a}", data[a]) for a in ACTION_KINDS}
     blocks = {}
-    for block, value in _table(source, f"{name}.blocks", data.get("blocks", {})).items():
-        key = f"{name}.blocks.{block}"
+    for block, value in _table(source, f"{key}.blocks", data.get("blocks", {})).items():
+        at = f"{key}.blocks.{block}"
         if isinstance(value, dict):
-            _table(source, key, value, set(KINDS))
-            blocks[block] = {k: _seconds(source, f"{key}.{k}", v) for k, v in value.items()}
+            _table(source, at, value, set(ACTION_KINDS))
+            blocks[block] = {k: _seconds(source, f"{at}.{k}", v) for k, v in value.items()}
         else:
-            seconds = _seconds(source, key, value)
-            blocks[block] = {kind: seconds for kind in KINDS}
+            seconds = _seconds(source, at, value)
+            blocks[block] = {a: seconds for a in ACTION_KINDS}
     places = {
-        place: _seconds(source, f"{name}.places.{place}", value)
-        for place, value in _table(source, f"{name}.places", data.get("places", {})).items()
+        place: _seconds(source, f"{key}.places.{place}", value)
+        for place, value in _table(source, f"{key}.places", data.get("places", {})).items()
     }
     numbers = {}
     for failure in ("drop", "mistake"):
         p_key, t_key = f"{failure}_probability", f"{failure}_penalty"
-        numbers[p_key] = _probability(source, f"{name}.{p_key}", data.get(p_key, 0.0))
-        numbers[t_key] = _seconds(source, f"{name}.{t_key}", data.get(t_key, 0.0), allow_zero=True)
+        numbers[p_key] = _probability(source, f"{key}.{p_key}", data.get(p_key, 0.0))
+        numbers[t_key] = _seconds(source, f"{key}.{t_key}", data.get(t_key, 0.0), allow_zero=True)
     if numbers["drop_probability"] + numbers["mistake_probability"] >= 1:
         raise _fail(
             source,
-            f"{name}.mistake_probability",
+            f"{key}.mistake_probability",
             "drop_probability + mistake_probability must be below 1",
         )
+    robot: dict[str, Any] = {}
+    if kind == ROBOT and not legacy:
+        robot = _robot(source, key, data)
     return Agent(
         name,
+        kind,
         durations,
         blocks,
         places,
-        _names(source, f"{name}.cannot_handle", data.get("cannot_handle", [])),
-        _names(source, f"{name}.cannot_reach", data.get("cannot_reach", [])),
-        **numbers,
+        _names(source, f"{key}.cannot_handle", data.get("cannot_handle", [])),
+        _names(source, f"{key}.cannot_reach", data.get("cannot_reach", [])),
+        numbers["drop_probability"],
+        numbers["drop_penalty"],
+        numbers["mistake_probability"],
+        numbers["mistake_penalty"],
+        **robot,
     )
+
+
+def _robot(source: str, key: str, data: dict[str, Any]) -> dict[str, Any]:
+    """A robot's driver (registered in `bwplan.robots`), host and base pose."""
+    from ..registry.entries import ROBOTS
+
+    driver = data.get("driver")
+    known = ", ".join(ROBOTS.entries) or "none installed"
+    if driver is None:
+        raise _fail(source, f"{key}.driver", f"missing (a robot names its driver: {known})")
+    if not isinstance(driver, str) or driver not in ROBOTS.entries:
+        raise _fail(source, f"{key}.driver", f"unknown robot driver {driver!r} (known: {known})")
+    host = data.get("host")
+    if host is not None and (not isinstance(host, str) or not host.strip()):
+        raise _fail(source, f"{key}.host", f"must be a host name or address, got {host!r}")
+    base = data.get("base")
+    if base is not None:
+        if not isinstance(base, list) or len(base) != 4:
+            raise _fail(
+                source,
+                f"{key}.base",
+                f"must be [x, y, z, yaw] (metres, radians), got {base!r}",
+            )
+        base = tuple(_length(source, f"{key}.base", v, positive=False) for v in base)
+    return {"driver": driver, "host": host, "base": base}
 
 
 def _length(source: str, key: str, value: object, positive: bool = True) -> float:
@@ -607,6 +740,46 @@ def camera_lines(camera: dict[str, Any]) -> list[str]:
     return lines
 
 
+def _team(source: str, data: dict[str, Any]) -> tuple[dict[str, Agent], dict[str, str]]:
+    """The agents (the legacy two first, then [agents.NAME] in file order) and their keys."""
+    named = _table(source, "agents", data.get("agents", {}))
+    agents: dict[str, Agent] = {}
+    keys: dict[str, str] = {}
+    # without [agents.NAME] tables, the older form: both [human] and [robot], as ever
+    tables = [(name, name, True) for name in LEGACY if name in data or not named]
+    tables += [(name, f"agents.{name}", False) for name in named]
+    for name, key, legacy in tables:
+        if legacy and name not in data:
+            raise _fail(source, name, f"missing table (durations of the {LABELS[name].lower()})")
+        if not NAME.fullmatch(name):
+            raise _fail(
+                source,
+                key,
+                "an agent's name is a letter, then letters, digits, '-' or '_' "
+                f"(at most 32), got {name!r}",
+            )
+        twin = next((k for n, k in keys.items() if n.lower() == name.lower()), None)
+        if twin is not None:
+            raise _fail(source, key, f"the name {name!r} is used twice (also {twin})")
+        agents[name], keys[name] = (
+            _agent(source, key, name, named.get(name, data.get(name)), legacy),
+            key,
+        )
+    robots = [a for a in agents.values() if a.kind == ROBOT]
+    for k, robot in enumerate(robots):
+        for other in robots[:k]:
+            here, there = robot.base or (0.0,) * 4, other.base or (0.0,) * 4
+            if math.dist(here[:3], there[:3]) < MIN_BASE_GAP:
+                raise _fail(
+                    source,
+                    f"{keys[robot.name]}.base",
+                    f"{list(here[:3])} is where {keys[other.name]} stands"
+                    f"{'' if other.base else ' (no base: the origin)'}: two robots' bases "
+                    f"must be at least {MIN_BASE_GAP * 100:.0f} cm apart",
+                )
+    return agents, keys
+
+
 def parse_cell_file(text: str, source: str) -> CellFile:
     """A CellFile from TOML text; any error names the source and the key at fault."""
     try:
@@ -620,14 +793,8 @@ def parse_cell_file(text: str, source: str) -> CellFile:
                 f"TOML syntax: {message}", source, int(at.group(1)), int(at.group(2))
             ) from None
         raise InputError(f"TOML syntax: {message}", source) from None
-    _table(source, "the file", data, {*AGENTS, "constraints", "layout", "camera"})
-    agents = {}
-    for name in AGENTS:
-        if name not in data:
-            raise _fail(
-                source, name, "missing table (durations of the " + LABELS[name].lower() + ")"
-            )
-        agents[name] = _agent(source, name, data[name])
+    _table(source, "the file", data, {*LEGACY, "agents", "constraints", "layout", "camera"})
+    agents, keys = _team(source, data)
     constraints = _table(source, "constraints", data.get("constraints", {}), _CONSTRAINT_KEYS)
     exclusive = constraints.get("one_agent_per_tower", True)
     if not isinstance(exclusive, bool):
@@ -639,6 +806,12 @@ def parse_cell_file(text: str, source: str) -> CellFile:
         raise _fail(
             source, "constraints.min_operator_share", f"must be a fraction in [0, 1], got {share!r}"
         )
+    if share and not any(is_operator(a) for a in agents.values()):
+        raise _fail(
+            source,
+            "constraints.min_operator_share",
+            f"asks for an operator's share ({share:g}), but the team has no operator",
+        )
     layout = _layout(source, data["layout"]) if "layout" in data else {}
     camera = {}
     if "camera" in data:
@@ -647,7 +820,7 @@ def parse_cell_file(text: str, source: str) -> CellFile:
                 source, "camera", "needs a [layout] table (the places' positions and block_height)"
             )
         camera = _camera(source, data["camera"], layout)
-    return CellFile(source, agents, exclusive, float(share), layout, camera)
+    return CellFile(source, agents, exclusive, float(share), layout, camera, keys)
 
 
 def read_cell_file(path: str | Path) -> CellFile:

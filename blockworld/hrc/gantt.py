@@ -10,7 +10,7 @@ from ..errors import UsageError
 from ..storage.files import write_atomic
 from ..task.colours import fill
 from ..task.world import World
-from .cellfile import AGENTS, label
+from .cellfile import LEGACY, label
 from .timeline import Timeline
 
 FORMATS = {".png": "png", ".svg": "svg"}
@@ -25,7 +25,7 @@ def draw(
     world: World,
     path: str | Path,
     title: str,
-    agents: Sequence[str] = AGENTS,
+    agents: Sequence[str] = tuple(LEGACY),
 ) -> None:
     """Write the chart to `path`, a lane per agent of `agents` (top to bottom); the suffix
     (.png or .svg) picks the format."""

@@ -289,7 +289,7 @@ def assign(
     *,
     gantt: PathLike | None = None,
 ) -> Assignment:
-    """Give every action of a valid plan to the operator or the robot, and time it.
+    """Give every action of a valid plan to one of the cell's agents, and time it.
 
     `policy` is an installed assigner (`trial1`: operator places, robot stacks, as in the
     paper's first trial; `makespan`: both at once, least time to the end, which needs the

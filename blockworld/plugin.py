@@ -66,7 +66,8 @@ The task a planner or heuristic reads:
 Assigners (`bwplan.assigners`):
 
 - `Assigner`: the entry point: `name`, `description`, `assign(assembly)` giving an
-  `Allocation`.
+  `Allocation`; optionally `supports(assembly)`: None when the policy takes the cell's team,
+  else why not (asked before `assign`; a policy without it is asked to assign any team).
 - `Assembly`: what an assigner reads: `task`, `plan`, `cell`, `actions`, `n`, `durations` and
   `expected` (milliseconds per action and agent), `allowed(index)`, `refusal(index, agent)`,
   `min_operator_actions`.
@@ -77,8 +78,9 @@ Assigners (`bwplan.assigners`):
   `status`, `agents` (the agent by plan step; `Allocation.of` builds one from them).
 - `check_constraints(assembly, policy, allocation)`: raise the `UsageError` that says which cell
   constraint a sequential assignment breaks.
-- `CellFile`: the cell file an assembly or an observer reads: `source`, `agents` (`human` and
-  `robot`: durations and what each cannot handle or reach), `one_agent_per_tower`,
+- `CellFile`: the cell file an assembly or an observer reads: `source`, `agents` (by name, in
+  the file's order: kind `human` or `robot`, durations and what each cannot handle or reach;
+  `humans` and `robots` name them by kind), `one_agent_per_tower`,
   `min_operator_share`, `layout` and `camera` (the file's tables, checked).
 
 Robots (`bwplan.robots`):
@@ -226,9 +228,11 @@ class PlannerFamily(Protocol):
 
 @runtime_checkable
 class Assigner(Protocol):
-    """A `bwplan.assigners` entry point: a policy giving each action to the operator or the
-    robot. It honours the cell's constraints or raises a `UsageError` saying which one it
-    cannot; bwplan then times the `Allocation` on the cell and checks the timeline."""
+    """A `bwplan.assigners` entry point: a policy giving each action to one of the cell's
+    agents. It honours the cell's constraints or raises a `UsageError` saying which one it
+    cannot; bwplan then times the `Allocation` on the cell and checks the timeline. It may
+    also have `supports(assembly) -> str | None` (not part of the protocol: older plugins
+    have none), saying why it does not take the cell's team."""
 
     @property
     def name(self) -> str:

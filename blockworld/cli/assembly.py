@@ -18,7 +18,9 @@ if TYPE_CHECKING:
 
 
 @main.command(
-    "assign", epilog=EXIT_CODES, short_help="Assign a plan's moves to the operator and the robot."
+    "assign",
+    epilog=EXIT_CODES,
+    short_help="Assign a plan's moves to the cell's operators and robots.",
 )
 @click.argument("problem", type=click.Path(dir_okay=False))
 @click.option("--domain", "domain_path", type=click.Path(dir_okay=False), help="Domain file.")
@@ -36,8 +38,8 @@ if TYPE_CHECKING:
 @click.option(
     "--compare",
     is_flag=True,
-    help="Every policy side by side: total, makespan, "
-    "operator share, expected time with drops and mistakes (the default).",
+    help="Every policy side by side: total, makespan, operator share, expected time with "
+    "drops and mistakes, each agent's seconds of work (the default).",
 )
 @click.option("--cell", "cell_path", type=click.Path(dir_okay=False), help="Cell file (TOML).")
 @click.option("--json", "as_json", is_flag=True, help="Print one JSON object instead of text.")
@@ -71,8 +73,8 @@ def assign_command(
     planner: str,
     heuristic: str,
 ) -> None:
-    """Plan for PROBLEM (or take --plan FILE) and assign the moves to the operator and the
-    robot: every policy side by side, or one with --policy.
+    """Plan for PROBLEM (or take --plan FILE) and assign the moves to the cell's agents
+    (an operator and a robot by default): every policy side by side, or one with --policy.
 
     \b
     Examples:
@@ -82,6 +84,7 @@ def assign_command(
       bwplan run problems/experiment.pddl --plan-file sas_plan
       bwplan assign problems/experiment.pddl --plan sas_plan --policy trial2
       bwplan assign problems/larger.pddl --objective makespan --timeout 5
+      bwplan assign problems/larger.pddl --policy makespan --cell cells/two-robots.toml
     """
     from ..api import MAKESPAN_TIMEOUT, assign, load, plan_for_makespan
     from ..hrc.objective import objective_row

@@ -1,9 +1,16 @@
 """Assignment policies: who does each action, the paper's vector {(A1,H1) ... (Aw,Hw)}.
 
-Policies are registered in the `bwplan.assigners` entry-point group. The sequential ones run
-the plan one action after another, as the paper's trials do; `makespan` lets the operator
-and the robot work at the same time and may reorder the moves (see `hrc.makespan`). Every
-policy honours the cell's constraints or raises a UsageError that says which one it breaks.
+Policies are registered in the `bwplan.assigners` entry-point group. For a team of any size:
+`human` and `robot` (the operators only, the robots only: each action to the quickest of them
+the cell lets do it), `alternate` (the agents take turns in the order of the cell file),
+`fastest` and `makespan`. The paper's trials, `trial1` and `trial2`, are defined for one
+operator and one robot; a policy says which teams it takes with `supports` (optional for a
+plugin: one without it is asked to assign whatever the team).
+
+The sequential policies run the plan one action after another, as the paper's trials do;
+`makespan` lets the agents work at the same time and may reorder the moves (see
+`hrc.makespan`). Every policy honours the cell's constraints or raises a UsageError that says
+which one it breaks.
 """
 
 from __future__ import annotations
@@ -13,6 +20,8 @@ from dataclasses import dataclass
 
 from ..errors import UsageError
 from .actions import PLACE, STACK, Assembly, AssemblyAction
+from .cellfile import HUMAN as OPERATOR
+from .cellfile import ROBOT as ARM
 
 
 @dataclass(frozen=True)
@@ -61,33 +70,79 @@ def check_constraints(assembly: Assembly, policy: str, allocation: Allocation) -
             raise _cannot(policy, f"step {action.step} {action.notation}: {reason}")
     need, given = assembly.min_operator_actions, sum(allocation.human)
     if given < need:
+        who = "the operators" if len(assembly.cell.humans) > 1 else "the operator"
         raise _cannot(
             policy,
-            f"the operator must do at least {need} of the {assembly.n} actions "
+            f"{who} must do at least {need} of the {assembly.n} actions "
             f"(min_operator_share {assembly.cell.min_operator_share:g}), "
             f"this policy gives {given}",
         )
 
 
+def one_of_each(assembly: Assembly) -> str | None:
+    """None for a team of one operator and one robot, else why a policy needs one."""
+    cell = assembly.cell
+    if len(cell.humans) == 1 and len(cell.robots) == 1:
+        return None
+    return f"it is defined for one operator and one robot, and the cell has {cell.team}"
+
+
 @dataclass(frozen=True)
-class RulePolicy:
-    """A fixed rule: H_i from the action and its plan position (0-based)."""
+class ByKind:
+    """Each action to an agent of the kind `rule` names for it (human or robot): the quickest
+    of those the cell lets do it (ties: the first in the file). When none may, the check says
+    why."""
 
     name: str
     description: str
-    rule: Callable[[AssemblyAction, int], bool]
+    rule: Callable[[AssemblyAction], str]
+    pair_only: bool = False  # the paper's trials: one operator and one robot
     parallel: bool = False
 
+    def supports(self, assembly: Assembly) -> str | None:
+        if self.pair_only:
+            return one_of_each(assembly)
+        kinds = {self.rule(a) for a in assembly.actions}
+        if OPERATOR in kinds and not assembly.cell.humans:
+            return "the cell has no operator"
+        if ARM in kinds and not assembly.cell.robots:
+            return "the cell has no robot"
+        return None
+
     def assign(self, assembly: Assembly) -> Allocation:
-        human = tuple(self.rule(a, i) for i, a in enumerate(assembly.actions))
-        allocation = Allocation(self.name, human, None)
+        chosen = []
+        for i, action in enumerate(assembly.actions):
+            kind = self.rule(action)
+            mine = [a for a in assembly.cell.agents if assembly.cell.agents[a].kind == kind]
+            able = [a for a in mine if assembly.refusal(i, a) is None] or mine
+            chosen.append(min(able, key=lambda a: assembly.durations[i][a]))
+        allocation = Allocation.of(self.name, assembly, tuple(chosen), None)
+        check_constraints(assembly, self.name, allocation)
+        return allocation
+
+
+@dataclass(frozen=True)
+class Alternate:
+    """The agents take turns in the order of the cell file: action i to agent i mod N."""
+
+    name: str = "alternate"
+    description: str = "the agents take turns in the order of the cell file"
+    parallel: bool = False
+
+    def supports(self, assembly: Assembly) -> str | None:
+        return None
+
+    def assign(self, assembly: Assembly) -> Allocation:
+        team = tuple(assembly.cell.agents)
+        chosen = tuple(team[i % len(team)] for i in range(assembly.n))
+        allocation = Allocation.of(self.name, assembly, chosen, None)
         check_constraints(assembly, self.name, allocation)
         return allocation
 
 
 @dataclass(frozen=True)
 class Fastest:
-    """Least sequential total time with the plan's order: each action to its quicker agent.
+    """Least sequential total time with the plan's order: each action to its quickest agent.
 
     Exact: the total is a sum over actions, so the choices are independent; a minimum
     operator share moves to an operator the actions whose switch costs least (ties: plan
@@ -97,6 +152,9 @@ class Fastest:
     name: str = "fastest"
     description: str = "least total time, one action after another, plan order"
     parallel: bool = False
+
+    def supports(self, assembly: Assembly) -> str | None:
+        return None
 
     def assign(self, assembly: Assembly) -> Allocation:
         times = assembly.durations
@@ -121,8 +179,11 @@ class Fastest:
 @dataclass(frozen=True)
 class Makespan:
     name: str = "makespan"
-    description: str = "operator and robot in parallel, moves reordered, least makespan"
+    description: str = "every agent at once, moves reordered, least makespan"
     parallel: bool = True
+
+    def supports(self, assembly: Assembly) -> str | None:
+        return None
 
     def assign(self, assembly: Assembly) -> Allocation:
         from .makespan import optimise
@@ -134,20 +195,20 @@ class Makespan:
         return Allocation.of(self.name, assembly, schedule.agents, schedule.starts, schedule.status)
 
 
-TRIAL1 = RulePolicy(
+TRIAL1 = ByKind(
     "trial1",
     "the paper's trial 1: the operator places, the robot stacks",
-    lambda action, i: action.kind == PLACE,
+    lambda action: OPERATOR if action.kind == PLACE else ARM,
+    pair_only=True,
 )
-TRIAL2 = RulePolicy(
+TRIAL2 = ByKind(
     "trial2",
     "the paper's trial 2: the operator stacks, the robot places",
-    lambda action, i: action.kind == STACK,
+    lambda action: OPERATOR if action.kind == STACK else ARM,
+    pair_only=True,
 )
-HUMAN = RulePolicy("human", "the operator does everything", lambda action, i: True)
-ROBOT = RulePolicy("robot", "the robot does everything", lambda action, i: False)
-ALTERNATE = RulePolicy(
-    "alternate", "operator and robot take turns, the operator first", lambda action, i: i % 2 == 0
-)
+HUMAN = ByKind("human", "the operators do everything", lambda action: OPERATOR)
+ROBOT = ByKind("robot", "the robots do everything", lambda action: ARM)
+ALTERNATE = Alternate()
 FASTEST = Fastest()
 MAKESPAN = Makespan()

@@ -37,10 +37,33 @@ class PolicyRun:
 
 
 def run_policy(task: Task, plan: Plan, policy: str, cell: CellFile) -> PolicyRun:
-    """Assign the plan with a registered policy and execute it (invariants checked)."""
+    """Assign the plan with a registered policy and execute it (invariants checked); a
+    policy that does not take the cell's team is a UsageError naming those that do."""
     work = assembly(task, plan, cell)
-    assignment = ASSIGNERS.get(policy).assign(work)
+    assigner = ASSIGNERS.get(policy)
+    why = unfit(assigner, work)
+    if why:
+        fit = [n for n in policy_names() if n != policy and _fits(n, work)]
+        raise UsageError(
+            f"policy '{policy}' cannot honour the cell: {why} "
+            f"(policies for this team: {', '.join(fit) or 'none installed'})"
+        )
+    assignment = assigner.assign(work)
     return PolicyRun(work, assignment, execute(work, assignment).check())
+
+
+def unfit(assigner: Any, work: Assembly) -> str | None:
+    """Why the policy does not take the cell's team, or None; a plugin without `supports`
+    is asked to assign whatever the team."""
+    supports = getattr(assigner, "supports", None)
+    return None if supports is None else supports(work)
+
+
+def _fits(name: str, work: Assembly) -> bool:
+    try:
+        return unfit(ASSIGNERS.get(name), work) is None
+    except (ImportError, UsageError):  # a plugin that does not load fits no team
+        return False
 
 
 def _how(outcome: PolicyRun) -> str:
@@ -48,19 +71,20 @@ def _how(outcome: PolicyRun) -> str:
         return "one action after another"
     status = outcome.assignment.status
     agents = list(outcome.assembly.cell.agents)
-    team = "operator and robot" if agents == ["human", "robot"] else f"{len(agents)} agents"
+    team = "operator and robot" if agents == ["human", "robot"] else outcome.assembly.cell.team
     return f"{team} in parallel" + (f", {status}" if status else "")
 
 
 def text_lines(outcome: PolicyRun) -> list[str]:
     work, timeline = outcome.assembly, outcome.timeline
+    w = max([5] + [len(name) for name in work.cell.agents])  # "human" and "robot" are 5
     lines = [
         f"assignment {outcome.assignment.policy} (cell {work.cell.source}): {_how(outcome)}",
-        "  step  agent   start     end  instruction",
+        f"  step  {'agent':<{w}}   start     end  instruction",
     ]
     for number, entry in enumerate(timeline.entries, 1):
         lines.append(
-            f"  {number:>4}. {entry.agent:<5} {seconds(entry.start):>7} {seconds(entry.end):>7}"
+            f"  {number:>4}. {entry.agent:<{w}} {seconds(entry.start):>7} {seconds(entry.end):>7}"
             f"  {instruction(work.world, entry.action, entry.agent)}"
         )
     lines.append(f"total {seconds(timeline.total)} s")
@@ -77,12 +101,19 @@ def text_lines(outcome: PolicyRun) -> list[str]:
 PAPER_ORDER = ("trial1", "trial2", "human", "robot", "alternate", "fastest", "makespan")
 
 
+def policy_names() -> list[str]:
+    """The installed policies: the built-ins in the paper's order, then plugins by name."""
+    return sorted(
+        ASSIGNERS.names(), key=lambda n: (PAPER_ORDER.index(n) if n in PAPER_ORDER else 99, n)
+    )
+
+
 def compare_policies(
     task: Task, plan: Plan, cell: CellFile, policies: list[str] | None = None
 ) -> list[dict[str, Any]]:
     """One row per policy (the built-ins first, then plugins): its numbers, or why it cannot."""
     rows: list[dict[str, Any]] = []
-    names = policies or sorted(ASSIGNERS.names(), key=lambda n: (PAPER_ORDER + (n,)).index(n))
+    names = policies or policy_names()
     for name in names:
         try:
             outcome = run_policy(task, plan, name, cell)
@@ -116,26 +147,44 @@ def policy_row(name: str, outcome: PolicyRun) -> dict[str, Any]:
         "expected_total_seconds": round(timeline.expected_total) / 1000,
         "expected_makespan_seconds": round(timeline.expected_makespan) / 1000,
         "schedule": outcome.assignment.status or "by rule",
+        "agents": busy(outcome),
     }
 
 
+def busy(outcome: PolicyRun) -> dict[str, float]:
+    """Seconds of work per agent of the cell, in the order of the file (0 for an idle one)."""
+    work = {name: 0 for name in outcome.assembly.cell.agents}
+    for entry in outcome.timeline.entries:
+        work[entry.agent] += entry.end - entry.start
+    return {name: ms / 1000 for name, ms in work.items()}
+
+
 def compare_lines(rows: list[dict[str, Any]], cell: CellFile) -> list[str]:
+    """The comparison as a table: a row per policy, a column of work seconds per agent."""
     w = max([10] + [len(row["policy"]) for row in rows])
+    team = list(cell.agents)
+    cols = [max(7, len(name)) for name in team]
+    names = "".join(f" {name:>{c}}" for name, c in zip(team, cols, strict=True))
     lines = [
-        f"cell {cell.source}; seconds; expected = with drops and mistakes",
+        f"cell {cell.source}; seconds; expected = with drops and mistakes; "
+        "per agent: seconds of work",
         f"  {'policy':<{w}} {'total':>7} {'makespan':>9} {'operator':>9} {'expected':>9}"
-        f" {'expected':>9}  schedule",
+        f" {'expected':>9}{names}  schedule",
         f"  {'':<{w}} {'':>7} {'':>9} {'share':>9} {'total':>9} {'makespan':>9}",
     ]
     for row in rows:
         if "error" in row:
             lines.append(f"  {row['policy']:<{w}} cannot: {row['error']}")
             continue
+        work = "".join(
+            f" {seconds(row['agents'].get(name, 0) * 1000):>{c}}"
+            for name, c in zip(team, cols, strict=True)
+        )
         lines.append(
             f"  {row['policy']:<{w}} {seconds(row['total_seconds'] * 1000):>7}"
             f" {seconds(row['makespan_seconds'] * 1000):>9} {row['operator_share']:>9.0%}"
             f" {row['expected_total_seconds']:>9.1f} {row['expected_makespan_seconds']:>9.1f}"
-            f"  {row['schedule']}"
+            f"{work}  {row['schedule']}"
         )
     return lines
 

@@ -3,6 +3,7 @@ the older `[human]`/`[robot]` form meaning the same two agents as ever, the chec
 FILE:KEY errors, exit 3), the policies for N agents, makespan's proof for teams, and the
 comparison and the Gantt chart with a column and a lane per agent."""
 
+import dataclasses
 import json
 
 import pytest
@@ -195,14 +196,24 @@ def test_the_trials_need_one_operator_and_one_robot(bwplan, experiment):
 
 
 @pytest.mark.parametrize(
-    "problem, cell, makespan",
-    [("experiment", "team", 16.5), ("larger", "two-robots", 15.2), ("larger", "team", 34.5)],
+    "problem, cell, share, makespan",
+    [
+        ("experiment", "team", 0.0, 9.2),
+        ("experiment", "team", 0.5, 16.5),  # the operators do half: they work side by side
+        ("larger", "two-robots", 0.0, 15.2),
+        ("larger", "team", 0.0, 15.2),
+        ("larger", "team", 0.5, 34.5),
+    ],
 )
-def test_makespan_is_proven_optimal_for_teams(experiment, larger, problem, cell, makespan):
+def test_makespan_is_proven_optimal_for_teams(experiment, larger, problem, cell, share, makespan):
     task, plan = experiment if problem == "experiment" else larger
-    outcome = run_policy(task, plan, "makespan", read_cell_file(CELLS / f"{cell}.toml"))
+    team = dataclasses.replace(read_cell_file(CELLS / f"{cell}.toml"), min_operator_share=share)
+    outcome = run_policy(task, plan, "makespan", team)
     assert outcome.assignment.status == "optimal"
     assert outcome.timeline.makespan == round(makespan * 1000)
+    busy = {e.agent for e in outcome.timeline.entries}
+    assert busy >= ({"anna", "ben"} if share else {"left", "right"})  # every one of them works
+    assert (share == 0) == busy.isdisjoint({"anna", "ben"})
 
 
 @pytest.mark.slow  # the objective's row searches: about 3 s
@@ -222,7 +233,8 @@ def test_compare_has_a_column_per_agent(bwplan, larger):
     out = bwplan("assign", PROBLEMS / "larger.pddl", "--cell", CELLS / "team.toml", "--json")
     assert out.returncode == 0, out.stderr
     policies = {r["policy"]: r for r in json.loads(out.stdout)["policies"]}
-    assert policies["objective makespan"]["agents"]["ben"] > 0
+    both = policies["objective makespan"]["agents"]
+    assert both["left"] > 0 and both["right"] > 0 and both["anna"] == both["ben"] == 0
 
 
 @pytest.mark.slow  # matplotlib: about 3 s

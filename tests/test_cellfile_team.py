@@ -11,8 +11,16 @@ from conftest import PROBLEMS, ROOT
 
 from blockworld.api import solve
 from blockworld.errors import InputError, UsageError
+from blockworld.hrc.actions import assembly
+from blockworld.hrc.assign import Allocation
 from blockworld.hrc.cellfile import default_cell_file, parse_cell_file, read_cell_file
-from blockworld.hrc.report import assign_plan, compare_lines, compare_policies, run_policy
+from blockworld.hrc.report import (
+    apply,
+    assign_plan,
+    compare_lines,
+    compare_policies,
+    run_policy,
+)
 from blockworld.task.load import load_task
 
 CELLS = ROOT / "cells"
@@ -290,3 +298,28 @@ def test_the_run_refuses_a_team_it_cannot_run_before_it_starts(bwplan, tmp_path)
         "'human' and one robot 'robot'; this file's team is 1 operator and 2 robots "
         "(anna, left, right): bwplan assign plans and assigns it"
     ]
+
+
+@dataclasses.dataclass(frozen=True)
+class OperatorFirst:
+    """An assigner as older plugins write one: H_i only, no agent names, no `supports`."""
+
+    name: str = "first"
+    description: str = "the operator does the first move, the robot the rest"
+
+    def assign(self, work):
+        human = tuple(i == 0 for i in range(work.n))
+        return Allocation(self.name, human, None)
+
+
+def test_an_older_plugin_works_for_the_pair_and_is_refused_for_a_team(experiment):
+    task, plan = experiment
+    pair = apply(assembly(task, plan, default_cell_file()), OperatorFirst(), "first")
+    assert [e.agent for e in pair.timeline.entries] == ["human", "robot", "robot", "robot"]
+    team = assembly(task, plan, read_cell_file(CELLS / "team.toml"))
+    with pytest.raises(UsageError) as caught:
+        apply(team, OperatorFirst(), "first")
+    assert str(caught.value) == (
+        "policy 'first' gave steps to 'human', 'robot', not agents of the cell "
+        "(anna, ben, left, right)"
+    )

@@ -37,10 +37,14 @@ class PolicyRun:
 
 
 def run_policy(task: Task, plan: Plan, policy: str, cell: CellFile) -> PolicyRun:
-    """Assign the plan with a registered policy and execute it (invariants checked); a
-    policy that does not take the cell's team is a UsageError naming those that do."""
-    work = assembly(task, plan, cell)
-    assigner = ASSIGNERS.get(policy)
+    """Assign the plan with a registered policy and execute it (invariants checked)."""
+    return apply(assembly(task, plan, cell), ASSIGNERS.get(policy), policy)
+
+
+def apply(work: Assembly, assigner: Any, policy: str) -> PolicyRun:
+    """`assigner` (the policy named `policy`) on `work`, its timeline checked. A policy that
+    does not take the cell's team, or gives steps to agents the cell has not, is a
+    UsageError; the first names the policies that do take the team."""
     why = unfit(assigner, work)
     if why:
         fit = [n for n in policy_names() if n != policy and _fits(n, work)]
@@ -49,6 +53,12 @@ def run_policy(task: Task, plan: Plan, policy: str, cell: CellFile) -> PolicyRun
             f"(policies for this team: {', '.join(fit) or 'none installed'})"
         )
     assignment = assigner.assign(work)
+    strangers = sorted({assignment.agent(i) for i in range(work.n)} - set(work.cell.agents))
+    if strangers:  # a plugin that gives H_i only ("human"/"robot") to a team without them
+        raise UsageError(
+            f"policy '{policy}' gave steps to {', '.join(map(repr, strangers))}, "
+            f"not agents of the cell ({', '.join(work.cell.agents)})"
+        )
     return PolicyRun(work, assignment, execute(work, assignment).check())
 
 

@@ -96,6 +96,10 @@ def test_the_older_tables_are_the_agents_human_and_robot():
         ),
         (f"[agents.arm]\n{ARM}base = [0, 0, 0]\n", "agents.arm.base: must be [x, y, z, yaw]"),
         (f"[agents.arm]\n{ARM}[agents.ARM]\n{ARM}", "agents.ARM: the name 'ARM' is used twice"),
+        (
+            f"[human]\nplace = 1\nstack = 1\n[agents.human]\n{OPERATOR}blocks = 'x'\n",
+            "agents.human: the name 'human' is used twice (also human)",
+        ),
         (f"[agents.robot]\n{OPERATOR}", "agents.robot.kind: an agent named 'robot' is of kind"),
         (
             f"[agents.arm]\n{ARM}[constraints]\nmin_operator_share = 0.5\n",

@@ -761,10 +761,8 @@ def _team(source: str, data: dict[str, Any]) -> tuple[dict[str, Agent], dict[str
         twin = next((k for n, k in keys.items() if n.lower() == name.lower()), None)
         if twin is not None:
             raise _fail(source, key, f"the name {name!r} is used twice (also {twin})")
-        agents[name], keys[name] = (
-            _agent(source, key, name, named.get(name, data.get(name)), legacy),
-            key,
-        )
+        raw = data[name] if legacy else named[name]
+        agents[name], keys[name] = _agent(source, key, name, raw, legacy), key
     robots = [a for a in agents.values() if a.kind == ROBOT]
     for k, robot in enumerate(robots):
         for other in robots[:k]:

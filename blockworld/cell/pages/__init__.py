@@ -8,5 +8,6 @@ model; nothing of the executive or the doors.
 
 from pathlib import Path
 
-SCREEN = Path(__file__).with_name("screen")  # the operator screen: index.html, its script, style
+# the operator screen: index.html, its script, style; and door.js, how both pages call the doors
+SCREEN = Path(__file__).with_name("screen")
 TWIN = Path(__file__).with_name("twin")  # the digital twin's page, its scripts, three.js, iwer

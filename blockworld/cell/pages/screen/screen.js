@@ -1,19 +1,7 @@
 // The operator screen: renders the executive's state, live from /api/events (SSE).
-// Every asset comes from bwplan. The token comes in the page's address: it moves to the
-// tab's sessionStorage and out of the address bar and history before anything else; every
-// API call sends it as Authorization (the page's cookie only reads: the files, the events).
+// Every asset comes from bwplan; door.js, loaded first, holds the token and makes the calls.
 "use strict";
 (function () {
-  const token = (function () {
-    const url = new URL(location.href);
-    const given = url.searchParams.get("token");
-    if (given !== null) {
-      sessionStorage.setItem("bwplan-token", given);
-      url.searchParams.delete("token");
-      history.replaceState(history.state, "", url.pathname + url.search + url.hash);
-    }
-    return sessionStorage.getItem("bwplan-token") || "";
-  })();
   const $ = (id) => document.getElementById(id);
   const SVG = "http://www.w3.org/2000/svg";
   let state = null, receivedAt = 0;
@@ -21,17 +9,7 @@
   const CAMERA_QUIET = 2;    // s without a reading before the screen says so (as the executive)
   window.bwplanLatencies = []; // ms from a Done press to the next instruction on screen
 
-  function api(path, body) {
-    const headers = { "Authorization": "Bearer " + token };
-    if (body !== undefined) headers["Content-Type"] = "application/json";
-    return fetch(path, {
-      method: body === undefined ? "GET" : "POST",
-      headers,
-      body: body === undefined ? undefined : JSON.stringify(body),
-      credentials: "omit",   // the token is the credential; the cookie is for what cannot send it
-      cache: "no-store",
-    }).then((r) => r.json().then((data) => ({ ok: r.ok, status: r.status, data })));
-  }
+  const api = window.bwplanDoor.api;   // door.js: the token, as Authorization
 
   function operatorStep(s) {
     // a robot step that stopped (or was cut off by a crash) waits for a person first

@@ -7,19 +7,6 @@ import { VRButton } from "./vendor/VRButton.js";
 import * as kin from "./kinematics.js";
 import { towers, whereIs, moved, targetOf, blockNumber, shown, robotPlan, robotAt } from "./cell.js";
 
-// The token comes in the page's address: it moves to the tab's sessionStorage and out of the
-// address bar and history first; every API call sends it as Authorization (the page's
-// cookie only reads: the files, the events).
-const token = (() => {
-  const url = new URL(location.href);
-  const given = url.searchParams.get("token");
-  if (given !== null) {
-    sessionStorage.setItem("bwplan-token", given);
-    url.searchParams.delete("token");
-    history.replaceState(history.state, "", url.pathname + url.search + url.hash);
-  }
-  return sessionStorage.getItem("bwplan-token") || "";
-})();
 const params = new URLSearchParams(location.search);
 const $ = (id) => document.getElementById(id);
 const TABLE_HEIGHT = 0.75;   // m, the table top above the floor (VR: at the operator's hands)
@@ -35,17 +22,7 @@ if (params.get("xr") === "emulate") {
   emulator.installRuntime({ forceInstall: true });   // over the browser's own navigator.xr (desktop Chromium has one, with no headset)
 }
 
-function api(path, body) {
-  const headers = { "Authorization": "Bearer " + token };
-  if (body !== undefined) headers["Content-Type"] = "application/json";
-  return fetch(path, {
-    method: body === undefined ? "GET" : "POST",
-    headers,
-    body: body === undefined ? undefined : JSON.stringify(body),
-    credentials: "omit",   // the token is the credential; the cookie is for what cannot send it
-    cache: "no-store",
-  }).then((r) => r.json().then((data) => ({ ok: r.ok, status: r.status, data })));
-}
+const api = window.bwplanDoor.api;   // /static/door.js, loaded first: the token, as Authorization
 
 const cellScene = (await api("/api/scene")).data;
 const H = cellScene.block_height, W = cellScene.block_width;

@@ -280,7 +280,7 @@ def test_text_names_each_agent(bwplan):
     assert lines[-1] == "makespan 15.2 s"
 
 
-def test_the_run_refuses_a_team_it_cannot_run_before_it_starts(bwplan, tmp_path):
+def test_the_run_refuses_a_pair_policy_for_a_team_before_it_starts(bwplan, tmp_path):
     log = tmp_path / "run.jsonl"
     out = bwplan(
         "execute",
@@ -298,9 +298,9 @@ def test_the_run_refuses_a_team_it_cannot_run_before_it_starts(bwplan, tmp_path)
     )
     assert out.returncode == 2 and not log.exists()
     assert out.stderr.strip().splitlines() == [
-        f"bwplan: error: {CELLS / 'two-robots.toml'}: the cell runs a team of one operator "
-        "'human' and one robot 'robot'; this file's team is 1 operator and 2 robots "
-        "(anna, left, right): bwplan assign plans and assigns it"
+        "bwplan: error: policy 'trial1' cannot honour the cell: it is defined for one operator "
+        "and one robot, and the cell has 1 operator and 2 robots (policies for this team: "
+        "human, robot, alternate, fastest, makespan)"
     ]
 
 

@@ -15,7 +15,7 @@ from pathlib import Path
 from typing import Any
 
 from ..errors import BwplanError, ExitCode, InputError, UsageError
-from ..hrc.cellfile import LEGACY
+from ..hrc.cellfile import CellFile
 from ..hrc.report import load_cell
 from ..observe.feed import Feed
 from ..registry.entries import ROBOTS
@@ -27,7 +27,7 @@ from .doors.guard import MIN_TOKEN_BITS, HostPolicy, token_bits
 from .doors.http import LOOPBACK, Tls, address, bind, make_server, reachable_host, serving
 from .doors.watch import door as watch_door
 from .doors.watch import first_state, open_observer
-from .robots.base import RobotOptions
+from .robots.base import RobotDriver, RobotOptions
 from .run.executive import Executive, Settings, sha256_of
 from .run.log import Event, EventLog
 from .run.planning import schedule_for
@@ -238,12 +238,6 @@ def _prepare(
         settings, overrides = _settings(options), {}
     cell = load_cell(settings.cell)
     cell.check_names(world)
-    if tuple(cell.agents) != tuple(LEGACY):  # the executive, screens and log know these two
-        raise UsageError(
-            f"{cell.source}: the cell runs a team of one operator 'human' and one robot "
-            f"'robot'; this file's team is {cell.team} ({', '.join(cell.agents)}): "
-            "bwplan assign plans and assigns it"
-        )
     feed = open_observer(options.observe, world, cell) if options.observe else None
     if resumed is not None:
         started = world_state(world, events[0])
@@ -259,17 +253,9 @@ def _prepare(
                 for p, t in zip(world.places, world.towers(initial), strict=False)
             )
         )
-    robot = ROBOTS.get(settings.robot).create(
-        RobotOptions(
-            speed=settings.speed,
-            seed=settings.seed,
-            host=options.robot_host,
-            drop_probability=cell.agents["robot"].drop_probability,
-            layout=cell.layout,
-        )
-    )
+    robots, drivers = robot_drivers(options, settings, cell)
     if resumed is not None:
-        executive = Executive(task, cell, settings, robot, resumed)
+        executive = Executive(task, cell, settings, robots, resumed, drivers)
         executive.replay(events, overrides)
         say(
             f"resumed {resumed.path}: plan version {executive.schedule.version}, "
@@ -287,9 +273,47 @@ def _prepare(
         objective=settings.objective,
     )
     log_path = options.log or default_log(options.problem)
-    executive = Executive(task, cell, settings, robot, EventLog(log_path))
+    executive = Executive(task, cell, settings, robots, EventLog(log_path), drivers)
     executive.begin(first)
     return executive, feed
+
+
+def robot_drivers(
+    options: Options, settings: Settings, cell: CellFile
+) -> tuple[dict[str, RobotDriver], dict[str, str]]:
+    """Each robot agent's own driver, and its name: the legacy [robot] runs --robot (at
+    --robot-host), an [agents.NAME] robot its `driver` at its `host`; `--robot sim` given
+    runs every robot in the simulation."""
+    simulated = settings.robot == "sim" and "robot" in options.given
+    robots: dict[str, RobotDriver] = {}
+    drivers: dict[str, str] = {}
+    for k, name in enumerate(cell.robots):
+        agent = cell.agents[name]
+        legacy = agent.driver is None
+        driver = settings.robot if legacy or simulated else str(agent.driver)
+        host = options.robot_host if legacy else None if simulated else agent.host
+        seed = settings.seed if settings.seed is None or not k else settings.seed + k
+        robots[name] = ROBOTS.get(driver).create(
+            RobotOptions(
+                speed=settings.speed,
+                seed=seed,
+                host=host,
+                drop_probability=agent.drop_probability,
+                layout=cell.layout,
+            )
+        )
+        drivers[name] = driver
+    return robots, drivers
+
+
+def screen_lines(executive: Executive, url: str, token: str) -> list[str]:
+    """Where the operators' screens are: `/` (with one operator, that operator's screen;
+    with more, the team's list), then each operator's own when there are more than one."""
+    lines = [f"operator screen: {url}/?token={token}"]
+    humans = executive.cell.humans
+    if len(humans) > 1:
+        lines += [f"operator {name}: {url}/?agent={name}&token={token}" for name in humans]
+    return lines
 
 
 def plan_lines(executive: Executive) -> list[str]:
@@ -347,7 +371,8 @@ async def serve_and_run(
             await stack.enter_async_context(serving(server, sock, tasks))
             scheme = "https" if options.tls else "http"
             shown = reachable_host(options.host)
-            say(f"operator screen: {scheme}://{address(sock, shown)}/?token={token}")
+            for line in screen_lines(executive, f"{scheme}://{address(sock, shown)}", token):
+                say(line)
             say(f"digital twin: {scheme}://{address(sock, shown)}/twin?token={token}")
             if shown != options.host:
                 say(f"listening on every address of this machine ({address(sock)})")

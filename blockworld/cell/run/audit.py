@@ -20,6 +20,7 @@ import hashlib
 from dataclasses import dataclass, field
 from typing import Any
 
+from ...hrc.cellfile import NAME as AGENT_NAME
 from ...task.world import World
 from .state import why_not_physical
 
@@ -46,6 +47,7 @@ FIELDS: dict[str, dict[str, str]] = {
         "P": VECTOR,
         "schedule": OBJECT,
         "planned": NUMBER,
+        "team": OBJECT,  # agent name -> kind, in the cell file's order (left out before teams)
     },
     "resumed": {"downtime": NUMBER, "overrides": OBJECT},
     "dispatched": {"plan_version": WHOLE, "index": WHOLE, "agent": TEXT},
@@ -61,6 +63,23 @@ FIELDS: dict[str, dict[str, str]] = {
     "completed": {"measured": NUMBER, "planned": NUMBER},
     "stopped": {"status": TEXT, "reason": TEXT},
     "recovered": {"reason": TEXT, "since": NUMBER},
+    # a re-allocation: allocation is [[agent, planned_start, planned_end]] by step index
+    "refused": {
+        "plan_version": WHOLE,
+        "allocation_version": WHOLE,
+        "index": WHOLE,
+        "agent": TEXT,
+        "to": TEXT,
+        "allocation": ANY,
+    },
+    "taken": {
+        "plan_version": WHOLE,
+        "allocation_version": WHOLE,
+        "index": WHOLE,
+        "agent": TEXT,
+        "from": TEXT,
+        "allocation": ANY,
+    },
 }
 KINDS = tuple(FIELDS)
 COMMON = {"event": TEXT, "seq": WHOLE, "prev": TEXT, "t": NUMBER, "wall": NUMBER}
@@ -109,7 +128,9 @@ def check_fields(event: Any) -> None:
     if kind not in FIELDS:
         raise LogDamage(f"unknown event {kind!r}" if isinstance(kind, str) else "no event kind")
     # "objective" is left out by logs of runs for the fewest moves written before it existed
-    optional = {"resumed": {"downtime", "overrides"}, "started": {"objective"}}.get(kind, set())
+    optional = {"resumed": {"downtime", "overrides"}, "started": {"objective", "team"}}.get(
+        kind, set()
+    )
     for name, wanted in {**COMMON, **FIELDS[kind]}.items():
         if name not in event:
             if name in optional:
@@ -124,6 +145,7 @@ def check_fields(event: Any) -> None:
 @dataclass
 class _Step:
     agent: str
+    role: str  # "human" or "robot": the step view's `role`, the agent's name in older logs
     block: str
     source: str
     target: str
@@ -140,11 +162,17 @@ def _steps(schedule: dict[str, Any]) -> dict[int, _Step]:
             k in row and _fits(row[k], t) for k, t in STEP_FIELDS.items()
         ):
             raise LogDamage("schedule step without index, agent, block, from, to or planned times")
-        if row["agent"] not in ("human", "robot") or row["index"] != len(steps) + 1:
+        role = row.get("role", row["agent"])  # logs before teams: the agent is its role
+        if (
+            not AGENT_NAME.fullmatch(row["agent"])
+            or role not in ("human", "robot")
+            or row["index"] != len(steps) + 1
+        ):
             raise LogDamage(
-                f"schedule step {row['index']}: agent {row['agent']!r} or index out of order"
+                f"schedule step {row['index']}: agent {row['agent']!r}, role {role!r} "
+                "or index out of order"
             )
-        steps[row["index"]] = _Step(row["agent"], row["block"], row["from"], row["to"])
+        steps[row["index"]] = _Step(row["agent"], role, row["block"], row["from"], row["to"])
     return steps
 
 
@@ -155,6 +183,8 @@ class Audit:
     world: World | None = None
     entries: list[int] = field(default_factory=list)
     version: int = 0
+    allocation: int = 1  # the plan version's allocation version
+    agents: dict[str, str] = field(default_factory=dict)  # the team: name -> role
     steps: dict[int, _Step] = field(default_factory=dict)
     t: float = 0.0
     ended: str | None = None  # "completed" or "failed": nothing may follow
@@ -181,6 +211,21 @@ class Audit:
         self.world = World(tuple(e["blocks"]), tuple(e["places"]), (None,) * len(e["blocks"]))
         self.entries = self._physical(e["B"], e["P"], "started")
         self.version, self.steps = 1, _steps(e["schedule"])
+        team = e.get("team", {"human": "human", "robot": "robot"})
+        if not team or not all(
+            isinstance(k, str) and AGENT_NAME.fullmatch(k) and v in ("human", "robot")
+            for k, v in team.items()
+        ):
+            raise LogDamage("started: team must map agent names to human or robot")
+        self.agents = dict(team)
+        self._team_steps()
+
+    def _team_steps(self) -> None:
+        for index, step in self.steps.items():
+            if self.agents.get(step.agent) != step.role:
+                raise LogDamage(
+                    f"schedule step {index}: {step.agent!r} is no {step.role} of the run"
+                )
 
     def _physical(self, b: list[int], p: list[int], kind: str) -> list[int]:
         world = self.world
@@ -245,14 +290,58 @@ class Audit:
 
     def _problem(self, e: dict[str, Any]) -> None:
         step = self._step(e, "active")
-        if step.agent != "human":
+        if step.role != "human":
             raise LogDamage(f"problem for step {e['index']}, a robot step")
-        if e["to"] == "robot":
-            step.agent, step.status = "robot", "waiting"
+        if e["to"] is not None:
+            if self.agents.get(e["to"]) != "robot":
+                raise LogDamage(f"problem: step {e['index']} to {e['to']!r}, no robot of the run")
+            step.agent, step.role, step.status = e["to"], "robot", "waiting"
+
+    def _reallocation(self, e: dict[str, Any], who: str) -> None:
+        """`refused` and `taken`: the new allocation names every step of the plan; only
+        waiting steps and the operator step given up change agent."""
+        step = self._step(e, "waiting", "active")
+        if step.status == "active" and step.role != "human":
+            raise LogDamage(f"{e['event']} for step {e['index']}, a robot step under way")
+        if e["allocation_version"] != self.allocation + 1:
+            raise LogDamage(
+                f"{e['event']} to allocation version {e['allocation_version']} after "
+                f"version {self.allocation}"
+            )
+        rows = e["allocation"]
+        if not isinstance(rows, list) or len(rows) != len(self.steps):
+            raise LogDamage(f"{e['event']}: the allocation must name all {len(self.steps)} steps")
+        for index, row in enumerate(rows, 1):
+            if (
+                not isinstance(row, list)
+                or len(row) != 3
+                or not isinstance(row[0], str)
+                or not all(_fits(v, NUMBER) for v in row[1:])
+            ):
+                raise LogDamage(f"{e['event']}: step {index}'s row must be [agent, start, end]")
+            if row[0] not in self.agents:
+                raise LogDamage(f"{e['event']}: step {index} to {row[0]!r}, no agent of the run")
+            other = self.steps[index]
+            if other.agent != row[0] and other.status != "waiting" and index != e["index"]:
+                raise LogDamage(f"{e['event']}: step {index}, {other.status}, changes agent")
+        if rows[e["index"] - 1][0] != e[who]:
+            raise LogDamage(f"{e['event']}: step {e['index']} is not given to {e[who]}")
+        if step.status == "active":
+            step.status = "waiting"
+        for index, row in enumerate(rows, 1):
+            self.steps[index].agent = row[0]
+            self.steps[index].role = self.agents[row[0]]
+        self.allocation = e["allocation_version"]
+
+    def _refused(self, e: dict[str, Any]) -> None:
+        self._reallocation(e, "to")
+
+    def _taken(self, e: dict[str, Any]) -> None:
+        self._reallocation(e, "agent")
 
     def _placed(self, e: dict[str, Any]) -> None:
         step = self._step(e, "active")
-        if step.agent != "human":
+        if step.role != "human":
             raise LogDamage(f"placed for step {e['index']}, a robot step")
 
     def _mistake(self, e: dict[str, Any]) -> None:
@@ -273,6 +362,8 @@ class Audit:
                 f"replanned to version {e['plan_version']} after version {self.version}"
             )
         self.version, self.steps = e["plan_version"], _steps(e["schedule"])
+        self.allocation = 1
+        self._team_steps()
 
     def _completed(self, e: dict[str, Any]) -> None:
         left = [i for i, s in self.steps.items() if s.status != "done"]

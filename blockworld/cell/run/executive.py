@@ -28,15 +28,18 @@ from __future__ import annotations
 
 import asyncio
 import contextlib
+import copy
 import hashlib
 import time
-from collections.abc import AsyncIterator, Sequence
-from dataclasses import dataclass
+from collections.abc import AsyncIterator, Mapping, Sequence
+from dataclasses import dataclass, replace
 from typing import Any, TypedDict
 
 from ...errors import InputError
+from ...hrc.assign import Allocation
 from ...hrc.cellfile import CellFile
 from ...hrc.instructions import instruction
+from ...hrc.timeline import Timeline, execute
 from ...registry.entries import DEFAULT_HEURISTIC, DEFAULT_PLANNER
 from ...task.ground import Task
 from ...task.world import State
@@ -48,11 +51,10 @@ from .naming import check_plan, older, stale_state
 from .planning import Unreachable, replan
 from .schedule import Schedule, Step, rebuild_schedule, robot_move
 from .state import differences, entries_from, task_from, vectors
-from .view import Snapshot
+from .view import AgentView, Snapshot
 
 FINAL = ("completed", "failed", "stopped")
 SUBSCRIBER_BACKLOG = 10_000  # changes a subscriber may fall behind before its stream is ended
-AGENTS = ("human", "robot")
 RETRY_SECONDS = 1.0  # between tries of a log that took no write
 
 
@@ -91,7 +93,7 @@ class _Mark:
     """Everything `_apply` may change, as it was: a failed write goes back to it."""
 
     schedule: Schedule | None
-    steps: tuple[tuple[Step, str, str, float | None, float | None, str, bool], ...]
+    steps: tuple[tuple[Step, Step], ...]  # each step and a copy of it as it was
     status: str
     reason: str | None
     ended: float | None
@@ -103,6 +105,10 @@ class _Mark:
     version_started: float
     seq: int
     changed_at: int
+    allocation_version: int
+    refused: frozenset[tuple[int, str]]
+    taken: tuple[tuple[int, str], ...]
+    allocation: tuple[Allocation, Timeline] | None  # the schedule's, re-allocated or not
 
 
 def sha256_of(path: str) -> str:
@@ -110,14 +116,47 @@ def sha256_of(path: str) -> str:
         return hashlib.sha256(f.read()).hexdigest()
 
 
+def robot_drivers(
+    cell: CellFile, robots: RobotDriver | Mapping[str, RobotDriver]
+) -> dict[str, RobotDriver]:
+    """One driver per robot agent of the cell, by name; a lone driver serves a cell with one
+    robot (the legacy form: `robot`)."""
+    if isinstance(robots, Mapping):
+        drivers = dict(robots)
+    elif len(cell.robots) <= 1:
+        drivers = {name: robots for name in cell.robots}
+    else:
+        raise ValueError(f"the cell has {len(cell.robots)} robots: give one driver for each")
+    if set(drivers) != set(cell.robots):
+        raise ValueError(f"drivers for {sorted(drivers)}, the cell's robots are {cell.robots}")
+    return drivers
+
+
 class Executive:
     def __init__(
-        self, task: Task, cell: CellFile, settings: Settings, robot: RobotDriver, log: EventLog
+        self,
+        task: Task,
+        cell: CellFile,
+        settings: Settings,
+        robots: RobotDriver | Mapping[str, RobotDriver],
+        log: EventLog,
+        drivers: Mapping[str, str] | None = None,
     ) -> None:
+        """`robots`: each robot agent's driver by name (one driver for a one-robot cell);
+        `drivers`: the names of those drivers as the doors show them (default: each robot's
+        `driver` in the cell file, else --robot)."""
         self.task, self.cell = task, cell
         # a DomainShapeError (usage) unless the problem is in the blockworld shape
         self.world, self.state, self.goal = task.vectors()
-        self.settings, self.robot, self.log = settings, robot, log
+        self.settings, self.log = settings, log
+        self.robots = robot_drivers(cell, robots)
+        self.drivers = dict(drivers or {})
+        for name in self.robots:
+            self.drivers.setdefault(name, cell.agents[name].driver or settings.robot)
+        self.allocation_version = 1  # +1 at each re-allocation of the plan version
+        # refusals of the plan version, (step index, agent): never given back to them
+        self._refused: set[tuple[int, str]] = set()
+        self._taken: dict[int, str] = {}  # step index -> who took it: kept at re-allocations
         self._schedule: Schedule | None = None  # from begin() or replay() on
         self.status: str = "running"
         self.reason: str | None = None
@@ -182,10 +221,7 @@ class Executive:
 
     def _checkpoint(self) -> _Mark:
         schedule = self._schedule
-        steps = tuple(
-            (s, s.agent, s.status, s.started, s.ended, s.text, s.placed)
-            for s in (schedule.steps if schedule is not None else ())
-        )
+        steps = tuple((s, copy.copy(s)) for s in (schedule.steps if schedule is not None else ()))
         return _Mark(
             schedule,
             steps,
@@ -200,14 +236,17 @@ class Executive:
             self.version_started,
             self.seq,
             self.changed_at,
+            self.allocation_version,
+            frozenset(self._refused),
+            tuple(self._taken.items()),
+            None if schedule is None else (schedule.assignment, schedule.timeline),
         )
 
     def _restore(self, mark: _Mark) -> None:
         """Back to `mark`: the events since are not applied (nobody heard of them)."""
         self._schedule = mark.schedule
-        for step, agent, status, started, ended, text, placed in mark.steps:
-            step.agent, step.status, step.started, step.ended = agent, status, started, ended
-            step.text, step.placed = text, placed
+        for step, was in mark.steps:
+            vars(step).update(vars(was))
         self.status, self.reason, self._ended = mark.status, mark.reason, mark.ended
         self.state, self.note, self.seen = mark.state, mark.note, mark.seen
         del self.mistakes[mark.mistakes :]
@@ -217,6 +256,10 @@ class Executive:
             mark.seq,
             mark.changed_at,
         )
+        if mark.schedule is not None and mark.allocation is not None:
+            mark.schedule.assignment, mark.schedule.timeline = mark.allocation
+        self.allocation_version = mark.allocation_version
+        self._refused, self._taken = set(mark.refused), dict(mark.taken)
         self._pending, self._starting, self._stopping = [], [], []
 
     def _flush(self) -> None:
@@ -319,6 +362,7 @@ class Executive:
         if kind == "started":
             self._schedule = rebuild_schedule(self.task, e["schedule"], self.cell, 1)
             self.changed_at = self.seq
+            self._new_allocation()
         elif kind == "resumed":
             if self.status == "stopped":
                 self.status, self.reason, self._ended = "running", None, None
@@ -354,10 +398,10 @@ class Executive:
                 e["reason"],
             )
         elif kind == "problem":
-            if e["to"] == "robot":
+            if e["to"] is not None:  # the robot's name (`robot` in the legacy form)
                 step = self._planned_step(e["index"])
-                step.agent, step.status, step.started = "robot", "waiting", None
-                step.text = instruction(self.world, step.action, "robot")
+                self._give(step, e["to"])
+                step.status, step.started, step.placed = "waiting", None, False
             else:
                 self.status, self.reason = "paused", e["reason"]
         elif kind == "observed":
@@ -378,12 +422,67 @@ class Executive:
             )
             self.status, self.version_started = "running", e["t"]
             self._interrupted.clear()
+            self._new_allocation()
+        elif kind in ("refused", "taken"):
+            self._reallocated(e)
         elif kind == "completed":
             self.status = "completed"
         elif kind == "stopped":
             self.status, self.reason = e["status"], e["reason"]
         if self.status in FINAL:
             self._ended = e["t"]  # `finished` is set once the log has it (`_flush`)
+
+    def _new_allocation(self) -> None:
+        """A plan version starts with its first allocation and no refusals."""
+        self.allocation_version = 1
+        self._refused, self._taken = set(), {}
+
+    def _give(self, step: Step, agent: str) -> None:
+        step.agent, step.role = agent, self.cell.agents[agent].kind
+        step.text = instruction(self.world, step.action, agent)
+
+    def _reallocated(self, e: Event) -> None:
+        """A `refused` or `taken` event, applied exactly as logged (no solver on --resume):
+        every step's agent and planned times; the step given up goes back to waiting."""
+        step = self._planned_step(e["index"])
+        if e["event"] == "refused":
+            self._refused.add((step.index, e["agent"]))
+            if self._taken.get(step.index) == e["agent"]:
+                del self._taken[step.index]
+        else:
+            self._refused.discard((step.index, e["agent"]))
+            self._taken[step.index] = e["agent"]
+        if step.status == "active":  # an operator's step: nothing physical happened
+            step.status, step.started, step.placed = "waiting", None, False
+        for s, (agent, start, end) in zip(self.schedule.steps, e["allocation"], strict=True):
+            if s.agent != agent:
+                self._give(s, agent)
+            s.planned_start, s.planned_end = start, end
+        self.allocation_version = e["allocation_version"]
+        self.schedule.assignment, self.schedule.timeline = self._allocation(self.schedule.steps)
+
+    def _allocation(self, steps: Sequence[Step]) -> tuple[Allocation, Timeline]:
+        """The allocation these steps' agents and planned times make, and its timeline, as
+        the policy's own were made (checked by whoever proposes it)."""
+        schedule = self.schedule
+        by_plan = sorted(steps, key=lambda s: s.action.step)
+        starts = (
+            None
+            if schedule.assignment.starts is None
+            else tuple(round(s.planned_start * 1000) for s in by_plan)
+        )
+        allocation = Allocation.of(
+            schedule.assignment.policy,
+            schedule.assembly,
+            tuple(s.agent for s in by_plan),
+            starts,
+            "reallocated",
+        )
+        # min_operator_share plans the run; an operator's refusal wins over it
+        work = schedule.assembly
+        if work.cell.min_operator_share:
+            work = replace(work, cell=replace(work.cell, min_operator_share=0.0))
+        return allocation, execute(work, allocation)
 
     def replay(self, events: list[Event], overrides: dict[str, Any] | None = None) -> None:
         """Rebuild the state from a log's events (--resume) and go on.
@@ -408,9 +507,9 @@ class Executive:
         downtime = max(0.0, time.time() - last["wall"])
         self._offset = last["t"] + downtime * self.settings.speed
         self._commit("resumed", downtime=round(downtime, 3), overrides=overrides or {})
-        atomic = bool(getattr(self.robot, "atomic", False))
         for step in self.schedule.steps:
-            if step.agent == "robot" and step.status == "active":
+            if step.role == "robot" and step.status == "active":
+                atomic = bool(getattr(self.robots[step.agent], "atomic", False))
                 what = f"{step.action.block} from {step.action.source} to {step.action.target}"
                 reason = (
                     f"robot step {step.index} ({what}) was under way when the run stopped: "
@@ -463,6 +562,7 @@ class Executive:
             P=p,
             schedule=first.record(),
             planned=first.makespan,
+            team={name: agent.kind for name, agent in self.cell.agents.items()},
         )
         self._first_flush()
 
@@ -474,7 +574,7 @@ class Executive:
         b, p = vectors(world, self.state)
         gb, gp = self.goal.vectors(world)
         steps = [s.as_json() for s in schedule.steps]
-        robot = [s for s in schedule.steps if s.agent == "robot" and s.status != "done"]
+        robot = [s for s in schedule.steps if s.role == "robot" and s.status != "done"]
         status, reason = self.status, self.reason
         if self.held is not None and status not in FINAL:
             status, reason = "paused", f"{self.held} (the run goes on once a write succeeds)"
@@ -484,6 +584,8 @@ class Executive:
             "reason": reason,
             "note": self.note,
             "plan_version": schedule.version,
+            "allocation_version": self.allocation_version,
+            "agents": self._agents(),
             "steps": steps,
             "active": [s["index"] for s in steps if s["status"] in ("active", "failed")],
             "B": b,
@@ -511,6 +613,25 @@ class Executive:
         if self.camera is not None:
             view["camera"] = self.camera.view(world, time.monotonic())
         return view
+
+    def _agents(self) -> list[AgentView]:
+        """Each agent of the cell file, in its order, and its steps now and next."""
+        views: list[AgentView] = []
+        for name, agent in self.cell.agents.items():
+            mine = [s for s in self.schedule.steps if s.agent == name]
+            robot = agent.kind == "robot"
+            views.append(
+                {
+                    "name": name,
+                    "role": agent.kind,
+                    "label": agent.label,
+                    "driver": self.drivers[name] if robot else None,
+                    "base": list(agent.base) if robot and agent.base is not None else None,
+                    "now": next((s.index for s in mine if s.status in ("active", "failed")), None),
+                    "next": [s.index for s in mine if s.status == "waiting"][:3],
+                }
+            )
+        return views
 
     # ------------------------------------------------------------ the camera's status
     def attach_camera(self) -> CameraStatus:
@@ -556,7 +677,9 @@ class Executive:
         finally:
             self._subscribers.discard(queue)
 
-    def _step(self, index: object) -> Step:
+    def _known_step(self, index: object) -> Step:
+        """Step `index` of the current plan while the run takes requests: BadRequest,
+        UnknownStep, NotActive (the run ended or is replanning)."""
         if isinstance(index, bool) or not isinstance(index, int):
             raise BadRequest(f"step index must be an integer, got {index!r}")
         step = self.schedule.step(index)
@@ -567,19 +690,39 @@ class Executive:
             )
         if self.status in FINAL or self.status == "replanning":
             raise NotActive(f"the run is {self.status}")
+        return step
+
+    def _step(self, index: object) -> Step:
+        step = self._known_step(index)
         if step.status != "active" and not (step.status == "failed"):
             raise NotActive(f"step {index} is {step.status}, not active")
         return step
 
-    async def done(self, index: object, plan_version: object, by: str = "operator") -> Snapshot:
+    def _agent(self, name: object) -> str:
+        """An agent of the cell, by name: BadRequest for anything else."""
+        if not isinstance(name, str) or name not in self.cell.agents:
+            shown = str(name)[:40] if isinstance(name, str) else repr(name)[:40]
+            raise BadRequest(
+                f"agent must name an agent of the cell ({', '.join(self.cell.agents)}), "
+                f"got {shown!r}"
+            )
+        return name
+
+    async def done(
+        self, index: object, plan_version: object, by: str = "operator", agent: object = None
+    ) -> Snapshot:
         """The operator finished step `index` of plan `plan_version` (a robot step only when
-        it stopped and needs a person); Unnamed, Stale, UnknownStep, NotActive, BadRequest
-        otherwise."""
+        it stopped and needs a person); with `agent`, the step must be that agent's.
+        Unnamed, Stale, UnknownStep, NotActive, BadRequest otherwise."""
         async with self._changing():
             check_plan(plan_version, self.schedule.version, "a Done")
+            name = None if agent is None else self._agent(agent)
             step = self._step(index)
-            if step.agent == "robot" and step.status != "failed":
-                raise NotActive(f"step {index} is the robot's; the robot reports it done")
+            if name is not None and name != step.agent:
+                raise NotActive(f"step {index} is {step.agent}'s, not {name}'s")
+            if step.role == "robot" and step.status != "failed":
+                who = self.cell.agents[step.agent].subject
+                raise NotActive(f"step {index} is {who}'s; {who} reports it done")
             if self.settings.confirm == "camera" and by == "operator":
                 self._confirm(step)
             self._stop_worker(step.index)
@@ -601,21 +744,36 @@ class Executive:
         async with self._changing():
             check_plan(plan_version, self.schedule.version, "a problem report")
             step = self._step(index)
-            if step.agent != "human" or step.status != "active":
+            if step.role != "human" or step.status != "active":
                 raise NotActive(f"step {index} is not an active operator step")
-            refusal = self.schedule.assembly.refusal(step.action.step - 1, "robot")
+            robot, refusal = self._quickest_robot(step)
             self._stop_worker(step.index)
             self._commit(
                 "problem",
                 plan_version=self.schedule.version,
                 index=step.index,
-                reason=reason.strip()
-                if refusal is None
-                else f"{reason.strip()} (the robot cannot take it: {refusal})",
-                to=None if refusal else "robot",
+                reason=reason.strip() if refusal is None else f"{reason.strip()} ({refusal})",
+                to=robot,
             )
             self._advance()
             return self.snapshot()
+
+    def _quickest_robot(self, step: Step) -> tuple[str | None, str | None]:
+        """The robot that does `step` soonest among those the cell lets (and that did not
+        refuse it), or None and why none may."""
+        work, i = self.schedule.assembly, step.action.step - 1
+        reasons = {r: work.refusal(i, r) for r in self.cell.robots}
+        for r in reasons:
+            if reasons[r] is None and (step.index, r) in self._refused:
+                reasons[r] = f"{r} gave it up"
+        able = [r for r, why in reasons.items() if why is None]
+        if able:
+            return min(able, key=lambda r: work.durations[i][r]), None
+        if len(reasons) == 1:
+            return None, f"the robot cannot take it: {next(iter(reasons.values()))}"
+        return None, "no robot can take it: " + (
+            "; ".join(str(why) for why in reasons.values()) or "the cell has no robot"
+        )
 
     def _confirm(self, step: Step) -> None:
         """NotSeen unless the camera's last reading is the state this step leads to."""
@@ -684,7 +842,10 @@ class Executive:
                 # an interrupted robot step whose block is still where it was: do it again
                 for index in sorted(self._interrupted):
                     self._commit(
-                        "dispatched", plan_version=self.schedule.version, index=index, agent="robot"
+                        "dispatched",
+                        plan_version=self.schedule.version,
+                        index=index,
+                        agent=self._planned_step(index).agent,
                     )
                     self._start_worker(self._planned_step(index))
             elif not under_way:
@@ -704,8 +865,8 @@ class Executive:
             before = older(seq, self.seq, self.changed_at, "a placement")
             observed = self._observed(B, P)
             active = [s for s in self.schedule.steps if s.status == "active"]
-            steps = [s for s in active if s.agent == "human"]
-            robot = [s for s in active if s.agent == "robot"]
+            steps = [s for s in active if s.role == "human"]
+            robot = [s for s in active if s.role == "robot"]
 
             def with_robot(state: State | None) -> list[State]:
                 """`state`, and with the robot's move made (what the twin may draw)."""
@@ -828,11 +989,11 @@ class Executive:
                     "stopped", status="failed", reason="the plan ended but the goal does not hold"
                 )
             return
-        for agent in AGENTS:
+        for agent in self.cell.agents:
             mine = [s for s in steps if s.agent == agent and s.status != "done"]
-            if not mine or mine[0].status != "waiting":
-                continue  # the agent is busy (or has nothing left)
-            step = mine[0]
+            if not mine or any(s.status != "waiting" for s in mine):
+                continue  # the agent is busy (or has nothing left): one step at a time
+            step = mine[0]  # its steps in index order, whatever a re-allocation gave it
             if all(steps[w - 1].status == "done" for w in step.waits_for):
                 self._commit(
                     "dispatched", plan_version=self.schedule.version, index=step.index, agent=agent
@@ -843,7 +1004,7 @@ class Executive:
         self._starting.append(step)
 
     def _launch(self, step: Step) -> None:
-        if step.agent == "robot":
+        if step.role == "robot":
             self._workers[step.index] = asyncio.create_task(self._robot_work(step.index))
         elif self.settings.operator == "sim":
             self._workers[step.index] = asyncio.create_task(self._sim_operator(step.index))
@@ -864,7 +1025,7 @@ class Executive:
         version = self.schedule.version
         while True:
             step = self._planned_step(index)
-            outcome = await self.robot.perform(
+            outcome = await self.robots[step.agent].perform(
                 robot_move(self.world, self.state, step, self.nominal(step))
             )
             while True:  # what the robot did is a fact: kept until the log takes it
@@ -892,6 +1053,7 @@ class Executive:
 
     async def _sim_operator(self, index: int) -> None:
         version, step = self.schedule.version, self._planned_step(index)
+        agent = step.agent
         await asyncio.sleep(self.nominal(step) / self.settings.speed)
         while True:  # the simulated press is kept until the log takes it
             try:
@@ -900,6 +1062,7 @@ class Executive:
                     if (
                         self.schedule.version != version
                         or step.status != "active"
+                        or step.agent != agent
                         or self.status in FINAL
                         or self.status == "replanning"
                     ):
@@ -913,7 +1076,8 @@ class Executive:
 
     async def run(self) -> str:
         """Drive the run until it ends (completed, failed or stopped); the final status."""
-        await self.robot.start()
+        for driver in self.robots.values():
+            await driver.start()
         self._t0 = time.monotonic()
         while True:  # kept until the log takes it
             try:
@@ -949,7 +1113,8 @@ class Executive:
             if worker is not asyncio.current_task():
                 worker.cancel()
         self._workers.clear()
-        await self.robot.stop()
+        for driver in self.robots.values():
+            await driver.stop()
         self.log.close()
         for queue in self._subscribers:
             if queue.full():

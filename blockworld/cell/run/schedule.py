@@ -30,6 +30,8 @@ StepView = TypedDict(
     {
         "index": int,
         "agent": str,
+        "role": str,
+        "able": list[str],
         "block": str,
         "from": str,
         "to": str,
@@ -47,13 +49,15 @@ StepView = TypedDict(
 
 @dataclass
 class Step:
-    index: int  # 1-based, execution order
-    agent: str  # "human" | "robot"
+    index: int  # 1-based, execution order; never renumbered while its plan lasts
+    agent: str  # an agent's name in the cell file ("human" and "robot" in the legacy form)
+    role: str  # that agent's kind: "human" (an operator) or "robot"
     action: AssemblyAction
     text: str
-    planned_start: float  # seconds, as scheduled
+    planned_start: float  # seconds from the plan version's start, as scheduled
     planned_end: float
     waits_for: tuple[int, ...]
+    able: tuple[str, ...]  # the agents the cell lets do it, in the file's order
     status: str = "waiting"  # waiting | active | done | failed
     started: float | None = None  # cell seconds, when dispatched
     ended: float | None = None
@@ -68,6 +72,8 @@ class Step:
         return {
             "index": self.index,
             "agent": self.agent,
+            "role": self.role,
+            "able": list(self.able),
             "block": a.block,
             "from": a.source,
             "to": a.target,
@@ -92,7 +98,9 @@ class Schedule:
 
     @property
     def makespan(self) -> float:
-        return self.timeline.makespan / 1000
+        """Seconds from the plan version's start to its last step's planned end (the
+        timeline's makespan until a re-allocation moves the steps)."""
+        return max((s.planned_end for s in self.steps), default=self.timeline.makespan / 1000)
 
     def step(self, index: int) -> Step | None:
         return self.steps[index - 1] if 1 <= index <= len(self.steps) else None
@@ -112,7 +120,7 @@ class Schedule:
                 {
                     k: v
                     for k, v in s.as_json().items()
-                    if k not in ("status", "started", "ended", "placed")
+                    if k not in ("status", "started", "ended", "placed", "able")
                 }
                 for s in self.steps
             ],
@@ -120,7 +128,7 @@ class Schedule:
 
 
 def _steps(outcome_assembly: Assembly, assignment: Allocation, timeline: Timeline) -> list[Step]:
-    world, entries = outcome_assembly.world, timeline.entries
+    world, entries, agents = outcome_assembly.world, timeline.entries, outcome_assembly.cell.agents
     touches = [set(e.action.move) for e in entries]
     steps = []
     for k, entry in enumerate(entries):
@@ -132,11 +140,13 @@ def _steps(outcome_assembly: Assembly, assignment: Allocation, timeline: Timelin
             Step(
                 k + 1,
                 entry.agent,
+                agents[entry.agent].kind,
                 entry.action,
                 instruction(world, entry.action, entry.agent),
                 entry.start / 1000,
                 entry.end / 1000,
                 waits,
+                tuple(a for a in agents if outcome_assembly.refusal(entry.index, a) is None),
             )
         )
     return steps

@@ -16,6 +16,18 @@ class RobotView(TypedDict):
     next: str | None  # its next waiting step
 
 
+class AgentView(TypedDict):
+    """An agent of the cell file and its steps: the one under way and up to 3 next."""
+
+    name: str
+    role: str  # "human" (an operator) or "robot"
+    label: str
+    driver: str | None  # a robot's driver, else None
+    base: list[float] | None  # a robot's [x, y, z, yaw], else None (the origin for a robot)
+    now: int | None  # the step index it is doing (or stopped at, awaiting a person)
+    next: list[int]  # its next waiting steps, in order
+
+
 class BlockView(TypedDict):
     name: str
     number: int  # 1-based, the number B and P hold
@@ -32,6 +44,8 @@ class Snapshot(TypedDict):
     note: str | None
     camera: NotRequired[CameraView]  # with a camera only: its status and last reading
     plan_version: int
+    allocation_version: int  # 1 when a plan version starts, +1 at each re-allocation
+    agents: list[AgentView]  # in the cell file's order
     steps: list[StepView]
     active: list[int]
     B: list[int]

@@ -140,6 +140,51 @@ def greedy(assembly: Assembly) -> MakespanSolution:
     return MakespanSolution(tuple(agents), tuple(starts), "greedy")
 
 
+def agent_intervals(
+    model: Any, assembly: Assembly, choices: dict[int, list[str]], start: list[Any], end: list[Any]
+) -> tuple[list[dict[str, Any]], list[Any]]:
+    """Per move i of `choices` (index -> its allowed agents): does[i][agent], true for the
+    agent that makes it, and its interval start[i]..end[i] with that agent's duration; each
+    agent's moves do not overlap. `start` and `end` are indexed like the plan (the moves
+    not in `choices` have no entry in the results' places)."""
+    from ortools.sat.python import cp_model
+
+    durations = assembly.durations
+    does: list[dict[str, Any]] = []  # in the order of `choices`
+    span: list[Any] = []
+    lanes: dict[str, list[Any]] = {a: [] for a in assembly.cell.agents}
+    for i, choice in choices.items():
+        does.append({a: model.new_bool_var(f"{a}{i}") for a in choice})
+        model.add_exactly_one(does[-1].values())
+        times = sorted({durations[i][a] for a in choice})
+        size = model.new_int_var_from_domain(cp_model.Domain.from_values(times), f"d{i}")
+        model.add(size == sum(durations[i][a] * does[-1][a] for a in choice))
+        span.append(model.new_interval_var(start[i], size, end[i], f"move{i}"))
+        for agent, present in does[-1].items():
+            lanes[agent].append(
+                model.new_optional_fixed_size_interval_var(
+                    start[i], durations[i][agent], present, f"{agent}{i}"
+                )
+            )
+    for lane in lanes.values():
+        model.add_no_overlap(lane)
+    return does, span
+
+
+def one_worker(time_limit: float, deterministic: float | None = None) -> Any:
+    """A CP-SAT solver that gives the same answer on every run: one worker, a fixed seed;
+    `deterministic`, when given, bounds its work in CP-SAT's deterministic time too."""
+    from ortools.sat.python import cp_model
+
+    solver = cp_model.CpSolver()
+    solver.parameters.num_workers = 1
+    solver.parameters.random_seed = 1  # CP-SAT's default, said out loud
+    solver.parameters.max_time_in_seconds = time_limit
+    if deterministic is not None:
+        solver.parameters.max_deterministic_time = deterministic
+    return solver
+
+
 def optimise(assembly: Assembly, time_limit: float = TIME_LIMIT) -> MakespanSolution:
     """The least makespan over agents and valid orders (see the module docstring)."""
     from ortools.sat.python import cp_model
@@ -153,24 +198,7 @@ def optimise(assembly: Assembly, time_limit: float = TIME_LIMIT) -> MakespanSolu
     model = cp_model.CpModel()
     start = [model.new_int_var(0, horizon, f"s{i}") for i in range(n)]
     end = [model.new_int_var(0, horizon, f"e{i}") for i in range(n)]
-    does: list[dict[str, Any]] = []  # does[i][agent]: the agent does move i
-    span: list[Any] = []
-    lanes: dict[str, list[Any]] = {a: [] for a in assembly.cell.agents}
-    for i, choice in enumerate(choices):
-        does.append({a: model.new_bool_var(f"{a}{i}") for a in choice})
-        model.add_exactly_one(does[i].values())
-        times = sorted({durations[i][a] for a in choice})
-        size = model.new_int_var_from_domain(cp_model.Domain.from_values(times), f"d{i}")
-        model.add(size == sum(durations[i][a] * does[i][a] for a in choice))
-        span.append(model.new_interval_var(start[i], size, end[i], f"move{i}"))
-        for agent, present in does[i].items():
-            lanes[agent].append(
-                model.new_optional_fixed_size_interval_var(
-                    start[i], durations[i][agent], present, f"{agent}{i}"
-                )
-            )
-    for lane in lanes.values():
-        model.add_no_overlap(lane)
+    does, span = agent_intervals(model, assembly, dict(enumerate(choices)), start, end)
     visits, own, chains = _structure(assembly)
     for moves in chains.values():
         for before, after in itertools.pairwise(moves):
@@ -206,9 +234,7 @@ def optimise(assembly: Assembly, time_limit: float = TIME_LIMIT) -> MakespanSolu
                 model.add_hint(present, agent == agents[i])
 
     hint(list(start_hint.starts), list(start_hint.agents))
-    solver = cp_model.CpSolver()
-    solver.parameters.num_workers = 1
-    solver.parameters.max_time_in_seconds = time_limit
+    solver = one_worker(time_limit)
     model.minimize(makespan)
     status = solver.solve(model)
     if status not in (cp_model.OPTIMAL, cp_model.FEASIBLE):

@@ -1,5 +1,5 @@
 """What an HTTP request may carry, checked in one place before the executive sees it: a JSON
-object of bounded size, depth, integers and text, and whole-number step indexes.
+object of bounded size, depth, integers and text, whole-number step indexes and agent names.
 
 Python's own JSON reader recurses once per nesting level and converts integers of any length,
 so a body nested a thousand deep or a 5,000-digit number would end in an internal error; here
@@ -23,6 +23,7 @@ MAX_DIGITS = 18  # an integer's digits: any step or block number fits in far few
 _STRINGS = re.compile(rb'"(?:[^"\\]|\\.)*"', re.DOTALL)
 _BRACKETS = re.compile(rb"[\[\]{}]")
 _INDEX = re.compile(r"[0-9]{1,9}")
+_AGENT = re.compile(r"[A-Za-z][A-Za-z0-9_-]{0,31}")  # a cell file's agent name
 
 
 def _integer(text: str) -> int:
@@ -86,6 +87,22 @@ def parse_object(raw: bytes) -> dict[str, Any]:
         raise BadRequest("body must be a JSON object")
     _check_text(data)
     return data
+
+
+def agent_name(data: dict[str, Any], required: bool = False) -> str | None:
+    """The body's `agent`: an agent's name as a cell file writes one (the executive checks
+    that the cell has it); None when absent and not `required`, else BadRequest."""
+    value = data.get("agent")
+    if value is None and not required:
+        return None
+    if value is None:
+        raise BadRequest('agent: give the "agent" (a name of the cell file) taking the step')
+    if not isinstance(value, str) or not _AGENT.fullmatch(value):
+        shown = value[:40] if isinstance(value, str) else str(value)[:40]
+        raise BadRequest(
+            f"agent must be an agent's name (a letter, then letters, digits, - or _), got {shown!r}"
+        )
+    return value
 
 
 def step_index(text: str) -> int:

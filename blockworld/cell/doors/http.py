@@ -33,7 +33,7 @@ from ...errors import UsageError
 from ..pages import SCREEN, TWIN
 from ..pages.scene import scene as cell_scene
 from ..run.errors import BadRequest, CellError
-from .body import MAX_BODY, parse_object, step_index
+from .body import MAX_BODY, agent_name, parse_object, step_index
 from .clients import BACKLOG, ClientLimits, protocol, quiet_accept_errors
 from .guard import WILDCARDS, AccessGuard, HostPolicy
 
@@ -130,7 +130,28 @@ def make_app(
     async def done(request: Request) -> Response:
         index = step_index(request.path_params["index"])
         data = await _body(request)
-        return JSONResponse(await executive.done(index, data.get("plan_version")))
+        agent = agent_name(data)
+        return JSONResponse(await executive.done(index, data.get("plan_version"), agent=agent))
+
+    async def refuse(request: Request) -> Response:
+        index = step_index(request.path_params["index"])
+        data = await _body(request)
+        agent = agent_name(data)
+        return JSONResponse(
+            await executive.refuse(
+                index, data.get("plan_version"), data.get("allocation_version"), agent
+            )
+        )
+
+    async def take(request: Request) -> Response:
+        index = step_index(request.path_params["index"])
+        data = await _body(request)
+        agent = agent_name(data, required=True)
+        return JSONResponse(
+            await executive.take(
+                index, agent, data.get("plan_version"), data.get("allocation_version")
+            )
+        )
 
     async def problem(request: Request) -> Response:
         index = step_index(request.path_params["index"])
@@ -188,6 +209,8 @@ def make_app(
         Route("/api/state", state),
         Route("/api/steps/{index}/done", done, methods=["POST"]),
         Route("/api/steps/{index}/problem", problem, methods=["POST"]),
+        Route("/api/steps/{index}/refuse", refuse, methods=["POST"]),
+        Route("/api/steps/{index}/take", take, methods=["POST"]),
         Route("/api/observed", observed, methods=["POST"]),
         Route("/api/events", events),
         Route("/api/scene", scene),

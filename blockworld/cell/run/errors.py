@@ -39,6 +39,13 @@ class NotActive(CellError):
     status = 409
 
 
+class CannotReallocate(CellError):
+    """A step cannot change agent (409): it is done or under way, the agent named cannot do
+    it or already has it, or no other agent may do it ("no other agent may move b3: ...")."""
+
+    status = 409
+
+
 class Stale(CellError):
     """A request made for another plan, or from a state since changed that it contradicts
     (409): "stale: made for plan 1, plan 2 is current". The door shows the state now."""

@@ -39,15 +39,23 @@ from ...errors import InputError
 from ...hrc.assign import Allocation
 from ...hrc.cellfile import CellFile
 from ...hrc.instructions import instruction
+from ...hrc.reallocate import NoAgent, reallocate
 from ...hrc.timeline import Timeline, execute
 from ...registry.entries import DEFAULT_HEURISTIC, DEFAULT_PLANNER
 from ...task.ground import Task
 from ...task.world import State
 from ..robots.base import Done, RobotDriver
 from .camera import CameraStatus
-from .errors import BadRequest, LogUnavailable, NotActive, NotSeen, UnknownStep
+from .errors import (
+    BadRequest,
+    CannotReallocate,
+    LogUnavailable,
+    NotActive,
+    NotSeen,
+    UnknownStep,
+)
 from .log import Event, EventLog
-from .naming import check_plan, older, stale_state
+from .naming import check_allocation, check_plan, older, stale_state
 from .planning import Unreachable, replan
 from .schedule import Schedule, Step, rebuild_schedule, robot_move
 from .state import differences, entries_from, task_from, vectors
@@ -729,6 +737,140 @@ class Executive:
             self._commit("done", plan_version=self.schedule.version, index=step.index, by=by)
             self._advance()
             return self.snapshot()
+
+    async def refuse(
+        self,
+        index: object,
+        plan_version: object,
+        allocation_version: object,
+        agent: object = None,
+    ) -> Snapshot:
+        """Step `index`'s agent gives it up (`agent`, when given, must be that agent): a
+        waiting step, or an operator's step under way (back to waiting: nothing physical
+        happened). The other free steps may be re-allocated; the step never goes back to
+        anyone who refused it in this plan version. CannotReallocate (409) with the reason
+        when it is done, a robot's under way, or no other agent may do it; Unnamed, Stale,
+        BadRequest, UnknownStep, NotActive as for a Done."""
+        async with self._changing():
+            check_plan(plan_version, self.schedule.version, "a refusal")
+            check_allocation(allocation_version, self.allocation_version, "a refusal")
+            name = None if agent is None else self._agent(agent)
+            step = self._known_step(index)
+            if name is not None and name != step.agent:
+                raise CannotReallocate(f"step {step.index} is {step.agent}'s, not {name}'s")
+            self._free(step)
+            forbid = {*self._refused, (step.index, step.agent)}
+            pin = {i: a for i, a in self._taken.items() if i != step.index}
+            rows = await self._reallocate(frozenset(forbid), pin, step.index)
+            if step.status == "active":
+                self._stop_worker(step.index)
+            self._commit(
+                "refused",
+                plan_version=self.schedule.version,
+                allocation_version=self.allocation_version + 1,
+                index=step.index,
+                agent=step.agent,
+                to=rows[step.index - 1][0],
+                allocation=rows,
+            )
+            self._advance()
+            return self.snapshot()
+
+    async def take(
+        self, index: object, agent: object, plan_version: object, allocation_version: object
+    ) -> Snapshot:
+        """Agent `agent` takes step `index`, not yet started, from its agent; the other free
+        steps may be re-allocated around it. CannotReallocate (409) with the reason when the
+        step is done or under way, `agent` may not do it or already has it; BadRequest for an
+        unknown agent; Unnamed, Stale, UnknownStep, NotActive as for a Done."""
+        async with self._changing():
+            check_plan(plan_version, self.schedule.version, "a take")
+            check_allocation(allocation_version, self.allocation_version, "a take")
+            name = self._agent(agent)
+            step = self._known_step(index)
+            if step.status in ("active", "failed"):
+                raise CannotReallocate(f"step {step.index} already started ({step.agent})")
+            self._free(step)
+            if step.agent == name:
+                raise CannotReallocate(f"step {step.index} is already {name}'s")
+            reason = self.schedule.assembly.refusal(step.action.step - 1, name)
+            if reason is not None:
+                raise CannotReallocate(f"{name} cannot take step {step.index}: {reason}")
+            forbid = {(i, a) for i, a in self._refused if (i, a) != (step.index, name)}
+            rows = await self._reallocate(frozenset(forbid), {**self._taken, step.index: name})
+            self._commit(
+                "taken",
+                plan_version=self.schedule.version,
+                allocation_version=self.allocation_version + 1,
+                index=step.index,
+                agent=name,
+                **{"from": step.agent},
+                allocation=rows,
+            )
+            self._advance()
+            return self.snapshot()
+
+    def _free(self, step: Step) -> None:
+        """CannotReallocate unless the step may change agent: not done, not a robot's under
+        way (an operator's under way may: it goes back to waiting)."""
+        if step.status == "done":
+            raise CannotReallocate(f"step {step.index} is done")
+        if step.status != "waiting" and step.role == "robot":
+            raise CannotReallocate(f"step {step.index} already started ({step.agent})")
+
+    async def _reallocate(
+        self, forbid: frozenset[tuple[int, str]], pin: dict[int, str], released: int | None = None
+    ) -> list[list[Any]]:
+        """The new allocation, [agent, planned_start, planned_end] by step index, from
+        `hrc.reallocate`: steps done or under way keep agent and times (but `released`, an
+        operator's step being given up); its timeline checked. CannotReallocate when some
+        step has no agent left."""
+        schedule = self.schedule
+        steps = schedule.steps
+        plan = {s.index: s.action.step - 1 for s in steps}
+        by_plan = sorted(steps, key=lambda s: s.action.step)
+        allocation = self._allocation(steps)[0]
+        planned = [(round(s.planned_start * 1000), round(s.planned_end * 1000)) for s in by_plan]
+        fixed = frozenset(
+            plan[s.index] for s in steps if s.status != "waiting" and s.index != released
+        )
+        now = max(0, round((self.elapsed() - self.version_started) * 1000))
+        try:
+            found = await asyncio.to_thread(
+                reallocate,
+                schedule.assembly,
+                allocation,
+                planned,
+                fixed,
+                frozenset((plan[i], a) for i, a in forbid),
+                {plan[i]: a for i, a in pin.items()},
+                now,
+                order=[plan[s.index] for s in steps],
+            )
+        except NoAgent as err:
+            raise CannotReallocate(str(err)) from None
+        rows: list[tuple[str, float, float]] = [
+            (
+                found.allocation.agent(plan[s.index]),
+                found.planned[plan[s.index]][0] / 1000,
+                found.planned[plan[s.index]][1] / 1000,
+            )
+            for s in steps
+        ]
+        for s, (agent, start, end) in zip(steps, rows, strict=True):
+            if plan[s.index] in fixed and (agent, start, end) != (
+                s.agent,
+                s.planned_start,
+                s.planned_end,
+            ):
+                raise RuntimeError(f"the re-allocation moved step {s.index}, which is fixed")
+            if (s.index, agent) in forbid or pin.get(s.index, agent) != agent:
+                raise RuntimeError(f"the re-allocation gave step {s.index} to {agent}")
+        proposed = [copy.copy(s) for s in steps]
+        for s, (agent, start, end) in zip(proposed, rows, strict=True):
+            s.agent, s.planned_start, s.planned_end = agent, start, end
+        self._allocation(proposed)[1].check()
+        return [list(row) for row in rows]
 
     async def problem(self, index: object, reason: object, plan_version: object) -> Snapshot:
         """The operator cannot do step `index` of plan `plan_version`: to the robot if the

@@ -1,6 +1,7 @@
 """What a request names: the plan it was made for and the state it was made from.
 
-A Done, a problem report and a placement name the plan they were made for (`plan_version`);
+A Done, a problem report and a placement name the plan they were made for (`plan_version`),
+a refusal and a take also its allocation (`allocation_version`);
 an observation and a placement name the state they were computed from (`seq`, the number of
 the snapshot's last event). The executive checks both here, before anything changes:
 
@@ -40,6 +41,19 @@ def check_plan(value: object, current: int, what: str) -> None:
         raise Stale(f"stale: made for plan {version}, plan {current} is current")
     if version > current:
         raise BadRequest(f"plan_version {version}: no such plan yet (plan {current} is current)")
+
+
+def check_allocation(value: object, current: int, what: str) -> None:
+    """Stale unless `value` names the plan's current allocation (a refusal or a take made
+    before a re-allocation speaks of agents and times since changed)."""
+    version = whole(value, "allocation_version", what, least=1)
+    if version < current:
+        raise Stale(f"stale: made for allocation {version}, allocation {current} is current")
+    if version > current:
+        raise BadRequest(
+            f"allocation_version {version}: no such allocation yet (allocation {current} is "
+            "current)"
+        )
 
 
 def older(value: object, last: int, changed_at: int, what: str) -> bool:

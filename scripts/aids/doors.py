@@ -7,9 +7,10 @@ asyncua client.
 
 The property of every refused request (status >= 400, or a Bad code): no 5xx, no exception
 out of the app, a one-line error, and the executive's state and the log's bytes unchanged.
-Stale requests too: well-formed Dones, problem reports, observations and placements naming a
-plan and a state (`seq`) drawn around the run's own as it goes (deviations make new plans),
-where one made for an older plan is always 409 and one naming nothing always 428.
+Stale requests too: well-formed Dones, problem reports, observations, placements, refusals
+and takes naming a plan, a state (`seq`) and an allocation drawn around the run's own as it
+goes (deviations make new plans, refusals and takes new allocations), where one made for an
+older plan or allocation is always 409 and one naming nothing always 428.
 """
 
 from __future__ import annotations
@@ -193,18 +194,22 @@ _AUTH = {
 def named_requests(draw) -> dict:
     """A well-formed request naming a plan and a state relative to the run's when it is sent
     (`named`: offsets, resolved by `check_http`): the current ones, older, ahead, or none."""
-    kind = draw(st.sampled_from(["done", "problem", "observed", "placed"]))
+    kind = draw(st.sampled_from(["done", "problem", "observed", "placed", "refuse", "take"]))
     index = draw(st.integers(1, 5))
     path = {
         "done": f"/api/steps/{index}/done",
         "problem": f"/api/steps/{index}/problem",
         "observed": "/api/observed",
         "placed": "/api/placed",
+        "refuse": f"/api/steps/{index}/refuse",
+        "take": f"/api/steps/{index}/take",
     }[kind]
     named = {
         "kind": kind,
         "plan": draw(st.sampled_from([0, 0, -1, -2, 1, None, "1"])),
         "seq": draw(st.sampled_from([0, 0, -1, -2, -5, -1000, 1, None])),
+        "allocation": draw(st.sampled_from([0, 0, -1, 1, None, "1"])),
+        "agent": draw(st.sampled_from(["human", "robot", "nobody", None])),
         "state": draw(st.sampled_from(_STATES)),
     }
     return {"method": "POST", "path": path, "headers": dict(_AUTH), "named": named}
@@ -227,8 +232,17 @@ def _named_body(request: dict, executive: Executive) -> tuple[bytes, dict]:
         body["reason"] = "stuck"
     if kind in ("observed", "placed"):
         body["B"], body["P"] = named["state"]
-    if kind in ("done", "problem", "placed"):
+    if kind in ("done", "problem", "placed", "refuse", "take"):
         body.update({k: v for k, v in fields.items() if k == "plan_version"})
+    allocation = named["allocation"]
+    if kind in ("refuse", "take") and allocation is not None:
+        body["allocation_version"] = (
+            allocation
+            if isinstance(allocation, str)
+            else max(1, executive.allocation_version + allocation)
+        )
+    if kind == "take" or kind == "refuse" and named["agent"] is not None:
+        body["agent"] = named["agent"] or "human"  # a take names its agent (else 400)
     if kind in ("observed", "placed"):
         body.update({k: v for k, v in fields.items() if k == "seq"})
     return json.dumps(body).encode(), body
@@ -357,6 +371,7 @@ async def check_http(app, executive: Executive, log: Path, request: dict, sessio
     if named is not None:
         raw, sent = _named_body(request, executive)
         version, changed_at, state = executive.schedule.version, executive.changed_at, before
+        allocation = executive.allocation_version
     else:
         raw = request["body"]
     headers = dict(request["headers"])
@@ -389,6 +404,15 @@ async def check_http(app, executive: Executive, log: Path, request: dict, sessio
             and [sent["B"], sent["P"]] != [state["B"], state["P"]]
         ):
             assert status == 409, (status, sent, body)  # stale, or the run is not running
+        elif named["kind"] in ("refuse", "take") and type(sent["plan_version"]) is int:
+            if sent["plan_version"] != version:
+                pass  # ahead of the run: 400
+            elif "allocation_version" not in sent:
+                assert status == 428, (status, sent, body)
+            elif (
+                type(sent["allocation_version"]) is int and sent["allocation_version"] < allocation
+            ):
+                assert status == 409 and b"stale: made for allocation" in body, (status, sent)
     return status
 
 

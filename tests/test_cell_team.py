@@ -9,12 +9,13 @@ import threading
 from pathlib import Path
 
 import pytest
+from test_cell_log_writes import FullDisk
 
 from aids.cell import ROOT, Cell, events, run_bwplan
-from aids.doors import TOKEN, StillRobot, asgi
+from aids.doors import TOKEN, StillRobot, asgi, stable
 from blockworld.cell.doors.http import make_app
 from blockworld.cell.robots.base import RobotOptions
-from blockworld.cell.run.errors import NotActive
+from blockworld.cell.run.errors import LogUnavailable, NotActive
 from blockworld.cell.run.executive import Executive, Settings, sha256_of
 from blockworld.cell.run.log import EventLog, read_events
 from blockworld.cell.run.planning import schedule_for
@@ -61,7 +62,9 @@ def run(coroutine, timeout=60):
     return asyncio.run(asyncio.wait_for(coroutine, timeout))
 
 
-def make_team(tmp_path, policy, cell=TEAM, operator="screen", speed=200.0, robot=None):
+def make_team(
+    tmp_path, policy, cell=TEAM, operator="screen", speed=200.0, robot=None, log_class=EventLog
+):
     """An executive for larger.pddl with a team cell: a sim driver per robot (or `robot()`)."""
     task, team = load_task(LARGER), load_cell(str(cell))
     settings = Settings(
@@ -76,7 +79,7 @@ def make_team(tmp_path, policy, cell=TEAM, operator="screen", speed=200.0, robot
         name: robot() if robot else ROBOTS.get("sim").create(RobotOptions(speed=speed))
         for name in team.robots
     }
-    executive = Executive(task, team, settings, robots, EventLog(tmp_path / "run.jsonl"))
+    executive = Executive(task, team, settings, robots, log_class(tmp_path / "run.jsonl"))
     executive.begin(schedule_for(task, "astar", "paper", policy, team, 1))
     return executive
 
@@ -290,6 +293,35 @@ def test_a_refused_step_never_goes_back_to_the_refuser_unless_taken(tmp_path):
         await executive.close()
 
     run(main())
+
+
+def test_a_refusal_the_log_does_not_take_is_not_applied(tmp_path):
+    """Log first: the re-allocation is undone (agents, times, allocation_version, the
+    remembered refusal) when its write fails; the same refusal succeeds once it can."""
+
+    async def main():
+        executive = make_team(tmp_path, "alternate", robot=StillRobot, log_class=FullDisk)
+        runner = asyncio.create_task(executive.run())
+        while executive.schedule.steps[0].status != "active":
+            await asyncio.sleep(0.01)
+        before = stable(executive.snapshot())
+        executive.log.failing = True
+        with pytest.raises(LogUnavailable):
+            await executive.refuse(1, 1, 1, "anna")  # anna's step under way
+        after = stable(executive.snapshot())
+        assert {k: v for k, v in after.items() if k not in ("status", "reason")} == {
+            k: v for k, v in before.items() if k not in ("status", "reason")
+        }
+        assert not executive._refused and executive.schedule.assignment.status != "reallocated"
+        executive.log.failing = False
+        view = await executive.refuse(1, 1, 1, "anna")
+        runner.cancel()
+        await executive.close()
+        return view
+
+    view = run(main())
+    assert view["allocation_version"] == 2 and view["steps"][0]["agent"] != "anna"
+    assert view["steps"][0]["status"] in ("waiting", "active")
 
 
 @pytest.fixture

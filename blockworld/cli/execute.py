@@ -231,6 +231,7 @@ def execute(
       bwplan execute problems/experiment.pddl --policy makespan --http 127.0.0.1:0  # serves until Ctrl-C
       bwplan execute problems/larger.pddl --objective makespan --operator sim --speed 100 --exit-when-done --log fast.jsonl --http 127.0.0.1:0
       bwplan execute problems/experiment.pddl --operator twin --http 127.0.0.1:0  # serves until Ctrl-C
+      bwplan execute problems/larger.pddl --cell cells/team.toml --policy makespan --operator sim --speed 100 --exit-when-done --log team.jsonl --http 127.0.0.1:0
       bwplan execute problems/experiment.pddl --log run.jsonl --resume
       bwplan execute problems/experiment.pddl --opcua 127.0.0.1:0 --http 127.0.0.1:0  # serves until Ctrl-C
     """  # noqa: E501

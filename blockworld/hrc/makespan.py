@@ -171,17 +171,15 @@ def agent_intervals(
     return does, span
 
 
-def one_worker(time_limit: float, deterministic: float | None = None) -> Any:
-    """A CP-SAT solver that gives the same answer on every run: one worker, a fixed seed;
-    `deterministic`, when given, bounds its work in CP-SAT's deterministic time too."""
+def one_worker(time_limit: float) -> Any:
+    """A CP-SAT solver that gives the same answer on every run that ends before
+    `time_limit` (seconds): one worker, a fixed seed."""
     from ortools.sat.python import cp_model
 
     solver = cp_model.CpSolver()
     solver.parameters.num_workers = 1
     solver.parameters.random_seed = 1  # CP-SAT's default, said out loud
     solver.parameters.max_time_in_seconds = time_limit
-    if deterministic is not None:
-        solver.parameters.max_deterministic_time = deterministic
     return solver
 
 

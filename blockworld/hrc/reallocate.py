@@ -1,5 +1,6 @@
 """Re-allocation: new agents and times for the steps of a plan under way, when an agent gives a
-step up (refuses it) or takes one. Pure: no clock, no I/O; the executive calls it.
+step up (refuses it) or takes one. Pure (no I/O, no asyncio; CP-SAT's time limit is its one
+clock): the executive calls it.
 
 **Indices.** Every input and output is indexed by *plan step* (0-based: the plan's i-th move,
 `Assembly.actions[i]`, `Allocation.agents[i]`): `planned`, `fixed`, `forbid`, `pin`, and the
@@ -24,14 +25,17 @@ one that gave it up (`forbid`); a pinned step (`pin`, an agent taking it) goes t
 What the policy does with the other free steps:
   * the rule policies (trial1, trial2, human, robot, alternate, and any other): they keep
     their agents; only a step whose agent may no longer do it changes, to the allowed agent
-    that ends it first;
+    that gives the least makespan (every combination when few steps change, else each to
+    the one that ends it first);
   * `fastest`: its rule again on the free steps (each to its quickest allowed agent; the
     operators' share, as far as it can still be met, by the cheapest switches);
   * `makespan`: the better of that rule-policy answer and greedy earliest-finish list
     scheduling (free steps in `order`, each to the allowed agent that ends it soonest), then
-    CP-SAT on the free steps, hinted with it and bounded to about a quarter of a second,
-    kept only when it ends sooner.
-`min_operator_share` is met when it still can be (an operator's refusal wins over it).
+    CP-SAT on the free steps, hinted with it and bounded to a quarter of a second, kept
+    only when it ends sooner. One worker and a fixed seed: the same question gets the same
+    answer, unless the quarter second ran out first on a busy machine.
+Ties go to the fewest changed agents. `min_operator_share` is met when it still can be (an
+operator's refusal wins over it).
 """
 
 from __future__ import annotations
@@ -47,8 +51,7 @@ from .actions import Assembly
 from .assign import Allocation
 
 STATUS = "reallocated"
-TIME_LIMIT = 1.0  # s of wall time for CP-SAT: a guard for a loaded machine
-WORK_LIMIT = 0.25  # CP-SAT's deterministic time (about that many seconds here), reproducible
+TIME_LIMIT = 0.25  # s for CP-SAT: a person waits for the answer
 TRIES = 16  # combinations of new agents for the changed steps tried one by one
 
 Times = tuple[tuple[int, int], ...]
@@ -309,12 +312,27 @@ def _solve(problem: _Problem, hint: tuple[str, ...]) -> tuple[str, ...] | None:
     assembly = problem.assembly
     hinted = problem.times(hint)
     horizon = _span(hinted)  # nothing worse than the hint is of use
+    quickest = {i: min(assembly.durations[i][a] for a in problem.choices[i]) for i in free}
+    head: dict[int, int] = {}  # the earliest start the waits allow, at the quickest durations
+    for i in free:
+        head[i] = max(
+            [problem.now]
+            + [
+                problem.planned[w][1] if w in problem.fixed else head[w] + quickest[w]
+                for w in problem.waits[i]
+            ]
+        )
+    tail = dict(quickest)  # the least time from a step's start to the end of all it holds up
+    for i in reversed(free):
+        for w in problem.waits[i]:
+            if w not in problem.fixed:
+                tail[w] = max(tail[w], quickest[w] + tail[i])
     model = cp_model.CpModel()
     start: list[Any] = [None] * assembly.n
     end: list[Any] = [None] * assembly.n
-    for i in free:
-        start[i] = model.new_int_var(problem.now, horizon, f"s{i}")
-        end[i] = model.new_int_var(problem.now, horizon, f"e{i}")
+    for i in free:  # tight bounds: presolve need not find them one wait at a time
+        start[i] = model.new_int_var(head[i], horizon - tail[i], f"s{i}")
+        end[i] = model.new_int_var(head[i] + quickest[i], horizon - tail[i] + quickest[i], f"e{i}")
     choices = {i: list(problem.choices[i]) for i in free}
     does_list, _ = agent_intervals(model, assembly, choices, start, end)
     does = dict(zip(free, does_list, strict=True))
@@ -349,7 +367,8 @@ def _solve(problem: _Problem, hint: tuple[str, ...]) -> tuple[str, ...] | None:
         for a, present in does[i].items():
             model.add_hint(present, a == hint[i])
     model.minimize(makespan)
-    solver = one_worker(TIME_LIMIT, WORK_LIMIT)
+    solver = one_worker(TIME_LIMIT)
+    solver.parameters.cp_model_probing_level = 0  # halves the time here; no better answers
     if solver.solve(model) not in (cp_model.OPTIMAL, cp_model.FEASIBLE):
         return None
     agents = list(hint)

@@ -153,6 +153,9 @@ MEASUREMENTS = (
     Measurement("makespan-objective", "objective:makespan_objective",
                 "docs/assignment.md#figures", 1100,
                 "--objective makespan: proofs, gaps and savings, 4 to 20 random blocks"),
+    Measurement("reallocation-solve", "reallocation:reallocation_solve",
+                "docs/assignment.md#re-allocation", 30,
+                "hrc.reallocate giving a refused step away: the experiment, 40 blocks, 2 + 2"),
 )
 
 TABLES = (
@@ -179,6 +182,8 @@ TABLES = (
           "objective:large_table"),
     Table("objective-savings", "docs/assignment.md#figures", ("makespan-objective",),
           "objective:savings_table"),
+    Table("reallocation", "docs/assignment.md#re-allocation", ("reallocation-solve",),
+          "reallocation:reallocation_table"),
 )
 # fmt: on
 

@@ -331,6 +331,34 @@ def test_a_taken_step_goes_to_its_taker_and_a_refused_one_never_back(write):
     others = [a for a in TEAM.agents if a != case.agent(i)]
     forbid = {(i, case.agent(i)), (i, others[0])}
     check(case, case.refuse(i, forbid), forbid)
+    # one who gave it up takes it after all
+    check(case, case.refuse(i, forbid, {i: others[0]}), pin={i: others[0]})
+
+
+def test_an_operator_step_under_way_given_up_starts_again_after_now(write):
+    """An operator's active step goes back to waiting: it is free again and starts no earlier
+    than now (a moment after it began), whoever gets it."""
+    seen = 0
+    for cell in (SPLIT, TEAM):
+        for task, plan in problems(write):
+            case = Running(task, plan, "makespan", cell)
+            for i in range(case.work.n):
+                if not case.work.operator(case.agent(i)):
+                    continue
+                case.now = case.planned[i][0] + 1
+                case.fixed = frozenset(
+                    j for j in range(case.work.n) if case.planned[j][0] < case.now
+                )
+                case.fixed -= {i}
+                try:
+                    result = case.refuse(i)
+                except NoAgent:
+                    assert all(case.work.refusal(i, a) for a in cell.agents if a != case.agent(i))
+                    continue
+                check(case, result, {(i, case.agent(i))})
+                assert result.planned[i][0] >= case.now
+                seen += 1
+    assert seen
 
 
 def test_successive_reallocations_keep_the_executive_order(write):

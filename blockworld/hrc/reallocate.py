@@ -21,7 +21,8 @@ rules, do not depend on them. Fixed steps (done or under way) keep their agent a
 other step starts before `now_ms`, nor before the end of its agent's fixed steps.
 
 **Who.** A free step may go to the agents the cell lets do it (`Assembly.refusal`) but not to
-one that gave it up (`forbid`); a pinned step (`pin`, an agent taking it) goes to that agent.
+one that gave it up (`forbid`); a pinned step (`pin`, an agent taking it) goes to that agent,
+even one that gave it up before. `forbid` and `pin` may name fixed steps: those keep theirs.
 What the policy does with the other free steps:
   * the rule policies (trial1, trial2, human, robot, alternate, and any other): they keep
     their agents; only a step whose agent may no longer do it changes, to the allowed agent

@@ -126,14 +126,13 @@ def reallocate(
     Raises NoAgent when some free step has no agent left, ValueError for inputs that do not
     fit the plan (a bug of the caller)."""
     problem = _problem(assembly, allocation, planned, fixed, forbid, pin, now_ms, order)
-    kept = _keep(problem)
     if allocation.policy == "fastest":
         agents = _fastest(problem)
     elif allocation.policy == "makespan" and allocation.starts is not None:
-        agents = min((kept, _greedy(problem)), key=lambda a: _rank(problem, a))
-        agents = _improve(problem, agents)
+        listed = min((_keep(problem), _greedy(problem)), key=lambda a: _rank(problem, a))
+        agents = _improve(problem, listed)
     else:
-        agents = kept
+        agents = _keep(problem)
     times = problem.times(agents)
     starts = None if allocation.starts is None else tuple(s for s, _ in times)
     return Reallocation(Allocation.of(allocation.policy, assembly, agents, starts, STATUS), times)

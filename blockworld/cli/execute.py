@@ -353,18 +353,23 @@ def _read_token(path: str, warn: Callable[[str], None]) -> str:
     help="Write a cell file with the measured mean times per agent and action kind.",
 )
 @click.option("--force", is_flag=True, help="Let --fit-cell overwrite an existing file.")
-def report(log: str, fit: str | None, force: bool) -> None:
+@click.option("--json", "as_json", is_flag=True, help="Print one JSON object instead of text.")
+def report(log: str, fit: str | None, force: bool, as_json: bool) -> None:
     """Planned against measured times of a cell run's log.
 
-    Per step and in total (as Table II), with the deviations and replans of the run in LOG.
+    Per step and in total (as Table II), per agent (planned and measured time, utilisation,
+    steps done, refusals and takes), with the deviations and replans of the run in LOG.
 
     \b
     Examples:
       bwplan report run.jsonl
+      bwplan report run.jsonl --json
       bwplan report run.jsonl --fit-cell measured.toml --force
     """
+    import json
+
     from ..cell.run.log import read_events
-    from ..cell.run.report import analyse, fit_cell, report_lines
+    from ..cell.run.report import analyse, fit_cell, report_json, report_lines
     from ..errors import UsageError
     from ..hrc.report import load_cell
     from ..storage.files import write_atomic
@@ -375,8 +380,8 @@ def report(log: str, fit: str | None, force: bool) -> None:
     for warning in warnings:
         click.echo(f"bwplan: warning: {warning}", err=True)
     result = analyse(events, warnings)
-    click.echo("\n".join(report_lines(result)))
+    click.echo(json.dumps(report_json(result)) if as_json else "\n".join(report_lines(result)))
     if fit:
         cell = events[0]["cell"]
         write_atomic(fit, fit_cell(result, load_cell(None if cell == "<default cell>" else cell)))
-        click.echo(f"cell file written: {fit}")
+        click.echo(f"cell file written: {fit}", err=as_json)  # stdout stays one JSON object

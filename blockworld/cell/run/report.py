@@ -2,19 +2,31 @@
 
 Per step: agent, instruction, planned and measured seconds (dispatched to done, in cell
 seconds: wall seconds x --speed, so comparable with the plan), failures; then the totals,
-as Table II gives them, and the deviations and replans. `fit_cell` turns the measured means
-per agent and action kind into a cell file, so the next plan uses this cell's times.
+as Table II gives them, each agent's share (`agents`), and the deviations and replans.
+A re-allocation (`refused`, `taken`) gives steps their new agent and planned times; an
+operator's active step given up starts again when it is next dispatched. `fit_cell` turns
+the measured means per agent and action kind into a cell file, so the next plan uses this
+cell's times.
 """
 
 from __future__ import annotations
 
+import json
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from statistics import mean
 from typing import Any
 
-from ...hrc.cellfile import MAX_SECONDS, CellFile, camera_lines, layout_lines
+from ...hrc.cellfile import (
+    ACTION_KINDS,
+    MAX_SECONDS,
+    Agent,
+    CellFile,
+    camera_lines,
+    layout_lines,
+)
+from .agents import LEGACY_TEAM, AgentFigures, agent_figures
 from .log import read_events
 
 
@@ -30,6 +42,8 @@ class MeasuredStep:
     end: float | None = None
     failures: int = 0
     problems: list[str] = field(default_factory=list)
+    block: str = ""  # the block moved and where to: what a per-block or per-place time names
+    target: str = ""
 
     @property
     def seconds(self) -> float | None:
@@ -53,6 +67,19 @@ class RunReport:
         default_factory=list
     )  # the digital twin's wrong placements
     held: list[dict[str, Any]] = field(default_factory=list)  # `recovered`: the log took no write
+    agents: list[AgentFigures] = field(default_factory=list)  # each agent's share (agents.py)
+    reallocations: int = 0  # `refused` and `taken` events
+
+    @property
+    def shown(self) -> list[MeasuredStep]:
+        """The steps a report lists: every step but those of a plan replaced before they
+        started."""
+        current = len(self.replans) + 1
+        return [
+            m
+            for m in self.steps
+            if m.start is not None or m.end is not None or m.version >= current
+        ]
 
 
 def analyse(events: list[dict[str, Any]], warnings: Sequence[str] = ()) -> RunReport:
@@ -61,6 +88,7 @@ def analyse(events: list[dict[str, Any]], warnings: Sequence[str] = ()) -> RunRe
         tuple[int | None, int | None], MeasuredStep
     ] = {}  # (plan version, step index) as logged
     deviations, replans, mistakes, held, status, measured = [], [], [], [], "running", None
+    reallocations = 0
     planned, downtime, interrupted = started["schedule"]["makespan"], 0.0, 0
 
     def add_schedule(version: int, schedule: dict[str, Any]) -> None:
@@ -72,6 +100,8 @@ def analyse(events: list[dict[str, Any]], warnings: Sequence[str] = ()) -> RunRe
                 s["kind"],
                 s["text"],
                 s["planned_end"] - s["planned_start"],
+                block=s["block"],
+                target=s["to"],
             )
 
     add_schedule(1, started["schedule"])
@@ -105,7 +135,15 @@ def analyse(events: list[dict[str, Any]], warnings: Sequence[str] = ()) -> RunRe
             status, downtime = "running", downtime + e.get("downtime", 0.0)
         elif kind == "recovered":
             held.append(e)
-    return RunReport(
+        elif kind in ("refused", "taken"):
+            reallocations += 1
+            given = steps[key]
+            if given.start is not None and given.end is None:
+                given.start = None  # an operator's active step given up: nothing was done
+            for index, (agent, start, end) in enumerate(e["allocation"], 1):
+                step = steps[e["plan_version"], index]
+                step.agent, step.planned = agent, end - start
+    report = RunReport(
         started["name"],
         started["policy"],
         planned,
@@ -119,7 +157,11 @@ def analyse(events: list[dict[str, Any]], warnings: Sequence[str] = ()) -> RunRe
         interrupted,
         mistakes,
         held,
+        reallocations=reallocations,
     )
+    run_time = measured if measured is not None else events[-1]["t"]
+    report.agents = agent_figures(events, report.shown, run_time)
+    return report
 
 
 def _s(value: float | None) -> str:
@@ -127,16 +169,16 @@ def _s(value: float | None) -> str:
 
 
 def report_lines(report: RunReport) -> list[str]:
+    wide = max([5] + [len(a.name) for a in report.agents])  # "human" and "robot" as before
     lines = [
         f"run of {report.name}, policy {report.policy}: {report.status}",
-        "  plan step  agent  planned  measured  fails  instruction",
+        f"  plan step  {'agent':<{wide}}  planned  measured  fails  instruction",
     ]
-    for m in report.steps:
-        if m.start is None and m.end is None and m.version < len(report.replans) + 1:
-            continue  # a step of a plan that was replaced before it started
+    for m in report.shown:
         lines.append(
-            f"  v{m.version:<2} {m.index:>4}  {m.agent:<5} {_s(m.planned):>8} {_s(m.seconds):>9}"
-            f" {m.failures:>6}  {m.text}" + "".join(f" [problem: {p}]" for p in m.problems)
+            f"  v{m.version:<2} {m.index:>4}  {m.agent:<{wide}} {_s(m.planned):>8}"
+            f" {_s(m.seconds):>9} {m.failures:>6}  {m.text}"
+            + "".join(f" [problem: {p}]" for p in m.problems)
         )
     done = [m for m in report.steps if m.seconds is not None]
     lines.append(
@@ -148,6 +190,7 @@ def report_lines(report: RunReport) -> list[str]:
             f"down {report.downtime:.1f} s (wall) between stops and resumes, counted in the "
             f"measured time; {report.interrupted} robot step(s) interrupted"
         )
+    lines += agent_lines(report.agents, wide)
     if report.mistakes:
         lines.append(f"mistakes: {len(report.mistakes)}")
     for mistake in report.mistakes:
@@ -167,6 +210,51 @@ def report_lines(report: RunReport) -> list[str]:
             f"held from {h['since']:.1f} s to {h['t']:.1f} s: the log took no write ({h['reason']})"
         )
     return lines
+
+
+def agent_lines(agents: list[AgentFigures], wide: int = 5) -> list[str]:
+    """Each agent's planned and busy seconds, utilisation, steps done, refusals and takes."""
+    lines = [f"per agent:  {'agent':<{wide}}  planned  measured  utilisation  done  refused  taken"]
+    for a in agents:
+        use = "-" if a.utilisation is None else f"{100 * a.utilisation:.0f} %"
+        lines.append(
+            f"            {a.name:<{wide}} {_s(a.planned):>8} {_s(a.busy):>9} {use:>12}"
+            f" {a.done:>5} {a.refusals:>8} {a.takes:>6}"
+        )
+    return lines
+
+
+def report_json(report: RunReport) -> dict[str, Any]:
+    """`bwplan report --json`: the text report's figures, as one object."""
+    return {
+        "name": report.name,
+        "policy": report.policy,
+        "status": report.status,
+        "planned": round(report.planned, 3),
+        "measured": None if report.measured is None else round(report.measured, 3),
+        "steps": [
+            {
+                "plan_version": m.version,
+                "index": m.index,
+                "agent": m.agent,
+                "kind": m.kind,
+                "instruction": m.text,
+                "planned": round(m.planned, 3),
+                "measured": None if m.seconds is None else round(m.seconds, 3),
+                "failures": m.failures,
+                "problems": m.problems,
+            }
+            for m in report.shown
+        ],
+        "agents": [a.as_json() for a in report.agents],
+        "downtime": round(report.downtime, 3),
+        "interrupted": report.interrupted,
+        "mistakes": len(report.mistakes),
+        "deviations": len(report.deviations),
+        "replans": len(report.replans),
+        "reallocations": report.reallocations,
+        "held": len(report.held),
+    }
 
 
 def mistake_text(m: dict[str, Any]) -> str:
@@ -203,32 +291,53 @@ def timeline_lines(path: str | Path) -> list[str]:
 
 def fit_cell(report: RunReport, base: CellFile) -> str:
     """A cell file (TOML text) with the measured mean seconds per agent and kind; kinds this
-    run never measured keep the base cell's value, constraints are the base cell's."""
+    run never measured keep the base cell's value, constraints are the base cell's.
+
+    A base with `[agents.NAME]` tables gives one table per agent in its order, each keeping
+    every key of the base but the two fitted (`kind`, `driver`, `host`, `base`, the per-block
+    and per-place times, probabilities, what it cannot do): a kind's mean then counts only
+    the moves no per-block or per-place time covers. A base of `[human]` and `[robot]` gives
+    those two tables, the means over every move of the kind, without the overrides."""
     lines = [
         f"# bwplan cell file fitted by `bwplan report --fit-cell` from a run of {report.name}",
         f"# (policy {report.policy}): measured means per agent and action kind; the rest is "
         f"from {base.source}.",
     ]
-    for agent in ("human", "robot"):
-        spec = base.agents[agent]
-        lines += ["", f"[{agent}]"]
-        for kind in ("place", "stack"):
+    for agent in base.agents.values() if base.is_team else (base.agents[n] for n in LEGACY_TEAM):
+        team = base.is_team
+        table = base.key(agent.name)
+        lines += ["", f"[{table}]"]
+        if team and table.startswith("agents."):
+            lines.append(f'kind = "{agent.kind}"')
+            if agent.driver is not None:
+                lines.append(f'driver = "{agent.driver}"')
+            if agent.host is not None:
+                lines.append(f"host = {json.dumps(agent.host)}")
+            if agent.base is not None:
+                lines.append(f"base = [{', '.join(repr(v) for v in agent.base)}]")
+        for kind in ACTION_KINDS:
             values = [
                 m.seconds
                 for m in report.steps
-                if m.seconds is not None and m.agent == agent and m.kind == kind and not m.failures
+                if m.seconds is not None
+                and m.agent == agent.name
+                and m.kind == kind
+                and not m.failures
+                and not (team and (m.problems or _overridden(agent, m)))
             ]
-            value = round(mean(values), 3) if values else spec.durations[kind]
+            value = round(mean(values), 3) if values else agent.durations[kind]
             note = f"mean of {len(values)} measured" if values else "not measured: kept"
             if value > MAX_SECONDS:  # a step left active over a stop: keep the file readable
                 value, note = MAX_SECONDS, f"{note}, {value} s cut to the most a cell file allows"
             lines.append(f"{kind} = {value}   # {note}")
         for key in ("drop_probability", "drop_penalty", "mistake_probability", "mistake_penalty"):
-            if getattr(spec, key):
-                lines.append(f"{key} = {getattr(spec, key)}")
+            if getattr(agent, key):
+                lines.append(f"{key} = {getattr(agent, key)}")
         for key in ("cannot_handle", "cannot_reach"):
-            if getattr(spec, key):
-                lines.append(f"{key} = [{', '.join(repr(v) for v in sorted(getattr(spec, key)))}]")
+            if getattr(agent, key):
+                lines.append(f"{key} = [{', '.join(repr(v) for v in sorted(getattr(agent, key)))}]")
+        if team:
+            lines += _override_lines(table, agent)
     lines += [
         "",
         "[constraints]",
@@ -238,3 +347,24 @@ def fit_cell(report: RunReport, base: CellFile) -> str:
     lines += layout_lines(base.layout)  # a real robot's poses stay with the cell
     lines += camera_lines(base.camera)  # and so does its camera
     return "\n".join(lines) + "\n"
+
+
+def _overridden(agent: Agent, m: MeasuredStep) -> bool:
+    """Whether a per-block or per-place time of the agent gives this move's duration."""
+    return m.kind in agent.block_durations.get(m.block, {}) or (
+        m.kind == "place" and m.target in agent.place_durations
+    )
+
+
+def _override_lines(table: str, agent: Agent) -> list[str]:
+    """The agent's per-block and per-place times, as the base cell gives them."""
+    lines = []
+    if agent.block_durations:
+        lines += ["", f"[{table}.blocks]"]
+        for block, kinds in agent.block_durations.items():
+            times = ", ".join(f"{kind} = {seconds}" for kind, seconds in kinds.items())
+            lines.append(f"{block} = {{ {times} }}")
+    if agent.place_durations:
+        lines += ["", f"[{table}.places]"]
+        lines += [f"{place} = {seconds}" for place, seconds in agent.place_durations.items()]
+    return lines

@@ -255,3 +255,28 @@ def test_two_measurements_end_to_end(tmp_path):
     )
     assert same.returncode == 0 and "0 figure(s) changed" in same.stdout
     assert "1.00" in _compare_rows(same.stdout)["bwplan run problems/paper-example.pddl"]
+
+
+@pytest.mark.slow
+def test_team_makespan_rows_and_its_table_agree_with_the_assignment():
+    """A small random problem: every team and share gets a row, the table prints them, and
+    the experiment's 2 + 2 makespan is the one `assign` gives (9.2 s, docs/assignment.md)."""
+    from measurements.core import Results
+    from measurements.team import TEAMS, team_makespan, team_table
+
+    result = team_makespan(runs=1, blocks=6, places=3, seed=2).as_json()
+    rows = result["rows"]
+    assert len(rows) == 3 * len(TEAMS) * 2
+    both = {(r["problem"], r["team"], r["share"]): r for r in rows}
+    assert both["experiment", "2 + 2", None]["makespan"] == 9.2
+    assert (
+        both["experiment", "1 + 1", 0.5]["makespan"]
+        >= both["experiment", "1 + 1", None]["makespan"]
+    )
+    table = team_table(Results({"measurements": {"team-makespan": {**result, "params": {}}}}))
+    lines = table.splitlines()
+    assert len(lines) == 2 + 3 * len(TEAMS)
+    assert lines[2].startswith(
+        "| experiment (4) | 1 + 1 | `cells/default.toml` | 12.4 s | 24.0 s |"
+    )
+    assert any(line.startswith("| random 6 / 3 (") for line in lines)

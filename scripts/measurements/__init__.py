@@ -153,6 +153,8 @@ MEASUREMENTS = (
     Measurement("makespan-objective", "objective:makespan_objective",
                 "docs/assignment.md#figures", 1100,
                 "--objective makespan: proofs, gaps and savings, 4 to 20 random blocks"),
+    Measurement("team-makespan", "team:team_makespan", "docs/assignment.md#the-team", 70,
+                "the makespan policy for 1+1, 2+1, 1+2 and 2+2 agents on 3 problems"),
 )
 
 TABLES = (
@@ -179,6 +181,8 @@ TABLES = (
           "objective:large_table"),
     Table("objective-savings", "docs/assignment.md#figures", ("makespan-objective",),
           "objective:savings_table"),
+    Table("team-makespan", "docs/assignment.md#the-team", ("team-makespan",),
+          "team:team_table"),
 )
 # fmt: on
 

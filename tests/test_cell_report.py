@@ -145,3 +145,158 @@ min_operator_share = 0.5
 def test_fit_cell_of_a_human_and_robot_cell_is_what_it_always_wrote():
     source = str(ROOT / "cells" / "constrained.toml")
     assert fit_cell(_legacy_report(), load_cell(source)) == LEGACY_FIT.format(source=source)
+
+
+TEAM_CELL = """\
+[agents.anna]
+kind = "human"
+place = 10.5
+stack = 16.3
+drop_probability = 0.01
+drop_penalty = 5.0
+
+[agents.ben]
+kind = "human"
+place = 12.0
+stack = 18.0
+[agents.ben.places]
+p5 = 14.0
+
+[agents.left]
+kind = "robot"
+driver = "sim"
+base = [0.0, -0.4, 0.0, 0.0]
+place = 3.2
+stack = 3.0
+[agents.left.blocks]
+b9 = { stack = 3.5 }
+
+[agents.right]
+kind = "robot"
+driver = "sim"
+host = "127.0.0.1"
+base = [0.0, 0.4, 0.0, 3.1416]
+place = 4.0
+stack = 3.8
+cannot_handle = ["b1"]
+
+[constraints]
+one_agent_per_tower = true
+"""
+
+
+@pytest.fixture(scope="module")
+def team(tmp_path_factory):
+    """A real `bwplan execute` of the experiment with two operators and two robots (policy
+    alternate: anna, ben, left, right in turn): anna refuses her step 1 while it is under
+    way, ben takes step 4 before it starts, every operator step is then pressed Done."""
+    from aids.cell import EXPERIMENT, Cell
+
+    folder = tmp_path_factory.mktemp("team")
+    cell_file, log = folder / "team.toml", folder / "run.jsonl"
+    cell_file.write_text(TEAM_CELL)
+    cell = Cell(
+        EXPERIMENT, "--cell", cell_file, "--policy", "alternate", "--operator", "screen",
+        "--speed", "20", "--log", log, "--exit-when-done",
+    )  # fmt: skip
+    try:
+        state = cell.wait_state(lambda s: s["steps"][0]["status"] == "active")
+        assert state["steps"][0]["agent"] == "anna"
+        versions = {"plan_version": 1, "allocation_version": 1}
+        status, state = cell.request("POST", "/api/steps/1/refuse", {**versions, "agent": "anna"})
+        assert status == 200 and state["steps"][0]["agent"] != "anna", state
+        versions["allocation_version"] = state["allocation_version"]
+        status, state = cell.request("POST", "/api/steps/4/take", {**versions, "agent": "ben"})
+        assert status == 200 and state["steps"][3]["agent"] == "ben", state
+        pressed: set[int] = set()
+        while len(pressed) < 2:  # ben's steps 2 and 4, as they come
+            state = cell.wait_state(
+                lambda s: any(
+                    x["status"] == "active" and x["role"] == "human" and x["index"] not in pressed
+                    for x in s["steps"]
+                )
+            )
+            step = next(
+                x for x in state["steps"]
+                if x["status"] == "active" and x["role"] == "human" and x["index"] not in pressed
+            )  # fmt: skip
+            status, _ = cell.request(
+                "POST", f"/api/steps/{step['index']}/done", {"plan_version": 1}
+            )
+            assert status == 200
+            pressed.add(step["index"])
+        assert cell.wait(60) == 0
+    finally:
+        cell.stop()
+    return log, cell_file
+
+
+def test_a_team_log_reports_each_agent_with_its_refusals_and_takes(team):
+    log, _ = team
+    events = read_events(log)[0]
+    report = analyse(events)
+    by = {a.name: a for a in report.agents}
+    assert list(by) == ["anna", "ben", "left", "right"]  # the cell file's order
+    assert [by[n].kind for n in by] == ["human", "human", "robot", "robot"]
+    assert (by["anna"].refusals, by["anna"].takes, by["anna"].done) == (1, 0, 0)
+    assert (by["ben"].refusals, by["ben"].takes, by["ben"].done) == (0, 1, 2)
+    assert sum(a.done for a in report.agents) == 4 and report.reallocations == 2
+    assert by["anna"].planned == 0 and by["anna"].busy >= 0
+    for name in ("ben", "left", "right"):
+        mine = [m for m in report.steps if m.agent == name]
+        assert by[name].busy == pytest.approx(sum(m.seconds for m in mine))  # one at a time
+        assert by[name].planned == pytest.approx(sum(m.planned for m in mine))
+    # step 1 was measured from its second dispatch (the first was anna's, given up)
+    first = [e for e in events if e["event"] == "dispatched" and e["index"] == 1]
+    assert [e["agent"] for e in first][0] == "anna" and len(first) == 2
+    step = report.steps[0]
+    assert step.start == first[1]["t"] and step.agent == first[1]["agent"]
+    assert step.text.startswith(step.agent.capitalize())  # addressed to who did it
+    refused = next(e for e in events if e["event"] == "refused")
+    assert step.planned == pytest.approx(refused["allocation"][0][2] - refused["allocation"][0][1])
+
+
+def test_report_json_of_a_team_log(team):
+    log, _ = team
+    result = run_bwplan("report", log, "--json")
+    assert result.returncode == 0, result.stderr
+    data = json.loads(result.stdout)
+    agents = {a["name"]: a for a in data["agents"]}
+    assert (agents["anna"]["refusals"], agents["ben"]["takes"]) == (1, 1)
+    assert data["reallocations"] == 2 and [s["agent"] for s in data["steps"]][3] == "ben"
+
+
+def test_fit_cell_of_a_team_writes_agents_tables_keeping_the_other_keys(team, tmp_path):
+    from blockworld.hrc.cellfile import parse_cell_file
+
+    log, cell_file = team
+    fitted = tmp_path / "fitted.toml"
+    result = run_bwplan("report", log, "--fit-cell", fitted)
+    assert result.returncode == 0, result.stderr
+    text = fitted.read_text()
+    base, cell = load_cell(str(cell_file)), parse_cell_file(text, str(fitted))
+    assert list(cell.agents) == list(base.agents) and cell.is_team
+    report = analyse(read_events(log)[0])
+    for name, agent in cell.agents.items():
+        old = base.agents[name]
+        for key in ("kind", "driver", "host", "base", "block_durations", "place_durations"):
+            assert getattr(agent, key) == getattr(old, key), (name, key)
+        for key in ("cannot_handle", "cannot_reach", "drop_probability", "drop_penalty"):
+            assert getattr(agent, key) == getattr(old, key), (name, key)
+        for kind in ("place", "stack"):
+            # the moves no per-block or per-place time covers, without failures
+            plain = [
+                m.seconds
+                for m in report.steps
+                if m.agent == name
+                and m.kind == kind
+                and m.seconds is not None
+                and not m.failures
+                and kind not in old.block_durations.get(m.block, {})
+                and not (kind == "place" and m.target in old.place_durations)
+            ]
+            want = round(sum(plain) / len(plain), 3) if plain else old.durations[kind]
+            assert agent.durations[kind] == want, (name, kind)
+    # ben's place was onto p5, which has its own time: his place mean is not measured
+    assert '[agents.ben]\nkind = "human"\nplace = 12.0   # not measured: kept' in text
+    assert cell.min_operator_share == base.min_operator_share

@@ -24,6 +24,7 @@ from ...hrc.cellfile import (
     Agent,
     CellFile,
     camera_lines,
+    label,
     layout_lines,
 )
 from .agents import LEGACY_TEAM, AgentFigures, agent_figures
@@ -142,6 +143,8 @@ def analyse(events: list[dict[str, Any]], warnings: Sequence[str] = ()) -> RunRe
                 given.start = None  # an operator's active step given up: nothing was done
             for index, (agent, start, end) in enumerate(e["allocation"], 1):
                 step = steps[e["plan_version"], index]
+                if step.agent != agent:
+                    step.text = _reworded(step.text, step.agent, agent)
                 step.agent, step.planned = agent, end - start
     report = RunReport(
         started["name"],
@@ -162,6 +165,12 @@ def analyse(events: list[dict[str, Any]], warnings: Sequence[str] = ()) -> RunRe
     run_time = measured if measured is not None else events[-1]["t"]
     report.agents = agent_figures(events, report.shown, run_time)
     return report
+
+
+def _reworded(text: str, old: str, new: str) -> str:
+    """An instruction addressed to its new agent: each starts with the agent's label
+    ("Anna, move ...", "Left stacks ..."), as `hrc.instructions` words it."""
+    return label(new) + text[len(label(old)) :] if text.startswith(label(old)) else text
 
 
 def _s(value: float | None) -> str:

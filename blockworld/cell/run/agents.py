@@ -16,10 +16,7 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import dataclass
-from typing import TYPE_CHECKING, Any
-
-if TYPE_CHECKING:
-    from .report import MeasuredStep
+from typing import Any, Protocol
 
 LEGACY_TEAM = {"human": "human", "robot": "robot"}
 
@@ -46,6 +43,14 @@ class AgentFigures:
             "refusals": self.refusals,
             "takes": self.takes,
         }
+
+
+class ReportedStep(Protocol):
+    """What a row needs of a step of the report (`report.MeasuredStep`, which imports this)."""
+
+    agent: str
+    planned: float
+    end: float | None
 
 
 def team_of(started: dict[str, Any]) -> dict[str, str]:
@@ -94,7 +99,7 @@ def busy_seconds(events: Sequence[dict[str, Any]]) -> dict[str, float]:
 
 
 def agent_figures(
-    events: Sequence[dict[str, Any]], steps: Sequence[MeasuredStep], run_time: float
+    events: Sequence[dict[str, Any]], steps: Sequence[ReportedStep], run_time: float
 ) -> list[AgentFigures]:
     """One row per agent of the run (module docstring); `steps` as the report lists them."""
     team = team_of(events[0])

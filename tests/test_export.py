@@ -54,7 +54,16 @@ def test_vc_script_is_python_2_7_and_3_with_the_plan_and_the_variables(bwplan):
         names["Objects/Cell/Blocks/b9/Colour"]["node_id"]
         == "nsu=urn:bwplan:cell;s=Cell/Blocks/b9/Colour"
     )
-    assert len(names) == 46
+    assert len(names) == 57  # 47 of the cell, 5 for each of the agents human and robot
+    assert names["Objects/Cell/Agents/human/Step"]["type"] == "Int32"
+    refuse = calls["Objects/Cell/Agents/human/Refuse"]
+    assert refuse["object"] == "nsu=urn:bwplan:cell;s=Cell/Agents/human"
+    assert refuse["arguments"] == [
+        ["Step", "Int32"],
+        ["PlanVersion", "Int32"],
+        ["AllocationVersion", "Int32"],
+    ]
+    assert calls["Objects/Cell/Done"]["object"] == "nsu=urn:bwplan:cell;s=Cell"
 
 
 def test_vc_script_written_to_a_file(bwplan, tmp_path):

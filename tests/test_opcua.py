@@ -206,7 +206,7 @@ def test_variable_tree_and_types(tmp_path):
                             )
                         elif kind == ua.NodeClass.Method:
                             inputs = await child.get_child(["0:InputArguments"])
-                            methods[name] = [
+                            methods[prefix + name] = [
                                 (a.Name, a.ValueRank) for a in await inputs.read_value()
                             ]
                         else:
@@ -227,11 +227,25 @@ def test_variable_tree_and_types(tmp_path):
             await executive.close()
 
     tree, methods, go, text = run(main())
-    assert len(tree) == 48
+    # 49 of the cell and 5 per agent: the legacy cell's human and robot
+    assert len(tree) == 59 and tree["AllocationVersion"] == "Int32"
+    for agent in ("human", "robot"):
+        assert {k: v for k, v in tree.items() if k.startswith(f"Agents/{agent}/")} == {
+            f"Agents/{agent}/Role": "String",
+            f"Agents/{agent}/Step": "Int32",
+            f"Agents/{agent}/Text": "String",
+            f"Agents/{agent}/Go": "Boolean",
+            f"Agents/{agent}/Next": "Int32",
+        }
+    allocation = [("Step", -1), ("PlanVersion", -1), ("AllocationVersion", -1)]
     assert methods == {
         "Done": [("Step", -1), ("PlanVersion", -1)],
         "Problem": [("Step", -1), ("PlanVersion", -1)],
         "Observe": [("B", 1), ("P", 1), ("Seq", -1)],
+        "Agents/human/Refuse": allocation,
+        "Agents/human/Take": allocation,
+        "Agents/robot/Refuse": allocation,
+        "Agents/robot/Take": allocation,
     }
     assert tree["Seq"] == "Int32" and tree["Observed/Seq"] == "Int32"
     assert (
@@ -907,7 +921,7 @@ def test_every_read_only_variable_gets_its_value_from_the_snapshot(tmp_path):
     executive = make_executive(tmp_path)
     try:
         served = _values(executive.snapshot())
-        tree = variables(executive.world.blocks)
+        tree = variables(executive.world.blocks, tuple(executive.cell.agents))
         assert set(served) == {v.path for v in tree if not v.writable}
         assert served["Blocks/b9/Support"] == "b7" and served["State/P"] == [1, 2, 3, 0, 0]
     finally:

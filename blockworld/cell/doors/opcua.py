@@ -1,15 +1,17 @@
 """The OPC UA door into the executive: what Visual Components (or any twin) pairs with.
 
 `opc.tcp://HOST:PORT/bwplan/`, namespace `urn:bwplan:cell`, the variables and methods of
-`cell.variables` under Objects/Cell. The door holds no state of its own beyond what a client
-staged in Observed/B, Observed/P and Observed/Seq before writing Observed/Commit: every value
-it serves comes from the executive's snapshot, pushed on each executive event, and every
-method call and write a client makes goes to the executive (the same checks as the HTTP API),
-answered with Good or a Bad code (`BAD_CODES`, the one place that maps the executive's
-refusals) and changing nothing when Bad. A client acts through the methods, each naming the
-plan (`Done(Step, PlanVersion)`, `Problem(Step, PlanVersion)`) or the state
-(`Observe(B, P, Seq)`) it acts on; a write to Ack/Done or Ack/Problem names no plan and is
-refused with BadArgumentsMissing (the variables' descriptions name the method).
+`cell.variables` under Objects/Cell, and an object per agent of the cell file under
+Objects/Cell/Agents (its variables, and the methods `Refuse` and `Take`). The door holds no
+state of its own beyond what a client staged in Observed/B, Observed/P and Observed/Seq before
+writing Observed/Commit: every value it serves comes from the executive's snapshot, pushed on
+each executive event, and every method call and write a client makes goes to the executive
+(the same checks as the HTTP API), answered with Good or a Bad code (`BAD_CODES`, the one
+place that maps the executive's refusals) and changing nothing when Bad. A client acts through
+the methods, each naming the plan (`Done(Step, PlanVersion)`, `Problem(Step, PlanVersion)`),
+the allocation too (an agent's `Refuse(Step, PlanVersion, AllocationVersion)` and `Take(...)`)
+or the state (`Observe(B, P, Seq)`) it acts on; a write to Ack/Done or Ack/Problem names no
+plan and is refused with BadArgumentsMissing (the variables' descriptions name the method).
 
 Writes are intercepted where asyncua's client writes enter the address space
 (`AttributeService.write`), so a refused write never reaches the node: a subscribed client
@@ -48,6 +50,7 @@ from cryptography import x509
 from ...errors import UsageError
 from ..run.errors import (
     BadRequest,
+    CannotReallocate,
     CellError,
     LogUnavailable,
     NotActive,
@@ -59,6 +62,7 @@ from ..run.errors import (
 from .door import Door
 from .opcua_access import PEER, ClientTrust, OneUser, check_password, private_folder
 from .variables import (
+    AGENTS,
     BOOLEAN,
     DOUBLE,
     INT32,
@@ -68,6 +72,7 @@ from .variables import (
     STRING,
     Method,
     Variable,
+    agent_methods,
     methods,
     variables,
 )
@@ -86,6 +91,7 @@ BAD_INVALID_STATE: int = ua.StatusCodes.BadInvalidState
 BAD_ARGUMENTS_MISSING: int = ua.StatusCodes.BadArgumentsMissing
 BAD_TOO_MANY_ARGUMENTS: int = ua.StatusCodes.BadTooManyArguments
 BAD_RESOURCE_UNAVAILABLE: int = ua.StatusCodes.BadResourceUnavailable
+BAD_REQUEST_NOT_ALLOWED: int = ua.StatusCodes.BadRequestNotAllowed
 
 # The executive's refusals as OPC UA status codes: the only place they are mapped.
 BAD_CODES: dict[type[CellError], int] = {
@@ -96,6 +102,7 @@ BAD_CODES: dict[type[CellError], int] = {
     Stale: BAD_INVALID_STATE,  # made for another plan, or from a state since changed
     Unnamed: BAD_ARGUMENTS_MISSING,  # names no plan version or seq
     LogUnavailable: BAD_RESOURCE_UNAVAILABLE,  # the log took no write: the run waits
+    CannotReallocate: BAD_REQUEST_NOT_ALLOWED,  # the step cannot change agent (the reason logged)
 }
 VARIANTS = {
     INT32: ua.VariantType.Int32,
@@ -281,6 +288,7 @@ def _values(view: Snapshot) -> dict[str, object]:
         "StepCount": len(steps),
         "Makespan": float(view["planned"]),
         "Elapsed": float(view["elapsed"]),
+        "AllocationVersion": view["allocation_version"],
         "State/B": view["B"],
         "State/P": view["P"],
         "Goal/B": view["goal"]["B"],
@@ -290,20 +298,31 @@ def _values(view: Snapshot) -> dict[str, object]:
         values[f"Blocks/{block['name']}/Support"] = supports.get(block["name"], "")
         values[f"Blocks/{block['name']}/Colour"] = block["colour"] or ""
     busy = ("active", "failed")
-    human = next((s for s in steps if s["agent"] == "human" and s["status"] in busy), None)
-    robot = next((s for s in steps if s["agent"] == "robot" and s["status"] in busy), None)
+    # a team's first operator's and first robot's step under way (the only ones in a cell of two)
+    human = next((s for s in steps if s["role"] == "human" and s["status"] in busy), None)
+    robot = next((s for s in steps if s["role"] == "robot" and s["status"] in busy), None)
     for prefix, step in (("Step", human), ("Robot", robot)):
         values[f"{prefix}/Index"] = step["index"] if step else 0
         values[f"{prefix}/Block"] = step["block"] if step else ""
         values[f"{prefix}/From"] = step["from"] if step else ""
         values[f"{prefix}/To"] = step["to"] if step else ""
-    values["Step/Agent"] = "human" if human else ""
+    values["Step/Agent"] = human["agent"] if human else ""
     values["Step/Text"] = human["text"] if human else ""
     values["Step/Go"] = bool(human and human["status"] == "active" and view["status"] == "running")
     moving = bool(robot and robot["status"] == "active")
     values["Robot/Go"] = moving and view["status"] == "running"
     values["Robot/Busy"] = moving
     values["Robot/Vacuum"] = moving  # commanded for the whole pick-and-place
+    for agent in view["agents"]:
+        at, now = f"{AGENTS}/{agent['name']}", agent["now"]
+        step = steps[now - 1] if now else None
+        values[f"{at}/Role"] = agent["role"]
+        values[f"{at}/Step"] = now or 0
+        values[f"{at}/Text"] = step["text"] if step else ""
+        values[f"{at}/Go"] = bool(
+            step and step["status"] == "active" and view["status"] == "running"
+        )
+        values[f"{at}/Next"] = list(agent["next"])
     return values
 
 
@@ -369,7 +388,8 @@ class TwinServer:
             )
         self.executive, self.host, self.port, self.security = executive, host, port, security
         self.say = say
-        self.tree = variables(executive.world.blocks)
+        self.agents = tuple(executive.cell.agents)
+        self.tree = variables(executive.world.blocks, self.agents)
         self._kinds = {v.path: VARIANTS[v.type] for v in self.tree}
         self.server: Server | None = None
         self.nodes: dict[str, ua.NodeId] = {}
@@ -453,6 +473,13 @@ class TwinServer:
 
     async def _build(self, server: Server, ns: int) -> None:
         folders = {"": await server.nodes.objects.add_object(ua.NodeId(ROOT, ns), f"{ns}:{ROOT}")}
+        folders[AGENTS] = await folders[""].add_folder(
+            ua.NodeId(f"{ROOT}/{AGENTS}", ns), f"{ns}:{AGENTS}"
+        )
+        for name in self.agents:  # an object, not a folder: its methods are called on it
+            folders[f"{AGENTS}/{name}"] = await folders[AGENTS].add_object(
+                ua.NodeId(f"{ROOT}/{AGENTS}/{name}", ns), f"{ns}:{name}"
+            )
         for variable in self.tree:
             parts = variable.path.split("/")
             parent = ""
@@ -489,8 +516,9 @@ class TwinServer:
             if variable.writable:
                 await node.set_writable()
             self.nodes[variable.path] = node.nodeid
-        for method in methods():
-            await folders[""].add_method(
+        for method in methods() + agent_methods(self.agents):
+            parent = folders[f"{AGENTS}/{method.agent}" if method.agent else ""]
+            await parent.add_method(
                 ua.NodeId(method.node_id, ns),
                 f"{ns}:{method.name}",
                 self._method(method),
@@ -544,6 +572,10 @@ class TwinServer:
             try:
                 if method.name == "Done":
                     await self.executive.done(values[0], values[1], by="opcua")
+                elif method.name == "Refuse":
+                    await self.executive.refuse(values[0], values[1], values[2], method.agent)
+                elif method.name == "Take":
+                    await self.executive.take(values[0], method.agent, values[1], values[2])
                 elif method.name == "Problem":
                     await self.executive.problem(values[0], "reported over OPC UA", values[1])
                 else:  # Observe

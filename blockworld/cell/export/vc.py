@@ -12,7 +12,7 @@ from __future__ import annotations
 from collections.abc import Sequence
 
 from ...hrc.actions import Assembly
-from ..doors.variables import NAMESPACE, PATH, methods, variables
+from ..doors.variables import NAMESPACE, PATH, agent_methods, methods, variables
 from ..run.schedule import Schedule
 from ..run.state import vectors
 
@@ -65,7 +65,8 @@ def script(
     b, p = vectors(world, initial)
     gb, gp = goal.vectors(world)
     colours = {block: colour for block, colour in zip(world.blocks, world.colours, strict=False)}
-    tree = variables(world.blocks)
+    agents = tuple(work.cell.agents)
+    tree = variables(world.blocks, agents)
     out = [
         "# -*- coding: utf-8 -*-",
         f"# bwplan export vc: {source}, policy {schedule.assignment.policy}.",
@@ -131,12 +132,13 @@ def script(
             f"'type': {_py(v.type + ('[]' if v.array else ''))}, 'writable': {v.writable!r}}},"
         )
     out += ["    ],", "    'methods': ["]
-    for m in methods():
+    for m in methods() + agent_methods(agents):
         arguments = [[a.name, a.type + ("[]" if a.array else "")] for a in m.arguments]
         out.append(
             f"        {{'path': {_py('Objects/' + m.node_id)}, "
             f"'node_id': {_py(f'nsu={NAMESPACE};s={m.node_id}')}, "
-            f"'object': {_py(f'nsu={NAMESPACE};s=Cell')}, 'arguments': {_py(arguments)}}},"
+            f"'object': {_py(f'nsu={NAMESPACE};s={m.object_id}')}, "
+            f"'arguments': {_py(arguments)}}},"
         )
     out += ["    ],", "}"]
     return "\n".join(out) + "\n" + _FUNCTIONS

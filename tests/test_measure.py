@@ -280,3 +280,25 @@ def test_team_makespan_rows_and_its_table_agree_with_the_assignment():
         "| experiment (4) | 1 + 1 | `cells/default.toml` | 12.4 s | 24.0 s |"
     )
     assert any(line.startswith("| random 6 / 3 (") for line in lines)
+
+
+@pytest.mark.slow
+def test_reallocation_measures_each_refusal_to_every_screen():
+    """Two refusals and takes per row, two event streams, a small random problem: every row
+    and figure is there, the latencies are real times, and the table prints a line per row."""
+    from measurements.core import Results
+    from measurements.reallocation import CASES, reallocation, reallocation_table
+
+    result = reallocation(refusals=2, screens=2, blocks=6, places=6).as_json()
+    assert [r["case"] for r in result["rows"]] == list(CASES)
+    for row in result["rows"]:
+        assert row["refusals"] == 2 and row["screens"] == 2 and row["steps"] >= 2
+        for kind in ("refuse", "take"):
+            median, p90 = (
+                result["figures"][f"{row['case']} {kind} {s}"] for s in ("median", "p90")
+            )
+            assert median["runs"] == p90["runs"] == 2 and 0 < median["value"] <= p90["value"]
+        assert result["figures"][f"{row['case']} refuse answered median"]["value"] > 0
+    table = reallocation_table(Results({"measurements": {"reallocation": result}}))
+    assert len(table.splitlines()) == 2 + len(CASES)
+    assert "| random 6 / 6 (" in table and "`cells/team.toml`" in table

@@ -155,6 +155,9 @@ MEASUREMENTS = (
                 "--objective makespan: proofs, gaps and savings, 4 to 20 random blocks"),
     Measurement("team-makespan", "team:team_makespan", "docs/assignment.md#the-team", 70,
                 "the makespan policy for 1+1, 2+1, 1+2 and 2+2 agents on 3 problems"),
+    Measurement("reallocation", "reallocation:reallocation", "docs/assignment.md#the-team", 90,
+                "a refuse POST to every screen's event stream with the new allocation",
+                ("cell",)),
 )
 
 TABLES = (
@@ -183,6 +186,8 @@ TABLES = (
           "objective:savings_table"),
     Table("team-makespan", "docs/assignment.md#the-team", ("team-makespan",),
           "team:team_table"),
+    Table("reallocation", "docs/assignment.md#the-team", ("reallocation",),
+          "reallocation:reallocation_table"),
 )
 # fmt: on
 

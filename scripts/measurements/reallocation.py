@@ -12,7 +12,7 @@ has it: its agent refuses it (`POST /api/steps/N/refuse` with `agent`), then tak
 latency is from just before the POST is written to the moment the last screen has read an
 event whose snapshot has the new `allocation_version`; the take's likewise (beside it).
 
-Rows: the experiment with the default cell (1 + 1) and with `cells/team.toml` (2 + 2), and a
+Rows: the experiment with `cells/default.toml` (1 + 1) and `cells/team.toml` (2 + 2), and a
 random problem of `blocks` blocks on `places` places (`bwplan generate`, seed 1) with the
 team, its fewest-moves plan (A* with deadlocks).
 """
@@ -34,8 +34,8 @@ from .core import PROBLEMS, ROOT, Figure, Result, Results, markdown, median, qua
 
 TOKEN = "reallocation-measurement-0123456789"
 TIMEOUT = 30.0  # s: the bound on any one wait
-CASES = {  # row -> (problem, cell file or None for the default)
-    "experiment 1 + 1": ("experiment", None),
+CASES = {  # row -> (problem, cell file)
+    "experiment 1 + 1": ("experiment", "cells/default.toml"),
     "experiment 2 + 2": ("experiment", "cells/team.toml"),
     "random 2 + 2": ("random", "cells/team.toml"),
 }
@@ -73,7 +73,7 @@ def reallocation(
             row["load_average"] = [round(load, 2), round(os.getloadavg()[0], 2)]
             label = f"random {blocks} / {places}" if problem == "random" else problem
             row.update(case=case, problem=label, team=case.split(" ", 1)[1])
-            row.update(cell=cell or "<default cell>")
+            row.update(cell=cell)
             rows.append(row)
             say(f"{case}: {', '.join(f'{k} {v}' for k, v in row.items() if k != 'samples')}")
             samples = row.pop("samples")
@@ -85,13 +85,11 @@ def reallocation(
                                 f"--places {places} --seed 1"})  # fmt: skip
 
 
-def _start(problem: Path, cell: str | None, speed: float, log: Path) -> tuple[Any, int]:
+def _start(problem: Path, cell: str, speed: float, log: Path) -> tuple[Any, int]:
     """`bwplan execute` as the module docstring says: its process and port."""
     argv = [sys.executable, "-m", "blockworld", "execute", str(problem), "--policy", "makespan",
             "--operator", "screen", "--robot", "sim", "--speed", str(speed),
-            "--http", "127.0.0.1:0", "--log", str(log)]  # fmt: skip
-    if cell:
-        argv += ["--cell", str(ROOT / cell)]
+            "--http", "127.0.0.1:0", "--log", str(log), "--cell", str(ROOT / cell)]  # fmt: skip
     proc = subprocess.Popen(
         argv,
         stdout=subprocess.PIPE,
@@ -265,12 +263,11 @@ def reallocation_table(results: Results) -> str:
     lines = []
     for row in results.rows("reallocation"):
         f = results.of("reallocation", f"{row['case']} ")
-        cell = row["cell"] if row["cell"].startswith("<") else f"`{row['cell']}`"
         lines.append(
             [
                 f"{row['problem']} ({row['steps']} moves)",
                 row["team"],
-                cell,
+                f"`{row['cell']}`",
                 f"{f.show('refuse median')} / {f.show('refuse p90')}",
                 f.show("refuse answered median"),
                 f"{f.show('take median')} / {f.show('take p90')}",

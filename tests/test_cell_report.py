@@ -67,6 +67,8 @@ def test_the_text_keeps_every_line_it_had_and_adds_the_agents(legacy):
     human = lines[total + 2].split()
     assert human[:2] == ["human", "21.0"] and human[-3:] == ["2", "0", "0"]
     assert lines[total + 3].split()[:2] == ["robot", "6.0"]
+    # trial1: the operator places, the robot stacks
+    assert lines[total + 4].strip() == "operators did 2 of the 4 steps done (50 %)"
 
 
 def test_report_json_gives_the_steps_and_agents_and_fit_cell_goes_to_stderr(legacy, tmp_path):
@@ -95,7 +97,7 @@ def test_report_json_gives_the_steps_and_agents_and_fit_cell_goes_to_stderr(lega
         0,
     )
     assert 0 < human["utilisation"] <= 1 and human["measured"] > 20
-    assert data["reallocations"] == 0 and data["replans"] == 0
+    assert data["reallocations"] == 0 and data["replans"] == 0 and data["operator_share"] == 0.5
 
 
 def _legacy_report() -> RunReport:
@@ -264,6 +266,7 @@ def test_report_json_of_a_team_log(team):
     agents = {a["name"]: a for a in data["agents"]}
     assert (agents["anna"]["refusals"], agents["ben"]["takes"]) == (1, 1)
     assert data["reallocations"] == 2 and [s["agent"] for s in data["steps"]][3] == "ben"
+    assert data["operator_share"] == 0.5  # ben's two steps of four: anna gave hers up
 
 
 def test_fit_cell_of_a_team_writes_agents_tables_keeping_the_other_keys(team, tmp_path):

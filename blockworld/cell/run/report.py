@@ -230,7 +230,17 @@ def agent_lines(agents: list[AgentFigures], wide: int = 5) -> list[str]:
             f"            {a.name:<{wide}} {_s(a.planned):>8} {_s(a.busy):>9} {use:>12}"
             f" {a.done:>5} {a.refusals:>8} {a.takes:>6}"
         )
+    humans, done = operator_share(agents)
+    if done:
+        share = f"{100 * humans / done:.0f} %"
+        lines.append(f"            operators did {humans} of the {done} steps done ({share})")
     return lines
+
+
+def operator_share(agents: list[AgentFigures]) -> tuple[int, int]:
+    """(steps the operators did, steps done): the share `min_operator_share` asked of the
+    plan, as reached (an operator's refusal wins over it)."""
+    return sum(a.done for a in agents if a.kind == "human"), sum(a.done for a in agents)
 
 
 def report_json(report: RunReport) -> dict[str, Any]:
@@ -256,6 +266,7 @@ def report_json(report: RunReport) -> dict[str, Any]:
             for m in report.shown
         ],
         "agents": [a.as_json() for a in report.agents],
+        "operator_share": _share(*operator_share(report.agents)),
         "downtime": round(report.downtime, 3),
         "interrupted": report.interrupted,
         "mistakes": len(report.mistakes),
@@ -264,6 +275,10 @@ def report_json(report: RunReport) -> dict[str, Any]:
         "reallocations": report.reallocations,
         "held": len(report.held),
     }
+
+
+def _share(humans: int, done: int) -> float | None:
+    return round(humans / done, 4) if done else None
 
 
 def mistake_text(m: dict[str, Any]) -> str:

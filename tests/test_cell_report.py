@@ -303,3 +303,39 @@ def test_fit_cell_of_a_team_writes_agents_tables_keeping_the_other_keys(team, tm
     # ben's place was onto p5, which has its own time: his place mean is not measured
     assert '[agents.ben]\nkind = "human"\nplace = 12.0   # not measured: kept' in text
     assert cell.min_operator_share == base.min_operator_share
+
+
+def test_busy_time_stops_at_a_stop_and_goes_on_where_the_resumed_run_does(tmp_path):
+    """The log written before teams (tests/logs), stopped while the robot moved step 3, then
+    resumed to the goal: the robot's step 3 counts from its dispatch to the stop, and again
+    from its dispatch after the resume, not the downtime between (the clock ran on across it);
+    utilisation leaves the downtime out of the run's time too."""
+    from pathlib import Path
+
+    log = tmp_path / "old.jsonl"
+    log.write_bytes((Path(__file__).parent / "logs" / "legacy-experiment.jsonl").read_bytes())
+    before = read_events(log)[0]
+    stop = next(e for e in before if e["event"] == "stopped")
+    third = next(e for e in before if e["event"] == "dispatched" and e["index"] == 3)
+    robot = analyse(before).agents[1]
+    assert robot.busy == pytest.approx(stop["t"] - third["t"]) and robot.done == 0
+    out = run_bwplan(
+        "execute", ROOT / "problems" / "experiment.pddl", "--log", log, "--resume",
+        "--operator", "sim", "--speed", "100", "--override", "--exit-when-done",
+        "--http", "127.0.0.1:0",
+    )  # fmt: skip
+    assert out.returncode == 0, out.stderr
+    after = read_events(log)[0]
+    resumed = after.index(next(e for e in after if e["event"] == "resumed"))
+    went_on = after[resumed + 1]["t"]  # where the clock goes on after the downtime
+    assert went_on - stop["t"] > 1000  # down for minutes of wall time at --speed 100
+    dispatched = {e["index"]: e["t"] for e in after[resumed:] if e["event"] == "dispatched"}
+    done = {e["index"]: e["t"] for e in after[resumed:] if e["event"] == "done"}
+    assert set(dispatched) == set(done) == {3, 4}
+    report = analyse(after)
+    human, robot = report.agents
+    expected = stop["t"] - third["t"] + sum(done[i] - dispatched[i] for i in (3, 4))
+    assert robot.done == 2 and robot.busy == pytest.approx(expected)
+    running = report.measured - (went_on - stop["t"])
+    assert human.utilisation == pytest.approx(human.busy / running)
+    assert robot.utilisation == pytest.approx(robot.busy / running)

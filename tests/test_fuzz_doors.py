@@ -26,3 +26,4 @@ def test_fuzz_opcua_writes(tmp_path):
     codes = fuzz_opcua(tmp_path, OPCUA_CASES)
     assert sum(codes.values()) == OPCUA_CASES
     assert {"BadTypeMismatch", "BadInvalidArgument", "BadInvalidState"}.issubset(codes)
+    assert "BadRequestNotAllowed" in codes  # an agent's Refuse or Take of a step it cannot move

@@ -472,14 +472,22 @@ async def check_opcua_write(
     return code.name
 
 
+AGENT_METHODS = tuple(f"Agents/{a}/{m}" for a in ("human", "robot") for m in ("Refuse", "Take"))
+
+
 @st.composite
 def opcua_calls(draw) -> tuple[str, list]:
-    """(method, arguments): each argument ("plan", offset), ("seq", offset) resolved against
-    the run when sent, or (value, variant type name); sometimes too few or of a wrong type."""
-    method = draw(st.sampled_from(["Done", "Problem", "Observe"]))
+    """(method, arguments): each argument ("plan", offset), ("seq", offset), ("allocation",
+    offset) resolved against the run when sent, or (value, variant type name); sometimes too
+    few or of a wrong type. A method under Agents/ is called on its agent's object."""
+    method = draw(st.sampled_from(["Done", "Problem", "Observe", *AGENT_METHODS]))
     if method == "Observe":
         b, p = draw(st.sampled_from(_STATES))
         args = [(b, "Int32"), (p, "Int32"), ("seq", draw(st.sampled_from([0, -1, -5, 1])))]
+    elif method in AGENT_METHODS:
+        index = draw(st.integers(-1, 6))
+        plan = ("plan", draw(st.sampled_from([0, 0, -1, 1])))
+        args = [(index, "Int32"), plan, ("allocation", draw(st.sampled_from([0, 0, -1, -3, 1])))]
     else:
         index = draw(st.integers(-1, 6))
         args = [(index, "Int32"), ("plan", draw(st.sampled_from([0, 0, -1, 1])))]
@@ -492,21 +500,25 @@ def opcua_calls(draw) -> tuple[str, list]:
 
 
 async def check_opcua_call(twin, executive: Executive, log: Path, call: tuple[str, list]) -> str:
-    """One method call; assert the refusal property, and that one naming an older plan is
-    BadInvalidState; the code's name."""
+    """One method call; assert the refusal property, and that one naming an older plan (or,
+    for an agent's, the current plan and an older allocation) is BadInvalidState; the code's
+    name."""
     from asyncua import ua
 
     method, spec = call
     before, log_before = stable(executive.snapshot()), log.read_bytes()
-    version, arguments = executive.schedule.version, []
+    version, allocation = executive.schedule.version, executive.allocation_version
+    arguments = []
     for value, kind in spec:
         if value == "plan":
             value, kind = max(1, version + kind), "Int32"
         elif value == "seq":
             value, kind = max(0, executive.seq + kind), "Int32"
+        elif value == "allocation":
+            value, kind = max(1, allocation + kind), "Int32"
         arguments.append(ua.Variant(value, getattr(ua.VariantType, kind)))
     request = ua.CallMethodRequest()
-    request.ObjectId = ua.NodeId("Cell", twin.bwplan_ns)
+    request.ObjectId = ua.NodeId(f"Cell/{method}".rsplit("/", 1)[0], twin.bwplan_ns)
     request.MethodId = ua.NodeId(f"Cell/{method}", twin.bwplan_ns)
     request.InputArguments = arguments
     code = (await twin.uaclient.call([request]))[0].StatusCode
@@ -514,6 +526,12 @@ async def check_opcua_call(twin, executive: Executive, log: Path, call: tuple[st
         assert stable(executive.snapshot()) == before, (call, code)
         assert log.read_bytes() == log_before, (call, code)
     older = len(arguments) == 2 and spec[1][0] == "plan" and arguments[1].Value < version
+    if method in AGENT_METHODS:
+        older = (
+            len(arguments) == 3
+            and arguments[1].Value <= version
+            and (arguments[1].Value < version or arguments[2].Value < allocation)
+        )
     if older and method != "Observe" and spec[0][1] == "Int32":
         assert code.name == "BadInvalidState", (call, code)
     return code.name

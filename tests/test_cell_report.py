@@ -339,3 +339,32 @@ def test_busy_time_stops_at_a_stop_and_goes_on_where_the_resumed_run_does(tmp_pa
     running = report.measured - (went_on - stop["t"])
     assert human.utilisation == pytest.approx(human.busy / running)
     assert robot.utilisation == pytest.approx(robot.busy / running)
+
+
+def test_a_step_handed_to_a_robot_after_a_problem_is_the_robots_from_its_dispatch(tmp_path):
+    """A team run (written since teams): anna reports a problem with step 1 as it starts; the
+    report words it for the robot that did it and measures it from the robot's dispatch."""
+    from aids.cell import EXPERIMENT, Cell
+
+    log = tmp_path / "run.jsonl"
+    cell = Cell(
+        EXPERIMENT, "--cell", ROOT / "cells" / "team.toml", "--policy", "alternate",
+        "--operator", "sim", "--speed", "20", "--log", log, "--exit-when-done",
+    )  # fmt: skip
+    try:
+        cell.wait_state(lambda s: s["steps"][0]["status"] == "active")
+        status, _ = cell.request(
+            "POST", "/api/steps/1/problem", {"plan_version": 1, "reason": "too heavy"}
+        )
+        assert status == 200
+        assert cell.wait(60) == 0
+    finally:
+        cell.stop()
+    events = read_events(log)[0]
+    first = [e for e in events if e["event"] == "dispatched" and e["index"] == 1]
+    problem = next(e for e in events if e["event"] == "problem")
+    assert [e["agent"] for e in first] == ["anna", problem["to"]]
+    step = analyse(events).steps[0]
+    assert step.agent == problem["to"] and step.start == first[1]["t"]
+    assert step.text.startswith(problem["to"].capitalize() + ", move")
+    assert step.problems == ["too heavy"]

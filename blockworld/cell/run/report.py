@@ -4,9 +4,11 @@ Per step: agent, instruction, planned and measured seconds (dispatched to done, 
 seconds: wall seconds x --speed, so comparable with the plan), failures; then the totals,
 as Table II gives them, each agent's share (`agents`), and the deviations and replans.
 A re-allocation (`refused`, `taken`) gives steps their new agent and planned times; an
-operator's active step given up starts again when it is next dispatched. `fit_cell` turns
-the measured means per agent and action kind into a cell file, so the next plan uses this
-cell's times.
+operator's active step given up starts again when it is next dispatched, and so does (in a
+log written since teams, whose `started` names the team) one handed to a robot after a
+problem; logs written before keep the operator's start, as their reports always had it.
+`fit_cell` turns the measured means per agent and action kind into a cell file, so the next
+plan uses this cell's times.
 """
 
 from __future__ import annotations
@@ -90,6 +92,7 @@ def analyse(events: list[dict[str, Any]], warnings: Sequence[str] = ()) -> RunRe
     ] = {}  # (plan version, step index) as logged
     deviations, replans, mistakes, held, status, measured = [], [], [], [], "running", None
     reallocations = 0
+    teamed = "team" in started  # written since teams: a step handed on is measured anew
     planned, downtime, interrupted = started["schedule"]["makespan"], 0.0, 0
 
     def add_schedule(version: int, schedule: dict[str, Any]) -> None:
@@ -109,9 +112,12 @@ def analyse(events: list[dict[str, Any]], warnings: Sequence[str] = ()) -> RunRe
     for e in events[1:]:
         kind, key = e["event"], (e.get("plan_version"), e.get("index"))
         if kind == "dispatched":
-            if steps[key].start is None:  # taken up again after an interruption: from the first
-                steps[key].start = e["t"]
-            steps[key].agent = e["agent"]
+            step = steps[key]
+            if teamed and step.agent != e["agent"]:  # handed on after a problem: the new agent's
+                step.text, step.start = _reworded(step.text, step.agent, e["agent"]), None
+            if step.start is None:  # taken up again after an interruption: from the first
+                step.start = e["t"]
+            step.agent = e["agent"]
         elif kind == "interrupted":
             interrupted += 1
         elif kind == "done":

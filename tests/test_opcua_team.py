@@ -55,17 +55,17 @@ def run(coroutine, timeout=60):
     return asyncio.run(asyncio.wait_for(coroutine, timeout))
 
 
-def make_team(tmp_path):
-    """larger.pddl with the SOLO cell, policy makespan, robots that never finish a move: the
-    run moves only by the requests."""
-    (tmp_path / "solo.toml").write_text(SOLO)
+def make_team(tmp_path, policy="makespan", cell_text=SOLO):
+    """larger.pddl with the SOLO cell (or another), robots that never finish a move: the run
+    moves only by the requests."""
+    (tmp_path / "solo.toml").write_text(cell_text)
     task, cell = load_task(LARGER), load_cell(str(tmp_path / "solo.toml"))
     settings = Settings(
-        str(LARGER), sha256_of(LARGER), policy="makespan", cell=str(tmp_path / "solo.toml")
+        str(LARGER), sha256_of(LARGER), policy=policy, cell=str(tmp_path / "solo.toml")
     )
     robots = {name: StillRobot() for name in cell.robots}
     executive = Executive(task, cell, settings, robots, EventLog(tmp_path / "run.jsonl"))
-    executive.begin(schedule_for(task, "astar", "paper", "makespan", cell, 1))
+    executive.begin(schedule_for(task, "astar", "paper", policy, cell, 1))
     return executive
 
 
@@ -106,8 +106,8 @@ class Twin:
 
 
 @contextlib.asynccontextmanager
-async def served(tmp_path):
-    executive = make_team(tmp_path)
+async def served(tmp_path, policy="makespan", cell_text=SOLO):
+    executive = make_team(tmp_path, policy, cell_text)
     door = await TwinServer(executive, "127.0.0.1", 0).start()
     running = asyncio.create_task(executive.run())
     try:
@@ -134,9 +134,18 @@ def test_each_agent_has_an_object_with_its_step_and_next_steps(tmp_path):
             for agent in AGENTS:
                 for name in ("Role", "Step", "Text", "Go", "Next"):
                     served_values[agent, name] = await twin.read(f"Agents/{agent}/{name}")
+            for name in ("Step/Index", "Step/Agent", "Robot/Index"):
+                served_values[name] = await twin.read(name)
             return view, served_values, await twin.read("AllocationVersion")
 
     view, values, allocation = run(main())
+    # Step/* and Robot/*: the first operator's and the first robot's step under way
+    busy = [s for s in view["steps"] if s["status"] in ("active", "failed")]
+    human = next((s for s in busy if s["role"] == "human"), None)
+    robot = next(s for s in busy if s["role"] == "robot")
+    assert values["Step/Index"] == (human["index"] if human else 0)
+    assert values["Step/Agent"] == (human["agent"] if human else "")
+    assert values["Robot/Index"] == robot["index"]
     assert allocation == view["allocation_version"] == 1
     for agent in view["agents"]:
         name, now = agent["name"], agent["now"]
@@ -227,3 +236,31 @@ def test_refusals_get_the_bad_code_of_their_kind_and_change_nothing(tmp_path):
         "BadTypeMismatch",
     ]
     assert unchanged and allocation == 3
+
+
+def test_an_operators_step_shows_on_its_object_and_in_step(tmp_path):
+    """cells/team.toml, policy alternate: anna's step 1 is under way, the others wait their
+    turn."""
+    team = (ROOT / "cells" / "team.toml").read_text()
+
+    async def main():
+        async with served(tmp_path, "alternate", team) as (executive, twin):
+            view = executive.snapshot()
+            read = [
+                await twin.read(path)
+                for path in (
+                    "Step/Index",
+                    "Step/Agent",
+                    "Agents/anna/Step",
+                    "Agents/anna/Go",
+                    "Agents/anna/Text",
+                    "Agents/ben/Step",
+                    "Agents/ben/Next",
+                )
+            ]
+            return view, read
+
+    view, (index, agent, step, go, text, ben, ben_next) = run(main())
+    assert (index, agent, step, go) == (1, "anna", 1, True)
+    assert text == view["steps"][0]["text"] and text.startswith("Anna, ")
+    assert ben == 0 and list(ben_next) == view["agents"][1]["next"] and ben_next

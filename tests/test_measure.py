@@ -255,3 +255,50 @@ def test_two_measurements_end_to_end(tmp_path):
     )
     assert same.returncode == 0 and "0 figure(s) changed" in same.stdout
     assert "1.00" in _compare_rows(same.stdout)["bwplan run problems/paper-example.pddl"]
+
+
+@pytest.mark.slow
+def test_team_makespan_rows_and_its_table_agree_with_the_assignment():
+    """A small random problem: every team and share gets a row, the table prints them, and
+    the experiment's 2 + 2 makespan is the one `assign` gives (9.2 s, docs/assignment.md)."""
+    from measurements.core import Results
+    from measurements.team import TEAMS, team_makespan, team_table
+
+    result = team_makespan(runs=1, blocks=6, places=3, seed=2).as_json()
+    rows = result["rows"]
+    assert len(rows) == 3 * len(TEAMS) * 2
+    both = {(r["problem"], r["team"], r["share"]): r for r in rows}
+    assert both["experiment", "2 + 2", None]["makespan"] == 9.2
+    assert (
+        both["experiment", "1 + 1", 0.5]["makespan"]
+        >= both["experiment", "1 + 1", None]["makespan"]
+    )
+    table = team_table(Results({"measurements": {"team-makespan": {**result, "params": {}}}}))
+    lines = table.splitlines()
+    assert len(lines) == 2 + 3 * len(TEAMS)
+    assert lines[2].startswith(
+        "| experiment (4) | 1 + 1 | `cells/default.toml` | 12.4 s | 24.0 s |"
+    )
+    assert any(line.startswith("| random 6 / 3 (") for line in lines)
+
+
+@pytest.mark.slow
+def test_reallocation_measures_each_refusal_to_every_screen():
+    """Two refusals and takes per row, two event streams, a small random problem: every row
+    and figure is there, the latencies are real times, and the table prints a line per row."""
+    from measurements.core import Results
+    from measurements.reallocation import CASES, reallocation, reallocation_table
+
+    result = reallocation(refusals=2, screens=2, blocks=6, places=6).as_json()
+    assert [r["case"] for r in result["rows"]] == list(CASES)
+    for row in result["rows"]:
+        assert row["refusals"] == 2 and row["screens"] == 2 and row["steps"] >= 2
+        for kind in ("refuse", "take"):
+            median, p90 = (
+                result["figures"][f"{row['case']} {kind} {s}"] for s in ("median", "p90")
+            )
+            assert median["runs"] == p90["runs"] == 2 and 0 < median["value"] <= p90["value"]
+        assert result["figures"][f"{row['case']} refuse answered median"]["value"] > 0
+    table = reallocation_table(Results({"measurements": {"reallocation": result}}))
+    assert len(table.splitlines()) == 2 + len(CASES)
+    assert "| random 6 / 6 (" in table and "`cells/team.toml`" in table

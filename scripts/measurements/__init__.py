@@ -153,9 +153,14 @@ MEASUREMENTS = (
     Measurement("makespan-objective", "objective:makespan_objective",
                 "docs/assignment.md#figures", 1100,
                 "--objective makespan: proofs, gaps and savings, 4 to 20 random blocks"),
-    Measurement("reallocation-solve", "reallocation:reallocation_solve",
+    Measurement("reallocation-solve", "reallocation_solve:reallocation_solve",
                 "docs/assignment.md#re-allocation", 30,
                 "hrc.reallocate giving a refused step away: the experiment, 40 blocks, 2 + 2"),
+    Measurement("team-makespan", "team:team_makespan", "docs/assignment.md#the-team", 70,
+                "the makespan policy for 1+1, 2+1, 1+2 and 2+2 agents on 3 problems"),
+    Measurement("reallocation", "reallocation:reallocation", "docs/assignment.md#re-allocation",
+                90, "a refuse POST to every screen's event stream with the new allocation",
+                ("cell",)),
 )
 
 TABLES = (
@@ -182,7 +187,11 @@ TABLES = (
           "objective:large_table"),
     Table("objective-savings", "docs/assignment.md#figures", ("makespan-objective",),
           "objective:savings_table"),
-    Table("reallocation", "docs/assignment.md#re-allocation", ("reallocation-solve",),
+    Table("reallocation-solve", "docs/assignment.md#re-allocation", ("reallocation-solve",),
+          "reallocation_solve:solve_table"),
+    Table("team-makespan", "docs/assignment.md#the-team", ("team-makespan",),
+          "team:team_table"),
+    Table("reallocation", "docs/assignment.md#re-allocation", ("reallocation",),
           "reallocation:reallocation_table"),
 )
 # fmt: on

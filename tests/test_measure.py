@@ -302,3 +302,18 @@ def test_reallocation_measures_each_refusal_to_every_screen():
     table = reallocation_table(Results({"measurements": {"reallocation": result}}))
     assert len(table.splitlines()) == 2 + len(CASES)
     assert "| random 6 / 6 (" in table and "`cells/team.toml`" in table
+
+
+def test_reallocation_solve_times_each_case_and_prints_its_table():
+    """Two solves per case on a small random problem: a row and two figures per case, real
+    times, and the table prints a line per row."""
+    from measurements.core import Results
+    from measurements.reallocation_solve import CASES, reallocation_solve, solve_table
+
+    result = reallocation_solve(runs=2, blocks=6, places=4).as_json()
+    assert len(result["rows"]) == len(CASES)
+    for row in result["rows"]:
+        median, p90 = (result["figures"][f"{row['case']} {s}"] for s in ("median", "p90"))
+        assert median["runs"] == p90["runs"] == 2 and 0 < median["value"] <= p90["value"]
+    table = solve_table(Results({"measurements": {"reallocation-solve": result}}))
+    assert len(table.splitlines()) == 2 + len(CASES)

@@ -95,6 +95,27 @@ def test_default_layout_is_the_ur3e_cells_row():
     assert default["block_width"] == ur3e["block_width"] == 0.06
 
 
+def test_the_scene_names_every_robot_on_its_base():
+    world = experiment_world()
+    legacy = scene(world, default_cell_file())["agents"]
+    assert [(a["name"], a["kind"], a["base"]) for a in legacy] == [
+        ("human", "human", None),
+        ("robot", "robot", [0.0, 0.0, 0.0, 0.0]),  # the legacy robot: the places' frame is its own
+    ]
+    team = scene(world, read_cell_file(ROOT / "cells" / "team.toml"))["agents"]
+    assert [(a["name"], a["kind"], a["label"], a["base"]) for a in team] == [
+        ("anna", "human", "Anna", None),
+        ("ben", "human", "Ben", None),
+        ("left", "robot", "Left", [0.0, -0.4, 0.0, 0.0]),
+        ("right", "robot", "Right", [0.0, 0.4, 0.0, 3.1416]),
+    ]
+    constrained = scene(world, read_cell_file(ROOT / "cells" / "constrained.toml"))["agents"]
+    assert [(a["cannot_handle"], a["cannot_reach"]) for a in constrained] == [
+        ([], ["p3"]),
+        (["b8"], []),
+    ]
+
+
 # ------------------------------------------------------------------ in the browser
 webdriver = pytest.importorskip("selenium.webdriver")
 from selenium.webdriver.common.action_chains import ActionChains  # noqa: E402
@@ -389,3 +410,43 @@ def test_emulated_vr_with_the_controller_and_a_wrong_drop(browser, tmp_path):
     report = run_bwplan("report", log)
     assert report.returncode == 0
     assert "mistakes: 1" in report.stdout and "the instruction was b6 to p4" in report.stdout
+
+
+@pytest.mark.slow
+@browser_test
+def test_a_drop_over_a_block_lands_on_its_towers_top(browser, tmp_path):
+    """The pointer over a block (not over its place's top) at the release: the dragged block
+    lands on that tower's top; over a block under the dragged one, it stays and the hint says
+    why. With `--policy human` the operator's first step is b6 to p4 (b6 stands on b3)."""
+    log = tmp_path / "run.jsonl"
+    cell = Cell(
+        EXPERIMENT,
+        "--heuristic",
+        "paper",
+        "--policy",
+        "human",
+        "--operator",
+        "twin",
+        "--log",
+        log,
+        cwd=tmp_path,
+    )
+    try:
+        open_twin(browser, cell)
+        assert active_operator_step(browser)["block"] == "b6"
+        seq = cell.state()["seq"]
+        drag(browser, "b6", "b3")  # b3 is under b6: no move
+        assert until(browser, "bwtwin.hint()") == "Block 3 is under block 6: it stays where it was"
+        assert js(browser, "bwtwin.dragging()") is None
+        assert cell.state()["seq"] == seq and js(browser, "bwtwin.state().B[5]") == 0
+        # over b1, the foot of p1's tower of four (b1 b4 b7 b9): b6 lands on b9, the top (not
+        # the instruction's place 4: a mistake, and a new plan from the table as it is)
+        drag(browser, "b6", "b1")
+        state = cell.wait_state(lambda s: s["plan_version"] == 2)
+        assert state["B"][8] == 6 and state["mistakes"] == 1  # b9 holds b6
+        assert js(browser, "bwtwin.hint()") == ""
+        assert console_errors(browser) == []
+    finally:
+        cell.stop()
+    mistake = next(e for e in events(log) if e["event"] == "mistake")
+    assert mistake["moved"] == [["b6", "b3", "b9"]], mistake

@@ -8,6 +8,7 @@ model; nothing of the executive or the doors.
 
 from pathlib import Path
 
-# the operator screen: index.html, its script, style; and door.js, how both pages call the doors
+# the operator screen: index.html, its script, style; door.js, how both pages call the doors;
+# team.js, how both read who does what in a team
 SCREEN = Path(__file__).with_name("screen")
 TWIN = Path(__file__).with_name("twin")  # the digital twin's page, its scripts, three.js, iwer

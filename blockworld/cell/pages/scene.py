@@ -1,8 +1,10 @@
 """The digital twin's scene: the cell's geometry from the cell file, as one JSON-ready dict
 (GET /api/scene), and the tool poses of a robot step.
 
-Lengths in metres in the robot's base frame (z up), the frame of the `[layout]` poses the `ur`
-driver sends, so the twin's robot reaches the same poses as a real one. A cell file without
+Lengths in metres in the frame of `[layout.places]` (z up): the legacy robot's base frame, the
+frame of the poses the `ur` driver sends, so the twin's robot reaches the same poses as a real
+one. Each robot of a team stands on its `base` (x, y, z, yaw) in that frame; the legacy robot,
+and a robot without a base, on its origin. A cell file without
 a `[layout]` gets a row of places 0.30 m in front of the robot, 0.08 m apart (cells/ur3e.toml's
 five places for problems/experiment.pddl), narrower for many places so the row stays within
 the UR3e's reach; places a layout leaves out go on with that row.
@@ -12,7 +14,7 @@ from __future__ import annotations
 
 from typing import Any
 
-from ...hrc.cellfile import LAYOUT_DEFAULTS, CellFile, block_width
+from ...hrc.cellfile import LAYOUT_DEFAULTS, CellFile, block_width, is_operator
 from ...task.world import World
 from ..robots import kinematics
 from ..robots.base import RobotMove
@@ -67,6 +69,7 @@ def scene(world: World, cell: CellFile) -> dict[str, Any]:
         ],
         **{key: layout[key] for key in keys},
         "layout": "cell file" if cell.layout else "default",
+        "agents": agents(cell),
         "robot": {
             "model": "UR3e",
             "d": list(kinematics.D),
@@ -74,9 +77,26 @@ def scene(world: World, cell: CellFile) -> dict[str, Any]:
             "alpha": list(kinematics.ALPHA),
             "tool": kinematics.TOOL,
             "rest": list(kinematics.REST),
-            "home": list(HOME),
+            "home": list(HOME),  # in each robot's own base frame
         },
     }
+
+
+def agents(cell: CellFile) -> list[dict[str, Any]]:
+    """The team in the file's order: each agent's name, kind, label, (robots) base pose, and
+    the blocks it cannot handle and places it cannot reach (the pages say why a step has no
+    one else to go to)."""
+    return [
+        {
+            "name": a.name,
+            "kind": a.kind,
+            "label": a.label,
+            "base": None if is_operator(a) else list(a.base or (0.0, 0.0, 0.0, 0.0)),
+            "cannot_handle": sorted(a.cannot_handle),
+            "cannot_reach": sorted(a.cannot_reach),
+        }
+        for a in cell.agents.values()
+    ]
 
 
 def step_poses(move: RobotMove, layout: dict[str, Any]) -> dict[str, list[float]]:

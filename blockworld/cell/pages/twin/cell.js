@@ -1,5 +1,6 @@
 // The twin's reading of the executive's state: towers from the S(x) vectors B and P, the move
-// of a step, and the robot's motion through a step (the `ur` driver's poses, in time).
+// of a step, a robot's motion through a step (the `ur` driver's poses, in time), and a robot's
+// base: the frame of the places to that robot's own frame and back.
 // Pure functions of the state and the scene: a reload computes the same.
 
 // B[k]: the block on top of block k+1 (0: free); P[p]: the block on place p+1 (0: free).
@@ -41,23 +42,25 @@ export function blockNumber(state, name) {
   return state.blocks.findIndex((x) => x.name === name) + 1;
 }
 
-// What the twin shows: the state with each operator step the twin placed (not yet Done) applied.
+// What the twin shows: the state with each operator step the twin placed (not yet Done) applied
+// (only an operator's step is ever placed).
 export function shown(state) {
   let B = state.B, P = state.P;
   for (const s of state.steps) {
-    if (s.agent === "human" && s.status === "active" && s.placed) {
+    if (s.status === "active" && s.placed) {
       ({ B, P } = moved(B, P, blockNumber(state, s.block), targetOf(state, s.to)));
     }
   }
   return { B, P };
 }
 
-// The tool tip's waypoints of a robot step (the `ur` driver's poses) and their times.
+// The tool tip's waypoints of a robot step (the `ur` driver's poses) and their times, in the
+// frame of the places; `home` is where this robot's tool waits, in that frame too.
 // The tool starts and ends at home; the phases are: to above the block, down, vacuum on, up,
 // travel above the target, down, release, up, back home. Each move's natural time is its
 // length over the layout's speed (approach speed near a block), the vacuum's its seconds;
 // the whole is scaled to the step's planned seconds, the cell's timing.
-export function robotPlan(state, scene, step) {
+export function robotPlan(state, scene, step, home = scene.robot.home) {
   const b = blockNumber(state, step.block);
   const from = whereIs(state.B, state.P, b);
   const target = targetOf(state, step.to);
@@ -69,7 +72,7 @@ export function robotPlan(state, scene, step) {
   const [px, py, pz] = at(from.place), [dx, dy, dz] = at(dropPlace);
   const pick = [px, py, pz + (from.level + 1) * h], drop = [dx, dy, dz + (dropLevel + 1) * h];
   const travel = Math.max(pick[2], drop[2]) + scene.approach_height;
-  const abovePick = [px, py, travel], aboveDrop = [dx, dy, travel], home = scene.robot.home;
+  const abovePick = [px, py, travel], aboveDrop = [dx, dy, travel];
   const fast = scene.speed, slow = scene.approach_speed, vacuum = scene.suction_seconds;
   const legs = [
     ["above", home, abovePick, fast], ["down", abovePick, pick, slow], ["vacuum", pick, pick, 0],
@@ -101,4 +104,16 @@ export function robotAt(plan, t) {
   const holding = (k > 2 && k < 6) || (k === 2 && f >= 1);
   const released = k > 6 || (k === 6 && f >= 0);
   return { tip, phase: p.name, holding, released };
+}
+
+// A robot on `base` = [x, y, z, yaw] (the frame of the places): a point of that frame in the
+// robot's own frame (`toArm`) and back (`fromArm`); `turn(r)` a rotation matrix of the places'
+// frame in the robot's (a rotation about z by -yaw first).
+export function armFrame(base) {
+  const [bx, by, bz, yaw] = base, c = Math.cos(yaw), s = Math.sin(yaw);
+  return {
+    toArm: ([x, y, z]) => [c * (x - bx) + s * (y - by), -s * (x - bx) + c * (y - by), z - bz],
+    fromArm: ([x, y, z]) => [bx + c * x - s * y, by + s * x + c * y, bz + z],
+    turn: (r) => [r[0].map((v, j) => c * v + s * r[1][j]), r[1].map((v, j) => -s * r[0][j] + c * v), r[2].slice()],
+  };
 }

@@ -115,7 +115,11 @@ export function solutions(tip) {
 // The solution nearest `near` putting the tip at `position` with orientation `rotvec`; null
 // when out of reach.
 export function inverse(position, rotvec, near = REST) {
-  const r = rotation(rotvec);
+  return inverseRotation(position, rotation(rotvec), near);
+}
+
+// The same with the orientation as a 3x3 rotation matrix (a robot on a turned base).
+export function inverseRotation(position, r, near = REST) {
   const tip = [[...r[0], position[0]], [...r[1], position[1]], [...r[2], position[2]], [0, 0, 0, 1]];
   let best = null, cost = Infinity;
   for (const q of solutions(tip)) {

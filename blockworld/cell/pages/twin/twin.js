@@ -5,7 +5,7 @@
 import * as THREE from "./vendor/three.module.js";
 import { VRButton } from "./vendor/VRButton.js";
 import * as kin from "./kinematics.js";
-import { towers, whereIs, moved, targetOf, blockNumber, shown, robotPlan, robotAt } from "./cell.js";
+import { towers, whereIs, moved, targetOf, blockNumber, shown, robotPlan, robotAt, armFrame } from "./cell.js";
 
 const params = new URLSearchParams(location.search);
 const $ = (id) => document.getElementById(id);
@@ -23,9 +23,20 @@ if (params.get("xr") === "emulate") {
 }
 
 const api = window.bwplanDoor.api;   // /static/door.js, loaded first: the token, as Authorization
+const team = window.bwplanTeam;      // /static/team.js: who does what in a team
 
 const cellScene = (await api("/api/scene")).data;
 const H = cellScene.block_height, W = cellScene.block_width;
+
+// The team (the cell file's order): the operators, and the robots each on its base. The twin
+// is one operator's: `?agent=NAME`, the only operator, or the one a trainee picks on the panel.
+const AGENTS = cellScene.agents;
+const OPERATORS = AGENTS.filter((a) => a.kind === "human"), ROBOTS = AGENTS.filter((a) => a.kind === "robot");
+const agentLabel = (name) => (AGENTS.find((a) => a.name === name) || { label: name }).label;
+const subject = (name) => ({ Operator: "The operator", Robot: "The robot" })[agentLabel(name)] || agentLabel(name);
+let me = OPERATORS.length === 1 ? OPERATORS[0].name : null;
+const asked = params.get("agent");
+if (asked !== null && OPERATORS.some((a) => a.name === asked)) me = asked;
 
 // ------------------------------------------------------------------ the world
 const renderer = new THREE.WebGLRenderer({ antialias: params.get("antialias") !== "0" });
@@ -55,6 +66,7 @@ world.add(cell);
 const ys = cellScene.places.map((p) => p.position[1]), xs = cellScene.places.map((p) => p.position[0]);
 const yMin = Math.min(...ys), yMax = Math.max(...ys), xMax = Math.max(...xs);
 const PANEL_Y = yMin - 0.34, BUTTON = [xMax + 0.16, yMax + 0.2, 0];
+const baseXs = ROBOTS.map((r) => r.base[0]), baseYs = ROBOTS.map((r) => r.base[1]);
 
 function textTexture(width, height, draw) {
   const canvas = document.createElement("canvas");
@@ -86,7 +98,8 @@ function tableLabel(text, x, y, width, height, colour = "#e8edf2", background = 
 
 // table, legs, floor
 {
-  const x0 = -0.24, x1 = xMax + 0.34, y0 = PANEL_Y - 0.2, y1 = BUTTON[1] + 0.14;
+  const x0 = Math.min(-0.24, ...baseXs.map((x) => x - 0.24)), x1 = Math.max(xMax + 0.34, ...baseXs.map((x) => x + 0.24));
+  const y0 = Math.min(PANEL_Y - 0.2, ...baseYs.map((y) => y - 0.24)), y1 = Math.max(BUTTON[1] + 0.14, ...baseYs.map((y) => y + 0.24));
   const top = new THREE.Mesh(new THREE.BoxGeometry(x1 - x0, y1 - y0, 0.04),
                              new THREE.MeshLambertMaterial({ color: 0xc9b08a }));
   top.position.set((x0 + x1) / 2, (y0 + y1) / 2, -0.02);
@@ -139,11 +152,14 @@ const panel = (() => {
   const foot = new THREE.Mesh(new THREE.BoxGeometry(0.12, 0.16, 0.012), new THREE.MeshLambertMaterial({ color: 0x5a6470 }));
   foot.position.set(0.18, PANEL_Y, 0.006);
   cell.add(holder, post, foot);
-  return { canvas, texture, mesh, lines: [] };
+  return { canvas, texture, mesh, lines: [], buttons: [] };
 })();
 
-function drawPanel(lines) {
-  const key = JSON.stringify(lines);
+// The panel's lines, then its buttons in a row along its foot: each {id, text, enabled}; a
+// press (the mouse's or a controller's ray on the panel) finds the button by its rectangle.
+const PANEL_ROW = [490, 575];   // the buttons' row, canvas pixels from the top
+function drawPanel(lines, buttons = []) {
+  const key = JSON.stringify([lines, buttons]);
   if (key === panel.key) return;
   panel.key = key;
   panel.lines = lines.map((l) => l.text);
@@ -151,15 +167,35 @@ function drawPanel(lines) {
   g.fillStyle = "#0f2236"; g.fillRect(0, 0, w, h);
   g.fillStyle = "#1f4e79"; g.fillRect(0, 0, w, 70);
   let y = 48;
+  const bottom = buttons.length ? PANEL_ROW[0] - 10 : h;
   for (const line of lines) {
     g.font = line.font; g.fillStyle = line.colour || "#ffffff"; g.textAlign = "left"; g.textBaseline = "alphabetic";
     for (const row of wrap(g, line.text, w - 72)) {
+      if (y > bottom) break;
       g.fillText(row, 36, y);
       y += line.gap;
     }
     y += line.after || 0;
   }
+  const gap = 16, width = (w - 72 - gap * (buttons.length - 1)) / Math.max(buttons.length, 1);
+  panel.buttons = buttons.map((b, k) => {
+    const x = 36 + k * (width + gap), [top, foot] = PANEL_ROW;
+    g.fillStyle = b.enabled ? (b.colour || "#2f6f3e") : "#34404d";
+    g.fillRect(x, top, width, foot - top);
+    g.fillStyle = b.enabled ? "#ffffff" : "#8a96a3";
+    let size = 40;
+    do { g.font = "600 " + size + "px system-ui, sans-serif"; size -= 2; } while (g.measureText(b.text).width > width - 20 && size > 16);
+    g.textAlign = "center"; g.textBaseline = "middle";
+    g.fillText(b.text, x + width / 2, (top + foot) / 2 + 2);
+    return { ...b, x, y: top, width, height: foot - top };
+  });
   panel.texture.needsUpdate = true;
+}
+
+// the panel button under a point of the panel's texture (uv: 0..1 from its lower left)
+function panelButtonAt(uv) {
+  const x = uv.x * panel.canvas.width, y = (1 - uv.y) * panel.canvas.height;
+  return panel.buttons.find((b) => x >= b.x && x <= b.x + b.width && y >= b.y && y <= b.y + b.height) || null;
 }
 
 function wrap(g, text, width) {
@@ -223,13 +259,22 @@ ghost.rotation.x = Math.PI / 2;
 ghost.visible = false;
 cell.add(ghost);
 
-// ------------------------------------------------------------------ the robot: a UR3e
-const robot = (() => {
-  const joints = new THREE.MeshLambertMaterial({ color: 0x8fb3cf });
-  const links = new THREE.MeshLambertMaterial({ color: 0xdfe3e8 });
-  const dark = new THREE.MeshLambertMaterial({ color: 0x2b3138 });
-  const cylinder = new THREE.CylinderGeometry(1, 1, 1, 28);
-  const part = (material) => { const m = new THREE.Mesh(cylinder, material); cell.add(m); return m; };
+// ------------------------------------------------------------------ the robots: UR3e arms
+// Each arm is a group standing on its base (x, y, z, yaw in the frame of the places); its
+// parts are posed in its own base frame, where its kinematics work.
+const TOOL_ROTATION = kin.rotation(cellScene.tool_orientation);
+const joints = new THREE.MeshLambertMaterial({ color: 0x8fb3cf });
+const links = new THREE.MeshLambertMaterial({ color: 0xdfe3e8 });
+const dark = new THREE.MeshLambertMaterial({ color: 0x2b3138 });
+const cylinder = new THREE.CylinderGeometry(1, 1, 1, 28);
+function makeArm(agent) {
+  const group = new THREE.Group();
+  const [bx, by, bz, yaw] = agent.base;
+  group.position.set(bx, by, bz);
+  group.rotation.z = yaw;
+  group.userData = { robot: agent.name };
+  cell.add(group);
+  const part = (material) => { const m = new THREE.Mesh(cylinder, material); group.add(m); return m; };
   const base = part(joints);
   const housings = [0, 1, 2, 3, 4, 5].map(() => part(joints));
   const segments = [0, 1, 2, 3, 4, 5].map(() => part(links));
@@ -263,12 +308,19 @@ const robot = (() => {
     along(cup, o[6], tip.clone().addScaledVector(zs[6], -0.012), 0.011);
     along(lip, tip.clone().addScaledVector(zs[6], -0.012), tip, 0.019);
   }
-  return { pose, q: kin.inverse(cellScene.robot.home, cellScene.tool_orientation) || kin.REST.slice() };
-})();
+  const frame = armFrame(agent.base), rotation = frame.turn(TOOL_ROTATION);
+  const home = frame.fromArm(cellScene.robot.home);   // in the frame of the places
+  // the joints putting the tip at `tip` (the frame of the places), nearest the arm's pose now
+  const reach = (tip, near) => kin.inverseRotation(frame.toArm(tip), rotation, near);
+  return { name: agent.name, agent, group, base, lip, pose, frame, home, reach,
+           q: reach(home, kin.REST) || kin.REST.slice(), now: null };
+}
+const arms = ROBOTS.map(makeArm);
+const armOf = (name) => arms.find((a) => a.name === name) || null;
 
 // ------------------------------------------------------------------ state from the executive
 let state = null, receivedAt = 0, pending = null, hintText = "", plans = {};
-let lastShownSeq = -1, drag = null, robotNow = null;
+let lastShownSeq = -1, drag = null;
 const refused = [];
 const latencies = [], intervals = [], work = [];
 const interactive = () => state && state.operator === "twin" && !FINAL.includes(state.status) &&
@@ -287,8 +339,10 @@ const label = (s, name) => {
   return p >= 0 ? "place " + (p + 1) : name;
 };
 
+// the step the twin's operator works on: their active step, else their next waiting one
 function operatorStep(s) {
-  const mine = s.steps.filter((x) => x.agent === "human" && x.status !== "done");
+  if (me === null) return null;
+  const mine = s.steps.filter((x) => x.agent === me && x.status !== "done");
   return mine.length ? mine[0] : null;
 }
 
@@ -307,24 +361,34 @@ function panelLines(s) {
             { font: small, gap: 46, text: s.mistakes + (s.mistakes === 1 ? " mistake" : " mistakes") +
               (s.plan_version > 1 ? " · plan " + s.plan_version : ""), colour: "#cfe3f5" }];
   }
-  lines.push({ ...head, text: "Step " + Math.min(done + 1, s.steps.length) + " of " + s.steps.length +
+  lines.push({ ...head, text: (OPERATORS.length > 1 && me ? agentLabel(me) + " · " : "") + "Step " +
+               Math.min(done + 1, s.steps.length) + " of " + s.steps.length +
                (s.plan_version > 1 ? " · plan " + s.plan_version : "") + " · " + times });
   if (s.status === "failed" || s.status === "stopped") {
     lines.push({ font: big, gap: 62, text: s.status === "failed" ? "The run failed" : "The run is stopped" });
     if (s.reason) lines.push({ font: small, gap: 44, text: s.reason, colour: "#ffb4a8" });
     return lines;
   }
+  if (me === null) {
+    lines.push({ font: big, gap: 62, text: "Which operator are you?" });
+    lines.push({ font: small, gap: 44, text: "Choose below: the panel then gives your instructions.", colour: "#cfe3f5" });
+    return lines;
+  }
   if (s.status === "replanning") {
     lines.push({ font: big, gap: 62, text: "The cell differs from the plan: planning again…" });
   } else if (step) {
     const active = step.status === "active";
-    lines.push({ font: small, gap: 50, text: active ? "Operator · step " + step.index : "Next for you · step " + step.index,
+    lines.push({ font: small, gap: 50, text: (active ? agentLabel(me) : "Next for you") + " · step " + step.index,
                  colour: "#cfe3f5" });
     lines.push({ font: big, gap: 62, text: step.text, after: 8 });
-    if (!active) lines.push({ font: small, gap: 44, text: "wait: the robot works first", colour: "#cfe3f5" });
+    const wait = ROBOTS.length === 1 && OPERATORS.length === 1 ? "wait: the robot works first" : "wait: the steps before it first";
+    if (!active) lines.push({ font: small, gap: 44, text: wait, colour: "#cfe3f5" });
     else if (step.placed) lines.push({ font: small, gap: 44, text: "placed: press the button", colour: "#9be39b" });
+    const only = notMe(s, step);
+    if (only && !only.ok) lines.push({ font: small, gap: 44, text: only.why, colour: "#ffd08a" });
   } else {
-    lines.push({ font: big, gap: 62, text: "Nothing more for you: the robot finishes" });
+    lines.push({ font: big, gap: 62, text: ROBOTS.length === 1 && OPERATORS.length === 1 ?
+      "Nothing more for you: the robot finishes" : "Nothing more for you: the others finish" });
   }
   if (s.mistake && s.plan_version > s.mistake.plan_version) {
     const m = s.mistake, what = m.moved.map(([b, , to]) => label(s, b) + " on " + label(s, to)).join(", ");
@@ -335,10 +399,44 @@ function panelLines(s) {
   if (s.status === "paused" && s.reason) lines.push({ font: small, gap: 44, text: "paused: " + s.reason, colour: "#ffb4a8" });
   const quiet = cameraQuiet(s);
   if (quiet) lines.push({ font: small, gap: 44, text: quiet, colour: "#ffd08a" });
-  const robotText = s.robot.now ? "Robot now: " + s.robot.now : s.robot.next ? "Robot next: " + s.robot.next : "Robot: idle";
-  lines.push({ font: "400 30px system-ui, sans-serif", gap: 40, text: robotText, colour: "#9fb6c9" });
+  if (ROBOTS.length === 1) {
+    const robotText = s.robot.now ? "Robot now: " + s.robot.now : s.robot.next ? "Robot next: " + s.robot.next : "Robot: idle";
+    lines.push({ font: "400 30px system-ui, sans-serif", gap: 40, text: robotText, colour: "#9fb6c9" });
+  } else {
+    for (const r of ROBOTS) {
+      const now = s.steps.find((x) => x.agent === r.name && x.status === "active");
+      lines.push({ font: "400 30px system-ui, sans-serif", gap: 40, colour: "#9fb6c9",
+                   text: r.label + (now ? " now: step " + now.index + ", " + label(s, now.block) + " to " + label(s, now.to) : ": idle") });
+    }
+  }
   return lines;
 }
+
+// "Not me" on the operator's step, where the executive can re-allocate (a team's state)
+function notMe(s, step) {
+  if (!s.agents || !step || !me) return null;
+  return team.handOn(s, cellScene, step, me);
+}
+
+// The panel's buttons: the operators to choose from; else "Not me" on the step it shows,
+// "Take N" for the next steps of others this operator may do, and "Switch" to choose again.
+function panelButtons(s) {
+  if (FINAL.includes(s.status)) return [];
+  if (me === null) return OPERATORS.map((a) => ({ id: "agent:" + a.name, text: a.label, enabled: true, colour: "#1f4e79" }));
+  const buttons = [];
+  const step = operatorStep(s), only = notMe(s, step);
+  const open = s.status !== "replanning";
+  if (only) buttons.push({ id: "refuse:" + step.index, text: "Not me", enabled: open && only.ok, colour: "#7a4a1c" });
+  if (s.agents) {
+    for (const x of team.offers(s, me).slice(0, 2)) {
+      buttons.push({ id: "take:" + x.index, text: "Take step " + x.index, enabled: open, colour: "#1f4e79" });
+    }
+  }
+  if (OPERATORS.length > 1) buttons.push({ id: "switch", text: "Switch", enabled: true, colour: "#34404d" });
+  return buttons;
+}
+
+function showPanel() { if (state) drawPanel(panelLines(state), panelButtons(state)); }
 
 function render(s) {
   if (state && s.seq < state.seq) return;   // an older answer overtaken by a newer event
@@ -352,7 +450,7 @@ function render(s) {
   $("mistakes").textContent = s.mistakes + (s.mistakes === 1 ? " mistake" : " mistakes");
   $("status").textContent = s.status;
   $("status").className = "badge " + s.status;
-  drawPanel(panelLines(s));
+  showPanel();
 }
 
 // the camera's status, once it has given no reading for more than CAMERA_QUIET s (the
@@ -371,27 +469,31 @@ function refresh() { return api("/api/state").then((r) => { if (r.ok) render(r.d
 // ------------------------------------------------------------------ what the scene shows
 function view() {
   if (pending) return pending;
-  const v = shown(state);
-  // the robot's block drawn where it goes once released, before the robot reports it done:
+  let v = shown(state);
+  // a robot's block drawn where it goes once released, before the robot reports it done:
   // a placement made on this view names that move too (the executive knows it is no mistake)
-  const r = robotNow;
-  if (r && r.released && r.plan && r.step && r.step.status === "active") {
-    const b = r.plan.block, target = targetOf(state, r.step.to);
-    const free = target.place !== undefined ? !v.P[target.place] : !v.B[target.block - 1];
-    if (!v.B[b - 1] && free) return moved(v.B, v.P, b, target);
+  for (const arm of arms) {
+    const r = arm.now;
+    if (r && r.released && r.plan && r.step && r.step.status === "active") {
+      const b = r.plan.block, target = targetOf(state, r.step.to);
+      const free = target.place !== undefined ? !v.P[target.place] : !v.B[target.block - 1];
+      if (!v.B[b - 1] && free) v = moved(v.B, v.P, b, target);
+    }
   }
   return v;
 }
 
-function robotStep(s) {
-  return s.steps.find((x) => x.agent === "robot" && (x.status === "active" || x.status === "failed")) || null;
+// the arm's step under way (or stopped, awaiting a person)
+function robotStep(s, arm) {
+  return s.steps.find((x) => x.agent === arm.name && (x.status === "active" || x.status === "failed")) || null;
 }
 
-function robotPose() {
-  const step = state && !FINAL.includes(state.status) && state.status !== "replanning" ? robotStep(state) : null;
-  if (!step || step.started === null) return { tip: cellScene.robot.home, phase: "home", holding: false, step: null };
-  const key = state.plan_version + ":" + step.index;
-  if (!plans[key]) plans[key] = robotPlan(state, cellScene, step);
+function robotPose(arm) {
+  const step = state && !FINAL.includes(state.status) && state.status !== "replanning" ? robotStep(state, arm) : null;
+  if (!step || step.started === null) return { tip: arm.home, phase: "home", holding: false, step: null };
+  // the plan's step number names one move for the plan's life; its agent may change
+  const key = state.plan_version + ":" + step.index + ":" + arm.name;
+  if (!plans[key]) plans[key] = robotPlan(state, cellScene, step, arm.home);
   const plan = plans[key];
   const at = robotAt(plan, cellNow() - step.started);
   return { ...at, step, plan };
@@ -410,18 +512,21 @@ function columnTop(v, p) {
 
 function update() {
   if (!state) return;
+  for (const arm of arms) {
+    arm.now = robotPose(arm);
+    const q = arm.reach(arm.now.tip, arm.q);
+    arm.now.reachable = q !== null;
+    if (q) arm.q = q;
+    arm.pose(arm.q);
+  }
   const v = view();
   const all = towers(v.B, v.P);
-  robotNow = robotPose();
-  const q = kin.inverse(robotNow.tip, cellScene.tool_orientation, robot.q);
-  robotNow.reachable = q !== null;
-  if (q) robot.q = q;
-  robot.pose(robot.q);
   all.forEach((tower, p) => tower.forEach((b, level) => blockMeshes[b - 1].position.set(...blockPosition(p, level))));
-  if (robotNow.step && robotNow.plan) {
-    const mesh = blockMeshes[robotNow.plan.block - 1];
-    if (robotNow.holding) mesh.position.set(robotNow.tip[0], robotNow.tip[1], robotNow.tip[2] - H / 2);
-    else if (robotNow.released) mesh.position.set(robotNow.plan.drop[0], robotNow.plan.drop[1], robotNow.plan.drop[2] - H / 2);
+  for (const { now } of arms) {
+    if (!now.step || !now.plan) continue;
+    const mesh = blockMeshes[now.plan.block - 1];
+    if (now.holding) mesh.position.set(now.tip[0], now.tip[1], now.tip[2] - H / 2);
+    else if (now.released) mesh.position.set(now.plan.drop[0], now.plan.drop[1], now.plan.drop[2] - H / 2);
   }
   if (drag && drag.at) blockMeshes[drag.block - 1].position.set(...drag.at);
   const step = operatorStep(state);
@@ -441,12 +546,14 @@ function toCell(point) {       // world -> robot frame
   return point.clone().applyMatrix4(cellInverse);
 }
 
-function hitAt(ray) {          // the first block or the button the ray meets
+function hitAt(ray, except = 0) {   // the first block (but block `except`), the button or the panel the ray meets
   raycaster.ray.copy(ray);
-  // the blocks' meshes and the button's parts only (not the blocks' edge lines)
-  const hits = raycaster.intersectObjects([...blockMeshes, ...button.group.children], false);
+  // the blocks' meshes, the button's parts and the panel only (not the blocks' edge lines)
+  const blocks = blockMeshes.filter((m) => m.userData.block !== except);
+  const hits = raycaster.intersectObjects([...blocks, ...button.group.children, panel.mesh], false);
   if (!hits.length) return null;
   const o = hits[0].object;
+  if (o === panel.mesh) return { panel: panelButtonAt(hits[0].uv) };
   return o.parent === button.group ? { button: true } : { block: o.userData.block };
 }
 
@@ -478,27 +585,49 @@ function spacing() {
   return gap === Infinity ? 0.1 : gap;
 }
 
+// the robot whose step under way moves block b, or null
+function movedBy(b) {
+  return arms.find((arm) => { const rs = robotStep(state, arm); return rs && blockNumber(state, rs.block) === b; }) || null;
+}
+
 function begin(ray, by) {
   if (!state) return;
   const hit = hitAt(ray);
   if (!hit) return;
   if (hit.button) { press(); return; }
+  if (hit.panel !== undefined) { if (hit.panel) panelPress(hit.panel); return; }
   if (!interactive()) {
     hint(state.operator === "twin" ? "The run is " + state.status : "Live view: the blocks move at the real table");
     return;
   }
+  if (me === null) { hint("Choose on the panel which operator you are first"); return; }
   const v = view(), b = hit.block;
-  const rs = robotStep(state);
-  if (rs && blockNumber(state, rs.block) === b) { hint("The robot is moving block " + b); return; }
+  const robot = movedBy(b);
+  if (robot) { hint(subject(robot.name) + " is moving block " + b); return; }
   if (v.B[b - 1]) {
     hint("Block " + b + " has block " + v.B[b - 1] + " on top: it cannot be picked");
     refused.push(b);
     return;
   }
   const from = whereIs(v.B, v.P, b);
-  drag = { block: b, from, by, at: null, target: null };
+  drag = { block: b, from, by, at: null, target: null, why: "" };
   hint("");
   move(ray);
+}
+
+// Where a drop lands: over a block (not the one dragged), on the top of that block's tower;
+// else over the column whose top the ray passes nearest. `why`: the drop cannot land there.
+function dropTarget(ray, v) {
+  const hit = hitAt(ray, drag.block);
+  if (!hit || hit.block === undefined) return { target: columnAt(ray, v), why: "" };
+  const y = hit.block, where = whereIs(v.B, v.P, y);
+  const robot = movedBy(y);
+  if (robot) return { target: null, why: subject(robot.name) + " is moving block " + y + ": not there" };
+  if (!where) return { target: null, why: "" };
+  if (where.place === drag.from.place) {
+    return { target: null, why: "Block " + y + " is under block " + drag.block + ": it stays where it was" };
+  }
+  return { target: where.place, why: "" };
 }
 
 function move(ray) {
@@ -507,7 +636,8 @@ function move(ray) {
   const lift = Math.max(...towers(v.B, v.P).map((t) => t.length)) * H + H * 1.5;
   const at = rayAtHeight(ray, lift);
   if (at) drag.at = [at.x, at.y, at.z];
-  drag.target = columnAt(ray, v);
+  ({ target: drag.target, why: drag.why } = dropTarget(ray, v));
+  hint(drag.why);
   if (drag.target !== null && drag.target !== drag.from.place) {
     const top = columnTop(v, drag.target);
     ghost.position.set(top[0], top[1], top[2] + H / 2);
@@ -518,9 +648,10 @@ function move(ray) {
 function end(ray) {
   if (!drag) return;
   move(ray);
-  const { block, from, target } = drag;
+  const { block, from, target, why } = drag;
   drag = null;
   ghost.visible = false;
+  hint(why);
   if (target === null || target === from.place) return;   // back where it was
   const v = view();
   const tower = towers(v.B, v.P)[target];
@@ -542,14 +673,45 @@ function press() {
     hint(state && state.operator !== "twin" ? "Live view: the operator presses the real button" : "");
     return;
   }
+  if (me === null) { hint("Choose on the panel which operator you are first"); return; }
   const step = operatorStep(state);
-  if (!step || step.status !== "active") { hint("Nothing for you now: the robot works"); return; }
+  if (!step || step.status !== "active") {
+    hint(ROBOTS.length === 1 && OPERATORS.length === 1 ? "Nothing for you now: the robot works" : "Nothing for you now: the others work");
+    return;
+  }
   if (!step.placed) { hint("Put " + label(state, step.block) + " on " + label(state, step.to) + " first"); return; }
   const sent = performance.now();
-  api("/api/steps/" + step.index + "/done", { plan_version: state.plan_version }).then((r) => {
+  // a team's executive checks the step is this operator's
+  const body = state.agents ? { plan_version: state.plan_version, agent: me } : { plan_version: state.plan_version };
+  api("/api/steps/" + step.index + "/done", body).then((r) => {
     if (r.ok) { render(r.data); latencies.push({ kind: "done", ms: null, sent, seq: r.data.seq }); }
     else { hint(r.data.error || "refused"); refresh(); }
   });
+}
+
+// A panel button: choose the operator, or switch; "Not me" or take a step (the executive
+// re-allocates, or answers 409 with why not: the hint says it and the page shows the state now).
+function panelPress(b) {
+  if (!b.enabled) return;
+  const [what, arg] = b.id.split(":");
+  if (what === "agent") { choose(arg); return; }
+  if (what === "switch") { choose(null); return; }
+  const path = "/api/steps/" + arg + "/" + what;
+  const body = what === "refuse" ? team.refuseBody(state, me) : team.takeBody(state, me);
+  api(path, body).then((r) => {
+    if (r.ok) { hint(""); render(r.data); }
+    else { hint(r.data.error || "refused"); refresh(); }
+  });
+}
+
+// the operator the twin is for (null: ask), kept in the address so a reload keeps it
+function choose(name) {
+  me = name;
+  const url = new URL(location.href);
+  if (name === null) url.searchParams.delete("agent"); else url.searchParams.set("agent", name);
+  history.replaceState(history.state, "", url.pathname + url.search + url.hash);
+  hint("");
+  showPanel();
 }
 
 const pointer = new THREE.Vector2();
@@ -597,7 +759,7 @@ renderer.setAnimationLoop(() => {
   last = start;
   for (const c of controllers) if (drag && drag.by === c.controller) move(c.ray());
   update();
-  if (state && Math.floor(cellNow() * 2) !== panel.tick) { panel.tick = Math.floor(cellNow() * 2); drawPanel(panelLines(state)); }
+  if (state && Math.floor(cellNow() * 2) !== panel.tick) { panel.tick = Math.floor(cellNow() * 2); showPanel(); }
   renderer.render(world, camera);
   const end = performance.now();
   work.push(end - start);
@@ -621,6 +783,13 @@ const toWorld = (p) => new THREE.Vector3(...p).applyMatrix4(cell.matrix);
 
 function worldPoint(name) {
   if (name === "button") return toWorld([BUTTON[0], BUTTON[1], 0.062]);
+  const on = panel.buttons.find((b) => "panel:" + b.id === name);
+  if (on) {             // the middle of a panel button, on the panel's face
+    const { width, height } = panel.mesh.geometry.parameters, c = panel.canvas;
+    const u = (on.x + on.width / 2) / c.width, v = (on.y + on.height / 2) / c.height;
+    world.updateMatrixWorld();
+    return panel.mesh.localToWorld(new THREE.Vector3((u - 0.5) * width, (0.5 - v) * height, 0.001));
+  }
   const b = state.blocks.findIndex((x) => x.name === name || String(x.number) === String(name));
   if (b >= 0) {        // on the face towards the operator, below its number
     const p = blockMeshes[b].position;
@@ -628,7 +797,7 @@ function worldPoint(name) {
   }
   const p = state.places.indexOf(name);
   if (p >= 0) return toWorld(columnTop(view(), p));
-  throw new Error("no block, place or button named " + name);
+  throw new Error("no block, place, button or panel button named " + name);
 }
 
 function screenPoint(name) {
@@ -652,24 +821,43 @@ window.bwtwin = {
   },
   screenPoint,
   worldPoint: (name) => worldPoint(name).toArray(),
-  robot() {
+  // a robot (by name; the first of the cell's robots by default) now: its joints, tool tip
+  // (the frame of the places), motion phase, step, carried block and the step's four poses
+  robot(name) {
     update();
-    const tip = kin.tipPosition(robot.q);
-    return { joints: robot.q.slice(), tip, phase: robotNow.phase, reachable: robotNow.reachable,
-             step: robotNow.step ? robotNow.step.index : null,
-             holding: robotNow.holding && robotNow.plan ? state.blocks[robotNow.plan.block - 1].name : null,
-             poses: robotNow.plan ? robotNow.plan.poses : null };
+    const arm = name === undefined ? arms[0] : armOf(name), now = arm.now;
+    return { name: arm.name, joints: arm.q.slice(), tip: arm.frame.fromArm(kin.tipPosition(arm.q)), phase: now.phase,
+             reachable: now.reachable, step: now.step ? now.step.index : null,
+             holding: now.holding && now.plan ? state.blocks[now.plan.block - 1].name : null,
+             poses: now.plan ? now.plan.poses : null };
   },
-  // the robot's active step at `seconds` into it, by the page's own motion plan and IK
-  robotAt(seconds) {
-    const pose = robotPose();
+  // Every robot as the scene graph draws it: its base (the frame of the places: x, y, z of its
+  // foot and the yaw of its x axis) and where its suction cup's lip is, with robot()'s answer.
+  robots() {
+    update();
+    world.updateMatrixWorld();
+    cellInverse.copy(cell.matrix).invert();
+    return arms.map((arm) => {
+      const m = new THREE.Matrix4().multiplyMatrices(cellInverse, arm.group.matrixWorld).elements;
+      const lip = toCell(arm.lip.getWorldPosition(new THREE.Vector3()));
+      return { ...window.bwtwin.robot(arm.name), label: arm.agent.label, base: arm.agent.base,
+               drawn: { position: [m[12], m[13], m[14]], yaw: Math.atan2(m[1], m[0]), lip: [lip.x, lip.y, lip.z] } };
+    });
+  },
+  // a robot's active step at `seconds` into it, by the page's own motion plan and IK
+  robotAt(seconds, name) {
+    const arm = name === undefined ? arms.find((a) => robotStep(state, a)) || arms[0] : armOf(name);
+    const pose = robotPose(arm);
     if (!pose.plan) return null;
     const at = robotAt(pose.plan, seconds);
-    const q = kin.inverse(at.tip, cellScene.tool_orientation, robot.q);
-    return { phase: at.phase, target: at.tip, joints: q, tip: q && kin.tipPosition(q),
+    const q = arm.reach(at.tip, arm.q);
+    return { phase: at.phase, target: at.tip, joints: q, tip: q && arm.frame.fromArm(kin.tipPosition(q)),
              phases: pose.plan.phases.map((p) => ({ name: p.name, start: p.start, end: p.end })),
              step: pose.step.index };
   },
+  // the operator the twin is for (null: it asks), and the panel's buttons {id, text, enabled}
+  operator: () => me,
+  panelButtons: () => panel.buttons.map(({ id, text, enabled }) => ({ id, text, enabled })),
   // the colours (r, g, b, 0-255) drawn at canvas points, read back from a frame drawn now
   pixels(points) {
     update();
@@ -760,3 +948,4 @@ function listen() {   // the stream reads with the page's cookie (an EventSource
 }
 listen();
 refresh();
+if (asked !== null && me !== asked) hint("No operator named " + asked + " in this cell: choose on the panel");

@@ -1,5 +1,7 @@
 // The operator screen: renders the executive's state, live from /api/events (SSE).
-// Every asset comes from bwplan; door.js, loaded first, holds the token and makes the calls.
+// Every asset comes from bwplan; door.js, loaded first, holds the token and makes the calls;
+// team.js reads who does what. `/?agent=NAME` is that operator's screen; `/` is the only
+// operator's, or with more than one the team's list (each operator's screen, the robots, the twin).
 "use strict";
 (function () {
   const $ = (id) => document.getElementById(id);
@@ -10,12 +12,28 @@
   window.bwplanLatencies = []; // ms from a Done press to the next instruction on screen
 
   const api = window.bwplanDoor.api;   // door.js: the token, as Authorization
+  const team = window.bwplanTeam;      // team.js: who does what
+  const asked = new URLSearchParams(location.search).get("agent");
+  let scene = null;                    // the cell's team (GET /api/scene): who cannot do what
 
-  function operatorStep(s) {
+  const agents = (s) => s.agents || [{ name: "human", role: "human", label: "Operator" },
+                                      { name: "robot", role: "robot", label: "Robot" }];
+  const operators = (s) => agents(s).filter((a) => a.role === "human");
+  const robots = (s) => agents(s).filter((a) => a.role === "robot");
+  const isRobot = (s, name) => robots(s).some((a) => a.name === name);
+  const legacy = (s) => operators(s).length === 1 && robots(s).length === 1;
+
+  // whose screen this is: the asked operator, else the only one; null: the team's list
+  function whose(s) {
+    if (asked !== null) return operators(s).some((a) => a.name === asked) ? asked : null;
+    return operators(s).length === 1 ? operators(s)[0].name : null;
+  }
+
+  function operatorStep(s, me) {
     // a robot step that stopped (or was cut off by a crash) waits for a person first
-    const stuck = s.steps.find((x) => x.agent === "robot" && x.status === "failed");
+    const stuck = s.steps.find((x) => isRobot(s, x.agent) && x.status === "failed");
     if (stuck) return stuck;
-    const mine = s.steps.filter((x) => x.agent === "human" && x.status !== "done");
+    const mine = s.steps.filter((x) => x.agent === me && x.status !== "done");
     return mine.length ? mine[0] : null;
   }
 
@@ -23,19 +41,39 @@
     if (state && s.seq < state.seq) return; // an older answer overtaken by a newer event
     state = s;
     receivedAt = performance.now();
+    const me = whose(s);
+    const listing = me === null && asked === null;
+    $("team").hidden = !listing;
+    $("screen").hidden = listing;
+    const shown = s.allocation_version !== undefined && (!legacy(s) || s.allocation_version > 1);
+    $("allocation").hidden = !shown;
+    $("allocation").textContent = shown ? "allocation " + s.allocation_version : "";
+    if (listing) {
+      $("problem").textContent = "bwplan · " + s.problem + " · the team";
+      showTeam(s);
+    }
     const done = s.steps.filter((x) => x.status === "done").length;
-    $("problem").textContent = "bwplan · " + s.problem + (s.plan_version > 1 ? " · plan " + s.plan_version : "");
+    if (!listing) {
+      $("problem").textContent = "bwplan · " + s.problem + (s.plan_version > 1 ? " · plan " + s.plan_version : "") +
+        (me !== null && !legacy(s) ? " · " + label(s, me) : "");
+    }
     $("progress").textContent = "step " + Math.min(done + 1, s.steps.length) + " of " + s.steps.length;
     $("elapsed").textContent = s.elapsed.toFixed(1);
     $("planned").textContent = s.planned.toFixed(1);
     const badge = $("status");
     badge.textContent = s.status;
     badge.className = "badge " + s.status;
-    const step = operatorStep(s);
+    if (listing) return;
+    const step = me === null ? null : operatorStep(s, me);
     const active = step && (step.status === "active" || step.status === "failed");
     const instruction = $("instruction"), note = $("note"), who = $("who");
+    const alone = legacy(s);   // one operator and one robot: the paper's words
     note.className = "";
-    if (s.status === "completed") {
+    if (me === null) {
+      who.textContent = "";
+      instruction.textContent = "No operator named " + asked + " in this cell";
+      note.textContent = "the team: " + operators(s).map((a) => a.name).join(", ");
+    } else if (s.status === "completed") {
       who.textContent = "";
       instruction.textContent = "Task completed";
       note.textContent = "measured " + s.elapsed.toFixed(1) + " s against planned " + s.planned.toFixed(1) + " s";
@@ -49,14 +87,14 @@
       instruction.textContent = "The cell differs from the plan: planning again…";
       note.textContent = "";
     } else if (step) {
-      who.textContent = step.agent === "robot" ? "Robot stopped · step " + step.index + ": check the block"
-        : active ? "Operator · step " + step.index : "Next for you · step " + step.index;
+      who.textContent = isRobot(s, step.agent) ? label(s, step.agent) + " stopped · step " + step.index + ": check the block"
+        : active ? label(s, me) + " · step " + step.index : "Next for you · step " + step.index;
       instruction.textContent = step.text;
       note.textContent = active ? (s.plan_version > 1 ? "new plan " + s.plan_version +
-        ": the cell differed from the plan" : "") : "wait: the robot works first";
+        ": the cell differed from the plan" : "") : alone ? "wait: the robot works first" : "wait: the steps before it first";
     } else {
       who.textContent = "";
-      instruction.textContent = "Nothing more for you: the robot finishes";
+      instruction.textContent = alone ? "Nothing more for you: the robot finishes" : "Nothing more for you: the others finish";
       note.textContent = "";
     }
     if (s.note && !["completed", "failed", "stopped"].includes(s.status)) {
@@ -67,13 +105,15 @@
       note.textContent = "paused: " + s.reason;
       note.className = "alert";
     }
-    const canPress = active && s.status !== "replanning" && !["completed", "failed", "stopped"].includes(s.status);
+    const open = s.status !== "replanning" && !["completed", "failed", "stopped"].includes(s.status);
+    const canPress = active && open;
     $("done").disabled = !canPress;
     $("done").dataset.step = canPress ? step.index : "";
     $("problem-button").disabled = !canPress || s.status === "paused";
+    showChoices(s, me, step && step.agent === me ? step : null, open);
+    showAnswer();
     showCamera();
-    $("robot-now").textContent = s.robot.now || "idle";
-    $("robot-next").textContent = s.robot.next || "–";
+    showRobots(s);
     drawTable(s, step && active ? step : null);
     if (pressed) {
       const was = s.steps[pressed.index - 1];
@@ -81,6 +121,103 @@
         window.bwplanLatencies.push(performance.now() - pressed.t);
         pressed = null;
       }
+    }
+  }
+
+  const label = (s, name) => (agents(s).find((a) => a.name === name) || { label: name }).label;
+
+  function item(list, text, button, extra) {
+    const li = document.createElement("li");
+    const span = document.createElement("span");
+    span.textContent = text;
+    li.appendChild(span);
+    if (button) li.appendChild(button);
+    if (extra) li.appendChild(extra);
+    list.appendChild(li);
+    return li;
+  }
+
+  function choiceButton(text, cls, index, enabled, onClick) {
+    const b = document.createElement("button");
+    b.type = "button";
+    b.className = cls;
+    b.textContent = text;
+    b.dataset.step = index;
+    b.disabled = !enabled;
+    b.addEventListener("click", () => { if (!b.disabled) onClick(index, b); });
+    return b;
+  }
+
+  // "Not me" beside the operator's step and each next one (disabled, and why, where no one
+  // else may do it); "I'll take it" beside the next steps of others this operator may do.
+  // Only with a team's state (agents, allocation_version) and the cell's team (the scene).
+  function showChoices(s, me, step, open) {
+    const can = me !== null && s.agents && scene && open;
+    const notMe = $("not-me"), why = $("why");
+    notMe.hidden = !(can && step);
+    why.hidden = true;
+    if (can && step) {
+      const hand = team.handOn(s, scene, step, me);
+      notMe.disabled = !hand.ok;
+      notMe.dataset.step = step.index;
+      why.hidden = hand.ok;
+      why.textContent = hand.why;
+    }
+    const queue = can ? team.queue(s, me).next.filter((x) => !step || x.index !== step.index) : [];
+    const next = $("mine-next");
+    next.replaceChildren();
+    for (const x of queue) {
+      const hand = team.handOn(s, scene, x, me);
+      const reason = hand.ok ? null : document.createElement("small");
+      if (reason) reason.textContent = hand.why;
+      item(next, "step " + x.index + ": " + x.text, choiceButton("Not me", "not-me", x.index, hand.ok, refuse), reason);
+    }
+    $("mine").hidden = !queue.length;
+    const offers = can ? team.offers(s, me) : [];
+    const list = $("offers-list");
+    list.replaceChildren();
+    for (const x of offers) {
+      item(list, "step " + x.index + " (" + label(s, x.agent) + "): " + x.text, choiceButton("I'll take it", "take", x.index, true, take));
+    }
+    $("offers").hidden = !offers.length;
+  }
+
+  // what the robots do: the legacy robot's two lines, or a line per robot of a team
+  function showRobots(s) {
+    const many = robots(s).length > 1;
+    $("robot-now").parentElement.hidden = many;
+    $("robot-next").parentElement.hidden = many;
+    $("robot-now").textContent = s.robot.now || "idle";
+    $("robot-next").textContent = s.robot.next || "–";
+    const list = $("robots");
+    list.hidden = !many;
+    list.replaceChildren();
+    if (!many) return;
+    for (const r of robots(s)) {
+      const q = team.queue(s, r.name);
+      item(list, r.label + ": " + (q.now ? "now step " + q.now.index + ", " + q.now.text : "idle") +
+           (q.next.length ? " · next " + q.next.map((x) => x.index).join(", ") : ""));
+    }
+  }
+
+  // the team's list: each operator's screen (the token stays in this tab), the robots, the twin
+  function showTeam(s) {
+    const ops = $("team-operators"), bots = $("team-robots");
+    ops.replaceChildren();
+    for (const a of operators(s)) {
+      const li = document.createElement("li"), link = document.createElement("a"), what = document.createElement("span");
+      link.href = "/?agent=" + encodeURIComponent(a.name);
+      link.textContent = a.label + "'s screen";
+      const q = team.queue(s, a.name);
+      what.textContent = q.now ? " · now step " + q.now.index : q.next.length ? " · next step " + q.next[0].index : " · nothing more";
+      li.append(link, what);
+      ops.appendChild(li);
+    }
+    bots.replaceChildren();
+    for (const r of robots(s)) {
+      const q = team.queue(s, r.name);
+      item(bots, r.label + (r.driver ? " (" + r.driver + ")" : "") + ": " +
+           (q.now ? "now step " + q.now.index : "idle") + (q.next.length ? " · next " + q.next.map((x) => x.index).join(", ") : ""));
     }
   }
 
@@ -171,17 +308,50 @@
     const index = Number(button.dataset.step);
     pressed = { index, version: state.plan_version, t: performance.now() };
     button.disabled = true;
-    // the plan it was pressed on: after a replan, the same step number is another move
-    api("/api/steps/" + index + "/done", { plan_version: state.plan_version }).then((r) => {
+    // the plan it was pressed on: after a replan, the same step number is another move; in a
+    // team, whose step it is (the executive checks it; a stopped robot's step names no one)
+    const me = whose(state), step = state.steps[index - 1];
+    const body = { plan_version: state.plan_version };
+    if (state.agents && me !== null && step && step.agent === me) body.agent = me;
+    api("/api/steps/" + index + "/done", body).then((r) => {
       if (r.ok) render(r.data); else refused(r);
     });
+  }
+
+  // "Not me" and "I'll take it": the executive re-allocates and answers the new state, or
+  // 409 with why not (the screen shows it, and the state now)
+  function refuse(index, button) { choice(index, button, "refuse", team.refuseBody(state, whose(state))); }
+  function take(index, button) { choice(index, button, "take", team.takeBody(state, whose(state))); }
+  function choice(index, button, what, body) {
+    if (!state || whose(state) === null) return;
+    button.disabled = true;
+    answer = null;
+    api("/api/steps/" + index + "/" + what, body).then((r) => {
+      if (r.ok) { render(r.data); return; }
+      answer = { text: r.data.error || "refused", at: performance.now() };
+      refresh().then(() => showAnswer());
+    });
+  }
+
+  // a refused choice's reason, kept on screen a while across the updates that follow
+  let answer = null;
+  const ANSWER_SHOWN = 8000;   // ms
+  function showAnswer() {
+    if (!answer || performance.now() - answer.at > ANSWER_SHOWN) { answer = null; return; }
+    $("note").textContent = answer.text;
+    $("note").className = "alert";
   }
 
   function refresh() { return api("/api/state").then((r) => { if (r.ok) render(r.data); }); }
 
   $("done").addEventListener("click", press);
+  $("not-me").addEventListener("click", () => {
+    const b = $("not-me");
+    if (!b.disabled) refuse(Number(b.dataset.step), b);
+  });
   document.addEventListener("keydown", (e) => {
     if (e.target.tagName === "INPUT") return;
+    if (e.target.tagName === "BUTTON" && e.target.id !== "done") return;   // that button's own press
     if (e.key === " " || e.key === "Enter") { e.preventDefault(); press(); }
   });
   $("problem-button").addEventListener("click", () => { $("problem-form").hidden = false; $("reason").focus(); });
@@ -202,7 +372,7 @@
   function listen() {   // the stream reads with the page's cookie (an EventSource sends no header)
     const events = new EventSource("/api/events");
     ["state", "started", "resumed", "dispatched", "done", "failed", "interrupted", "problem", "observed",
-     "placed", "mistake", "deviation", "replanned", "completed", "stopped", "recovered"]
+     "placed", "mistake", "deviation", "replanned", "completed", "stopped", "recovered", "refused", "taken"]
       .forEach((kind) => events.addEventListener(kind, onMessage));
     events.onerror = () => {
       if (state) $("status").textContent = "reconnecting";
@@ -220,5 +390,6 @@
     }
     showCamera();
   }, 250);
-  refresh();
+  // the cell's team (who cannot handle or reach what), then the state
+  api("/api/scene").then((r) => { if (r.ok) scene = r.data; refresh(); });
 })();

@@ -67,6 +67,8 @@ const ys = cellScene.places.map((p) => p.position[1]), xs = cellScene.places.map
 const yMin = Math.min(...ys), yMax = Math.max(...ys), xMax = Math.max(...xs);
 const PANEL_Y = yMin - 0.34, BUTTON = [xMax + 0.16, yMax + 0.2, 0];
 const baseXs = ROBOTS.map((r) => r.base[0]), baseYs = ROBOTS.map((r) => r.base[1]);
+// the panel stands nearer the operator when a robot stands where it would (its arm would pass through it)
+const PANEL_X = ROBOTS.some((r) => Math.hypot(r.base[0] - 0.18, r.base[1] - PANEL_Y) < 0.4) ? xMax + 0.18 : 0.18;
 
 function textTexture(width, height, draw) {
   const canvas = document.createElement("canvas");
@@ -143,14 +145,14 @@ const panel = (() => {
                                                new THREE.Vector3(1, 0, 0));
   holder.quaternion.setFromRotationMatrix(basis);
   holder.rotateOnWorldAxis(new THREE.Vector3(0, 0, 1), -0.35);
-  holder.position.set(0.18, PANEL_Y, 0.25);
+  holder.position.set(PANEL_X, PANEL_Y, 0.25);
   frame.position.z = -0.009;
   holder.add(frame, mesh);
   const post = new THREE.Mesh(new THREE.CylinderGeometry(0.012, 0.012, 0.12), new THREE.MeshLambertMaterial({ color: 0x5a6470 }));
   post.rotation.x = Math.PI / 2;
-  post.position.set(0.18, PANEL_Y, 0.06);
+  post.position.set(PANEL_X, PANEL_Y, 0.06);
   const foot = new THREE.Mesh(new THREE.BoxGeometry(0.12, 0.16, 0.012), new THREE.MeshLambertMaterial({ color: 0x5a6470 }));
-  foot.position.set(0.18, PANEL_Y, 0.006);
+  foot.position.set(PANEL_X, PANEL_Y, 0.006);
   cell.add(holder, post, foot);
   return { canvas, texture, mesh, lines: [], buttons: [] };
 })();
@@ -403,10 +405,13 @@ function panelLines(s) {
     const robotText = s.robot.now ? "Robot now: " + s.robot.now : s.robot.next ? "Robot next: " + s.robot.next : "Robot: idle";
     lines.push({ font: "400 30px system-ui, sans-serif", gap: 40, text: robotText, colour: "#9fb6c9" });
   } else {
-    for (const r of ROBOTS) {
-      const now = s.steps.find((x) => x.agent === r.name && x.status === "active");
-      lines.push({ font: "400 30px system-ui, sans-serif", gap: 40, colour: "#9fb6c9",
-                   text: r.label + (now ? " now: step " + now.index + ", " + label(s, now.block) + " to " + label(s, now.to) : ": idle") });
+    for (const arm of arms) {
+      const now = s.steps.find((x) => x.agent === arm.name && x.status === "active");
+      // a pose this arm cannot reach from its base (the cell file's bases and places) is said
+      const out = arm.now && arm.now.reachable === false ? " (out of its reach from its base)" : "";
+      lines.push({ font: "400 30px system-ui, sans-serif", gap: 40, colour: out ? "#ffd08a" : "#9fb6c9",
+                   text: arm.agent.label + (now ? " now: step " + now.index + ", " + label(s, now.block) + " to " +
+                         label(s, now.to) + out : ": idle") });
     }
   }
   return lines;
@@ -936,7 +941,7 @@ const onMessage = (e) => render(JSON.parse(e.data));
 function listen() {   // the stream reads with the page's cookie (an EventSource sends no header)
   const events = new EventSource("/api/events");
   ["state", "started", "resumed", "dispatched", "done", "failed", "interrupted", "problem", "observed", "placed",
-   "mistake", "deviation", "replanned", "completed", "stopped", "recovered"]
+   "mistake", "deviation", "replanned", "completed", "stopped", "recovered", "refused", "taken"]
     .forEach((kind) => events.addEventListener(kind, onMessage));
   events.onerror = () => {
     if (state) $("status").textContent = "reconnecting";

@@ -450,3 +450,102 @@ def test_a_drop_over_a_block_lands_on_its_towers_top(browser, tmp_path):
         cell.stop()
     mistake = next(e for e in events(log) if e["event"] == "mistake")
     assert mistake["moved"] == [["b6", "b3", "b9"]], mistake
+
+
+def click_at(driver, name):
+    """A real mouse click on the canvas at `name`'s screen point (a block, the button, or a
+    panel button: "panel:ID")."""
+    canvas = driver.find_element(By.TAG_NAME, "canvas")
+    p, size = js(driver, f"bwtwin.screenPoint({name!r})"), canvas.size
+    ActionChains(driver).move_to_element_with_offset(
+        canvas, p["x"] - size["width"] / 2, p["y"] - size["height"] / 2
+    ).click().perform()
+
+
+@pytest.mark.slow
+@browser_test
+def test_a_team_two_arms_on_their_bases_the_operator_chooser_and_the_panels_choices(
+    browser, tmp_path
+):
+    """cells/team.toml (anna, ben; left and right on their bases), policy alternate: steps 1
+    to 4 are anna's, ben's, left's and right's. The twin draws both arms on their bases, asks
+    which operator the trainee is (?agent=NAME skips it), then gives that operator's step;
+    Not me on the panel by the mouse, a take by the VR controller's ray and trigger."""
+    log = tmp_path / "run.jsonl"
+    cell = Cell(
+        EXPERIMENT,
+        "--heuristic",
+        "paper",
+        "--policy",
+        "alternate",
+        "--cell",
+        ROOT / "cells" / "team.toml",
+        "--operator",
+        "twin",
+        "--log",
+        log,
+        cwd=tmp_path,
+    )
+    try:
+        open_twin(browser, cell, "&agent=ben")  # named in the address: no question
+        assert js(browser, "bwtwin.operator()") == "ben"
+        until(browser, "bwtwin.panel().includes('Next for you · step 2')")
+
+        open_twin(browser, cell, "&xr=emulate")
+        robots = js(browser, "bwtwin.robots()")
+        assert [r["name"] for r in robots] == ["left", "right"]
+        for r in robots:  # drawn on its base, its cup at its home (0.2 m ahead, 0.28 m up)
+            x, y, z, yaw = r["base"]
+            assert math.dist(r["drawn"]["position"], (x, y, z)) < 1e-6
+            assert abs(math.remainder(r["drawn"]["yaw"] - yaw, 2 * math.pi)) < 1e-4
+            home = (x + 0.2 * math.cos(yaw), y + 0.2 * math.sin(yaw), z + 0.28)
+            assert math.dist(r["tip"], home) < 1e-4 and math.dist(r["drawn"]["lip"], home) < 0.01
+        assert robots[0]["base"] != robots[1]["base"]
+
+        # two operators: the panel asks, the mouse answers
+        assert js(browser, "bwtwin.operator()") is None
+        assert "Which operator are you?" in js(browser, "bwtwin.panel()")
+        assert [b["id"] for b in js(browser, "bwtwin.panelButtons()")] == [
+            "agent:anna",
+            "agent:ben",
+        ]
+        click_at(browser, "panel:agent:anna")
+        assert until(browser, "bwtwin.operator()") == "anna"
+        assert "agent=anna" in browser.current_url
+        until(browser, "bwtwin.panel().includes('Anna, move the green block 6 to place 4')")
+
+        # Not me, by the mouse: step 1 goes to another agent
+        until(browser, "bwtwin.panelButtons().some(b => b.id === 'refuse:1' && b.enabled)")
+        click_at(browser, "panel:refuse:1")
+        state = cell.wait_state(lambda s: s["allocation_version"] == 2)
+        assert state["steps"][0]["agent"] == "left"  # the quickest to end it
+        until(browser, "bwtwin.state().allocation_version === 2")
+        # that arm moves it, the other waits at its home
+        until(browser, "bwtwin.robot('left').step === 1 && bwtwin.robot('left').phase !== 'home'")
+        right = js(browser, "bwtwin.robot('right')")
+        assert right["step"] is None and right["phase"] == "home"
+
+        # I'll take it, by the VR controller: ray on the panel's take button, trigger
+        browser.find_element(By.ID, "VRButton").click()
+        assert until(browser, "bwtwin.xr().presenting && bwtwin.xr().controllers === 2")
+        take = until(
+            browser, "(bwtwin.panelButtons().find(b => b.id.startsWith('take:')) || {}).id"
+        )
+        index = int(take.split(":")[1])
+
+        def frames(n=2):  # the emulator reads the controller once a frame
+            now = js(browser, "bwtwin.frames()")
+            until(browser, f"bwtwin.frames() >= {now + n}", 60)
+
+        browser.execute_script(f"bwtwin.aim('right', 'panel:{take}')")
+        frames()
+        browser.execute_script("bwtwin.emulator.controllers.right.updateButtonValue('trigger', 1)")
+        frames()
+        browser.execute_script("bwtwin.emulator.controllers.right.updateButtonValue('trigger', 0)")
+        state = cell.wait_state(lambda s: s["allocation_version"] == 3)
+        assert state["steps"][index - 1]["agent"] == "anna"
+        assert console_errors(browser) == []
+    finally:
+        cell.stop()
+    kinds = [(e["event"], e["agent"]) for e in events(log) if e["event"] in ("refused", "taken")]
+    assert kinds == [("refused", "anna"), ("taken", "anna")]

@@ -149,6 +149,45 @@ def twin_screenshot(out: Path) -> None:
         _twin(EXPERIMENT, Path(folder), 3.0, shot=out)
 
 
+def team_twin_screenshot(out: Path) -> None:
+    """The experiment run by cells/team.toml (anna and ben; the robots left and right on
+    their bases), policy alternate, in the twin as anna sees it: her first step on the panel
+    with Not me, two takes and Switch; both arms at home on their bases. A PNG
+    (docs/twin-team.png)."""
+    from aids.browser import chromium
+    from aids.cell import EXPERIMENT, ROOT, Cell
+
+    with tempfile.TemporaryDirectory() as folder:
+        work = Path(folder)
+        cell = Cell(
+            EXPERIMENT,
+            "--heuristic",
+            "paper",
+            "--policy",
+            "alternate",
+            "--cell",
+            ROOT / "cells" / "team.toml",
+            "--operator",
+            "twin",
+            "--log",
+            work / "team.jsonl",
+            cwd=work,
+            timeout=300,
+        )
+        driver = chromium(*TWIN_FLAGS, timeout=60)
+        try:
+            driver.get(f"{cell.base}/twin?agent=anna&token={cell.token}")
+            _wait(driver, "window.bwtwin && bwtwin.ready() && bwtwin.frames() > 5")
+            _wait(driver, "bwtwin.panelButtons().some(b => b.id === 'refuse:1')")
+            data = driver.execute_script(
+                "bwtwin.pixels([]); return document.querySelector('canvas').toDataURL('image/png')"
+            )
+            out.write_bytes(base64.b64decode(data.split(",", 1)[1]))
+        finally:
+            driver.quit()
+            cell.stop()
+
+
 def _twin(problem: Path, work: Path, seconds: float, shot: Path | None = None) -> dict[str, Any]:
     from aids.browser import chromium
     from aids.cell import Cell

@@ -363,8 +363,7 @@ function panelLines(s) {
             { font: small, gap: 46, text: s.mistakes + (s.mistakes === 1 ? " mistake" : " mistakes") +
               (s.plan_version > 1 ? " · plan " + s.plan_version : ""), colour: "#cfe3f5" }];
   }
-  lines.push({ ...head, text: (OPERATORS.length > 1 && me ? agentLabel(me) + " · " : "") + "Step " +
-               Math.min(done + 1, s.steps.length) + " of " + s.steps.length +
+  lines.push({ ...head, text: "Step " + Math.min(done + 1, s.steps.length) + " of " + s.steps.length +
                (s.plan_version > 1 ? " · plan " + s.plan_version : "") + " · " + times });
   if (s.status === "failed" || s.status === "stopped") {
     lines.push({ font: big, gap: 62, text: s.status === "failed" ? "The run failed" : "The run is stopped" });

@@ -94,10 +94,11 @@ def test_two_screens_one_says_not_me_the_other_takes_a_robots_step(browser, tmp_
         shows_allocation(browser, 2)
         until(browser, lambda d: d.find_element(By.ID, "done").get_attribute("data-step") != "1")
 
-        # Ben's screen, updated by the events: allocation 2; he takes a robot's waiting step
+        # Ben's screen, updated by the events: allocation 2; he takes a robot's waiting step.
+        # Once step 1 is done, nothing changes until he acts (the rest waits for his step 2)
         browser.switch_to.window(ben)
         shows_allocation(browser, 2)
-        steps = cell.state()["steps"]
+        steps = cell.wait_state(lambda s: s["steps"][0]["status"] == "done")["steps"]
         robot_step = next(
             s["index"] for s in steps if s["agent"] in ROBOTS and s["status"] == "waiting"
         )

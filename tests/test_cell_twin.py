@@ -525,13 +525,14 @@ def test_a_team_two_arms_on_their_bases_the_operator_chooser_and_the_panels_choi
         right = js(browser, "bwtwin.robot('right')")
         assert right["step"] is None and right["phase"] == "home"
 
-        # I'll take it, by the VR controller: ray on the panel's take button, trigger
+        # I'll take it, by the VR controller: ray on the panel's take button, trigger. Once
+        # left has done step 1, ben's step 2 is under way (he never presses Done): the panel
+        # offers the robots' waiting steps 3 and 4, and stays so
+        until(browser, "bwtwin.state().steps[0].status === 'done'")
+        until(browser, "bwtwin.panelButtons().map(b => b.id).join() === 'take:3,take:4,switch'")
         browser.find_element(By.ID, "VRButton").click()
         assert until(browser, "bwtwin.xr().presenting && bwtwin.xr().controllers === 2")
-        take = until(
-            browser, "(bwtwin.panelButtons().find(b => b.id.startsWith('take:')) || {}).id"
-        )
-        index = int(take.split(":")[1])
+        take, index = "take:3", 3
 
         def frames(n=2):  # the emulator reads the controller once a frame
             now = js(browser, "bwtwin.frames()")

@@ -107,17 +107,20 @@ def test_two_screens_one_says_not_me_the_other_takes_a_robots_step(browser, tmp_
         state = cell.wait_state(lambda s: s["allocation_version"] == 3)
         assert state["steps"][robot_step - 1]["agent"] == "ben"
         shows_allocation(browser, 3)
-        # now his: among his next steps (with Not me beside it) or his instruction
-        until(
-            browser,
-            lambda d: (
-                d.find_elements(By.CSS_SELECTOR, f"#mine-next button[data-step='{robot_step}']")
-                or d.find_element(By.ID, "done").get_attribute("data-step") == str(robot_step)
-                or text(d, "who").endswith(f"step {robot_step}")
-            ),
-        )
+        # now his, after his step 2 under way: among his next steps, Not me beside it
+        until(browser, lambda d: button_for(d, "mine-next", robot_step).is_displayed())
+        assert text(browser, "done") == "Done" and text(browser, "who") == "Ben · step 2"
         browser.switch_to.window(anna)
         shows_allocation(browser, 3)
+        assert severe(browser) == []
+
+        # he gives that next step up again: it goes to someone else
+        browser.switch_to.window(ben)
+        button_for(browser, "mine-next", robot_step).click()
+        state = cell.wait_state(lambda s: s["allocation_version"] == 4)
+        assert state["steps"][robot_step - 1]["agent"] != "ben"
+        shows_allocation(browser, 4)
+        until(browser, lambda d: not d.find_elements(By.CSS_SELECTOR, "#mine-next button"))
         assert severe(browser) == []
     finally:
         cell.stop()
@@ -125,6 +128,7 @@ def test_two_screens_one_says_not_me_the_other_takes_a_robots_step(browser, tmp_
     assert [(e["event"], e["index"], e["agent"]) for e in kinds] == [
         ("refused", 1, "anna"),
         ("taken", robot_step, "ben"),
+        ("refused", robot_step, "ben"),
     ]
 
 

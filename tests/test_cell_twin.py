@@ -550,3 +550,44 @@ def test_a_team_two_arms_on_their_bases_the_operator_chooser_and_the_panels_choi
         cell.stop()
     kinds = [(e["event"], e["agent"]) for e in events(log) if e["event"] in ("refused", "taken")]
     assert kinds == [("refused", "anna"), ("taken", "anna")]
+
+
+@pytest.mark.slow
+@browser_test
+def test_a_drop_over_the_block_a_robot_is_moving_says_so_and_sends_nothing(browser, tmp_path):
+    """trial1 in the paper's order, slowed down: once the operator has done step 1 (b6 to
+    p4), the robot's step 2 moves b9 onto b6 for 15 s; b8 dropped over b9 while the robot
+    reaches for it (b9 not yet lifted, so the pointer stays on it) stays."""
+    cell = Cell(
+        EXPERIMENT,
+        "--heuristic",
+        "paper",
+        "--policy",
+        "trial1",
+        "--operator",
+        "twin",
+        "--speed",
+        "0.2",
+        "--log",
+        tmp_path / "run.jsonl",
+        cwd=tmp_path,
+    )
+    try:
+        open_twin(browser, cell)
+        assert active_operator_step(browser)["block"] == "b6"
+        drag(browser, "b6", "p4")
+        until(browser, "bwtwin.state().steps[0].placed")
+        press_button(browser)
+        until(
+            browser,
+            "bwtwin.robot().step === 2 && ['above', 'down'].includes(bwtwin.robot().phase)",
+            60,
+        )
+        seq = cell.state()["seq"]
+        drag(browser, "b8", "b9")
+        assert until(browser, "bwtwin.hint()") == "The robot is moving block 9: not there"
+        assert js(browser, "bwtwin.dragging()") is None
+        assert cell.state()["seq"] == seq and cell.state()["mistakes"] == 0
+        assert console_errors(browser) == []
+    finally:
+        cell.stop()

@@ -557,7 +557,8 @@ def test_a_team_two_arms_on_their_bases_the_operator_chooser_and_the_panels_choi
 def test_a_drop_over_the_block_a_robot_is_moving_says_so_and_sends_nothing(browser, tmp_path):
     """trial1 in the paper's order, slowed down: once the operator has done step 1 (b6 to
     p4), the robot's step 2 moves b9 onto b6 for 15 s; b8 dropped over b9 while the robot
-    reaches for it (b9 not yet lifted, so the pointer stays on it) stays."""
+    reaches for it (b9 not yet lifted, so the pointer stays on it) stays, and so does b8
+    dropped over that tower's foot."""
     cell = Cell(
         EXPERIMENT,
         "--heuristic",
@@ -587,6 +588,10 @@ def test_a_drop_over_the_block_a_robot_is_moving_says_so_and_sends_nothing(brows
         drag(browser, "b8", "b9")
         assert until(browser, "bwtwin.hint()") == "The robot is moving block 9: not there"
         assert js(browser, "bwtwin.dragging()") is None
+        # over p1's tower, whose top (b9) the robot is moving: nothing sent (seq below) either
+        drag(browser, "b8", "b4")
+        assert js(browser, "bwtwin.dragging()") is None
+        assert js(browser, "bwtwin.hint()") == "The robot is moving block 9: not there"
         assert cell.state()["seq"] == seq and cell.state()["mistakes"] == 0
         assert console_errors(browser) == []
     finally:

@@ -620,18 +620,26 @@ function begin(ray, by) {
 }
 
 // Where a drop lands: over a block (not the one dragged), on the top of that block's tower;
-// else over the column whose top the ray passes nearest. `why`: the drop cannot land there.
+// else over the column whose top the ray passes nearest. `why`: the drop cannot land there
+// (the block pointed at, or the tower's top, is a robot's to move; the block is under the
+// dragged one).
 function dropTarget(ray, v) {
   const hit = hitAt(ray, drag.block);
-  if (!hit || hit.block === undefined) return { target: columnAt(ray, v), why: "" };
-  const y = hit.block, where = whereIs(v.B, v.P, y);
-  const robot = movedBy(y);
-  if (robot) return { target: null, why: subject(robot.name) + " is moving block " + y + ": not there" };
-  if (!where) return { target: null, why: "" };
-  if (where.place === drag.from.place) {
-    return { target: null, why: "Block " + y + " is under block " + drag.block + ": it stays where it was" };
-  }
-  return { target: where.place, why: "" };
+  const moving = (b) => { const robot = movedBy(b); return robot && subject(robot.name) + " is moving block " + b + ": not there"; };
+  let target;
+  if (hit && hit.block !== undefined) {
+    const y = hit.block, where = whereIs(v.B, v.P, y);
+    if (moving(y)) return { target: null, why: moving(y) };
+    if (!where) return { target: null, why: "" };
+    if (where.place === drag.from.place) {
+      return { target: null, why: "Block " + y + " is under block " + drag.block + ": it stays where it was" };
+    }
+    target = where.place;
+  } else target = columnAt(ray, v);
+  if (target === null || target === drag.from.place) return { target, why: "" };
+  const tower = towers(v.B, v.P)[target], top = tower[tower.length - 1];
+  if (top && moving(top)) return { target: null, why: moving(top) };
+  return { target, why: "" };
 }
 
 function move(ray) {

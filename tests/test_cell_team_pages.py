@@ -205,3 +205,16 @@ def test_the_root_lists_the_team_with_each_operators_screen(browser, tmp_path):
         assert severe(browser) == []
     finally:
         cell.stop()
+
+
+def test_an_operators_screen_with_its_choices_fits_a_phone(browser, tmp_path):
+    cell = team_run(tmp_path)
+    try:
+        browser.set_window_size(390, 844)
+        browser.get(f"{cell.base}/?agent=anna&token={cell.token}")
+        until(browser, lambda d: len(d.find_elements(By.CSS_SELECTOR, "#offers-list button")) == 3)
+        width = browser.execute_script("return document.documentElement.scrollWidth")
+        assert width <= 390, "the page scrolls sideways on a phone"
+        assert browser.find_element(By.ID, "not-me").size["height"] >= 60
+    finally:
+        cell.stop()

@@ -95,6 +95,27 @@ def test_default_layout_is_the_ur3e_cells_row():
     assert default["block_width"] == ur3e["block_width"] == 0.06
 
 
+def test_the_scene_names_every_robot_on_its_base():
+    world = experiment_world()
+    legacy = scene(world, default_cell_file())["agents"]
+    assert [(a["name"], a["kind"], a["base"]) for a in legacy] == [
+        ("human", "human", None),
+        ("robot", "robot", [0.0, 0.0, 0.0, 0.0]),  # the legacy robot: the places' frame is its own
+    ]
+    team = scene(world, read_cell_file(ROOT / "cells" / "team.toml"))["agents"]
+    assert [(a["name"], a["kind"], a["label"], a["base"]) for a in team] == [
+        ("anna", "human", "Anna", None),
+        ("ben", "human", "Ben", None),
+        ("left", "robot", "Left", [0.0, -0.4, 0.0, 0.0]),
+        ("right", "robot", "Right", [0.0, 0.4, 0.0, 3.1416]),
+    ]
+    constrained = scene(world, read_cell_file(ROOT / "cells" / "constrained.toml"))["agents"]
+    assert [(a["cannot_handle"], a["cannot_reach"]) for a in constrained] == [
+        ([], ["p3"]),
+        (["b8"], []),
+    ]
+
+
 # ------------------------------------------------------------------ in the browser
 webdriver = pytest.importorskip("selenium.webdriver")
 from selenium.webdriver.common.action_chains import ActionChains  # noqa: E402
@@ -389,3 +410,189 @@ def test_emulated_vr_with_the_controller_and_a_wrong_drop(browser, tmp_path):
     report = run_bwplan("report", log)
     assert report.returncode == 0
     assert "mistakes: 1" in report.stdout and "the instruction was b6 to p4" in report.stdout
+
+
+@pytest.mark.slow
+@browser_test
+def test_a_drop_over_a_block_lands_on_its_towers_top(browser, tmp_path):
+    """The pointer over a block (not over its place's top) at the release: the dragged block
+    lands on that tower's top; over a block under the dragged one, it stays and the hint says
+    why. With `--policy human` the operator's first step is b6 to p4 (b6 stands on b3)."""
+    log = tmp_path / "run.jsonl"
+    cell = Cell(
+        EXPERIMENT,
+        "--heuristic",
+        "paper",
+        "--policy",
+        "human",
+        "--operator",
+        "twin",
+        "--log",
+        log,
+        cwd=tmp_path,
+    )
+    try:
+        open_twin(browser, cell)
+        assert active_operator_step(browser)["block"] == "b6"
+        seq = cell.state()["seq"]
+        drag(browser, "b6", "b3")  # b3 is under b6: no move
+        assert until(browser, "bwtwin.hint()") == "Block 3 is under block 6: it stays where it was"
+        assert js(browser, "bwtwin.dragging()") is None
+        assert cell.state()["seq"] == seq and js(browser, "bwtwin.state().B[5]") == 0
+        # over b1, the foot of p1's tower of four (b1 b4 b7 b9): b6 lands on b9, the top (not
+        # the instruction's place 4: a mistake, and a new plan from the table as it is)
+        drag(browser, "b6", "b1")
+        state = cell.wait_state(lambda s: s["plan_version"] == 2)
+        assert state["B"][8] == 6 and state["mistakes"] == 1  # b9 holds b6
+        assert js(browser, "bwtwin.hint()") == ""
+        assert console_errors(browser) == []
+    finally:
+        cell.stop()
+    mistake = next(e for e in events(log) if e["event"] == "mistake")
+    assert mistake["moved"] == [["b6", "b3", "b9"]], mistake
+
+
+def click_at(driver, name):
+    """A real mouse click on the canvas at `name`'s screen point (a block, the button, or a
+    panel button: "panel:ID")."""
+    canvas = driver.find_element(By.TAG_NAME, "canvas")
+    p, size = js(driver, f"bwtwin.screenPoint({name!r})"), canvas.size
+    ActionChains(driver).move_to_element_with_offset(
+        canvas, p["x"] - size["width"] / 2, p["y"] - size["height"] / 2
+    ).click().perform()
+
+
+@pytest.mark.slow
+@browser_test
+def test_a_team_two_arms_on_their_bases_the_operator_chooser_and_the_panels_choices(
+    browser, tmp_path
+):
+    """cells/team.toml (anna, ben; left and right on their bases), policy alternate: steps 1
+    to 4 are anna's, ben's, left's and right's. The twin draws both arms on their bases, asks
+    which operator the trainee is (?agent=NAME skips it), then gives that operator's step;
+    Not me on the panel by the mouse, a take by the VR controller's ray and trigger."""
+    log = tmp_path / "run.jsonl"
+    cell = Cell(
+        EXPERIMENT,
+        "--heuristic",
+        "paper",
+        "--policy",
+        "alternate",
+        "--cell",
+        ROOT / "cells" / "team.toml",
+        "--operator",
+        "twin",
+        "--log",
+        log,
+        cwd=tmp_path,
+    )
+    try:
+        open_twin(browser, cell, "&agent=ben")  # named in the address: no question
+        assert js(browser, "bwtwin.operator()") == "ben"
+        until(browser, "bwtwin.panel().includes('Next for you · step 2')")
+
+        open_twin(browser, cell, "&xr=emulate")
+        robots = js(browser, "bwtwin.robots()")
+        assert [r["name"] for r in robots] == ["left", "right"]
+        for r in robots:  # drawn on its base, its cup at its home (0.2 m ahead, 0.28 m up)
+            x, y, z, yaw = r["base"]
+            assert math.dist(r["drawn"]["position"], (x, y, z)) < 1e-6
+            assert abs(math.remainder(r["drawn"]["yaw"] - yaw, 2 * math.pi)) < 1e-4
+            home = (x + 0.2 * math.cos(yaw), y + 0.2 * math.sin(yaw), z + 0.28)
+            assert math.dist(r["tip"], home) < 1e-4 and math.dist(r["drawn"]["lip"], home) < 0.01
+        assert robots[0]["base"] != robots[1]["base"]
+
+        # two operators: the panel asks, the mouse answers
+        assert js(browser, "bwtwin.operator()") is None
+        assert "Which operator are you?" in js(browser, "bwtwin.panel()")
+        assert [b["id"] for b in js(browser, "bwtwin.panelButtons()")] == [
+            "agent:anna",
+            "agent:ben",
+        ]
+        click_at(browser, "panel:agent:anna")
+        assert until(browser, "bwtwin.operator()") == "anna"
+        assert "agent=anna" in browser.current_url
+        until(browser, "bwtwin.panel().includes('Anna, move the green block 6 to place 4')")
+
+        # Not me, by the mouse: step 1 goes to another agent
+        until(browser, "bwtwin.panelButtons().some(b => b.id === 'refuse:1' && b.enabled)")
+        click_at(browser, "panel:refuse:1")
+        state = cell.wait_state(lambda s: s["allocation_version"] == 2)
+        assert state["steps"][0]["agent"] == "left"  # the quickest to end it
+        until(browser, "bwtwin.state().allocation_version === 2")
+        # that arm moves it, the other waits at its home
+        until(browser, "bwtwin.robot('left').step === 1 && bwtwin.robot('left').phase !== 'home'")
+        right = js(browser, "bwtwin.robot('right')")
+        assert right["step"] is None and right["phase"] == "home"
+
+        # I'll take it, by the VR controller: ray on the panel's take button, trigger. Once
+        # left has done step 1, ben's step 2 is under way (he never presses Done): the panel
+        # offers the robots' waiting steps 3 and 4, and stays so
+        until(browser, "bwtwin.state().steps[0].status === 'done'")
+        until(browser, "bwtwin.panelButtons().map(b => b.id).join() === 'take:3,take:4,switch'")
+        browser.find_element(By.ID, "VRButton").click()
+        assert until(browser, "bwtwin.xr().presenting && bwtwin.xr().controllers === 2")
+        take, index = "take:3", 3
+
+        def frames(n=2):  # the emulator reads the controller once a frame
+            now = js(browser, "bwtwin.frames()")
+            until(browser, f"bwtwin.frames() >= {now + n}", 60)
+
+        browser.execute_script(f"bwtwin.aim('right', 'panel:{take}')")
+        frames()
+        browser.execute_script("bwtwin.emulator.controllers.right.updateButtonValue('trigger', 1)")
+        frames()
+        browser.execute_script("bwtwin.emulator.controllers.right.updateButtonValue('trigger', 0)")
+        state = cell.wait_state(lambda s: s["allocation_version"] == 3)
+        assert state["steps"][index - 1]["agent"] == "anna"
+        assert console_errors(browser) == []
+    finally:
+        cell.stop()
+    kinds = [(e["event"], e["agent"]) for e in events(log) if e["event"] in ("refused", "taken")]
+    assert kinds == [("refused", "anna"), ("taken", "anna")]
+
+
+@pytest.mark.slow
+@browser_test
+def test_a_drop_over_the_block_a_robot_is_moving_says_so_and_sends_nothing(browser, tmp_path):
+    """trial1 in the paper's order, slowed down: once the operator has done step 1 (b6 to
+    p4), the robot's step 2 moves b9 onto b6 for 15 s; b8 dropped over b9 while the robot
+    reaches for it (b9 not yet lifted, so the pointer stays on it) stays, and so does b8
+    dropped over that tower's foot."""
+    cell = Cell(
+        EXPERIMENT,
+        "--heuristic",
+        "paper",
+        "--policy",
+        "trial1",
+        "--operator",
+        "twin",
+        "--speed",
+        "0.2",
+        "--log",
+        tmp_path / "run.jsonl",
+        cwd=tmp_path,
+    )
+    try:
+        open_twin(browser, cell)
+        assert active_operator_step(browser)["block"] == "b6"
+        drag(browser, "b6", "p4")
+        until(browser, "bwtwin.state().steps[0].placed")
+        press_button(browser)
+        until(
+            browser,
+            "bwtwin.robot().step === 2 && ['above', 'down'].includes(bwtwin.robot().phase)",
+            60,
+        )
+        seq = cell.state()["seq"]
+        drag(browser, "b8", "b9")
+        assert until(browser, "bwtwin.hint()") == "The robot is moving block 9: not there"
+        assert js(browser, "bwtwin.dragging()") is None
+        # over p1's tower, whose top (b9) the robot is moving: nothing sent (seq below) either
+        drag(browser, "b8", "b4")
+        assert js(browser, "bwtwin.dragging()") is None
+        assert js(browser, "bwtwin.hint()") == "The robot is moving block 9: not there"
+        assert cell.state()["seq"] == seq and cell.state()["mistakes"] == 0
+        assert console_errors(browser) == []
+    finally:
+        cell.stop()

@@ -46,7 +46,7 @@ def test_agents_tables_in_file_order_with_kind_driver_host_and_base():
     assert cell.humans == ("anna",) and cell.robots == ("left", "right")
     anna, left, right = cell.agents.values()
     assert (anna.kind, anna.driver, anna.base) == ("human", None, None)
-    assert (left.kind, left.driver, left.base) == ("robot", "sim", (0.0, -0.4, 0.0, 0.0))
+    assert (left.kind, left.driver, left.base) == ("robot", "sim", (0.0, 0.0, 0.0, 0.0))
     assert right.durations == {"place": 4.0, "stack": 3.8} and right.base[3] == 3.1416
     text = f"[agents.ur]\n{ARM.replace('sim', 'ur')}host = '10.0.0.5'\n[agents.op]\n{OPERATOR}"
     text += "blocks = { b9 = 20.0 }\nplaces = { p5 = 12.0 }\ncannot_reach = ['p3']\n"
@@ -157,7 +157,9 @@ def test_human_and_robot_take_only_operators_or_only_robots(experiment):
     text = (
         (CELLS / "two-robots.toml")
         .read_text()
-        .replace("base = [0.0, -0.40", "cannot_handle = ['b6']\nbase = [0.0, -0.40")
+        .replace(
+            "base = [0.0, 0.0, 0.0, 0.0]", "cannot_handle = ['b6']\nbase = [0.0, 0.0, 0.0, 0.0]"
+        )
     )
     limited = parse_cell_file(text, "limited.toml")
     entries = run_policy(task, plan, "robot", limited).timeline.entries

@@ -208,3 +208,32 @@ def test_layout_survives_a_cell_file_bwplan_writes():
     again = parse_cell_file(base + "\n".join(layout_lines(LAYOUT)) + "\n", "fitted.toml")
     assert again.layout == LAYOUT
     assert layout_lines({}) == []
+
+
+def test_a_second_arm_gets_the_places_in_its_own_base_frame():
+    """A robot at (0.60, 0, 0) facing back (yaw pi) across the row of places: its program
+    names each place where it is for that arm (p4 at x 0.30, y -0.08 instead of +0.08), the
+    tool still pointing down; and for any base, the layout frame's point and orientation are
+    the base's pose times the robot frame's ones."""
+    import math
+
+    import numpy as np
+
+    from blockworld.cell.robots.kinematics import in_base_frame, rotation
+
+    across = in_base_frame(LAYOUT, [0.60, 0.0, 0.0, 3.1416])
+    moves = [e[1:] for e in events(step_program(FIRST, across)) if e[0] == "move"]
+    assert moves[1] == (0.30, 0.0, 0.10) and moves[4] == (0.30, -0.08, 0.05)
+    assert np.allclose(rotation(across["tool_orientation"]) @ [0, 0, 1], [0, 0, -1], atol=1e-5)
+    assert across["block_height"] == LAYOUT["block_height"] and LAYOUT["places"]["p4"][1] == 0.08
+    rng = np.random.default_rng(7)
+    for _ in range(50):
+        base = [*rng.uniform(-1, 1, 3), rng.uniform(-math.pi, math.pi)]
+        tool = list(rng.uniform(-2, 2, 3))
+        seen = in_base_frame({**LAYOUT, "tool_orientation": tool}, base)
+        c, s = math.cos(base[3]), math.sin(base[3])
+        turn = np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])  # Rz(yaw)
+        for name, point in LAYOUT["places"].items():
+            assert np.allclose(turn @ seen["places"][name] + base[:3], point)
+        assert np.allclose(turn @ rotation(seen["tool_orientation"]), rotation(tool), atol=1e-5)
+    assert in_base_frame({}, [1.0, 0.0, 0.0, 0.0]) == {}

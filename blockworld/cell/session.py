@@ -28,6 +28,7 @@ from .doors.http import LOOPBACK, Tls, address, bind, make_server, reachable_hos
 from .doors.watch import door as watch_door
 from .doors.watch import first_state, open_observer
 from .robots.base import RobotDriver, RobotOptions
+from .robots.kinematics import in_base_frame
 from .run.executive import Executive, Settings, sha256_of
 from .run.log import Event, EventLog
 from .run.planning import schedule_for
@@ -299,7 +300,9 @@ def robot_drivers(
                 seed=seed,
                 host=host,
                 drop_probability=agent.drop_probability,
-                layout=cell.layout,
+                layout=cell.layout
+                if agent.base is None
+                else in_base_frame(cell.layout, agent.base),
             )
         )
         drivers[name] = driver

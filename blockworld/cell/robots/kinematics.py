@@ -151,3 +151,41 @@ def inverse(
 
 def tip_position(q: tuple[float, ...] | list[float]) -> list[float]:
     return [float(v) for v in forward(q)[:3, 3]]
+
+
+def rotation_vector(matrix: Matrix) -> list[float]:
+    """A 3x3 rotation matrix as a rotation vector (the inverse of `rotation`), exact at a half
+    turn too (the tool pointing down is one): there the axis comes from the diagonal."""
+    cosine = max(-1.0, min(1.0, (float(np.trace(matrix)) - 1.0) / 2.0))
+    angle = math.acos(cosine)
+    if angle < 1e-9:
+        return [0.0, 0.0, 0.0]
+    if math.pi - angle < 1e-6:
+        axis = np.sqrt(np.maximum((np.diag(matrix) + 1.0) / 2.0, 0.0))
+        first = int(np.argmax(axis))  # the largest component's sign is free: the others follow
+        for i in range(3):
+            if i != first and matrix[first, i] + matrix[i, first] < 0:
+                axis[i] = -axis[i]
+        return [float(angle * a) for a in axis / np.linalg.norm(axis)]
+    skew = np.array(
+        [matrix[2, 1] - matrix[1, 2], matrix[0, 2] - matrix[2, 0], matrix[1, 0] - matrix[0, 1]]
+    )
+    return [float(angle * s / (2.0 * math.sin(angle))) for s in skew]
+
+
+def in_base_frame(layout: dict[str, Any], base: tuple[float, ...] | list[float]) -> dict[str, Any]:
+    """The cell file's `[layout]` as a robot standing at `base` (x, y, z, yaw in the frame of
+    `[layout.places]`) must be given it: every place's position and the tool's orientation in
+    that robot's own base frame, where its poses are (a second arm on the table gets its
+    places, not the first arm's)."""
+    if not layout:
+        return layout
+    bx, by, bz, yaw = (float(v) for v in base)
+    c, s = math.cos(yaw), math.sin(yaw)
+    places = {
+        name: [c * (x - bx) + s * (y - by), -s * (x - bx) + c * (y - by), z - bz]
+        for name, (x, y, z) in layout["places"].items()
+    }
+    turn = np.array([[c, s, 0.0], [-s, c, 0.0], [0.0, 0.0, 1.0]])  # Rz(-yaw)
+    tool = rotation_vector(turn @ rotation(layout["tool_orientation"]))
+    return {**layout, "places": places, "tool_orientation": [round(v, 6) for v in tool]}

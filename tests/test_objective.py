@@ -130,6 +130,7 @@ CASES = [
     (3, 3, 2, TWO_AND_TWO),
     (3, 3, 5, THREE),
     (3, 4, 1, LIMITED),
+    (3, 5, 2, TWO_AND_TWO),
 ]
 SLOW_CASES = [
     (4, 3, 5, SHARE),
@@ -142,6 +143,7 @@ SLOW_CASES = [
     (4, 3, 4, THREE),
     (4, 4, 5, LIMITED),
     (4, 4, 10, LIMITED),
+    (4, 5, 0, TWO_AND_TWO),
 ]
 ALL_CASES = CASES + [pytest.param(*case, marks=pytest.mark.slow) for case in SLOW_CASES]
 
@@ -228,6 +230,20 @@ def test_on_three_places_one_move_runs_at_a_time(write):
     best, _ = exhaustive(task, TWO_AND_TWO)
     assert needed == 4 and quickest == 3000
     assert needed * quickest <= value <= best
+
+
+def test_two_lanes_make_whole_moves(write):
+    """Four agents on five places: at most two moves at once, so the moves run in two lanes
+    and one lane makes two of the three moves still needed (3 blocks, seed 2): the bound is
+    two whole moves, above the room's average (three moves' time over two), and it is the
+    exhaustive optimum."""
+    task = random_task(write, 3, 5, 2)
+    world, initial, goal = task.vectors()
+    team_ = crew(world, TWO_AND_TWO)
+    known = MakespanBound(world, goal, team_).configuration(initial)
+    best, _ = exhaustive(task, TWO_AND_TWO)
+    assert known.moves == 3 and len(known.lanes) == 3
+    assert -(-known.work // 2) < known.lanes[1] == root_bound(task, TWO_AND_TWO) == best == 6400
 
 
 # ---------------------------------------------------------------- larger problems, teams

@@ -2,7 +2,7 @@
 
 A timed state (`timed`) is a configuration C at time tau, some moves still in progress, each
 agent a free from ready[a] on (tau when idle), g moves started of which o by operators. Every
-move still to come starts at tau or later. The bound is the largest of six; each holds for
+move still to come starts at tau or later. The bound is the largest of seven; each holds for
 every completion, however many moves it makes, so it is admissible for the search, and at
 the initial state it is a lower bound on the optimal makespan over all plans.
 
@@ -58,12 +58,26 @@ when a cannot handle b or cannot reach b's goal tower; dmin_a is a's least time 
    least d(b), the F others at least the least time of any move), R = the time left of the
    moves in progress. So makespan >= tau + ceil((W + R) / s).
 
+7. **Lanes.** The moves from tau on (those in progress from tau) are intervals of which at
+   most s overlap at any moment (6). Intervals are an interval graph, whose chromatic number
+   is its largest clique: they split into s *lanes*, each a sequence of moves none of which
+   overlap. Two moves in progress overlap (both run at tau), so each lane holds at most one,
+   first; the lanes are free from r_1..r_s on: the ends of the moves in progress, tau for the
+   others. A lane is a machine any agent may work on, so the argument of 2 holds with the
+   lanes for agents and every move at its least time: with Q(k) the sum of the k smallest of
+   F copies of the quickest move's time and the least d(b) for b in M, makespan >= the J-th
+   smallest of {r_i + Q(k) : 1 <= i <= s, k >= 1}. It adds to 6 what 6 averages away (a lane
+   makes whole moves: five moves of 3 s on two lanes take 9 s, not 7.5), and it adds nothing
+   to 2 when s is the number of agents (each agent is a lane, its times no less), so it is
+   worked out only when there are fewer lanes than agents.
+
 Everything that depends on C alone (M, F, the sorted lists, the tower sums, the chains, W) is
 worked out once per configuration and kept.
 """
 
 from __future__ import annotations
 
+from bisect import bisect_left
 from dataclasses import dataclass
 
 from ..heuristics.positions import PositionAnalysis
@@ -81,6 +95,7 @@ class Configuration:
     busiest: int  # the largest of those
     chain: int  # max fin(b), relative
     work: int  # W of bound 6: the least total time of the J moves
+    lanes: tuple[int, ...]  # Q(1..J) of bound 7
 
 
 class MakespanBound:
@@ -142,7 +157,7 @@ class MakespanBound:
         towers = analysis.towers(state)
         moving = analysis.must_move(towers)
         if not moving:
-            return Configuration(0, tuple(() for _ in self.members), {}, 0, 0, 0)
+            return Configuration(0, tuple(() for _ in self.members), {}, 0, 0, 0, ())
         extra = analysis.minimum(analysis.graph(towers, moving)[1])
         must = [b for b in range(1, n + 1) if moving >> (b - 1) & 1]
         if any(self.least_move[b] is None or self.least_last[b] is None for b in must):
@@ -192,8 +207,15 @@ class MakespanBound:
             home = self.goal_tower[block]
             if home is not None:
                 load[home] = load.get(home, 0) + last
-        work = sum(self.least_last[b] or 0 for b in must) + extra * self.quickest
-        return Configuration(needed, tuple(prefixes), load, max(load.values()), chain, work)
+        least = sorted([self.quickest] * extra + [self.least_last[b] or 0 for b in must])
+        lanes, total = [], 0
+        for t in least:
+            total += t
+            lanes.append(total)
+        work = total  # every needed move at its least time
+        return Configuration(
+            needed, tuple(prefixes), load, max(load.values()), chain, work, tuple(lanes)
+        )
 
     def at(
         self,
@@ -203,9 +225,12 @@ class MakespanBound:
         moves: int,
         operator_moves: int,
         release: dict[int, int] | None = None,
+        cutoff: int | None = None,
     ) -> int | None:
         """The bound (ms, absolute) at a timed state; None when it cannot be finished.
-        `release`: place -> when the move in progress on its tower ends (after tau)."""
+        `release`: place -> when the move in progress on its tower ends (after tau).
+        `cutoff`: a value the caller needs the bound only to reach (a plan that ends then
+        is known): once a part reaches it, the rest is not worked out."""
         known = self.configuration(state)
         if known is None:
             return None
@@ -215,23 +240,30 @@ class MakespanBound:
                 total = known.load.get(place)
                 if total is not None and end + total > best:
                     best = end + total
+        if cutoff is not None and best >= cutoff:
+            return best
+        needed = known.moves
         slots = min(self.crew.size, self.world.m // 2)  # bound 6
         if slots:
             # each move in progress holds two towers: its time left, counted once
             busy = sum(end - tau for end in release.values()) // 2 if release else 0
             best = max(best, tau + -(-(known.work + busy) // slots))
-        needed = known.moves
+            if slots < self.crew.size and needed:  # bound 7
+                # two places per move in progress, both at its end: every other value
+                ends = sorted(release.values())[::2] if release else []
+                free = [*ends[:slots], *[tau] * (slots - len(ends))]
+                best = _smallest(needed, [(r, known.lanes) for r in free], best)
+            if cutoff is not None and best >= cutoff:
+                return best
         if needed:
-            values: list[int] = []
-            for agents, prefix in zip(self.members, known.prefixes, strict=True):
-                for a in agents:
-                    r = ready[a]
-                    values += [r + p for p in prefix]
-            if len(values) < needed:
+            sequences = [
+                (ready[a], prefix)
+                for agents, prefix in zip(self.members, known.prefixes, strict=True)
+                for a in agents
+            ]
+            if sum(len(prefix) for _, prefix in sequences) < needed:
                 return None
-            values.sort()
-            if values[needed - 1] > best:
-                best = values[needed - 1]
+            best = _smallest(needed, sequences, best)
         crew = self.crew
         if crew.share:
             short = crew.need(moves + needed) - operator_moves
@@ -246,6 +278,19 @@ class MakespanBound:
                 values.sort()
                 best = max(best, values[short - 1])
         return best
+
+
+def _smallest(k: int, sequences: list[tuple[int, tuple[int, ...]]], best: int) -> int:
+    """max(best, the k-th smallest of {r + p : (r, prefix) in sequences, p in prefix}), at
+    least k values given. Most nodes' k-th value is below best: counting the values below it
+    (prefixes increase: bisect) says so without listing them."""
+    below = 0
+    for r, prefix in sequences:
+        below += bisect_left(prefix, best - r)
+    if below >= k:
+        return best
+    values = sorted(r + p for r, prefix in sequences for p in prefix)
+    return max(best, values[k - 1])
 
 
 def _least(rows: list[list[int | None]], block: int) -> int | None:

@@ -251,7 +251,7 @@ class _Search:
                     for a in self.bound.members[g]:
                         if a not in busy:
                             ready[a] = soonest
-        f = self.bound.at(state, tau, ready, moves, operators, release)
+        f = self.bound.at(state, tau, ready, moves, operators, release, self.best)
         if f is None or f >= self.best:
             return
         index = len(self.nodes)

@@ -210,6 +210,29 @@ def test_bounds_hold_on_every_state_of_small_problems(write):
             assert value is not None and best is not None and value <= best
 
 
+def test_the_incremental_deadlock_count_is_the_full_one(write):
+    """A configuration reached by one move gets F from its parent's deadlock graph: every
+    child of every state two moves from the start of an 8-block problem has the same
+    part of the bound as when worked out on its own."""
+    task = random_task(write, 8, 5, 5)
+    world, initial, goal = task.vectors()
+    team_ = crew(world, DEFAULT)
+    states = {initial}
+    for _ in range(2):
+        states |= {child for s in states for _, child in world.successors(s)}
+    fresh, handed = MakespanBound(world, goal, team_), MakespanBound(world, goal, team_)
+    compared = deadlocked = 0
+    for state in sorted(states):
+        for move, child in world.successors(state):
+            alone = fresh.configuration(child)
+            assert handed.configuration(child, state, move) == alone
+            handed._known.clear()  # the next parent works it out again
+            if alone is not None and alone.moves:
+                compared += 1
+                deadlocked += alone.moves > fresh.analysis.count(child)  # F > 0
+    assert compared > 1000 and deadlocked > 100
+
+
 def test_on_three_places_one_move_runs_at_a_time(write):
     """Two moves at once touch four towers: on three places the bound counts every move
     still needed at least the quickest move's time, one after another, even for four

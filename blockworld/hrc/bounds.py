@@ -72,7 +72,10 @@ when a cannot handle b or cannot reach b's goal tower; dmin_a is a's least time 
    worked out only when there are fewer lanes than agents.
 
 Everything that depends on C alone (M, F, the sorted lists, the tower sums, the chains, W) is
-worked out once per configuration and kept.
+worked out once per configuration and kept. When C is reached by one move from a known
+configuration, F is worked out from the parent's deadlock graph for the one block that moved
+(`heuristics.successors`, the lazy A*'s incremental values: the same number, far cheaper on
+large problems, where the feedback sets took most of the time).
 """
 
 from __future__ import annotations
@@ -81,7 +84,8 @@ from bisect import bisect_left
 from dataclasses import dataclass
 
 from ..heuristics.positions import PositionAnalysis
-from ..task.world import Goal, State, World
+from ..heuristics.successors import RankedChildren
+from ..task.world import Goal, Move, State, World
 from .crew import CANNOT, Crew
 
 
@@ -140,25 +144,38 @@ class MakespanBound:
             [a for a in range(agents) if crew.group[a] == g] for g in range(max(crew.group) + 1)
         ]
         self._known: dict[State, Configuration | None] = {}
+        self._children: tuple[State, RankedChildren] | None = None  # the last parent's
 
-    def configuration(self, state: State) -> Configuration | None:
+    def configuration(
+        self, state: State, parent: State | None = None, move: Move | None = None
+    ) -> Configuration | None:
         """The state's part of the bound; None when no completion exists (a block of M
-        that no agent may move, or whose last move no agent may make)."""
+        that no agent may move, or whose last move no agent may make). `parent`, `move`:
+        a configuration `move` leads from to `state`, for the incremental F."""
         if state in self._known:
             return self._known[state]
-        found = self._configuration(state)
+        needed = None
+        if parent is not None and move is not None:
+            children = self._children
+            if children is None or children[0] != parent:
+                children = self._children = (parent, RankedChildren(self.analysis, parent, True))
+            needed = children[1].evaluate(move, state)  # |M| + F
+        found = self._configuration(state, needed)
         if len(self._known) > 200_000:
             self._known.clear()  # bound memory: the values are cheap to work out again
         self._known[state] = found
         return found
 
-    def _configuration(self, state: State) -> Configuration | None:
+    def _configuration(self, state: State, needed: int | None) -> Configuration | None:
         analysis, world, n = self.analysis, self.world, self.world.n
         towers = analysis.towers(state)
         moving = analysis.must_move(towers)
         if not moving:
             return Configuration(0, tuple(() for _ in self.members), {}, 0, 0, 0, ())
-        extra = analysis.minimum(analysis.graph(towers, moving)[1])
+        if needed is None:
+            extra = analysis.minimum(analysis.graph(towers, moving)[1])
+        else:
+            extra = needed - moving.bit_count()
         must = [b for b in range(1, n + 1) if moving >> (b - 1) & 1]
         if any(self.least_move[b] is None or self.least_last[b] is None for b in must):
             return None

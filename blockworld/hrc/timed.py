@@ -205,7 +205,10 @@ class _Search:
     ) -> None:
         crew = self.crew
         node = (tau, state, running, last, moves, operators, parent, step)
-        known = self.bound.configuration(state)
+        if step is None:
+            known = self.bound.configuration(state)
+        else:  # one move from the parent's configuration: its F incrementally
+            known = self.bound.configuration(state, self.nodes[parent][1], step[1])
         if known is None:
             return
         if not running and not known.moves:  # every block in position: the goal holds

@@ -130,6 +130,7 @@ CASES = [
     (3, 3, 2, TWO_AND_TWO),
     (3, 3, 5, THREE),
     (3, 4, 1, LIMITED),
+    (3, 5, 2, TWO_AND_TWO),
 ]
 SLOW_CASES = [
     (4, 3, 5, SHARE),
@@ -142,6 +143,7 @@ SLOW_CASES = [
     (4, 3, 4, THREE),
     (4, 4, 5, LIMITED),
     (4, 4, 10, LIMITED),
+    (4, 5, 0, TWO_AND_TWO),
 ]
 ALL_CASES = CASES + [pytest.param(*case, marks=pytest.mark.slow) for case in SLOW_CASES]
 
@@ -208,6 +210,29 @@ def test_bounds_hold_on_every_state_of_small_problems(write):
             assert value is not None and best is not None and value <= best
 
 
+def test_the_incremental_deadlock_count_is_the_full_one(write):
+    """A configuration reached by one move gets F from its parent's deadlock graph: every
+    child of every state two moves from the start of an 8-block problem has the same
+    part of the bound as when worked out on its own."""
+    task = random_task(write, 8, 5, 5)
+    world, initial, goal = task.vectors()
+    team_ = crew(world, DEFAULT)
+    states = {initial}
+    for _ in range(2):
+        states |= {child for s in states for _, child in world.successors(s)}
+    fresh, handed = MakespanBound(world, goal, team_), MakespanBound(world, goal, team_)
+    compared = deadlocked = 0
+    for state in sorted(states):
+        for move, child in world.successors(state):
+            alone = fresh.configuration(child)
+            assert handed.configuration(child, state, move) == alone
+            handed._known.clear()  # the next parent works it out again
+            if alone is not None and alone.moves:
+                compared += 1
+                deadlocked += alone.moves > fresh.analysis.count(child)  # F > 0
+    assert compared > 1000 and deadlocked > 100
+
+
 def test_on_three_places_one_move_runs_at_a_time(write):
     """Two moves at once touch four towers: on three places the bound counts every move
     still needed at least the quickest move's time, one after another, even for four
@@ -228,6 +253,20 @@ def test_on_three_places_one_move_runs_at_a_time(write):
     best, _ = exhaustive(task, TWO_AND_TWO)
     assert needed == 4 and quickest == 3000
     assert needed * quickest <= value <= best
+
+
+def test_two_lanes_make_whole_moves(write):
+    """Four agents on five places: at most two moves at once, so the moves run in two lanes
+    and one lane makes two of the three moves still needed (3 blocks, seed 2): the bound is
+    two whole moves, above the room's average (three moves' time over two), and it is the
+    exhaustive optimum."""
+    task = random_task(write, 3, 5, 2)
+    world, initial, goal = task.vectors()
+    team_ = crew(world, TWO_AND_TWO)
+    known = MakespanBound(world, goal, team_).configuration(initial)
+    best, _ = exhaustive(task, TWO_AND_TWO)
+    assert known.moves == 3 and len(known.lanes) == 3
+    assert -(-known.work // 2) < known.lanes[1] == root_bound(task, TWO_AND_TWO) == best == 6400
 
 
 # ---------------------------------------------------------------- larger problems, teams

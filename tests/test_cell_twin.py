@@ -106,8 +106,8 @@ def test_the_scene_names_every_robot_on_its_base():
     assert [(a["name"], a["kind"], a["label"], a["base"]) for a in team] == [
         ("anna", "human", "Anna", None),
         ("ben", "human", "Ben", None),
-        ("left", "robot", "Left", [0.0, 0.0, 0.0, 0.0]),
-        ("right", "robot", "Right", [0.6, 0.0, 0.0, 3.1416]),
+        ("left", "robot", "Left", [0.0, -0.2, 0.0, 0.0]),
+        ("right", "robot", "Right", [0.0, 0.2, 0.0, 0.0]),
     ]
     constrained = scene(world, read_cell_file(ROOT / "cells" / "constrained.toml"))["agents"]
     assert [(a["cannot_handle"], a["cannot_reach"]) for a in constrained] == [

@@ -46,8 +46,8 @@ def test_agents_tables_in_file_order_with_kind_driver_host_and_base():
     assert cell.humans == ("anna",) and cell.robots == ("left", "right")
     anna, left, right = cell.agents.values()
     assert (anna.kind, anna.driver, anna.base) == ("human", None, None)
-    assert (left.kind, left.driver, left.base) == ("robot", "sim", (0.0, 0.0, 0.0, 0.0))
-    assert right.durations == {"place": 4.0, "stack": 3.8} and right.base[3] == 3.1416
+    assert (left.kind, left.driver, left.base) == ("robot", "sim", (0.0, -0.2, 0.0, 0.0))
+    assert right.durations == {"place": 4.0, "stack": 3.8} and right.base == (0.0, 0.2, 0.0, 0.0)
     text = f"[agents.ur]\n{ARM.replace('sim', 'ur')}host = '10.0.0.5'\n[agents.op]\n{OPERATOR}"
     text += "blocks = { b9 = 20.0 }\nplaces = { p5 = 12.0 }\ncannot_reach = ['p3']\n"
     text += "drop_probability = 0.1\ndrop_penalty = 4.0\n"
@@ -157,9 +157,7 @@ def test_human_and_robot_take_only_operators_or_only_robots(experiment):
     text = (
         (CELLS / "two-robots.toml")
         .read_text()
-        .replace(
-            "base = [0.0, 0.0, 0.0, 0.0]", "cannot_handle = ['b6']\nbase = [0.0, 0.0, 0.0, 0.0]"
-        )
+        .replace("base = [0.0, -0.20", "cannot_handle = ['b6']\nbase = [0.0, -0.20")
     )
     limited = parse_cell_file(text, "limited.toml")
     entries = run_policy(task, plan, "robot", limited).timeline.entries

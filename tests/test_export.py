@@ -137,3 +137,44 @@ def test_urscript_waits_cover_every_operator_step_a_robot_step_depends_on():
     assert [waits[s.index] for s in robot] == sorted(
         waits[s.index] for s in robot
     )  # never fewer later
+
+
+def test_urscript_of_a_team_with_one_robot_and_refused_for_two(bwplan, tmp_path):
+    """Two operators and one robot `arm` standing at y = -0.08: the program is the arm's, in
+    its own base frame (p5 at y 0.24 instead of 0.16), and the two operators' steps count on
+    the one button; a team of two robots is a one-line usage error."""
+    layout = (ROOT / "cells" / "ur3e.toml").read_text().split("[layout]", 1)[1]
+    team = tmp_path / "team.toml"
+    team.write_text(
+        '[agents.anna]\nkind = "human"\nplace = 10.5\nstack = 16.3\n\n'
+        '[agents.ben]\nkind = "human"\nplace = 12.0\nstack = 18.0\n\n'
+        '[agents.arm]\nkind = "robot"\ndriver = "sim"\nbase = [0.0, -0.08, 0.0, 0.0]\n'
+        f"place = 3.2\nstack = 3.0\n\n[layout]{layout}"
+    )
+    out = bwplan(
+        "export",
+        "urscript",
+        EXPERIMENT,
+        "--cell",
+        team,
+        "--policy",
+        "alternate",
+        "--heuristic",
+        "paper",
+    )
+    assert out.returncode == 0, out.stderr
+    assert "4 steps, 1 by the robot" in out.stdout and "step 3: Arm, move" in out.stdout
+    moves = [e[1:] for e in events(out.stdout) if e[0] == "move"]
+    assert (0.30, 0.24, 0.05) in moves and (0.30, 0.16, 0.05) not in moves
+    assert "wait_for_operator(operator_done," in out.stdout
+    two = bwplan(
+        "export",
+        "urscript",
+        EXPERIMENT,
+        "--cell",
+        ROOT / "cells" / "two-robots.toml",
+        "--policy",
+        "alternate",
+    )
+    assert two.returncode == 2 and "2 robots (left, right)" in two.stderr
+    assert len(two.stderr.strip().splitlines()) == 1 and "Traceback" not in two.stderr

@@ -114,10 +114,11 @@ def urscript(
     """  # noqa: E501
     from pathlib import Path
 
-    from ..cell.export.urscript import program
+    from ..cell.export.urscript import program, the_robot
 
     cell, schedule = _schedule(problem, domain_path, policy, cell_path, planner, heuristic)
-    _emit(program(schedule, cell.layout, Path(problem).stem, problem), output)
+    _, layout = the_robot(cell)
+    _emit(program(schedule, layout, Path(problem).stem, problem), output)
 
 
 @export.command(epilog=EXIT_CODES)

@@ -632,3 +632,39 @@ def test_an_old_one_operator_log_reports_and_resumes_to_completion(tmp_path):
     assert run_bwplan("report", log).stdout.splitlines()[0] == (
         "run of experiment, policy trial1: completed"
     )
+
+
+@pytest.mark.parametrize("robots_may", [True, False])
+def test_a_problem_in_a_team_goes_to_the_quickest_robot_or_pauses(tmp_path, robots_may):
+    """The operators do everything (policy human). An operator's problem with their step hands
+    it to the robot that does it soonest (left: 3.2 s a place, 3.0 s a stack, against right's
+    4.0 and 3.8), logged as `problem` with `to`; when no robot may move the block, the run
+    pauses with the reasons and the step stays the operator's."""
+    cell = tmp_path / "team.toml"
+    text = TEAM.read_text()
+    if not robots_may:
+        blocks = ", ".join(f'"b{k}"' for k in range(1, 9))
+        text = text.replace('driver = "sim"\n', f'driver = "sim"\ncannot_handle = [{blocks}]\n')
+    cell.write_text(text)
+
+    async def main():
+        executive = make_team(tmp_path, "human", cell=cell, robot=StillRobot)
+        runner = asyncio.create_task(executive.run())
+        while not any(s.status == "active" for s in executive.schedule.steps):
+            await asyncio.sleep(0.01)
+        step = next(s for s in executive.schedule.steps if s.status == "active")
+        operator = step.agent
+        view = await executive.problem(step.index, "my hands are full", 1)
+        runner.cancel()
+        await executive.close()
+        return step, operator, view
+
+    step, operator, view = run(main())
+    logged = [e for e in read_events(tmp_path / "run.jsonl")[0] if e["event"] == "problem"]
+    assert len(logged) == 1 and logged[0]["index"] == step.index
+    if robots_may:
+        assert logged[0]["to"] == "left" and step.agent == "left" and step.role == "robot"
+        assert view["status"] == "running" and step.status == "active"  # left took it up
+    else:
+        assert logged[0]["to"] is None and step.agent == operator
+        assert view["status"] == "paused" and "cannot handle" in view["reason"]

@@ -7,6 +7,7 @@ import asyncio
 import contextlib
 
 from asyncua import Client, ua
+from test_cell_team import SOLO  # only anna may move b1; left cannot reach p4
 
 from aids.cell import ROOT
 from aids.doors import StillRobot
@@ -19,35 +20,6 @@ from blockworld.task.load import load_task
 
 LARGER = ROOT / "problems" / "larger.pddl"
 I32, STR = ua.VariantType.Int32, ua.VariantType.String
-# Only anna may move b1 (ben and the robots cannot handle it); left cannot reach p4.
-SOLO = """
-[agents.anna]
-kind = "human"
-place = 10.5
-stack = 16.3
-
-[agents.ben]
-kind = "human"
-place = 12.0
-stack = 18.0
-cannot_handle = ["b1"]
-
-[agents.left]
-kind = "robot"
-driver = "sim"
-place = 3.2
-stack = 3.0
-cannot_handle = ["b1"]
-cannot_reach = ["p4"]
-
-[agents.right]
-kind = "robot"
-driver = "sim"
-base = [0.0, 0.40, 0.0, 3.1416]
-place = 4.0
-stack = 3.8
-cannot_handle = ["b1"]
-"""
 AGENTS = ("anna", "ben", "left", "right")
 
 

@@ -665,6 +665,8 @@ def test_a_problem_in_a_team_goes_to_the_quickest_robot_or_pauses(tmp_path, robo
     if robots_may:
         assert logged[0]["to"] == "left" and step.agent == "left" and step.role == "robot"
         assert view["status"] == "running" and step.status == "active"  # left took it up
+        assert view["allocation_version"] == 2  # a take made before the hand-off is stale
     else:
         assert logged[0]["to"] is None and step.agent == operator
         assert view["status"] == "paused" and "cannot handle" in view["reason"]
+        assert view["allocation_version"] == 1

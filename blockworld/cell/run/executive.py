@@ -410,6 +410,8 @@ class Executive:
                 step = self._planned_step(e["index"])
                 self._give(step, e["to"])
                 step.status, step.started, step.placed = "waiting", None, False
+                # who does what changed: a refusal or take made before it is stale
+                self.allocation_version += 1
             else:
                 self.status, self.reason = "paused", e["reason"]
         elif kind == "observed":

@@ -254,7 +254,7 @@ def _prepare(
                 for p, t in zip(world.places, world.towers(initial), strict=False)
             )
         )
-    robots, drivers = robot_drivers(options, settings, cell)
+    robots, drivers = create_drivers(options, settings, cell)
     if resumed is not None:
         executive = Executive(task, cell, settings, robots, resumed, drivers)
         executive.replay(events, overrides)
@@ -279,7 +279,7 @@ def _prepare(
     return executive, feed
 
 
-def robot_drivers(
+def create_drivers(
     options: Options, settings: Settings, cell: CellFile
 ) -> tuple[dict[str, RobotDriver], dict[str, str]]:
     """Each robot agent's own driver, and its name: the legacy [robot] runs --robot (at

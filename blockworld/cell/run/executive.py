@@ -124,7 +124,7 @@ def sha256_of(path: str) -> str:
         return hashlib.sha256(f.read()).hexdigest()
 
 
-def robot_drivers(
+def by_robot(
     cell: CellFile, robots: RobotDriver | Mapping[str, RobotDriver]
 ) -> dict[str, RobotDriver]:
     """One driver per robot agent of the cell, by name; a lone driver serves a cell with one
@@ -157,7 +157,7 @@ class Executive:
         # a DomainShapeError (usage) unless the problem is in the blockworld shape
         self.world, self.state, self.goal = task.vectors()
         self.settings, self.log = settings, log
-        self.robots = robot_drivers(cell, robots)
+        self.robots = by_robot(cell, robots)
         self.drivers = dict(drivers or {})
         for name in self.robots:
             self.drivers.setdefault(name, cell.agents[name].driver or settings.robot)
@@ -469,11 +469,12 @@ class Executive:
                 self._give(s, agent)
             s.planned_start, s.planned_end = start, end
         self.allocation_version = e["allocation_version"]
-        self.schedule.assignment, self.schedule.timeline = self._allocation(self.schedule.steps)
+        allocation = self._allocation(self.schedule.steps)
+        self.schedule.assignment, self.schedule.timeline = allocation, self._timeline(allocation)
 
-    def _allocation(self, steps: Sequence[Step]) -> tuple[Allocation, Timeline]:
-        """The allocation these steps' agents and planned times make, and its timeline, as
-        the policy's own were made (checked by whoever proposes it)."""
+    def _allocation(self, steps: Sequence[Step]) -> Allocation:
+        """The allocation these steps' agents and planned times make, as the policy's own
+        were made (checked by whoever proposes it)."""
         schedule = self.schedule
         by_plan = sorted(steps, key=lambda s: s.action.step)
         starts = (
@@ -481,18 +482,21 @@ class Executive:
             if schedule.assignment.starts is None
             else tuple(round(s.planned_start * 1000) for s in by_plan)
         )
-        allocation = Allocation.of(
+        return Allocation.of(
             schedule.assignment.policy,
             schedule.assembly,
             tuple(s.agent for s in by_plan),
             starts,
             "reallocated",
         )
-        # min_operator_share plans the run; an operator's refusal wins over it
-        work = schedule.assembly
+
+    def _timeline(self, allocation: Allocation) -> Timeline:
+        """The allocation's timeline on the plan; min_operator_share plans the run, and an
+        operator's refusal wins over it."""
+        work = self.schedule.assembly
         if work.cell.min_operator_share:
             work = replace(work, cell=replace(work.cell, min_operator_share=0.0))
-        return allocation, execute(work, allocation)
+        return execute(work, allocation)
 
     def replay(self, events: list[Event], overrides: dict[str, Any] | None = None) -> None:
         """Rebuild the state from a log's events (--resume) and go on.
@@ -831,7 +835,7 @@ class Executive:
         steps = schedule.steps
         plan = {s.index: s.action.step - 1 for s in steps}
         by_plan = sorted(steps, key=lambda s: s.action.step)
-        allocation = self._allocation(steps)[0]
+        allocation = self._allocation(steps)
         planned = [(round(s.planned_start * 1000), round(s.planned_end * 1000)) for s in by_plan]
         fixed = frozenset(
             plan[s.index] for s in steps if s.status != "waiting" and s.index != released
@@ -871,7 +875,7 @@ class Executive:
         proposed = [copy.copy(s) for s in steps]
         for s, (agent, start, end) in zip(proposed, rows, strict=True):
             s.agent, s.planned_start, s.planned_end = agent, start, end
-        self._allocation(proposed)[1].check()
+        self._timeline(self._allocation(proposed)).check()
         return [list(row) for row in rows]
 
     async def problem(self, index: object, reason: object, plan_version: object) -> Snapshot:
